@@ -1,0 +1,28 @@
+cmake_minimum_required(VERSION 3.25)
+project(MagBench VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Every executable lands in build/bin/.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(MAGBENCH_BUILD_TESTS "Build the Qt Test suites" ON)
+option(MAGBENCH_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Ceres 2.1 REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(app)
+
+if(MAGBENCH_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(tests)
+endif()

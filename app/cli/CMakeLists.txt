@@ -1,0 +1,10 @@
+add_executable(magbench-cli
+    main.cpp
+    CliSupport.cpp CliSupport.h
+    PaperCommand.cpp
+    SimulateCommand.cpp
+    FitReferenceCommand.cpp
+    Commands.h
+)
+target_link_libraries(magbench-cli PRIVATE magbench_core)
+target_compile_options(magbench-cli PRIVATE -Wall -Wextra)

@@ -1,0 +1,43 @@
+#pragma once
+
+#include "fit/ReferenceFit.h"
+
+#include <QCommandLineParser>
+#include <QJsonObject>
+#include <QString>
+#include <QTextStream>
+
+#include <optional>
+
+/// What the subcommands of magbench-cli share: output streams, errors, option parsing, tables.
+namespace cli {
+
+constexpr int kDataError = 1;  ///< the input could not be used
+constexpr int kUsageError = 2; ///< the command line was wrong
+
+QTextStream& out();
+QTextStream& err();
+
+/// Prints "magbench-cli: message" on stderr as one line and returns the exit code.
+int fail(const QString& message, int code = kDataError);
+
+/// Parses the arguments; on a parse error prints it and sets *exitCode. Handles --help.
+bool parse(QCommandLineParser& parser, const QStringList& args, int* exitCode);
+
+/// A number option; an error message when it is given but not a finite number, or out of range.
+std::optional<double> numberOption(const QCommandLineParser& parser, const QString& name,
+                                   double fallback, QString* error, double min = -1e300,
+                                   double max = 1e300);
+/// "X,Y,Z" as three finite numbers.
+std::optional<Eigen::Vector3d> parseTriple(const QString& text, QString* error);
+
+/// Prints a JSON object, indented, on stdout.
+void printJson(const QJsonObject& object);
+
+/// A readable table of a reference-fit report: each parameter ± σ, optionally beside given and
+/// printed values, then the residual and the identifiability verdict with its advice.
+QString formatFit(const magbench::ReferenceFitReport& report,
+                  const magbench::PaperParams* given = nullptr,
+                  const magbench::PaperParams* printed = nullptr);
+
+} // namespace cli

@@ -1,0 +1,12 @@
+#pragma once
+
+#include <QStringList>
+
+/// The subcommands of magbench-cli; each takes its own arguments and returns the exit code.
+namespace cli {
+
+int runPaper(const QStringList& args);
+int runSimulate(const QStringList& args);
+int runFitReference(const QStringList& args);
+
+} // namespace cli

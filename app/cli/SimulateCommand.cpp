@@ -1,0 +1,125 @@
+#include "CliSupport.h"
+#include "Commands.h"
+
+#include "io/RecordingCsv.h"
+#include "sim/Simulator.h"
+
+#include <QFile>
+#include <QJsonDocument>
+#include <QJsonParseError>
+
+#include <numbers>
+
+namespace cli {
+namespace {
+
+using namespace magbench;
+
+std::optional<PaperParams> loadParams(const QString& spec, QString* error)
+{
+    if (spec == QLatin1String("paper"))
+        return PaperParams::paperTrue();
+    QFile f(spec);
+    if (!f.open(QIODevice::ReadOnly)) {
+        *error = QStringLiteral("--params %1: cannot be read (%2); give \"paper\" or a JSON file")
+                     .arg(spec, f.errorString());
+        return std::nullopt;
+    }
+    QJsonParseError pe;
+    const QJsonDocument doc = QJsonDocument::fromJson(f.readAll(), &pe);
+    if (!doc.isObject()) {
+        *error = QStringLiteral("--params %1: not a JSON object (%2)").arg(spec, pe.errorString());
+        return std::nullopt;
+    }
+    QString why;
+    auto p = PaperParams::fromJson(doc.object(), &why);
+    if (!p)
+        *error = QStringLiteral("--params %1: %2").arg(spec, why);
+    return p;
+}
+
+} // namespace
+
+int runSimulate(const QStringList& args)
+{
+    QCommandLineParser parser;
+    parser.setApplicationDescription(
+        QStringLiteral("Writes a simulated recording: header t,x,y,z,ref_x,ref_y,ref_z, the raw "
+                       "output and the true field in nT."));
+    parser.addOptions({
+        {"trajectory", "sweep, shake, sphere or yaw.", "NAME", "sphere"},
+        {"samples", "Orientations for shake, sphere and yaw.", "N", "1000"},
+        {"step", "Sweep step in degrees (the sweep runs from 1° to 361°).", "DEG", "1"},
+        {"noise", "Gaussian noise per axis (nT, standard deviation).", "NT", "0"},
+        {"lsb", "Quantisation step of the output (nT); 0 for none.", "NT", "0"},
+        {"seed", "Seed of the random orientations and noise.", "S", "1"},
+        {"params", "\"paper\" or a JSON file with alpha … qz_nT.", "paper|FILE", "paper"},
+        {"field", "Field magnitude (nT).", "NT", "50000"},
+        {"inclination", "Field inclination (degrees).", "DEG", "43"},
+        {"declination", "Field declination (degrees).", "DEG", "0"},
+        {"rate", "Sample rate for the time column (Hz).", "HZ", "10"},
+        {"exact-angle", "Use the exact-angle projection (paper eq. 1)."},
+        {"out", "The CSV file to write.", "FILE"},
+    });
+    int code = 0;
+    if (!parse(parser, args, &code))
+        return code;
+    if (!parser.isSet("out"))
+        return fail(QStringLiteral("simulate needs --out FILE.csv"), kUsageError);
+    const auto kind = trajectory::kindFromName(parser.value("trajectory"));
+    if (!kind)
+        return fail(QStringLiteral("--trajectory \"%1\": use sweep, shake, sphere or yaw")
+                        .arg(parser.value("trajectory")),
+                    kUsageError);
+
+    QString error;
+    const double deg = std::numbers::pi / 180.0;
+    const auto samples = numberOption(parser, "samples", 1000, &error, 1, 1e8);
+    const auto step = numberOption(parser, "step", 1, &error, 1e-6, 360);
+    const auto noise = numberOption(parser, "noise", 0, &error, 0, 1e7);
+    const auto lsb = numberOption(parser, "lsb", 0, &error, 0, 1e7);
+    const auto seed = numberOption(parser, "seed", 1, &error, 0, 9e15);
+    const auto field = numberOption(parser, "field", 50000, &error, 1e-3, 1e9);
+    const auto incl = numberOption(parser, "inclination", 43, &error, -90, 90);
+    const auto decl = numberOption(parser, "declination", 0, &error, -360, 360);
+    const auto rate = numberOption(parser, "rate", 10, &error, 1e-6, 1e7);
+    if (!error.isEmpty())
+        return fail(error, kUsageError);
+    const auto params = loadParams(parser.value("params"), &error);
+    if (!params)
+        return fail(error);
+
+    SimulatorConfig config;
+    config.field = {*field, *incl * deg, *decl * deg};
+    config.params = *params;
+    config.projection =
+        parser.isSet("exact-angle") ? Projection::ExactAngle : Projection::SmallAngle;
+    config.noiseNt = *noise;
+    config.lsbNt = *lsb;
+    config.seed = static_cast<std::uint64_t>(*seed);
+    config.rateHz = *rate;
+
+    const int n = static_cast<int>(*samples);
+    Trajectory t;
+    switch (*kind) {
+    case trajectory::Kind::Sweep:
+        t = trajectory::sweep(1.0, *step);
+        break;
+    case trajectory::Kind::Shake:
+        t = trajectory::shake(1.0, 2.0, n);
+        break;
+    case trajectory::Kind::Sphere:
+        t = trajectory::sphere(n, config.seed);
+        break;
+    case trajectory::Kind::Yaw:
+        t = trajectory::yaw(n);
+        break;
+    }
+    const Recording rec = Simulator(config).run(t);
+    if (!recordingcsv::write(parser.value("out"), rec, &error))
+        return fail(error);
+    err() << "wrote " << rec.size() << " samples to " << parser.value("out") << Qt::endl;
+    return 0;
+}
+
+} // namespace cli

@@ -1,0 +1,36 @@
+#pragma once
+
+#include <Eigen/Core>
+
+#include <QString>
+#include <QStringList>
+
+#include <vector>
+
+namespace magbench {
+
+/// Whether a fit's data determine its parameters: the verdict of the column-scaled Jacobian.
+struct Identifiability
+{
+    bool identifiable = true;
+    int rank = 0;                        ///< numerical rank of the Jacobian
+    int freeCount = 0;                   ///< number of parameters fitted
+    double reciprocalCondition = 1.0;    ///< smallest / largest singular value (columns scaled)
+    std::vector<double> singularValues;  ///< relative to the largest, descending
+    std::vector<int> undetermined;       ///< indices (into the free parameters) not fixed by the data
+    std::vector<std::vector<int>> groups; ///< sets of free parameters that trade off against each other
+};
+
+/// Rank analysis of a Jacobian whose columns are the free parameters.
+namespace identifiability {
+
+/// Singular values below this share of the largest count as zero: structural zeros sit near
+/// 1e-16, while any parameter that the data do fix sits many orders above it.
+constexpr double kRankTolerance = 1e-9;
+
+/// Analyses J (rows: residuals, columns: free parameters). Scales the columns to unit norm first so
+/// that parameters of different units (nT against unitless scale) are compared fairly.
+Identifiability analyze(const Eigen::MatrixXd& jacobian, double tolerance = kRankTolerance);
+
+} // namespace identifiability
+} // namespace magbench

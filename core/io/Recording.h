@@ -1,0 +1,20 @@
+#pragma once
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace magbench {
+
+/// Samples of one session: time (s), raw output (nT) and, where known, the true field (nT).
+struct Recording
+{
+    std::vector<double> time;
+    std::vector<Eigen::Vector3d> output;
+    std::vector<Eigen::Vector3d> reference; ///< empty when the true field is not known
+
+    int size() const { return static_cast<int>(output.size()); }
+    bool hasReference() const { return !reference.empty() && reference.size() == output.size(); }
+};
+
+} // namespace magbench

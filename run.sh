@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# MagBench's one script: installs what is missing, builds, and runs the tests, the demo or the
+# benchmarks.   ./run.sh test | demo | bench | build
+set -euo pipefail
+cd "$(dirname "$0")"
+
+BUILD_DIR=${MAGBENCH_BUILD_DIR:-build}
+PACKAGES=(
+    cmake ninja-build g++ pkg-config
+    qt6-base-dev libceres-dev libeigen3-dev
+    libbenchmark-dev
+    fonts-dejavu-core
+)
+
+say() { printf '==> %s\n' "$*" >&2; }
+
+ensure_packages() {
+    local missing=() p
+    for p in "${PACKAGES[@]}"; do
+        dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+    done
+    [ ${#missing[@]} -eq 0 ] && return 0
+    say "installing ${missing[*]}"
+    local sudo=()
+    if [ "$(id -u)" -ne 0 ]; then
+        if command -v sudo >/dev/null 2>&1; then
+            sudo=(sudo)
+        else
+            say "missing packages (${missing[*]}) and neither root nor sudo: install them and run again"
+            exit 1
+        fi
+    fi
+    "${sudo[@]}" apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends \
+        "${missing[@]}"
+}
+
+build() {
+    ensure_packages
+    cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release -DMAGBENCH_BUILD_TESTS=ON >/dev/null
+    cmake --build "$BUILD_DIR" --parallel
+}
+
+case "${1:-}" in
+test)
+    build
+    ctest --test-dir "$BUILD_DIR" --output-on-failure --no-tests=error --parallel 2
+    ;;
+demo)
+    build
+    exec "$BUILD_DIR/bin/magbench-cli" paper
+    ;;
+bench)
+    build
+    exec "$BUILD_DIR/bin/bench_reference_fit" --benchmark_min_time=0.5
+    ;;
+build)
+    build
+    ;;
+*)
+    echo "usage: ./run.sh test|demo|bench|build" >&2
+    exit 2
+    ;;
+esac

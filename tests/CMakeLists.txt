@@ -1,0 +1,26 @@
+find_package(Qt6 REQUIRED COMPONENTS Test)
+set(CMAKE_AUTOMOC ON)
+
+# One Qt Test suite per file; each links the library target and never re-lists its sources.
+function(magbench_test name)
+    add_executable(${name} ${name}.cpp ${ARGN})
+    target_link_libraries(${name} PRIVATE magbench_core Qt6::Test)
+    target_compile_definitions(${name} PRIVATE
+        MAGBENCH_CLI="$<TARGET_FILE:magbench-cli>"
+        MAGBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+endfunction()
+
+magbench_test(tst_paper_model)
+magbench_test(tst_simulator)
+magbench_test(tst_shake_analysis)
+magbench_test(tst_reference_fit)
+magbench_test(tst_paper_reproduction)
+magbench_test(tst_csv)
+magbench_test(tst_cli)
+add_dependencies(tst_cli magbench-cli)
+
+if(MAGBENCH_BUILD_BENCHMARKS)
+    add_subdirectory(bench)
+endif()

@@ -1,0 +1,9 @@
+find_package(benchmark QUIET)
+if(NOT benchmark_FOUND)
+    message(STATUS "Google Benchmark not found: benchmarks are not built")
+    return()
+endif()
+
+# Benchmarks measure; they are not tests and ctest does not run them.
+add_executable(bench_reference_fit bench_reference_fit.cpp)
+target_link_libraries(bench_reference_fit PRIVATE magbench_core benchmark::benchmark)

@@ -1,0 +1,110 @@
+#include "io/CsvTable.h"
+#include "io/RecordingCsv.h"
+
+#include <QFile>
+#include <QTemporaryDir>
+#include <QTest>
+
+using namespace magbench;
+
+class TestCsv : public QObject
+{
+    Q_OBJECT
+
+    QTemporaryDir m_dir;
+
+    QString write(const QString& name, const QByteArray& text)
+    {
+        const QString path = m_dir.filePath(name);
+        QFile f(path);
+        f.open(QIODevice::WriteOnly);
+        f.write(text);
+        return path;
+    }
+
+private Q_SLOTS:
+    void headerAndSeparators_data()
+    {
+        QTest::addColumn<QString>("text");
+        QTest::newRow("comma") << "t,x,y,z\n0,1,2,3\n1,4,5,6\n";
+        QTest::newRow("semicolon crlf") << "T;X;Y;Z\r\n0;1;2;3\r\n1;4;5;6\r\n";
+        QTest::newRow("tab") << "t\tx\ty\tz\n0\t1\t2\t3\n1\t4\t5\t6\n";
+        QTest::newRow("spaces, comment") << "# made by hand\nt x y z\n0  1 2 3\n\n1 4 5 6\n";
+    }
+
+    void headerAndSeparators()
+    {
+        QFETCH(QString, text);
+        QString error;
+        const auto t = csv::parse(text, "test", &error);
+        QVERIFY2(t, qPrintable(error));
+        QCOMPARE(t->header, QStringList({"t", "x", "y", "z"}));
+        QCOMPARE(static_cast<int>(t->rows.size()), 2);
+        QCOMPARE(t->rows[1][3], 6.0);
+        QCOMPARE(t->column("Y"), 2);
+    }
+
+    void badContentNamesTheLine_data()
+    {
+        QTest::addColumn<QString>("text");
+        QTest::addColumn<QString>("message");
+        QTest::newRow("word") << "x,y,z\n1,2,3\n1,abc,3\n" << "line 3, column 2: \"abc\"";
+        QTest::newRow("nan") << "x,y,z\n1,2,3\n1,2,nan\n" << "line 3, column 3: nan is not a usable";
+        QTest::newRow("inf") << "1,2,3\n1,2,inf\n" << "line 2, column 3";
+        QTest::newRow("ragged") << "x,y,z\n1,2,3\n1,2\n" << "line 3: 2 values where 3";
+        QTest::newRow("empty") << "x,y,z\n" << "no data rows";
+        QTest::newRow("binary") << QString::fromLatin1("\x01\x02\xff,\x7f\n\x03\n") << "line 2";
+    }
+
+    void badContentNamesTheLine()
+    {
+        QFETCH(QString, text);
+        QFETCH(QString, message);
+        QString error;
+        QVERIFY(!csv::parse(text, "test", &error));
+        QVERIFY2(error.contains(message), qPrintable(error));
+    }
+
+    void recordingRoundTrip()
+    {
+        Recording r;
+        for (int i = 0; i < 5; ++i) {
+            r.time.push_back(0.1 * i);
+            r.output.emplace_back(50000.123456789 + i, -1.5, 3e-4);
+            r.reference.emplace_back(1, 2, 3.25 * i);
+        }
+        QString error;
+        const QString path = m_dir.filePath("rec.csv");
+        QVERIFY(recordingcsv::write(path, r, &error));
+        const auto back = recordingcsv::read(path, recordingcsv::Reference::Required, &error);
+        QVERIFY2(back, qPrintable(error));
+        QCOMPARE(back->output, r.output);
+        QCOMPARE(back->reference, r.reference);
+        QCOMPARE(back->time[3], 0.3);
+    }
+
+    void recordingColumns()
+    {
+        QString error;
+        const QString bare = write("bare.csv", "1 2 3\n4 5 6\n");
+        auto r = recordingcsv::read(bare, recordingcsv::Reference::Optional, &error);
+        QVERIFY(r && r->size() == 2 && !r->hasReference());
+        QVERIFY(!recordingcsv::read(bare, recordingcsv::Reference::Required, &error));
+        QVERIFY(error.contains("ref_x"));
+
+        const QString wrong = write("wrong.csv", "a,b,c\n1,2,3\n");
+        QVERIFY(!recordingcsv::read(wrong, recordingcsv::Reference::Optional, &error));
+        QVERIFY(error.contains("no x, y, z columns"));
+
+        const QString two = write("two.csv", "1,2\n3,4\n");
+        QVERIFY(!recordingcsv::read(two, recordingcsv::Reference::Optional, &error));
+
+        QVERIFY(!recordingcsv::read(m_dir.filePath("none.csv"), recordingcsv::Reference::Optional,
+                                    &error));
+        QVERIFY(error.contains("no such file"));
+        QVERIFY(!recordingcsv::write(m_dir.filePath("no/such/dir/x.csv"), Recording{}, &error));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCsv)
+#include "tst_csv.moc"
