@@ -95,8 +95,8 @@ private Q_SLOTS:
     void yawRecordingNeedsOffsets()
     {
         const QString path = m_dir.filePath("yaw.csv");
-        QCOMPARE(cli({"simulate", "--trajectory", "yaw", "--samples", "90", "--noise", "2",
-                      "--lsb", "1", "--out", path})
+        QCOMPARE(cli({"simulate", "--trajectory", "yaw", "--samples", "90", "--noise", "2", "--lsb",
+                      "1", "--out", path})
                      .code,
                  0);
         Run r = cli({"fit-reference", path, "--json"});
@@ -128,39 +128,43 @@ private Q_SLOTS:
     {
         QTest::addColumn<QStringList>("args");
         QTest::addColumn<QString>("message");
-        const QString words = file("words.csv", "x,y,z,ref_x,ref_y,ref_z\n1,2,3,4,5,6\n1,two,3,4,5,6\n");
-        const QString nan = file("nan.csv", "x,y,z,ref_x,ref_y,ref_z\n1,2,3,4,5,6\nnan,2,3,4,5,6\n");
+        const QString words =
+            file("words.csv", "x,y,z,ref_x,ref_y,ref_z\n1,2,3,4,5,6\n1,two,3,4,5,6\n");
+        const QString nan =
+            file("nan.csv", "x,y,z,ref_x,ref_y,ref_z\n1,2,3,4,5,6\nnan,2,3,4,5,6\n");
         const QString noRef = file("noref.csv", "x,y,z\n1,2,3\n");
         const QString few = file("few.csv", "x,y,z,ref_x,ref_y,ref_z\n1,2,3,4,5,6\n2,3,4,5,6,7\n");
-        const QString garbage = file("garbage.bin", QByteArray("\x00\xff\xfe\x01garbage\n\x02\x03", 14));
+        const QString garbage =
+            file("garbage.bin", QByteArray("\x00\xff\xfe\x01garbage\n\x02\x03", 14));
         const QString badParams = file("bad.json", "{\"alpha\": 1");
         QTest::newRow("no command") << QStringList{} << "usage";
         QTest::newRow("unknown command") << QStringList{"frobnicate"} << "unknown command";
-        QTest::newRow("missing file") << QStringList{"fit-reference", m_dir.filePath("nope.csv")}
-                                      << "no such file";
+        QTest::newRow("missing file")
+            << QStringList{"fit-reference", m_dir.filePath("nope.csv")} << "no such file";
         QTest::newRow("no file") << QStringList{"fit-reference"} << "exactly one";
-        QTest::newRow("non-numbers") << QStringList{"fit-reference", words} << "\"two\" is not a number";
+        QTest::newRow("non-numbers")
+            << QStringList{"fit-reference", words} << "\"two\" is not a number";
         QTest::newRow("nan") << QStringList{"fit-reference", nan} << "not a usable value";
         QTest::newRow("wrong columns") << QStringList{"fit-reference", noRef} << "ref_x";
         QTest::newRow("too few samples") << QStringList{"fit-reference", few} << "fewer than";
         QTest::newRow("garbage bytes") << QStringList{"fit-reference", garbage} << "line";
-        QTest::newRow("bad offset") << QStringList{"fit-reference", few, "--fix-offset", "1,2"}
-                                    << "three numbers";
-        QTest::newRow("bad trajectory") << QStringList{"simulate", "--trajectory", "loop", "--out",
-                                                       m_dir.filePath("x.csv")}
-                                        << "--trajectory";
-        QTest::newRow("bad number") << QStringList{"simulate", "--noise", "lots", "--out",
-                                                   m_dir.filePath("x.csv")}
-                                    << "not a number";
-        QTest::newRow("negative noise") << QStringList{"simulate", "--noise", "-1", "--out",
-                                                       m_dir.filePath("x.csv")}
-                                        << "out of range";
+        QTest::newRow("bad offset")
+            << QStringList{"fit-reference", few, "--fix-offset", "1,2"} << "three numbers";
+        QTest::newRow("bad trajectory")
+            << QStringList{"simulate", "--trajectory", "loop", "--out", m_dir.filePath("x.csv")}
+            << "--trajectory";
+        QTest::newRow("bad number")
+            << QStringList{"simulate", "--noise", "lots", "--out", m_dir.filePath("x.csv")}
+            << "not a number";
+        QTest::newRow("negative noise")
+            << QStringList{"simulate", "--noise", "-1", "--out", m_dir.filePath("x.csv")}
+            << "out of range";
         QTest::newRow("no out") << QStringList{"simulate"} << "--out";
-        QTest::newRow("bad params") << QStringList{"simulate", "--params", badParams, "--out",
-                                                   m_dir.filePath("x.csv")}
-                                    << "not a JSON object";
-        QTest::newRow("unwritable") << QStringList{"simulate", "--out", "/nonexistent/dir/x.csv"}
-                                    << "cannot be written";
+        QTest::newRow("bad params")
+            << QStringList{"simulate", "--params", badParams, "--out", m_dir.filePath("x.csv")}
+            << "not a JSON object";
+        QTest::newRow("unwritable")
+            << QStringList{"simulate", "--out", "/nonexistent/dir/x.csv"} << "cannot be written";
         QTest::newRow("unknown option") << QStringList{"paper", "--frob"} << "frob";
     }
 

@@ -48,11 +48,16 @@ private Q_SLOTS:
     {
         QTest::addColumn<QString>("text");
         QTest::addColumn<QString>("message");
-        QTest::newRow("word") << "x,y,z\n1,2,3\n1,abc,3\n" << "line 3, column 2: \"abc\"";
-        QTest::newRow("nan") << "x,y,z\n1,2,3\n1,2,nan\n" << "line 3, column 3: nan is not a usable";
-        QTest::newRow("inf") << "1,2,3\n1,2,inf\n" << "line 2, column 3";
-        QTest::newRow("ragged") << "x,y,z\n1,2,3\n1,2\n" << "line 3: 2 values where 3";
-        QTest::newRow("empty") << "x,y,z\n" << "no data rows";
+        QTest::newRow("word") << "x,y,z\n1,2,3\n1,abc,3\n"
+                              << "line 3, column 2: \"abc\"";
+        QTest::newRow("nan") << "x,y,z\n1,2,3\n1,2,nan\n"
+                             << "line 3, column 3: nan is not a usable";
+        QTest::newRow("inf") << "1,2,3\n1,2,inf\n"
+                             << "line 2, column 3";
+        QTest::newRow("ragged") << "x,y,z\n1,2,3\n1,2\n"
+                                << "line 3: 2 values where 3";
+        QTest::newRow("empty") << "x,y,z\n"
+                               << "no data rows";
         QTest::newRow("binary") << QString::fromLatin1("\x01\x02\xff,\x7f\n\x03\n") << "line 2";
     }
 

@@ -3,7 +3,9 @@
 
 #include <Eigen/LU>
 
+#include <QFile>
 #include <QJsonArray>
+#include <QJsonDocument>
 #include <QJsonObject>
 #include <QTest>
 
@@ -86,6 +88,16 @@ private Q_SLOTS:
         }
         const auto json = PaperModel(PaperParams::paperTrue()).toAffine().toJson();
         QCOMPARE(json.value("offset_nT").toArray().at(0).toDouble(), 147.0);
+    }
+
+    void shippedParameterFileIsThePapers()
+    {
+        QFile f(QStringLiteral(MAGBENCH_SOURCE_DIR "/resources/params/paper.json"));
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QString error;
+        const auto p = PaperParams::fromJson(QJsonDocument::fromJson(f.readAll()).object(), &error);
+        QVERIFY2(p, qPrintable(error));
+        QCOMPARE(p->toArray(), PaperParams::paperTrue().toArray());
     }
 
     void paramsJsonRoundTripAndErrors()

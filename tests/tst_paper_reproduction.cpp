@@ -34,15 +34,17 @@ class TestPaperReproduction : public QObject
     }
 
 #define EXPECT_NEAR_REL(value, want, rel)                                                          \
-    QVERIFY2(near((value), (want), (rel)),                                                         \
-             qPrintable(QString("%1 = %2, expected %3 within %4 %")                               \
-                            .arg(#value)                                                           \
-                            .arg((value), 0, 'g', 10)                                              \
-                            .arg(want)                                                             \
-                            .arg(100.0 * (rel))))
+    QVERIFY2(near((value), (want), (rel)), qPrintable(QString("%1 = %2, expected %3 within %4 %")  \
+                                                          .arg(#value)                             \
+                                                          .arg((value), 0, 'g', 10)                \
+                                                          .arg(want)                               \
+                                                          .arg(100.0 * (rel))))
 
 private Q_SLOTS:
-    void initTestCase() { m_json = reproducePaper().toJson(); }
+    void initTestCase()
+    {
+        m_json = reproducePaper().toJson();
+    }
 
     void rawFiguresWithinHalfAPercent()
     {

@@ -2,6 +2,8 @@
 #include "fit/ReferenceFit.h"
 #include "sim/Simulator.h"
 
+#include <Eigen/Geometry>
+
 #include <QTest>
 
 #include <cmath>
@@ -119,6 +121,34 @@ private Q_SLOTS:
         // What the data do fix is still reported with a σ.
         QVERIFY(f.determined[PaperParams::Kx] && f.sigma[PaperParams::Kx] > 0.0);
         QVERIFY(std::abs(f.params.kx - 0.912) < 10 * f.sigma[PaperParams::Kx]);
+    }
+
+    void nearlyYawOnlyIsBarelyDetermined()
+    {
+        // A turn about z with a wobble of ±0.6°: full rank, yet the pairs are barely separable.
+        Trajectory t;
+        for (int i = 0; i < 200; ++i) {
+            const double a = 0.0314 * i;
+            t.push_back((Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()) *
+                         Eigen::AngleAxisd(0.01 * std::sin(7 * a), Eigen::Vector3d::UnitX()))
+                            .toRotationMatrix());
+        }
+        const Recording r = simulate(PaperParams::paperTrue(), t, 5.0, 8);
+        const ReferenceFitReport f = fitReference(r.output, r.reference);
+        QVERIFY(f.ok);
+        QVERIFY(f.identifiability.identifiable);
+        QVERIFY(!f.wellDetermined);
+        std::vector<QStringList> pairs = f.stronglyCorrelated;
+        std::sort(pairs.begin(), pairs.end());
+        QCOMPARE(static_cast<int>(pairs.size()), 3);
+        QCOMPARE(pairs[2], QStringList({"kz", "qz_nT"}));
+        QVERIFY(f.advice.contains("barely"));
+        QVERIFY(f.sigma[PaperParams::Qz] > 100.0); // honest: hundreds of nT, not a confident number
+
+        const Recording sphere =
+            simulate(PaperParams::paperTrue(), trajectory::sphere(200, 8), 5.0, 8);
+        const ReferenceFitReport good = fitReference(sphere.output, sphere.reference);
+        QVERIFY(good.wellDetermined && good.stronglyCorrelated.empty() && good.advice.isEmpty());
     }
 
     void yawOnlyWithKnownOffsetsIsDetermined()

@@ -12,8 +12,7 @@ private Q_SLOTS:
     void adjacentDifferencesOfTheTotalField()
     {
         // Total fields 10, 12, 9, 9: shake +2, −3, 0.
-        const std::vector<Eigen::Vector3d> v = {
-            {6, 8, 0}, {0, 0, 12}, {0, 9, 0}, {0, 0, -9}};
+        const std::vector<Eigen::Vector3d> v = {{6, 8, 0}, {0, 0, 12}, {0, 9, 0}, {0, 0, -9}};
         const ShakeStats s = shake::analyze(v);
         QCOMPARE(s.samples, 4);
         QCOMPARE(s.fieldMin, 9.0);
@@ -47,8 +46,8 @@ private Q_SLOTS:
         for (int c : h.counts)
             total += c;
         QCOMPARE(total, 11);
-        QCOMPARE(h.counts[0], 2);  // 0, 1
-        QCOMPARE(h.counts[4], 3);  // 8, 9, 10
+        QCOMPARE(h.counts[0], 2); // 0, 1
+        QCOMPARE(h.counts[4], 3); // 8, 9, 10
         QCOMPARE(shake::histogram({4, 4, 4}, 3).counts[0], 3);
     }
 };

@@ -56,10 +56,8 @@ std::optional<double> numberOption(const QCommandLineParser& parser, const QStri
         return std::nullopt;
     }
     if (v < min || v > max) {
-        *error = QStringLiteral("--%1 %2 is out of range (%3 to %4)")
-                     .arg(name, text)
-                     .arg(min)
-                     .arg(max);
+        *error =
+            QStringLiteral("--%1 %2 is out of range (%3 to %4)").arg(name, text).arg(min).arg(max);
         return std::nullopt;
     }
     return v;
@@ -101,7 +99,7 @@ QString formatFit(const magbench::ReferenceFitReport& r, const PaperParams* give
     QString text;
     QTextStream s(&text);
     s.setFieldAlignment(QTextStream::AlignLeft);
-    s << "  " << qSetFieldWidth(8) << "param";
+    s << "  " << qSetFieldWidth(8) << "param" << qSetFieldWidth(6) << "unit";
     if (given)
         s << qSetFieldWidth(12) << "given";
     s << qSetFieldWidth(38) << "estimate ± σ";
@@ -120,7 +118,8 @@ QString formatFit(const magbench::ReferenceFitReport& r, const PaperParams* give
             estimate = QStringLiteral("undetermined");
         else
             estimate = number(values[i], 10) + QStringLiteral(" ± ") + number(r.sigma[i], 2);
-        s << "  " << qSetFieldWidth(8) << PaperParams::names()[i];
+        const QString unit = i <= PaperParams::Gamma ? "rad" : i <= PaperParams::Kz ? "1" : "nT";
+        s << "  " << qSetFieldWidth(8) << PaperParams::names()[i] << qSetFieldWidth(6) << unit;
         if (given)
             s << qSetFieldWidth(12) << number(givenValues[i], 8);
         s << qSetFieldWidth(38) << estimate;
@@ -128,12 +127,17 @@ QString formatFit(const magbench::ReferenceFitReport& r, const PaperParams* give
             s << qSetFieldWidth(12) << number(printedValues[i], 8);
         s << qSetFieldWidth(0) << "\n";
     }
-    s << "  residual rms " << number(r.residualRms, 3) << " nT over " << r.samples
-      << " samples, " << r.iterations << " iterations\n";
-    if (r.identifiability.identifiable) {
+    s << "  residual rms " << number(r.residualRms, 3) << " nT over " << r.samples << " samples, "
+      << r.iterations << " iterations\n";
+    if (r.wellDetermined) {
         s << "  identifiable: yes (rank " << r.identifiability.rank << " of "
           << r.identifiability.freeCount << ", largest correlation "
           << number(r.maxAbsCorrelation, 4) << ")\n";
+    } else if (r.identifiability.identifiable) {
+        s << "  identifiable: barely (rank " << r.identifiability.rank << " of "
+          << r.identifiability.freeCount << ", largest correlation "
+          << QString::number(r.maxAbsCorrelation, 'f', 6)
+          << "; mind the large σ)\n  advice: " << r.advice << "\n";
     } else {
         s << "  identifiable: NO (rank " << r.identifiability.rank << " of "
           << r.identifiability.freeCount << "); undetermined: " << r.undeterminedNames.join(", ")

@@ -22,7 +22,8 @@ int main(int argc, char* argv[])
         "commands:\n"
         "  paper          reproduce section 2 of the paper (--json for one JSON object)\n"
         "  simulate       write a simulated recording (t,x,y,z,ref_x,ref_y,ref_z in nT)\n"
-        "  fit-reference  fit the paper's 9-parameter model to a recording with true field vectors\n"
+        "  fit-reference  fit the paper's 9-parameter model to a recording with true field "
+        "vectors\n"
         "'magbench-cli COMMAND --help' shows a command's options.");
 
     const QStringList args = app.arguments();

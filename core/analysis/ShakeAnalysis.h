@@ -15,8 +15,8 @@ struct ShakeStats
     double shakeMax = 0.0;                 ///< largest |ΔF| between adjacent samples (nT)
     double shakeMean = 0.0, shakeRms = 0.0;
     double shakeP50 = 0.0, shakeP95 = 0.0, shakeP99 = 0.0; ///< distribution of |ΔF|
-    std::vector<double> totalField; ///< |B| of each sample
-    std::vector<double> shake;      ///< signed ΔF, one fewer than the samples
+    std::vector<double> totalField;                        ///< |B| of each sample
+    std::vector<double> shake; ///< signed ΔF, one fewer than the samples
 };
 
 /// Counts of values in equal bins between lo and hi.

@@ -6,32 +6,48 @@
 #include <algorithm>
 #include <cmath>
 
-namespace magbench::identifiability {
+namespace magbench {
+
+Eigen::MatrixXd CompressedJacobian::unscaledR() const
+{
+    return r * columnNorms.asDiagonal();
+}
+
+namespace identifiability {
+
+CompressedJacobian compress(Eigen::MatrixXd scaled)
+{
+    CompressedJacobian c;
+    const Eigen::Index n = scaled.cols();
+    c.rows = scaled.rows();
+    c.columnNorms = Eigen::VectorXd::Zero(n);
+    for (Eigen::Index col = 0; col < n; ++col) {
+        c.columnNorms(col) = scaled.col(col).norm();
+        if (c.columnNorms(col) > 0.0)
+            scaled.col(col) /= c.columnNorms(col);
+    }
+    if (scaled.rows() >= n) {
+        Eigen::HouseholderQR<Eigen::Ref<Eigen::MatrixXd>> qr(scaled); // in place
+        c.r = qr.matrixQR().topRows(n).triangularView<Eigen::Upper>();
+    } else {
+        c.r = scaled;
+    }
+    return c;
+}
 
 Identifiability analyze(const Eigen::MatrixXd& jacobian, double tolerance)
 {
+    return analyze(compress(jacobian), tolerance);
+}
+
+Identifiability analyze(const CompressedJacobian& c, double tolerance)
+{
     Identifiability id;
-    const int n = static_cast<int>(jacobian.cols());
+    const int n = static_cast<int>(c.r.cols());
     id.freeCount = n;
     if (n == 0)
         return id;
-
-    // Scale columns to unit norm; a column of zeros is a parameter the data never touch.
-    Eigen::MatrixXd scaled = jacobian;
-    for (int c = 0; c < n; ++c) {
-        const double norm = scaled.col(c).norm();
-        if (norm > 0.0)
-            scaled.col(c) /= norm;
-    }
-
-    // QR first keeps the SVD at n×n whatever the number of samples.
-    Eigen::MatrixXd r;
-    if (scaled.rows() >= n) {
-        Eigen::HouseholderQR<Eigen::MatrixXd> qr(scaled);
-        r = qr.matrixQR().topRows(n).triangularView<Eigen::Upper>();
-    } else {
-        r = scaled;
-    }
+    const Eigen::MatrixXd& r = c.r;
     Eigen::JacobiSVD<Eigen::MatrixXd> svd(r, Eigen::ComputeFullV);
     const Eigen::VectorXd s = svd.singularValues();
     const Eigen::MatrixXd& v = svd.matrixV();
@@ -64,7 +80,8 @@ Identifiability analyze(const Eigen::MatrixXd& jacobian, double tolerance)
             continue;
         group[i] = static_cast<int>(id.groups.size());
         std::vector<int> members{i};
-        // Grow the group through every coupling, so chains of confounded parameters end up together.
+        // Grow the group through every coupling, so chains of confounded parameters end up
+        // together.
         for (std::size_t k = 0; k < members.size(); ++k) {
             for (int j : id.undetermined) {
                 if (group[j] < 0 && std::abs(projector(members[k], j)) > couple) {
@@ -79,4 +96,5 @@ Identifiability analyze(const Eigen::MatrixXd& jacobian, double tolerance)
     return id;
 }
 
-} // namespace magbench::identifiability
+} // namespace identifiability
+} // namespace magbench

@@ -16,28 +16,42 @@ namespace {
 
 constexpr int N = PaperParams::Count;
 
-/// Residual of one sample: model output for the known field minus the measured output (nT).
-struct ReferenceResidual
+/// Residuals of K consecutive samples: model output for the known field minus the measured
+/// output (nT). Blocks of many samples keep Ceres' per-block overhead small at large N.
+template <int K> struct ReferenceResidual
 {
-    ReferenceResidual(const Eigen::Vector3d& y, const Eigen::Vector3d& b, Projection projection)
+    ReferenceResidual(const Eigen::Vector3d* y, const Eigen::Vector3d* b, Projection projection)
         : m_y(y), m_b(b), m_projection(projection)
     {
     }
 
-    template <typename T>
-    bool operator()(const T* params, T* residual) const
+    template <typename T> bool operator()(const T* params, T* residual) const
     {
-        const T b[3] = {T(m_b.x()), T(m_b.y()), T(m_b.z())};
-        T y[3];
-        paperModelOutput(params, b, m_projection, y);
-        for (int a = 0; a < 3; ++a)
-            residual[a] = y[a] - T(m_y[a]);
+        for (int k = 0; k < K; ++k) {
+            const T b[3] = {T(m_b[k].x()), T(m_b[k].y()), T(m_b[k].z())};
+            T y[3];
+            paperModelOutput(params, b, m_projection, y);
+            for (int a = 0; a < 3; ++a)
+                residual[3 * k + a] = y[a] - T(m_y[k][a]);
+        }
         return true;
     }
 
-    Eigen::Vector3d m_y, m_b;
+    const Eigen::Vector3d* m_y; ///< the caller's samples, which outlive the problem
+    const Eigen::Vector3d* m_b;
     Projection m_projection;
 };
+
+constexpr int kBlockSamples = 16;
+
+template <int K>
+void addResiduals(ceres::Problem& problem, const Eigen::Vector3d* y, const Eigen::Vector3d* b,
+                  Projection projection, double* x)
+{
+    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<ReferenceResidual<K>, 3 * K, N>(
+                                 new ReferenceResidual<K>(y, b, projection)),
+                             nullptr, x);
+}
 
 /// Stops the solver when the caller's cancel hook says so.
 class CancelCallback : public ceres::IterationCallback
@@ -54,9 +68,11 @@ private:
 };
 
 /// Closed-form start: Y = M·B + Q is linear in the upper-triangular M and in Q, so each output
-/// axis is a small linear least-squares problem (minimum norm where the data leave it open).
+/// axis is a small linear least-squares problem (minimum norm where the data leave it open). For
+/// the small-angle model with free (or held) offsets this is already the optimum.
 std::array<double, N> linearStart(const std::vector<Eigen::Vector3d>& y,
-                                  const std::vector<Eigen::Vector3d>& b)
+                                  const std::vector<Eigen::Vector3d>& b,
+                                  const std::array<std::optional<double>, N>& held)
 {
     const Eigen::Index n = static_cast<Eigen::Index>(y.size());
     double scale = 0.0;
@@ -64,19 +80,25 @@ std::array<double, N> linearStart(const std::vector<Eigen::Vector3d>& y,
         scale = std::max(scale, v.cwiseAbs().maxCoeff());
     scale = scale > 0.0 ? scale : 1.0;
 
+    // Returns the coefficients of field components axis..z, then the offset.
     auto solveAxis = [&](int axis) {
-        const int cols = 3 - axis + 1; // field components axis..z, then the offset
+        const std::optional<double> offset = held[PaperParams::Qx + axis];
+        const int fieldCols = 3 - axis;
+        const int cols = fieldCols + (offset ? 0 : 1);
         Eigen::MatrixXd a(n, cols);
         Eigen::VectorXd rhs(n);
         for (Eigen::Index i = 0; i < n; ++i) {
-            for (int c = 0; c < cols - 1; ++c)
+            for (int c = 0; c < fieldCols; ++c)
                 a(i, c) = b[i][axis + c] / scale;
-            a(i, cols - 1) = 1.0;
-            rhs(i) = y[i][axis];
+            if (!offset)
+                a(i, fieldCols) = 1.0;
+            rhs(i) = y[i][axis] - offset.value_or(0.0);
         }
         Eigen::VectorXd x = a.completeOrthogonalDecomposition().solve(rhs);
-        x.head(cols - 1) /= scale;
-        return x;
+        x.head(fieldCols) /= scale;
+        Eigen::VectorXd full(fieldCols + 1);
+        full << x.head(fieldCols), offset ? *offset : x(fieldCols);
+        return full;
     };
     const Eigen::VectorXd ex = solveAxis(0), ey = solveAxis(1), ez = solveAxis(2);
 
@@ -136,8 +158,8 @@ std::optional<Eigen::Vector3d> singleTurnAxis(const std::vector<Eigen::Vector3d>
     return axis;
 }
 
-QString adviceFor(const std::vector<QStringList>& groups,
-                  const std::vector<Eigen::Vector3d>& refs)
+QString adviceFor(const std::vector<QStringList>& groups, const std::vector<Eigen::Vector3d>& refs,
+                  const QString& verdict)
 {
     QStringList pairs;
     bool offsets = false;
@@ -146,7 +168,7 @@ QString adviceFor(const std::vector<QStringList>& groups,
         for (const auto& name : g)
             offsets = offsets || name.startsWith(QLatin1Char('q'));
     }
-    QString text = QStringLiteral("The data cannot tell apart %1.").arg(pairs.join("; "));
+    QString text = QStringLiteral("The data %1 %2.").arg(verdict, pairs.join("; "));
     if (const auto axis = singleTurnAxis(refs)) {
         text += QStringLiteral(" The field kept one fixed angle to the sensor axis (%1, %2, %3): "
                                "the sensor was turned about that axis only.")
@@ -182,6 +204,54 @@ QString checkInput(const std::vector<Eigen::Vector3d>& outputs,
     return {};
 }
 
+/// The linearised problem r(θ) = R·(θ − θ̂), whose Jacobian is the compressed factor R.
+class SquareRootInformation : public ceres::CostFunction
+{
+public:
+    explicit SquareRootInformation(Eigen::MatrixXd r) : m_r(std::move(r))
+    {
+        set_num_residuals(static_cast<int>(m_r.rows()));
+        mutable_parameter_block_sizes()->push_back(static_cast<int>(m_r.cols()));
+    }
+
+    bool Evaluate(double const* const* params, double* residuals, double** jacobians) const override
+    {
+        const auto n = m_r.cols();
+        Eigen::Map<Eigen::VectorXd>(residuals, m_r.rows()) =
+            m_r * Eigen::Map<const Eigen::VectorXd>(params[0], n);
+        if (jacobians && jacobians[0]) {
+            Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+                jacobians[0], m_r.rows(), n) = m_r;
+        }
+        return true;
+    }
+
+private:
+    Eigen::MatrixXd m_r;
+};
+
+/// (JᵀJ)⁻¹ from Ceres' Covariance, the `nullity` smallest eigenvalues dropped; empty on failure.
+Eigen::MatrixXd ceresCovariance(const Eigen::MatrixXd& r, int nullity)
+{
+    const int n = static_cast<int>(r.cols());
+    std::vector<double> theta(n, 0.0);
+    ceres::Problem problem;
+    problem.AddResidualBlock(new SquareRootInformation(r), nullptr, theta.data());
+    ceres::Covariance::Options co;
+    co.algorithm_type = ceres::DENSE_SVD;
+    co.null_space_rank = nullity;
+    co.min_reciprocal_condition_number = 1e-30;
+    co.num_threads = 1;
+    ceres::Covariance covariance(co);
+    const std::vector<std::pair<const double*, const double*>> blocks = {
+        {theta.data(), theta.data()}};
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> cov(n, n);
+    if (!covariance.Compute(blocks, &problem) ||
+        !covariance.GetCovarianceBlock(theta.data(), theta.data(), cov.data()))
+        return {};
+    return cov;
+}
+
 } // namespace
 
 void ReferenceFitOptions::holdOffsets(const Eigen::Vector3d& q)
@@ -209,19 +279,19 @@ ReferenceFitReport fitReference(const std::vector<Eigen::Vector3d>& outputs,
     if (!report.error.isEmpty())
         return report;
 
-    std::array<double, N> x = linearStart(outputs, references);
+    std::array<double, N> x = linearStart(outputs, references, options.held);
     for (int i = 0; i < N; ++i) {
         if (options.held[i])
             x[i] = *options.held[i];
     }
 
     ceres::Problem problem;
-    for (std::size_t i = 0; i < outputs.size(); ++i) {
-        problem.AddResidualBlock(new ceres::AutoDiffCostFunction<ReferenceResidual, 3, N>(
-                                     new ReferenceResidual(outputs[i], references[i],
-                                                           options.projection)),
-                                 nullptr, x.data());
-    }
+    std::size_t i = 0;
+    for (; i + kBlockSamples <= outputs.size(); i += kBlockSamples)
+        addResiduals<kBlockSamples>(problem, &outputs[i], &references[i], options.projection,
+                                    x.data());
+    for (; i < outputs.size(); ++i)
+        addResiduals<1>(problem, &outputs[i], &references[i], options.projection, x.data());
     if (nFree < N) {
         std::vector<int> constant;
         for (int i = 0; i < N; ++i) {
@@ -236,9 +306,9 @@ ReferenceFitReport fitReference(const std::vector<Eigen::Vector3d>& outputs,
     so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
     so.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;
     so.max_num_iterations = options.maxIterations;
-    so.function_tolerance = 1e-15;
-    so.gradient_tolerance = 1e-15;
-    so.parameter_tolerance = 1e-15;
+    so.function_tolerance = 1e-12;
+    so.gradient_tolerance = 1e-12;
+    so.parameter_tolerance = 1e-12;
     so.num_threads = 1;
     so.logging_type = ceres::SILENT;
     CancelCallback cancel(options.cancel);
@@ -267,13 +337,14 @@ ReferenceFitReport fitReference(const std::vector<Eigen::Vector3d>& outputs,
     Eigen::MatrixXd jac(dof, nFree);
     for (std::size_t s = 0; s < outputs.size(); ++s) {
         Jet r[3];
-        ReferenceResidual(outputs[s], references[s], options.projection)(px.data(), r);
+        ReferenceResidual<1>(&outputs[s], &references[s], options.projection)(px.data(), r);
         for (int a = 0; a < 3; ++a) {
             for (int c = 0; c < nFree; ++c)
                 jac(3 * static_cast<Eigen::Index>(s) + a, c) = r[a].v[freeIndex[c]];
         }
     }
-    report.identifiability = identifiability::analyze(jac);
+    const CompressedJacobian compressed = identifiability::compress(std::move(jac));
+    report.identifiability = identifiability::analyze(compressed);
     const int nullity = nFree - report.identifiability.rank;
 
     std::array<bool, N> undetermined{};
@@ -288,21 +359,20 @@ ReferenceFitReport fitReference(const std::vector<Eigen::Vector3d>& outputs,
         report.confoundedGroups.push_back(names);
     }
     if (!report.identifiability.identifiable)
-        report.advice = adviceFor(report.confoundedGroups, references);
+        report.advice = adviceFor(report.confoundedGroups, references, "cannot tell apart");
 
-    // Covariance from Ceres; where the data leave directions open, their eigenvalues are dropped
-    // so that the parameters the data do fix still get their honest σ.
-    ceres::Covariance::Options co;
-    co.algorithm_type = ceres::DENSE_SVD;
-    co.null_space_rank = nullity;
-    co.min_reciprocal_condition_number = 1e-30;
-    co.num_threads = 1;
-    ceres::Covariance covariance(co);
-    std::vector<std::pair<const double*, const double*>> blocks = {{x.data(), x.data()}};
-    Eigen::Matrix<double, N, N, Eigen::RowMajor> cov;
+    // Covariance from Ceres, evaluated on the QR-compressed Jacobian (n rows with the same JᵀJ as
+    // the 3N of the samples, so it costs nothing at any N). Where the data leave directions open,
+    // their eigenvalues are dropped, so the parameters the data do fix still get an honest σ.
+    Eigen::Matrix<double, N, N> cov;
     cov.setConstant(std::numeric_limits<double>::quiet_NaN());
-    if (covariance.Compute(blocks, &problem))
-        covariance.GetCovarianceBlock(x.data(), x.data(), cov.data());
+    const Eigen::MatrixXd freeCov = ceresCovariance(compressed.unscaledR(), nullity);
+    if (freeCov.size() > 0) {
+        for (int a = 0; a < nFree; ++a) {
+            for (int c = 0; c < nFree; ++c)
+                cov(freeIndex[a], freeIndex[c]) = freeCov(a, c);
+        }
+    }
     // Ceres assumes unit-variance residuals; scale by the residual variance actually seen.
     const int redundancy = dof - report.identifiability.rank;
     const double s2 = redundancy > 0 ? 2.0 * summary.final_cost / redundancy : 0.0;
@@ -334,9 +404,17 @@ ReferenceFitReport fitReference(const std::vector<Eigen::Vector3d>& outputs,
                 if (i != j)
                     report.maxAbsCorrelation =
                         std::max(report.maxAbsCorrelation, std::abs(report.correlation(i, j)));
+                if (i < j &&
+                    std::abs(report.correlation(i, j)) > ReferenceFitReport::kStrongCorrelation)
+                    report.stronglyCorrelated.push_back(
+                        {PaperParams::names()[i], PaperParams::names()[j]});
             }
         }
     }
+    report.wellDetermined =
+        report.identifiability.identifiable && report.stronglyCorrelated.empty();
+    if (report.identifiability.identifiable && !report.wellDetermined)
+        report.advice = adviceFor(report.stronglyCorrelated, references, "can barely tell apart");
     report.ok = true;
     return report;
 }
@@ -378,6 +456,11 @@ QJsonObject ReferenceFitReport::toJson() const
     o.insert("relative_singular_values", sv);
     o.insert("residual_rms_nT", residualRms);
     o.insert("max_abs_correlation", maxAbsCorrelation);
+    QJsonArray weak;
+    for (const auto& pair : stronglyCorrelated)
+        weak.append(QJsonArray::fromStringList(pair));
+    o.insert("strongly_correlated", weak);
+    o.insert("well_determined", wellDetermined);
     o.insert("samples", samples);
     o.insert("iterations", iterations);
     return o;

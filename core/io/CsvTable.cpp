@@ -27,8 +27,8 @@ QStringList splitFields(const QString& line)
 {
     static const QRegularExpression separators(QStringLiteral("[,;\\t]"));
     static const QRegularExpression spaces(QStringLiteral("\\s+"));
-    QStringList fields = line.contains(separators) ? line.split(separators)
-                                                   : line.trimmed().split(spaces);
+    QStringList fields =
+        line.contains(separators) ? line.split(separators) : line.trimmed().split(spaces);
     for (auto& f : fields)
         f = f.trimmed();
     return fields;

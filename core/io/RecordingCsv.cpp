@@ -42,8 +42,9 @@ std::optional<Recording> read(const QString& path, Reference reference, QString*
         tcol = table->column("t");
     } else if (table->columns() < 3) {
         if (error)
-            *error = QStringLiteral("%1: %2 columns; x, y, z need three").arg(path).arg(
-                table->columns());
+            *error = QStringLiteral("%1: %2 columns; x, y, z need three")
+                         .arg(path)
+                         .arg(table->columns());
         return std::nullopt;
     }
     if (reference == Reference::Required && !ref) {

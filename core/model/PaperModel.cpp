@@ -14,7 +14,8 @@ PaperModel::PaperModel(const PaperParams& params, Projection projection)
 
 Eigen::Matrix3d PaperModel::projectionMatrix() const
 {
-    // The columns of P are the images of the unit field vectors; take them from the one model function.
+    // The columns of P are the images of the unit field vectors; take them from the one model
+    // function.
     const auto values = m_params.toArray();
     std::array<double, PaperParams::Count> unit = values;
     unit[PaperParams::Kx] = unit[PaperParams::Ky] = unit[PaperParams::Kz] = 1.0;

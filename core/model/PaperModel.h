@@ -9,13 +9,13 @@
 
 namespace magbench {
 
-/// Which axis projection P the model uses: the small-angle form (paper eq. 2) or the exact one (eq. 1).
+/// Which axis projection P the model uses: the small-angle form (paper eq. 2) or the exact one (eq.
+/// 1).
 enum class Projection { SmallAngle, ExactAngle };
 
 /// Sensor output Y = C·P·B + Q for parameters in PaperParams::Index order. Templated so the fit
 /// can differentiate it automatically; the only place where the paper's equations are written.
-template <typename T>
-void paperModelOutput(const T* p, const T* b, Projection projection, T* y)
+template <typename T> void paperModelOutput(const T* p, const T* b, Projection projection, T* y)
 {
     using std::cos;
     using std::sin;

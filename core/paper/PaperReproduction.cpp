@@ -20,8 +20,7 @@ SimulatorConfig paperConfig()
 
 Recording sweepRecording(int step)
 {
-    return Simulator(paperConfig())
-        .run(trajectory::sweep(PaperReproduction::kSweepStartDeg, step));
+    return Simulator(paperConfig()).run(trajectory::sweep(PaperReproduction::kSweepStartDeg, step));
 }
 
 Recording dynamicRecording()

@@ -8,7 +8,8 @@ namespace magbench {
 Eigen::Vector3d EarthField::worldVector() const
 {
     const double h = magnitude * std::cos(inclination);
-    return {h * std::cos(declination), h * std::sin(declination), magnitude * std::sin(inclination)};
+    return {h * std::cos(declination), h * std::sin(declination),
+            magnitude * std::sin(inclination)};
 }
 
 EarthField EarthField::paper()

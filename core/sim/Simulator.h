@@ -15,9 +15,9 @@ struct SimulatorConfig
     EarthField field = EarthField::paper();
     PaperParams params = PaperParams::paperTrue();
     Projection projection = Projection::SmallAngle;
-    double noiseNt = 0.0;  ///< Gaussian noise per axis, standard deviation (nT)
-    double lsbNt = 0.0;    ///< quantisation step of the output (nT); 0 for none
-    double rateHz = 10.0;  ///< sample rate, sets the time column
+    double noiseNt = 0.0; ///< Gaussian noise per axis, standard deviation (nT)
+    double lsbNt = 0.0;   ///< quantisation step of the output (nT); 0 for none
+    double rateHz = 10.0; ///< sample rate, sets the time column
     std::uint64_t seed = 1;
 };
 

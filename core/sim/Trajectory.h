@@ -22,7 +22,8 @@ namespace trajectory {
 Trajectory sweep(double startDeg, double stepDeg, double turnDeg = 360.0);
 /// The paper's dynamic shake: φ back and forth between two angles, `samples` orientations.
 Trajectory shake(double firstDeg, double secondDeg, int samples);
-/// Orientations drawn uniformly over the whole rotation group (so the field direction covers the sphere).
+/// Orientations drawn uniformly over the whole rotation group (so the field direction covers the
+/// sphere).
 Trajectory sphere(int samples, std::uint64_t seed);
 /// A turn about the sensor's z axis only: `samples` orientations spaced evenly over a full turn.
 Trajectory yaw(int samples);

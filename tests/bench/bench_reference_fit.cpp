@@ -3,6 +3,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <sys/resource.h>
+
 using namespace magbench;
 
 /// The reference-vector fit of all nine parameters on a noisy full-sphere recording.
@@ -20,6 +22,11 @@ static void BM_ReferenceFit(benchmark::State& state)
     }
     state.SetComplexityN(state.range(0));
     state.SetItemsProcessed(state.iterations() * state.range(0));
+    // Peak resident memory of the process so far; sizes run in ascending order, so each row's
+    // figure is the peak of the largest fit up to it.
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    state.counters["peak_rss_MB"] = static_cast<double>(usage.ru_maxrss) / 1024.0;
 }
 BENCHMARK(BM_ReferenceFit)
     ->Arg(1000)
