@@ -30,9 +30,16 @@ ensure_packages() {
             exit 1
         fi
     fi
-    "${sudo[@]}" apt-get update -qq
-    DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends \
-        "${missing[@]}"
+    local log
+    log=$(mktemp -t magbench-apt.XXXXXX)
+    if ! { "${sudo[@]}" apt-get update -qq &&
+        DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends \
+            "${missing[@]}"; } >"$log" 2>&1; then
+        tail -20 "$log" >&2
+        say "installing packages failed (full log: $log)"
+        exit 1
+    fi
+    say "installed (log: $log)"
 }
 
 build() {

@@ -2,6 +2,9 @@
 
 #include "model/PaperParams.h"
 
+#include <QFile>
+#include <QString>
+
 #include <random>
 
 /// Helpers shared by the test suites.
@@ -20,6 +23,15 @@ inline magbench::PaperParams randomParams(std::mt19937_64& rng)
     p.kz = scale(rng);
     p.offset = {offset(rng), offset(rng), offset(rng)};
     return p;
+}
+
+/// Writes bytes to a file and returns its path.
+inline QString writeFile(const QString& path, const QByteArray& content)
+{
+    QFile f(path);
+    if (f.open(QIODevice::WriteOnly))
+        f.write(content);
+    return path;
 }
 
 } // namespace testsupport

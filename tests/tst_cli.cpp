@@ -1,3 +1,5 @@
+#include "TestSupport.h"
+
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -42,11 +44,7 @@ class TestCli : public QObject
 
     QString file(const QString& name, const QByteArray& content)
     {
-        const QString path = m_dir.filePath(name);
-        QFile f(path);
-        f.open(QIODevice::WriteOnly);
-        f.write(content);
-        return path;
+        return testsupport::writeFile(m_dir.filePath(name), content);
     }
 
     static QJsonObject json(const Run& r) { return QJsonDocument::fromJson(r.out).object(); }

@@ -1,3 +1,4 @@
+#include "TestSupport.h"
 #include "io/CsvTable.h"
 #include "io/RecordingCsv.h"
 
@@ -15,11 +16,7 @@ class TestCsv : public QObject
 
     QString write(const QString& name, const QByteArray& text)
     {
-        const QString path = m_dir.filePath(name);
-        QFile f(path);
-        f.open(QIODevice::WriteOnly);
-        f.write(text);
-        return path;
+        return testsupport::writeFile(m_dir.filePath(name), text);
     }
 
 private Q_SLOTS:

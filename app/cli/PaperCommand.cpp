@@ -3,6 +3,8 @@
 
 #include "paper/PaperReproduction.h"
 
+#include <cmath>
+
 namespace cli {
 namespace {
 
@@ -15,8 +17,11 @@ QString range(double lo, double hi, int decimals)
 
 QString signedRange(double lo, double hi, int decimals)
 {
+    // Figures far below the printed decimals (MagBench's own estimates) keep their magnitude.
     auto sgn = [&](double v) {
-        return (v >= 0 ? QStringLiteral("+") : QString()) + QString::number(v, 'f', decimals);
+        const bool tiny = v != 0.0 && std::abs(v) < 0.5 * std::pow(10.0, -decimals);
+        return (v >= 0 ? QStringLiteral("+") : QString()) +
+               (tiny ? QString::number(v, 'e', 1) : QString::number(v, 'f', decimals));
     };
     return sgn(lo) + QStringLiteral(" … ") + sgn(hi);
 }

@@ -41,28 +41,16 @@ std::optional<int> PaperParams::indexOf(const QString& name)
 PaperParams PaperParams::paperTrue()
 {
     // Section 2 of the paper: 1.35°, 2.05°, 1.07° written in radians as the paper gives them.
-    PaperParams p;
-    p.alpha = 0.023562;
-    p.beta = 0.035779;
-    p.gamma = 0.018675;
-    p.kx = 0.912;
-    p.ky = 1.122;
-    p.kz = 1.109;
-    p.offset = Eigen::Vector3d(147.0, 99.7, 119.7);
-    return p;
+    const std::array<double, Count> v = {0.023562, 0.035779, 0.018675, 0.912, 1.122,
+                                         1.109,    147.0,    99.7,     119.7};
+    return fromArray(v.data());
 }
 
 PaperParams PaperParams::paperTable1()
 {
-    PaperParams p;
-    p.alpha = 0.02356;
-    p.beta = 0.03578;
-    p.gamma = 0.01868;
-    p.kx = 0.912;
-    p.ky = 1.122;
-    p.kz = 1.10901;
-    p.offset = Eigen::Vector3d(147.0, 99.7, 119.5);
-    return p;
+    const std::array<double, Count> v = {0.02356, 0.03578, 0.01868, 0.912, 1.122,
+                                         1.10901, 147.0,   99.7,    119.5};
+    return fromArray(v.data());
 }
 
 QJsonObject PaperParams::toJson() const
