@@ -2,6 +2,8 @@
 add_library(magbench_core STATIC
     analysis/ShakeAnalysis.cpp analysis/ShakeAnalysis.h
     fit/Identifiability.cpp fit/Identifiability.h
+    fit/LmSolve.cpp fit/LmSolve.h
+    fit/ParameterAssessment.cpp fit/ParameterAssessment.h
     fit/ReferenceFit.cpp fit/ReferenceFit.h
     io/CsvTable.cpp io/CsvTable.h
     io/Recording.h

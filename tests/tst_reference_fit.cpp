@@ -49,7 +49,7 @@ private Q_SLOTS:
             o.projection = proj;
             const ReferenceFitReport f = fitReference(r.output, r.reference, o);
             QVERIFY2(f.ok, qPrintable(f.error));
-            QVERIFY(f.identifiability.identifiable);
+            QVERIFY(f.stats.identifiability.identifiable);
             const auto est = f.params.toArray(), want = truth.toArray();
             for (int i = 0; i < PaperParams::Count; ++i) {
                 QVERIFY2(std::abs(est[i] - want[i]) <= 1e-9 * std::abs(want[i]),
@@ -71,11 +71,11 @@ private Q_SLOTS:
         for (int seed = 1; seed <= runs; ++seed) {
             const Recording r = simulate(truth, trajectory::sphere(60, 1000 + seed), 20.0, seed);
             const ReferenceFitReport f = fitReference(r.output, r.reference);
-            QVERIFY(f.ok && f.identifiability.identifiable);
+            QVERIFY(f.ok && f.stats.identifiability.identifiable);
             const auto est = f.params.toArray(), want = truth.toArray();
             for (int i = 0; i < PaperParams::Count; ++i) {
-                QVERIFY(f.sigma[i] > 0.0);
-                const double z = (est[i] - want[i]) / f.sigma[i];
+                QVERIFY(f.stats.sigma[i] > 0.0);
+                const double z = (est[i] - want[i]) / f.stats.sigma[i];
                 sum2[i] += z * z;
             }
         }
@@ -96,31 +96,31 @@ private Q_SLOTS:
         const Recording r = simulate(PaperParams::paperTrue(), trajectory::yaw(120), 5.0, 3);
         const ReferenceFitReport f = fitReference(r.output, r.reference);
         QVERIFY(f.ok);
-        QVERIFY(!f.identifiability.identifiable);
-        QCOMPARE(f.identifiability.rank, 6);
-        QStringList names = f.undeterminedNames;
+        QVERIFY(!f.stats.identifiability.identifiable);
+        QCOMPARE(f.stats.identifiability.rank, 6);
+        QStringList names = f.stats.undeterminedNames;
         names.sort();
         QCOMPARE(names, QStringList({"alpha", "gamma", "kz", "qx_nT", "qy_nT", "qz_nT"}));
         // The confounded pairs are exactly the ones the geometry predicts.
-        std::vector<QStringList> groups = f.confoundedGroups;
+        std::vector<QStringList> groups = f.stats.confoundedGroups;
         std::sort(groups.begin(), groups.end());
         QCOMPARE(static_cast<int>(groups.size()), 3);
         QCOMPARE(groups[0], QStringList({"alpha", "qy_nT"}));
         QCOMPARE(groups[1], QStringList({"gamma", "qx_nT"}));
         QCOMPARE(groups[2], QStringList({"kz", "qz_nT"}));
         // Nothing undetermined comes back as a number.
-        for (const QString& n : f.undeterminedNames) {
+        for (const QString& n : f.stats.undeterminedNames) {
             const int i = *PaperParams::indexOf(n);
             QVERIFY(std::isnan(f.params.toArray()[i]));
-            QVERIFY(std::isnan(f.sigma[i]));
-            QVERIFY(!f.determined[i]);
+            QVERIFY(std::isnan(f.stats.sigma[i]));
+            QVERIFY(!f.stats.determined[i]);
         }
-        QVERIFY(f.advice.contains("second axis"));
-        QVERIFY(f.advice.contains("--fix-offset"));
-        QVERIFY(f.advice.contains("(0.000, 0.000, 1.000)"));
+        QVERIFY(f.stats.advice.contains("second axis"));
+        QVERIFY(f.stats.advice.contains("--fix-offset"));
+        QVERIFY(f.stats.advice.contains("(0.000, 0.000, 1.000)"));
         // What the data do fix is still reported with a σ.
-        QVERIFY(f.determined[PaperParams::Kx] && f.sigma[PaperParams::Kx] > 0.0);
-        QVERIFY(std::abs(f.params.kx - 0.912) < 10 * f.sigma[PaperParams::Kx]);
+        QVERIFY(f.stats.determined[PaperParams::Kx] && f.stats.sigma[PaperParams::Kx] > 0.0);
+        QVERIFY(std::abs(f.params.kx - 0.912) < 10 * f.stats.sigma[PaperParams::Kx]);
     }
 
     void nearlyYawOnlyIsBarelyDetermined()
@@ -136,19 +136,21 @@ private Q_SLOTS:
         const Recording r = simulate(PaperParams::paperTrue(), t, 5.0, 8);
         const ReferenceFitReport f = fitReference(r.output, r.reference);
         QVERIFY(f.ok);
-        QVERIFY(f.identifiability.identifiable);
-        QVERIFY(!f.wellDetermined);
-        std::vector<QStringList> pairs = f.stronglyCorrelated;
+        QVERIFY(f.stats.identifiability.identifiable);
+        QVERIFY(!f.stats.wellDetermined);
+        std::vector<QStringList> pairs = f.stats.stronglyCorrelated;
         std::sort(pairs.begin(), pairs.end());
         QCOMPARE(static_cast<int>(pairs.size()), 3);
         QCOMPARE(pairs[2], QStringList({"kz", "qz_nT"}));
-        QVERIFY(f.advice.contains("barely"));
-        QVERIFY(f.sigma[PaperParams::Qz] > 100.0); // honest: hundreds of nT, not a confident number
+        QVERIFY(f.stats.advice.contains("barely"));
+        QVERIFY(f.stats.sigma[PaperParams::Qz] >
+                100.0); // honest: hundreds of nT, not a confident number
 
         const Recording sphere =
             simulate(PaperParams::paperTrue(), trajectory::sphere(200, 8), 5.0, 8);
         const ReferenceFitReport good = fitReference(sphere.output, sphere.reference);
-        QVERIFY(good.wellDetermined && good.stronglyCorrelated.empty() && good.advice.isEmpty());
+        QVERIFY(good.stats.wellDetermined && good.stats.stronglyCorrelated.empty() &&
+                good.stats.advice.isEmpty());
     }
 
     void yawOnlyWithKnownOffsetsIsDetermined()
@@ -158,10 +160,10 @@ private Q_SLOTS:
         ReferenceFitOptions o;
         o.holdOffsets(truth.offset);
         const ReferenceFitReport f = fitReference(r.output, r.reference, o);
-        QVERIFY(f.ok && f.identifiability.identifiable);
-        QVERIFY(f.undeterminedNames.isEmpty());
-        QCOMPARE(f.sigma[PaperParams::Qz], 0.0);
-        QVERIFY(f.held[PaperParams::Qz] && !f.held[PaperParams::Kz]);
+        QVERIFY(f.ok && f.stats.identifiability.identifiable);
+        QVERIFY(f.stats.undeterminedNames.isEmpty());
+        QCOMPARE(f.stats.sigma[PaperParams::Qz], 0.0);
+        QVERIFY(f.stats.held[PaperParams::Qz] && !f.stats.held[PaperParams::Kz]);
         QVERIFY(std::abs(f.params.kz - truth.kz) < 1e-12);
     }
 
@@ -174,7 +176,7 @@ private Q_SLOTS:
         const ReferenceFitReport f = fitReference(r.output, r.reference, o);
         QVERIFY(f.ok);
         QCOMPARE(f.params.kx, 0.9);
-        QCOMPARE(f.sigma[PaperParams::Kx], 0.0);
+        QCOMPARE(f.stats.sigma[PaperParams::Kx], 0.0);
         QVERIFY(f.residualRms > 100.0); // a wrong held scale shows up in the residual
     }
 

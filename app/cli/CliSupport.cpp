@@ -91,59 +91,93 @@ QString number(double v, int precision)
     return std::isfinite(v) ? QString::number(v, 'g', precision) : QStringLiteral("—");
 }
 
+/// A parameter's value and σ in its natural unit: angles with σ in arcseconds, scales with σ in
+/// ppm, fields in nT.
+QString valueWithSigma(const QString& name, double value, double sigma)
+{
+    const bool angle =
+        name.endsWith("_rad") || name == "alpha" || name == "beta" || name == "gamma";
+    const bool field = name.endsWith("_nT");
+    const bool scale = !angle && !field && (name.startsWith('k') || name.startsWith('s'));
+    if (angle) {
+        constexpr double arcsec = 180.0 / 3.14159265358979323846 * 3600.0;
+        return QString::number(value, 'f', 7) + " rad ± " + number(sigma * arcsec, 2) + "″";
+    }
+    if (field)
+        return QString::number(value, 'f', 2) + " nT ± " + number(sigma, 2) + " nT";
+    if (scale)
+        return QString::number(value, 'f', 7) + " ± " + number(sigma / std::abs(value) * 1e6, 2) +
+               " ppm";
+    return QString::number(value, 'g', 8) + " ± " + number(sigma, 2);
+}
+
 } // namespace
 
-QString formatFit(const magbench::ReferenceFitReport& r, const PaperParams* given,
-                  const PaperParams* printed)
+QString formatParameters(const magbench::ParameterAssessment& a, const std::vector<double>* given,
+                         const std::vector<double>* printed)
 {
     QString text;
     QTextStream s(&text);
     s.setFieldAlignment(QTextStream::AlignLeft);
-    s << "  " << qSetFieldWidth(8) << "param" << qSetFieldWidth(6) << "unit";
+    s << "  " << qSetFieldWidth(8) << "param";
     if (given)
         s << qSetFieldWidth(12) << "given";
-    s << qSetFieldWidth(38) << "estimate ± σ";
+    s << qSetFieldWidth(36) << "estimate ± σ";
     if (printed)
         s << qSetFieldWidth(12) << "paper";
     s << qSetFieldWidth(0) << "\n";
-
-    const auto values = r.params.toArray();
-    const auto givenValues = given ? given->toArray() : decltype(values){};
-    const auto printedValues = printed ? printed->toArray() : decltype(values){};
-    for (int i = 0; i < PaperParams::Count; ++i) {
+    for (int i = 0; i < a.size(); ++i) {
         QString estimate;
-        if (r.held[i])
-            estimate = number(values[i], 10) + QStringLiteral("  (held)");
-        else if (!r.determined[i])
+        if (a.held[i])
+            estimate = number(a.values[i], 10) + QStringLiteral("  (held)");
+        else if (!a.determined[i])
             estimate = QStringLiteral("undetermined");
         else
-            estimate = number(values[i], 10) + QStringLiteral(" ± ") + number(r.sigma[i], 2);
-        const QString unit = i <= PaperParams::Gamma ? "rad" : i <= PaperParams::Kz ? "1" : "nT";
-        s << "  " << qSetFieldWidth(8) << PaperParams::names()[i] << qSetFieldWidth(6) << unit;
+            estimate = valueWithSigma(a.names[i], a.values[i], a.sigma[i]);
+        s << "  " << qSetFieldWidth(8) << a.names[i];
         if (given)
-            s << qSetFieldWidth(12) << number(givenValues[i], 8);
-        s << qSetFieldWidth(38) << estimate;
+            s << qSetFieldWidth(12) << number((*given)[i], 8);
+        s << qSetFieldWidth(36) << estimate;
         if (printed)
-            s << qSetFieldWidth(12) << number(printedValues[i], 8);
+            s << qSetFieldWidth(12) << number((*printed)[i], 8);
         s << qSetFieldWidth(0) << "\n";
     }
-    s << "  residual rms " << number(r.residualRms, 3) << " nT over " << r.samples << " samples, "
-      << r.iterations << " iterations\n";
-    if (r.wellDetermined) {
-        s << "  identifiable: yes (rank " << r.identifiability.rank << " of "
-          << r.identifiability.freeCount << ", largest correlation "
-          << number(r.maxAbsCorrelation, 4) << ")\n";
-    } else if (r.identifiability.identifiable) {
-        s << "  identifiable: barely (rank " << r.identifiability.rank << " of "
-          << r.identifiability.freeCount << ", largest correlation "
-          << QString::number(r.maxAbsCorrelation, 'f', 6)
-          << "; mind the large σ)\n  advice: " << r.advice << "\n";
-    } else {
-        s << "  identifiable: NO (rank " << r.identifiability.rank << " of "
-          << r.identifiability.freeCount << "); undetermined: " << r.undeterminedNames.join(", ")
-          << "\n  advice: " << r.advice << "\n";
-    }
     return text;
+}
+
+QString formatVerdict(const magbench::ParameterAssessment& a)
+{
+    const auto& id = a.identifiability;
+    const QString rank = QStringLiteral("rank %1 of %2").arg(id.rank).arg(id.freeCount);
+    if (a.wellDetermined)
+        return QStringLiteral("  identifiable: yes (%1, largest correlation %2)\n")
+            .arg(rank, number(a.maxAbsCorrelation, 4));
+    if (id.identifiable)
+        return QStringLiteral("  identifiable: barely (%1, largest correlation %2; mind the large "
+                              "σ)\n  advice: %3\n")
+            .arg(rank, QString::number(a.maxAbsCorrelation, 'f', 6), a.advice);
+    return QStringLiteral("  identifiable: NO (%1); undetermined: %2\n  advice: %3\n")
+        .arg(rank, a.undeterminedNames.join(", "), a.advice);
+}
+
+QString formatFit(const magbench::ReferenceFitReport& r, const PaperParams* given,
+                  const PaperParams* printed)
+{
+    std::vector<double> g, p;
+    if (given) {
+        const auto v = given->toArray();
+        g.assign(v.begin(), v.end());
+    }
+    if (printed) {
+        const auto v = printed->toArray();
+        p.assign(v.begin(), v.end());
+    }
+    return formatParameters(r.stats, given ? &g : nullptr, printed ? &p : nullptr) +
+           QStringLiteral("  residual rms %1 nT over %2 samples, %3 iterations\n")
+               .arg(number(r.residualRms, 3))
+               .arg(r.samples)
+               .arg(r.iterations) +
+           formatVerdict(r.stats);
 }
 
 } // namespace cli

@@ -34,6 +34,13 @@ std::optional<Eigen::Vector3d> parseTriple(const QString& text, QString* error);
 /// Prints a JSON object, indented, on stdout.
 void printJson(const QJsonObject& object);
 
+/// A table of parameters ± σ in natural units, optionally beside given and printed values.
+QString formatParameters(const magbench::ParameterAssessment& a,
+                         const std::vector<double>* given = nullptr,
+                         const std::vector<double>* printed = nullptr);
+/// The identifiability verdict and its advice, in a line or three.
+QString formatVerdict(const magbench::ParameterAssessment& a);
+
 /// A readable table of a reference-fit report: each parameter ± σ, optionally beside given and
 /// printed values, then the residual and the identifiability verdict with its advice.
 QString formatFit(const magbench::ReferenceFitReport& report,

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "Identifiability.h"
+#include "ParameterAssessment.h"
 #include "model/PaperModel.h"
 
 #include <Eigen/Core>
@@ -35,27 +35,12 @@ struct ReferenceFitReport
     bool ok = false;
     QString error; ///< why the fit could not run, for the operator
 
-    PaperParams params;                                ///< estimates (undetermined ones are NaN)
-    std::array<double, PaperParams::Count> sigma{};    ///< 1σ; 0 for held, NaN for undetermined
-    std::array<bool, PaperParams::Count> held{};       ///< held at a known value
-    std::array<bool, PaperParams::Count> determined{}; ///< held, or fixed by the data
-    Eigen::Matrix<double, PaperParams::Count, PaperParams::Count> correlation;
+    PaperParams params;        ///< estimates (undetermined ones are NaN)
+    ParameterAssessment stats; ///< σ, correlations and verdict, in PaperParams::Index order
 
     int samples = 0;
     int iterations = 0;
-    double residualRms = 0.0;       ///< rms of the residual vector components (nT)
-    double maxAbsCorrelation = 0.0; ///< largest |correlation| between two fitted parameters
-    /// Determined pairs whose |correlation| passes kStrongCorrelation: barely told apart, so their
-    /// σ are large.
-    std::vector<QStringList> stronglyCorrelated;
-    /// Identifiable and no pair strongly correlated.
-    bool wellDetermined = false;
-    static constexpr double kStrongCorrelation = 0.999;
-
-    Identifiability identifiability; ///< in terms of the free parameters
-    QStringList undeterminedNames;
-    std::vector<QStringList> confoundedGroups;
-    QString advice; ///< what would make the data determine everything well, when they do not
+    double residualRms = 0.0; ///< rms of the residual vector components (nT)
 
     QJsonObject toJson() const;
 };

@@ -1,0 +1,53 @@
+#include "LmSolve.h"
+
+#include <ceres/ceres.h>
+
+namespace magbench {
+namespace {
+
+/// Stops the solver when the caller's cancel hook says so.
+class CancelCallback : public ceres::IterationCallback
+{
+public:
+    explicit CancelCallback(const std::function<bool()>& cancel) : m_cancel(cancel) {}
+    ceres::CallbackReturnType operator()(const ceres::IterationSummary&) override
+    {
+        return m_cancel && m_cancel() ? ceres::SOLVER_ABORT : ceres::SOLVER_CONTINUE;
+    }
+
+private:
+    const std::function<bool()>& m_cancel;
+};
+
+} // namespace
+
+bool solveLm(ceres::Problem& problem, int maxIterations, const std::function<bool()>& cancel,
+             ceres::Solver::Summary* summary, QString* error)
+{
+    ceres::Solver::Options so;
+    so.minimizer_type = ceres::TRUST_REGION;
+    so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+    so.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;
+    so.max_num_iterations = maxIterations;
+    so.function_tolerance = 1e-12;
+    so.gradient_tolerance = 1e-12;
+    so.parameter_tolerance = 1e-12;
+    so.num_threads = 1;
+    so.logging_type = ceres::SILENT;
+    CancelCallback callback(cancel);
+    if (cancel)
+        so.callbacks.push_back(&callback);
+    ceres::Solve(so, &problem, summary);
+    if (summary->termination_type == ceres::USER_FAILURE) {
+        *error = QStringLiteral("cancelled");
+        return false;
+    }
+    if (!summary->IsSolutionUsable()) {
+        *error = QStringLiteral("the fit did not converge: %1")
+                     .arg(QString::fromStdString(summary->message));
+        return false;
+    }
+    return true;
+}
+
+} // namespace magbench

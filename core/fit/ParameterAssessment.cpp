@@ -1,0 +1,245 @@
+#include "ParameterAssessment.h"
+
+#include <ceres/ceres.h>
+
+#include <Eigen/Eigenvalues>
+
+#include <QJsonArray>
+
+#include <cmath>
+#include <limits>
+#include <optional>
+
+namespace magbench {
+namespace {
+
+/// The linearised problem r(θ) = R·(θ − θ̂), whose Jacobian is the compressed factor R.
+class SquareRootInformation : public ceres::CostFunction
+{
+public:
+    explicit SquareRootInformation(Eigen::MatrixXd r) : m_r(std::move(r))
+    {
+        set_num_residuals(static_cast<int>(m_r.rows()));
+        mutable_parameter_block_sizes()->push_back(static_cast<int>(m_r.cols()));
+    }
+
+    bool Evaluate(double const* const* params, double* residuals, double** jacobians) const override
+    {
+        const auto n = m_r.cols();
+        Eigen::Map<Eigen::VectorXd>(residuals, m_r.rows()) =
+            m_r * Eigen::Map<const Eigen::VectorXd>(params[0], n);
+        if (jacobians && jacobians[0]) {
+            Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+                jacobians[0], m_r.rows(), n) = m_r;
+        }
+        return true;
+    }
+
+private:
+    Eigen::MatrixXd m_r;
+};
+
+/// (JᵀJ)⁻¹ from Ceres' Covariance, evaluated on the QR-compressed Jacobian (n rows with the same
+/// JᵀJ as all the samples, so it costs nothing at any N). The `nullity` smallest eigenvalues are
+/// dropped, so the parameters the data do fix keep an honest σ. Empty on failure.
+Eigen::MatrixXd ceresCovariance(const Eigen::MatrixXd& r, int nullity)
+{
+    const int n = static_cast<int>(r.cols());
+    std::vector<double> theta(n, 0.0);
+    ceres::Problem problem;
+    problem.AddResidualBlock(new SquareRootInformation(r), nullptr, theta.data());
+    ceres::Covariance::Options co;
+    co.algorithm_type = ceres::DENSE_SVD;
+    co.null_space_rank = nullity;
+    co.min_reciprocal_condition_number = 1e-30;
+    co.num_threads = 1;
+    ceres::Covariance covariance(co);
+    const std::vector<std::pair<const double*, const double*>> blocks = {
+        {theta.data(), theta.data()}};
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> cov(n, n);
+    if (!covariance.Compute(blocks, &problem) ||
+        !covariance.GetCovarianceBlock(theta.data(), theta.data(), cov.data()))
+        return {};
+    return cov;
+}
+
+/// The sensor axis about which every field direction keeps the same angle, if there is one.
+std::optional<Eigen::Vector3d> singleTurnAxis(const std::vector<Eigen::Vector3d>& dirs)
+{
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    int count = 0;
+    for (const auto& r : dirs) {
+        if (r.norm() > 0.0) {
+            mean += r.normalized();
+            ++count;
+        }
+    }
+    if (count < 3)
+        return std::nullopt;
+    mean /= count;
+    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+    for (const auto& r : dirs) {
+        if (r.norm() > 0.0) {
+            const Eigen::Vector3d d = r.normalized() - mean;
+            cov += d * d.transpose();
+        }
+    }
+    cov /= count;
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+    // A noisy turn about one axis still leaves the cone's thickness far below its width.
+    if (eig.eigenvalues()(0) > 1e-4 * std::max(eig.eigenvalues()(2), 1e-300))
+        return std::nullopt;
+    Eigen::Vector3d axis = eig.eigenvectors().col(0);
+    // Point it the way its largest component points, so the message reads naturally.
+    Eigen::Index largest = 0;
+    axis.cwiseAbs().maxCoeff(&largest);
+    if (axis(largest) < 0.0)
+        axis = -axis;
+    return axis + Eigen::Vector3d::Zero(); // no negative zeros in the message
+}
+
+QString adviceFor(const std::vector<QStringList>& groups, const std::vector<Eigen::Vector3d>& dirs,
+                  const QString& verdict)
+{
+    QStringList pairs;
+    bool offsets = false;
+    for (const auto& g : groups) {
+        pairs << g.join(QStringLiteral(" and "));
+        for (const auto& name : g)
+            offsets = offsets || name.startsWith(QLatin1Char('q'));
+    }
+    QString text = QStringLiteral("The data %1 %2.").arg(verdict, pairs.join("; "));
+    if (const auto axis = singleTurnAxis(dirs)) {
+        text += QStringLiteral(" The field kept one fixed angle to the sensor axis (%1, %2, %3): "
+                               "the sensor was turned about that axis only.")
+                    .arg(axis->x() + 0.0, 0, 'f', 3)
+                    .arg(axis->y() + 0.0, 0, 'f', 3)
+                    .arg(axis->z() + 0.0, 0, 'f', 3);
+    }
+    text += QStringLiteral(" Rotate the sensor about a second axis as well (tip it nose up and "
+                           "down, or roll it) so that the field moves along every sensor axis");
+    if (offsets)
+        text += QStringLiteral(", or hold the offsets at values measured separately "
+                               "(magbench-cli: --fix-offset X,Y,Z)");
+    return text + QLatin1Char('.');
+}
+
+} // namespace
+
+ParameterAssessment assessParameters(AssessmentInput in)
+{
+    ParameterAssessment a;
+    const int n = static_cast<int>(in.names.size());
+    a.names = in.names;
+    a.held = in.held;
+    std::vector<int> freeIndex;
+    for (int i = 0; i < n; ++i) {
+        if (!in.held[i])
+            freeIndex.push_back(i);
+    }
+    const int nFree = static_cast<int>(freeIndex.size());
+    const Eigen::Index rows = in.jacobian.rows();
+
+    const CompressedJacobian compressed = identifiability::compress(std::move(in.jacobian));
+    a.identifiability = identifiability::analyze(compressed);
+    const int nullity = nFree - a.identifiability.rank;
+
+    std::vector<bool> undetermined(n, false);
+    for (int u : a.identifiability.undetermined) {
+        undetermined[freeIndex[u]] = true;
+        a.undeterminedNames << in.names[freeIndex[u]];
+    }
+    for (const auto& g : a.identifiability.groups) {
+        QStringList names;
+        for (int u : g)
+            names << in.names[freeIndex[u]];
+        a.confoundedGroups.push_back(names);
+    }
+
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    Eigen::MatrixXd cov = Eigen::MatrixXd::Constant(n, n, nan);
+    const Eigen::MatrixXd freeCov = ceresCovariance(compressed.unscaledR(), nullity);
+    if (freeCov.size() > 0) {
+        for (int r = 0; r < nFree; ++r) {
+            for (int c = 0; c < nFree; ++c)
+                cov(freeIndex[r], freeIndex[c]) = freeCov(r, c);
+        }
+    }
+    // Ceres assumes unit-variance residuals; scale by the residual variance actually seen.
+    const Eigen::Index redundancy = rows - a.identifiability.rank;
+    const double s2 = redundancy > 0 ? in.residualSumSquares / redundancy : 0.0;
+
+    a.values = in.values;
+    a.sigma.assign(n, 0.0);
+    a.determined.assign(n, true);
+    for (int i = 0; i < n; ++i) {
+        if (undetermined[i]) {
+            a.determined[i] = false;
+            a.sigma[i] = nan;
+            a.values[i] = nan;
+        } else if (!in.held[i]) {
+            a.sigma[i] = std::sqrt(std::max(0.0, cov(i, i) * s2));
+        }
+    }
+    a.correlation = Eigen::MatrixXd::Identity(n, n);
+    for (int i = 0; i < n; ++i) {
+        for (int j = 0; j < n; ++j) {
+            if (in.held[i] || in.held[j] || i == j)
+                continue;
+            if (undetermined[i] || undetermined[j]) {
+                a.correlation(i, j) = nan;
+                continue;
+            }
+            const double d = std::sqrt(cov(i, i) * cov(j, j));
+            const double c = d > 0.0 ? cov(i, j) / d : 0.0;
+            a.correlation(i, j) = c;
+            a.maxAbsCorrelation = std::max(a.maxAbsCorrelation, std::abs(c));
+            if (i < j && std::abs(c) > ParameterAssessment::kStrongCorrelation)
+                a.stronglyCorrelated.push_back({in.names[i], in.names[j]});
+        }
+    }
+    a.wellDetermined = a.identifiability.identifiable && a.stronglyCorrelated.empty();
+    if (!a.identifiability.identifiable)
+        a.advice = adviceFor(a.confoundedGroups, in.directions, "cannot tell apart");
+    else if (!a.wellDetermined)
+        a.advice = adviceFor(a.stronglyCorrelated, in.directions, "can barely tell apart");
+    return a;
+}
+
+QJsonObject ParameterAssessment::toJson() const
+{
+    auto number = [](double v) { return std::isfinite(v) ? QJsonValue(v) : QJsonValue(); };
+    QJsonObject o;
+    QJsonObject sig;
+    QJsonArray heldNames;
+    for (int i = 0; i < size(); ++i) {
+        o.insert(names[i], number(values[i]));
+        sig.insert(names[i], number(sigma[i]));
+        if (held[i])
+            heldNames.append(names[i]);
+    }
+    o.insert("sigma", sig);
+    o.insert("held", heldNames);
+    o.insert("identifiable", identifiability.identifiable);
+    o.insert("well_determined", wellDetermined);
+    o.insert("rank", identifiability.rank);
+    o.insert("free_parameters", identifiability.freeCount);
+    o.insert("undetermined", QJsonArray::fromStringList(undeterminedNames));
+    QJsonArray groups, weak;
+    for (const auto& g : confoundedGroups)
+        groups.append(QJsonArray::fromStringList(g));
+    for (const auto& p : stronglyCorrelated)
+        weak.append(QJsonArray::fromStringList(p));
+    o.insert("confounded", groups);
+    o.insert("strongly_correlated", weak);
+    if (!advice.isEmpty())
+        o.insert("advice", advice);
+    QJsonArray sv;
+    for (double v : identifiability.singularValues)
+        sv.append(v);
+    o.insert("relative_singular_values", sv);
+    o.insert("max_abs_correlation", maxAbsCorrelation);
+    return o;
+}
+
+} // namespace magbench
