@@ -41,6 +41,20 @@ private Q_SLOTS:
         QVERIFY2(worst < 1e-12, qPrintable(QString("worst relative error %1").arg(worst)));
     }
 
+    void templatedCorrectionMatchesTheMatrixOne()
+    {
+        std::mt19937_64 rng(5);
+        for (int proj : {0, 1}) {
+            const PaperParams p = testsupport::randomParams(rng);
+            const PaperModel model(p, static_cast<Projection>(proj));
+            const auto values = p.toArray();
+            const Eigen::Vector3d y(31000.0, -12000.0, 40000.0);
+            Eigen::Vector3d b;
+            paperModelCorrect(values.data(), y.data(), static_cast<Projection>(proj), b.data());
+            QVERIFY((b - model.correct(y)).norm() < 1e-9);
+        }
+    }
+
     void outputIsTheModelEquation()
     {
         // Y = C·P·B + Q written out by hand for one case, against the model.

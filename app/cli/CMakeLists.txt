@@ -4,6 +4,8 @@ add_executable(magbench-cli
     PaperCommand.cpp
     SimulateCommand.cpp
     FitReferenceCommand.cpp
+    CalibrateCommand.cpp
+    ApplyCommand.cpp
     Commands.h
 )
 target_link_libraries(magbench-cli PRIVATE magbench_core)

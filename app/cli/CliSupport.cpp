@@ -79,6 +79,19 @@ std::optional<Eigen::Vector3d> parseTriple(const QString& text, QString* error)
     return v;
 }
 
+std::optional<FieldChoice> resolveField(const QString& spec, QString* error)
+{
+    if (spec == QLatin1String("auto"))
+        return FieldChoice{std::nullopt, QStringLiteral("unknown")};
+    bool ok = false;
+    const double nt = spec.toDouble(&ok);
+    if (ok && std::isfinite(nt) && nt > 0.0)
+        return FieldChoice{nt, QStringLiteral("given")};
+    *error =
+        QStringLiteral("\"%1\": give a field in nT, auto, or wmm:LAT,LON,ALT_M,DATE").arg(spec);
+    return std::nullopt;
+}
+
 void printJson(const QJsonObject& object)
 {
     out() << QJsonDocument(object).toJson(QJsonDocument::Indented) << Qt::flush;
@@ -119,7 +132,7 @@ QString formatParameters(const magbench::ParameterAssessment& a, const std::vect
     QString text;
     QTextStream s(&text);
     s.setFieldAlignment(QTextStream::AlignLeft);
-    s << "  " << qSetFieldWidth(8) << "param";
+    s << "  " << qSetFieldWidth(11) << "param";
     if (given)
         s << qSetFieldWidth(12) << "given";
     s << qSetFieldWidth(36) << "estimate ± σ";
@@ -134,7 +147,7 @@ QString formatParameters(const magbench::ParameterAssessment& a, const std::vect
             estimate = QStringLiteral("undetermined");
         else
             estimate = valueWithSigma(a.names[i], a.values[i], a.sigma[i]);
-        s << "  " << qSetFieldWidth(8) << a.names[i];
+        s << "  " << qSetFieldWidth(11) << a.names[i];
         if (given)
             s << qSetFieldWidth(12) << number((*given)[i], 8);
         s << qSetFieldWidth(36) << estimate;

@@ -12,8 +12,9 @@
 /// What the subcommands of magbench-cli share: output streams, errors, option parsing, tables.
 namespace cli {
 
-constexpr int kDataError = 1;  ///< the input could not be used
-constexpr int kUsageError = 2; ///< the command line was wrong
+constexpr int kDataError = 1;   ///< the input could not be used
+constexpr int kUsageError = 2;  ///< the command line was wrong
+constexpr int kGatesFailed = 3; ///< a calibration ran, but a quality gate failed
 
 QTextStream& out();
 QTextStream& err();
@@ -30,6 +31,15 @@ std::optional<double> numberOption(const QCommandLineParser& parser, const QStri
                                    double max = 1e300);
 /// "X,Y,Z" as three finite numbers.
 std::optional<Eigen::Vector3d> parseTriple(const QString& text, QString* error);
+
+/// A reference field from the command line: a number of nT, "auto" (unknown) or
+/// "wmm:LAT,LON,ALT_M,DATE" (the World Magnetic Model 2025).
+struct FieldChoice
+{
+    std::optional<double> nt;
+    QString source; ///< "given", "wmm:…", or "unknown"
+};
+std::optional<FieldChoice> resolveField(const QString& spec, QString* error);
 
 /// Prints a JSON object, indented, on stdout.
 void printJson(const QJsonObject& object);

@@ -8,5 +8,7 @@ namespace cli {
 int runPaper(const QStringList& args);
 int runSimulate(const QStringList& args);
 int runFitReference(const QStringList& args);
+int runCalibrate(const QStringList& args);
+int runApply(const QStringList& args);
 
 } // namespace cli

@@ -16,6 +16,8 @@ int main(int argc, char* argv[])
         {"paper", cli::runPaper},
         {"simulate", cli::runSimulate},
         {"fit-reference", cli::runFitReference},
+        {"calibrate", cli::runCalibrate},
+        {"apply", cli::runApply},
     };
     const QString usage = QStringLiteral(
         "usage: magbench-cli COMMAND [options]\n"

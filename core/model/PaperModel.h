@@ -13,9 +13,10 @@ namespace magbench {
 /// 1).
 enum class Projection { SmallAngle, ExactAngle };
 
-/// Sensor output Y = C·P·B + Q for parameters in PaperParams::Index order. Templated so the fit
-/// can differentiate it automatically; the only place where the paper's equations are written.
-template <typename T> void paperModelOutput(const T* p, const T* b, Projection projection, T* y)
+/// The six entries of the upper-triangular gain G = C·P (G11, G12, G13, G22, G23, G33) for
+/// parameters in PaperParams::Index order. Templated so that fits can differentiate it
+/// automatically; the only place where the paper's axis equations are written.
+template <typename T> void paperGain(const T* p, Projection projection, T* g)
 {
     using std::cos;
     using std::sin;
@@ -23,19 +24,46 @@ template <typename T> void paperModelOutput(const T* p, const T* b, Projection p
     const T& alpha = p[PaperParams::Alpha];
     const T& beta = p[PaperParams::Beta];
     const T& gamma = p[PaperParams::Gamma];
-    T x1, y1;
+    const T& kx = p[PaperParams::Kx];
+    const T& ky = p[PaperParams::Ky];
     if (projection == Projection::SmallAngle) {
-        x1 = b[0] + beta * b[1] + gamma * b[2];
-        y1 = b[1] + alpha * b[2];
+        g[0] = kx;
+        g[1] = kx * beta;
+        g[2] = kx * gamma;
+        g[3] = ky;
+        g[4] = ky * alpha;
     } else {
         // x1 is a unit vector whose y and z components are sin β and sin γ.
         const T sb = sin(beta), sg = sin(gamma);
-        x1 = sqrt(T(1.0) - sb * sb - sg * sg) * b[0] + sb * b[1] + sg * b[2];
-        y1 = cos(alpha) * b[1] + sin(alpha) * b[2];
+        g[0] = kx * sqrt(T(1.0) - sb * sb - sg * sg);
+        g[1] = kx * sb;
+        g[2] = kx * sg;
+        g[3] = ky * cos(alpha);
+        g[4] = ky * sin(alpha);
     }
-    y[0] = p[PaperParams::Kx] * x1 + p[PaperParams::Qx];
-    y[1] = p[PaperParams::Ky] * y1 + p[PaperParams::Qy];
-    y[2] = p[PaperParams::Kz] * b[2] + p[PaperParams::Qz];
+    g[5] = p[PaperParams::Kz];
+}
+
+/// Sensor output Y = C·P·B + Q.
+template <typename T> void paperModelOutput(const T* p, const T* b, Projection projection, T* y)
+{
+    T g[6];
+    paperGain(p, projection, g);
+    y[0] = g[0] * b[0] + g[1] * b[1] + g[2] * b[2] + p[PaperParams::Qx];
+    y[1] = g[3] * b[1] + g[4] * b[2] + p[PaperParams::Qy];
+    y[2] = g[5] * b[2] + p[PaperParams::Qz];
+}
+
+/// Corrected field B = (C·P)⁻¹·(Y − Q), by back-substitution through the triangular gain.
+template <typename T> void paperModelCorrect(const T* p, const T* y, Projection projection, T* b)
+{
+    T g[6];
+    paperGain(p, projection, g);
+    const T dx = y[0] - p[PaperParams::Qx], dy = y[1] - p[PaperParams::Qy],
+            dz = y[2] - p[PaperParams::Qz];
+    b[2] = dz / g[5];
+    b[1] = (dy - g[4] * b[2]) / g[3];
+    b[0] = (dx - g[1] * b[1] - g[2] * b[2]) / g[0];
 }
 
 /// The paper's 9-parameter sensor error model and its correction B = (C·P)⁻¹·(Y − Q).

@@ -1,0 +1,218 @@
+#include "CliSupport.h"
+#include "Commands.h"
+
+#include "calibration/Calibration.h"
+#include "io/RecordingCsv.h"
+#include "io/Units.h"
+#include "profile/CalibrationProfile.h"
+
+#include <QJsonArray>
+
+#include <cmath>
+
+namespace cli {
+namespace {
+
+using namespace magbench;
+
+QString ladderTable(const CalibrationResult& r)
+{
+    QString text;
+    QTextStream s(&text);
+    s.setFieldAlignment(QTextStream::AlignLeft);
+    s << "Model ladder (same samples; held-out: fitted without every 5th sample, judged on them)\n";
+    s << "    " << qSetFieldWidth(10) << "model" << qSetFieldWidth(8) << "params"
+      << qSetFieldWidth(12) << "rms nT" << qSetFieldWidth(14) << "held-out nT" << qSetFieldWidth(14)
+      << "BIC" << qSetFieldWidth(12) << "determined" << qSetFieldWidth(0) << "plausible\n";
+    for (const auto& row : r.ladder) {
+        s << (row.model == r.fit.model ? "  → " : "    ") << qSetFieldWidth(10)
+          << scalarmodel::name(row.model);
+        if (!row.ok) {
+            s << qSetFieldWidth(0) << "failed: " << row.error << "\n";
+            continue;
+        }
+        s << qSetFieldWidth(8) << row.parameters << qSetFieldWidth(12)
+          << QString::number(row.residualRms, 'f', 1) << qSetFieldWidth(14)
+          << QString::number(row.heldOutRms, 'f', 1) << qSetFieldWidth(14)
+          << QString::number(row.bic, 'f', 0) << qSetFieldWidth(12)
+          << (row.wellDetermined ? "yes"
+              : row.identifiable ? "barely"
+                                 : "NO")
+          << qSetFieldWidth(0)
+          << (row.plausible ? QStringLiteral("yes") : QStringLiteral("no: ") + row.implausible)
+          << "\n";
+    }
+    s << "  recommended: " << r.recommendation << "\n";
+    return text;
+}
+
+QString summary(const QString& file, const CalibrationResult& r, const InputUnits& units,
+                const QString& fieldSource)
+{
+    QString text;
+    QTextStream s(&text);
+    const auto& f = r.fit;
+    s << "Calibration of " << file << ": " << r.samplesTotal << " samples in " << units.name << " ("
+      << units.ntPerUnit << " nT each)\n";
+    if (units.guessed)
+        s << "  " << units.note << "\n";
+    if (f.fieldKnown)
+        s << "Reference field: " << QString::number(f.fieldNt, 'f', 1) << " nT (" << fieldSource
+          << ")\n";
+    else
+        s << "Reference field: unknown, so the absolute scale is unknown: the correction keeps "
+             "the ellipsoid's volume and maps onto "
+          << QString::number(f.fieldNt, 'f', 1)
+          << " nT. Give --field NT or --field wmm:LAT,LON,ALT_M,DATE for an absolute scale.\n";
+    s << "\n" << ladderTable(r) << "\n";
+    s << "Parameters of " << scalarmodel::name(f.model) << " ± σ\n" << formatParameters(f.stats);
+    s << "  residual rms " << QString::number(f.residualRms, 'f', 2) << " nT ("
+      << QString::number(100.0 * f.residualRms / f.fieldNt, 'f', 3) << " % of the field) over "
+      << f.samples << " samples\n";
+    if (f.robustScale > 0.0)
+        s << "  robust loss: δ = " << QString::number(f.robustScale, 'f', 1) << " nT, "
+          << QString::number(100.0 * f.downWeightedShare, 'f', 1)
+          << " % of the samples down-weighted\n";
+    s << formatVerdict(f.stats);
+    const auto& a = f.correction.matrix();
+    const auto& b = f.correction.offset();
+    s << "\nCorrection B = A·(raw_nT − b)\n";
+    s << "  b = (" << b.x() << ", " << b.y() << ", " << b.z() << ") nT\n";
+    for (int i = 0; i < 3; ++i)
+        s << (i == 0 ? "  A = [" : "      [") << QString::number(a(i, 0), 'f', 7) << ", "
+          << QString::number(a(i, 1), 'f', 7) << ", " << QString::number(a(i, 2), 'f', 7) << "]\n";
+    s << "\nQuality gates\n";
+    QStringList failed;
+    for (const Gate& g : r.gates) {
+        s << (g.pass ? "  [pass] " : "  [FAIL] ") << g.describe() << "\n";
+        if (!g.pass)
+            failed << g.label;
+    }
+    s << "\nVerdict: "
+      << (r.passed ? QStringLiteral("PASS: every gate passes")
+                   : QStringLiteral("FAIL: ") + failed.join(", "))
+      << "\n";
+    return text;
+}
+
+} // namespace
+
+int runCalibrate(const QStringList& args)
+{
+    QCommandLineParser parser;
+    parser.setApplicationDescription(
+        QStringLiteral("Calibrates a hand-rotated magnetometer from its samples alone: only the "
+                       "field's magnitude is taken as constant."));
+    parser.addPositionalArgument("FILE.csv", "x,y,z columns (a header naming them, or three bare "
+                                             "numeric columns).");
+    parser.addOptions({
+        {"units", "nT, uT, gauss, counts:NT_PER_COUNT or auto (guess).", "UNITS", "auto"},
+        {"field", "The field magnitude: NT, auto (unknown), or wmm:LAT,LON,ALT_M,DATE.", "FIELD",
+         "auto"},
+        {"model", "offset, scale, paper9, affine12 or auto (the ladder's choice).", "MODEL",
+         "auto"},
+        {"robust", "none, huber or cauchy.", "LOSS", "none"},
+        {"fix-offset", "Hold the offsets at these values (nT).", "X,Y,Z"},
+        {"exact-angle", "Fit the exact-angle projection (paper eq. 1) in paper9."},
+        {"sensor-id", "The sensor's identifier for the profile.", "ID", "unnamed"},
+        {"out", "Write the calibration profile here.", "PROFILE.json"},
+        {"json", "Print the profile object on stdout instead of the summary."},
+        {"min-coverage", "Gate: least share of sphere cells reached (0–1).", "SHARE", "0.7"},
+        {"max-rms", "Gate: largest residual rms (nT); default 2 % of the field.", "NT"},
+        {"field-range", "Gate: plausible field (nT).", "MIN,MAX", "22000,67000"},
+        {"sensor-range", "Gate: largest plausible offset (nT).", "NT", "800000"},
+        {"max-condition", "Gate: largest condition number of the matrix.", "X", "3"},
+        {"max-correlation", "Gate: largest parameter correlation.", "R", "0.98"},
+        {"min-samples", "Gate: least samples used.", "N", "100"},
+    });
+    int code = 0;
+    if (!parse(parser, args, &code))
+        return code;
+    const QStringList files = parser.positionalArguments();
+    if (files.size() != 1)
+        return fail(QStringLiteral("calibrate needs exactly one FILE.csv"), kUsageError);
+
+    CalibrationOptions options;
+    QString error;
+    const QString modelName = parser.value("model");
+    if (modelName != "auto") {
+        const auto m = scalarmodel::fromName(modelName);
+        if (!m)
+            return fail(QStringLiteral("--model \"%1\": use offset, scale, paper9, affine12 or "
+                                       "auto")
+                            .arg(modelName),
+                        kUsageError);
+        options.autoModel = false;
+        options.fit.model = *m;
+    }
+    const QString robust = parser.value("robust");
+    if (robust == "huber")
+        options.fit.robust = RobustLoss::Huber;
+    else if (robust == "cauchy")
+        options.fit.robust = RobustLoss::Cauchy;
+    else if (robust != "none")
+        return fail(QStringLiteral("--robust \"%1\": use none, huber or cauchy").arg(robust),
+                    kUsageError);
+    if (parser.isSet("fix-offset")) {
+        const auto q = parseTriple(parser.value("fix-offset"), &error);
+        if (!q)
+            return fail(QStringLiteral("--fix-offset: %1").arg(error), kUsageError);
+        options.fit.heldOffset = *q;
+    }
+    if (parser.isSet("exact-angle"))
+        options.fit.projection = Projection::ExactAngle;
+    auto& g = options.gates;
+    g.minCoverage = numberOption(parser, "min-coverage", g.minCoverage, &error, 0, 1).value_or(0);
+    g.sensorRangeNt =
+        numberOption(parser, "sensor-range", g.sensorRangeNt, &error, 0, 1e12).value_or(0);
+    g.maxCondition =
+        numberOption(parser, "max-condition", g.maxCondition, &error, 1, 1e6).value_or(0);
+    g.maxCorrelation =
+        numberOption(parser, "max-correlation", g.maxCorrelation, &error, 0, 1).value_or(0);
+    g.minSamples = static_cast<int>(
+        numberOption(parser, "min-samples", g.minSamples, &error, 0, 1e9).value_or(0));
+    if (parser.isSet("max-rms"))
+        g.maxResidualNt = numberOption(parser, "max-rms", 0, &error, 0, 1e12);
+    const auto range = parseTriple(parser.value("field-range") + ",0", &error);
+    if (!error.isEmpty())
+        return fail(error, kUsageError);
+    g.fieldMinNt = range->x();
+    g.fieldMaxNt = range->y();
+
+    const auto field = resolveField(parser.value("field"), &error);
+    if (!field)
+        return fail(QStringLiteral("--field: %1").arg(error), kUsageError);
+    options.fit.fieldNt = field->nt;
+
+    const auto rec = recordingcsv::read(files[0], recordingcsv::Reference::Optional, &error);
+    if (!rec)
+        return fail(error);
+    const auto units = units::parse(parser.value("units"), rec->output, &error);
+    if (!units)
+        return fail(QStringLiteral("%1: %2").arg(files[0], error));
+    const std::vector<Eigen::Vector3d> nt = units->toNt(rec->output);
+
+    const CalibrationResult result = calibrate(nt, options);
+    if (!result.ok)
+        return fail(QStringLiteral("%1: %2").arg(files[0], result.error));
+    const CalibrationResult& judged = result;
+    CalibrationProfile profile = CalibrationProfile::fromCalibration(
+        judged, *units, parser.value("sensor-id"),
+        field->nt ? field->source : QStringLiteral("unknown (scale not absolute)"));
+    QJsonObject quality = profile.quality;
+    quality.insert("model_ladder", judged.ladderJson());
+    profile.quality = quality;
+    if (parser.isSet("out") && !profile.save(parser.value("out"), &error))
+        return fail(error);
+    if (parser.isSet("json"))
+        printJson(profile.toJson());
+    else {
+        out() << summary(files[0], judged, *units, field->source);
+        if (parser.isSet("out"))
+            out() << "Profile written to " << parser.value("out") << "\n";
+        out() << Qt::flush;
+    }
+    return judged.passed ? 0 : kGatesFailed;
+}
+
+} // namespace cli

@@ -1,0 +1,147 @@
+#include "QualityGates.h"
+
+#include "fit/ScalarFit.h"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <Eigen/SVD>
+
+#include <QJsonObject>
+
+#include <cmath>
+
+namespace magbench {
+namespace {
+
+Gate atLeast(QString name, QString label, double value, double threshold, QString unit,
+             QString hint)
+{
+    Gate g{std::move(name), std::move(label),   value,          threshold, 0.0, Gate::Kind::AtLeast,
+           std::move(unit), value >= threshold, std::move(hint)};
+    return g;
+}
+
+Gate atMost(QString name, QString label, double value, double threshold, QString unit, QString hint)
+{
+    Gate g{std::move(name), std::move(label),   value,          threshold, 0.0, Gate::Kind::AtMost,
+           std::move(unit), value <= threshold, std::move(hint)};
+    return g;
+}
+
+QString figure(double v, const QString& unit)
+{
+    if (unit == "%")
+        return QString::number(100.0 * v, 'f', 1) + " %";
+    const QString n = std::abs(v) >= 100 ? QString::number(v, 'f', 0) : QString::number(v, 'g', 4);
+    return unit.isEmpty() ? n : n + ' ' + unit;
+}
+
+} // namespace
+
+QString Gate::describe() const
+{
+    QString rule;
+    switch (kind) {
+    case Kind::AtLeast:
+        rule = QStringLiteral("≥ ") + figure(threshold, unit);
+        break;
+    case Kind::AtMost:
+        rule = QStringLiteral("≤ ") + figure(threshold, unit);
+        break;
+    case Kind::Within:
+        rule = QStringLiteral("within ") + figure(threshold, unit) + QStringLiteral(" … ") +
+               figure(threshold2, unit);
+        break;
+    }
+    QString text = QStringLiteral("%1: %2 (needs %3)").arg(label, figure(value, unit), rule);
+    if (!pass && !hint.isEmpty())
+        text += QStringLiteral(" — ") + hint;
+    return text;
+}
+
+std::vector<Gate> evaluateGates(const ScalarFitReport& fit, double coverage, int samplesTotal,
+                                const GateThresholds& t)
+{
+    std::vector<Gate> gates;
+    gates.push_back(atLeast("coverage", "orientation coverage", coverage, t.minCoverage, "%",
+                            "turn the sensor into the directions still missing"));
+    gates.push_back(atMost("residual_rms", "residual rms", fit.residualRms,
+                           t.maxResidualNt.value_or(t.maxResidualRelative * fit.fieldNt), "nT",
+                           "move the sensor away from iron and electronics, hold it steadier, or "
+                           "try the robust loss"));
+    Gate field{"field",
+               "field magnitude",
+               fit.fieldNt,
+               t.fieldMinNt,
+               t.fieldMaxNt,
+               Gate::Kind::Within,
+               "nT",
+               fit.fieldNt >= t.fieldMinNt && fit.fieldNt <= t.fieldMaxNt,
+               fit.fieldKnown ? "check the reference field" : "check the units (--units)"};
+    gates.push_back(field);
+    const double offset = fit.correction.offset().cwiseAbs().maxCoeff();
+    gates.push_back(atMost("offset", "largest offset", offset, t.sensorRangeNt, "nT",
+                           "the offset exceeds the sensor's range: a magnet nearby, or wrong "
+                           "units"));
+
+    // Positive definite and well conditioned: the singular values of the correction matrix.
+    Eigen::JacobiSVD<Eigen::Matrix3d> svd(fit.correction.matrix());
+    const double smin = svd.singularValues().minCoeff();
+    const double cond = smin > 0.0 ? svd.singularValues().maxCoeff() / smin
+                                   : std::numeric_limits<double>::infinity();
+    const double det = fit.correction.matrix().determinant();
+    Gate conditioning = atMost("conditioning", "matrix condition", cond, t.maxCondition, "",
+                               "the soft-iron correction is extreme: check the coverage, or a "
+                               "magnetised part near the sensor");
+    if (!(det > 0.0)) {
+        conditioning.pass = false;
+        conditioning.hint = QStringLiteral("the correction matrix is not positive definite "
+                                           "(determinant %1): the fit collapsed")
+                                .arg(det, 0, 'g', 3);
+    }
+    gates.push_back(conditioning);
+    Gate determined =
+        atMost("correlation", "largest parameter correlation", fit.stats.maxAbsCorrelation,
+               t.maxCorrelation, "", "parameters trade off: turn through more directions");
+    if (!fit.stats.identifiability.identifiable) {
+        determined.pass = false;
+        determined.hint =
+            QStringLiteral("undetermined: %1").arg(fit.stats.undeterminedNames.join(", "));
+    }
+    gates.push_back(determined);
+    const double used = fit.samples * (1.0 - fit.downWeightedShare);
+    Gate samples = atLeast("samples", "samples used", used, t.minSamples, "",
+                           "record more samples while turning");
+    samples.hint += QStringLiteral(" (%1 of %2 recorded)").arg(used, 0, 'f', 0).arg(samplesTotal);
+    gates.push_back(samples);
+    return gates;
+}
+
+bool allPass(const std::vector<Gate>& gates)
+{
+    for (const Gate& g : gates) {
+        if (!g.pass)
+            return false;
+    }
+    return true;
+}
+
+QJsonArray gatesToJson(const std::vector<Gate>& gates)
+{
+    QJsonArray a;
+    for (const Gate& g : gates) {
+        QJsonObject o{{"name", g.name},           {"label", g.label}, {"value", g.value},
+                      {"threshold", g.threshold}, {"pass", g.pass},   {"unit", g.unit}};
+        if (g.kind == Gate::Kind::Within)
+            o.insert("threshold_max", g.threshold2);
+        o.insert("rule", g.kind == Gate::Kind::AtLeast  ? ">="
+                         : g.kind == Gate::Kind::AtMost ? "<="
+                                                        : "within");
+        if (!g.pass)
+            o.insert("hint", g.hint);
+        a.append(o);
+    }
+    return a;
+}
+
+} // namespace magbench

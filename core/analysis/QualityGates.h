@@ -1,0 +1,50 @@
+#pragma once
+
+#include <QJsonArray>
+#include <QString>
+
+#include <optional>
+#include <vector>
+
+namespace magbench {
+
+struct ScalarFitReport;
+
+/// One pass/fail criterion with its numbers, so that a failure always says why.
+struct Gate
+{
+    QString name;  ///< machine name, e.g. "coverage"
+    QString label; ///< what a technician reads, e.g. "orientation coverage"
+    double value = 0.0;
+    double threshold = 0.0;
+    double threshold2 = 0.0; ///< upper end for a range
+    enum class Kind { AtLeast, AtMost, Within } kind = Kind::AtLeast;
+    QString unit; ///< "%", "nT", ""…
+    bool pass = false;
+    QString hint; ///< what to do when it fails
+
+    /// "coverage 56 % ≥ 70 %: FAIL — …"
+    QString describe() const;
+};
+
+/// Default thresholds; every one can be set.
+struct GateThresholds
+{
+    double minCoverage = 0.70;           ///< share of the 100 equal-area cells reached
+    double maxResidualRelative = 0.02;   ///< residual rms as a share of the field…
+    std::optional<double> maxResidualNt; ///< …unless given in nT
+    double fieldMinNt = 22000.0, fieldMaxNt = 67000.0; ///< Earth's field, unless told otherwise
+    double sensorRangeNt = 800000.0;                   ///< ±8 gauss, typical of MEMS magnetometers
+    double maxCondition = 3.0;                         ///< of the correction matrix
+    double maxCorrelation = 0.98;                      ///< between two fitted parameters
+    int minSamples = 100;
+};
+
+/// All gates of a calibration: coverage (share 0–1), the fit, samples used of those recorded.
+std::vector<Gate> evaluateGates(const ScalarFitReport& fit, double coverage, int samplesTotal,
+                                const GateThresholds& thresholds);
+
+bool allPass(const std::vector<Gate>& gates);
+QJsonArray gatesToJson(const std::vector<Gate>& gates);
+
+} // namespace magbench

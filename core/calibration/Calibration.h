@@ -1,0 +1,64 @@
+#pragma once
+
+#include "analysis/QualityGates.h"
+#include "analysis/SphereCoverage.h"
+#include "fit/ScalarFit.h"
+
+#include <QJsonObject>
+
+#include <vector>
+
+namespace magbench {
+
+/// How a bench calibration runs.
+struct CalibrationOptions
+{
+    ScalarFitOptions fit;  ///< fit.model is used when autoModel is false
+    bool autoModel = true; ///< take the ladder's recommendation
+    GateThresholds gates;
+    int holdOutEvery = 5; ///< every n-th sample is kept out of the held-out fit
+};
+
+/// One rung of the model ladder, fitted on the same data as the others.
+struct LadderRow
+{
+    ScalarModel model = ScalarModel::Offset;
+    bool ok = false;
+    QString error;
+    int parameters = 0;          ///< fitted parameters
+    double residualRms = 0.0;    ///< nT
+    double aic = 0.0, bic = 0.0; ///< information criteria (Gaussian likelihood)
+    double heldOutRms = 0.0;     ///< nT, on the samples the held-out fit never saw
+    bool identifiable = false;
+    bool wellDetermined = false;
+    double coverage = 0.0;  ///< of this model's corrected directions
+    bool plausible = false; ///< its field, offset, matrix and correlations pass their gates
+    QString implausible;    ///< which of those gates fail, when one does
+};
+
+/// The whole answer of a calibration: the ladder, the chosen fit, coverage and gates, a verdict.
+struct CalibrationResult
+{
+    bool ok = false;
+    QString error;
+
+    std::vector<LadderRow> ladder;
+    ScalarModel recommended = ScalarModel::Paper9;
+    QString recommendation; ///< the reason, in a sentence
+    ScalarFitReport fit;    ///< of the chosen model (the recommended one unless one was asked for)
+
+    SphereCoverage cells; ///< corrected field directions in the sensor frame
+    double coverage = 0.0;
+    std::vector<Gate> gates;
+    bool passed = false;
+    int samplesTotal = 0;
+
+    QJsonObject ladderJson() const;
+};
+
+/// Fits every model of the ladder (and each once more on part of the samples for the held-out
+/// residual), picks one, and judges it by the quality gates. rawNt: the samples in nT.
+CalibrationResult calibrate(const std::vector<Eigen::Vector3d>& rawNt,
+                            const CalibrationOptions& options);
+
+} // namespace magbench

@@ -1,0 +1,79 @@
+#pragma once
+
+#include "ParameterAssessment.h"
+#include "model/AffineModel.h"
+#include "model/PaperModel.h"
+
+#include <Eigen/Core>
+
+#include <QJsonObject>
+#include <QString>
+
+#include <functional>
+#include <optional>
+#include <vector>
+
+namespace magbench {
+
+/// The models of the ladder, simplest first.
+enum class ScalarModel {
+    Offset,   ///< hard iron only: B = Y − q (3, plus the field when it is free)
+    Scale,    ///< offsets and per-axis scale: B = diag(1/k)·(Y − q) (6)
+    Paper9,   ///< the paper's scale, non-orthogonality and offset: B = (C·P)⁻¹·(Y − Q) (9)
+    Affine12, ///< full soft iron B = A·(Y − q), A stored symmetric positive definite (9 of 12)
+};
+
+namespace scalarmodel {
+/// "offset", "scale", "paper9", "affine12".
+QString name(ScalarModel model);
+std::optional<ScalarModel> fromName(const QString& name);
+/// Every model, simplest first.
+std::vector<ScalarModel> all();
+} // namespace scalarmodel
+
+enum class RobustLoss { None, Huber, Cauchy };
+
+/// Options of the scalar (field-magnitude) fit.
+struct ScalarFitOptions
+{
+    ScalarModel model = ScalarModel::Paper9;
+    /// The known magnitude of the field (nT); empty when it is unknown, and then the absolute
+    /// scale is unknown too (the correction keeps the ellipsoid's volume).
+    std::optional<double> fieldNt;
+    RobustLoss robust = RobustLoss::None;
+    Projection projection = Projection::SmallAngle;
+    std::optional<Eigen::Vector3d> heldOffset; ///< offsets measured separately (nT)
+    int maxIterations = 100;
+    std::function<bool()> cancel; ///< polled between iterations
+};
+
+/// What the scalar fit found, and how far to trust it.
+struct ScalarFitReport
+{
+    bool ok = false;
+    QString error;
+
+    ScalarModel model = ScalarModel::Paper9;
+    AffineModel correction;    ///< B = A·(Y − b), nT in and out
+    ParameterAssessment stats; ///< the model's parameters, then "field_nT"
+    double fieldNt = 0.0;      ///< the magnitude the corrected field is fitted to
+    bool fieldKnown = false;   ///< false: field_nT is an assumption, the absolute scale unknown
+
+    int samples = 0;
+    int iterations = 0;
+    double residualRms = 0.0;       ///< rms of |B| − F over all samples (nT)
+    std::vector<double> residuals;  ///< |B| − F of every sample (nT)
+    double robustScale = 0.0;       ///< δ of the robust loss (nT); 0 without one
+    double downWeightedShare = 0.0; ///< share of samples the robust loss down-weighted
+
+    /// The model's own parameters (without field_nT) in stats order, for a profile.
+    std::vector<double> modelParameters() const;
+    QJsonObject toJson() const;
+};
+
+/// Fits |correction(Y)| = F over all samples with Ceres (Levenberg–Marquardt), starting from the
+/// algebraic ellipsoid fit; σ from the Ceres covariance and the identifiability verdict.
+ScalarFitReport fitScalar(const std::vector<Eigen::Vector3d>& rawNt,
+                          const ScalarFitOptions& options);
+
+} // namespace magbench

@@ -1,0 +1,79 @@
+#include "Units.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace magbench {
+
+std::vector<Eigen::Vector3d> InputUnits::toNt(const std::vector<Eigen::Vector3d>& raw) const
+{
+    std::vector<Eigen::Vector3d> out;
+    out.reserve(raw.size());
+    for (const auto& y : raw)
+        out.push_back(y * ntPerUnit);
+    return out;
+}
+
+namespace units {
+
+std::optional<InputUnits> parse(const QString& spec, const std::vector<Eigen::Vector3d>& raw,
+                                QString* error)
+{
+    const QString s = spec.trimmed();
+    if (s.compare("auto", Qt::CaseInsensitive) == 0 || s.isEmpty())
+        return guess(raw, error);
+    if (s == "nT")
+        return InputUnits{"nT", 1.0, false, {}};
+    if (s == "uT" || s == QStringLiteral("µT"))
+        return InputUnits{"uT", 1000.0, false, {}};
+    if (s.compare("gauss", Qt::CaseInsensitive) == 0 || s == "G")
+        return InputUnits{"gauss", 100000.0, false, {}};
+    if (s.startsWith("counts:")) {
+        bool ok = false;
+        const double perCount = s.mid(7).toDouble(&ok);
+        if (ok && std::isfinite(perCount) && perCount > 0.0)
+            return InputUnits{s, perCount, false, {}};
+    }
+    if (error)
+        *error = QStringLiteral("units \"%1\": use nT, uT, gauss, counts:NT_PER_COUNT or auto")
+                     .arg(spec);
+    return std::nullopt;
+}
+
+std::optional<InputUnits> guess(const std::vector<Eigen::Vector3d>& raw, QString* error)
+{
+    std::vector<double> m;
+    m.reserve(raw.size());
+    for (const auto& y : raw)
+        m.push_back(y.norm());
+    if (m.empty()) {
+        if (error)
+            *error = QStringLiteral("no samples to guess the units from");
+        return std::nullopt;
+    }
+    std::nth_element(m.begin(), m.begin() + m.size() / 2, m.end());
+    const double median = m[m.size() / 2];
+    // Earth's field is 0.22–0.67 gauss = 22–67 µT = 22 000–67 000 nT; hard iron can add a few
+    // times that, so the decades between the ranges decide.
+    InputUnits u;
+    if (median >= 5000.0)
+        u = {"nT", 1.0, true, {}};
+    else if (median >= 5.0)
+        u = {"uT", 1000.0, true, {}};
+    else if (median >= 0.05)
+        u = {"gauss", 100000.0, true, {}};
+    else {
+        if (error)
+            *error = QStringLiteral("cannot guess the units (median magnitude %1): give --units")
+                         .arg(median, 0, 'g', 3);
+        return std::nullopt;
+    }
+    u.note = QStringLiteral("units guessed as %1 from the median raw magnitude %2; give --units "
+                            "if that is wrong")
+                 .arg(u.name)
+                 .arg(median, 0, 'g', 4);
+    return u;
+}
+
+} // namespace units
+} // namespace magbench

@@ -1,0 +1,33 @@
+#pragma once
+
+#include <Eigen/Core>
+
+#include <QString>
+
+#include <optional>
+#include <vector>
+
+namespace magbench {
+
+/// The unit of a recording's raw numbers, and how many nT one of them is.
+struct InputUnits
+{
+    QString name = QStringLiteral("nT"); ///< "nT", "uT", "gauss" or "counts:…"
+    double ntPerUnit = 1.0;
+    bool guessed = false;
+    QString note; ///< how a guess was made, for the report
+
+    /// The samples in nT.
+    std::vector<Eigen::Vector3d> toNt(const std::vector<Eigen::Vector3d>& raw) const;
+};
+
+namespace units {
+
+/// "nT", "uT" (or "µT"), "gauss" (or "G"), "counts:NT_PER_COUNT", or "auto" (then `raw` decides).
+std::optional<InputUnits> parse(const QString& spec, const std::vector<Eigen::Vector3d>& raw,
+                                QString* error);
+/// Guesses from the median magnitude, assuming an Earth-like field of 20–70 µT plus hard iron.
+std::optional<InputUnits> guess(const std::vector<Eigen::Vector3d>& raw, QString* error);
+
+} // namespace units
+} // namespace magbench

@@ -1,0 +1,54 @@
+#pragma once
+
+#include "model/AffineModel.h"
+
+#include <QDateTime>
+#include <QJsonObject>
+#include <QString>
+#include <QStringList>
+
+#include <optional>
+#include <vector>
+
+namespace magbench {
+
+struct CalibrationResult;
+struct InputUnits;
+
+/// A saved calibration: what the sensor needs (B = matrix·(raw_nT − offset_nT)) and what a
+/// calibration lab needs to trust it. Versioned JSON, "format": "magbench-profile".
+struct CalibrationProfile
+{
+    static constexpr int kVersion = 1;
+
+    QString sensorId;
+    QDateTime created;
+    QString model;                             ///< "offset", "scale", "paper9", "affine12"
+    QString inputUnits = QStringLiteral("nT"); ///< of the raw numbers the device sends
+    double inputNtPerUnit = 1.0;
+    double referenceFieldNt = 0.0;
+    QString referenceSource; ///< "given", "wmm:…", or "unknown (scale not absolute)"
+    AffineModel correction;  ///< in nT
+
+    QStringList parameterNames;
+    std::vector<double> parameters, sigma;
+
+    QJsonObject quality; ///< residual, coverage, samples, identifiability, gates
+    QString software = QStringLiteral("magbench " MAGBENCH_VERSION);
+
+    /// A profile of a calibration's chosen fit.
+    static CalibrationProfile fromCalibration(const CalibrationResult& result,
+                                              const InputUnits& units, const QString& sensorId,
+                                              const QString& referenceSource);
+
+    /// The corrected field (nT) of one raw sample in the device's own units.
+    Eigen::Vector3d apply(const Eigen::Vector3d& raw) const;
+
+    QJsonObject toJson() const;
+    /// Reads and checks a profile; a bad one gets a message that names the problem.
+    static std::optional<CalibrationProfile> fromJson(const QJsonObject& o, QString* error);
+    static std::optional<CalibrationProfile> load(const QString& path, QString* error);
+    bool save(const QString& path, QString* error) const;
+};
+
+} // namespace magbench
