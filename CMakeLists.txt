@@ -18,6 +18,16 @@ option(MAGBENCH_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Ceres 2.1 REQUIRED)
+# Debian's GeographicLib ships no CMake package config: fall back to the library and header.
+find_package(GeographicLib 2.0 CONFIG QUIET)
+if(NOT TARGET GeographicLib::GeographicLib)
+    find_library(GEOGRAPHICLIB_LIBRARY NAMES GeographicLib REQUIRED)
+    find_path(GEOGRAPHICLIB_INCLUDE_DIR GeographicLib/MagneticModel.hpp REQUIRED)
+    add_library(GeographicLib::GeographicLib UNKNOWN IMPORTED)
+    set_target_properties(GeographicLib::GeographicLib PROPERTIES
+        IMPORTED_LOCATION "${GEOGRAPHICLIB_LIBRARY}"
+        INTERFACE_INCLUDE_DIRECTORIES "${GEOGRAPHICLIB_INCLUDE_DIR}")
+endif()
 
 add_subdirectory(core)
 add_subdirectory(app)

@@ -7,7 +7,7 @@ cd "$(dirname "$0")"
 BUILD_DIR=${MAGBENCH_BUILD_DIR:-build}
 PACKAGES=(
     cmake ninja-build g++ pkg-config
-    qt6-base-dev libceres-dev libeigen3-dev
+    qt6-base-dev libceres-dev libeigen3-dev libgeographiclib-dev
     libbenchmark-dev
     fonts-dejavu-core
 )

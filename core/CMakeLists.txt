@@ -4,6 +4,7 @@ add_library(magbench_core STATIC
     analysis/ShakeAnalysis.cpp analysis/ShakeAnalysis.h
     analysis/SphereCoverage.cpp analysis/SphereCoverage.h
     calibration/Calibration.cpp calibration/Calibration.h
+    field/WorldMagneticModel.cpp field/WorldMagneticModel.h
     fit/EllipsoidFit.cpp fit/EllipsoidFit.h
     fit/Identifiability.cpp fit/Identifiability.h
     fit/LmSolve.cpp fit/LmSolve.h
@@ -25,5 +26,18 @@ add_library(magbench_core STATIC
 )
 target_include_directories(magbench_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(magbench_core PUBLIC Qt6::Core Eigen3::Eigen Ceres::ceres)
+target_link_libraries(magbench_core PRIVATE GeographicLib::GeographicLib)
+
+# The model data next to the executables (build/share/magbench/wmm), where the programs look.
+set(MAGBENCH_WMM_FILES
+    ${PROJECT_SOURCE_DIR}/resources/wmm/wmm2025.wmm
+    ${PROJECT_SOURCE_DIR}/resources/wmm/wmm2025.wmm.cof)
+add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/share/magbench/wmm/wmm2025.wmm.cof
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/share/magbench/wmm
+    COMMAND ${CMAKE_COMMAND} -E copy ${MAGBENCH_WMM_FILES} ${CMAKE_BINARY_DIR}/share/magbench/wmm/
+    DEPENDS ${MAGBENCH_WMM_FILES}
+    COMMENT "Copying the WMM2025 data")
+add_custom_target(magbench_wmm_data ALL DEPENDS ${CMAKE_BINARY_DIR}/share/magbench/wmm/wmm2025.wmm.cof)
+add_dependencies(magbench_core magbench_wmm_data)
 target_compile_definitions(magbench_core PUBLIC QT_NO_KEYWORDS MAGBENCH_VERSION="${PROJECT_VERSION}")
 target_compile_options(magbench_core PRIVATE -Wall -Wextra)

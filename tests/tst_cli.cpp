@@ -1,5 +1,6 @@
 #include "TestSupport.h"
 
+#include <QDateTime>
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -122,6 +123,75 @@ private Q_SLOTS:
         QVERIFY(std::abs(json(r)["qz_nT"].toDouble() - 30.0) < 1e-6);
     }
 
+    void calibrateWritesAProfileThatApplies()
+    {
+        const QString raw = m_dir.filePath("bench.csv");
+        QCOMPARE(cli({"simulate", "--trajectory", "sphere", "--samples", "1500", "--noise", "3",
+                      "--seed", "11", "--out", raw})
+                     .code,
+                 0);
+        const QString profile = m_dir.filePath("bench.json");
+        Run r = cli({"calibrate", raw, "--units", "nT", "--field", "50000", "--sensor-id", "SIM-1",
+                     "--out", profile});
+        QCOMPARE(r.code, 0);
+        QVERIFY(r.out.contains("Verdict: PASS"));
+        QVERIFY(r.out.contains("recommended: paper9"));
+        QVERIFY(r.out.contains("ppm"));
+        QVERIFY(r.out.contains("″"));
+
+        r = cli({"calibrate", raw, "--units", "nT", "--field", "50000", "--json"});
+        QCOMPARE(r.code, 0);
+        const QJsonObject p = json(r);
+        QCOMPARE(p["format"].toString(), QString("magbench-profile"));
+        QCOMPARE(p["version"].toInt(), 1);
+        QCOMPARE(p["model"].toString(), QString("paper9"));
+        QCOMPARE(p["reference_field_nT"].toDouble(), 50000.0);
+        QVERIFY(std::abs(p["parameters"]["kz"].toDouble() - 1.109) < 1e-3);
+        QVERIFY(p["uncertainty"]["alpha_rad"].toDouble() > 0.0);
+        QCOMPARE(p["correction"]["matrix"].toArray().size(), 3);
+        QVERIFY(p["quality"]["identifiable"].toBool());
+        QVERIFY(p["quality"]["gates"].toArray().size() >= 7);
+        QVERIFY(!QDateTime::fromString(p["created"].toString(), Qt::ISODate).isNull());
+
+        const QString corrected = m_dir.filePath("corrected.csv");
+        r = cli({"apply", profile, raw, "--out", corrected});
+        QCOMPARE(r.code, 0);
+        QFile f(corrected);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QCOMPARE(f.readLine().trimmed(), QByteArray("t,x,y,z"));
+        const QList<QByteArray> first = f.readLine().trimmed().split(',');
+        const double norm =
+            std::sqrt(std::pow(first[1].toDouble(), 2) + std::pow(first[2].toDouble(), 2) +
+                      std::pow(first[3].toDouble(), 2));
+        QVERIFY2(std::abs(norm - 50000.0) < 15.0, qPrintable(QString::number(norm)));
+    }
+
+    void calibrateFlagsAPoorRecording()
+    {
+        const QString raw = m_dir.filePath("yaw-only.csv");
+        QCOMPARE(cli({"simulate", "--trajectory", "yaw", "--samples", "300", "--noise", "3",
+                      "--out", raw})
+                     .code,
+                 0);
+        const Run r = cli({"calibrate", raw, "--field", "50000"});
+        QCOMPARE(r.code, 3); // ran, but gates failed
+        QVERIFY(r.out.contains("Verdict: FAIL"));
+        QVERIFY(r.out.contains("[FAIL] orientation coverage"));
+    }
+
+    void calibrateWithTheWorldMagneticModel()
+    {
+        const Run r =
+            cli({"calibrate",
+                 QStringLiteral(MAGBENCH_SOURCE_DIR
+                                "/tests/data/sunsided_set2_full_sphere_hmc5883l_gauss.csv"),
+                 "--field", "wmm:48.1,11.6,500,2026-06-01", "--json"});
+        QCOMPARE(r.code, 0);
+        const QJsonObject p = json(r);
+        QVERIFY(std::abs(p["reference_field_nT"].toDouble() - 48793.1) < 0.5);
+        QVERIFY(p["reference_source"].toString().startsWith("WMM2025"));
+    }
+
     void badInputFailsWithOneLine_data()
     {
         QTest::addColumn<QStringList>("args");
@@ -164,6 +234,24 @@ private Q_SLOTS:
         QTest::newRow("unwritable")
             << QStringList{"simulate", "--out", "/nonexistent/dir/x.csv"} << "cannot be written";
         QTest::newRow("unknown option") << QStringList{"paper", "--frob"} << "frob";
+        QTest::newRow("calibrate missing file")
+            << QStringList{"calibrate", m_dir.filePath("nope.csv")} << "no such file";
+        QTest::newRow("calibrate garbage") << QStringList{"calibrate", garbage} << "line";
+        QTest::newRow("calibrate too few") << QStringList{"calibrate", few} << "too few";
+        QTest::newRow("calibrate bad units")
+            << QStringList{"calibrate", few, "--units", "furlongs"} << "furlongs";
+        QTest::newRow("calibrate bad field")
+            << QStringList{"calibrate", few, "--field", "strong"} << "--field";
+        QTest::newRow("calibrate wmm out of date")
+            << QStringList{"calibrate", few, "--field", "wmm:0,0,0,2040-01-01"} << "2030";
+        QTest::newRow("calibrate bad model")
+            << QStringList{"calibrate", few, "--model", "magic"} << "--model";
+        QTest::newRow("calibrate bad robust")
+            << QStringList{"calibrate", few, "--robust", "maybe"} << "--robust";
+        QTest::newRow("apply bad profile")
+            << QStringList{"apply", badParams, few, "--out", m_dir.filePath("o.csv")} << "not JSON";
+        QTest::newRow("apply not a profile")
+            << QStringList{"apply", few, few, "--out", m_dir.filePath("o.csv")} << "not JSON";
     }
 
     void badInputFailsWithOneLine()

@@ -123,28 +123,43 @@ private Q_SLOTS:
         QVERIFY(std::abs(f.params.kx - 0.912) < 10 * f.stats.sigma[PaperParams::Kx]);
     }
 
-    void nearlyYawOnlyIsBarelyDetermined()
+    void nearlyYawOnlyIsBarelyOrNotDetermined_data()
     {
-        // A turn about z with a wobble of ±0.6°: full rank, yet the pairs are barely separable.
+        QTest::addColumn<double>("wobble");
+        QTest::addColumn<bool>("determined");
+        QTest::newRow("±0.6° wobble: σ of hundreds of nT and more") << 0.01 << false;
+        QTest::newRow("±6° wobble: barely told apart") << 0.1 << true;
+    }
+
+    void nearlyYawOnlyIsBarelyOrNotDetermined()
+    {
+        QFETCH(double, wobble);
+        QFETCH(bool, determined);
+        // A turn about z with a small wobble: full rank, yet kz and qz barely separable.
         Trajectory t;
         for (int i = 0; i < 200; ++i) {
             const double a = 0.0314 * i;
             t.push_back((Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()) *
-                         Eigen::AngleAxisd(0.01 * std::sin(7 * a), Eigen::Vector3d::UnitX()))
+                         Eigen::AngleAxisd(wobble * std::sin(7 * a), Eigen::Vector3d::UnitX()))
                             .toRotationMatrix());
         }
         const Recording r = simulate(PaperParams::paperTrue(), t, 5.0, 8);
         const ReferenceFitReport f = fitReference(r.output, r.reference);
         QVERIFY(f.ok);
-        QVERIFY(f.stats.identifiability.identifiable);
+        QCOMPARE(f.stats.identifiability.rank, 9);
         QVERIFY(!f.stats.wellDetermined);
-        std::vector<QStringList> pairs = f.stats.stronglyCorrelated;
-        std::sort(pairs.begin(), pairs.end());
-        QCOMPARE(static_cast<int>(pairs.size()), 3);
-        QCOMPARE(pairs[2], QStringList({"kz", "qz_nT"}));
-        QVERIFY(f.stats.advice.contains("barely"));
-        QVERIFY(f.stats.sigma[PaperParams::Qz] >
-                100.0); // honest: hundreds of nT, not a confident number
+        if (determined) {
+            QVERIFY(f.stats.identifiability.identifiable);
+            QVERIFY(!f.stats.stronglyCorrelated.empty());
+            QVERIFY(f.stats.advice.contains("barely"));
+        } else {
+            // σ so large the values mean nothing: reported undetermined, not as numbers.
+            QVERIFY(!f.stats.identifiability.identifiable);
+            QVERIFY(f.stats.undeterminedBySigma);
+            QVERIFY(f.stats.undeterminedNames.contains("qz_nT"));
+            QVERIFY(std::isnan(f.params.offset.z()));
+            QVERIFY(f.stats.advice.contains("cannot tell apart"));
+        }
 
         const Recording sphere =
             simulate(PaperParams::paperTrue(), trajectory::sphere(200, 8), 5.0, 8);

@@ -349,7 +349,7 @@ private Q_SLOTS:
         QVERIFY(!m_model.field(45.0, 7.0, 0.0, QDate(), &error));
         QCOMPARE(error, QStringLiteral("invalid date"));
         QVERIFY(!m_model.field(45.0, 7.0, 0.0, QDate(2031, 1, 1), &error));
-        QVERIFY2(error.startsWith(QStringLiteral("2031-01-01: date 2031.000 is outside")),
+        QVERIFY2(error.startsWith(QStringLiteral("2031-01-01: date 2031 is outside")),
                  qPrintable(error));
         QVERIFY(!m_model.field(45.0, 7.0, 0.0, QDate(2024, 12, 31), &error));
         QVERIFY(m_model.field(45.0, 7.0, 0.0, QDate(2029, 12, 31), &error));

@@ -1,5 +1,8 @@
 #include "CliSupport.h"
 
+#include "field/WorldMagneticModel.h"
+
+#include <QCoreApplication>
 #include <QJsonDocument>
 
 #include <cmath>
@@ -79,10 +82,32 @@ std::optional<Eigen::Vector3d> parseTriple(const QString& text, QString* error)
     return v;
 }
 
+QString wmmDirectory()
+{
+    const QString env = qEnvironmentVariable("MAGBENCH_WMM_DIR");
+    if (!env.isEmpty())
+        return env;
+    return QCoreApplication::applicationDirPath() + QStringLiteral("/../share/magbench/wmm");
+}
+
 std::optional<FieldChoice> resolveField(const QString& spec, QString* error)
 {
     if (spec == QLatin1String("auto"))
         return FieldChoice{std::nullopt, QStringLiteral("unknown")};
+    if (spec.startsWith(QLatin1String("wmm:"))) {
+        const auto query = magbench::WorldMagneticModel::parseQuery(spec.mid(4), error);
+        if (!query)
+            return std::nullopt;
+        const magbench::WorldMagneticModel wmm(wmmDirectory());
+        const auto f = wmm.field(*query, error);
+        if (!f)
+            return std::nullopt;
+        return FieldChoice{f->total, QStringLiteral("WMM2025 at %1: F %2 nT, I %3°, D %4°")
+                                         .arg(spec.mid(4))
+                                         .arg(f->total, 0, 'f', 1)
+                                         .arg(f->inclination, 0, 'f', 2)
+                                         .arg(f->declination, 0, 'f', 2)};
+    }
     bool ok = false;
     const double nt = spec.toDouble(&ok);
     if (ok && std::isfinite(nt) && nt > 0.0)
@@ -169,8 +194,11 @@ QString formatVerdict(const magbench::ParameterAssessment& a)
         return QStringLiteral("  identifiable: barely (%1, largest correlation %2; mind the large "
                               "σ)\n  advice: %3\n")
             .arg(rank, QString::number(a.maxAbsCorrelation, 'f', 6), a.advice);
-    return QStringLiteral("  identifiable: NO (%1); undetermined: %2\n  advice: %3\n")
-        .arg(rank, a.undeterminedNames.join(", "), a.advice);
+    return QStringLiteral("  identifiable: NO (%1%2); undetermined: %3\n  advice: %4\n")
+        .arg(rank,
+             a.undeterminedBySigma ? QStringLiteral(", but with σ too large to mean anything")
+                                   : QString(),
+             a.undeterminedNames.join(", "), a.advice);
 }
 
 QString formatFit(const magbench::ReferenceFitReport& r, const PaperParams* given,

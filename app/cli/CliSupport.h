@@ -40,6 +40,8 @@ struct FieldChoice
     QString source; ///< "given", "wmm:…", or "unknown"
 };
 std::optional<FieldChoice> resolveField(const QString& spec, QString* error);
+/// Where the WMM data are: $MAGBENCH_WMM_DIR, else share/magbench/wmm beside bin/.
+QString wmmDirectory();
 
 /// Prints a JSON object, indented, on stdout.
 void printJson(const QJsonObject& object);

@@ -184,8 +184,7 @@ std::optional<WorldMagneticModel::Field> WorldMagneticModel::field(double latitu
     if (year < m_model->MinTime() || year > m_model->MaxTime()) {
         setError(error, QStringLiteral("date %1 is outside the validity of the World Magnetic "
                                        "Model, %2 to %3")
-                            .arg(QString::number(year, 'f', 3),
-                                 QString::number(m_model->MinTime(), 'f', 1),
+                            .arg(number(year), QString::number(m_model->MinTime(), 'f', 1),
                                  QString::number(m_model->MaxTime(), 'f', 1)));
         return std::nullopt;
     }

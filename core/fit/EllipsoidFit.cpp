@@ -67,13 +67,26 @@ std::optional<Ellipsoid> fitEllipsoid(const std::vector<Eigen::Vector3d>& sample
     c.topLeftCorner<3, 3>() << -1, 1, 1, 1, -1, 1, 1, 1, -1;
     c.bottomRightCorner<3, 3>() = -4.0 * Eigen::Matrix3d::Identity();
     const Eigen::Matrix<double, 6, 6> e = c.inverse() * (s11 - s12 * s22is21);
+
+    // The solution satisfies the constraint (vᵀCv > 0). With noise exactly one eigenvector does,
+    // with a positive eigenvalue; with exact data the solution's eigenvalue is zero, so take the
+    // smallest residual vᵀS̃v/vᵀCv among the eigenvectors that satisfy it.
+    const Eigen::Matrix<double, 6, 6> reduced = s11 - s12 * s22is21;
     Eigen::EigenSolver<Eigen::Matrix<double, 6, 6>> es(e);
     int best = -1;
+    double bestResidual = 0.0;
     for (int i = 0; i < 6; ++i) {
-        if (std::abs(es.eigenvalues()(i).imag()) < 1e-9 * std::abs(es.eigenvalues()(i).real()) &&
-            es.eigenvalues()(i).real() > 0.0 &&
-            (best < 0 || es.eigenvalues()(i).real() > es.eigenvalues()(best).real()))
+        if (std::abs(es.eigenvalues()(i).imag()) > 1e-9 * std::abs(es.eigenvalues()(i)))
+            continue;
+        const Eigen::Matrix<double, 6, 1> v = es.eigenvectors().col(i).real();
+        const double constraint = v.dot(c * v);
+        if (!(constraint > 0.0))
+            continue;
+        const double residual = v.dot(reduced * v) / constraint;
+        if (best < 0 || residual < bestResidual) {
             best = i;
+            bestResidual = residual;
+        }
     }
     if (best < 0)
         return fail(QStringLiteral("the samples do not describe an ellipsoid"));

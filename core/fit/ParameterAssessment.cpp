@@ -6,6 +6,7 @@
 
 #include <QJsonArray>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -126,6 +127,18 @@ QString adviceFor(const std::vector<QStringList>& groups, const std::vector<Eige
 
 } // namespace
 
+std::vector<double> defaultSigmaLimits(const QStringList& names, double fieldNt)
+{
+    std::vector<double> limits;
+    for (const QString& n : names) {
+        if (n.endsWith("_nT"))
+            limits.push_back(0.1 * fieldNt);
+        else
+            limits.push_back(0.1); // rad for angles; relative for scales and matrix entries
+    }
+    return limits;
+}
+
 ParameterAssessment assessParameters(AssessmentInput in)
 {
     ParameterAssessment a;
@@ -181,6 +194,47 @@ ParameterAssessment assessParameters(AssessmentInput in)
             a.sigma[i] = std::sqrt(std::max(0.0, cov(i, i) * s2));
         }
     }
+    // In practice undetermined: full rank, but a σ so large the value means nothing. Parameters
+    // that go together are grouped by their correlation, for the advice.
+    std::vector<int> loose;
+    for (int i = 0; i < n; ++i) {
+        const double limit = i < static_cast<int>(in.sigmaLimit.size()) ? in.sigmaLimit[i] : 0.0;
+        if (limit > 0.0 && !in.held[i] && !undetermined[i] && a.sigma[i] > limit)
+            loose.push_back(i);
+    }
+    std::vector<int> looseGroup(loose.size(), -1);
+    for (std::size_t k = 0; k < loose.size(); ++k) {
+        if (looseGroup[k] >= 0)
+            continue;
+        looseGroup[k] = static_cast<int>(a.confoundedGroups.size());
+        std::vector<std::size_t> members{k};
+        for (std::size_t m = 0; m < members.size(); ++m) {
+            for (std::size_t j = 0; j < loose.size(); ++j) {
+                const int pi = loose[members[m]], pj = loose[j];
+                const double c = cov(pi, pj) / std::sqrt(cov(pi, pi) * cov(pj, pj));
+                if (looseGroup[j] < 0 && std::abs(c) > 0.9) {
+                    looseGroup[j] = looseGroup[k];
+                    members.push_back(j);
+                }
+            }
+        }
+        QStringList names;
+        std::sort(members.begin(), members.end());
+        for (std::size_t m : members)
+            names << in.names[loose[m]];
+        a.confoundedGroups.push_back(names);
+    }
+    for (int i : loose) {
+        undetermined[i] = true;
+        a.determined[i] = false;
+        a.values[i] = nan;
+        a.undeterminedNames << in.names[i];
+    }
+    if (!loose.empty()) {
+        a.undeterminedBySigma = true;
+        a.identifiability.identifiable = false;
+    }
+
     a.correlation = Eigen::MatrixXd::Identity(n, n);
     for (int i = 0; i < n; ++i) {
         for (int j = 0; j < n; ++j) {
@@ -225,6 +279,8 @@ QJsonObject ParameterAssessment::toJson() const
     o.insert("rank", identifiability.rank);
     o.insert("free_parameters", identifiability.freeCount);
     o.insert("undetermined", QJsonArray::fromStringList(undeterminedNames));
+    if (undeterminedBySigma)
+        o.insert("undetermined_by_sigma", true);
     QJsonArray groups, weak;
     for (const auto& g : confoundedGroups)
         groups.append(QJsonArray::fromStringList(g));

@@ -28,6 +28,8 @@ struct ParameterAssessment
 
     Identifiability identifiability; ///< in terms of the free parameters
     QStringList undeterminedNames;
+    /// Undetermined because the σ of some parameters pass their limits, not by rank alone.
+    bool undeterminedBySigma = false;
     std::vector<QStringList> confoundedGroups;   ///< parameters that trade off exactly
     std::vector<QStringList> stronglyCorrelated; ///< pairs barely told apart (large σ)
     bool wellDetermined = false;                 ///< identifiable and no pair strongly correlated
@@ -51,7 +53,15 @@ struct AssessmentInput
     double residualSumSquares = 0.0;
     /// Field directions in the sensor frame, to recognise a turn about one axis in the advice.
     std::vector<Eigen::Vector3d> directions;
+    /// Per parameter, the σ beyond which its value means nothing (a scale known to ±10 %, an
+    /// offset to ±5 000 nT); such a parameter is undetermined in practice, whatever the rank.
+    /// Empty or 0 for no limit.
+    std::vector<double> sigmaLimit;
 };
+
+/// The σ limits of parameters named as MagBench names them: angles ("alpha", "…_rad") 0.1 rad,
+/// scales and matrix entries 0.1, fields and offsets ("…_nT") a tenth of the field.
+std::vector<double> defaultSigmaLimits(const QStringList& names, double fieldNt);
 
 /// Rank analysis, covariance (scaled by the residual variance seen) and verdict of a fit.
 ParameterAssessment assessParameters(AssessmentInput input);

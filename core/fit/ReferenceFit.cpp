@@ -209,6 +209,10 @@ ReferenceFitReport fitReference(const std::vector<Eigen::Vector3d>& outputs,
     in.held = held;
     in.residualSumSquares = 2.0 * summary.final_cost;
     in.directions = references;
+    double meanField = 0.0;
+    for (const auto& b : references)
+        meanField += b.norm() / static_cast<double>(references.size());
+    in.sigmaLimit = defaultSigmaLimits(in.names, meanField);
     report.stats = assessParameters(std::move(in));
     report.params = PaperParams::fromArray(report.stats.values.data());
     report.ok = true;

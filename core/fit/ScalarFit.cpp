@@ -300,6 +300,7 @@ ScalarFitReport fitModel(const std::vector<Eigen::Vector3d>& y, const ScalarFitO
     in.values.push_back(field);
     in.held = held;
     in.residualSumSquares = weighted2;
+    in.sigmaLimit = defaultSigmaLimits(in.names, field);
     report.stats = assessParameters(std::move(in));
 
     const Eigen::Vector3d offset(p[Model::kOffset], p[Model::kOffset + 1], p[Model::kOffset + 2]);

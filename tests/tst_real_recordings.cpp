@@ -1,0 +1,108 @@
+#include "calibration/Calibration.h"
+#include "fit/EllipsoidFit.h"
+#include "io/RecordingCsv.h"
+#include "io/Units.h"
+
+#include <QTest>
+
+#include <cmath>
+
+using namespace magbench;
+
+/// Calibration of three recordings of real sensors (tests/data/README.md): MagBench must do at
+/// least as well as the plain Li–Griffiths ellipsoid fit, and must flag the phone's poor coverage.
+class TestRealRecordings : public QObject
+{
+    Q_OBJECT
+
+    static std::vector<Eigen::Vector3d> load(const QString& name)
+    {
+        QString error;
+        const auto rec =
+            recordingcsv::read(QStringLiteral(MAGBENCH_SOURCE_DIR "/tests/data/") + name,
+                               recordingcsv::Reference::Optional, &error);
+        if (!rec)
+            qFatal("%s", qPrintable(error));
+        const auto units = units::guess(rec->output, &error);
+        if (!units)
+            qFatal("%s", qPrintable(error));
+        return units->toNt(rec->output);
+    }
+
+    /// Relative rms of |B| after the algebraic ellipsoid fit alone, the peers' figure.
+    static double algebraicResidual(const std::vector<Eigen::Vector3d>& y)
+    {
+        const auto e = fitEllipsoid(y);
+        double s = 0.0;
+        for (const auto& v : y)
+            s += std::pow((e->sphereMap(1.0) * (v - e->center)).norm() - 1.0, 2);
+        return std::sqrt(s / y.size());
+    }
+
+private Q_SLOTS:
+    void fullSphereRecordingsCalibrate_data()
+    {
+        QTest::addColumn<QString>("file");
+        QTest::addColumn<double>("ellipsoidFigure"); // the README's relative rms, in %
+        QTest::addColumn<double>("minCoverage");
+        QTest::newRow("HMC5883L") << "sunsided_set2_full_sphere_hmc5883l_gauss.csv" << 0.46 << 0.85;
+        QTest::newRow("CK-Explorer") << "ckexplorer_acc_mag_log_mag.csv" << 1.26 << 0.95;
+    }
+
+    void fullSphereRecordingsCalibrate()
+    {
+        QFETCH(QString, file);
+        QFETCH(double, ellipsoidFigure);
+        QFETCH(double, minCoverage);
+        const auto y = load(file);
+        const CalibrationResult r = calibrate(y, CalibrationOptions{});
+        QVERIFY2(r.ok, qPrintable(r.error));
+        const double relative = 100.0 * r.fit.residualRms / r.fit.fieldNt;
+        // No worse than the README's figure at the precision it is printed…
+        QVERIFY2(relative < ellipsoidFigure + 0.005, qPrintable(QString::number(relative)));
+        // …and no worse than the same algebraic fit measured here the same way.
+        QVERIFY(relative <= 100.0 * algebraicResidual(y) * 1.0001);
+        QCOMPARE(r.recommended, ScalarModel::Paper9);
+        QVERIFY(r.fit.stats.wellDetermined);
+        QVERIFY2(r.coverage >= minCoverage, qPrintable(QString::number(r.coverage)));
+        QVERIFY2(r.passed, qPrintable(r.recommendation));
+        // The held-out residual says the fit generalises: within 3 % of the in-sample one.
+        for (const auto& row : r.ladder)
+            QVERIFY(!row.ok || std::abs(row.heldOutRms / row.residualRms - 1.0) < 0.03);
+    }
+
+    void phoneRecordingIsFlaggedNotPassed()
+    {
+        const auto y = load("phone_simorxb_mag_uncal_uT.csv");
+        const CalibrationResult r = calibrate(y, CalibrationOptions{});
+        QVERIFY2(r.ok, qPrintable(r.error));
+        QVERIFY(!r.passed);
+        bool coverageFailed = false;
+        for (const Gate& g : r.gates) {
+            if (g.name == "coverage") {
+                coverageFailed = !g.pass;
+                QVERIFY(g.value < 0.7);
+                QVERIFY(g.describe().contains("needs"));
+            }
+        }
+        QVERIFY(coverageFailed);
+        // The models that collapse onto a huge flat ellipsoid are not the one recommended.
+        for (const auto& row : r.ladder) {
+            if (row.model == r.recommended)
+                QVERIFY(row.plausible);
+        }
+        QVERIFY(r.recommendation.contains("implausible"));
+        // The hard iron of about (218, 65, −538) µT is found, and the residual is no worse than
+        // the plain ellipsoid fit's 5.1–5.5 %.
+        const Eigen::Vector3d hardIron = r.fit.correction.offset() / 1000.0;
+        QVERIFY2(
+            (hardIron - Eigen::Vector3d(218, 65, -538)).norm() < 5.0,
+            qPrintable(QString("%1 %2 %3").arg(hardIron.x()).arg(hardIron.y()).arg(hardIron.z())));
+        const double relative = 100.0 * r.fit.residualRms / r.fit.fieldNt;
+        QVERIFY2(relative <= 5.5 && relative <= 100.0 * algebraicResidual(y),
+                 qPrintable(QString::number(relative)));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestRealRecordings)
+#include "tst_real_recordings.moc"
