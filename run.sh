@@ -59,7 +59,9 @@ demo)
     ;;
 bench)
     build
-    exec "$BUILD_DIR/bin/bench_reference_fit" --benchmark_min_time=0.5
+    for b in "$BUILD_DIR"/bin/bench_*; do
+        "$b" --benchmark_min_time=1
+    done
     ;;
 build)
     build

@@ -7,3 +7,6 @@ endif()
 # Benchmarks measure; they are not tests and ctest does not run them.
 add_executable(bench_reference_fit bench_reference_fit.cpp)
 target_link_libraries(bench_reference_fit PRIVATE magbench_core benchmark::benchmark)
+
+add_executable(bench_scalar_fit bench_scalar_fit.cpp)
+target_link_libraries(bench_scalar_fit PRIVATE magbench_core benchmark::benchmark)
