@@ -10,10 +10,13 @@
 /// Helpers shared by the test suites.
 namespace testsupport {
 
-/// Random but plausible sensor errors: angles within ±0.05 rad, scales 0.8–1.2, offsets ±500 nT.
-inline magbench::PaperParams randomParams(std::mt19937_64& rng)
+/// Random but plausible sensor errors: angles within ±maxAngle (rad), scales 0.8–1.2, offsets
+/// within ±maxOffset (nT).
+inline magbench::PaperParams randomParams(std::mt19937_64& rng, double maxAngle = 0.05,
+                                          double maxOffset = 500.0)
 {
-    std::uniform_real_distribution<double> angle(-0.05, 0.05), scale(0.8, 1.2), offset(-500, 500);
+    std::uniform_real_distribution<double> angle(-maxAngle, maxAngle), scale(0.8, 1.2),
+        offset(-maxOffset, maxOffset);
     magbench::PaperParams p;
     p.alpha = angle(rng);
     p.beta = angle(rng);

@@ -17,17 +17,7 @@ namespace {
 /// The realistic ranges: scale 0.8–1.2, angles up to 3°, offsets up to ±2000 nT.
 PaperParams realisticParams(std::mt19937_64& rng)
 {
-    const double deg3 = 3.0 * std::numbers::pi / 180.0;
-    std::uniform_real_distribution<double> angle(-deg3, deg3), scale(0.8, 1.2), offset(-2000, 2000);
-    PaperParams p;
-    p.alpha = angle(rng);
-    p.beta = angle(rng);
-    p.gamma = angle(rng);
-    p.kx = scale(rng);
-    p.ky = scale(rng);
-    p.kz = scale(rng);
-    p.offset = {offset(rng), offset(rng), offset(rng)};
-    return p;
+    return testsupport::randomParams(rng, 3.0 * std::numbers::pi / 180.0, 2000.0);
 }
 
 Recording simulate(const PaperParams& p, const Trajectory& t, double noise, std::uint64_t seed)
