@@ -151,6 +151,10 @@ private Q_SLOTS:
         QCOMPARE(p["correction"]["matrix"].toArray().size(), 3);
         QVERIFY(p["quality"]["identifiable"].toBool());
         QVERIFY(p["quality"]["gates"].toArray().size() >= 7);
+        const QJsonArray corr = p["correlation"]["matrix"].toArray();
+        QCOMPARE(corr.size(), 10);
+        QCOMPARE(corr[3].toArray()[3].toDouble(), 1.0);
+        QVERIFY(std::abs(corr[3].toArray()[6].toDouble()) < 1.0);
         QVERIFY(!QDateTime::fromString(p["created"].toString(), Qt::ISODate).isNull());
 
         const QString corrected = m_dir.filePath("corrected.csv");
@@ -177,6 +181,29 @@ private Q_SLOTS:
         QCOMPARE(r.code, 3); // ran, but gates failed
         QVERIFY(r.out.contains("Verdict: FAIL"));
         QVERIFY(r.out.contains("[FAIL] orientation coverage"));
+    }
+
+    void calibrateWithAReferenceMagnetometerColumn()
+    {
+        const QString raw = m_dir.filePath("with-f.csv");
+        QCOMPARE(cli({"simulate", "--samples", "600", "--noise", "2", "--out", raw}).code, 0);
+        // Add the magnitude a reference magnetometer beside the bench would read: 50 000 nT.
+        QFile f(raw);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QByteArray text = f.readAll();
+        f.close();
+        text.replace("ref_z\n", "ref_z,f\n");
+        text.replace("\n", ",50000\n");
+        text.replace("ref_z,f,50000\n", "ref_z,f\n");
+        QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        f.write(text);
+        f.close();
+        Run r = cli({"calibrate", raw, "--units", "nT", "--field", "column:f", "--json"});
+        QCOMPARE(r.code, 0);
+        QCOMPARE(json(r)["reference_field_nT"].toDouble(), 50000.0);
+        QVERIFY(json(r)["reference_source"].toString().contains("column f"));
+        r = cli({"calibrate", raw, "--field", "column:g"});
+        QVERIFY(r.code != 0 && r.err.contains("no column"));
     }
 
     void calibrateWithTheWorldMagneticModel()

@@ -176,6 +176,35 @@ private Q_SLOTS:
         QVERIFY(sphere.stats.sigma[sphere.stats.indexOf("field_nT")] > 0.0);
     }
 
+    void referenceMagnetometerFollowsADriftingField()
+    {
+        // The field drifts by ±300 nT during the session; a reference magnetometer records it.
+        const PaperParams truth = PaperParams::paperTrue();
+        const PaperModel model(truth);
+        const Trajectory t = trajectory::sphere(1500, 12);
+        std::mt19937_64 rng(12);
+        std::normal_distribution<double> noise(0.0, 2.0);
+        std::vector<Eigen::Vector3d> y;
+        std::vector<double> series;
+        for (std::size_t i = 0; i < t.size(); ++i) {
+            const double f = 50000.0 + 300.0 * std::sin(6.0 * i / t.size());
+            const Eigen::Vector3d b = t[i] * Eigen::Vector3d(0.6, 0.0, 0.8) * f;
+            y.push_back(model.output(b) + Eigen::Vector3d(noise(rng), noise(rng), noise(rng)));
+            series.push_back(f);
+        }
+        ScalarFitOptions o = paper9();
+        const ScalarFitReport constant = fitScalar(y, o);
+        o.fieldSeriesNt = series;
+        const ScalarFitReport followed = fitScalar(y, o);
+        QVERIFY(constant.ok && followed.ok);
+        QVERIFY2(followed.residualRms < 3.0, qPrintable(QString::number(followed.residualRms)));
+        QVERIFY(constant.residualRms > 50.0);
+        QVERIFY(followed.fieldKnown);
+        QVERIFY((followed.correction.offset() - truth.offset).norm() < 1.0);
+        o.fieldSeriesNt.pop_back();
+        QVERIFY(fitScalar(y, o).error.contains("pair up"));
+    }
+
     void everyModelFitsItsOwnKindOfSensor()
     {
         // A sensor with offsets and scales only: the scale model already reaches the noise.

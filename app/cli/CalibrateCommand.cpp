@@ -2,6 +2,7 @@
 #include "Commands.h"
 
 #include "calibration/Calibration.h"
+#include "io/CsvTable.h"
 #include "io/RecordingCsv.h"
 #include "io/Units.h"
 #include "profile/CalibrationProfile.h"
@@ -74,6 +75,7 @@ QString summary(const QString& file, const CalibrationResult& r, const InputUnit
           << QString::number(100.0 * f.downWeightedShare, 'f', 1)
           << " % of the samples down-weighted\n";
     s << formatVerdict(f.stats);
+    s << "\nCorrelations\n" << formatCorrelation(f.stats);
     const auto& a = f.correction.matrix();
     const auto& b = f.correction.offset();
     s << "\nCorrection B = A·(raw_nT − b)\n";
@@ -95,6 +97,24 @@ QString summary(const QString& file, const CalibrationResult& r, const InputUnit
     return text;
 }
 
+std::optional<std::vector<double>> csvColumn(const QString& path, const QString& name,
+                                             QString* error)
+{
+    const auto table = csv::read(path, error);
+    if (!table)
+        return std::nullopt;
+    const int c = table->column(name);
+    if (c < 0) {
+        *error = QStringLiteral("%1 has no column \"%2\" (columns: %3)")
+                     .arg(path, name, table->header.join(", "));
+        return std::nullopt;
+    }
+    std::vector<double> v;
+    for (const auto& row : table->rows)
+        v.push_back(row[c]);
+    return v;
+}
+
 } // namespace
 
 int runCalibrate(const QStringList& args)
@@ -107,8 +127,10 @@ int runCalibrate(const QStringList& args)
                                              "numeric columns).");
     parser.addOptions({
         {"units", "nT, uT, gauss, counts:NT_PER_COUNT or auto (guess).", "UNITS", "auto"},
-        {"field", "The field magnitude: NT, auto (unknown), or wmm:LAT,LON,ALT_M,DATE.", "FIELD",
-         "auto"},
+        {"field",
+         "The field magnitude: NT, auto (unknown), wmm:LAT,LON,ALT_M,DATE, or column:NAME (a "
+         "reference magnetometer's magnitude in nT, per sample, from the CSV).",
+         "FIELD", "auto"},
         {"model", "offset, scale, paper9, affine12 or auto (the ladder's choice).", "MODEL",
          "auto"},
         {"robust", "none, huber or cauchy.", "LOSS", "none"},
@@ -179,7 +201,13 @@ int runCalibrate(const QStringList& args)
     g.fieldMinNt = range->x();
     g.fieldMaxNt = range->y();
 
-    const auto field = resolveField(parser.value("field"), &error);
+    const QString fieldSpec = parser.value("field");
+    const bool fieldColumn = fieldSpec.startsWith(QLatin1String("column:"));
+    const auto field = fieldColumn ? std::optional<FieldChoice>(FieldChoice{
+                                         std::nullopt, QStringLiteral("reference magnetometer, "
+                                                                      "column %1")
+                                                           .arg(fieldSpec.mid(7))})
+                                   : resolveField(fieldSpec, &error);
     if (!field)
         return fail(QStringLiteral("--field: %1").arg(error), kUsageError);
     options.fit.fieldNt = field->nt;
@@ -187,6 +215,12 @@ int runCalibrate(const QStringList& args)
     const auto rec = recordingcsv::read(files[0], recordingcsv::Reference::Optional, &error);
     if (!rec)
         return fail(error);
+    if (fieldColumn) {
+        const auto series = csvColumn(files[0], fieldSpec.mid(7), &error);
+        if (!series)
+            return fail(QStringLiteral("--field: %1").arg(error));
+        options.fit.fieldSeriesNt = *series;
+    }
     const auto units = units::parse(parser.value("units"), rec->output, &error);
     if (!units)
         return fail(QStringLiteral("%1: %2").arg(files[0], error));
@@ -198,7 +232,7 @@ int runCalibrate(const QStringList& args)
     const CalibrationResult& judged = result;
     CalibrationProfile profile = CalibrationProfile::fromCalibration(
         judged, *units, parser.value("sensor-id"),
-        field->nt ? field->source : QStringLiteral("unknown (scale not absolute)"));
+        result.fit.fieldKnown ? field->source : QStringLiteral("unknown (scale not absolute)"));
     QJsonObject quality = profile.quality;
     quality.insert("model_ladder", judged.ladderJson());
     profile.quality = quality;

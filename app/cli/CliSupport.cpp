@@ -183,6 +183,31 @@ QString formatParameters(const magbench::ParameterAssessment& a, const std::vect
     return text;
 }
 
+QString formatCorrelation(const magbench::ParameterAssessment& a)
+{
+    std::vector<int> shown;
+    for (int i = 0; i < a.size(); ++i) {
+        if (!a.held[i] && a.determined[i])
+            shown.push_back(i);
+    }
+    QString text;
+    QTextStream s(&text);
+    s.setFieldAlignment(QTextStream::AlignRight);
+    s << "  " << qSetFieldWidth(11) << "";
+    for (int j : shown)
+        s << qSetFieldWidth(7) << a.names[j].section(QLatin1Char('_'), 0, 0);
+    s << qSetFieldWidth(0) << "\n";
+    for (int i : shown) {
+        s.setFieldAlignment(QTextStream::AlignLeft);
+        s << "  " << qSetFieldWidth(11) << a.names[i];
+        s.setFieldAlignment(QTextStream::AlignRight);
+        for (int j : shown)
+            s << qSetFieldWidth(7) << QString::number(a.correlation(i, j), 'f', 2);
+        s << qSetFieldWidth(0) << "\n";
+    }
+    return text;
+}
+
 QString formatVerdict(const magbench::ParameterAssessment& a)
 {
     const auto& id = a.identifiability;

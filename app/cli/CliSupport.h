@@ -50,6 +50,8 @@ void printJson(const QJsonObject& object);
 QString formatParameters(const magbench::ParameterAssessment& a,
                          const std::vector<double>* given = nullptr,
                          const std::vector<double>* printed = nullptr);
+/// The correlation matrix of the fitted, determined parameters.
+QString formatCorrelation(const magbench::ParameterAssessment& a);
 /// The identifiability verdict and its advice, in a line or three.
 QString formatVerdict(const magbench::ParameterAssessment& a);
 

@@ -11,14 +11,22 @@ namespace {
 double heldOutRms(const std::vector<Eigen::Vector3d>& y, const ScalarFitOptions& o, int every)
 {
     std::vector<Eigen::Vector3d> train, test;
-    for (std::size_t i = 0; i < y.size(); ++i)
-        (static_cast<int>(i % every) == every - 1 ? test : train).push_back(y[i]);
-    const ScalarFitReport f = fitScalar(train, o);
+    std::vector<double> testField;
+    ScalarFitOptions trainOptions = o;
+    trainOptions.fieldSeriesNt.clear();
+    for (std::size_t i = 0; i < y.size(); ++i) {
+        const bool out = static_cast<int>(i % every) == every - 1;
+        (out ? test : train).push_back(y[i]);
+        if (!o.fieldSeriesNt.empty())
+            (out ? testField : trainOptions.fieldSeriesNt).push_back(o.fieldSeriesNt[i]);
+    }
+    const ScalarFitReport f = fitScalar(train, trainOptions);
     if (!f.ok || test.empty())
         return std::numeric_limits<double>::quiet_NaN();
     double sum2 = 0.0;
-    for (const auto& v : test) {
-        const double r = f.correction.correct(v).norm() - f.fieldNt;
+    for (std::size_t i = 0; i < test.size(); ++i) {
+        const double field = testField.empty() ? f.fieldNt : testField[i];
+        const double r = f.correction.correct(test[i]).norm() - field;
         sum2 += r * r;
     }
     return std::sqrt(sum2 / static_cast<double>(test.size()));

@@ -295,7 +295,22 @@ QJsonObject ParameterAssessment::toJson() const
         sv.append(v);
     o.insert("relative_singular_values", sv);
     o.insert("max_abs_correlation", maxAbsCorrelation);
+    o.insert("correlation", correlationJson());
     return o;
+}
+
+QJsonObject ParameterAssessment::correlationJson() const
+{
+    QJsonArray rows;
+    for (int i = 0; i < size(); ++i) {
+        QJsonArray row;
+        for (int j = 0; j < size(); ++j) {
+            const double c = correlation(i, j);
+            row.append(std::isfinite(c) ? QJsonValue(c) : QJsonValue());
+        }
+        rows.append(row);
+    }
+    return {{"names", QJsonArray::fromStringList(names)}, {"matrix", rows}};
 }
 
 } // namespace magbench

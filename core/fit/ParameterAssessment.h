@@ -41,6 +41,8 @@ struct ParameterAssessment
 
     /// Values by name, "sigma" by name, and the verdict: held, identifiable, rank, undetermined, …
     QJsonObject toJson() const;
+    /// {"names": […], "matrix": [[…]…]}, null where a parameter is undetermined.
+    QJsonObject correlationJson() const;
 };
 
 /// What assessParameters needs from a fit.

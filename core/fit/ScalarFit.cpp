@@ -112,10 +112,12 @@ struct Affine12Model
     }
 };
 
-/// Residuals |B| − F of K consecutive samples; blocks of many keep Ceres' overhead small.
+/// Residuals |B| − F of K consecutive samples; blocks of many keep Ceres' overhead small. With a
+/// reference magnetometer's series, F of each sample is the field parameter times its share.
 template <class Model, int K> struct ScalarResidual
 {
     const Eigen::Vector3d* y; ///< the caller's samples, which outlive the problem
+    const double* share;      ///< F_i / mean F of the same samples, or null for a constant field
     Projection projection;
 
     template <typename T> bool operator()(const T* p, const T* field, T* r) const
@@ -123,7 +125,8 @@ template <class Model, int K> struct ScalarResidual
         for (int k = 0; k < K; ++k) {
             T b[3];
             Model::correct(p, y[k].data(), projection, b);
-            r[k] = sqrt(b[0] * b[0] + b[1] * b[1] + b[2] * b[2]) - field[0];
+            const T f = share ? field[0] * share[k] : field[0];
+            r[k] = sqrt(b[0] * b[0] + b[1] * b[1] + b[2] * b[2]) - f;
         }
         return true;
     }
@@ -132,32 +135,34 @@ template <class Model, int K> struct ScalarResidual
 constexpr int kBlockSamples = 16;
 
 template <class Model, int K>
-void addBlock(ceres::Problem& problem, const Eigen::Vector3d* y, Projection projection,
-              ceres::LossFunction* loss, double* p, double* field)
+void addBlock(ceres::Problem& problem, const Eigen::Vector3d* y, const double* share,
+              Projection projection, ceres::LossFunction* loss, double* p, double* field)
 {
     problem.AddResidualBlock(
         new ceres::AutoDiffCostFunction<ScalarResidual<Model, K>, K, Model::kParams, 1>(
-            new ScalarResidual<Model, K>{y, projection}),
+            new ScalarResidual<Model, K>{y, share, projection}),
         loss, p, field);
 }
 
 /// One Levenberg–Marquardt run of a model; the parameters and field are updated in place.
 template <class Model>
-bool solveOnce(const std::vector<Eigen::Vector3d>& y, const ScalarFitOptions& o,
-               ceres::LossFunction* loss, bool fieldFree, std::vector<double>& p, double& field,
-               int* iterations, QString* error)
+bool solveOnce(const std::vector<Eigen::Vector3d>& y, const std::vector<double>& share,
+               const ScalarFitOptions& o, ceres::LossFunction* loss, bool fieldFree,
+               std::vector<double>& p, double& field, int* iterations, QString* error)
 {
     ceres::Problem::Options po;
     po.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
     ceres::Problem problem(po);
     std::size_t i = 0;
+    auto shareAt = [&](std::size_t k) { return share.empty() ? nullptr : &share[k]; };
     // A robust loss acts on a whole block, so it needs one sample a block.
     if (!loss) {
         for (; i + kBlockSamples <= y.size(); i += kBlockSamples)
-            addBlock<Model, kBlockSamples>(problem, &y[i], o.projection, nullptr, p.data(), &field);
+            addBlock<Model, kBlockSamples>(problem, &y[i], shareAt(i), o.projection, nullptr,
+                                           p.data(), &field);
     }
     for (; i < y.size(); ++i)
-        addBlock<Model, 1>(problem, &y[i], o.projection, loss, p.data(), &field);
+        addBlock<Model, 1>(problem, &y[i], shareAt(i), o.projection, loss, p.data(), &field);
     if (!fieldFree)
         problem.SetParameterBlockConstant(&field);
     if (o.heldOffset) {
@@ -200,19 +205,31 @@ ScalarFitReport fitModel(const std::vector<Eigen::Vector3d>& y, const ScalarFitO
         report.error = QStringLiteral("no starting point: %1").arg(why);
         return report;
     }
+    // A reference magnetometer's series gives each sample its own F: its mean, times a share.
+    std::vector<double> share;
+    std::optional<double> known = o.fieldNt;
+    if (!o.fieldSeriesNt.empty()) {
+        double mean = 0.0;
+        for (double f : o.fieldSeriesNt)
+            mean += f / static_cast<double>(o.fieldSeriesNt.size());
+        for (double f : o.fieldSeriesNt)
+            share.push_back(f / mean);
+        known = mean;
+    }
     // Without a known field the scale is free; the ellipsoid's volume-equivalent radius keeps
     // the correction's determinant at one, as MotionCal does.
-    const bool fieldFree = !o.fieldNt && which == ScalarModel::Offset;
-    double field = o.fieldNt ? *o.fieldNt : std::pow(ellipsoid->shape.determinant(), -1.0 / 6.0);
-    if (which == ScalarModel::Offset && !o.fieldNt)
+    const bool fieldFree = !known && which == ScalarModel::Offset;
+    double field = known ? *known : std::pow(ellipsoid->shape.determinant(), -1.0 / 6.0);
+    if (which == ScalarModel::Offset && !known)
         field = ellipsoid->meanRadius(y);
-    report.fieldKnown = o.fieldNt.has_value();
+    report.fieldKnown = known.has_value();
 
     const Eigen::Matrix3d scaledShape = field * field * ellipsoid->shape;
     const Eigen::Matrix3d u = scaledShape.llt().matrixU();
     std::vector<double> p = Model::start(ellipsoid->center, u, ellipsoid->sphereMap(field));
 
-    if (!solveOnce<Model>(y, o, nullptr, fieldFree, p, field, &report.iterations, &report.error))
+    if (!solveOnce<Model>(y, share, o, nullptr, fieldFree, p, field, &report.iterations,
+                          &report.error))
         return report;
 
     auto residualsOf = [&](const std::vector<double>& params, double f) {
@@ -220,7 +237,8 @@ ScalarFitReport fitModel(const std::vector<Eigen::Vector3d>& y, const ScalarFitO
         for (std::size_t i = 0; i < y.size(); ++i) {
             double b[3];
             Model::correct(params.data(), y[i].data(), o.projection, b);
-            r[i] = std::sqrt(b[0] * b[0] + b[1] * b[1] + b[2] * b[2]) - f;
+            r[i] = std::sqrt(b[0] * b[0] + b[1] * b[1] + b[2] * b[2]) -
+                   f * (share.empty() ? 1.0 : share[i]);
         }
         return r;
     };
@@ -238,7 +256,7 @@ ScalarFitReport fitModel(const std::vector<Eigen::Vector3d>& y, const ScalarFitO
             loss = std::make_unique<ceres::HuberLoss>(report.robustScale);
         else
             loss = std::make_unique<ceres::CauchyLoss>(report.robustScale);
-        if (!solveOnce<Model>(y, o, loss.get(), fieldFree, p, field, &report.iterations,
+        if (!solveOnce<Model>(y, share, o, loss.get(), fieldFree, p, field, &report.iterations,
                               &report.error))
             return report;
     }
@@ -285,7 +303,8 @@ ScalarFitReport fitModel(const std::vector<Eigen::Vector3d>& y, const ScalarFitO
     in.directions.reserve(y.size());
     for (std::size_t i = 0; i < y.size(); ++i) {
         Jet r;
-        ScalarResidual<Model, 1>{&y[i], o.projection}(pj.data(), &fj, &r);
+        ScalarResidual<Model, 1>{&y[i], share.empty() ? nullptr : &share[i],
+                                 o.projection}(pj.data(), &fj, &r);
         const double w = std::sqrt(weights[i]);
         for (std::size_t c = 0; c < freeIndex.size(); ++c)
             in.jacobian(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(c)) =
@@ -319,6 +338,16 @@ QString checkInput(const std::vector<Eigen::Vector3d>& y, const ScalarFitOptions
     }
     if (o.fieldNt && !(*o.fieldNt > 0.0 && std::isfinite(*o.fieldNt)))
         return QStringLiteral("the reference field must be a positive number of nT");
+    if (!o.fieldSeriesNt.empty()) {
+        if (o.fieldSeriesNt.size() != y.size())
+            return QStringLiteral("%1 reference magnitudes for %2 samples: they must pair up")
+                .arg(o.fieldSeriesNt.size())
+                .arg(y.size());
+        for (std::size_t i = 0; i < o.fieldSeriesNt.size(); ++i) {
+            if (!(o.fieldSeriesNt[i] > 0.0) || !std::isfinite(o.fieldSeriesNt[i]))
+                return QStringLiteral("reference magnitude %1 is not a positive number").arg(i + 1);
+        }
+    }
     if (o.heldOffset && !o.heldOffset->allFinite())
         return QStringLiteral("the held offsets must be finite");
     return {};

@@ -40,6 +40,9 @@ struct ScalarFitOptions
     /// The known magnitude of the field (nT); empty when it is unknown, and then the absolute
     /// scale is unknown too (the correction keeps the ellipsoid's volume).
     std::optional<double> fieldNt;
+    /// A reference magnetometer's magnitude for every sample (nT), e.g. an Overhauser beside the
+    /// bench; when given it replaces fieldNt and the field may drift during the session.
+    std::vector<double> fieldSeriesNt;
     RobustLoss robust = RobustLoss::None;
     Projection projection = Projection::SmallAngle;
     std::optional<Eigen::Vector3d> heldOffset; ///< offsets measured separately (nT)
@@ -56,7 +59,7 @@ struct ScalarFitReport
     ScalarModel model = ScalarModel::Paper9;
     AffineModel correction;    ///< B = A·(Y − b), nT in and out
     ParameterAssessment stats; ///< the model's parameters, then "field_nT"
-    double fieldNt = 0.0;      ///< the magnitude the corrected field is fitted to
+    double fieldNt = 0.0;      ///< the magnitude fitted to (the mean of a reference series)
     bool fieldKnown = false;   ///< false: field_nT is an assumption, the absolute scale unknown
 
     int samples = 0;

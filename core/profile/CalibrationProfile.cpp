@@ -62,6 +62,7 @@ CalibrationProfile CalibrationProfile::fromCalibration(const CalibrationResult& 
         p.parameters.push_back(s.values[i]);
         p.sigma.push_back(s.sigma[i]);
     }
+    p.correlation = s.correlationJson();
     QJsonObject q;
     q.insert("residual_rms_nT", r.fit.residualRms);
     q.insert("coverage", r.coverage);
@@ -111,6 +112,7 @@ QJsonObject CalibrationProfile::toJson() const
                                        {"matrix", rows}}},
             {"parameters", params},
             {"uncertainty", sig},
+            {"correlation", correlation},
             {"quality", quality}};
 }
 
@@ -172,6 +174,7 @@ std::optional<CalibrationProfile> CalibrationProfile::fromJson(const QJsonObject
         p.sigma.push_back(sig.value(it.key()).isDouble() ? sig.value(it.key()).toDouble()
                                                          : std::nan(""));
     }
+    p.correlation = o.value("correlation").toObject();
     p.quality = o.value("quality").toObject();
     return p;
 }

@@ -33,7 +33,8 @@ struct CalibrationProfile
     QStringList parameterNames;
     std::vector<double> parameters, sigma;
 
-    QJsonObject quality; ///< residual, coverage, samples, identifiability, gates
+    QJsonObject correlation; ///< {"names", "matrix"} of the parameters
+    QJsonObject quality;     ///< residual, coverage, samples, identifiability, gates
     QString software = QStringLiteral("magbench " MAGBENCH_VERSION);
 
     /// A profile of a calibration's chosen fit.
