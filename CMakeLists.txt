@@ -15,7 +15,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(MAGBENCH_BUILD_TESTS "Build the Qt Test suites" ON)
 option(MAGBENCH_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core SerialPort)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Ceres 2.1 REQUIRED)
 # Debian's GeographicLib ships no CMake package config: fall back to the library and header.

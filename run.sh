@@ -7,7 +7,7 @@ cd "$(dirname "$0")"
 BUILD_DIR=${MAGBENCH_BUILD_DIR:-build}
 PACKAGES=(
     cmake ninja-build g++ pkg-config
-    qt6-base-dev libceres-dev libeigen3-dev libgeographiclib-dev
+    qt6-base-dev qt6-serialport-dev libceres-dev libeigen3-dev libgeographiclib-dev
     libbenchmark-dev
     fonts-dejavu-core
 )
@@ -60,7 +60,10 @@ demo)
 bench)
     build
     for b in "$BUILD_DIR"/bin/bench_*; do
-        "$b" --benchmark_min_time=1
+        case "$b" in
+        */bench_link) "$b" --rate 1000 --seconds 60 ;;
+        *) "$b" --benchmark_min_time=1 ;;
+        esac
     done
     ;;
 build)

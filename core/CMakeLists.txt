@@ -1,9 +1,22 @@
 # The engine: no widgets, no charts, ever.
+set(CMAKE_AUTOMOC ON)
 add_library(magbench_core STATIC
     analysis/QualityGates.cpp analysis/QualityGates.h
     analysis/ShakeAnalysis.cpp analysis/ShakeAnalysis.h
     analysis/SphereCoverage.cpp analysis/SphereCoverage.h
     calibration/Calibration.cpp calibration/Calibration.h
+    device/CalibrationPacket.cpp device/CalibrationPacket.h
+    device/DeviceSession.cpp device/DeviceSession.h
+    device/Hmr2300Commands.cpp device/Hmr2300Commands.h
+    device/Hmr2300Decoder.cpp device/Hmr2300Decoder.h
+    device/LineSplitter.cpp device/LineSplitter.h
+    device/MotionCalDecoder.cpp device/MotionCalDecoder.h
+    device/Protocol.cpp device/Protocol.h
+    device/Recorder.cpp device/Recorder.h
+    device/SerialLink.cpp device/SerialLink.h
+    device/SerialSettings.h
+    device/SerialWorker.cpp device/SerialWorker.h
+    device/TextDecoder.cpp device/TextDecoder.h
     field/WorldMagneticModel.cpp field/WorldMagneticModel.h
     fit/EllipsoidFit.cpp fit/EllipsoidFit.h
     fit/Identifiability.cpp fit/Identifiability.h
@@ -20,12 +33,16 @@ add_library(magbench_core STATIC
     model/PaperParams.cpp model/PaperParams.h
     paper/PaperReproduction.cpp paper/PaperReproduction.h
     profile/CalibrationProfile.cpp profile/CalibrationProfile.h
+    sim/DeviceResponder.cpp sim/DeviceResponder.h
     sim/EarthField.cpp sim/EarthField.h
+    sim/PseudoTerminal.cpp sim/PseudoTerminal.h
     sim/Simulator.cpp sim/Simulator.h
     sim/Trajectory.cpp sim/Trajectory.h
+    sim/TumbleMotion.cpp sim/TumbleMotion.h
+    sim/VirtualDevice.cpp sim/VirtualDevice.h
 )
 target_include_directories(magbench_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(magbench_core PUBLIC Qt6::Core Eigen3::Eigen Ceres::ceres)
+target_link_libraries(magbench_core PUBLIC Qt6::Core Qt6::SerialPort Eigen3::Eigen Ceres::ceres)
 target_link_libraries(magbench_core PRIVATE GeographicLib::GeographicLib)
 
 # The model data next to the executables (build/share/magbench/wmm), where the programs look.

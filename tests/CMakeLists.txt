@@ -22,6 +22,7 @@ magbench_test(tst_scalar_fit)
 magbench_test(tst_wmm)
 magbench_test(tst_calibration)
 magbench_test(tst_real_recordings)
+magbench_test(tst_device_link)
 magbench_test(tst_cli)
 add_dependencies(tst_cli magbench-cli)
 

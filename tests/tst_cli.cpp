@@ -219,6 +219,42 @@ private Q_SLOTS:
         QVERIFY(p["reference_source"].toString().startsWith("WMM2025"));
     }
 
+    void serveSimThenRecordThenCalibrate()
+    {
+        // The simulated device as its own process, recorded by another, calibrated by a third.
+        QProcess device;
+        device.start(QStringLiteral(MAGBENCH_CLI),
+                     {"serve-sim", "--protocol", "hmr2300-ascii", "--rate", "200", "--trajectory",
+                      "sphere", "--noise", "10", "--seconds", "30"});
+        QVERIFY(device.waitForReadyRead(10000));
+        const QString path = QString::fromUtf8(device.readLine()).trimmed();
+        QVERIFY2(path.startsWith("/dev/pts/"), qPrintable(path));
+
+        const QString out = m_dir.filePath("recorded.csv");
+        const Run r =
+            cli({"record", "--port", path, "--baud", "9600", "--seconds", "3", "--out", out});
+        device.terminate();
+        device.waitForFinished(5000);
+        QCOMPARE(r.code, 0);
+        QVERIFY2(r.out.contains("(hmr2300-ascii)"), r.out.constData());
+        QVERIFY2(r.out.contains("rejected: nothing"), r.out.constData());
+        const int samples = QString::fromUtf8(r.out).section(' ', 1, 1).toInt();
+        QVERIFY2(samples > 300, r.out.constData()); // ~200/s for ~3 s, after the port opens
+        QVERIFY(QFile::exists(out + ".bytes"));
+
+        const Run cal = cli({"calibrate", out, "--units", "nT", "--field", "50000", "--json"});
+        QVERIFY2(cal.code == 0 || cal.code == 3, cal.err.constData());
+        QVERIFY(std::abs(json(cal)["parameters"].toObject()["kz"].toDouble() - 1.109) < 0.01);
+    }
+
+    void recordFromAMissingPortSaysSo()
+    {
+        const Run r = cli({"record", "--port", "/dev/magbench-none", "--seconds", "1", "--out",
+                           m_dir.filePath("none.csv")});
+        QCOMPARE(r.code, 1);
+        QVERIFY(r.err.contains("no such port"));
+    }
+
     void badInputFailsWithOneLine_data()
     {
         QTest::addColumn<QStringList>("args");
@@ -261,6 +297,11 @@ private Q_SLOTS:
         QTest::newRow("unwritable")
             << QStringList{"simulate", "--out", "/nonexistent/dir/x.csv"} << "cannot be written";
         QTest::newRow("unknown option") << QStringList{"paper", "--frob"} << "frob";
+        QTest::newRow("serve-sim bad protocol")
+            << QStringList{"serve-sim", "--protocol", "morse"} << "--protocol";
+        QTest::newRow("serve-sim bad trajectory")
+            << QStringList{"serve-sim", "--trajectory", "loop"} << "--trajectory";
+        QTest::newRow("record without port") << QStringList{"record", "--out", "x.csv"} << "--port";
         QTest::newRow("calibrate missing file")
             << QStringList{"calibrate", m_dir.filePath("nope.csv")} << "no such file";
         QTest::newRow("calibrate garbage") << QStringList{"calibrate", garbage} << "line";

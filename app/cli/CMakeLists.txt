@@ -6,6 +6,8 @@ add_executable(magbench-cli
     FitReferenceCommand.cpp
     CalibrateCommand.cpp
     ApplyCommand.cpp
+    ServeSimCommand.cpp
+    RecordCommand.cpp
     Commands.h
 )
 target_link_libraries(magbench-cli PRIVATE magbench_core)

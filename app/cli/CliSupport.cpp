@@ -3,7 +3,9 @@
 #include "field/WorldMagneticModel.h"
 
 #include <QCoreApplication>
+#include <QFile>
 #include <QJsonDocument>
+#include <QJsonParseError>
 
 #include <cmath>
 #include <cstdio>
@@ -115,6 +117,31 @@ std::optional<FieldChoice> resolveField(const QString& spec, QString* error)
     *error =
         QStringLiteral("\"%1\": give a field in nT, auto, or wmm:LAT,LON,ALT_M,DATE").arg(spec);
     return std::nullopt;
+}
+
+std::optional<PaperParams> loadParams(const QString& spec, std::uint64_t seed, QString* error)
+{
+    if (spec == QLatin1String("paper"))
+        return PaperParams::paperTrue();
+    if (spec == QLatin1String("random"))
+        return PaperParams::random(seed);
+    QFile f(spec);
+    if (!f.open(QIODevice::ReadOnly)) {
+        *error = QStringLiteral("--params %1: cannot be read (%2); give \"paper\" or a JSON file")
+                     .arg(spec, f.errorString());
+        return std::nullopt;
+    }
+    QJsonParseError pe;
+    const QJsonDocument doc = QJsonDocument::fromJson(f.readAll(), &pe);
+    if (!doc.isObject()) {
+        *error = QStringLiteral("--params %1: not a JSON object (%2)").arg(spec, pe.errorString());
+        return std::nullopt;
+    }
+    QString why;
+    auto p = PaperParams::fromJson(doc.object(), &why);
+    if (!p)
+        *error = QStringLiteral("--params %1: %2").arg(spec, why);
+    return p;
 }
 
 void printJson(const QJsonObject& object)

@@ -43,6 +43,10 @@ std::optional<FieldChoice> resolveField(const QString& spec, QString* error);
 /// Where the WMM data are: $MAGBENCH_WMM_DIR, else share/magbench/wmm beside bin/.
 QString wmmDirectory();
 
+/// Sensor errors from "paper", "random" (realistic, from the seed) or a JSON file with alpha … qz_nT.
+std::optional<magbench::PaperParams> loadParams(const QString& spec, std::uint64_t seed,
+                                                QString* error);
+
 /// Prints a JSON object, indented, on stdout.
 void printJson(const QJsonObject& object);
 

@@ -4,41 +4,10 @@
 #include "io/RecordingCsv.h"
 #include "sim/Simulator.h"
 
-#include <QFile>
-#include <QJsonDocument>
-#include <QJsonParseError>
-
 #include <numbers>
 
 namespace cli {
-namespace {
-
 using namespace magbench;
-
-std::optional<PaperParams> loadParams(const QString& spec, QString* error)
-{
-    if (spec == QLatin1String("paper"))
-        return PaperParams::paperTrue();
-    QFile f(spec);
-    if (!f.open(QIODevice::ReadOnly)) {
-        *error = QStringLiteral("--params %1: cannot be read (%2); give \"paper\" or a JSON file")
-                     .arg(spec, f.errorString());
-        return std::nullopt;
-    }
-    QJsonParseError pe;
-    const QJsonDocument doc = QJsonDocument::fromJson(f.readAll(), &pe);
-    if (!doc.isObject()) {
-        *error = QStringLiteral("--params %1: not a JSON object (%2)").arg(spec, pe.errorString());
-        return std::nullopt;
-    }
-    QString why;
-    auto p = PaperParams::fromJson(doc.object(), &why);
-    if (!p)
-        *error = QStringLiteral("--params %1: %2").arg(spec, why);
-    return p;
-}
-
-} // namespace
 
 int runSimulate(const QStringList& args)
 {
@@ -53,7 +22,8 @@ int runSimulate(const QStringList& args)
         {"noise", "Gaussian noise per axis (nT, standard deviation).", "NT", "0"},
         {"lsb", "Quantisation step of the output (nT); 0 for none.", "NT", "0"},
         {"seed", "Seed of the random orientations and noise.", "S", "1"},
-        {"params", "\"paper\" or a JSON file with alpha … qz_nT.", "paper|FILE", "paper"},
+        {"params", "paper, random, or a JSON file with alpha … qz_nT.", "paper|random|FILE",
+         "paper"},
         {"field", "Field magnitude (nT).", "NT", "50000"},
         {"inclination", "Field inclination (degrees).", "DEG", "43"},
         {"declination", "Field declination (degrees).", "DEG", "0"},
@@ -85,7 +55,8 @@ int runSimulate(const QStringList& args)
     const auto rate = numberOption(parser, "rate", 10, &error, 1e-6, 1e7);
     if (!error.isEmpty())
         return fail(error, kUsageError);
-    const auto params = loadParams(parser.value("params"), &error);
+    const auto params =
+        loadParams(parser.value("params"), static_cast<std::uint64_t>(*seed), &error);
     if (!params)
         return fail(error);
 

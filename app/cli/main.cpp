@@ -18,6 +18,8 @@ int main(int argc, char* argv[])
         {"fit-reference", cli::runFitReference},
         {"calibrate", cli::runCalibrate},
         {"apply", cli::runApply},
+        {"serve-sim", cli::runServeSim},
+        {"record", cli::runRecord},
     };
     const QString usage = QStringLiteral(
         "usage: magbench-cli COMMAND [options]\n"

@@ -1,6 +1,8 @@
 #include "PaperParams.h"
 
 #include <cmath>
+#include <numbers>
+#include <random>
 
 namespace magbench {
 
@@ -43,6 +45,21 @@ PaperParams PaperParams::paperTrue()
     // Section 2 of the paper: 1.35°, 2.05°, 1.07° written in radians as the paper gives them.
     const std::array<double, Count> v = {0.023562, 0.035779, 0.018675, 0.912, 1.122,
                                          1.109,    147.0,    99.7,     119.7};
+    return fromArray(v.data());
+}
+
+PaperParams PaperParams::random(std::uint64_t seed)
+{
+    std::mt19937_64 rng(seed);
+    const double deg3 = 3.0 * std::numbers::pi / 180.0;
+    std::uniform_real_distribution<double> angle(-deg3, deg3), scale(0.8, 1.2), offset(-2000, 2000);
+    std::array<double, Count> v{};
+    for (int i = 0; i < 3; ++i)
+        v[i] = angle(rng);
+    for (int i = 3; i < 6; ++i)
+        v[i] = scale(rng);
+    for (int i = 6; i < 9; ++i)
+        v[i] = offset(rng);
     return fromArray(v.data());
 }
 

@@ -6,6 +6,7 @@
 #include <QString>
 
 #include <array>
+#include <cstdint>
 #include <optional>
 
 namespace magbench {
@@ -34,6 +35,8 @@ struct PaperParams
 
     /// The parameters of the paper's section-2 simulation.
     static PaperParams paperTrue();
+    /// Realistic errors drawn from a seed: scales 0.8–1.2, angles within ±3°, offsets ±2000 nT.
+    static PaperParams random(std::uint64_t seed);
     /// The rounded estimates the paper printed in its Table 1.
     static PaperParams paperTable1();
 

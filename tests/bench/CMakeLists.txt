@@ -10,3 +10,7 @@ target_link_libraries(bench_reference_fit PRIVATE magbench_core benchmark::bench
 
 add_executable(bench_scalar_fit bench_scalar_fit.cpp)
 target_link_libraries(bench_scalar_fit PRIVATE magbench_core benchmark::benchmark)
+
+# End to end over a pty; prints figures.
+add_executable(bench_link bench_link.cpp)
+target_link_libraries(bench_link PRIVATE magbench_core)

@@ -1,0 +1,133 @@
+#include "CliSupport.h"
+#include "Commands.h"
+
+#include "io/RecordingCsv.h"
+#include "sim/VirtualDevice.h"
+
+#include <atomic>
+#include <csignal>
+#include <thread>
+
+namespace cli {
+namespace {
+
+using namespace magbench;
+
+std::atomic<bool> g_stop{false};
+
+void onSignal(int)
+{
+    g_stop.store(true);
+}
+
+std::optional<DeviceMotion> motionFromName(const QString& n)
+{
+    if (n == "tumble")
+        return DeviceMotion::Tumble;
+    if (n == "sphere")
+        return DeviceMotion::Sphere;
+    if (n == "sweep")
+        return DeviceMotion::Sweep;
+    if (n == "shake")
+        return DeviceMotion::Shake;
+    if (n == "yaw")
+        return DeviceMotion::Yaw;
+    return std::nullopt;
+}
+
+} // namespace
+
+int runServeSim(const QStringList& args)
+{
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral(
+        "The simulated magnetometer: opens a pseudo-terminal, prints its path on the first line, "
+        "and streams samples as the device's firmware would until stopped (Ctrl-C)."));
+    parser.addOptions({
+        {"protocol", "motioncal, uni, hmr2300-ascii, hmr2300-binary or csv.", "P", "motioncal"},
+        {"rate", "Samples per second.", "HZ", "100"},
+        {"trajectory", "tumble (a hand), sphere, sweep, shake or yaw.", "T", "tumble"},
+        {"params", "Sensor errors: paper, random, or a JSON file.", "paper|random|FILE", "paper"},
+        {"noise", "Gaussian noise per axis (nT).", "NT", "20"},
+        {"seed", "Seed of the motion, errors and noise.", "S", "1"},
+        {"field", "Field magnitude (nT).", "NT", "50000"},
+        {"inclination", "Field inclination (degrees).", "DEG", "60"},
+        {"replay", "Stream this recording (x,y,z in nT) instead of simulating.", "FILE"},
+        {"seconds", "Stop after this long (default: until stopped).", "S"},
+        {"samples", "Stop after this many samples.", "N"},
+        {"garbage-every", "Fault: a burst of random bytes after every N-th sample.", "N"},
+        {"baud", "The device's UART rate: a client at another rate reads garbage.", "BAUD"},
+    });
+    int code = 0;
+    if (!parse(parser, args, &code))
+        return code;
+    const auto protocol = protocol::fromName(parser.value("protocol"));
+    if (!protocol)
+        return fail(QStringLiteral("--protocol \"%1\": use motioncal, uni, hmr2300-ascii, "
+                                   "hmr2300-binary or csv")
+                        .arg(parser.value("protocol")),
+                    kUsageError);
+    const auto motion = motionFromName(parser.value("trajectory"));
+    if (!motion)
+        return fail(QStringLiteral("--trajectory \"%1\": use tumble, sphere, sweep, shake or yaw")
+                        .arg(parser.value("trajectory")),
+                    kUsageError);
+    QString error;
+    VirtualDeviceConfig c;
+    c.protocol = *protocol;
+    c.motion = *motion;
+    c.rateHz = numberOption(parser, "rate", 100, &error, 0.01, 100000).value_or(1);
+    c.sensor.noiseNt = numberOption(parser, "noise", 20, &error, 0, 1e6).value_or(0);
+    const double seed = numberOption(parser, "seed", 1, &error, 0, 9e15).value_or(0);
+    c.sensor.seed = static_cast<std::uint64_t>(seed);
+    c.sensor.field.magnitude = numberOption(parser, "field", 50000, &error, 1, 1e8).value_or(1);
+    c.sensor.field.inclination =
+        numberOption(parser, "inclination", 60, &error, -90, 90).value_or(0) * M_PI / 180.0;
+    const double seconds = numberOption(parser, "seconds", 0, &error, 0, 1e7).value_or(0);
+    c.maxSamples =
+        static_cast<long long>(numberOption(parser, "samples", 0, &error, 0, 1e12).value_or(0));
+    c.garbageEvery =
+        static_cast<int>(numberOption(parser, "garbage-every", 0, &error, 0, 1e9).value_or(0));
+    c.deviceBaud = static_cast<int>(numberOption(parser, "baud", 0, &error, 0, 1e7).value_or(0));
+    if (!error.isEmpty())
+        return fail(error, kUsageError);
+    const auto params = loadParams(parser.value("params"), c.sensor.seed, &error);
+    if (!params)
+        return fail(error);
+    c.sensor.params = *params;
+    if (parser.isSet("replay")) {
+        const auto rec =
+            recordingcsv::read(parser.value("replay"), recordingcsv::Reference::Optional, &error);
+        if (!rec)
+            return fail(error);
+        c.replay = rec->output;
+    }
+
+    VirtualDevice device(c);
+    if (!device.isOpen())
+        return fail(device.errorString());
+    out() << device.path() << Qt::endl;
+    err() << "simulated " << protocol::name(c.protocol) << " magnetometer on " << device.path()
+          << " at " << c.rateHz << " samples/s; Ctrl-C stops it" << Qt::endl;
+
+    std::signal(SIGINT, onSignal);
+    std::signal(SIGTERM, onSignal);
+    std::thread timer;
+    if (seconds > 0.0) {
+        timer = std::thread([seconds] {
+            const auto end = std::chrono::steady_clock::now() +
+                             std::chrono::milliseconds(static_cast<long long>(seconds * 1000));
+            while (!g_stop.load() && std::chrono::steady_clock::now() < end)
+                std::this_thread::sleep_for(std::chrono::milliseconds(20));
+            g_stop.store(true);
+        });
+    }
+    device.run(g_stop);
+    g_stop.store(true);
+    if (timer.joinable())
+        timer.join();
+    err() << "sent " << device.samplesSent() << " samples" << Qt::endl;
+    return 0;
+}
+
+} // namespace cli

@@ -1,0 +1,94 @@
+#include "Recorder.h"
+
+#include <charconv>
+
+namespace magbench {
+namespace {
+
+void appendNumber(QByteArray& out, double v)
+{
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 12);
+    out.append(buf, r.ptr - buf);
+}
+
+} // namespace
+
+Recorder::~Recorder()
+{
+    close();
+}
+
+bool Recorder::open(const QString& csvPath, QString* error)
+{
+    close();
+    m_csv.setFileName(csvPath);
+    m_bytes.setFileName(csvPath + QStringLiteral(".bytes"));
+    if (!m_csv.open(QIODevice::WriteOnly | QIODevice::Truncate) ||
+        !m_bytes.open(QIODevice::WriteOnly | QIODevice::Truncate)) {
+        if (error)
+            *error =
+                QStringLiteral("%1: cannot be written (%2)")
+                    .arg(csvPath, m_csv.isOpen() ? m_bytes.errorString() : m_csv.errorString());
+        m_csv.close();
+        m_bytes.close();
+        return false;
+    }
+    m_pending = "t,x,y,z,raw_x,raw_y,raw_z\n";
+    m_samples = 0;
+    m_sinceFlush.start();
+    flush();
+    return true;
+}
+
+void Recorder::addBytes(QByteArrayView bytes)
+{
+    if (m_bytes.isOpen())
+        m_bytes.write(bytes.data(), bytes.size());
+    flushIfDue();
+}
+
+void Recorder::addSample(double t, const DecodedSample& s)
+{
+    if (!m_csv.isOpen())
+        return;
+    appendNumber(m_pending, t);
+    for (int a = 0; a < 3; ++a) {
+        m_pending.append(',');
+        appendNumber(m_pending, s.nt[a]);
+    }
+    for (int a = 0; a < 3; ++a) {
+        m_pending.append(',');
+        appendNumber(m_pending, s.raw[a]);
+    }
+    m_pending.append('\n');
+    ++m_samples;
+    flushIfDue();
+}
+
+void Recorder::flushIfDue()
+{
+    if (m_sinceFlush.isValid() && m_sinceFlush.elapsed() >= 250)
+        flush();
+}
+
+void Recorder::flush()
+{
+    if (m_csv.isOpen()) {
+        m_csv.write(m_pending);
+        m_pending.clear();
+        m_csv.flush();
+    }
+    if (m_bytes.isOpen())
+        m_bytes.flush();
+    m_sinceFlush.restart();
+}
+
+void Recorder::close()
+{
+    flush();
+    m_csv.close();
+    m_bytes.close();
+}
+
+} // namespace magbench

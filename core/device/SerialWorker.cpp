@@ -1,0 +1,164 @@
+#include "SerialWorker.h"
+
+#include <QFileInfo>
+#include <QSerialPort>
+#include <QTimer>
+
+#include <chrono>
+
+namespace magbench {
+namespace {
+
+qint64 nowNs()
+{
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(
+               std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+}
+
+QString openFailure(const QString& port, QSerialPort::SerialPortError e, const QString& detail)
+{
+    switch (e) {
+    case QSerialPort::DeviceNotFoundError:
+        return QStringLiteral("%1: no such port. Is the device plugged in? Pick a port from the "
+                              "list, or type its path.")
+            .arg(port);
+    case QSerialPort::PermissionError:
+        if (QFileInfo::exists(port))
+            return QStringLiteral("%1: permission denied. Join the serial-port group and log in "
+                                  "again: sudo usermod -aG dialout $USER (or the port is in use "
+                                  "by another program)")
+                .arg(port);
+        return QStringLiteral("%1: no such port").arg(port);
+    case QSerialPort::OpenError:
+        return QStringLiteral("%1: already open").arg(port);
+    default:
+        return QStringLiteral("%1: cannot be opened (%2)").arg(port, detail);
+    }
+}
+
+} // namespace
+
+SerialWorker::SerialWorker(std::atomic<qint64>* pendingBytes) : m_pending(pendingBytes) {}
+
+SerialWorker::~SerialWorker() = default;
+
+void SerialWorker::setState(LinkState state, const QString& message)
+{
+    m_state = state;
+    Q_EMIT stateChanged(state, message);
+}
+
+void SerialWorker::open(const SerialSettings& settings)
+{
+    close();
+    m_settings = settings;
+    m_port = std::make_unique<QSerialPort>();
+    m_port->setPortName(settings.port);
+    if (!m_port->open(QIODevice::ReadWrite)) {
+        const QString why = openFailure(settings.port, m_port->error(), m_port->errorString());
+        m_port.reset();
+        setState(LinkState::Failed, why);
+        return;
+    }
+    // Settings after open(): some drivers only accept them on an open port.
+    if (!m_port->setBaudRate(settings.baud) || !m_port->setDataBits(settings.dataBits) ||
+        !m_port->setParity(settings.parity) || !m_port->setStopBits(settings.stopBits) ||
+        !m_port->setFlowControl(settings.flowControl)) {
+        const QString why = QStringLiteral("%1: the port refuses these settings (%2)")
+                                .arg(settings.port, m_port->errorString());
+        m_port.reset();
+        setState(LinkState::Failed, why);
+        return;
+    }
+    if (settings.dtr)
+        m_port->setDataTerminalReady(true);
+    connect(m_port.get(), &QSerialPort::readyRead, this, &SerialWorker::onReadyRead);
+    connect(m_port.get(), &QSerialPort::errorOccurred, this,
+            [this](QSerialPort::SerialPortError e) { onError(static_cast<int>(e)); });
+    connect(m_port.get(), &QSerialPort::bytesWritten, this,
+            [this](qint64 n) { m_pending->fetch_sub(n); });
+    if (!m_watchdog) {
+        m_watchdog = new QTimer(this);
+        m_watchdog->setSingleShot(true);
+        connect(m_watchdog, &QTimer::timeout, this, &SerialWorker::onSilence);
+    }
+    m_watchdog->start(settings.noDataTimeoutMs);
+    setState(LinkState::Open,
+             QStringLiteral("%1 open at %2 baud").arg(settings.port).arg(settings.baud));
+    // Bytes that arrived before the connection was made.
+    if (m_port->bytesAvailable() > 0)
+        onReadyRead();
+}
+
+void SerialWorker::close()
+{
+    if (m_watchdog)
+        m_watchdog->stop();
+    if (m_port) {
+        m_port->disconnect(this);
+        m_port->close();
+        m_port.reset();
+        m_pending->store(0);
+        setState(LinkState::Closed, QStringLiteral("%1 closed").arg(m_settings.port));
+    }
+}
+
+void SerialWorker::write(const QByteArray& bytes)
+{
+    if (!m_port || !m_port->isOpen()) {
+        m_pending->fetch_sub(bytes.size());
+        return;
+    }
+    if (m_port->write(bytes) < 0)
+        m_pending->fetch_sub(bytes.size());
+}
+
+void SerialWorker::onReadyRead()
+{
+    if (!m_port)
+        return;
+    const QByteArray bytes = m_port->readAll();
+    if (bytes.isEmpty())
+        return;
+    m_watchdog->start(m_settings.noDataTimeoutMs);
+    if (m_state == LinkState::NoData)
+        setState(LinkState::Open, QStringLiteral("%1: data again").arg(m_settings.port));
+    Q_EMIT bytesReceived(bytes, nowNs());
+}
+
+void SerialWorker::onSilence()
+{
+    if (m_port && m_state == LinkState::Open)
+        setState(LinkState::NoData,
+                 QStringLiteral("%1: no data for %2 s. Check the baud rate and the wire format, "
+                                "and that the device is sending.")
+                     .arg(m_settings.port)
+                     .arg(m_settings.noDataTimeoutMs / 1000.0, 0, 'g', 3));
+}
+
+void SerialWorker::onError(int code)
+{
+    const auto e = static_cast<QSerialPort::SerialPortError>(code);
+    if (e == QSerialPort::NoError || e == QSerialPort::TimeoutError || !m_port)
+        return;
+    // Read what is still buffered first, so nothing received is lost.
+    if (m_port->bytesAvailable() > 0)
+        onReadyRead();
+    // A pulled USB adapter reports a resource error; a vanished pty an ioctl error on a port
+    // whose path is gone. Both are the same thing to the technician.
+    const bool vanished = e == QSerialPort::ResourceError || !QFileInfo::exists(m_settings.port);
+    const QString why = vanished
+                            ? QStringLiteral("%1 vanished: the cable was pulled or the device "
+                                             "reset. Everything received so far is kept.")
+                                  .arg(m_settings.port)
+                            : QStringLiteral("%1: %2").arg(m_settings.port, m_port->errorString());
+    m_watchdog->stop();
+    m_port->disconnect(this);
+    m_port->close();
+    m_port.reset();
+    m_pending->store(0);
+    setState(LinkState::Failed, why);
+}
+
+} // namespace magbench

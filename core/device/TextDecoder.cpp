@@ -1,0 +1,317 @@
+#include "device/TextDecoder.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+
+namespace magbench {
+
+namespace {
+
+constexpr qsizetype kMaxLine = 1024;
+
+// Name prefixes of a magnetometer axis, most specific first: "mx" beats a bare "x" in a header
+// such as "t,x,y,z,mx,my,mz" only if both exist, which real loggers do not write.
+constexpr std::array<const char*, 7> kAxisPrefixes = {"m", "mag", "magn", "b", "b1", "", "field"};
+constexpr std::array<const char*, 11> kUnitSuffixes = {
+    "nt", "ut", "\xc2\xb5t", "mg", "g", "gauss", "mgauss", "t", "counts", "lsb", "raw"};
+
+bool isBlank(char c)
+{
+    return c == ' ' || c == '\t';
+}
+
+bool isSeparator(char c)
+{
+    return c == ',' || c == ';' || c == ' ' || c == '\t';
+}
+
+char lower(char c)
+{
+    return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c;
+}
+
+bool equalsLower(QByteArrayView text, const char* word)
+{
+    const auto n = static_cast<qsizetype>(std::strlen(word));
+    if (text.size() != n)
+        return false;
+    for (qsizetype i = 0; i < n; ++i) {
+        if (lower(text[i]) != word[i])
+            return false;
+    }
+    return true;
+}
+
+/// 3·(prefix index) + axis for a name such as "mx", "Mag_Y" or "B1z_nT"; -1 if it names no axis.
+int axisCode(QByteArrayView name)
+{
+    while (!name.isEmpty() && isBlank(name.back()))
+        name.chop(1);
+    // A unit suffix ("_nT", "[uT]", "(G)") says nothing about the axis.
+    for (qsizetype i = name.size() - 1; i > 0; --i) {
+        const char c = name[i];
+        if (c != '_' && c != '[' && c != '(')
+            continue;
+        QByteArrayView unit = name.sliced(i + 1);
+        while (!unit.isEmpty() &&
+               (unit.back() == ']' || unit.back() == ')' || isBlank(unit.back())))
+            unit.chop(1);
+        for (const char* u : kUnitSuffixes) {
+            if (equalsLower(unit, u)) {
+                name.truncate(i);
+                break;
+            }
+        }
+        break;
+    }
+    char buf[16];
+    int n = 0;
+    for (const char c : name) {
+        if (c == '_' || c == '.' || c == '-' || isBlank(c))
+            continue;
+        if (n == static_cast<int>(sizeof buf))
+            return -1;
+        buf[n++] = lower(c);
+    }
+    if (n == 0 || buf[n - 1] < 'x' || buf[n - 1] > 'z')
+        return -1;
+    const QByteArrayView prefix(buf, n - 1);
+    for (std::size_t g = 0; g < kAxisPrefixes.size(); ++g) {
+        if (prefix == QByteArrayView(kAxisPrefixes[g]))
+            return static_cast<int>(g) * 3 + (buf[n - 1] - 'x');
+    }
+    return -1;
+}
+
+} // namespace
+
+TextDecoder::TextDecoder(const TextFormat& format) : m_format(format), m_lines(kMaxLine)
+{
+    m_fields.reserve(64);
+}
+
+void TextDecoder::feed(QByteArrayView bytes, std::vector<DecodedSample>& samples,
+                       std::vector<DeviceEvent>& /*events*/)
+{
+    m_lines.setInput(bytes);
+    QByteArrayView line;
+    for (;;) {
+        const auto r = m_lines.next(line);
+        if (r == LineSplitter::Result::End)
+            break;
+        if (r == LineSplitter::Result::TooLong)
+            m_rejects.add(QStringLiteral("line too long"), m_lines.takeSkippedBytes());
+        else
+            decodeLine(line, samples);
+    }
+    m_rejects.bytes += m_lines.takeSkippedBytes();
+}
+
+TextDecoder::NumberStatus TextDecoder::parseNumber(QByteArrayView field, double& value)
+{
+    const char* b = field.data();
+    const char* e = b + field.size();
+    bool plus = false;
+    if (b != e && *b == '+') {
+        ++b; // from_chars refuses a plus sign, which printf("%+f") and some loggers write
+        plus = true;
+    }
+    if (b == e || (plus && (*b == '+' || *b == '-')))
+        return NumberStatus::NotANumber;
+    double v = 0.0;
+    const auto [ptr, ec] = std::from_chars(b, e, v);
+    if (ec == std::errc::invalid_argument || ptr != e)
+        return NumberStatus::NotANumber;
+    if (ec == std::errc::result_out_of_range) {
+        // Out of range with a negative exponent is an underflow: a zero for any sensor.
+        const char* x = std::find_if(b, e, [](char c) { return c == 'e' || c == 'E'; });
+        if (x + 1 < e && x[1] == '-') {
+            value = *b == '-' ? -0.0 : 0.0;
+            return NumberStatus::Ok;
+        }
+        return NumberStatus::OutOfRange;
+    }
+    if (!std::isfinite(v))
+        return NumberStatus::NotFinite;
+    value = v;
+    return NumberStatus::Ok;
+}
+
+QString TextDecoder::reason(NumberStatus status)
+{
+    switch (status) {
+    case NumberStatus::NotFinite:
+        return QStringLiteral("not finite");
+    case NumberStatus::OutOfRange:
+        return QStringLiteral("out of range");
+    default:
+        return QStringLiteral("not a number");
+    }
+}
+
+std::optional<std::array<int, 3>> TextDecoder::axisColumns(const std::vector<QByteArrayView>& names)
+{
+    std::array<std::array<int, 3>, kAxisPrefixes.size()> found;
+    for (auto& g : found)
+        g = {-1, -1, -1};
+    for (std::size_t i = 0; i < names.size(); ++i) {
+        const int code = axisCode(names[i]);
+        if (code >= 0 && found[code / 3][code % 3] < 0)
+            found[code / 3][code % 3] = static_cast<int>(i);
+    }
+    for (const auto& g : found) {
+        if (g[0] >= 0 && g[1] >= 0 && g[2] >= 0)
+            return g;
+    }
+    return std::nullopt;
+}
+
+void TextDecoder::split(QByteArrayView line)
+{
+    m_fields.clear();
+    m_labelled = false;
+    const char* p = line.data();
+    const char* e = p + line.size();
+    bool waitingForValue = false; // "mx: 12.3": the label's value is the next field
+    while (p != e) {
+        const char* start = p;
+        while (p != e && !isSeparator(*p))
+            ++p;
+        const QByteArrayView token(start, p - start);
+        while (p != e && isBlank(*p))
+            ++p;
+        if (p != e && (*p == ',' || *p == ';')) {
+            ++p; // one comma is one separator: "1,,3" has an empty second field
+            while (p != e && isBlank(*p))
+                ++p;
+        }
+        const qsizetype colon = token.indexOf(':');
+        if (colon > 0) {
+            m_fields.push_back({token.first(colon), token.sliced(colon + 1)});
+            m_labelled = true;
+            waitingForValue = colon + 1 == token.size();
+            if (waitingForValue)
+                m_fields.back().value = QByteArrayView(token.data() + token.size(), 0);
+            continue;
+        }
+        if (waitingForValue && !m_fields.empty()) {
+            m_fields.back().value = token;
+            waitingForValue = false;
+            continue;
+        }
+        m_fields.push_back({{}, token});
+    }
+}
+
+bool TextDecoder::hasNumber() const
+{
+    double v = 0.0;
+    for (const Field& f : m_fields) {
+        if (parseNumber(f.value, v) != NumberStatus::NotANumber)
+            return true;
+    }
+    return false;
+}
+
+void TextDecoder::takeHeader()
+{
+    m_names.clear();
+    for (const Field& f : m_fields)
+        m_names.push_back(f.value);
+    // A line of words without axis names ("Calibrating…") keeps the columns chosen so far.
+    if (const auto c = axisColumns(m_names)) {
+        m_headerColumns = c;
+        m_firstColumns.reset();
+    }
+}
+
+TextDecoder::Pick TextDecoder::pick(const std::array<int, 3>& columns, DecodedSample& sample) const
+{
+    for (int a = 0; a < 3; ++a) {
+        const int c = columns[a];
+        if (c < 0 || c >= static_cast<int>(m_fields.size()))
+            return Pick::TooFew;
+        const NumberStatus s = parseNumber(m_fields[c].value, sample.raw[a]);
+        if (s != NumberStatus::Ok)
+            return static_cast<Pick>(s);
+    }
+    sample.nt = sample.raw * m_format.ntPerUnit;
+    return sample.nt.allFinite() ? Pick::Ok : Pick::OutOfRange;
+}
+
+void TextDecoder::reject(Pick why, qsizetype lineBytes)
+{
+    m_rejects.add(why == Pick::TooFew ? QStringLiteral("wrong value count")
+                                      : reason(static_cast<NumberStatus>(why)),
+                  lineBytes);
+}
+
+void TextDecoder::decodeLine(QByteArrayView line, std::vector<DecodedSample>& samples)
+{
+    const qsizetype lineBytes = line.size();
+    while (!line.isEmpty() && isBlank(line.front()))
+        line = line.sliced(1);
+    while (!line.isEmpty() && isBlank(line.back()))
+        line.chop(1);
+    if (line.isEmpty() || line.front() == '#')
+        return;
+    if (!LineSplitter::isPrintable(line)) {
+        m_rejects.add(QStringLiteral("not text"), lineBytes);
+        return;
+    }
+    split(line);
+    if (m_fields.empty())
+        return;
+
+    std::optional<std::array<int, 3>> columns = m_format.columns;
+    if (!columns && m_labelled) {
+        m_names.clear();
+        for (const Field& f : m_fields)
+            m_names.push_back(f.label);
+        columns = axisColumns(m_names);
+    }
+    if (!columns && !m_labelled)
+        columns = m_headerColumns ? m_headerColumns : m_firstColumns;
+
+    DecodedSample sample;
+    if (columns) {
+        const Pick got = pick(*columns, sample);
+        if (got == Pick::Ok) {
+            samples.push_back(sample);
+            return;
+        }
+        // A line without any number is a (new) header or a message, never a bad sample.
+        if (got != Pick::NotFinite && got != Pick::OutOfRange && !hasNumber()) {
+            if (!m_labelled)
+                takeHeader();
+            return;
+        }
+        reject(got, lineBytes);
+        return;
+    }
+
+    std::array<int, 3> first{-1, -1, -1};
+    int found = 0;
+    double v = 0.0;
+    for (int i = 0; i < static_cast<int>(m_fields.size()) && found < 3; ++i) {
+        if (parseNumber(m_fields[i].value, v) != NumberStatus::NotANumber)
+            first[found++] = i;
+    }
+    if (found == 0) {
+        if (!m_labelled)
+            takeHeader();
+        return;
+    }
+    const Pick got = found < 3 ? Pick::TooFew : pick(first, sample);
+    if (got != Pick::Ok) {
+        reject(got, lineBytes);
+        return;
+    }
+    samples.push_back(sample);
+    if (!m_labelled)
+        m_firstColumns = first;
+}
+
+} // namespace magbench

@@ -1,0 +1,152 @@
+#include "VirtualDevice.h"
+
+#include "DeviceResponder.h"
+
+#include <chrono>
+#include <thread>
+
+namespace magbench {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::int64_t nowNs()
+{
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch())
+        .count();
+}
+
+Trajectory cycleOf(DeviceMotion m, std::uint64_t seed)
+{
+    switch (m) {
+    case DeviceMotion::Sphere:
+        return trajectory::sphere(5000, seed);
+    case DeviceMotion::Sweep:
+        return trajectory::sweep(1.0, 1.0);
+    case DeviceMotion::Shake:
+        return trajectory::shake(1.0, 2.0, 2);
+    case DeviceMotion::Yaw:
+        return trajectory::yaw(360);
+    case DeviceMotion::Tumble:
+        break;
+    }
+    return {};
+}
+
+} // namespace
+
+VirtualDevice::VirtualDevice(const VirtualDeviceConfig& config)
+    : m_config(config), m_model(config.sensor.params, config.sensor.projection),
+      m_tumble(config.sensor.seed), m_cycle(cycleOf(config.motion, config.sensor.seed)),
+      m_responder(DeviceResponder::make(config.protocol)), m_rng(config.sensor.seed ^ 0x5eed)
+{
+}
+
+VirtualDevice::~VirtualDevice() = default;
+
+Eigen::Vector3d VirtualDevice::nextFieldNt(double, double dt)
+{
+    if (!m_config.replay.empty())
+        return m_config.replay[m_index++ % m_config.replay.size()];
+    const Eigen::Matrix3d r = m_config.motion == DeviceMotion::Tumble
+                                  ? m_tumble.step(dt)
+                                  : m_cycle[m_index++ % m_cycle.size()];
+    Eigen::Vector3d y = m_model.output(r * m_config.sensor.field.worldVector());
+    if (m_config.sensor.noiseNt > 0.0) {
+        std::normal_distribution<double> n(0.0, m_config.sensor.noiseNt);
+        for (int a = 0; a < 3; ++a)
+            y[a] += n(m_rng);
+    }
+    return y;
+}
+
+QByteArray VirtualDevice::scrambled(const QByteArray& bytes)
+{
+    // What a UART clocked at the wrong rate makes of a byte stream: other bytes, fewer or more.
+    QByteArray out;
+    std::uniform_int_distribution<int> b(0, 255);
+    for (qsizetype i = 0; i < bytes.size(); i += 2)
+        out.append(static_cast<char>(b(m_rng) | 0x80));
+    return out;
+}
+
+void VirtualDevice::run(const std::atomic<bool>& stop)
+{
+    StreamControl control;
+    control.protocol = m_config.protocol;
+    control.rateHz = m_config.rateHz;
+    auto next = Clock::now();
+    double t = 0.0;
+    while (!stop.load() && m_pty.isOpen()) {
+        const auto period = std::chrono::nanoseconds(
+            static_cast<std::int64_t>(1e9 / std::max(0.001, control.rateHz)));
+        // Wait for the next sample's time, answering the host meanwhile.
+        for (;;) {
+            const auto left =
+                std::chrono::duration_cast<std::chrono::milliseconds>(next - Clock::now());
+            const QByteArray host =
+                m_pty.read(static_cast<int>(std::max<std::int64_t>(0, left.count())));
+            if (!host.isEmpty()) {
+                const QByteArray reply = m_responder->onHostBytes(host, control);
+                if (!reply.isEmpty())
+                    m_pty.writeAll(reply);
+            }
+            if (stop.load() || !m_pty.isOpen())
+                return;
+            if (Clock::now() >= next)
+                break;
+        }
+        next += period;
+        if (!control.streaming && control.polls == 0)
+            continue;
+        if (!control.streaming)
+            --control.polls;
+        const double dt = 1.0 / control.rateHz;
+        t += dt;
+        const Eigen::Vector3d nt = nextFieldNt(t, dt);
+        const QByteArray frame = encodeSample(control.protocol, rawFromNt(control.protocol, nt));
+        const bool clockedRight =
+            m_config.deviceBaud == 0 || m_pty.clientBaud() == m_config.deviceBaud;
+        if (!m_pty.writeAll(clockedRight ? frame : scrambled(frame)))
+            return;
+        const long long sent = ++m_sent;
+        if (m_config.keepSent) {
+            std::lock_guard lock(m_sentMutex);
+            m_sentBytes.append(frame);
+            m_sendTimes.push_back(nowNs());
+        }
+        if (m_config.garbageEvery > 0 && sent % m_config.garbageEvery == 0) {
+            // Line noise: random bytes, never a line end (so it cannot fake a frame end), closed
+            // by a line end on the text protocols, as a glitch on a real line would be.
+            QByteArray junk;
+            std::uniform_int_distribution<int> b(0, 255);
+            while (junk.size() < 37) {
+                const char c = static_cast<char>(b(m_rng));
+                if (c != '\r' && c != '\n')
+                    junk.append(c);
+            }
+            if (control.protocol != Protocol::Hmr2300Binary)
+                junk.append("\r\n");
+            m_pty.writeAll(junk);
+        }
+        if (m_config.maxSamples > 0 && sent >= m_config.maxSamples)
+            return;
+        // After a stall, catch up without a burst larger than a tenth of a second.
+        if (Clock::now() - next > std::chrono::milliseconds(100))
+            next = Clock::now();
+    }
+}
+
+QByteArray VirtualDevice::sentSampleBytes() const
+{
+    std::lock_guard lock(m_sentMutex);
+    return m_sentBytes;
+}
+
+std::vector<std::int64_t> VirtualDevice::sendTimesNs() const
+{
+    std::lock_guard lock(m_sentMutex);
+    return m_sendTimes;
+}
+
+} // namespace magbench

@@ -1,0 +1,85 @@
+#pragma once
+
+#include "PseudoTerminal.h"
+#include "Simulator.h"
+#include "TumbleMotion.h"
+#include "device/Protocol.h"
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <vector>
+
+namespace magbench {
+
+class DeviceResponder;
+
+/// How the simulated magnetometer moves.
+enum class DeviceMotion { Tumble, Sphere, Sweep, Shake, Yaw };
+
+/// Settings of the simulated magnetometer.
+struct VirtualDeviceConfig
+{
+    Protocol protocol = Protocol::MotionCal;
+    double rateHz = 100.0;
+    DeviceMotion motion = DeviceMotion::Tumble;
+    SimulatorConfig sensor; ///< field, error parameters, noise, seed
+    /// Stream these samples (raw output in nT) over and over instead of simulating.
+    std::vector<Eigen::Vector3d> replay;
+    /// Stop after this many samples (0: until stopped).
+    long long maxSamples = 0;
+    /// Faults: a burst of random bytes after every n-th sample (0: none).
+    int garbageEvery = 0;
+    /// The baud rate the device's UART runs at; a client at another rate reads garbage, as on
+    /// a real line. 0: any rate works (the usual for a pty).
+    int deviceBaud = 0;
+    /// Keep a copy of everything sent as samples (for tests comparing both ends).
+    bool keepSent = false;
+};
+
+/// The built-in simulated magnetometer on a pseudo-terminal: streams the simulator's samples as
+/// the device's firmware would, at the given rate, and answers like the firmware (HMR2300
+/// commands; the MotionCal calibration packet with its Cal1:/Cal2: echo).
+class VirtualDevice
+{
+public:
+    explicit VirtualDevice(const VirtualDeviceConfig& config);
+    ~VirtualDevice();
+
+    bool isOpen() const { return m_pty.isOpen(); }
+    QString errorString() const { return m_pty.errorString(); }
+    /// The path a client opens.
+    QString path() const { return m_pty.slavePath(); }
+
+    /// Streams until `stop` is set or maxSamples are sent; call from a thread of its own.
+    void run(const std::atomic<bool>& stop);
+    /// Ends the device side, as a pulled cable does.
+    void disconnect() { m_pty.close(); }
+
+    long long samplesSent() const { return m_sent.load(); }
+    /// Bytes of every sample sent, in order (with keepSent).
+    QByteArray sentSampleBytes() const;
+    /// Steady-clock time (ns) each sample was written (with keepSent).
+    std::vector<std::int64_t> sendTimesNs() const;
+
+private:
+    Eigen::Vector3d nextFieldNt(double t, double dt);
+    QByteArray scrambled(const QByteArray& bytes);
+
+    VirtualDeviceConfig m_config;
+    PseudoTerminal m_pty;
+    PaperModel m_model;
+    TumbleMotion m_tumble;
+    Trajectory m_cycle; ///< the finite trajectories, repeated
+    std::size_t m_index = 0;
+    std::unique_ptr<DeviceResponder> m_responder;
+    std::mt19937_64 m_rng;
+    std::atomic<long long> m_sent{0};
+    mutable std::mutex m_sentMutex;
+    QByteArray m_sentBytes;
+    std::vector<std::int64_t> m_sendTimes;
+};
+
+} // namespace magbench
