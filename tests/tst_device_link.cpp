@@ -1,4 +1,6 @@
+#include "device/CalibrationPacket.h"
 #include "device/DeviceSession.h"
+#include "device/Hmr2300Commands.h"
 #include "io/RecordingCsv.h"
 #include "sim/VirtualDevice.h"
 
@@ -97,6 +99,101 @@ private Q_SLOTS:
         QVERIFY2(rec, qPrintable(error));
         QCOMPARE(rec->size(), 300);
         QVERIFY((rec->output[299] - sent[299].nt).norm() < 1e-6 * sent[299].nt.norm());
+    }
+
+    void replayStreamsARecording()
+    {
+        // A recording played back as a device: what arrives is the recording, to the LSB.
+        std::vector<Eigen::Vector3d> recording;
+        for (int i = 0; i < 60; ++i)
+            recording.emplace_back(20000.0 + 100.0 * i, -15000.0 + 37.0 * i, 41000.0 - 11.0 * i);
+        VirtualDeviceConfig c;
+        c.protocol = Protocol::Uni;
+        c.rateHz = 300;
+        c.maxSamples = 60;
+        c.replay = recording;
+        Running dev(c);
+        DeviceSession session;
+        SessionOptions o;
+        o.serial.port = dev.device.path();
+        QString error;
+        QVERIFY(session.start(o, &error));
+        QTRY_COMPARE_WITH_TIMEOUT(static_cast<int>(session.samples().size()), 60, 10000);
+        QCOMPARE(session.protocol().value(), Protocol::Uni);
+        for (int i = 0; i < 60; ++i) // Uni: prints µT with 2 decimals, 10 nT steps
+            QVERIFY((session.samples()[i].sample.nt - recording[i]).cwiseAbs().maxCoeff() <=
+                    5.0 + 1e-6);
+    }
+
+    void hmr2300AnswersItsCommands()
+    {
+        VirtualDeviceConfig c;
+        c.protocol = Protocol::Hmr2300Ascii;
+        c.rateHz = 100;
+        Running dev(c);
+        DeviceSession session;
+        SessionOptions o;
+        o.serial.port = dev.device.path();
+        o.serial.baud = 9600;
+        o.protocol = Protocol::Hmr2300Ascii;
+        QString error;
+        QVERIFY(session.start(o, &error));
+        QTRY_VERIFY_WITH_TIMEOUT(session.samples().size() > 10, 5000);
+
+        // ESC stops the stream.
+        QVERIFY(session.link().write(Hmr2300Commands::stop()));
+        QTest::qWait(300);
+        const auto stopped = session.samples().size();
+        QTest::qWait(300);
+        QCOMPARE(session.samples().size(), stopped);
+        // A poll gives exactly one reading.
+        QVERIFY(session.link().write(Hmr2300Commands::poll(0)));
+        QTRY_COMPARE_WITH_TIMEOUT(session.samples().size(), stopped + 1, 3000);
+        // A setting without *ddWE is refused; with it, accepted.
+        QVERIFY(session.link().write(Hmr2300Commands::rate(0, 50)));
+        QTRY_VERIFY_WITH_TIMEOUT(!session.events().empty(), 3000);
+        QCOMPARE(session.events().back().text, QString("WE_OFF"));
+        QVERIFY(
+            session.link().write(Hmr2300Commands::writeEnable(0) + Hmr2300Commands::rate(0, 50)));
+        QTRY_VERIFY_WITH_TIMEOUT(session.events().size() >= 3, 3000);
+        QCOMPARE(session.events().back().text, QString("OK"));
+        // Continuous again, now at 50 samples/s.
+        QVERIFY(session.link().write(Hmr2300Commands::continuous(0)));
+        const auto restarted = session.samples().size();
+        QTest::qWait(1000);
+        const auto perSecond = session.samples().size() - restarted;
+        QVERIFY2(perSecond >= 40 && perSecond <= 60, qPrintable(QString::number(perSecond)));
+    }
+
+    void motionCalDeviceEchoesTheCalibrationPacket()
+    {
+        VirtualDeviceConfig c;
+        c.protocol = Protocol::MotionCal;
+        c.rateHz = 100;
+        Running dev(c);
+        DeviceSession session;
+        SessionOptions o;
+        o.serial.port = dev.device.path();
+        o.protocol = Protocol::MotionCal;
+        QString error;
+        QVERIFY(session.start(o, &error));
+        QTRY_VERIFY_WITH_TIMEOUT(session.samples().size() > 5, 5000);
+        Eigen::Matrix3d invW;
+        invW << 1.0, 0.02, -0.01, 0.02, 0.98, 0.005, -0.01, 0.005, 1.03;
+        const auto packet = CalibrationPacket::fromCalibration({10, -20, 30}, invW, 45.0);
+        QVERIFY(session.link().write(packet.toBytes()));
+        QTRY_VERIFY_WITH_TIMEOUT(session.events().size() >= 2, 5000);
+        const DeviceEvent& cal1 = session.events()[0];
+        const DeviceEvent& cal2 = session.events()[1];
+        QCOMPARE(cal1.kind, DeviceEvent::Kind::Cal1);
+        QCOMPARE(cal2.kind, DeviceEvent::Kind::Cal2);
+        QCOMPARE(static_cast<int>(cal1.values.size()), 10);
+        QCOMPARE(cal1.values[6], 10.0);
+        QCOMPARE(cal1.values[9], 45.0);
+        QVERIFY(std::abs(cal2.values[1] - 0.02) < 1e-4);
+        // Samples go on arriving around the echo.
+        const auto before = session.samples().size();
+        QTRY_VERIFY_WITH_TIMEOUT(session.samples().size() > before + 5, 3000);
     }
 
     void devicePulledMidStreamKeepsTheRecording()
