@@ -41,6 +41,7 @@ public:
 
     /// The sample rates *ddR= accepts.
     static constexpr std::array<int, 10> allowedRates = {10, 20, 25, 30, 40, 50, 60, 100, 123, 154};
+    /// The address every unit on the line answers to.
     static constexpr int globalId = 99;
 
     // Host side. Each returns the exact bytes to send, or an empty array for an id outside

@@ -11,8 +11,8 @@ namespace {
 
 constexpr qsizetype kMaxLine = 1024;
 
-// Name prefixes of a magnetometer axis, most specific first: "mx" beats a bare "x" in a header
-// such as "t,x,y,z,mx,my,mz" only if both exist, which real loggers do not write.
+// Name prefixes of a magnetometer axis, in order of preference should a header name several
+// triples: "mx,my,mz" wins over "x,y,z". Accelerometer and gyro names ("ax", "gx") are none.
 constexpr std::array<const char*, 7> kAxisPrefixes = {"m", "mag", "magn", "b", "b1", "", "field"};
 constexpr std::array<const char*, 11> kUnitSuffixes = {
     "nt", "ut", "\xc2\xb5t", "mg", "g", "gauss", "mgauss", "t", "counts", "lsb", "raw"};

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <fcntl.h>
 #include <poll.h>
+#include <time.h>
 #include <termios.h>
 #include <unistd.h>
 
@@ -104,12 +105,15 @@ bool PseudoTerminal::writeAll(const QByteArray& bytes, int timeoutMs)
     return m_master >= 0;
 }
 
-QByteArray PseudoTerminal::read(int timeoutMs)
+QByteArray PseudoTerminal::read(long long timeoutUs)
 {
     if (m_master < 0)
         return {};
     pollfd p{m_master, POLLIN, 0};
-    if (poll(&p, 1, timeoutMs) <= 0 || !(p.revents & POLLIN))
+    // ppoll: a sample period at 1 kHz is shorter than poll()'s millisecond.
+    const timespec wait{static_cast<time_t>(timeoutUs / 1000000),
+                        static_cast<long>(timeoutUs % 1000000) * 1000};
+    if (ppoll(&p, 1, &wait, nullptr) <= 0 || !(p.revents & POLLIN))
         return {};
     QByteArray out;
     char buf[4096];

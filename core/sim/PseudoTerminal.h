@@ -25,8 +25,9 @@ public:
     /// Writes all of `bytes` (waiting while the terminal buffer is full, up to timeoutMs).
     /// False when the terminal is gone or stays full.
     bool writeAll(const QByteArray& bytes, int timeoutMs = 1000);
-    /// Reads what is there, waiting up to timeoutMs for the first byte; empty when nothing came.
-    QByteArray read(int timeoutMs);
+    /// Reads what is there, waiting up to timeoutUs microseconds for the first byte; empty when
+    /// nothing came.
+    QByteArray read(long long timeoutUs);
     /// The baud rate the client set on its end (what a real UART would be clocked at).
     int clientBaud() const;
     /// Closes the device end: a client sees the port vanish, as when a cable is pulled.

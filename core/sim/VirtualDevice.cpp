@@ -83,9 +83,8 @@ void VirtualDevice::run(const std::atomic<bool>& stop)
         // Wait for the next sample's time, answering the host meanwhile.
         for (;;) {
             const auto left =
-                std::chrono::duration_cast<std::chrono::milliseconds>(next - Clock::now());
-            const QByteArray host =
-                m_pty.read(static_cast<int>(std::max<std::int64_t>(0, left.count())));
+                std::chrono::duration_cast<std::chrono::microseconds>(next - Clock::now());
+            const QByteArray host = m_pty.read(std::max<long long>(0, left.count()));
             if (!host.isEmpty()) {
                 const QByteArray reply = m_responder->onHostBytes(host, control);
                 if (!reply.isEmpty())
@@ -107,13 +106,14 @@ void VirtualDevice::run(const std::atomic<bool>& stop)
         const QByteArray frame = encodeSample(control.protocol, rawFromNt(control.protocol, nt));
         const bool clockedRight =
             m_config.deviceBaud == 0 || m_pty.clientBaud() == m_config.deviceBaud;
+        const std::int64_t writtenNs = nowNs(); // before: the reader may be faster than us
         if (!m_pty.writeAll(clockedRight ? frame : scrambled(frame)))
             return;
         const long long sent = ++m_sent;
         if (m_config.keepSent) {
             std::lock_guard lock(m_sentMutex);
             m_sentBytes.append(frame);
-            m_sendTimes.push_back(nowNs());
+            m_sendTimes.push_back(writtenNs);
         }
         if (m_config.garbageEvery > 0 && sent % m_config.garbageEvery == 0) {
             // Line noise: random bytes, never a line end (so it cannot fake a frame end), closed

@@ -14,3 +14,6 @@ target_link_libraries(bench_scalar_fit PRIVATE magbench_core benchmark::benchmar
 # End to end over a pty; prints figures.
 add_executable(bench_link bench_link.cpp)
 target_link_libraries(bench_link PRIVATE magbench_core)
+
+add_executable(bench_decoders bench_decoders.cpp)
+target_link_libraries(bench_decoders PRIVATE magbench_core benchmark::benchmark)
