@@ -2,6 +2,7 @@
 #include "device/DeviceSession.h"
 #include "device/Hmr2300Commands.h"
 #include "io/RecordingCsv.h"
+#include "sim/PseudoTerminal.h"
 #include "sim/VirtualDevice.h"
 
 #include <QSignalSpy>
@@ -297,6 +298,43 @@ private Q_SLOTS:
             noData += args.at(0).value<LinkState>() == LinkState::NoData;
         QCOMPARE(noData, 1);
         QCOMPARE(static_cast<int>(session.samples().size()), 20);
+    }
+
+    void csvJoinedMidLineDropsTheFragment()
+    {
+        PseudoTerminal pty;
+        // The port opened in the middle of "12000,-3400,41000": the first line is a tail.
+        QVERIFY(pty.writeAll("00,41000\n12001,-3400,41000\n12002,-3401,41001\n"));
+        DeviceSession session;
+        SessionOptions o;
+        o.serial.port = pty.slavePath();
+        o.protocol = Protocol::Csv;
+        QString error;
+        QVERIFY(session.start(o, &error));
+        QTRY_COMPARE_WITH_TIMEOUT(static_cast<int>(session.samples().size()), 2, 5000);
+        QCOMPARE(session.samples()[0].sample.raw, Eigen::Vector3d(12001, -3400, 41000));
+        QCOMPARE(session.rejects().byReason.at("partial first line"), 1LL);
+    }
+
+    void closeAndReopenCarriesOn()
+    {
+        VirtualDeviceConfig c;
+        c.rateHz = 300;
+        Running dev(c);
+        SerialLink link;
+        long long bytes = 0;
+        connect(&link, &SerialLink::bytesReceived, this,
+                [&](const QByteArray& b, qint64) { bytes += b.size(); });
+        SerialSettings s;
+        s.port = dev.device.path();
+        link.open(s);
+        QTRY_VERIFY_WITH_TIMEOUT(bytes > 500, 5000);
+        link.close();
+        QTRY_COMPARE(link.state(), LinkState::Closed);
+        const long long before = bytes;
+        link.open(s);
+        QTRY_COMPARE(link.state(), LinkState::Open);
+        QTRY_VERIFY_WITH_TIMEOUT(bytes > before + 500, 5000);
     }
 
     void missingPortFailsWithAMessage()

@@ -8,6 +8,7 @@ add_executable(magbench-cli
     ApplyCommand.cpp
     ServeSimCommand.cpp
     RecordCommand.cpp
+    PortsCommand.cpp
     Commands.h
 )
 target_link_libraries(magbench-cli PRIVATE magbench_core)

@@ -12,5 +12,6 @@ int runCalibrate(const QStringList& args);
 int runApply(const QStringList& args);
 int runServeSim(const QStringList& args);
 int runRecord(const QStringList& args);
+int runPorts(const QStringList& args);
 
 } // namespace cli

@@ -20,6 +20,7 @@ int main(int argc, char* argv[])
         {"apply", cli::runApply},
         {"serve-sim", cli::runServeSim},
         {"record", cli::runRecord},
+        {"ports", cli::runPorts},
     };
     const QString usage = QStringLiteral(
         "usage: magbench-cli COMMAND [options]\n"

@@ -36,6 +36,9 @@ bool DeviceSession::start(const SessionOptions& options, QString* error)
     m_undetected.clear();
     m_bytes = 0;
     m_warnedUndecodable = false;
+    m_checkFirstLine = true;
+    m_firstLines.clear();
+    m_sessionRejects = {};
     m_decoder.reset();
     if (!options.recordPath.isEmpty() && !m_recorder.open(options.recordPath, error))
         return false;
@@ -66,7 +69,11 @@ std::optional<Protocol> DeviceSession::protocol() const
 
 RejectCounts DeviceSession::rejects() const
 {
-    return m_decoder ? m_decoder->rejects() : RejectCounts{};
+    RejectCounts all = m_decoder ? m_decoder->rejects() : RejectCounts{};
+    for (const auto& [reason, count] : m_sessionRejects.byReason)
+        all.byReason[reason] += count;
+    all.bytes += m_sessionRejects.bytes;
+    return all;
 }
 
 void DeviceSession::onBytes(const QByteArray& bytes, qint64 receivedNs)
@@ -96,8 +103,59 @@ void DeviceSession::onBytes(const QByteArray& bytes, qint64 receivedNs)
     decode(held, receivedNs);
 }
 
+namespace {
+
+/// Fields of one text line, split as the CSV decoder splits them.
+int fieldCount(QByteArrayView line)
+{
+    int fields = 0;
+    bool inField = false;
+    for (char c : line) {
+        const bool sep = c == ',' || c == ';' || c == ' ' || c == '\t';
+        if (!sep && !inField)
+            ++fields;
+        inField = !sep;
+    }
+    return fields;
+}
+
+/// The end of the first line (index of its first line-end byte), or -1.
+qsizetype firstLineEnd(QByteArrayView b, qsizetype from = 0)
+{
+    for (qsizetype i = from; i < b.size(); ++i) {
+        if (b[i] == '\n' || b[i] == '\r')
+            return i;
+    }
+    return -1;
+}
+
+} // namespace
+
 void DeviceSession::decode(QByteArrayView bytes, qint64 receivedNs)
 {
+    // A text stream joined mid-line starts with the tail of a line: with fewer fields than the
+    // next one it is a fragment, not a sample, and is dropped (and counted).
+    if (m_checkFirstLine && m_decoder->protocol() == Protocol::Csv) {
+        m_firstLines.append(bytes.data(), bytes.size());
+        const qsizetype end1 = firstLineEnd(m_firstLines);
+        qsizetype start2 = end1 + 1;
+        while (end1 >= 0 && start2 < m_firstLines.size() &&
+               (m_firstLines[start2] == '\n' || m_firstLines[start2] == '\r'))
+            ++start2;
+        const qsizetype end2 = end1 < 0 ? -1 : firstLineEnd(m_firstLines, start2);
+        if (end2 < 0 && m_firstLines.size() < kGiveUpAfterBytes)
+            return;
+        m_checkFirstLine = false;
+        QByteArray held = std::exchange(m_firstLines, {});
+        if (end2 >= 0 && fieldCount(QByteArrayView(held).first(end1)) <
+                             fieldCount(QByteArrayView(held).sliced(start2, end2 - start2))) {
+            m_sessionRejects.add(QStringLiteral("partial first line"), end1);
+            held.remove(0, end1);
+        }
+        decode(held, receivedNs);
+        return;
+    }
+    m_checkFirstLine = false;
     m_scratch.clear();
     m_scratchEvents.clear();
     m_decoder->feed(bytes, m_scratch, m_scratchEvents);

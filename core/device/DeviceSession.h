@@ -78,6 +78,9 @@ private:
     long long m_bytes = 0;
     QString m_detection;
     bool m_warnedUndecodable = false;
+    bool m_checkFirstLine = true; ///< a text stream may have been joined mid-line
+    QByteArray m_firstLines;
+    RejectCounts m_sessionRejects; ///< what the session itself threw away
 };
 
 } // namespace magbench
