@@ -3,6 +3,8 @@
 #include "device/Protocol.h"
 #include "device/TextDecoder.h"
 
+#include "DecoderTestSupport.h"
+
 #include <QTest>
 
 #include <random>
@@ -11,43 +13,13 @@ using namespace magbench;
 
 namespace {
 
-struct Decoded
-{
-    std::vector<DecodedSample> samples;
-    std::vector<DeviceEvent> events;
-    RejectCounts rejects;
-};
+using namespace decodertest;
 
-/// Feeds `bytes` in pieces ending at each of `cuts` (then the rest).
 Decoded decode(Protocol p, const QByteArray& bytes, const std::vector<qsizetype>& cuts = {},
                const TextFormat& format = {})
 {
-    Decoded d;
     const auto decoder = makeDecoder(p, format);
-    qsizetype from = 0;
-    for (const qsizetype cut : cuts) {
-        decoder->feed(QByteArrayView(bytes).sliced(from, cut - from), d.samples, d.events);
-        from = cut;
-    }
-    decoder->feed(QByteArrayView(bytes).sliced(from), d.samples, d.events);
-    d.rejects = decoder->rejects();
-    return d;
-}
-
-bool same(const Decoded& a, const Decoded& b)
-{
-    if (a.samples.size() != b.samples.size() || a.events.size() != b.events.size())
-        return false;
-    for (std::size_t i = 0; i < a.samples.size(); ++i) {
-        if (a.samples[i].raw != b.samples[i].raw || a.samples[i].nt != b.samples[i].nt)
-            return false;
-    }
-    for (std::size_t i = 0; i < a.events.size(); ++i) {
-        if (a.events[i].kind != b.events[i].kind || a.events[i].values != b.events[i].values ||
-            a.events[i].text != b.events[i].text)
-            return false;
-    }
-    return a.rejects.byReason == b.rejects.byReason && a.rejects.bytes == b.rejects.bytes;
+    return feedInPieces(*decoder, bytes, cuts);
 }
 
 /// The only reason counted, or "" when nothing was rejected.
@@ -58,17 +30,6 @@ QString onlyReason(const RejectCounts& r)
     if (r.byReason.size() > 1 || r.total() != 1)
         return r.summary();
     return r.byReason.begin()->first;
-}
-
-QByteArray randomBytes(std::size_t n, unsigned seed)
-{
-    std::mt19937 rng(seed);
-    std::uniform_int_distribution<int> byte(0, 255);
-    QByteArray b;
-    b.reserve(static_cast<qsizetype>(n));
-    while (b.size() < static_cast<qsizetype>(n))
-        b.append(static_cast<char>(byte(rng)));
-    return b;
 }
 
 } // namespace

@@ -2,6 +2,8 @@
 #include "device/Hmr2300Decoder.h"
 #include "device/Protocol.h"
 
+#include "DecoderTestSupport.h"
+
 #include <QTest>
 
 #include <random>
@@ -10,40 +12,12 @@ using namespace magbench;
 
 namespace {
 
-struct Decoded
-{
-    std::vector<DecodedSample> samples;
-    std::vector<DeviceEvent> events;
-    RejectCounts rejects;
-};
+using namespace decodertest;
 
 Decoded decode(Protocol p, QByteArrayView bytes, const std::vector<qsizetype>& cuts = {})
 {
-    Decoded d;
     Hmr2300Decoder decoder(p);
-    qsizetype from = 0;
-    for (const qsizetype cut : cuts) {
-        decoder.feed(bytes.sliced(from, cut - from), d.samples, d.events);
-        from = cut;
-    }
-    decoder.feed(bytes.sliced(from), d.samples, d.events);
-    d.rejects = decoder.rejects();
-    return d;
-}
-
-bool same(const Decoded& a, const Decoded& b)
-{
-    if (a.samples.size() != b.samples.size() || a.events.size() != b.events.size())
-        return false;
-    for (std::size_t i = 0; i < a.samples.size(); ++i) {
-        if (a.samples[i].raw != b.samples[i].raw || a.samples[i].nt != b.samples[i].nt)
-            return false;
-    }
-    for (std::size_t i = 0; i < a.events.size(); ++i) {
-        if (a.events[i].kind != b.events[i].kind || a.events[i].text != b.events[i].text)
-            return false;
-    }
-    return a.rejects.byReason == b.rejects.byReason && a.rejects.bytes == b.rejects.bytes;
+    return feedInPieces(decoder, bytes, cuts);
 }
 
 QByteArray frame(int x, int y, int z)
@@ -66,15 +40,7 @@ std::vector<Eigen::Vector3d> awkwardReadings(int n, unsigned seed)
 
 QByteArray noise(int n, unsigned seed, bool withLineEnds)
 {
-    std::mt19937 rng(seed);
-    std::uniform_int_distribution<int> byte(0, 255);
-    QByteArray b;
-    while (b.size() < n) {
-        const char c = static_cast<char>(byte(rng));
-        if (withLineEnds || (c != '\r' && c != '\n'))
-            b.append(c);
-    }
-    return b;
+    return randomBytes(static_cast<std::size_t>(n), seed, withLineEnds);
 }
 
 using Kind = Hmr2300Commands::Kind;

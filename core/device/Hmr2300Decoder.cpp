@@ -117,18 +117,8 @@ void Hmr2300Decoder::feed(QByteArrayView bytes, std::vector<DecodedSample>& samp
         }
         return;
     }
-    m_lines.setInput(bytes);
-    QByteArrayView line;
-    for (;;) {
-        const auto r = m_lines.next(line);
-        if (r == LineSplitter::Result::End)
-            break;
-        if (r == LineSplitter::Result::TooLong)
-            m_rejects.add(QStringLiteral("line too long"), m_lines.takeSkippedBytes());
-        else
-            decodeLine(line, samples, events);
-    }
-    m_rejects.bytes += m_lines.takeSkippedBytes();
+    m_lines.forEachLine(bytes, m_rejects,
+                        [&](QByteArrayView line) { decodeLine(line, samples, events); });
 }
 
 void Hmr2300Decoder::decodeLine(QByteArrayView line, std::vector<DecodedSample>& samples,

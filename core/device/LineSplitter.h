@@ -1,5 +1,7 @@
 #pragma once
 
+#include "Protocol.h"
+
 #include <QByteArrayView>
 
 #include <string>
@@ -28,6 +30,25 @@ public:
     Result next(QByteArrayView& line);
     /// Bytes of too-long lines skipped since the last call (the rejected bytes of those lines).
     qsizetype takeSkippedBytes();
+
+    /// Splits a chunk and hands every complete line to `onLine`; too-long lines are counted in
+    /// `rejects` as "line too long". The loop every line-based decoder runs.
+    template <typename OnLine>
+    void forEachLine(QByteArrayView bytes, RejectCounts& rejects, OnLine&& onLine)
+    {
+        setInput(bytes);
+        QByteArrayView line;
+        for (;;) {
+            const Result r = next(line);
+            if (r == Result::End)
+                break;
+            if (r == Result::TooLong)
+                rejects.add(QStringLiteral("line too long"), takeSkippedBytes());
+            else
+                onLine(line);
+        }
+        rejects.bytes += takeSkippedBytes();
+    }
 
     /// Bytes of an unfinished line held for the next chunk (never more than the maximum).
     qsizetype pendingBytes() const { return static_cast<qsizetype>(m_partial.size()); }

@@ -95,18 +95,7 @@ TextDecoder::TextDecoder(const TextFormat& format) : m_format(format), m_lines(k
 void TextDecoder::feed(QByteArrayView bytes, std::vector<DecodedSample>& samples,
                        std::vector<DeviceEvent>& /*events*/)
 {
-    m_lines.setInput(bytes);
-    QByteArrayView line;
-    for (;;) {
-        const auto r = m_lines.next(line);
-        if (r == LineSplitter::Result::End)
-            break;
-        if (r == LineSplitter::Result::TooLong)
-            m_rejects.add(QStringLiteral("line too long"), m_lines.takeSkippedBytes());
-        else
-            decodeLine(line, samples);
-    }
-    m_rejects.bytes += m_lines.takeSkippedBytes();
+    m_lines.forEachLine(bytes, m_rejects, [&](QByteArrayView line) { decodeLine(line, samples); });
 }
 
 TextDecoder::NumberStatus TextDecoder::parseNumber(QByteArrayView field, double& value)
