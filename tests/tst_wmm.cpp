@@ -162,6 +162,27 @@ class TestWmm : public QObject
         return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
     }
 
+    /// One published test value, read from the current data row.
+    struct PublishedRow
+    {
+        double year, km, lat, lon, x, y, z, h, f, incl, decl;
+    };
+    static PublishedRow fetchRow()
+    {
+        QFETCH(double, year);
+        QFETCH(double, km);
+        QFETCH(double, lat);
+        QFETCH(double, lon);
+        QFETCH(double, x);
+        QFETCH(double, y);
+        QFETCH(double, z);
+        QFETCH(double, h);
+        QFETCH(double, f);
+        QFETCH(double, incl);
+        QFETCH(double, decl);
+        return {year, km, lat, lon, x, y, z, h, f, incl, decl};
+    }
+
 private Q_SLOTS:
     void loadsTheCommittedData()
     {
@@ -181,19 +202,11 @@ private Q_SLOTS:
 
     void officialTestValues()
     {
-        QFETCH(double, year);
-        QFETCH(double, km);
-        QFETCH(double, lat);
-        QFETCH(double, lon);
-        QFETCH(double, x);
-        QFETCH(double, y);
-        QFETCH(double, z);
-        QFETCH(double, h);
-        QFETCH(double, f);
-        QFETCH(double, incl);
-        QFETCH(double, decl);
+        const PublishedRow row = fetchRow();
+        const double x = row.x, y = row.y, z = row.z, h = row.h, f = row.f, incl = row.incl,
+                     decl = row.decl;
         QString error;
-        const auto b = m_model.field(lat, lon, km * 1000.0, year, &error);
+        const auto b = m_model.field(row.lat, row.lon, row.km * 1000.0, row.year, &error);
         QVERIFY2(b, qPrintable(error));
         QCOMPARE(printed(b->north, 1), printed(x, 1));
         QCOMPARE(printed(b->east, 1), printed(y, 1));
@@ -213,19 +226,11 @@ private Q_SLOTS:
 
     void packageCheckValues()
     {
-        QFETCH(double, year);
-        QFETCH(double, km);
-        QFETCH(double, lat);
-        QFETCH(double, lon);
-        QFETCH(double, x);
-        QFETCH(double, y);
-        QFETCH(double, z);
-        QFETCH(double, h);
-        QFETCH(double, f);
-        QFETCH(double, incl);
-        QFETCH(double, decl);
+        const PublishedRow row = fetchRow();
+        const double x = row.x, y = row.y, z = row.z, h = row.h, f = row.f, incl = row.incl,
+                     decl = row.decl;
         QString error;
-        const auto b = m_model.field(lat, lon, km * 1000.0, year, &error);
+        const auto b = m_model.field(row.lat, row.lon, row.km * 1000.0, row.year, &error);
         QVERIFY2(b, qPrintable(error));
         // Their micro-nanotesla digits come from a program whose ellipsoid arithmetic differs
         // from GeographicLib's by up to 0.0007 nT at mid-latitudes (none on the equator or at
