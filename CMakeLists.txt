@@ -14,6 +14,12 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(MAGBENCH_BUILD_TESTS "Build the Qt Test suites" ON)
 option(MAGBENCH_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(MAGBENCH_FUZZ "Build the libFuzzer targets (clang only)" OFF)
+if(MAGBENCH_FUZZ)
+    # The library too, so that the fuzzer sees the decoders' coverage.
+    add_compile_options(-fsanitize=fuzzer-no-link,address,undefined)
+    add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core SerialPort)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

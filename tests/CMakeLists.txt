@@ -30,6 +30,10 @@ magbench_test(tst_protocol_detection)
 magbench_test(tst_cli)
 add_dependencies(tst_cli magbench-cli)
 
+if(MAGBENCH_FUZZ)
+    add_subdirectory(fuzz)
+endif()
+
 if(MAGBENCH_BUILD_BENCHMARKS)
     add_subdirectory(bench)
 endif()
