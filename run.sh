@@ -55,6 +55,9 @@ test)
     ;;
 demo)
     build
+    # The main job on the simulated magnetometer, headless until the window exists: guided
+    # collection over a pty, fit, gates, profile, summary. Then the paper's figures.
+    "$BUILD_DIR/bin/magbench-cli" demo --out "$BUILD_DIR/demo-profile.json"
     exec "$BUILD_DIR/bin/magbench-cli" paper
     ;;
 bench)

@@ -5,6 +5,7 @@ add_library(magbench_core STATIC
     analysis/ShakeAnalysis.cpp analysis/ShakeAnalysis.h
     analysis/SphereCoverage.cpp analysis/SphereCoverage.h
     calibration/Calibration.cpp calibration/Calibration.h
+    calibration/CollectionSession.cpp calibration/CollectionSession.h
     device/CalibrationPacket.cpp device/CalibrationPacket.h
     device/DeviceSession.cpp device/DeviceSession.h
     device/Hmr2300Commands.cpp device/Hmr2300Commands.h

@@ -247,6 +247,21 @@ private Q_SLOTS:
         QVERIFY(std::abs(json(cal)["parameters"].toObject()["kz"].toDouble() - 1.109) < 0.01);
     }
 
+    void demoRunsTheWholeJob()
+    {
+        const QString profile = m_dir.filePath("demo.json");
+        const Run r = cli({"demo", "--speed", "4", "--seconds", "60", "--out", profile});
+        QCOMPARE(r.code, 0);
+        QVERIFY(r.out.contains("Step 1/4"));
+        QVERIFY(r.out.contains("Every gate passes"));
+        QVERIFY(r.out.contains("Verdict: PASS"));
+        QFile f(profile);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QJsonObject p = QJsonDocument::fromJson(f.readAll()).object();
+        QCOMPARE(p["format"].toString(), QString("magbench-profile"));
+        QVERIFY(p["quality"]["passed"].toBool());
+    }
+
     void recordFromAMissingPortSaysSo()
     {
         const Run r = cli({"record", "--port", "/dev/magbench-none", "--seconds", "1", "--out",

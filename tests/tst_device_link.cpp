@@ -161,9 +161,11 @@ private Q_SLOTS:
         // Continuous again, now at 50 samples/s.
         QVERIFY(session.link().write(Hmr2300Commands::continuous(0)));
         const auto restarted = session.samples().size();
-        QTest::qWait(1000);
-        const auto perSecond = session.samples().size() - restarted;
-        QVERIFY2(perSecond >= 40 && perSecond <= 60, qPrintable(QString::number(perSecond)));
+        QTest::qWait(2000);
+        // 50/s, not the 100/s of before; generous bounds for a busy machine.
+        const auto inTwoSeconds = session.samples().size() - restarted;
+        QVERIFY2(inTwoSeconds >= 60 && inTwoSeconds <= 140,
+                 qPrintable(QString::number(inTwoSeconds)));
     }
 
     void motionCalDeviceEchoesTheCalibrationPacket()

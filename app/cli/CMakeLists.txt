@@ -9,6 +9,7 @@ add_executable(magbench-cli
     ServeSimCommand.cpp
     RecordCommand.cpp
     PortsCommand.cpp
+    DemoCommand.cpp
     Commands.h
 )
 target_link_libraries(magbench-cli PRIVATE magbench_core)

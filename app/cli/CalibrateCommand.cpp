@@ -16,87 +16,6 @@ namespace {
 
 using namespace magbench;
 
-QString ladderTable(const CalibrationResult& r)
-{
-    QString text;
-    QTextStream s(&text);
-    s.setFieldAlignment(QTextStream::AlignLeft);
-    s << "Model ladder (same samples; held-out: fitted without every 5th sample, judged on them)\n";
-    s << "    " << qSetFieldWidth(10) << "model" << qSetFieldWidth(8) << "params"
-      << qSetFieldWidth(12) << "rms nT" << qSetFieldWidth(14) << "held-out nT" << qSetFieldWidth(14)
-      << "BIC" << qSetFieldWidth(12) << "determined" << qSetFieldWidth(0) << "plausible\n";
-    for (const auto& row : r.ladder) {
-        s << (row.model == r.fit.model ? "  → " : "    ") << qSetFieldWidth(10)
-          << scalarmodel::name(row.model);
-        if (!row.ok) {
-            s << qSetFieldWidth(0) << "failed: " << row.error << "\n";
-            continue;
-        }
-        s << qSetFieldWidth(8) << row.parameters << qSetFieldWidth(12)
-          << QString::number(row.residualRms, 'f', 1) << qSetFieldWidth(14)
-          << QString::number(row.heldOutRms, 'f', 1) << qSetFieldWidth(14)
-          << QString::number(row.bic, 'f', 0) << qSetFieldWidth(12)
-          << (row.wellDetermined ? "yes"
-              : row.identifiable ? "barely"
-                                 : "NO")
-          << qSetFieldWidth(0)
-          << (row.plausible ? QStringLiteral("yes") : QStringLiteral("no: ") + row.implausible)
-          << "\n";
-    }
-    s << "  recommended: " << r.recommendation << "\n";
-    return text;
-}
-
-QString summary(const QString& file, const CalibrationResult& r, const InputUnits& units,
-                const QString& fieldSource)
-{
-    QString text;
-    QTextStream s(&text);
-    const auto& f = r.fit;
-    s << "Calibration of " << file << ": " << r.samplesTotal << " samples in " << units.name << " ("
-      << units.ntPerUnit << " nT each)\n";
-    if (units.guessed)
-        s << "  " << units.note << "\n";
-    if (f.fieldKnown)
-        s << "Reference field: " << QString::number(f.fieldNt, 'f', 1) << " nT (" << fieldSource
-          << ")\n";
-    else
-        s << "Reference field: unknown, so the absolute scale is unknown: the correction keeps "
-             "the ellipsoid's volume and maps onto "
-          << QString::number(f.fieldNt, 'f', 1)
-          << " nT. Give --field NT or --field wmm:LAT,LON,ALT_M,DATE for an absolute scale.\n";
-    s << "\n" << ladderTable(r) << "\n";
-    s << "Parameters of " << scalarmodel::name(f.model) << " ± σ\n" << formatParameters(f.stats);
-    s << "  residual rms " << QString::number(f.residualRms, 'f', 2) << " nT ("
-      << QString::number(100.0 * f.residualRms / f.fieldNt, 'f', 3) << " % of the field) over "
-      << f.samples << " samples\n";
-    if (f.robustScale > 0.0)
-        s << "  robust loss: δ = " << QString::number(f.robustScale, 'f', 1) << " nT, "
-          << QString::number(100.0 * f.downWeightedShare, 'f', 1)
-          << " % of the samples down-weighted\n";
-    s << formatVerdict(f.stats);
-    s << "\nCorrelations\n" << formatCorrelation(f.stats);
-    const auto& a = f.correction.matrix();
-    const auto& b = f.correction.offset();
-    s << "\nCorrection B = A·(raw_nT − b)\n";
-    s << "  b = (" << b.x() << ", " << b.y() << ", " << b.z() << ") nT\n";
-    for (int i = 0; i < 3; ++i)
-        s << (i == 0 ? "  A = [" : "      [") << QString::number(a(i, 0), 'f', 7) << ", "
-          << QString::number(a(i, 1), 'f', 7) << ", " << QString::number(a(i, 2), 'f', 7) << "]\n";
-    s << "\nQuality gates\n";
-    QStringList failed;
-    for (const Gate& g : r.gates) {
-        s << (g.pass ? "  [pass] " : "  [FAIL] ") << g.describe() << "\n";
-        if (!g.pass)
-            failed << g.label;
-    }
-    s << "\nVerdict: "
-      << (r.passed ? QStringLiteral("PASS: every gate passes")
-                   : QStringLiteral("FAIL: ") + failed.join(", "))
-      << "\n";
-    return text;
-}
-
 std::optional<std::vector<double>> csvColumn(const QString& path, const QString& name,
                                              QString* error)
 {
@@ -241,7 +160,7 @@ int runCalibrate(const QStringList& args)
     if (parser.isSet("json"))
         printJson(profile.toJson());
     else {
-        out() << summary(files[0], judged, *units, field->source);
+        out() << calibrationSummary(files[0], judged, *units, field->source);
         if (parser.isSet("out"))
             out() << "Profile written to " << parser.value("out") << "\n";
         out() << Qt::flush;

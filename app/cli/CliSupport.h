@@ -2,6 +2,11 @@
 
 #include "fit/ReferenceFit.h"
 
+namespace magbench {
+struct CalibrationResult;
+struct InputUnits;
+} // namespace magbench
+
 #include <QCommandLineParser>
 #include <QJsonObject>
 #include <QString>
@@ -43,7 +48,8 @@ std::optional<FieldChoice> resolveField(const QString& spec, QString* error);
 /// Where the WMM data are: $MAGBENCH_WMM_DIR, else share/magbench/wmm beside bin/.
 QString wmmDirectory();
 
-/// Sensor errors from "paper", "random" (realistic, from the seed) or a JSON file with alpha … qz_nT.
+/// Sensor errors from "paper", "random" (realistic, from the seed) or a JSON file with alpha …
+/// qz_nT.
 std::optional<magbench::PaperParams> loadParams(const QString& spec, std::uint64_t seed,
                                                 QString* error);
 
@@ -58,6 +64,11 @@ QString formatParameters(const magbench::ParameterAssessment& a,
 QString formatCorrelation(const magbench::ParameterAssessment& a);
 /// The identifiability verdict and its advice, in a line or three.
 QString formatVerdict(const magbench::ParameterAssessment& a);
+
+/// The technician's summary of a calibration: units, reference, ladder, parameters ± σ,
+/// correlations, correction, gates and the verdict.
+QString calibrationSummary(const QString& source, const magbench::CalibrationResult& result,
+                           const magbench::InputUnits& units, const QString& fieldSource);
 
 /// A readable table of a reference-fit report: each parameter ± σ, optionally beside given and
 /// printed values, then the residual and the identifiability verdict with its advice.

@@ -13,5 +13,6 @@ int runApply(const QStringList& args);
 int runServeSim(const QStringList& args);
 int runRecord(const QStringList& args);
 int runPorts(const QStringList& args);
+int runDemo(const QStringList& args);
 
 } // namespace cli

@@ -21,6 +21,7 @@ int main(int argc, char* argv[])
         {"serve-sim", cli::runServeSim},
         {"record", cli::runRecord},
         {"ports", cli::runPorts},
+        {"demo", cli::runDemo},
     };
     const QString usage = QStringLiteral(
         "usage: magbench-cli COMMAND [options]\n"

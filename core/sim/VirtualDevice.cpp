@@ -2,7 +2,11 @@
 
 #include "DeviceResponder.h"
 
+#include <Eigen/Geometry>
+
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <thread>
 
 namespace magbench {
@@ -28,6 +32,7 @@ Trajectory cycleOf(DeviceMotion m, std::uint64_t seed)
     case DeviceMotion::Yaw:
         return trajectory::yaw(360);
     case DeviceMotion::Tumble:
+    case DeviceMotion::Guided:
         break;
     }
     return {};
@@ -37,7 +42,8 @@ Trajectory cycleOf(DeviceMotion m, std::uint64_t seed)
 
 VirtualDevice::VirtualDevice(const VirtualDeviceConfig& config)
     : m_config(config), m_model(config.sensor.params, config.sensor.projection),
-      m_tumble(config.sensor.seed), m_cycle(cycleOf(config.motion, config.sensor.seed)),
+      m_tumble(config.sensor.seed, config.turnRateDegPerS),
+      m_cycle(cycleOf(config.motion, config.sensor.seed)),
       m_responder(DeviceResponder::make(config.protocol)), m_rng(config.sensor.seed ^ 0x5eed)
 {
 }
@@ -48,9 +54,13 @@ Eigen::Vector3d VirtualDevice::nextFieldNt(double, double dt)
 {
     if (!m_config.replay.empty())
         return m_config.replay[m_index++ % m_config.replay.size()];
-    const Eigen::Matrix3d r = m_config.motion == DeviceMotion::Tumble
-                                  ? m_tumble.step(dt)
-                                  : m_cycle[m_index++ % m_cycle.size()];
+    Eigen::Matrix3d r;
+    if (m_config.motion == DeviceMotion::Tumble)
+        r = m_tumble.step(dt);
+    else if (m_config.motion == DeviceMotion::Guided)
+        r = guidedStep(dt);
+    else
+        r = m_cycle[m_index++ % m_cycle.size()];
     Eigen::Vector3d y = m_model.output(r * m_config.sensor.field.worldVector());
     if (m_config.sensor.noiseNt > 0.0) {
         std::normal_distribution<double> n(0.0, m_config.sensor.noiseNt);
@@ -58,6 +68,37 @@ Eigen::Vector3d VirtualDevice::nextFieldNt(double, double dt)
             y[a] += n(m_rng);
     }
     return y;
+}
+
+void VirtualDevice::setOperatorTarget(const Eigen::Vector3d& direction)
+{
+    std::lock_guard lock(m_sentMutex);
+    m_target = direction.normalized();
+}
+
+Eigen::Matrix3d VirtualDevice::guidedStep(double dt)
+{
+    std::optional<Eigen::Vector3d> target;
+    {
+        std::lock_guard lock(m_sentMutex);
+        target = m_target;
+    }
+    const double step = m_config.turnRateDegPerS * M_PI / 180.0 * dt;
+    const Eigen::Vector3d d = (m_guided * m_config.sensor.field.worldVector()).normalized();
+    Eigen::Vector3d axis;
+    if (target && std::acos(std::clamp(d.dot(*target), -1.0, 1.0)) > 2.0 * step &&
+        d.cross(*target).norm() > 1e-9) {
+        // Turn so that the field moves towards the asked-for direction in the sensor's frame.
+        axis = d.cross(*target).normalized();
+    } else {
+        // There, or nothing asked: keep turning about a slowly wandering axis, as a hand does.
+        std::normal_distribution<double> n;
+        m_wander = (m_wander + 0.05 * Eigen::Vector3d(n(m_rng), n(m_rng), n(m_rng))).normalized();
+        axis = m_wander;
+    }
+    m_guided = Eigen::AngleAxisd(step, axis).toRotationMatrix() * m_guided;
+    m_guided = Eigen::Quaterniond(m_guided).normalized().toRotationMatrix(); // no drift
+    return m_guided;
 }
 
 QByteArray VirtualDevice::scrambled(const QByteArray& bytes)
@@ -100,7 +141,7 @@ void VirtualDevice::run(const std::atomic<bool>& stop)
             continue;
         if (!control.streaming)
             --control.polls;
-        const double dt = 1.0 / control.rateHz;
+        const double dt = m_config.motionTimeScale / control.rateHz;
         t += dt;
         const Eigen::Vector3d nt = nextFieldNt(t, dt);
         const QByteArray frame = encodeSample(control.protocol, rawFromNt(control.protocol, nt));

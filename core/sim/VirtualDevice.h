@@ -17,7 +17,14 @@ namespace magbench {
 class DeviceResponder;
 
 /// How the simulated magnetometer moves.
-enum class DeviceMotion { Tumble, Sphere, Sweep, Shake, Yaw };
+enum class DeviceMotion {
+    Tumble, ///< a hand turning it at random
+    Sphere, ///< random orientations over the whole sphere, one per sample
+    Sweep,  ///< the paper's sweep about z, repeated
+    Shake,  ///< the paper's dynamic shake between 1° and 2°
+    Yaw,    ///< a turn about z only
+    Guided, ///< an operator who turns towards the direction the guidance asks for
+};
 
 /// Settings of the simulated magnetometer.
 struct VirtualDeviceConfig
@@ -37,6 +44,10 @@ struct VirtualDeviceConfig
     int deviceBaud = 0;
     /// Keep a copy of everything sent as samples (for tests comparing both ends).
     bool keepSent = false;
+    /// Simulated seconds of motion per real second: a demo can turn faster than a hand.
+    double motionTimeScale = 1.0;
+    /// How fast the operator turns (Tumble and Guided), degrees per simulated second.
+    double turnRateDegPerS = 60.0;
 };
 
 /// The built-in simulated magnetometer on a pseudo-terminal: streams the simulator's samples as
@@ -58,6 +69,9 @@ public:
     /// Ends the device side, as a pulled cable does.
     void disconnect() { m_pty.close(); }
 
+    /// Guided motion: the field direction (sensor frame) the operator should turn towards.
+    void setOperatorTarget(const Eigen::Vector3d& direction);
+
     long long samplesSent() const { return m_sent.load(); }
     /// Bytes of every sample sent, in order (with keepSent).
     QByteArray sentSampleBytes() const;
@@ -66,6 +80,7 @@ public:
 
 private:
     Eigen::Vector3d nextFieldNt(double t, double dt);
+    Eigen::Matrix3d guidedStep(double dt);
     QByteArray scrambled(const QByteArray& bytes);
 
     VirtualDeviceConfig m_config;
@@ -80,6 +95,9 @@ private:
     mutable std::mutex m_sentMutex;
     QByteArray m_sentBytes;
     std::vector<std::int64_t> m_sendTimes;
+    Eigen::Matrix3d m_guided = Eigen::Matrix3d::Identity();
+    std::optional<Eigen::Vector3d> m_target;
+    Eigen::Vector3d m_wander = Eigen::Vector3d::UnitX();
 };
 
 } // namespace magbench
