@@ -7,7 +7,7 @@ cd "$(dirname "$0")"
 BUILD_DIR=${MAGBENCH_BUILD_DIR:-build}
 PACKAGES=(
     cmake ninja-build g++ pkg-config
-    qt6-base-dev qt6-serialport-dev libceres-dev libeigen3-dev libgeographiclib-dev
+    qt6-base-dev qt6-serialport-dev qt6-charts-dev libqt6opengl6-dev libgl-dev libceres-dev libeigen3-dev libgeographiclib-dev
     libbenchmark-dev
     fonts-dejavu-core
 )

@@ -1,9 +1,11 @@
 # The engine: no widgets, no charts, ever.
 set(CMAKE_AUTOMOC ON)
 add_library(magbench_core STATIC
+    analysis/Decimation.cpp analysis/Decimation.h
     analysis/QualityGates.cpp analysis/QualityGates.h
     analysis/ShakeAnalysis.cpp analysis/ShakeAnalysis.h
     analysis/SphereCoverage.cpp analysis/SphereCoverage.h
+    calibration/BenchController.cpp calibration/BenchController.h
     calibration/Calibration.cpp calibration/Calibration.h
     calibration/CollectionSession.cpp calibration/CollectionSession.h
     device/CalibrationPacket.cpp device/CalibrationPacket.h

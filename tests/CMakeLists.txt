@@ -31,6 +31,12 @@ magbench_test(tst_protocol_detection)
 magbench_test(tst_cli)
 add_dependencies(tst_cli magbench-cli)
 
+# The window, offscreen.
+add_executable(tst_gui tst_gui.cpp)
+target_link_libraries(tst_gui PRIVATE magbench_ui Qt6::Test)
+add_test(NAME tst_gui COMMAND tst_gui)
+set_tests_properties(tst_gui PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)
+
 if(MAGBENCH_FUZZ)
     add_subdirectory(fuzz)
 endif()

@@ -25,7 +25,7 @@ int runDemo(const QStringList& args)
     parser.addOptions({
         {"protocol", "The simulated device's wire format.", "P", "motioncal"},
         {"rate", "Samples per second.", "HZ", "200"},
-        {"speed", "How much faster than a hand the operator turns.", "X", "4"},
+        {"speed", "How much faster than a hand the operator turns.", "X", "2"},
         {"seconds", "Give up after this long.", "S", "120"},
         {"seed", "Seed of the sensor's errors and noise.", "S", "7"},
         {"out", "The profile to save.", "PROFILE.json", "demo-profile.json"},
@@ -43,7 +43,7 @@ int runDemo(const QStringList& args)
     c.protocol = *protocol;
     c.motion = DeviceMotion::Guided;
     c.rateHz = numberOption(parser, "rate", 200, &error, 10, 5000).value_or(1);
-    c.motionTimeScale = numberOption(parser, "speed", 4, &error, 0.1, 50).value_or(1);
+    c.motionTimeScale = numberOption(parser, "speed", 2, &error, 0.1, 50).value_or(1);
     const double seconds = numberOption(parser, "seconds", 120, &error, 1, 3600).value_or(1);
     c.sensor.seed =
         static_cast<std::uint64_t>(numberOption(parser, "seed", 7, &error, 0, 9e15).value_or(0));

@@ -43,6 +43,17 @@ int SphereCoverage::cellOf(const Eigen::Vector3d& direction)
     return kCells - 1;
 }
 
+SphereCoverage::Bounds SphereCoverage::cellBounds(int cell)
+{
+    for (const Band& b : kBands) {
+        if (cell < b.first + b.cells) {
+            const double w = 2.0 * std::numbers::pi / b.cells;
+            return {b.zTop, b.zBottom, w * (cell - b.first), w * (cell - b.first + 1)};
+        }
+    }
+    return {1.0, -1.0, 0.0, 2.0 * std::numbers::pi};
+}
+
 Eigen::Vector3d SphereCoverage::cellCenter(int cell)
 {
     for (const Band& b : kBands) {

@@ -23,6 +23,12 @@ public:
 
     /// The cell a direction falls in, 0 … kCells − 1.
     static int cellOf(const Eigen::Vector3d& direction);
+    /// A cell's extent: z from top to bottom, longitude from lon0 to lon1 (rad, 0 … 2π).
+    struct Bounds
+    {
+        double zTop, zBottom, lon0, lon1;
+    };
+    static Bounds cellBounds(int cell);
     /// The unit vector at the centre of a cell.
     static Eigen::Vector3d cellCenter(int cell);
 

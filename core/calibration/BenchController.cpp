@@ -1,0 +1,113 @@
+#include "BenchController.h"
+
+#include <QTimer>
+
+namespace magbench {
+
+BenchController::BenchController(const CollectionOptions& options, QObject* parent)
+    : QObject(parent), m_options(options), m_collection(options)
+{
+    m_pool.setMaxThreadCount(1);
+    connect(&m_session, &DeviceSession::samplesAdded, this, &BenchController::onSamples);
+    connect(&m_session, &DeviceSession::stateChanged, this, &BenchController::stateChanged);
+    auto* eyes = new QTimer(this); // the simulated operator looks at the hint ten times a second
+    connect(eyes, &QTimer::timeout, this, [this] {
+        if (m_device) {
+            if (const auto next = m_collection.nextDirection())
+                m_device->setOperatorTarget(*next);
+        }
+    });
+    eyes->start(100);
+}
+
+BenchController::~BenchController()
+{
+    m_session.stop();
+    stopDevice();
+    m_pool.waitForDone();
+}
+
+bool BenchController::connectPort(const SessionOptions& options, QString* error)
+{
+    stopDevice();
+    m_taken = 0;
+    return m_session.start(options, error);
+}
+
+bool BenchController::connectSimulated(const VirtualDeviceConfig& config, QString* error)
+{
+    stopDevice();
+    m_device = std::make_unique<VirtualDevice>(config);
+    if (!m_device->isOpen()) {
+        if (error)
+            *error = m_device->errorString();
+        m_device.reset();
+        return false;
+    }
+    m_stopDevice.store(false);
+    m_deviceThread = std::thread([this] { m_device->run(m_stopDevice); });
+    SessionOptions o;
+    o.serial.port = m_device->path();
+    m_taken = 0;
+    return m_session.start(o, error);
+}
+
+void BenchController::disconnectDevice()
+{
+    m_session.stop();
+    stopDevice();
+}
+
+void BenchController::stopDevice()
+{
+    m_stopDevice.store(true);
+    if (m_deviceThread.joinable())
+        m_deviceThread.join();
+    m_device.reset();
+}
+
+void BenchController::restartCollection()
+{
+    m_collection = CollectionSession(m_options);
+    m_taken = m_session.samples().size();
+    m_lastStep = -1;
+    m_finished = false;
+}
+
+void BenchController::onSamples()
+{
+    const auto& samples = m_session.samples();
+    for (; m_taken < samples.size(); ++m_taken)
+        m_collection.addSample(samples[m_taken].t, samples[m_taken].sample.nt);
+    if (m_collection.stepIndex() != m_lastStep) {
+        m_lastStep = m_collection.stepIndex();
+        Q_EMIT stepChanged(m_lastStep);
+    }
+    if (m_collection.refitDue() && !m_refitRunning)
+        startRefit();
+}
+
+void BenchController::startRefit()
+{
+    // The fit is a pure function of a copy of the samples; it runs off this thread and its
+    // result comes back as a value.
+    m_refitRunning = true;
+    auto samples = m_collection.acceptedSamples();
+    const CalibrationOptions options = m_options.calibration;
+    // The destructor waits for the pool, and Qt drops calls queued to a deleted object, so the
+    // worker may name `this`.
+    m_pool.start([this, samples = std::move(samples), options] {
+        auto result = std::make_shared<const CalibrationResult>(calibrate(samples, options));
+        QMetaObject::invokeMethod(this, [this, result] {
+            m_refitRunning = false;
+            m_collection.setFit(*result);
+            Q_EMIT fitUpdated();
+            if (m_collection.finished() && !m_finished) {
+                m_finished = true;
+                Q_EMIT finished();
+            }
+        });
+    });
+}
+
+} // namespace magbench

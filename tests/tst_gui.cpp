@@ -1,0 +1,76 @@
+#include "ConnectionPanel.h"
+#include "CoveragePanel.h"
+#include "GatesPanel.h"
+#include "LivePlot.h"
+#include "MainWindow.h"
+
+#include "profile/CalibrationProfile.h"
+
+#include <QTemporaryDir>
+#include <QTest>
+
+using namespace magbench;
+
+/// The window over the simulated magnetometer, offscreen, asserting on the widgets' own state.
+class TestGui : public QObject
+{
+    Q_OBJECT
+
+private Q_SLOTS:
+    void initTestCase() { QCoreApplication::setOrganizationName("MagBenchTest"); }
+
+    void simulatedBenchRunsToAPassingProfile()
+    {
+        CollectionOptions o;
+        o.calibration.fit.fieldNt = 50000.0;
+        BenchController controller(o);
+        MainWindow window(controller);
+        window.resize(1280, 820);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+
+        window.startSimulated();
+        QTRY_VERIFY_WITH_TIMEOUT(window.connectionPanel()->status().contains("open"), 10000);
+        QTRY_VERIFY_WITH_TIMEOUT(window.fieldPlot()->pointCount(0) > 10, 10000);
+        QTRY_VERIFY_WITH_TIMEOUT(window.coveragePanel()->stepText().startsWith("Step 2"), 20000);
+        QTRY_VERIFY_WITH_TIMEOUT(window.gatesPanel()->verdict().startsWith("PASS"), 90000);
+        QVERIFY(window.coveragePanel()->coveragePercent() >= 70);
+        QCOMPARE(window.gatesPanel()->rows(), 7);
+        QVERIFY(window.fieldPlot()->pointCount(1) > 10); // the corrected |B| is drawn
+        QVERIFY(window.fieldPlot()->pointCount(0) <= 2 * window.fieldPlot()->columns());
+
+        QTemporaryDir dir;
+        const QString path = dir.filePath("bench.json");
+        QString error;
+        QVERIFY2(window.saveProfile(path, &error), qPrintable(error));
+        const auto back = CalibrationProfile::load(path, &error);
+        QVERIFY2(back, qPrintable(error));
+        const auto& fit = controller.collection().fit()->fit;
+        QVERIFY((back->correction.matrix() - fit.correction.matrix()).norm() < 1e-12);
+        QVERIFY((back->correction.offset() - fit.correction.offset()).norm() < 1e-9);
+        QVERIFY(back->quality.value("passed").toBool());
+    }
+
+    void noCalibrationNoProfile()
+    {
+        BenchController controller;
+        MainWindow window(controller);
+        QString error;
+        QVERIFY(!window.saveProfile(QDir::temp().filePath("never.json"), &error));
+        QVERIFY(error.contains("no calibration"));
+    }
+
+    void aMissingPortSaysSoInTheWindow()
+    {
+        BenchController controller;
+        MainWindow window(controller);
+        SessionOptions o;
+        o.serial.port = "/dev/magbench-none";
+        QString error;
+        QVERIFY(controller.connectPort(o, &error));
+        QTRY_VERIFY_WITH_TIMEOUT(window.connectionPanel()->status().contains("no such port"), 5000);
+    }
+};
+
+QTEST_MAIN(TestGui)
+#include "tst_gui.moc"

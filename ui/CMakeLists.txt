@@ -1,0 +1,13 @@
+# The widgets: they show and ask; the engine in core does the work.
+find_package(Qt6 REQUIRED COMPONENTS Widgets Charts)
+set(CMAKE_AUTOMOC ON)
+add_library(magbench_ui STATIC
+    ConnectionPanel.cpp ConnectionPanel.h
+    CoveragePanel.cpp CoveragePanel.h
+    GatesPanel.cpp GatesPanel.h
+    LivePlot.cpp LivePlot.h
+    MainWindow.cpp MainWindow.h
+)
+target_include_directories(magbench_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(magbench_ui PUBLIC magbench_core Qt6::Widgets PRIVATE Qt6::Charts)
+target_compile_options(magbench_ui PRIVATE -Wall -Wextra)

@@ -1,0 +1,124 @@
+#include "CoveragePanel.h"
+
+#include <QLabel>
+#include <QPainter>
+#include <QProgressBar>
+#include <QVBoxLayout>
+
+#include <cmath>
+#include <numbers>
+
+namespace magbench {
+namespace {
+
+/// Lambert's cylindrical equal-area projection: equal cells stay equal on screen.
+QPointF project(const Eigen::Vector3d& d, const QRectF& r)
+{
+    const Eigen::Vector3d u = d.normalized();
+    double lon = std::atan2(u.y(), u.x()); // 0 … 2π, as the cells count it
+    if (lon < 0.0)
+        lon += 2 * std::numbers::pi;
+    return {r.left() + lon / (2 * std::numbers::pi) * r.width(),
+            r.top() + (1.0 - u.z()) / 2.0 * r.height()};
+}
+
+} // namespace
+
+CoveragePanel::CoveragePanel(QWidget* parent)
+    : QWidget(parent), m_step(new QLabel), m_instruction(new QLabel), m_coverage(new QProgressBar),
+      m_motion(new QLabel), m_counts(SphereCoverage::kCells, 0)
+{
+    QFont big = m_step->font();
+    big.setPointSizeF(big.pointSizeF() * 1.3);
+    big.setBold(true);
+    m_step->setFont(big);
+    m_instruction->setWordWrap(true);
+    m_motion->setWordWrap(true);
+    m_coverage->setRange(0, 100);
+    m_coverage->setFormat(tr("coverage %p %"));
+    auto* layout = new QVBoxLayout(this);
+    layout->addWidget(m_step);
+    layout->addWidget(m_instruction);
+    layout->addStretch(1); // the map is painted here
+    layout->addWidget(m_coverage);
+    layout->addWidget(m_motion);
+    setMinimumSize(360, 320);
+    m_step->setText(tr("Connect a magnetometer to begin"));
+}
+
+QRect CoveragePanel::mapRect() const
+{
+    const int top = m_instruction->geometry().bottom() + 8;
+    const int bottom = m_coverage->geometry().top() - 8;
+    return QRect(8, top, width() - 16, std::max(40, bottom - top));
+}
+
+void CoveragePanel::show(const CollectionSession& c)
+{
+    const auto& steps = CollectionSession::steps();
+    m_step->setText(
+        tr("Step %1 of %2: %3").arg(c.stepIndex() + 1).arg(steps.size()).arg(c.step().title));
+    m_instruction->setText(c.step().instruction);
+    m_coverage->setValue(static_cast<int>(std::lround(100.0 * c.coverage())));
+    const MotionReading m = c.motion();
+    m_motion->setText(tr("turning %1°/s · shake %2 nT · %3 of %4 samples kept%5")
+                          .arg(m.rateDegPerS, 0, 'f', 0)
+                          .arg(m.shakeNt, 0, 'f', 1)
+                          .arg(c.accepted())
+                          .arg(c.received())
+                          .arg(m.hint.isEmpty() ? QString() : QStringLiteral(" — ") + m.hint));
+    for (int i = 0; i < SphereCoverage::kCells; ++i)
+        m_counts[static_cast<std::size_t>(i)] = c.cells().count(i);
+    m_next = c.nextDirection();
+    update();
+}
+
+QString CoveragePanel::stepText() const
+{
+    return m_step->text();
+}
+QString CoveragePanel::motionText() const
+{
+    return m_motion->text();
+}
+int CoveragePanel::coveragePercent() const
+{
+    return m_coverage->value();
+}
+
+void CoveragePanel::paintEvent(QPaintEvent*)
+{
+    QPainter p(this);
+    p.setRenderHint(QPainter::Antialiasing);
+    const QRectF r = mapRect();
+    const QPalette pal = palette();
+    p.fillRect(r, pal.color(QPalette::Base));
+    // Each cell as its own patch of the equal-area map: a band of z, a slice of longitude.
+    for (int i = 0; i < SphereCoverage::kCells; ++i) {
+        const auto [zTop, zBottom, lon0, lon1] = SphereCoverage::cellBounds(i);
+        const QRectF cell(r.left() + (lon0 / (2 * std::numbers::pi)) * r.width(),
+                          r.top() + (1.0 - zTop) / 2.0 * r.height(),
+                          (lon1 - lon0) / (2 * std::numbers::pi) * r.width(),
+                          (zTop - zBottom) / 2.0 * r.height());
+        const int n = m_counts[static_cast<std::size_t>(i)];
+        const QColor fill = n == 0  ? pal.color(QPalette::Mid)
+                            : n < 3 ? QColor(230, 170, 40)
+                                    : QColor(40, 170, 80);
+        p.fillRect(cell.adjusted(0.5, 0.5, -0.5, -0.5), fill);
+    }
+    const double radius = std::sqrt(r.width() * r.height() / SphereCoverage::kCells) * 0.3;
+    p.setPen(QPen(pal.color(QPalette::Text), 1));
+    p.setBrush(Qt::NoBrush);
+    p.drawRect(r);
+    p.drawText(r.adjusted(4, 2, 0, 0), Qt::AlignLeft | Qt::AlignTop, tr("+z"));
+    p.drawText(r.adjusted(4, 0, 0, -2), Qt::AlignLeft | Qt::AlignBottom, tr("−z"));
+    if (m_next) {
+        // The next move: a ring around the middle of the largest empty region.
+        const QPointF c = project(*m_next, r);
+        p.setPen(QPen(QColor(220, 50, 50), 3));
+        p.drawEllipse(c, radius * 1.8, radius * 1.8);
+        p.drawText(c + QPointF(radius * 2, 4), tr("turn here"));
+    }
+}
+
+} // namespace magbench

@@ -1,0 +1,43 @@
+#pragma once
+
+#include "calibration/CollectionSession.h"
+
+#include <QWidget>
+
+class QLabel;
+class QProgressBar;
+
+namespace magbench {
+
+/// The guidance: the step and its instruction, the coverage map of field directions in the
+/// sensor's frame (100 equal-area cells: filled, thin, empty) with the next move, and the motion
+/// meter with its hint.
+class CoveragePanel : public QWidget
+{
+    Q_OBJECT
+
+public:
+    explicit CoveragePanel(QWidget* parent = nullptr);
+
+    /// Shows the collection as it stands.
+    void show(const CollectionSession& collection);
+
+    QString stepText() const;
+    QString motionText() const;
+    int coveragePercent() const;
+
+protected:
+    void paintEvent(QPaintEvent*) override;
+
+private:
+    QRect mapRect() const;
+
+    QLabel* m_step;
+    QLabel* m_instruction;
+    QProgressBar* m_coverage;
+    QLabel* m_motion;
+    std::vector<int> m_counts;
+    std::optional<Eigen::Vector3d> m_next;
+};
+
+} // namespace magbench

@@ -1,0 +1,51 @@
+#include "GatesPanel.h"
+
+#include <QHeaderView>
+#include <QLabel>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+namespace magbench {
+
+GatesPanel::GatesPanel(QWidget* parent)
+    : QWidget(parent), m_table(new QTableWidget(0, 2)), m_verdict(new QLabel)
+{
+    m_table->setHorizontalHeaderLabels({tr(""), tr("gate")});
+    m_table->horizontalHeader()->setSectionResizeMode(1, QHeaderView::Stretch);
+    m_table->verticalHeader()->hide();
+    m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    m_table->setColumnWidth(0, 28);
+    QFont bold = m_verdict->font();
+    bold.setBold(true);
+    m_verdict->setFont(bold);
+    m_verdict->setWordWrap(true);
+    m_verdict->setText(tr("No fit yet: the gates appear once enough directions are covered."));
+    auto* layout = new QVBoxLayout(this);
+    layout->addWidget(m_verdict);
+    layout->addWidget(m_table);
+}
+
+void GatesPanel::setGates(const std::vector<Gate>& gates, const QString& summary)
+{
+    m_table->setRowCount(static_cast<int>(gates.size()));
+    for (int i = 0; i < static_cast<int>(gates.size()); ++i) {
+        const Gate& g = gates[static_cast<std::size_t>(i)];
+        auto* light = new QTableWidgetItem(g.pass ? QStringLiteral("●") : QStringLiteral("●"));
+        light->setForeground(g.pass ? QColor(40, 170, 80) : QColor(220, 50, 50));
+        light->setTextAlignment(Qt::AlignCenter);
+        m_table->setItem(i, 0, light);
+        m_table->setItem(i, 1, new QTableWidgetItem(g.describe()));
+    }
+    m_verdict->setText(summary);
+}
+
+QString GatesPanel::verdict() const
+{
+    return m_verdict->text();
+}
+int GatesPanel::rows() const
+{
+    return m_table->rowCount();
+}
+
+} // namespace magbench

@@ -1,0 +1,28 @@
+#pragma once
+
+#include "analysis/QualityGates.h"
+
+#include <QWidget>
+
+class QLabel;
+class QTableWidget;
+
+namespace magbench {
+
+/// The quality gates as traffic lights, each with value and threshold, and the verdict.
+class GatesPanel : public QWidget
+{
+    Q_OBJECT
+
+public:
+    explicit GatesPanel(QWidget* parent = nullptr);
+    void setGates(const std::vector<Gate>& gates, const QString& summary);
+    QString verdict() const;
+    int rows() const;
+
+private:
+    QTableWidget* m_table;
+    QLabel* m_verdict;
+};
+
+} // namespace magbench

@@ -1,0 +1,94 @@
+#include "LivePlot.h"
+
+#include <QChart>
+#include <QChartView>
+#include <QLineSeries>
+#include <QVBoxLayout>
+#include <QValueAxis>
+
+#include <algorithm>
+#include <cmath>
+
+namespace magbench {
+
+struct LivePlot::Impl
+{
+    QChart* chart = nullptr;
+    QChartView* view = nullptr;
+    QValueAxis* x = nullptr;
+    QValueAxis* y = nullptr;
+    std::vector<QLineSeries*> series;
+    std::vector<std::vector<QPointF>> data;
+};
+
+LivePlot::LivePlot(const QString& title, const QString& yLabel, QWidget* parent)
+    : QWidget(parent), m(std::make_unique<Impl>())
+{
+    m->chart = new QChart;
+    m->chart->setTitle(title);
+    m->chart->legend()->setAlignment(Qt::AlignBottom);
+    m->chart->setMargins(QMargins(4, 4, 4, 4));
+    m->x = new QValueAxis;
+    m->x->setTitleText(tr("time (s)"));
+    m->y = new QValueAxis;
+    m->y->setTitleText(yLabel);
+    m->chart->addAxis(m->x, Qt::AlignBottom);
+    m->chart->addAxis(m->y, Qt::AlignLeft);
+    m->view = new QChartView(m->chart, this);
+    m->view->setRenderHint(QPainter::Antialiasing);
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(m->view);
+    setMinimumSize(320, 200);
+}
+
+LivePlot::~LivePlot() = default;
+
+int LivePlot::addSeries(const QString& name, const QColor& color)
+{
+    auto* s = new QLineSeries;
+    s->setName(name);
+    s->setPen(QPen(color, 1.5));
+    s->setUseOpenGL(false);
+    m->chart->addSeries(s);
+    s->attachAxis(m->x);
+    s->attachAxis(m->y);
+    m->series.push_back(s);
+    m->data.emplace_back();
+    return static_cast<int>(m->series.size()) - 1;
+}
+
+void LivePlot::setPoints(int series, const std::vector<QPointF>& points)
+{
+    m->data[static_cast<std::size_t>(series)] = points;
+    m->series[static_cast<std::size_t>(series)]->replace(
+        QList<QPointF>(points.begin(), points.end()));
+    double lo = INFINITY, hi = -INFINITY;
+    for (const auto& d : m->data) {
+        for (const auto& p : d) {
+            lo = std::min(lo, p.y());
+            hi = std::max(hi, p.y());
+        }
+    }
+    if (std::isfinite(lo) && std::isfinite(hi)) {
+        const double pad = std::max(1e-9, 0.08 * (hi - lo));
+        m->y->setRange(lo >= 0.0 ? std::max(0.0, lo - pad) : lo - pad, hi + pad);
+    }
+}
+
+void LivePlot::setXRange(double x0, double x1)
+{
+    m->x->setRange(x0, x1);
+}
+
+int LivePlot::columns() const
+{
+    return std::max(50, static_cast<int>(m->chart->plotArea().width()));
+}
+
+int LivePlot::pointCount(int series) const
+{
+    return static_cast<int>(m->series[static_cast<std::size_t>(series)]->count());
+}
+
+} // namespace magbench

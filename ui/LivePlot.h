@@ -1,0 +1,38 @@
+#pragma once
+
+#include <QColor>
+#include <QPointF>
+#include <QString>
+#include <QWidget>
+
+#include <memory>
+#include <vector>
+
+namespace magbench {
+
+/// A line plot of a few series; the only class that touches Qt Charts. The caller hands it points
+/// already decimated to its width (decimateMinMax) at a bounded rate; it never replots per sample.
+class LivePlot : public QWidget
+{
+    Q_OBJECT
+
+public:
+    explicit LivePlot(const QString& title, const QString& yLabel, QWidget* parent = nullptr);
+    ~LivePlot() override;
+
+    /// Adds a series; returns its index.
+    int addSeries(const QString& name, const QColor& color);
+    /// Replaces a series' points.
+    void setPoints(int series, const std::vector<QPointF>& points);
+    /// The x range shown; y follows the data.
+    void setXRange(double x0, double x1);
+    /// Pixel columns available for data: what to decimate to.
+    int columns() const;
+    int pointCount(int series) const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> m;
+};
+
+} // namespace magbench
