@@ -65,6 +65,7 @@ bench)
     for b in "$BUILD_DIR"/bin/bench_*; do
         case "$b" in
         */bench_link) "$b" --rate 1000 --seconds 60 ;;
+        */bench_gui_latency) QT_QPA_PLATFORM=offscreen "$b" --rate 1000 --seconds 30 ;;
         *) "$b" --benchmark_min_time=1 ;;
         esac
     done

@@ -35,7 +35,9 @@ LivePlot::LivePlot(const QString& title, const QString& yLabel, QWidget* parent)
     m->chart->addAxis(m->x, Qt::AlignBottom);
     m->chart->addAxis(m->y, Qt::AlignLeft);
     m->view = new QChartView(m->chart, this);
-    m->view->setRenderHint(QPainter::Antialiasing);
+    // Thin, aliased lines: stroking wide antialiased pens of thousands of points at 30 Hz costs
+    // more than everything else the window does.
+    m->view->setRenderHint(QPainter::Antialiasing, false);
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(m->view);
@@ -48,7 +50,8 @@ int LivePlot::addSeries(const QString& name, const QColor& color)
 {
     auto* s = new QLineSeries;
     s->setName(name);
-    s->setPen(QPen(color, 1.5));
+    QPen pen(color, 0); // cosmetic, one pixel
+    s->setPen(pen);
     s->setUseOpenGL(false);
     m->chart->addSeries(s);
     s->attachAxis(m->x);
@@ -83,7 +86,9 @@ void LivePlot::setXRange(double x0, double x1)
 
 int LivePlot::columns() const
 {
-    return std::max(50, static_cast<int>(m->chart->plotArea().width()));
+    // A min/max pair every 3 px looks the same as one every pixel, and Qt Charts strokes each
+    // series' outline for hit-testing on every update, which costs per point.
+    return std::max(50, static_cast<int>(m->chart->plotArea().width()) / 3);
 }
 
 int LivePlot::pointCount(int series) const

@@ -72,13 +72,13 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
     file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
     auto* device = menuBar()->addMenu(tr("&Device"));
     device->addAction(tr("&Simulated magnetometer"), QKeySequence(tr("Ctrl+M")), this,
-                      &MainWindow::startSimulated);
+                      [this] { startSimulated(); });
     device->addAction(tr("&Disconnect"), QKeySequence(tr("Ctrl+D")), &m_controller,
                       &BenchController::disconnectDevice);
     device->addAction(tr("&Restart collection"), QKeySequence(tr("Ctrl+R")), &m_controller,
                       &BenchController::restartCollection);
 
-    connect(m_connection, &ConnectionPanel::simulateRequested, this, &MainWindow::startSimulated);
+    connect(m_connection, &ConnectionPanel::simulateRequested, this, [this] { startSimulated(); });
     connect(m_connection, &ConnectionPanel::disconnectRequested, &m_controller,
             &BenchController::disconnectDevice);
     connect(m_connection, &ConnectionPanel::connectRequested, this,
@@ -111,11 +111,11 @@ void MainWindow::closeEvent(QCloseEvent* event)
     event->accept();
 }
 
-void MainWindow::startSimulated()
+void MainWindow::startSimulated(double rateHz)
 {
     VirtualDeviceConfig c;
     c.motion = DeviceMotion::Guided;
-    c.rateHz = 200;
+    c.rateHz = rateHz;
     c.motionTimeScale = 2.0;
     c.sensor.params = PaperParams::random(7);
     c.sensor.noiseNt = 30.0;
@@ -170,9 +170,11 @@ void MainWindow::refresh()
         const double f = fit->fit.fieldNt;
         m_field->setPoints(m_referenceSeries, {QPointF(t0, f), QPointF(t1, f)});
     }
-    m_xyz->setPoints(m_x, decimateMinMax(t, x, t0, t1, cols));
-    m_xyz->setPoints(m_y, decimateMinMax(t, y, t0, t1, cols));
-    m_xyz->setPoints(m_z, decimateMinMax(t, z, t0, t1, cols));
+    if (m_xyz->isVisible()) { // a hidden tab costs nothing
+        m_xyz->setPoints(m_x, decimateMinMax(t, x, t0, t1, cols));
+        m_xyz->setPoints(m_y, decimateMinMax(t, y, t0, t1, cols));
+        m_xyz->setPoints(m_z, decimateMinMax(t, z, t0, t1, cols));
+    }
 }
 
 void MainWindow::showFit()

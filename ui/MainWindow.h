@@ -24,7 +24,7 @@ public:
     ~MainWindow() override;
 
     /// Starts the built-in simulated magnetometer (the operator follows the guidance).
-    void startSimulated();
+    void startSimulated(double rateHz = 200.0);
     /// Saves the current calibration; false with a message when there is none or it fails.
     bool saveProfile(const QString& path, QString* error);
 
