@@ -6,6 +6,7 @@
 
 #include "profile/CalibrationProfile.h"
 
+#include <QFile>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -49,6 +50,30 @@ private Q_SLOTS:
         QVERIFY((back->correction.matrix() - fit.correction.matrix()).norm() < 1e-12);
         QVERIFY((back->correction.offset() - fit.correction.offset()).norm() < 1e-9);
         QVERIFY(back->quality.value("passed").toBool());
+
+        // Verify: the saved profile applied to the live stream gives |B| at the reference.
+        QVERIFY2(window.openProfile(path, &error), qPrintable(error));
+        QTRY_VERIFY_WITH_TIMEOUT(std::isfinite(window.verificationRms()), 5000);
+        QVERIFY2(window.verificationRms() < 200.0,
+                 qPrintable(QString::number(window.verificationRms())));
+    }
+
+    void aBadProfileIsRefusedWithItsReason()
+    {
+        BenchController controller;
+        MainWindow window(controller);
+        QTemporaryDir dir;
+        QString error;
+        const QString junk = dir.filePath("junk.json");
+        QFile f(junk);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("{\"format\": \"magbench-profile\", \"version\": 7}");
+        f.close();
+        QVERIFY(!window.openProfile(junk, &error));
+        QVERIFY2(error.contains("version 7"), qPrintable(error));
+        QVERIFY(!window.openProfile(dir.filePath("none.json"), &error));
+        QVERIFY(error.contains("cannot be read"));
+        QVERIFY(std::isnan(window.verificationRms()));
     }
 
     void noCalibrationNoProfile()

@@ -67,6 +67,8 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
     setMinimumSize(900, 600);
 
     auto* file = menuBar()->addMenu(tr("&File"));
+    file->addAction(tr("&Open profile to verify…"), QKeySequence::Open, this,
+                    &MainWindow::openProfileDialog);
     file->addAction(tr("&Save profile…"), QKeySequence::Save, this, &MainWindow::saveProfileAs);
     file->addSeparator();
     file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
@@ -137,7 +139,13 @@ void MainWindow::refresh()
     while (first > 0 && samples[first - 1].t >= t0)
         --first;
     const auto& fit = m_controller.collection().fit();
-    const bool corrected = fit && fit->ok;
+    const bool corrected = m_verify || (fit && fit->ok);
+    const AffineModel correction = m_verify    ? m_verify->correction
+                                   : corrected ? fit->fit.correction
+                                               : AffineModel();
+    const double reference = m_verify    ? m_verify->referenceFieldNt
+                             : corrected ? fit->fit.fieldNt
+                                         : 0.0;
     std::vector<double> t, raw, cor, x, y, z, shakeRaw, shakeCor;
     for (std::size_t i = first; i < samples.size(); ++i) {
         const Eigen::Vector3d& nt = samples[i].sample.nt;
@@ -147,7 +155,8 @@ void MainWindow::refresh()
         y.push_back(nt.y());
         z.push_back(nt.z());
         if (corrected)
-            cor.push_back(fit->fit.correction.correct(nt).norm());
+            cor.push_back(m_verify ? m_verify->apply(nt).norm() // profiles here are made in nT
+                                   : correction.correct(nt).norm());
         if (t.size() > 1) {
             shakeRaw.push_back(std::abs(raw.back() - raw[raw.size() - 2]));
             if (corrected)
@@ -167,8 +176,17 @@ void MainWindow::refresh()
     if (corrected) {
         m_field->setPoints(m_correctedSeries, decimateMinMax(t, cor, t0, t1, cols));
         m_shake->setPoints(m_correctedShake, decimateMinMax(t, shakeCor, t0, t1, cols));
-        const double f = fit->fit.fieldNt;
-        m_field->setPoints(m_referenceSeries, {QPointF(t0, f), QPointF(t1, f)});
+        m_field->setPoints(m_referenceSeries, {QPointF(t0, reference), QPointF(t1, reference)});
+        double sum2 = 0.0;
+        for (double b : cor)
+            sum2 += (b - reference) * (b - reference);
+        m_verificationRms = m_verify && !cor.empty() ? std::sqrt(sum2 / cor.size())
+                                                     : std::numeric_limits<double>::quiet_NaN();
+        if (m_verify)
+            statusBar()->showMessage(tr("Verifying with %1: |B| rms %2 nT against %3 nT")
+                                         .arg(m_verify->sensorId)
+                                         .arg(m_verificationRms, 0, 'f', 1)
+                                         .arg(reference, 0, 'f', 1));
     }
     if (m_xyz->isVisible()) { // a hidden tab costs nothing
         m_xyz->setPoints(m_x, decimateMinMax(t, x, t0, t1, cols));
@@ -209,6 +227,26 @@ bool MainWindow::saveProfile(const QString& path, QString* error)
     const CalibrationProfile p = CalibrationProfile::fromCalibration(
         *fit, InputUnits{}, QStringLiteral("bench"), QStringLiteral("given"));
     return p.save(path, error);
+}
+
+bool MainWindow::openProfile(const QString& path, QString* error)
+{
+    auto p = CalibrationProfile::load(path, error);
+    if (!p)
+        return false;
+    m_verify = std::move(p);
+    return true;
+}
+
+void MainWindow::openProfileDialog()
+{
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open calibration profile"),
+                                                      QString(), tr("Profiles (*.json)"));
+    if (path.isEmpty())
+        return;
+    QString error;
+    if (!openProfile(path, &error))
+        QMessageBox::warning(this, tr("Not a usable profile"), error);
 }
 
 void MainWindow::saveProfileAs()

@@ -1,6 +1,10 @@
 #pragma once
 
 #include "calibration/BenchController.h"
+#include "profile/CalibrationProfile.h"
+
+#include <limits>
+#include <optional>
 
 #include <QMainWindow>
 
@@ -27,6 +31,12 @@ public:
     void startSimulated(double rateHz = 200.0);
     /// Saves the current calibration; false with a message when there is none or it fails.
     bool saveProfile(const QString& path, QString* error);
+    /// Opens a profile and applies it to the live stream, to verify a sensor: the corrected |B|
+    /// then comes from the profile. False with a message that names the problem.
+    bool openProfile(const QString& path, QString* error);
+    /// The rms of the verified |B| against the profile's reference over the plotted window (nT);
+    /// NaN without a profile or samples.
+    double verificationRms() const { return m_verificationRms; }
 
     ConnectionPanel* connectionPanel() const { return m_connection; }
     CoveragePanel* coveragePanel() const { return m_coverage; }
@@ -40,6 +50,7 @@ private:
     void refresh();
     void showFit();
     void saveProfileAs();
+    void openProfileDialog();
 
     BenchController& m_controller;
     ConnectionPanel* m_connection;
@@ -52,6 +63,8 @@ private:
     int m_rawSeries = 0, m_correctedSeries = 0, m_referenceSeries = 0;
     int m_rawShake = 0, m_correctedShake = 0;
     int m_x = 0, m_y = 0, m_z = 0;
+    std::optional<CalibrationProfile> m_verify;
+    double m_verificationRms = std::numeric_limits<double>::quiet_NaN();
 };
 
 } // namespace magbench
