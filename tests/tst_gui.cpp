@@ -76,6 +76,29 @@ private Q_SLOTS:
         QVERIFY(std::isnan(window.verificationRms()));
     }
 
+    void aDevicePulledMidCollectionIsReconnected()
+    {
+        CollectionOptions o;
+        o.calibration.fit.fieldNt = 50000.0;
+        BenchController controller(o);
+        MainWindow window(controller);
+        window.show();
+        window.startSimulated();
+        QTRY_VERIFY_WITH_TIMEOUT(controller.collection().accepted() > 40, 20000);
+        const auto received = controller.session().samples().size();
+        const int accepted = controller.collection().accepted();
+        controller.simulatedDevice()->disconnect(); // the cable is pulled
+        QTRY_VERIFY_WITH_TIMEOUT(window.connectionPanel()->status().contains("Reconnecting"),
+                                 10000);
+        QVERIFY(window.connectionPanel()->status().contains("kept"));
+        QVERIFY(controller.session().samples().size() >= received); // nothing lost
+        QVERIFY(controller.collection().accepted() >= accepted);
+        // It comes back by itself and the collection carries on to the end.
+        QTRY_VERIFY_WITH_TIMEOUT(window.connectionPanel()->status().contains("open"), 10000);
+        QTRY_VERIFY_WITH_TIMEOUT(controller.session().samples().size() > received + 200, 10000);
+        QTRY_VERIFY_WITH_TIMEOUT(window.gatesPanel()->verdict().startsWith("PASS"), 90000);
+    }
+
     void noCalibrationNoProfile()
     {
         BenchController controller;

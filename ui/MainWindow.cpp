@@ -93,6 +93,10 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
             &ConnectionPanel::setStatus);
     connect(&m_controller, &BenchController::stateChanged, this,
             [this](LinkState, const QString& message) { statusBar()->showMessage(message); });
+    connect(&m_controller, &BenchController::reconnecting, this, [this](const QString& message) {
+        m_connection->setStatus(LinkState::Failed, message);
+        statusBar()->showMessage(message);
+    });
     connect(&m_controller, &BenchController::fitUpdated, this, &MainWindow::showFit);
     connect(&m_controller, &BenchController::finished, this, [this] {
         statusBar()->showMessage(tr("Every gate passes: save the profile (Ctrl+S)."));

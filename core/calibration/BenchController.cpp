@@ -9,7 +9,20 @@ BenchController::BenchController(const CollectionOptions& options, QObject* pare
 {
     m_pool.setMaxThreadCount(1);
     connect(&m_session, &DeviceSession::samplesAdded, this, &BenchController::onSamples);
-    connect(&m_session, &DeviceSession::stateChanged, this, &BenchController::stateChanged);
+    connect(&m_session, &DeviceSession::stateChanged, this,
+            [this](LinkState state, const QString& message) {
+                Q_EMIT stateChanged(state, message);
+                if (state == LinkState::Failed && m_wantConnected && !m_retry->isActive()) {
+                    m_retry->start();
+                    Q_EMIT reconnecting(tr("%1 Reconnecting; the %2 samples so far are kept.")
+                                            .arg(message)
+                                            .arg(m_session.samples().size()));
+                }
+            });
+    m_retry = new QTimer(this);
+    m_retry->setSingleShot(true);
+    m_retry->setInterval(1000);
+    connect(m_retry, &QTimer::timeout, this, &BenchController::reconnect);
     auto* eyes = new QTimer(this); // the simulated operator looks at the hint ten times a second
     connect(eyes, &QTimer::timeout, this, [this] {
         if (m_device) {
@@ -30,8 +43,31 @@ BenchController::~BenchController()
 bool BenchController::connectPort(const SessionOptions& options, QString* error)
 {
     stopDevice();
+    m_simulated.reset();
     m_taken = 0;
-    return m_session.start(options, error);
+    m_wantConnected = m_session.start(options, error);
+    return m_wantConnected;
+}
+
+void BenchController::reconnect()
+{
+    if (!m_wantConnected)
+        return;
+    if (m_simulated) {
+        // The simulated device comes back on a new pty, as a replugged adapter may.
+        stopDevice();
+        m_device = std::make_unique<VirtualDevice>(*m_simulated);
+        if (!m_device->isOpen()) {
+            m_device.reset();
+            m_retry->start();
+            return;
+        }
+        m_stopDevice.store(false);
+        m_deviceThread = std::thread([this] { m_device->run(m_stopDevice); });
+        m_session.reconnect(m_device->path());
+        return;
+    }
+    m_session.reconnect();
 }
 
 bool BenchController::connectSimulated(const VirtualDeviceConfig& config, QString* error)
@@ -49,11 +85,15 @@ bool BenchController::connectSimulated(const VirtualDeviceConfig& config, QStrin
     SessionOptions o;
     o.serial.port = m_device->path();
     m_taken = 0;
-    return m_session.start(o, error);
+    m_simulated = config;
+    m_wantConnected = m_session.start(o, error);
+    return m_wantConnected;
 }
 
 void BenchController::disconnectDevice()
 {
+    m_wantConnected = false;
+    m_retry->stop();
     m_session.stop();
     stopDevice();
 }

@@ -6,6 +6,7 @@
 
 #include <QObject>
 #include <QThreadPool>
+#include <QTimer>
 
 #include <atomic>
 #include <memory>
@@ -40,6 +41,8 @@ public:
 
 Q_SIGNALS:
     void stateChanged(magbench::LinkState state, const QString& message);
+    /// A lost device is being reconnected; the samples and the collection so far are kept.
+    void reconnecting(const QString& message);
     void stepChanged(int index);
     /// A background refit finished and the collection took it.
     void fitUpdated();
@@ -50,6 +53,7 @@ private:
     void onSamples();
     void startRefit();
     void stopDevice();
+    void reconnect();
 
     CollectionOptions m_options;
     DeviceSession m_session;
@@ -62,6 +66,9 @@ private:
     bool m_refitRunning = false;
     bool m_finished = false;
     QThreadPool m_pool;
+    bool m_wantConnected = false; ///< a lost link is reopened until the user disconnects
+    std::optional<VirtualDeviceConfig> m_simulated;
+    QTimer* m_retry = nullptr;
 };
 
 } // namespace magbench

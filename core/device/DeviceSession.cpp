@@ -54,6 +54,14 @@ bool DeviceSession::start(const SessionOptions& options, QString* error)
     return true;
 }
 
+void DeviceSession::reconnect(const QString& port)
+{
+    if (!port.isEmpty())
+        m_options.serial.port = port;
+    m_checkFirstLine = true; // joined mid-stream again
+    m_link.open(m_options.serial);
+}
+
 void DeviceSession::stop()
 {
     m_link.close();

@@ -42,6 +42,8 @@ public:
     /// Starts; false with a message when the recording cannot be opened (nothing is started).
     bool start(const SessionOptions& options, QString* error);
     void stop();
+    /// Opens the link again (on another path if given), keeping every sample received so far.
+    void reconnect(const QString& port = {});
 
     SerialLink& link() { return m_link; }
     std::optional<Protocol> protocol() const;
