@@ -55,8 +55,12 @@ test)
     ;;
 demo)
     build
-    # The main job on the simulated magnetometer, headless until the window exists: guided
-    # collection over a pty, fit, gates, profile, summary. Then the paper's figures.
+    # The main job on the simulated magnetometer: with a display, the window; without one the
+    # same job headless (guided collection over a pty, fit, gates, profile, summary), then the
+    # paper's figures.
+    if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ] && [ -z "${CI:-}" ]; then
+        exec "$BUILD_DIR/bin/magbench" --simulate
+    fi
     "$BUILD_DIR/bin/magbench-cli" demo --out "$BUILD_DIR/demo-profile.json"
     exec "$BUILD_DIR/bin/magbench-cli" paper
     ;;
