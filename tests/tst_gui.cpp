@@ -37,7 +37,13 @@ private Q_SLOTS:
         QTRY_VERIFY_WITH_TIMEOUT(window.gatesPanel()->verdict().startsWith("PASS"), 90000);
         QVERIFY(window.coveragePanel()->coveragePercent() >= 70);
         QCOMPARE(window.gatesPanel()->rows(), 7);
-        QVERIFY(window.fieldPlot()->pointCount(1) > 10); // the corrected |B| is drawn
+        QVERIFY(window.fieldPlot()->pointCount(1) > 10);    // the corrected |B| is drawn
+        QCOMPARE(window.residualPlot()->pointCount(0), 80); // 40 bins, drawn as steps
+        // Finished means finished: the calibration stands while the device streams on.
+        const int kept = controller.collection().accepted();
+        const auto seen = controller.session().samples().size();
+        QTRY_VERIFY_WITH_TIMEOUT(controller.session().samples().size() > seen + 100, 5000);
+        QCOMPARE(controller.collection().accepted(), kept);
         QVERIFY(window.fieldPlot()->pointCount(0) <= 2 * window.fieldPlot()->columns());
 
         QTemporaryDir dir;

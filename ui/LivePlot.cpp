@@ -21,7 +21,8 @@ struct LivePlot::Impl
     std::vector<std::vector<QPointF>> data;
 };
 
-LivePlot::LivePlot(const QString& title, const QString& yLabel, QWidget* parent)
+LivePlot::LivePlot(const QString& title, const QString& yLabel, QWidget* parent,
+                   const QString& xLabel)
     : QWidget(parent), m(std::make_unique<Impl>())
 {
     m->chart = new QChart;
@@ -29,7 +30,7 @@ LivePlot::LivePlot(const QString& title, const QString& yLabel, QWidget* parent)
     m->chart->legend()->setAlignment(Qt::AlignBottom);
     m->chart->setMargins(QMargins(4, 4, 4, 4));
     m->x = new QValueAxis;
-    m->x->setTitleText(tr("time (s)"));
+    m->x->setTitleText(xLabel);
     m->y = new QValueAxis;
     m->y->setTitleText(yLabel);
     m->chart->addAxis(m->x, Qt::AlignBottom);

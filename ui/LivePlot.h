@@ -17,7 +17,8 @@ class LivePlot : public QWidget
     Q_OBJECT
 
 public:
-    explicit LivePlot(const QString& title, const QString& yLabel, QWidget* parent = nullptr);
+    explicit LivePlot(const QString& title, const QString& yLabel, QWidget* parent = nullptr,
+                      const QString& xLabel = tr("time (s)"));
     ~LivePlot() override;
 
     /// Adds a series; returns its index.

@@ -6,6 +6,7 @@
 #include "LivePlot.h"
 
 #include "analysis/Decimation.h"
+#include "analysis/ShakeAnalysis.h"
 #include "io/Units.h"
 #include "profile/CalibrationProfile.h"
 
@@ -35,7 +36,10 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
       m_coverage(new CoveragePanel), m_gates(new GatesPanel),
       m_field(new LivePlot(tr("Total field |B|"), tr("nT"))),
       m_shake(new LivePlot(tr("Shake error (adjacent-sample |ΔB|)"), tr("nT"))),
-      m_xyz(new LivePlot(tr("Raw x, y, z"), tr("nT"))), m_refresh(new QTimer(this))
+      m_xyz(new LivePlot(tr("Raw x, y, z"), tr("nT"))),
+      m_residuals(new LivePlot(tr("Residuals of the fit (|B| − reference)"), tr("samples"), nullptr,
+                               tr("residual (nT)"))),
+      m_refresh(new QTimer(this))
 {
     setWindowTitle(tr("MagBench — magnetometer calibration"));
     m_rawSeries = m_field->addSeries(tr("raw"), QColor(200, 80, 60));
@@ -46,6 +50,7 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
     m_x = m_xyz->addSeries(tr("x"), QColor(200, 60, 60));
     m_y = m_xyz->addSeries(tr("y"), QColor(60, 160, 60));
     m_z = m_xyz->addSeries(tr("z"), QColor(60, 90, 200));
+    m_residualSeries = m_residuals->addSeries(tr("samples per bin"), QColor(40, 120, 200));
 
     auto* left = new QWidget;
     auto* leftLayout = new QVBoxLayout(left);
@@ -59,6 +64,7 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
     liveLayout->addWidget(m_shake);
     plots->addTab(live, tr("Field and shake"));
     plots->addTab(m_xyz, tr("Raw axes"));
+    plots->addTab(m_residuals, tr("Residuals"));
     auto* split = new QSplitter;
     split->addWidget(left);
     split->addWidget(plots);
@@ -207,6 +213,18 @@ void MainWindow::showFit()
     if (!fit->ok) {
         m_gates->setGates({}, tr("The fit failed: %1").arg(fit->error));
         return;
+    }
+    // The residual histogram, drawn as steps.
+    const Histogram h = shake::histogram(fit->fit.residuals, 40);
+    if (!h.counts.empty()) {
+        std::vector<QPointF> steps;
+        const double w = (h.hi - h.lo) / static_cast<double>(h.counts.size());
+        for (std::size_t i = 0; i < h.counts.size(); ++i) {
+            steps.emplace_back(h.lo + w * i, h.counts[i]);
+            steps.emplace_back(h.lo + w * (i + 1), h.counts[i]);
+        }
+        m_residuals->setXRange(h.lo, std::max(h.hi, h.lo + 1e-9));
+        m_residuals->setPoints(m_residualSeries, steps);
     }
     QStringList failed;
     for (const Gate& g : fit->gates) {

@@ -42,6 +42,7 @@ public:
     CoveragePanel* coveragePanel() const { return m_coverage; }
     GatesPanel* gatesPanel() const { return m_gates; }
     LivePlot* fieldPlot() const { return m_field; }
+    LivePlot* residualPlot() const { return m_residuals; }
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -59,6 +60,8 @@ private:
     LivePlot* m_field;
     LivePlot* m_shake;
     LivePlot* m_xyz;
+    LivePlot* m_residuals;
+    int m_residualSeries = 0;
     QTimer* m_refresh;
     int m_rawSeries = 0, m_correctedSeries = 0, m_referenceSeries = 0;
     int m_rawShake = 0, m_correctedShake = 0;

@@ -117,6 +117,10 @@ void BenchController::restartCollection()
 void BenchController::onSamples()
 {
     const auto& samples = m_session.samples();
+    if (m_finished) { // the job is done: the calibration stands until a restart
+        m_taken = samples.size();
+        return;
+    }
     for (; m_taken < samples.size(); ++m_taken)
         m_collection.addSample(samples[m_taken].t, samples[m_taken].sample.nt);
     if (m_collection.stepIndex() != m_lastStep) {
