@@ -39,6 +39,7 @@ private Q_SLOTS:
         QCOMPARE(window.gatesPanel()->rows(), 7);
         QVERIFY(window.fieldPlot()->pointCount(1) > 10);    // the corrected |B| is drawn
         QCOMPARE(window.residualPlot()->pointCount(0), 80); // 40 bins, drawn as steps
+        QTRY_VERIFY(window.coveragePanel()->stepText().startsWith("Done"));
         // Finished means finished: the calibration stands while the device streams on.
         const int kept = controller.collection().accepted();
         const auto seen = controller.session().samples().size();

@@ -59,6 +59,11 @@ void CoveragePanel::show(const CollectionSession& c)
     m_step->setText(
         tr("Step %1 of %2: %3").arg(c.stepIndex() + 1).arg(steps.size()).arg(c.step().title));
     m_instruction->setText(c.step().instruction);
+    if (c.finished()) {
+        m_step->setText(tr("Done: every gate passes"));
+        m_instruction->setText(tr("Save the profile (Ctrl+S), or restart the collection (Ctrl+R) "
+                                  "for another sensor."));
+    }
     m_coverage->setValue(static_cast<int>(std::lround(100.0 * c.coverage())));
     const MotionReading m = c.motion();
     m_motion->setText(tr("turning %1°/s · shake %2 nT · %3 of %4 samples kept%5")
@@ -69,7 +74,7 @@ void CoveragePanel::show(const CollectionSession& c)
                           .arg(m.hint.isEmpty() ? QString() : QStringLiteral(" — ") + m.hint));
     for (int i = 0; i < SphereCoverage::kCells; ++i)
         m_counts[static_cast<std::size_t>(i)] = c.cells().count(i);
-    m_next = c.nextDirection();
+    m_next = c.finished() ? std::nullopt : c.nextDirection();
     update();
 }
 
