@@ -34,6 +34,7 @@ add_library(magbench_core STATIC
     model/AffineModel.cpp model/AffineModel.h
     model/PaperModel.cpp model/PaperModel.h
     model/PaperParams.cpp model/PaperParams.h
+    paper/PaperFigures.cpp paper/PaperFigures.h
     paper/PaperReproduction.cpp paper/PaperReproduction.h
     profile/CalibrationProfile.cpp profile/CalibrationProfile.h
     sim/DeviceResponder.cpp sim/DeviceResponder.h

@@ -3,10 +3,12 @@
 #include "GatesPanel.h"
 #include "LivePlot.h"
 #include "MainWindow.h"
+#include "PaperView.h"
 
 #include "profile/CalibrationProfile.h"
 
 #include <QFile>
+#include <QTabWidget>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -104,6 +106,27 @@ private Q_SLOTS:
         QTRY_VERIFY_WITH_TIMEOUT(window.connectionPanel()->status().contains("open"), 10000);
         QTRY_VERIFY_WITH_TIMEOUT(controller.session().samples().size() > received + 200, 10000);
         QTRY_VERIFY_WITH_TIMEOUT(window.gatesPanel()->verdict().startsWith("PASS"), 90000);
+    }
+
+    void thePaperOnScreen()
+    {
+        BenchController controller;
+        MainWindow window(controller);
+        window.show();
+        auto* tabs = window.findChild<QTabWidget*>();
+        QVERIFY(tabs);
+        tabs->setCurrentWidget(window.paperView()); // the scenario runs when the tab first shows
+        QVERIFY(window.paperView()->rows() > 20);
+        bool raw = false, own = false;
+        for (int r = 0; r < window.paperView()->rows(); ++r) {
+            if (window.paperView()->cell(r, 0).contains("largest shake error, 1° step") &&
+                window.paperView()->cell(r, 1) == "109.50" &&
+                window.paperView()->cell(r, 2) == "109.5")
+                raw = true;
+            if (window.paperView()->cell(r, 0) == "Corrected with MagBench's own estimates")
+                own = true;
+        }
+        QVERIFY(raw && own);
     }
 
     void noCalibrationNoProfile()

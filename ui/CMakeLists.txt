@@ -7,6 +7,7 @@ add_library(magbench_ui STATIC
     GatesPanel.cpp GatesPanel.h
     LivePlot.cpp LivePlot.h
     MainWindow.cpp MainWindow.h
+    PaperView.cpp PaperView.h
 )
 target_include_directories(magbench_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(magbench_ui PUBLIC magbench_core Qt6::Widgets PRIVATE Qt6::Charts)

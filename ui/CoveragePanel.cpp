@@ -74,7 +74,7 @@ void CoveragePanel::show(const CollectionSession& c)
                           .arg(m.hint.isEmpty() ? QString() : QStringLiteral(" — ") + m.hint));
     for (int i = 0; i < SphereCoverage::kCells; ++i)
         m_counts[static_cast<std::size_t>(i)] = c.cells().count(i);
-    m_next = c.finished() ? std::nullopt : c.nextDirection();
+    m_next = c.finished() || c.accepted() == 0 ? std::nullopt : c.nextDirection();
     update();
 }
 

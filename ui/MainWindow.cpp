@@ -4,6 +4,7 @@
 #include "CoveragePanel.h"
 #include "GatesPanel.h"
 #include "LivePlot.h"
+#include "PaperView.h"
 
 #include "analysis/Decimation.h"
 #include "analysis/ShakeAnalysis.h"
@@ -65,6 +66,8 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
     plots->addTab(live, tr("Field and shake"));
     plots->addTab(m_xyz, tr("Raw axes"));
     plots->addTab(m_residuals, tr("Residuals"));
+    m_paper = new PaperView;
+    plots->addTab(m_paper, tr("The paper"));
     auto* split = new QSplitter;
     split->addWidget(left);
     split->addWidget(plots);

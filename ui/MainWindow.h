@@ -16,6 +16,7 @@ class ConnectionPanel;
 class CoveragePanel;
 class GatesPanel;
 class LivePlot;
+class PaperView;
 
 /// The workstation window: panels and plots over a BenchController. It shows and asks; the
 /// controller does the work. Plots are refreshed from the session's buffer at 30 Hz.
@@ -43,6 +44,7 @@ public:
     GatesPanel* gatesPanel() const { return m_gates; }
     LivePlot* fieldPlot() const { return m_field; }
     LivePlot* residualPlot() const { return m_residuals; }
+    PaperView* paperView() const { return m_paper; }
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -62,6 +64,7 @@ private:
     LivePlot* m_xyz;
     LivePlot* m_residuals;
     int m_residualSeries = 0;
+    PaperView* m_paper = nullptr;
     QTimer* m_refresh;
     int m_rawSeries = 0, m_correctedSeries = 0, m_referenceSeries = 0;
     int m_rawShake = 0, m_correctedShake = 0;
