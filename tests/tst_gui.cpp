@@ -8,6 +8,8 @@
 #include "profile/CalibrationProfile.h"
 
 #include <QFile>
+#include <QSettings>
+#include <QSignalSpy>
 #include <QTabWidget>
 #include <QTemporaryDir>
 #include <QTest>
@@ -127,6 +129,23 @@ private Q_SLOTS:
                 own = true;
         }
         QVERIFY(raw && own);
+    }
+
+    void theLastConnectionIsRemembered()
+    {
+        QSettings().clear();
+        {
+            ConnectionPanel panel;
+            QSignalSpy asked(&panel, &ConnectionPanel::connectRequested);
+            panel.requestConnect("/dev/ttyUSB7", 9600);
+            QCOMPARE(asked.count(), 1);
+            QCOMPARE(asked.at(0).at(0).value<SessionOptions>().serial.port,
+                     QString("/dev/ttyUSB7"));
+        }
+        ConnectionPanel again;
+        QCOMPARE(again.port(), QString("/dev/ttyUSB7"));
+        QCOMPARE(again.baud(), 9600);
+        QSettings().clear();
     }
 
     void noCalibrationNoProfile()

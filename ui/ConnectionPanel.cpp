@@ -5,6 +5,9 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
+#include <QSettings>
+
+#include <algorithm>
 
 namespace magbench {
 
@@ -21,7 +24,7 @@ ConnectionPanel::ConnectionPanel(QWidget* parent)
     for (Protocol p : protocol::all())
         m_format->addItem(protocol::name(p), static_cast<int>(p));
     auto* refresh = new QPushButton(tr("Refresh"));
-    auto* connectButton = new QPushButton(tr("&Connect"));
+    auto* connectButton = m_connect = new QPushButton(tr("&Connect"));
     auto* simulate = new QPushButton(tr("&Simulated magnetometer"));
     auto* disconnectButton = new QPushButton(tr("&Disconnect"));
     m_status->setWordWrap(true);
@@ -57,9 +60,37 @@ ConnectionPanel::ConnectionPanel(QWidget* parent)
                       tr("Choose a port, or type its path (e.g. /dev/ttyUSB0)."));
             return;
         }
+        // Remembered for the next run: a bench usually has the same sensor on the same port.
+        QSettings settings;
+        settings.setValue("connection/port", o.serial.port);
+        settings.setValue("connection/baud", o.serial.baud);
+        settings.setValue("connection/format", m_format->currentIndex());
         Q_EMIT connectRequested(o);
     });
     refreshPorts();
+    QSettings settings;
+    if (settings.contains("connection/port"))
+        m_port->setCurrentText(settings.value("connection/port").toString());
+    if (settings.contains("connection/baud"))
+        m_baud->setCurrentText(settings.value("connection/baud").toString());
+    m_format->setCurrentIndex(
+        std::clamp(settings.value("connection/format", 0).toInt(), 0, m_format->count() - 1));
+}
+
+QString ConnectionPanel::port() const
+{
+    return m_port->currentText();
+}
+int ConnectionPanel::baud() const
+{
+    return m_baud->currentData().toInt();
+}
+
+void ConnectionPanel::requestConnect(const QString& port, int baud)
+{
+    m_port->setCurrentText(port);
+    m_baud->setCurrentText(QString::number(baud));
+    m_connect->click();
 }
 
 void ConnectionPanel::refreshPorts()

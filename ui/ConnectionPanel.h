@@ -23,6 +23,10 @@ public:
     QString status() const;
     /// Refills the port list from the system.
     void refreshPorts();
+    QString port() const;
+    int baud() const;
+    /// What the Connect button does, with these values in the fields.
+    void requestConnect(const QString& port, int baud);
 
 Q_SIGNALS:
     void connectRequested(const magbench::SessionOptions& options);
@@ -34,6 +38,7 @@ private:
     QComboBox* m_baud;
     QComboBox* m_format;
     QLabel* m_status;
+    QPushButton* m_connect;
 };
 
 } // namespace magbench
