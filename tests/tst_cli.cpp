@@ -262,6 +262,14 @@ private Q_SLOTS:
         QVERIFY(p["quality"]["passed"].toBool());
     }
 
+    void demoCutShortShowsTheGatesAsTheyStand()
+    {
+        const Run r = cli({"demo", "--seconds", "2", "--out", m_dir.filePath("short.json")});
+        QCOMPARE(r.code, 3);
+        QVERIFY(r.out.contains("Gave up; the gates as they stand"));
+        QVERIFY(r.out.contains("[FAIL] orientation coverage"));
+    }
+
     void recordFromAMissingPortSaysSo()
     {
         const Run r = cli({"record", "--port", "/dev/magbench-none", "--seconds", "1", "--out",

@@ -128,15 +128,8 @@ void MainWindow::closeEvent(QCloseEvent* event)
 
 void MainWindow::startSimulated(double rateHz)
 {
-    VirtualDeviceConfig c;
-    c.motion = DeviceMotion::Guided;
-    c.rateHz = rateHz;
-    c.motionTimeScale = 2.0;
-    c.sensor.params = PaperParams::random(7);
-    c.sensor.noiseNt = 30.0;
-    c.sensor.field = {50000.0, 60.0 * M_PI / 180.0, 0.0};
     QString error;
-    if (!m_controller.connectSimulated(c, &error))
+    if (!m_controller.connectSimulated(BenchController::simulatedBench(rateHz), &error))
         m_connection->setStatus(LinkState::Failed, error);
 }
 

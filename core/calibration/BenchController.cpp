@@ -33,6 +33,19 @@ BenchController::BenchController(const CollectionOptions& options, QObject* pare
     eyes->start(100);
 }
 
+VirtualDeviceConfig BenchController::simulatedBench(double rateHz, double speed, std::uint64_t seed)
+{
+    VirtualDeviceConfig c;
+    c.motion = DeviceMotion::Guided;
+    c.rateHz = rateHz;
+    c.motionTimeScale = speed;
+    c.sensor.seed = seed;
+    c.sensor.params = PaperParams::random(seed);
+    c.sensor.noiseNt = 30.0;
+    c.sensor.field = {50000.0, 60.0 * M_PI / 180.0, 0.0};
+    return c;
+}
+
 BenchController::~BenchController()
 {
     m_session.stop();
@@ -104,6 +117,14 @@ void BenchController::stopDevice()
     if (m_deviceThread.joinable())
         m_deviceThread.join();
     m_device.reset();
+}
+
+bool BenchController::finishNow()
+{
+    if (m_collection.accepted() < 20)
+        return false;
+    m_finished = true;
+    return m_collection.refit().ok;
 }
 
 void BenchController::restartCollection()

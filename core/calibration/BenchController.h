@@ -25,12 +25,20 @@ public:
     explicit BenchController(const CollectionOptions& options = {}, QObject* parent = nullptr);
     ~BenchController() override;
 
+    /// The built-in bench: a guided operator turning a sensor with errors drawn from `seed`, 30 nT
+    /// of noise, in a 50 000 nT field at 60° inclination (the reference the collection is given).
+    static VirtualDeviceConfig simulatedBench(double rateHz = 200.0, double speed = 2.0,
+                                              std::uint64_t seed = 7);
+
     /// Connects to a port.
     bool connectPort(const SessionOptions& options, QString* error);
     /// Starts the built-in simulated magnetometer on a pty and connects to it through the real
     /// serial stack. `guided`: its operator follows the guidance.
     bool connectSimulated(const VirtualDeviceConfig& config, QString* error);
     void disconnectDevice();
+    /// Finishes on request: fits what was accepted now and stops collecting, the gates as they
+    /// stand. False when there is not enough to fit (fewer than 20 samples).
+    bool finishNow();
     /// Starts the collection afresh (the samples received so far are kept in the session).
     void restartCollection();
 
