@@ -7,6 +7,7 @@
 #include "io/Units.h"
 #include "profile/CalibrationProfile.h"
 
+#include <QFileInfo>
 #include <QJsonArray>
 
 #include <cmath>
@@ -56,6 +57,7 @@ int runCalibrate(const QStringList& args)
         {"fix-offset", "Hold the offsets at these values (nT).", "X,Y,Z"},
         {"exact-angle", "Fit the exact-angle projection (paper eq. 1) in paper9."},
         {"sensor-id", "The sensor's identifier for the profile.", "ID", "unnamed"},
+        {"operator", "Who calibrated, for the profile and the certificate.", "NAME"},
         {"out", "Write the calibration profile here.", "PROFILE.json"},
         {"json", "Print the profile object on stdout instead of the summary."},
         {"min-coverage", "Gate: least share of sphere cells reached (0–1).", "SHARE", "0.7"},
@@ -152,6 +154,8 @@ int runCalibrate(const QStringList& args)
     CalibrationProfile profile = CalibrationProfile::fromCalibration(
         judged, *units, parser.value("sensor-id"),
         result.fit.fieldKnown ? field->source : QStringLiteral("unknown (scale not absolute)"));
+    profile.operatorName = parser.value("operator");
+    profile.recording = QFileInfo(files[0]).absoluteFilePath();
     QJsonObject quality = profile.quality;
     quality.insert("model_ladder", judged.ladderJson());
     profile.quality = quality;

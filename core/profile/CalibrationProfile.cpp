@@ -100,6 +100,8 @@ QJsonObject CalibrationProfile::toJson() const
     return {{"format", "magbench-profile"},
             {"version", kVersion},
             {"sensor", QJsonObject{{"id", sensorId}}},
+            {"operator", operatorName},
+            {"recording", recording},
             {"created", created.toString(Qt::ISODate)},
             {"software", software},
             {"model", model},
@@ -124,7 +126,7 @@ std::optional<CalibrationProfile> CalibrationProfile::fromJson(const QJsonObject
         return std::nullopt;
     }
     const int version = o.value("version").toInt(-1);
-    if (version != kVersion) {
+    if (version < 1 || version > kVersion) {
         setError(error, QStringLiteral("profile version %1 is not supported (this MagBench reads "
                                        "version %2)")
                             .arg(version)
@@ -161,6 +163,9 @@ std::optional<CalibrationProfile> CalibrationProfile::fromJson(const QJsonObject
         return std::nullopt;
     }
     p.sensorId = o.value("sensor").toObject().value("id").toString();
+    // Version 1 had no operator and no recording: they stay empty.
+    p.operatorName = o.value("operator").toString();
+    p.recording = o.value("recording").toString();
     p.created = QDateTime::fromString(o.value("created").toString(), Qt::ISODate);
     p.model = o.value("model").toString();
     p.referenceFieldNt = o.value("reference_field_nT").toDouble();

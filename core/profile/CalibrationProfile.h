@@ -19,9 +19,10 @@ struct InputUnits;
 /// calibration lab needs to trust it. Versioned JSON, "format": "magbench-profile".
 struct CalibrationProfile
 {
-    static constexpr int kVersion = 1;
+    static constexpr int kVersion = 2; ///< version 1 files are read and migrated
 
     QString sensorId;
+    QString operatorName; ///< who calibrated; empty when not given
     QDateTime created;
     QString model;                             ///< "offset", "scale", "paper9", "affine12"
     QString inputUnits = QStringLiteral("nT"); ///< of the raw numbers the device sends
@@ -36,6 +37,9 @@ struct CalibrationProfile
     QJsonObject correlation; ///< {"names", "matrix"} of the parameters
     QJsonObject quality;     ///< residual, coverage, samples, identifiability, gates
     QString software = QStringLiteral("magbench " MAGBENCH_VERSION);
+    /// The recording the calibration came from (a path, absolute when known); empty when the
+    /// samples were not kept.
+    QString recording;
 
     /// A profile of a calibration's chosen fit.
     static CalibrationProfile fromCalibration(const CalibrationResult& result,
