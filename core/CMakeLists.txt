@@ -7,6 +7,7 @@ add_library(magbench_core STATIC
     analysis/SphereCoverage.cpp analysis/SphereCoverage.h
     calibration/BenchController.cpp calibration/BenchController.h
     calibration/Calibration.cpp calibration/Calibration.h
+    calibration/RecordingCalibration.cpp calibration/RecordingCalibration.h
     calibration/CollectionSession.cpp calibration/CollectionSession.h
     device/CalibrationPacket.cpp device/CalibrationPacket.h
     device/DeviceSession.cpp device/DeviceSession.h

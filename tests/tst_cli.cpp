@@ -1,4 +1,5 @@
 #include "TestSupport.h"
+#include "profile/CalibrationProfile.h"
 
 #include <QDateTime>
 #include <QFile>
@@ -143,7 +144,7 @@ private Q_SLOTS:
         QCOMPARE(r.code, 0);
         const QJsonObject p = json(r);
         QCOMPARE(p["format"].toString(), QString("magbench-profile"));
-        QCOMPARE(p["version"].toInt(), 1);
+        QCOMPARE(p["version"].toInt(), magbench::CalibrationProfile::kVersion);
         QCOMPARE(p["model"].toString(), QString("paper9"));
         QCOMPARE(p["reference_field_nT"].toDouble(), 50000.0);
         QVERIFY(std::abs(p["parameters"]["kz"].toDouble() - 1.109) < 1e-3);

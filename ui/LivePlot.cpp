@@ -2,6 +2,8 @@
 
 #include <QChart>
 #include <QChartView>
+#include <QEvent>
+#include <QLegend>
 #include <QLineSeries>
 #include <QVBoxLayout>
 #include <QValueAxis>
@@ -39,6 +41,7 @@ LivePlot::LivePlot(const QString& title, const QString& yLabel, QWidget* parent,
     // Thin, aliased lines: stroking wide antialiased pens of thousands of points at 30 Hz costs
     // more than everything else the window does.
     m->view->setRenderHint(QPainter::Antialiasing, false);
+    applyPalette();
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(m->view);
@@ -46,6 +49,38 @@ LivePlot::LivePlot(const QString& title, const QString& yLabel, QWidget* parent,
 }
 
 LivePlot::~LivePlot() = default;
+
+void LivePlot::applyPalette()
+{
+    // Qt Charts paints its own light theme whatever the system says; follow the palette instead,
+    // so a dark desktop gets a dark plot with readable labels.
+    const QPalette p = palette();
+    m->chart->setBackgroundBrush(p.color(QPalette::Base));
+    m->chart->setBackgroundPen(Qt::NoPen);
+    m->chart->setTitleBrush(p.color(QPalette::Text));
+    m->chart->legend()->setLabelColor(p.color(QPalette::Text));
+    m->view->setBackgroundBrush(p.color(QPalette::Window));
+    for (QValueAxis* a : {m->x, m->y}) {
+        a->setLabelsColor(p.color(QPalette::Text));
+        a->setTitleBrush(p.color(QPalette::Text));
+        a->setLinePenColor(p.color(QPalette::Mid));
+        QColor grid = p.color(QPalette::Text);
+        grid.setAlpha(40);
+        a->setGridLineColor(grid);
+    }
+}
+
+QColor LivePlot::backgroundColor() const
+{
+    return m->chart->backgroundBrush().color();
+}
+
+void LivePlot::changeEvent(QEvent* event)
+{
+    if (event->type() == QEvent::PaletteChange)
+        applyPalette();
+    QWidget::changeEvent(event);
+}
 
 int LivePlot::addSeries(const QString& name, const QColor& color)
 {

@@ -30,8 +30,15 @@ public:
     /// Pixel columns available for data: what to decimate to.
     int columns() const;
     int pointCount(int series) const;
+    /// The plot area's background: the palette's base colour, light or dark.
+    QColor backgroundColor() const;
+
+protected:
+    void changeEvent(QEvent* event) override;
 
 private:
+    void applyPalette();
+
     struct Impl;
     std::unique_ptr<Impl> m;
 };

@@ -1,10 +1,7 @@
 #include "CliSupport.h"
 #include "Commands.h"
 
-#include "calibration/Calibration.h"
-#include "io/CsvTable.h"
-#include "io/RecordingCsv.h"
-#include "io/Units.h"
+#include "calibration/RecordingCalibration.h"
 #include "profile/CalibrationProfile.h"
 
 #include <QFileInfo>
@@ -13,29 +10,7 @@
 #include <cmath>
 
 namespace cli {
-namespace {
-
 using namespace magbench;
-
-std::optional<std::vector<double>> csvColumn(const QString& path, const QString& name,
-                                             QString* error)
-{
-    const auto table = csv::read(path, error);
-    if (!table)
-        return std::nullopt;
-    const int c = table->column(name);
-    if (c < 0) {
-        *error = QStringLiteral("%1 has no column \"%2\" (columns: %3)")
-                     .arg(path, name, table->header.join(", "));
-        return std::nullopt;
-    }
-    std::vector<double> v;
-    for (const auto& row : table->rows)
-        v.push_back(row[c]);
-    return v;
-}
-
-} // namespace
 
 int runCalibrate(const QStringList& args)
 {
@@ -133,38 +108,24 @@ int runCalibrate(const QStringList& args)
         return fail(QStringLiteral("--field: %1").arg(error), kUsageError);
     options.fit.fieldNt = field->nt;
 
-    const auto rec = recordingcsv::read(files[0], recordingcsv::Reference::Optional, &error);
-    if (!rec)
-        return fail(error);
-    if (fieldColumn) {
-        const auto series = csvColumn(files[0], fieldSpec.mid(7), &error);
-        if (!series)
-            return fail(QStringLiteral("--field: %1").arg(error));
-        options.fit.fieldSeriesNt = *series;
-    }
-    const auto units = units::parse(parser.value("units"), rec->output, &error);
-    if (!units)
-        return fail(QStringLiteral("%1: %2").arg(files[0], error));
-    const std::vector<Eigen::Vector3d> nt = units->toNt(rec->output);
-
-    const CalibrationResult result = calibrate(nt, options);
-    if (!result.ok)
-        return fail(QStringLiteral("%1: %2").arg(files[0], result.error));
+    const RecordingCalibration run = calibrateRecording(files[0], parser.value("units"), options,
+                                                        fieldColumn ? fieldSpec.mid(7) : QString());
+    if (!run.ok)
+        return fail(run.error);
+    const auto& units = run.units;
+    const CalibrationResult& result = run.result;
     const CalibrationResult& judged = result;
     CalibrationProfile profile = CalibrationProfile::fromCalibration(
-        judged, *units, parser.value("sensor-id"),
+        judged, units, parser.value("sensor-id"),
         result.fit.fieldKnown ? field->source : QStringLiteral("unknown (scale not absolute)"));
     profile.operatorName = parser.value("operator");
     profile.recording = QFileInfo(files[0]).absoluteFilePath();
-    QJsonObject quality = profile.quality;
-    quality.insert("model_ladder", judged.ladderJson());
-    profile.quality = quality;
     if (parser.isSet("out") && !profile.save(parser.value("out"), &error))
         return fail(error);
     if (parser.isSet("json"))
         printJson(profile.toJson());
     else {
-        out() << calibrationSummary(files[0], judged, *units, field->source);
+        out() << calibrationSummary(files[0], judged, units, field->source);
         if (parser.isSet("out"))
             out() << "Profile written to " << parser.value("out") << "\n";
         out() << Qt::flush;

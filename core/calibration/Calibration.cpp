@@ -137,6 +137,9 @@ CalibrationResult calibrate(const std::vector<Eigen::Vector3d>& rawNt, const Cal
     }
     std::vector<ScalarFitReport> fits;
     for (ScalarModel m : scalarmodel::all()) {
+        if (o.progress)
+            o.progress(1 + static_cast<int>(m), CalibrationOptions::kProgressSteps,
+                       QStringLiteral("fitting the %1 model").arg(scalarmodel::name(m)));
         ScalarFitOptions fo = o.fit;
         fo.model = m;
         fits.push_back(fitScalar(rawNt, fo));

@@ -6,6 +6,7 @@
 
 #include <QJsonObject>
 
+#include <functional>
 #include <vector>
 
 namespace magbench {
@@ -17,6 +18,10 @@ struct CalibrationOptions
     bool autoModel = true; ///< take the ladder's recommendation
     GateThresholds gates;
     int holdOutEvery = 5; ///< every n-th sample is kept out of the held-out fit
+    /// Told before each stage: reading (0), then each model of the ladder (1 … 4), of
+    /// kProgressSteps; called on the calibrating thread.
+    std::function<void(int step, int steps, const QString& what)> progress;
+    static constexpr int kProgressSteps = 5;
 };
 
 /// One rung of the model ladder, fitted on the same data as the others.

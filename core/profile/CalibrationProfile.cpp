@@ -75,6 +75,7 @@ CalibrationProfile CalibrationProfile::fromCalibration(const CalibrationResult& 
     q.insert("max_abs_correlation", s.maxAbsCorrelation);
     q.insert("passed", r.passed);
     q.insert("gates", gatesToJson(r.gates));
+    q.insert("model_ladder", r.ladderJson());
     if (r.fit.robustScale > 0.0)
         q.insert("down_weighted_share", r.fit.downWeightedShare);
     p.quality = q;

@@ -1,0 +1,73 @@
+#include "RecordingCalibration.h"
+
+#include "io/CsvTable.h"
+#include "io/RecordingCsv.h"
+
+namespace magbench {
+namespace {
+
+std::optional<std::vector<double>> csvColumn(const QString& path, const QString& name,
+                                             QString* error)
+{
+    const auto table = csv::read(path, error);
+    if (!table)
+        return std::nullopt;
+    const int c = table->column(name);
+    if (c < 0) {
+        *error = QStringLiteral("%1 has no column \"%2\" (columns: %3)")
+                     .arg(path, name, table->header.join(", "));
+        return std::nullopt;
+    }
+    std::vector<double> v;
+    v.reserve(table->rows.size());
+    for (const auto& row : table->rows)
+        v.push_back(row[c]);
+    return v;
+}
+
+} // namespace
+
+RecordingCalibration calibrateRecording(const QString& path, const QString& unitsSpec,
+                                        CalibrationOptions options, const QString& fieldColumn)
+{
+    RecordingCalibration out;
+    auto report = [&](int step, const QString& what) {
+        if (options.progress)
+            options.progress(step, CalibrationOptions::kProgressSteps, what);
+    };
+    report(0, QStringLiteral("reading %1").arg(path));
+    auto rec = recordingcsv::read(path, recordingcsv::Reference::Optional, &out.error);
+    if (!rec)
+        return out;
+    out.recording = std::move(*rec);
+    if (!fieldColumn.isEmpty()) {
+        QString why;
+        const auto series = csvColumn(path, fieldColumn, &why);
+        if (!series) {
+            out.error = QStringLiteral("the reference field: %1").arg(why);
+            return out;
+        }
+        options.fit.fieldSeriesNt = *series;
+    }
+    QString why;
+    const auto units = units::parse(unitsSpec, out.recording.output, &why);
+    if (!units) {
+        out.error = QStringLiteral("%1: %2").arg(path, why);
+        return out;
+    }
+    out.units = *units;
+    out.rawNt = out.units.toNt(out.recording.output);
+    out.result = calibrate(out.rawNt, options);
+    if (options.fit.cancel && options.fit.cancel()) {
+        out.error = QStringLiteral("%1: cancelled").arg(path);
+        return out;
+    }
+    if (!out.result.ok) {
+        out.error = QStringLiteral("%1: %2").arg(path, out.result.error);
+        return out;
+    }
+    out.ok = true;
+    return out;
+}
+
+} // namespace magbench
