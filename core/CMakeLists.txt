@@ -10,6 +10,7 @@ add_library(magbench_core STATIC
     calibration/RecordingCalibration.cpp calibration/RecordingCalibration.h
     calibration/CollectionSession.cpp calibration/CollectionSession.h
     device/CalibrationPacket.cpp device/CalibrationPacket.h
+    device/CalibrationWriter.cpp device/CalibrationWriter.h
     device/DeviceSession.cpp device/DeviceSession.h
     device/Hmr2300Commands.cpp device/Hmr2300Commands.h
     device/Hmr2300Decoder.cpp device/Hmr2300Decoder.h
@@ -21,11 +22,13 @@ add_library(magbench_core STATIC
     device/SerialSettings.h
     device/SerialWorker.cpp device/SerialWorker.h
     device/TextDecoder.cpp device/TextDecoder.h
+    export/FirmwareExport.cpp export/FirmwareExport.h
     field/WorldMagneticModel.cpp field/WorldMagneticModel.h
     fit/EllipsoidFit.cpp fit/EllipsoidFit.h
     fit/Identifiability.cpp fit/Identifiability.h
     fit/LmSolve.cpp fit/LmSolve.h
     fit/ParameterAssessment.cpp fit/ParameterAssessment.h
+    fit/ParameterText.cpp fit/ParameterText.h
     fit/ReferenceFit.cpp fit/ReferenceFit.h
     fit/ScalarFit.cpp fit/ScalarFit.h
     io/CsvTable.cpp io/CsvTable.h

@@ -34,6 +34,7 @@ add_dependencies(tst_cli magbench-cli)
 # The window, offscreen.
 add_executable(tst_gui tst_gui.cpp)
 target_link_libraries(tst_gui PRIVATE magbench_ui Qt6::Test)
+target_compile_definitions(tst_gui PRIVATE MAGBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME tst_gui COMMAND tst_gui)
 set_tests_properties(tst_gui PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)
 

@@ -248,6 +248,61 @@ private Q_SLOTS:
         QVERIFY(std::abs(json(cal)["parameters"].toObject()["kz"].toDouble() - 1.109) < 0.01);
     }
 
+    void writeBackOverAPtyIsConfirmed_data()
+    {
+        QTest::addColumn<QStringList>("fault");
+        QTest::addColumn<int>("code");
+        QTest::addColumn<QString>("says");
+        QTest::newRow("echoed") << QStringList{} << 0 << "Confirmed";
+        QTest::newRow("one packet lost, retried")
+            << QStringList{"--lose-calibrations", "1"} << 0 << "on attempt 2";
+        QTest::newRow("never echoed")
+            << QStringList{"--lose-calibrations", "9"} << 4 << "Not confirmed after 2 attempts";
+    }
+
+    void writeBackOverAPtyIsConfirmed()
+    {
+        QFETCH(QStringList, fault);
+        QFETCH(int, code);
+        QFETCH(QString, says);
+        const QString profile = m_dir.filePath("write.json");
+        const Run cal =
+            cli({"calibrate",
+                 MAGBENCH_SOURCE_DIR "/tests/data/sunsided_set2_full_sphere_hmc5883l_gauss.csv",
+                 "--out", profile});
+        QCOMPARE(cal.code, 0);
+        // The firmware's side: the simulated magnetometer speaking MotionCal, in its own process.
+        QProcess device;
+        device.start(
+            QStringLiteral(MAGBENCH_CLI),
+            QStringList{"serve-sim", "--protocol", "motioncal", "--rate", "50", "--seconds", "30"} +
+                fault);
+        QVERIFY(device.waitForReadyRead(10000));
+        const QString path = QString::fromUtf8(device.readLine()).trimmed();
+        const Run r =
+            cli({"write", profile, "--port", path, "--attempts", "2", "--timeout-ms", "700"});
+        device.terminate();
+        device.waitForFinished(5000);
+        QVERIFY(!r.crashed);
+        QCOMPARE(r.code, code);
+        QVERIFY2(r.out.contains(says.toUtf8()), r.out.constData());
+        QVERIFY2(r.out.contains("symmetric"), r.out.constData()); // paper9 goes out symmetric
+    }
+
+    void writeBackRefusesABadProfile()
+    {
+        const QString junk = m_dir.filePath("junk-profile.json");
+        QFile f(junk);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("{\"format\": \"magbench-profile\", \"version\": 2, \"correction\": {}}");
+        f.close();
+        const Run r = cli({"write", junk, "--port", "/dev/null"});
+        QCOMPARE(r.code, 1);
+        QVERIFY2(r.err.contains("offset_nT"), r.err.constData());
+        QCOMPARE(r.err.count('\n'), 1);
+        QCOMPARE(cli({"write", junk}).code, 2);
+    }
+
     void demoRunsTheWholeJob()
     {
         const QString profile = m_dir.filePath("demo.json");

@@ -1,6 +1,8 @@
 #include "device/CalibrationPacket.h"
+#include "device/CalibrationWriter.h"
 #include "device/DeviceSession.h"
 #include "device/Hmr2300Commands.h"
+#include "device/MotionCalDecoder.h"
 #include "io/RecordingCsv.h"
 #include "sim/PseudoTerminal.h"
 #include "sim/VirtualDevice.h"
@@ -197,6 +199,95 @@ private Q_SLOTS:
         // Samples go on arriving around the echo.
         const auto before = session.samples().size();
         QTRY_VERIFY_WITH_TIMEOUT(session.samples().size() > before + 5, 3000);
+    }
+
+    void theEchoConfirmsToItsPrintedDecimals()
+    {
+        Eigen::Matrix3d invW;
+        invW << 1.01234, 0.0213, -0.0107, 0.0213, 0.98765, 0.00512, -0.0107, 0.00512, 1.0333;
+        const auto sent =
+            CalibrationPacket::fromCalibration({12.3456, -20.0004, 31.9995}, invW, 47.1234);
+        // Parse the firmware's own lines, as they arrive from the wire.
+        MotionCalDecoder decoder;
+        std::vector<DecodedSample> samples;
+        std::vector<DeviceEvent> events;
+        decoder.feed(sent.echoLines(), samples, events);
+        QCOMPARE(static_cast<int>(events.size()), 2);
+        double worst = 1.0;
+        QVERIFY(echoConfirms(sent, events[0], events[1], &worst));
+        QVERIFY(worst > 0.0 && worst <= 0.0005 * 1.001); // rounding to 3 and 4 decimals
+        // One number off by more than its last printed digit is refused, and named.
+        DeviceEvent wrong = events[0];
+        wrong.values[7] += 0.002;
+        QString why;
+        QVERIFY(!echoConfirms(sent, wrong, events[1], nullptr, &why));
+        QVERIFY2(why.contains("Cal1 number 8"), qPrintable(why));
+        DeviceEvent wrong2 = events[1];
+        wrong2.values[4] += 0.0002;
+        QVERIFY(!echoConfirms(sent, events[0], wrong2, nullptr, &why));
+        QVERIFY(why.contains("Cal2 number 5"));
+        DeviceEvent shortLine = events[1];
+        shortLine.values.pop_back();
+        QVERIFY(!echoConfirms(sent, events[0], shortLine, nullptr, &why));
+        DeviceEvent nan = events[0];
+        nan.values[0] = std::nan("");
+        QVERIFY(!echoConfirms(sent, nan, events[1]));
+    }
+
+    void writeBackIsConfirmedAndRetried_data()
+    {
+        QTest::addColumn<int>("lost");
+        QTest::addColumn<int>("attempts");
+        QTest::addColumn<bool>("confirmed");
+        QTest::addColumn<int>("used");
+        QTest::newRow("first time") << 0 << 3 << true << 1;
+        QTest::newRow("one lost on the line") << 1 << 3 << true << 2;
+        QTest::newRow("never echoed") << 5 << 2 << false << 2;
+    }
+
+    void writeBackIsConfirmedAndRetried()
+    {
+        QFETCH(int, lost);
+        QFETCH(int, attempts);
+        QFETCH(bool, confirmed);
+        QFETCH(int, used);
+        VirtualDeviceConfig c;
+        c.protocol = Protocol::MotionCal;
+        c.rateHz = 100;
+        c.lostCalibrationPackets = lost;
+        Running dev(c);
+        DeviceSession session;
+        SessionOptions o;
+        o.serial.port = dev.device.path();
+        o.protocol = Protocol::MotionCal;
+        QString error;
+        QVERIFY(session.start(o, &error));
+        QTRY_VERIFY_WITH_TIMEOUT(session.samples().size() > 5, 5000);
+        Eigen::Matrix3d invW;
+        invW << 1.0, 0.02, -0.01, 0.02, 0.98, 0.005, -0.01, 0.005, 1.03;
+        CalibrationWriter writer(session);
+        QSignalSpy done(&writer, &CalibrationWriter::finished);
+        writer.write(CalibrationPacket::fromCalibration({10, -20, 30}, invW, 45.0), attempts, 500);
+        QVERIFY(writer.running());
+        QTRY_COMPARE_WITH_TIMEOUT(done.count(), 1, 10000);
+        const auto r = done.at(0).at(0).value<WriteBackResult>();
+        QCOMPARE(r.confirmed, confirmed);
+        QCOMPARE(r.attempts, used);
+        QVERIFY2(r.message.startsWith(confirmed ? "Confirmed" : "Not confirmed"),
+                 qPrintable(r.message));
+        QVERIFY(!writer.running());
+    }
+
+    void writeBackToAClosedPortSaysSo()
+    {
+        DeviceSession session; // never started
+        CalibrationWriter writer(session);
+        QSignalSpy done(&writer, &CalibrationWriter::finished);
+        writer.write(CalibrationPacket{}, 3, 100);
+        QCOMPARE(done.count(), 1);
+        const auto r = done.at(0).at(0).value<WriteBackResult>();
+        QVERIFY(!r.confirmed);
+        QVERIFY(r.message.contains("not open"));
     }
 
     void devicePulledMidStreamKeepsTheRecording()

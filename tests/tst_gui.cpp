@@ -4,15 +4,22 @@
 #include "LivePlot.h"
 #include "MainWindow.h"
 #include "PaperView.h"
+#include "ResultPanel.h"
 
 #include "profile/CalibrationProfile.h"
 
+#include <QApplication>
 #include <QFile>
+#include <QMessageBox>
+#include <QProgressDialog>
+#include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
+#include <QStatusBar>
 #include <QTabWidget>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
 
 using namespace magbench;
 
@@ -44,6 +51,16 @@ private Q_SLOTS:
         QVERIFY(window.fieldPlot()->pointCount(1) > 10);    // the corrected |B| is drawn
         QCOMPARE(window.residualPlot()->pointCount(0), 80); // 40 bins, drawn as steps
         QTRY_VERIFY(window.coveragePanel()->stepText().startsWith("Done"));
+        // The fit in full: the ladder, the parameters ± σ in natural units, the verdict.
+        QVERIFY2(window.resultPanel()->headline().contains("PASS"),
+                 qPrintable(window.resultPanel()->headline()));
+        QCOMPARE(window.resultPanel()->ladderRows(), 4);
+        QVERIFY(window.resultPanel()->parameterRows() >= 9);
+        QVERIFY(window.resultPanel()->verdict().startsWith("identifiable: yes"));
+        bool arcsec = false;
+        for (int r = 0; r < window.resultPanel()->parameterRows(); ++r)
+            arcsec = arcsec || window.resultPanel()->parameterText(r, 2).endsWith("″");
+        QVERIFY(arcsec); // an angle's σ in arcseconds
         // Finished means finished: the calibration stands while the device streams on.
         const int kept = controller.collection().accepted();
         const auto seen = controller.session().samples().size();
@@ -67,6 +84,160 @@ private Q_SLOTS:
         QTRY_VERIFY_WITH_TIMEOUT(std::isfinite(window.verificationRms()), 5000);
         QVERIFY2(window.verificationRms() < 200.0,
                  qPrintable(QString::number(window.verificationRms())));
+    }
+
+    void finishingOnRequestShowsTheGatesAsTheyStand()
+    {
+        CollectionOptions o;
+        o.calibration.fit.fieldNt = 50000.0;
+        BenchController controller(o);
+        MainWindow window(controller);
+        window.show();
+        auto* finish = window.gatesPanel()->findChild<QPushButton*>("finishNow");
+        QVERIFY(finish);
+        finish->click(); // nothing collected yet: it says so and goes on
+        QVERIFY(window.statusBar()->currentMessage().contains("Too little"));
+        window.startSimulated();
+        QTRY_VERIFY_WITH_TIMEOUT(controller.collection().accepted() > 60, 20000);
+        finish->click();
+        QCOMPARE(window.gatesPanel()->rows(), 7);
+        const QString said = window.statusBar()->currentMessage();
+        QVERIFY2(said.startsWith("Finished"), qPrintable(said));
+        const int kept = controller.collection().accepted();
+        const auto seen = controller.session().samples().size();
+        QTRY_VERIFY_WITH_TIMEOUT(controller.session().samples().size() > seen + 100, 5000);
+        QCOMPARE(controller.collection().accepted(), kept); // it stopped collecting
+        QString error;
+        QTemporaryDir dir;
+        QVERIFY2(window.saveProfile(dir.filePath("asis.json"), &error), qPrintable(error));
+    }
+
+    void aRecordingIsCalibratedOffTheGuiThread()
+    {
+        BenchController controller;
+        MainWindow window(controller);
+        window.resize(1280, 820);
+        window.show();
+        const QString path = QStringLiteral(
+            MAGBENCH_SOURCE_DIR "/tests/data/sunsided_set2_full_sphere_hmc5883l_gauss.csv");
+        window.calibrateRecordingFile(path);
+        QVERIFY(window.recordingJobRunning());
+        QTRY_VERIFY_WITH_TIMEOUT(!window.recordingJobRunning(), 60000);
+        QVERIFY2(window.resultPanel()->headline().startsWith("Recording: paper9 (PASS)"),
+                 qPrintable(window.resultPanel()->headline()));
+        QVERIFY(window.gatesPanel()->verdict().startsWith("PASS"));
+        QVERIFY(window.fieldPlot()->pointCount(0) > 50); // raw |B| of the file
+        QVERIFY(window.fieldPlot()->pointCount(1) > 50); // and corrected
+        QTemporaryDir dir;
+        QString error;
+        QVERIFY2(window.saveProfile(dir.filePath("file.json"), &error), qPrintable(error));
+        const auto p = CalibrationProfile::load(dir.filePath("file.json"), &error);
+        QVERIFY2(p, qPrintable(error));
+        QCOMPARE(p->inputUnits, QString("gauss"));
+        QCOMPARE(p->recording, path);
+    }
+
+    void aBadRecordingGivesAMessageBox()
+    {
+        BenchController controller;
+        MainWindow window(controller);
+        window.show();
+        QTemporaryDir dir;
+        QFile f(dir.filePath("junk.csv"));
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("\x01\x02 not a recording\nat all,,\n");
+        f.close();
+        QString shown;
+        QTimer closer;
+        connect(&closer, &QTimer::timeout, [&] {
+            if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget())) {
+                shown = box->text();
+                box->close();
+            }
+        });
+        closer.start(50);
+        window.calibrateRecordingFile(f.fileName());
+        QTRY_VERIFY_WITH_TIMEOUT(!shown.isEmpty(), 20000);
+        QVERIFY2(shown.contains("junk.csv"), qPrintable(shown));
+        QTRY_VERIFY(!window.recordingJobRunning());
+        QVERIFY(window.resultPanel()->headline().startsWith("No fit yet"));
+    }
+
+    void aLongRecordingCanBeCancelled()
+    {
+        // 300 000 samples: long enough to cancel while it runs, and the window keeps answering.
+        QTemporaryDir dir;
+        const QString path = dir.filePath("long.csv");
+        QFile f(path);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("t,x,y,z\n");
+        for (int i = 0; i < 300000; ++i) {
+            const double a = i * 0.001, b = i * 0.0007;
+            f.write(QByteArray::number(i * 0.01) + ',' +
+                    QByteArray::number(1000 + 51000 * std::cos(a) * std::sin(b)) + ',' +
+                    QByteArray::number(-2000 + 49000 * std::sin(a) * std::sin(b)) + ',' +
+                    QByteArray::number(500 + 50000 * std::cos(b)) + '\n');
+        }
+        f.close();
+        BenchController controller;
+        MainWindow window(controller);
+        window.show();
+        window.calibrateRecordingFile(path);
+        auto* dialog = window.findChild<QProgressDialog*>();
+        QVERIFY(dialog);
+        int ticks = 0;
+        QTimer ticker;
+        connect(&ticker, &QTimer::timeout, [&] { ++ticks; });
+        ticker.start(20);
+        QTRY_VERIFY_WITH_TIMEOUT(dialog->value() >= 1, 30000); // the ladder has begun
+        QVERIFY(ticks > 0);                                    // the event loop ran meanwhile
+        auto* cancel = dialog->findChild<QPushButton*>();
+        QVERIFY(cancel);
+        cancel->click(); // as the technician would
+        QTRY_VERIFY_WITH_TIMEOUT(!window.recordingJobRunning(), 60000);
+        QCOMPARE(window.statusBar()->currentMessage(), QString("Cancelled."));
+        QVERIFY(window.resultPanel()->headline().startsWith("No fit yet"));
+    }
+
+    void theWindowFollowsADarkPalette()
+    {
+        const QPalette light = QApplication::palette();
+        QPalette dark;
+        dark.setColor(QPalette::Window, QColor(37, 37, 38));
+        dark.setColor(QPalette::Base, QColor(30, 30, 30));
+        dark.setColor(QPalette::Text, QColor(220, 220, 220));
+        dark.setColor(QPalette::WindowText, QColor(220, 220, 220));
+        dark.setColor(QPalette::Mid, QColor(70, 70, 70));
+        dark.setColor(QPalette::Button, QColor(50, 50, 52));
+        dark.setColor(QPalette::ButtonText, QColor(220, 220, 220));
+        dark.setColor(QPalette::Light, QColor(60, 60, 62));
+        dark.setColor(QPalette::Midlight, QColor(55, 55, 57));
+        dark.setColor(QPalette::Dark, QColor(20, 20, 20));
+        dark.setColor(QPalette::AlternateBase, QColor(45, 45, 45));
+        dark.setColor(QPalette::Highlight, QColor(42, 130, 218));
+        dark.setColor(QPalette::HighlightedText, Qt::white);
+        QApplication::setPalette(dark);
+        {
+            BenchController controller;
+            MainWindow window(controller);
+            window.resize(1280, 820);
+            window.show();
+            QVERIFY(QTest::qWaitForWindowExposed(&window));
+            QCOMPARE(window.fieldPlot()->backgroundColor(), QColor(30, 30, 30));
+            const QImage shot = window.grab().toImage();
+            if (!qEnvironmentVariableIsEmpty("MAGBENCH_SHOT_DIR"))
+                shot.save(qEnvironmentVariable("MAGBENCH_SHOT_DIR") + "/dark.png");
+            // The plot area is dark, not Qt Charts' own white.
+            const QPoint inPlot =
+                window.fieldPlot()->mapTo(&window, window.fieldPlot()->rect().center());
+            QVERIFY(shot.pixelColor(inPlot).lightness() < 80);
+        }
+        QApplication::setPalette(light);
+        {
+            BenchController controller;
+            MainWindow window(controller);
+            QVERIFY(window.fieldPlot()->backgroundColor().lightness() > 150);
+        }
     }
 
     void aBadProfileIsRefusedWithItsReason()

@@ -8,6 +8,7 @@ add_library(magbench_ui STATIC
     LivePlot.cpp LivePlot.h
     MainWindow.cpp MainWindow.h
     PaperView.cpp PaperView.h
+    ResultPanel.cpp ResultPanel.h
 )
 target_include_directories(magbench_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(magbench_ui PUBLIC magbench_core Qt6::Widgets PRIVATE Qt6::Charts)

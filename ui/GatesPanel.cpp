@@ -2,6 +2,7 @@
 
 #include <QHeaderView>
 #include <QLabel>
+#include <QPushButton>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
@@ -23,6 +24,12 @@ GatesPanel::GatesPanel(QWidget* parent)
     auto* layout = new QVBoxLayout(this);
     layout->addWidget(m_verdict);
     layout->addWidget(m_table);
+    auto* finish = new QPushButton(tr("Finish now"));
+    finish->setToolTip(tr("Fit what is collected and stop, with the gates as they stand "
+                          "(Ctrl+Return)"));
+    finish->setObjectName("finishNow");
+    connect(finish, &QPushButton::clicked, this, &GatesPanel::finishRequested);
+    layout->addWidget(finish, 0, Qt::AlignRight);
 }
 
 void GatesPanel::setGates(const std::vector<Gate>& gates, const QString& summary)

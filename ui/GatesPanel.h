@@ -20,6 +20,10 @@ public:
     QString verdict() const;
     int rows() const;
 
+Q_SIGNALS:
+    /// "Finish now": fit what is collected and stop, the gates as they stand.
+    void finishRequested();
+
 private:
     QTableWidget* m_table;
     QLabel* m_verdict;

@@ -5,6 +5,7 @@
 #include "GatesPanel.h"
 #include "LivePlot.h"
 #include "PaperView.h"
+#include "ResultPanel.h"
 
 #include "analysis/Decimation.h"
 #include "analysis/ShakeAnalysis.h"
@@ -14,8 +15,11 @@
 #include <QApplication>
 #include <QCloseEvent>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QProgressBar>
+#include <QProgressDialog>
 #include <QSettings>
 #include <QSplitter>
 #include <QStatusBar>
@@ -45,7 +49,7 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
     setWindowTitle(tr("MagBench — magnetometer calibration"));
     m_rawSeries = m_field->addSeries(tr("raw"), QColor(200, 80, 60));
     m_correctedSeries = m_field->addSeries(tr("corrected"), QColor(40, 120, 200));
-    m_referenceSeries = m_field->addSeries(tr("reference"), QColor(90, 90, 90));
+    m_referenceSeries = m_field->addSeries(tr("reference"), QColor(128, 128, 128));
     m_rawShake = m_shake->addSeries(tr("raw"), QColor(200, 80, 60));
     m_correctedShake = m_shake->addSeries(tr("corrected"), QColor(40, 120, 200));
     m_x = m_xyz->addSeries(tr("x"), QColor(200, 60, 60));
@@ -66,6 +70,8 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
     plots->addTab(live, tr("Field and shake"));
     plots->addTab(m_xyz, tr("Raw axes"));
     plots->addTab(m_residuals, tr("Residuals"));
+    m_result = new ResultPanel;
+    plots->addTab(m_result, tr("Fit result"));
     m_paper = new PaperView;
     plots->addTab(m_paper, tr("The paper"));
     auto* split = new QSplitter;
@@ -78,6 +84,8 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
     auto* file = menuBar()->addMenu(tr("&File"));
     file->addAction(tr("&Open profile to verify…"), QKeySequence::Open, this,
                     &MainWindow::openProfileDialog);
+    file->addAction(tr("&Calibrate a recording…"), QKeySequence(tr("Ctrl+L")), this,
+                    &MainWindow::openRecordingDialog);
     file->addAction(tr("&Save profile…"), QKeySequence::Save, this, &MainWindow::saveProfileAs);
     file->addSeparator();
     file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
@@ -86,8 +94,17 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
                       [this] { startSimulated(); });
     device->addAction(tr("&Disconnect"), QKeySequence(tr("Ctrl+D")), &m_controller,
                       &BenchController::disconnectDevice);
+    device->addAction(tr("&Finish now"), QKeySequence(tr("Ctrl+Return")), this,
+                      &MainWindow::finishNow);
     device->addAction(tr("&Restart collection"), QKeySequence(tr("Ctrl+R")), &m_controller,
                       &BenchController::restartCollection);
+    m_busy = new QProgressBar;
+    m_busy->setRange(0, 0); // busy: a fit runs in the background
+    m_busy->setMaximumWidth(120);
+    m_busy->setFormat(tr("fitting"));
+    m_busy->hide();
+    statusBar()->addPermanentWidget(m_busy);
+    connect(m_gates, &GatesPanel::finishRequested, this, &MainWindow::finishNow);
 
     connect(m_connection, &ConnectionPanel::simulateRequested, this, [this] { startSimulated(); });
     connect(m_connection, &ConnectionPanel::disconnectRequested, &m_controller,
@@ -101,7 +118,13 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
     connect(&m_controller, &BenchController::stateChanged, m_connection,
             &ConnectionPanel::setStatus);
     connect(&m_controller, &BenchController::stateChanged, this,
-            [this](LinkState, const QString& message) { statusBar()->showMessage(message); });
+            [this](LinkState state, const QString& message) {
+                if (state == LinkState::Open && m_file) {
+                    m_file.reset(); // back to the live view
+                    m_filePath.clear();
+                }
+                statusBar()->showMessage(message);
+            });
     connect(&m_controller, &BenchController::reconnecting, this, [this](const QString& message) {
         m_connection->setStatus(LinkState::Failed, message);
         statusBar()->showMessage(message);
@@ -118,7 +141,11 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
     statusBar()->showMessage(tr("Connect a magnetometer, or try the simulated one (Ctrl+M)."));
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow()
+{
+    if (m_cancel)
+        *m_cancel = true; // a running recording job stops at its next iteration
+}
 
 void MainWindow::closeEvent(QCloseEvent* event)
 {
@@ -135,6 +162,9 @@ void MainWindow::startSimulated(double rateHz)
 
 void MainWindow::refresh()
 {
+    m_busy->setVisible(m_controller.refitRunning() || m_job);
+    if (m_file) // a calibrated recording is on show
+        return;
     const auto& samples = m_controller.session().samples();
     m_coverage->show(m_controller.collection());
     if (samples.empty())
@@ -144,57 +174,74 @@ void MainWindow::refresh()
     std::size_t first = samples.size();
     while (first > 0 && samples[first - 1].t >= t0)
         --first;
+    std::vector<double> t;
+    std::vector<Eigen::Vector3d> nt;
+    t.reserve(samples.size() - first);
+    nt.reserve(samples.size() - first);
+    for (std::size_t i = first; i < samples.size(); ++i) {
+        t.push_back(samples[i].t);
+        nt.push_back(samples[i].sample.nt);
+    }
+    plot(t, nt, t0, t1);
+}
+
+const CalibrationResult* MainWindow::currentResult() const
+{
+    if (m_file)
+        return &m_file->result;
     const auto& fit = m_controller.collection().fit();
-    const bool corrected = m_verify || (fit && fit->ok);
-    const AffineModel correction = m_verify    ? m_verify->correction
+    return fit && fit->ok ? &*fit : nullptr;
+}
+
+void MainWindow::plot(const std::vector<double>& t, const std::vector<Eigen::Vector3d>& nt,
+                      double t0, double t1)
+{
+    const CalibrationResult* fit = currentResult();
+    const bool verify = m_verify && !m_file;
+    const bool corrected = verify || fit;
+    const AffineModel correction = verify      ? m_verify->correction
                                    : corrected ? fit->fit.correction
                                                : AffineModel();
-    const double reference = m_verify    ? m_verify->referenceFieldNt
+    const double reference = verify      ? m_verify->referenceFieldNt
                              : corrected ? fit->fit.fieldNt
                                          : 0.0;
-    std::vector<double> t, raw, cor, x, y, z, shakeRaw, shakeCor;
-    for (std::size_t i = first; i < samples.size(); ++i) {
-        const Eigen::Vector3d& nt = samples[i].sample.nt;
-        t.push_back(samples[i].t);
-        raw.push_back(nt.norm());
-        x.push_back(nt.x());
-        y.push_back(nt.y());
-        z.push_back(nt.z());
+    std::vector<double> raw, cor, x, y, z, shakeRaw, shakeCor;
+    for (const Eigen::Vector3d& v : nt) {
+        raw.push_back(v.norm());
+        x.push_back(v.x());
+        y.push_back(v.y());
+        z.push_back(v.z());
         if (corrected)
-            cor.push_back(m_verify ? m_verify->apply(nt).norm() // profiles here are made in nT
-                                   : correction.correct(nt).norm());
-        if (t.size() > 1) {
-            shakeRaw.push_back(std::abs(raw.back() - raw[raw.size() - 2]));
-            if (corrected)
-                shakeCor.push_back(std::abs(cor.back() - cor[cor.size() - 2]));
-        } else {
-            shakeRaw.push_back(0.0);
-            if (corrected)
-                shakeCor.push_back(0.0);
-        }
+            cor.push_back(verify ? m_verify->apply(v).norm() // profiles here are made in nT
+                                 : correction.correct(v).norm());
+        const std::size_t n = raw.size();
+        shakeRaw.push_back(n > 1 ? std::abs(raw[n - 1] - raw[n - 2]) : 0.0);
+        if (corrected)
+            shakeCor.push_back(n > 1 ? std::abs(cor[n - 1] - cor[n - 2]) : 0.0);
     }
     const int cols = m_field->columns();
-    m_field->setXRange(t0, std::max(t1, t0 + 1.0));
-    m_shake->setXRange(t0, std::max(t1, t0 + 1.0));
-    m_xyz->setXRange(t0, std::max(t1, t0 + 1.0));
+    for (LivePlot* p : {m_field, m_shake, m_xyz})
+        p->setXRange(t0, std::max(t1, t0 + 1.0));
     m_field->setPoints(m_rawSeries, decimateMinMax(t, raw, t0, t1, cols));
     m_shake->setPoints(m_rawShake, decimateMinMax(t, shakeRaw, t0, t1, cols));
+    m_field->setPoints(m_correctedSeries, decimateMinMax(t, cor, t0, t1, cols));
+    m_shake->setPoints(m_correctedShake, decimateMinMax(t, shakeCor, t0, t1, cols));
+    m_field->setPoints(m_referenceSeries, corrected ? std::vector<QPointF>{QPointF(t0, reference),
+                                                                           QPointF(t1, reference)}
+                                                    : std::vector<QPointF>{});
     if (corrected) {
-        m_field->setPoints(m_correctedSeries, decimateMinMax(t, cor, t0, t1, cols));
-        m_shake->setPoints(m_correctedShake, decimateMinMax(t, shakeCor, t0, t1, cols));
-        m_field->setPoints(m_referenceSeries, {QPointF(t0, reference), QPointF(t1, reference)});
         double sum2 = 0.0;
         for (double b : cor)
             sum2 += (b - reference) * (b - reference);
-        m_verificationRms = m_verify && !cor.empty() ? std::sqrt(sum2 / cor.size())
-                                                     : std::numeric_limits<double>::quiet_NaN();
-        if (m_verify)
+        m_verificationRms = verify && !cor.empty() ? std::sqrt(sum2 / cor.size())
+                                                   : std::numeric_limits<double>::quiet_NaN();
+        if (verify)
             statusBar()->showMessage(tr("Verifying with %1: |B| rms %2 nT against %3 nT")
                                          .arg(m_verify->sensorId)
                                          .arg(m_verificationRms, 0, 'f', 1)
                                          .arg(reference, 0, 'f', 1));
     }
-    if (m_xyz->isVisible()) { // a hidden tab costs nothing
+    if (m_xyz->isVisible() || m_file) { // a hidden tab costs nothing while live
         m_xyz->setPoints(m_x, decimateMinMax(t, x, t0, t1, cols));
         m_xyz->setPoints(m_y, decimateMinMax(t, y, t0, t1, cols));
         m_xyz->setPoints(m_z, decimateMinMax(t, z, t0, t1, cols));
@@ -203,13 +250,22 @@ void MainWindow::refresh()
 
 void MainWindow::showFit()
 {
-    const auto& fit = m_controller.collection().fit();
-    if (!fit)
+    if (m_file) // the live fit waits until the recording is put away
         return;
-    if (!fit->ok) {
-        m_gates->setGates({}, tr("The fit failed: %1").arg(fit->error));
+    const auto& live = m_controller.collection().fit();
+    if (!live)
+        return;
+    if (!live->ok) {
+        m_gates->setGates({}, tr("The fit failed: %1").arg(live->error));
         return;
     }
+    showResult(*live, tr("Live collection"));
+}
+
+void MainWindow::showResult(const CalibrationResult& result, const QString& source)
+{
+    const CalibrationResult* fit = &result;
+    m_result->show(result, source);
     // The residual histogram, drawn as steps.
     const Histogram h = shake::histogram(fit->fit.residuals, 40);
     if (!h.counts.empty()) {
@@ -237,14 +293,120 @@ void MainWindow::showFit()
 
 bool MainWindow::saveProfile(const QString& path, QString* error)
 {
-    const auto& fit = m_controller.collection().fit();
-    if (!fit || !fit->ok) {
+    const CalibrationResult* fit = currentResult();
+    if (!fit) {
         *error = tr("There is no calibration yet: collect until the gates appear.");
         return false;
     }
-    const CalibrationProfile p = CalibrationProfile::fromCalibration(
-        *fit, InputUnits{}, QStringLiteral("bench"), QStringLiteral("given"));
+    CalibrationProfile p = CalibrationProfile::fromCalibration(
+        *fit, m_file ? m_file->units : InputUnits{}, QStringLiteral("bench"),
+        fit->fit.fieldKnown ? QStringLiteral("given")
+                            : QStringLiteral("unknown (scale not absolute)"));
+    if (m_file)
+        p.recording = m_filePath;
     return p.save(path, error);
+}
+
+bool MainWindow::showTab(const QString& title)
+{
+    auto* tabs = findChild<QTabWidget*>();
+    for (int i = 0; tabs && i < tabs->count(); ++i) {
+        if (tabs->tabText(i).compare(title, Qt::CaseInsensitive) == 0) {
+            tabs->setCurrentIndex(i);
+            return true;
+        }
+    }
+    return false;
+}
+
+bool MainWindow::finishNow()
+{
+    if (m_file) {
+        statusBar()->showMessage(tr("A recording is on show: connect a device to collect."));
+        return false;
+    }
+    if (!m_controller.finishNow()) {
+        statusBar()->showMessage(
+            tr("Too little to fit yet: keep turning until at least 20 samples are kept."));
+        return false;
+    }
+    const auto& fit = m_controller.collection().fit();
+    statusBar()->showMessage(fit && fit->passed
+                                 ? tr("Finished: every gate passes. Save the profile (Ctrl+S).")
+                                 : tr("Finished on request: the gates as they stand. Save the "
+                                      "profile (Ctrl+S) or restart (Ctrl+R)."));
+    return true;
+}
+
+void MainWindow::openRecordingDialog()
+{
+    const QString path =
+        QFileDialog::getOpenFileName(this, tr("Calibrate a recording"), QString(),
+                                     tr("Recordings (*.csv *.txt);;All files (*)"));
+    if (!path.isEmpty())
+        calibrateRecordingFile(path);
+}
+
+void MainWindow::calibrateRecordingFile(const QString& path)
+{
+    if (m_job)
+        return; // one at a time; the dialog is modal anyway
+    m_cancel = std::make_shared<std::atomic<bool>>(false);
+    m_job = new QProgressDialog(tr("Reading %1…").arg(path), tr("Cancel"), 0,
+                                CalibrationOptions::kProgressSteps, this);
+    m_job->setWindowTitle(tr("Calibrating a recording"));
+    m_job->setWindowModality(Qt::WindowModal);
+    m_job->setMinimumDuration(300); // a quick file never flashes a dialog
+    m_job->setValue(0);
+    connect(m_job, &QProgressDialog::canceled, this, [cancel = m_cancel] { *cancel = true; });
+    CalibrationOptions options = m_controller.options().calibration;
+    options.fit.cancel = [cancel = m_cancel] { return cancel->load(); };
+    // Progress comes from the worker thread; the dialog is touched only here.
+    options.progress = [this](int step, int, const QString& what) {
+        QMetaObject::invokeMethod(this, [this, step, what] {
+            if (m_job) {
+                m_job->setValue(step);
+                m_job->setLabelText(what);
+            }
+        });
+    };
+    // The pool is waited for before this window goes, and Qt drops calls queued to a deleted
+    // object, so the worker may name `this`.
+    m_pool.start([this, path, options] {
+        auto run = std::make_shared<const RecordingCalibration>(
+            calibrateRecording(path, QStringLiteral("auto"), options));
+        QMetaObject::invokeMethod(this, [this, run, path] { recordingDone(run, path); });
+    });
+}
+
+void MainWindow::recordingDone(std::shared_ptr<const RecordingCalibration> run, const QString& path)
+{
+    const bool cancelled = m_cancel && *m_cancel;
+    m_job->deleteLater();
+    m_job = nullptr;
+    m_cancel.reset();
+    if (!run->ok) {
+        if (!cancelled)
+            QMessageBox::warning(this, tr("Not calibrated"), run->error);
+        statusBar()->showMessage(cancelled ? tr("Cancelled.") : run->error);
+        return;
+    }
+    m_file = run;
+    m_filePath = QFileInfo(path).absoluteFilePath();
+    const auto& rec = run->recording;
+    std::vector<double> t = rec.time;
+    if (t.size() != run->rawNt.size()) {
+        t.resize(run->rawNt.size());
+        for (std::size_t i = 0; i < t.size(); ++i)
+            t[i] = static_cast<double>(i);
+    }
+    if (!t.empty())
+        plot(t, run->rawNt, t.front(), t.back());
+    showResult(run->result, tr("Recording"));
+    statusBar()->showMessage(tr("Recording calibrated: %1 samples, %2. Save the profile (Ctrl+S); "
+                                "connect a device to go back to the live view.")
+                                 .arg(run->rawNt.size())
+                                 .arg(run->result.passed ? tr("PASS") : tr("FAIL")));
 }
 
 bool MainWindow::openProfile(const QString& path, QString* error)

@@ -1,13 +1,18 @@
 #pragma once
 
 #include "calibration/BenchController.h"
+#include "calibration/RecordingCalibration.h"
 #include "profile/CalibrationProfile.h"
 
+#include <atomic>
 #include <limits>
 #include <optional>
 
 #include <QMainWindow>
+#include <QThreadPool>
 
+class QProgressBar;
+class QProgressDialog;
 class QTimer;
 
 namespace magbench {
@@ -17,6 +22,7 @@ class CoveragePanel;
 class GatesPanel;
 class LivePlot;
 class PaperView;
+class ResultPanel;
 
 /// The workstation window: panels and plots over a BenchController. It shows and asks; the
 /// controller does the work. Plots are refreshed from the session's buffer at 30 Hz.
@@ -35,6 +41,15 @@ public:
     /// Opens a profile and applies it to the live stream, to verify a sensor: the corrected |B|
     /// then comes from the profile. False with a message that names the problem.
     bool openProfile(const QString& path, QString* error);
+    /// Reads and calibrates a recording off the GUI thread, with a progress dialog that can
+    /// cancel; the result replaces the live view until a device is connected again.
+    void calibrateRecordingFile(const QString& path);
+    /// Finishes the collection on request, the gates as they stand; false (and says why in the
+    /// status bar) when there is too little to fit.
+    bool finishNow();
+    /// Brings the plot tab with this title to the front; false when there is none.
+    bool showTab(const QString& title);
+    bool recordingJobRunning() const { return m_job != nullptr; }
     /// The rms of the verified |B| against the profile's reference over the plotted window (nT);
     /// NaN without a profile or samples.
     double verificationRms() const { return m_verificationRms; }
@@ -45,6 +60,8 @@ public:
     LivePlot* fieldPlot() const { return m_field; }
     LivePlot* residualPlot() const { return m_residuals; }
     PaperView* paperView() const { return m_paper; }
+    ResultPanel* resultPanel() const { return m_result; }
+    LivePlot* shakePlot() const { return m_shake; }
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -54,6 +71,14 @@ private:
     void showFit();
     void saveProfileAs();
     void openProfileDialog();
+    void openRecordingDialog();
+    void recordingDone(std::shared_ptr<const RecordingCalibration> run, const QString& path);
+    void showResult(const CalibrationResult& result, const QString& source);
+    /// Plots |B|, shake and the axes of these samples over [t0, t1] with the current correction.
+    void plot(const std::vector<double>& t, const std::vector<Eigen::Vector3d>& nt, double t0,
+              double t1);
+    /// The calibration on show: the recording's when one is loaded, else the live one.
+    const CalibrationResult* currentResult() const;
 
     BenchController& m_controller;
     ConnectionPanel* m_connection;
@@ -65,6 +90,13 @@ private:
     LivePlot* m_residuals;
     int m_residualSeries = 0;
     PaperView* m_paper = nullptr;
+    ResultPanel* m_result = nullptr;
+    QProgressBar* m_busy = nullptr;
+    QProgressDialog* m_job = nullptr;
+    std::shared_ptr<std::atomic<bool>> m_cancel;
+    std::shared_ptr<const RecordingCalibration> m_file; ///< a calibrated recording on show
+    QString m_filePath;
+    QThreadPool m_pool;
     QTimer* m_refresh;
     int m_rawSeries = 0, m_correctedSeries = 0, m_referenceSeries = 0;
     int m_rawShake = 0, m_correctedShake = 0;

@@ -10,6 +10,7 @@ add_executable(magbench-cli
     RecordCommand.cpp
     PortsCommand.cpp
     DemoCommand.cpp
+    WriteCommand.cpp
     Commands.h
 )
 target_link_libraries(magbench-cli PRIVATE magbench_core)

@@ -14,5 +14,6 @@ int runServeSim(const QStringList& args);
 int runRecord(const QStringList& args);
 int runPorts(const QStringList& args);
 int runDemo(const QStringList& args);
+int runWrite(const QStringList& args);
 
 } // namespace cli

@@ -56,6 +56,7 @@ int runServeSim(const QStringList& args)
         {"seconds", "Stop after this long (default: until stopped).", "S"},
         {"samples", "Stop after this many samples.", "N"},
         {"garbage-every", "Fault: a burst of random bytes after every N-th sample.", "N"},
+        {"lose-calibrations", "Fault: the first N calibration packets are lost (no echo).", "N"},
         {"baud", "The device's UART rate: a client at another rate reads garbage.", "BAUD"},
     });
     int code = 0;
@@ -86,6 +87,8 @@ int runServeSim(const QStringList& args)
     const double seconds = numberOption(parser, "seconds", 0, &error, 0, 1e7).value_or(0);
     c.maxSamples =
         static_cast<long long>(numberOption(parser, "samples", 0, &error, 0, 1e12).value_or(0));
+    c.lostCalibrationPackets =
+        static_cast<int>(numberOption(parser, "lose-calibrations", 0, &error, 0, 1e6).value_or(0));
     c.garbageEvery =
         static_cast<int>(numberOption(parser, "garbage-every", 0, &error, 0, 1e9).value_or(0));
     c.deviceBaud = static_cast<int>(numberOption(parser, "baud", 0, &error, 0, 1e7).value_or(0));

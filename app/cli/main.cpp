@@ -22,6 +22,7 @@ int main(int argc, char* argv[])
         {"record", cli::runRecord},
         {"ports", cli::runPorts},
         {"demo", cli::runDemo},
+        {"write", cli::runWrite},
     };
     const QString usage = QStringLiteral(
         "usage: magbench-cli COMMAND [options]\n"

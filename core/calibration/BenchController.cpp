@@ -124,7 +124,9 @@ bool BenchController::finishNow()
     if (m_collection.accepted() < 20)
         return false;
     m_finished = true;
-    return m_collection.refit().ok;
+    const bool ok = m_collection.refit().ok;
+    Q_EMIT fitUpdated();
+    return ok;
 }
 
 void BenchController::restartCollection()

@@ -42,6 +42,7 @@ public:
     /// Starts the collection afresh (the samples received so far are kept in the session).
     void restartCollection();
 
+    const CollectionOptions& options() const { return m_options; }
     DeviceSession& session() { return m_session; }
     const CollectionSession& collection() const { return m_collection; }
     VirtualDevice* simulatedDevice() { return m_device.get(); }

@@ -137,6 +137,10 @@ CalibrationResult calibrate(const std::vector<Eigen::Vector3d>& rawNt, const Cal
     }
     std::vector<ScalarFitReport> fits;
     for (ScalarModel m : scalarmodel::all()) {
+        if (o.fit.cancel && o.fit.cancel()) {
+            result.error = QStringLiteral("cancelled");
+            return result;
+        }
         if (o.progress)
             o.progress(1 + static_cast<int>(m), CalibrationOptions::kProgressSteps,
                        QStringLiteral("fitting the %1 model").arg(scalarmodel::name(m)));

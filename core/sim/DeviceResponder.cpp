@@ -20,13 +20,18 @@ public:
 class CalibrationReceiver : public DeviceResponder
 {
 public:
-    QByteArray onHostBytes(QByteArrayView bytes, StreamControl&) override
+    QByteArray onHostBytes(QByteArrayView bytes, StreamControl& control) override
     {
         std::vector<CalibrationPacket> packets;
         m_receiver.feed(bytes, packets);
         QByteArray reply;
-        for (const auto& p : packets)
+        for (const auto& p : packets) {
+            if (control.lostCalibrationPackets > 0) {
+                --control.lostCalibrationPackets; // lost on the line: never stored, no echo
+                continue;
+            }
             reply += p.echoLines();
+        }
         return reply;
     }
 

@@ -16,6 +16,7 @@ struct StreamControl
     bool streaming = true;                   ///< HMR2300: *ddC starts, ESC stops
     double rateHz = 100.0;                   ///< HMR2300: *ddR=nnn
     int polls = 0;                           ///< HMR2300: *ddP asks for one sample each
+    int lostCalibrationPackets = 0;          ///< packets still to be lost (a line fault)
 };
 
 /// The firmware's side of the conversation: takes what the host sends, answers as the real

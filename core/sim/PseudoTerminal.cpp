@@ -4,8 +4,8 @@
 #include <cstring>
 #include <fcntl.h>
 #include <poll.h>
-#include <time.h>
 #include <termios.h>
+#include <time.h>
 #include <unistd.h>
 
 namespace magbench {

@@ -116,6 +116,7 @@ void VirtualDevice::run(const std::atomic<bool>& stop)
     StreamControl control;
     control.protocol = m_config.protocol;
     control.rateHz = m_config.rateHz;
+    control.lostCalibrationPackets = m_config.lostCalibrationPackets;
     auto next = Clock::now();
     double t = 0.0;
     while (!stop.load() && m_pty.isOpen()) {

@@ -39,6 +39,8 @@ struct VirtualDeviceConfig
     long long maxSamples = 0;
     /// Faults: a burst of random bytes after every n-th sample (0: none).
     int garbageEvery = 0;
+    /// Faults: the first n calibration packets are lost on the line (no echo), as noise would.
+    int lostCalibrationPackets = 0;
     /// The baud rate the device's UART runs at; a client at another rate reads garbage, as on
     /// a real line. 0: any rate works (the usual for a pty).
     int deviceBaud = 0;

@@ -1,0 +1,94 @@
+#include "CliSupport.h"
+#include "Commands.h"
+
+#include "device/CalibrationWriter.h"
+#include "device/DeviceSession.h"
+#include "export/FirmwareExport.h"
+#include "profile/CalibrationProfile.h"
+
+#include <QCoreApplication>
+#include <QTimer>
+
+namespace cli {
+
+using namespace magbench;
+
+namespace {
+constexpr int kNotConfirmed = 4; ///< sent, but the device's echo never confirmed it
+} // namespace
+
+int runWrite(const QStringList& args)
+{
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral(
+        "Writes a profile into a device running NXPMotionSense or Adafruit Sensor_Calibration "
+        "firmware: the 68-byte MotionCal packet, confirmed by the firmware's Cal1:/Cal2: echo. "
+        "Exit 0 confirmed, 1 bad profile or port, 2 usage, 4 sent but not confirmed."));
+    parser.addPositionalArgument("PROFILE.json", "The calibration profile.");
+    parser.addOptions({
+        {"port", "The device's port: /dev/ttyACM0, a pty, …", "PATH"},
+        {"baud", "Baud rate.", "N", "115200"},
+        {"attempts", "How often to send before giving up.", "N", "3"},
+        {"timeout-ms", "How long to wait for the echo of each attempt.", "MS", "2000"},
+    });
+    int code = 0;
+    if (!parse(parser, args, &code))
+        return code;
+    const QStringList files = parser.positionalArguments();
+    if (files.size() != 1 || !parser.isSet("port"))
+        return fail(QStringLiteral("write needs PROFILE.json and --port PATH"), kUsageError);
+    QString error;
+    SessionOptions o;
+    o.serial.port = parser.value("port");
+    o.serial.baud =
+        static_cast<qint32>(numberOption(parser, "baud", 115200, &error, 50, 1e7).value_or(0));
+    const int attempts =
+        static_cast<int>(numberOption(parser, "attempts", 3, &error, 1, 100).value_or(0));
+    const int timeoutMs =
+        static_cast<int>(numberOption(parser, "timeout-ms", 2000, &error, 50, 600000).value_or(0));
+    if (!error.isEmpty())
+        return fail(error, kUsageError);
+
+    const auto profile = CalibrationProfile::load(files[0], &error);
+    if (!profile)
+        return fail(error);
+    const ExportResult packetBytes = exportProfile(*profile, ExportFormat::MotionCal);
+    if (!packetBytes.ok)
+        return fail(QStringLiteral("%1: %2").arg(files[0], packetBytes.error));
+    const auto packet = CalibrationPacket::fromBytes(packetBytes.bytes, &error);
+    if (!packet)
+        return fail(error);
+    for (const QString& note : packetBytes.notes)
+        out() << "note: " << note << "\n";
+
+    // The firmware streams Raw: lines and echoes Cal1:/Cal2:; both are MotionCal text.
+    o.protocol = Protocol::MotionCal;
+    DeviceSession session;
+    CalibrationWriter writer(session);
+    int exitCode = kNotConfirmed;
+    bool started = false;
+    QObject::connect(&session, &DeviceSession::stateChanged, [&](LinkState s, const QString& m) {
+        if (s == LinkState::Failed) {
+            err() << "magbench-cli: " << m << Qt::endl;
+            exitCode = kDataError;
+            QCoreApplication::quit();
+        } else if (s == LinkState::Open && !started) {
+            started = true;
+            writer.write(*packet, attempts, timeoutMs);
+        }
+    });
+    QObject::connect(&writer, &CalibrationWriter::progress,
+                     [](const QString& m) { out() << m << Qt::endl; });
+    QObject::connect(&writer, &CalibrationWriter::finished, [&](const WriteBackResult& r) {
+        out() << r.message << Qt::endl;
+        exitCode = r.confirmed ? 0 : kNotConfirmed;
+        QCoreApplication::quit();
+    });
+    if (!session.start(o, &error))
+        return fail(error);
+    QCoreApplication::exec();
+    session.stop();
+    return exitCode;
+}
+
+} // namespace cli

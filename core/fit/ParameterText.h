@@ -1,0 +1,45 @@
+#pragma once
+
+#include <QJsonObject>
+#include <QString>
+#include <QStringList>
+
+namespace magbench {
+
+struct ParameterAssessment;
+
+/// A parameter's value and its 1σ as text, each in the parameter's natural unit.
+struct ParameterFigures
+{
+    QString value; ///< "0.0012345 rad", "1.0001234", "123.45 nT"
+    QString sigma; ///< "3.2″", "45 ppm", "0.52 nT"; "—" when σ is not finite
+};
+
+/// Value and σ in natural units, from the parameter's MagBench name: angles ("alpha", "…_rad")
+/// in rad with σ in arcseconds, scales ("k…", "s…") with σ in ppm, fields and offsets ("…_nT")
+/// in nT.
+ParameterFigures parameterFigures(const QString& name, double value, double sigma);
+/// The same as one string, "value ± σ".
+QString valueWithSigma(const QString& name, double value, double sigma);
+
+/// What an identifiability verdict rests on, from a fit or from a saved profile.
+struct VerdictFacts
+{
+    bool identifiable = false;
+    bool wellDetermined = false;
+    int rank = -1, freeCount = -1; ///< -1 when not known (a saved profile keeps no rank)
+    double maxAbsCorrelation = 0.0;
+    QStringList undetermined;
+    bool undeterminedBySigma = false;
+    QString advice; ///< empty when not known
+
+    static VerdictFacts of(const ParameterAssessment& a);
+    /// From a profile's "quality" object.
+    static VerdictFacts fromQuality(const QJsonObject& quality);
+};
+
+/// The identifiability verdict and its advice: "identifiable: yes (rank 9 of 9, largest
+/// correlation 0.12)", then "advice: …" when the data do not determine everything well.
+QStringList verdictLines(const VerdictFacts& facts);
+
+} // namespace magbench
