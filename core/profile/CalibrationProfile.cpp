@@ -3,6 +3,7 @@
 #include "calibration/Calibration.h"
 #include "io/Units.h"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
 #include <QFile>
@@ -121,64 +122,95 @@ QJsonObject CalibrationProfile::toJson() const
 
 std::optional<CalibrationProfile> CalibrationProfile::fromJson(const QJsonObject& o, QString* error)
 {
-    if (o.value("format").toString() != "magbench-profile") {
-        setError(error,
-                 QStringLiteral("not a MagBench profile (no \"format\": \"magbench-profile\")"));
-        return std::nullopt;
-    }
-    const int version = o.value("version").toInt(-1);
-    if (version < 1 || version > kVersion) {
-        setError(error, QStringLiteral("profile version %1 is not supported (this MagBench reads "
-                                       "version %2)")
-                            .arg(version)
-                            .arg(kVersion));
-        return std::nullopt;
-    }
+    auto refuse = [error](const QString& why) {
+        setError(error, why);
+        return std::optional<CalibrationProfile>();
+    };
+    if (o.value("format").toString() != "magbench-profile")
+        return refuse(
+            QStringLiteral("not a MagBench profile (no \"format\": \"magbench-profile\")"));
+    const QJsonValue v = o.value("version");
+    if (!v.isDouble() || v.toDouble() != std::floor(v.toDouble()))
+        return refuse(QStringLiteral("\"version\" must be a whole number"));
+    const int version = v.toInt();
+    if (version > kVersion)
+        return refuse(QStringLiteral("profile version %1 is newer than this MagBench reads (up to "
+                                     "version %2): update MagBench to open it")
+                          .arg(version)
+                          .arg(kVersion));
+    if (version < 1)
+        return refuse(QStringLiteral("profile version %1 is not supported (this MagBench reads "
+                                     "versions 1 to %2)")
+                          .arg(version)
+                          .arg(kVersion));
     CalibrationProfile p;
+    p.migratedFrom = version < kVersion ? version : 0;
     const QJsonObject c = o.value("correction").toObject();
     Eigen::Vector3d offset;
-    if (!readVector(c.value("offset_nT"), &offset)) {
-        setError(error, QStringLiteral("correction.offset_nT must be three finite numbers"));
-        return std::nullopt;
-    }
+    if (!readVector(c.value("offset_nT"), &offset))
+        return refuse(QStringLiteral("correction.offset_nT must be three finite numbers"));
     const QJsonArray rows = c.value("matrix").toArray();
     Eigen::Matrix3d m;
     for (int r = 0; r < 3; ++r) {
         Eigen::Vector3d row;
-        if (rows.size() != 3 || !readVector(rows[r], &row)) {
-            setError(error, QStringLiteral("correction.matrix must be 3 rows of 3 finite numbers"));
-            return std::nullopt;
-        }
+        if (rows.size() != 3 || !readVector(rows[r], &row))
+            return refuse(QStringLiteral("correction.matrix must be 3 rows of 3 finite numbers"));
         m.row(r) = row.transpose();
     }
-    if (!(std::abs(m.determinant()) > 0.0)) {
-        setError(error, QStringLiteral("correction.matrix is singular"));
-        return std::nullopt;
-    }
+    // A correction scales and shears a little; it never mirrors an axis or squashes one flat.
+    const Eigen::Matrix3d sym = 0.5 * (m + m.transpose());
+    const double smallest = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(sym).eigenvalues()(0);
+    if (!(std::abs(m.determinant()) > 0.0))
+        return refuse(QStringLiteral("correction.matrix is singular"));
+    if (!(smallest > 0.0))
+        return refuse(QStringLiteral("correction.matrix is not positive definite (its symmetric "
+                                     "part has the eigenvalue %1): a correction never mirrors an "
+                                     "axis")
+                          .arg(smallest));
     p.correction = AffineModel(m, offset);
     const QJsonObject units = o.value("input_units").toObject();
+    if (!units.value("name").isUndefined() && !units.value("name").isString())
+        return refuse(QStringLiteral("input_units.name must be text"));
     p.inputUnits = units.value("name").toString("nT");
     p.inputNtPerUnit = units.value("nT_per_unit").toDouble(1.0);
-    if (!(p.inputNtPerUnit > 0.0) || !std::isfinite(p.inputNtPerUnit)) {
-        setError(error, QStringLiteral("input_units.nT_per_unit must be a positive number"));
-        return std::nullopt;
-    }
-    p.sensorId = o.value("sensor").toObject().value("id").toString();
+    if (!(p.inputNtPerUnit > 0.0) || !std::isfinite(p.inputNtPerUnit))
+        return refuse(QStringLiteral("input_units.nT_per_unit must be a positive number"));
+    const QJsonValue sensor = o.value("sensor").toObject().value("id");
+    if (!sensor.isString())
+        return refuse(QStringLiteral("sensor.id must be text"));
+    p.sensorId = sensor.toString();
+    p.created = QDateTime::fromString(o.value("created").toString(), Qt::ISODate);
+    if (!p.created.isValid())
+        return refuse(QStringLiteral("\"created\" must be an ISO 8601 date and time, not \"%1\"")
+                          .arg(o.value("created").toVariant().toString()));
+    p.model = o.value("model").toString();
+    if (!QStringList{"offset", "scale", "paper9", "affine12"}.contains(p.model))
+        return refuse(QStringLiteral("\"model\" \"%1\" is none of offset, scale, paper9, affine12")
+                          .arg(p.model));
+    const QJsonValue field = o.value("reference_field_nT");
+    if (!field.isDouble() || !(field.toDouble() > 0.0) || !std::isfinite(field.toDouble()))
+        return refuse(QStringLiteral("reference_field_nT must be a positive number"));
+    p.referenceFieldNt = field.toDouble();
+    p.referenceSource = o.value("reference_source").toString();
+    p.software = o.value("software").toString();
     // Version 1 had no operator and no recording: they stay empty.
     p.operatorName = o.value("operator").toString();
     p.recording = o.value("recording").toString();
-    p.created = QDateTime::fromString(o.value("created").toString(), Qt::ISODate);
-    p.model = o.value("model").toString();
-    p.referenceFieldNt = o.value("reference_field_nT").toDouble();
-    p.referenceSource = o.value("reference_source").toString();
-    p.software = o.value("software").toString();
+    if (!o.value("parameters").isObject())
+        return refuse(QStringLiteral("\"parameters\" must be an object of numbers"));
     const QJsonObject params = o.value("parameters").toObject();
     const QJsonObject sig = o.value("uncertainty").toObject();
     for (auto it = params.begin(); it != params.end(); ++it) {
+        const QJsonValue s = sig.value(it.key());
+        const bool valueOk = it.value().isDouble() || it.value().isNull();
+        const bool sigmaOk = s.isDouble() || s.isNull() || s.isUndefined();
+        if (!valueOk || !sigmaOk || (s.isDouble() && s.toDouble() < 0.0))
+            return refuse(QStringLiteral("parameter \"%1\": its value and σ must be numbers (σ "
+                                         "not negative), or null where undetermined")
+                              .arg(it.key()));
         p.parameterNames << it.key();
         p.parameters.push_back(it.value().isDouble() ? it.value().toDouble() : std::nan(""));
-        p.sigma.push_back(sig.value(it.key()).isDouble() ? sig.value(it.key()).toDouble()
-                                                         : std::nan(""));
+        p.sigma.push_back(s.isDouble() ? s.toDouble() : std::nan(""));
     }
     p.correlation = o.value("correlation").toObject();
     p.quality = o.value("quality").toObject();

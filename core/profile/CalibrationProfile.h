@@ -40,6 +40,9 @@ struct CalibrationProfile
     /// The recording the calibration came from (a path, absolute when known); empty when the
     /// samples were not kept.
     QString recording;
+    /// The version this profile was read from when older than kVersion (migrated on reading,
+    /// saved as kVersion); 0 when it was current.
+    int migratedFrom = 0;
 
     /// A profile of a calibration's chosen fit.
     static CalibrationProfile fromCalibration(const CalibrationResult& result,

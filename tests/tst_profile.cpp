@@ -1,0 +1,186 @@
+#include "TestSupport.h"
+
+#include "calibration/RecordingCalibration.h"
+#include "profile/CalibrationProfile.h"
+
+#include <QDir>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <cmath>
+
+using namespace magbench;
+
+/// The profile file: what it keeps, how it refuses a bad one, and how an older one is read.
+class TestProfile : public QObject
+{
+    Q_OBJECT
+
+    QTemporaryDir m_dir;
+    QJsonObject m_good; ///< a real calibration's profile, as JSON
+
+    static QJsonObject set(QJsonObject o, const QString& path, const QJsonValue& v)
+    {
+        // "a.b" sets a member of a member; a value of undefined removes it.
+        const QString head = path.section('.', 0, 0), rest = path.section('.', 1);
+        if (rest.isEmpty()) {
+            if (v.isUndefined())
+                o.remove(head);
+            else
+                o.insert(head, v);
+            return o;
+        }
+        o.insert(head, set(o.value(head).toObject(), rest, v));
+        return o;
+    }
+
+private Q_SLOTS:
+    void initTestCase()
+    {
+        CalibrationOptions options;
+        const RecordingCalibration run = calibrateRecording(
+            MAGBENCH_SOURCE_DIR "/tests/data/sunsided_set2_full_sphere_hmc5883l_gauss.csv", "auto",
+            options);
+        QVERIFY2(run.ok, qPrintable(run.error));
+        CalibrationProfile p = CalibrationProfile::fromCalibration(run.result, run.units, "HMC-7",
+                                                                   "unknown (scale not absolute)");
+        p.operatorName = "A. Technician";
+        p.recording = "/data/hmc7.csv";
+        m_good = p.toJson();
+    }
+
+    void whatALabNeedsIsKept()
+    {
+        const QString path = m_dir.filePath("good.json");
+        const auto p = CalibrationProfile::fromJson(m_good, nullptr);
+        QVERIFY(p);
+        QString error;
+        QVERIFY2(p->save(path, &error), qPrintable(error));
+        const auto back = CalibrationProfile::load(path, &error);
+        QVERIFY2(back, qPrintable(error));
+        QCOMPARE(back->sensorId, QString("HMC-7"));
+        QCOMPARE(back->operatorName, QString("A. Technician"));
+        QCOMPARE(back->recording, QString("/data/hmc7.csv"));
+        QCOMPARE(back->inputUnits, QString("gauss"));
+        QCOMPARE(back->model, QString("paper9"));
+        QVERIFY(back->software.startsWith("magbench "));
+        QCOMPARE(back->created.toSecsSinceEpoch(), p->created.toSecsSinceEpoch());
+        QCOMPARE(back->parameterNames, p->parameterNames);
+        for (int i = 0; i < p->parameterNames.size(); ++i) {
+            QCOMPARE(back->parameters[i], p->parameters[i]);
+            QCOMPARE(back->sigma[i], p->sigma[i]);
+        }
+        QVERIFY((back->correction.matrix() - p->correction.matrix()).norm() == 0.0);
+        QVERIFY(back->quality.value("gates").toArray().size() == 7);
+        QVERIFY(back->quality.value("model_ladder").toObject().contains("recommended"));
+        QCOMPARE(back->quality.value("samples_total").toInt(),
+                 p->quality.value("samples_total").toInt());
+        QCOMPARE(back->migratedFrom, 0);
+        // Atomic: the file is whole, and nothing else is left beside it.
+        QCOMPARE(QDir(m_dir.path()).entryList(QDir::Files), QStringList{"good.json"});
+    }
+
+    void aBadProfileIsNamed_data()
+    {
+        QTest::addColumn<QJsonObject>("profile");
+        QTest::addColumn<QString>("says");
+        const QJsonArray mirror{QJsonArray{-1.0, 0.0, 0.0}, QJsonArray{0.0, 1.0, 0.0},
+                                QJsonArray{0.0, 0.0, 1.0}};
+        const QJsonArray flat{QJsonArray{1.0, 0.0, 0.0}, QJsonArray{0.0, 1.0, 0.0},
+                              QJsonArray{0.0, 0.0, 0.0}};
+        QTest::newRow("format") << set(m_good, "format", "something") << "not a MagBench profile";
+        QTest::newRow("version text") << set(m_good, "version", "2") << "whole number";
+        QTest::newRow("newer") << set(m_good, "version", 3) << "newer";
+        QTest::newRow("version 0") << set(m_good, "version", 0) << "not supported";
+        QTest::newRow("offset size")
+            << set(m_good, "correction.offset_nT", QJsonArray{1.0, 2.0}) << "offset_nT";
+        QTest::newRow("offset text")
+            << set(m_good, "correction.offset_nT", QJsonArray{1.0, "2", 3.0}) << "offset_nT";
+        QTest::newRow("matrix missing")
+            << set(m_good, "correction.matrix", QJsonValue::Undefined) << "3 rows of 3";
+        QTest::newRow("matrix singular") << set(m_good, "correction.matrix", flat) << "singular";
+        QTest::newRow("matrix mirrors")
+            << set(m_good, "correction.matrix", mirror) << "not positive definite";
+        QTest::newRow("units") << set(m_good, "input_units.nT_per_unit", -3) << "nT_per_unit";
+        QTest::newRow("units name") << set(m_good, "input_units.name", 7) << "input_units.name";
+        QTest::newRow("sensor id") << set(m_good, "sensor.id", 42) << "sensor.id";
+        QTest::newRow("date") << set(m_good, "created", "yesterday") << "yesterday";
+        QTest::newRow("model") << set(m_good, "model", "magic") << "magic";
+        QTest::newRow("field") << set(m_good, "reference_field_nT", "50000")
+                               << "reference_field_nT";
+        QTest::newRow("field zero") << set(m_good, "reference_field_nT", 0) << "reference_field_nT";
+        QTest::newRow("parameter text") << set(m_good, "parameters.kx", "1.0") << "\"kx\"";
+        QTest::newRow("negative sigma") << set(m_good, "uncertainty.ky", -1) << "\"ky\"";
+        QTest::newRow("parameters") << set(m_good, "parameters", 5) << "\"parameters\"";
+    }
+
+    void aBadProfileIsNamed()
+    {
+        QFETCH(QJsonObject, profile);
+        QFETCH(QString, says);
+        QString error;
+        QVERIFY(!CalibrationProfile::fromJson(profile, &error));
+        QVERIFY2(error.contains(says), qPrintable(error));
+        // The same through a file: the message names the file too.
+        const QString path =
+            testsupport::writeFile(m_dir.filePath("bad.json"), QJsonDocument(profile).toJson());
+        QVERIFY(!CalibrationProfile::load(path, &error));
+        QVERIFY2(error.startsWith(path) && error.contains(says), qPrintable(error));
+    }
+
+    void notJsonAtAll()
+    {
+        QString error;
+        const QString path = testsupport::writeFile(m_dir.filePath("junk.json"), "\x01\x02{{");
+        QVERIFY(!CalibrationProfile::load(path, &error));
+        QVERIFY(error.contains("not JSON"));
+        QVERIFY(!CalibrationProfile::load(m_dir.filePath("absent.json"), &error));
+        QVERIFY(error.contains("cannot be read"));
+    }
+
+    void undeterminedParametersStayNull()
+    {
+        QJsonObject o = set(m_good, "parameters.alpha_rad", QJsonValue::Null);
+        o = set(o, "uncertainty.alpha_rad", QJsonValue::Null);
+        const auto p = CalibrationProfile::fromJson(o, nullptr);
+        QVERIFY(p);
+        const int i = static_cast<int>(p->parameterNames.indexOf("alpha_rad"));
+        QVERIFY(std::isnan(p->parameters[i]) && std::isnan(p->sigma[i]));
+        QVERIFY(p->toJson().value("parameters").toObject().value("alpha_rad").isNull());
+    }
+
+    void versionOneIsMigrated()
+    {
+        // A version 1 file as MagBench 0.1 wrote it: no operator, no recording.
+        QJsonObject v1 = set(m_good, "version", 1);
+        v1.remove("operator");
+        v1.remove("recording");
+        const QString path =
+            testsupport::writeFile(m_dir.filePath("v1.json"), QJsonDocument(v1).toJson());
+        QString error;
+        const auto p = CalibrationProfile::load(path, &error);
+        QVERIFY2(p, qPrintable(error));
+        QCOMPARE(p->migratedFrom, 1);
+        QVERIFY(p->operatorName.isEmpty() && p->recording.isEmpty());
+        QCOMPARE(p->sensorId, QString("HMC-7"));
+        // Saved again, it is a current profile.
+        QVERIFY(p->save(path, &error));
+        const auto again = CalibrationProfile::load(path, &error);
+        QVERIFY(again);
+        QCOMPARE(again->migratedFrom, 0);
+        QCOMPARE(again->toJson().value("version").toInt(), CalibrationProfile::kVersion);
+    }
+
+    void anUnwritablePathSaysSo()
+    {
+        const auto p = CalibrationProfile::fromJson(m_good, nullptr);
+        QString error;
+        QVERIFY(!p->save("/nonexistent/dir/p.json", &error));
+        QVERIFY(error.contains("cannot be written"));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestProfile)
+#include "tst_profile.moc"
