@@ -31,6 +31,9 @@ magbench_test(tst_calibration_packet)
 magbench_test(tst_protocol_detection)
 magbench_test(tst_cli)
 add_dependencies(tst_cli magbench-cli)
+magbench_test(tst_export)
+magbench_test(tst_cli_export)
+add_dependencies(tst_cli_export magbench-cli)
 
 # The window, offscreen.
 add_executable(tst_gui tst_gui.cpp)

@@ -6,6 +6,7 @@ add_executable(magbench-cli
     FitReferenceCommand.cpp
     CalibrateCommand.cpp
     ApplyCommand.cpp
+    ExportCommand.cpp
     ServeSimCommand.cpp
     RecordCommand.cpp
     PortsCommand.cpp

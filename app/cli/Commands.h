@@ -10,6 +10,7 @@ int runSimulate(const QStringList& args);
 int runFitReference(const QStringList& args);
 int runCalibrate(const QStringList& args);
 int runApply(const QStringList& args);
+int runExport(const QStringList& args);
 int runServeSim(const QStringList& args);
 int runRecord(const QStringList& args);
 int runPorts(const QStringList& args);

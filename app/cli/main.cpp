@@ -18,6 +18,7 @@ int main(int argc, char* argv[])
         {"fit-reference", cli::runFitReference},
         {"calibrate", cli::runCalibrate},
         {"apply", cli::runApply},
+        {"export", cli::runExport},
         {"serve-sim", cli::runServeSim},
         {"record", cli::runRecord},
         {"ports", cli::runPorts},

@@ -1,0 +1,78 @@
+#include "CliSupport.h"
+#include "Commands.h"
+
+#include "export/FirmwareExport.h"
+#include "profile/CalibrationProfile.h"
+
+#include <QSaveFile>
+
+#include <limits>
+
+namespace cli {
+
+using namespace magbench;
+
+int runExport(const QStringList& args)
+{
+    QCommandLineParser parser;
+    parser.setApplicationDescription(
+        QStringLiteral("Writes a calibration profile in a firmware's own format."));
+    parser.addPositionalArgument("PROFILE.json", "The calibration profile.");
+    parser.addOptions({
+        {"format",
+         "motioncal (68-byte packet), ardupilot (.param), px4 (.params), c-header or json.",
+         "FORMAT"},
+        {"out", "The file to write.", "FILE"},
+        {"instance", "ArduPilot compass 1..3 (default 1), PX4 magnetometer 0..3 (default 0).", "N"},
+        {"device-id", "PX4: the sensor's device id, written as CAL_MAGn_ID.", "ID"},
+    });
+    int code = 0;
+    if (!parse(parser, args, &code))
+        return code;
+    const QStringList pos = parser.positionalArguments();
+    if (pos.size() != 1)
+        return fail(QStringLiteral("export needs one PROFILE.json"), kUsageError);
+    if (!parser.isSet("out"))
+        return fail(QStringLiteral("export needs --out FILE"), kUsageError);
+    const auto format = formatFromName(parser.value("format"));
+    if (!format)
+        return fail(QStringLiteral("--format must be one of %1").arg(formatNames().join(", ")),
+                    kUsageError);
+    ExportOptions options;
+    bool ok = true;
+    if (parser.isSet("instance")) {
+        options.instance = parser.value("instance").toInt(&ok);
+        if (!ok)
+            return fail(QStringLiteral("--instance must be a whole number"), kUsageError);
+    }
+    if (parser.isSet("device-id")) {
+        const qulonglong id = parser.value("device-id").toULongLong(&ok, 0);
+        if (!ok || id > std::numeric_limits<std::uint32_t>::max())
+            return fail(QStringLiteral("--device-id must be an unsigned 32-bit number"),
+                        kUsageError);
+        options.px4DeviceId = static_cast<std::uint32_t>(id);
+    }
+    const QString optionsProblem = optionsError(*format, options);
+    if (!optionsProblem.isEmpty())
+        return fail(optionsProblem, kUsageError);
+
+    QString error;
+    const auto profile = CalibrationProfile::load(pos[0], &error);
+    if (!profile)
+        return fail(error);
+    const ExportResult result = exportProfile(*profile, *format, options);
+    if (!result.ok)
+        return fail(QStringLiteral("%1: %2").arg(pos[0], result.error));
+
+    const QString path = parser.value("out");
+    QSaveFile file(path);
+    if (!file.open(QIODevice::WriteOnly) || file.write(result.bytes) != result.bytes.size() ||
+        !file.commit())
+        return fail(QStringLiteral("%1: cannot be written (%2)").arg(path, file.errorString()));
+    for (const QString& note : result.notes)
+        out() << note << Qt::endl;
+    out() << "Written " << path << " (" << result.bytes.size() << " bytes)" << Qt::endl;
+    return 0;
+}
+
+} // namespace cli
