@@ -10,6 +10,7 @@
 
 #include <QApplication>
 #include <QFile>
+#include <QFileInfo>
 #include <QMessageBox>
 #include <QProgressDialog>
 #include <QPushButton>
@@ -78,6 +79,23 @@ private Q_SLOTS:
         QVERIFY((back->correction.matrix() - fit.correction.matrix()).norm() < 1e-12);
         QVERIFY((back->correction.offset() - fit.correction.offset()).norm() < 1e-9);
         QVERIFY(back->quality.value("passed").toBool());
+
+        // Into the firmware: every export from the window, and the write-back to the device
+        // confirmed by its echo.
+        for (const QString& name : formatNames()) {
+            const QString file = dir.filePath("export." + name);
+            QStringList notes;
+            QVERIFY2(window.exportProfile(file, *formatFromName(name), &error, &notes),
+                     qPrintable(error));
+            QVERIFY(QFileInfo(file).size() > 60);
+        }
+        QFile param(dir.filePath("export.ardupilot"));
+        QVERIFY(param.open(QIODevice::ReadOnly));
+        QVERIFY(param.readAll().contains("COMPASS_OFS_X,"));
+        QVERIFY2(window.writeToDevice(&error), qPrintable(error));
+        QTRY_VERIFY_WITH_TIMEOUT(window.lastWriteBack().has_value(), 10000);
+        QVERIFY2(window.lastWriteBack()->confirmed, qPrintable(window.lastWriteBack()->message));
+        QVERIFY(window.statusBar()->currentMessage().startsWith("Confirmed"));
 
         // Verify: the saved profile applied to the live stream gives |B| at the reference.
         QVERIFY2(window.openProfile(path, &error), qPrintable(error));
@@ -325,6 +343,11 @@ private Q_SLOTS:
         MainWindow window(controller);
         QString error;
         QVERIFY(!window.saveProfile(QDir::temp().filePath("never.json"), &error));
+        QVERIFY(error.contains("no calibration"));
+        QVERIFY(
+            !window.exportProfile(QDir::temp().filePath("never.h"), ExportFormat::CHeader, &error));
+        QVERIFY(error.contains("no calibration"));
+        QVERIFY(!window.writeToDevice(&error));
         QVERIFY(error.contains("no calibration"));
     }
 

@@ -20,6 +20,7 @@
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QProgressDialog>
+#include <QSaveFile>
 #include <QSettings>
 #include <QSplitter>
 #include <QStatusBar>
@@ -44,7 +45,7 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
       m_xyz(new LivePlot(tr("Raw x, y, z"), tr("nT"))),
       m_residuals(new LivePlot(tr("Residuals of the fit (|B| − reference)"), tr("samples"), nullptr,
                                tr("residual (nT)"))),
-      m_refresh(new QTimer(this))
+      m_refresh(new QTimer(this)), m_writer(new CalibrationWriter(controller.session(), this))
 {
     setWindowTitle(tr("MagBench — magnetometer calibration"));
     m_rawSeries = m_field->addSeries(tr("raw"), QColor(200, 80, 60));
@@ -87,6 +88,8 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
     file->addAction(tr("&Calibrate a recording…"), QKeySequence(tr("Ctrl+L")), this,
                     &MainWindow::openRecordingDialog);
     file->addAction(tr("&Save profile…"), QKeySequence::Save, this, &MainWindow::saveProfileAs);
+    file->addAction(tr("&Export for firmware…"), QKeySequence(tr("Ctrl+E")), this,
+                    &MainWindow::exportDialog);
     file->addSeparator();
     file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
     auto* device = menuBar()->addMenu(tr("&Device"));
@@ -96,6 +99,8 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
                       &BenchController::disconnectDevice);
     device->addAction(tr("&Finish now"), QKeySequence(tr("Ctrl+Return")), this,
                       &MainWindow::finishNow);
+    device->addAction(tr("&Write calibration to device"), QKeySequence(tr("Ctrl+W")), this,
+                      &MainWindow::writeToDeviceAsked);
     device->addAction(tr("&Restart collection"), QKeySequence(tr("Ctrl+R")), &m_controller,
                       &BenchController::restartCollection);
     m_busy = new QProgressBar;
@@ -105,6 +110,14 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
     m_busy->hide();
     statusBar()->addPermanentWidget(m_busy);
     connect(m_gates, &GatesPanel::finishRequested, this, &MainWindow::finishNow);
+    connect(m_writer, &CalibrationWriter::progress, this,
+            [this](const QString& m) { statusBar()->showMessage(m); });
+    connect(m_writer, &CalibrationWriter::finished, this, [this](const WriteBackResult& r) {
+        m_writeBack = r;
+        statusBar()->showMessage(r.message);
+        if (!r.confirmed)
+            QMessageBox::warning(this, tr("Calibration not confirmed"), r.message);
+    });
 
     connect(m_connection, &ConnectionPanel::simulateRequested, this, [this] { startSimulated(); });
     connect(m_connection, &ConnectionPanel::disconnectRequested, &m_controller,
@@ -293,10 +306,108 @@ void MainWindow::showResult(const CalibrationResult& result, const QString& sour
 
 bool MainWindow::saveProfile(const QString& path, QString* error)
 {
+    const auto p = currentProfile(error);
+    return p && p->save(path, error);
+}
+
+bool MainWindow::exportProfile(const QString& path, ExportFormat format, QString* error,
+                               QStringList* notes)
+{
+    const auto p = currentProfile(error);
+    if (!p)
+        return false;
+    const ExportResult r = magbench::exportProfile(*p, format);
+    if (!r.ok) {
+        *error = r.error;
+        return false;
+    }
+    if (notes)
+        *notes = r.notes;
+    QSaveFile f(path);
+    if (!f.open(QIODevice::WriteOnly) || f.write(r.bytes) != r.bytes.size() || !f.commit()) {
+        *error = tr("%1: cannot be written (%2)").arg(path, f.errorString());
+        return false;
+    }
+    return true;
+}
+
+bool MainWindow::writeToDevice(QString* error)
+{
+    const auto p = currentProfile(error);
+    if (!p)
+        return false;
+    if (m_controller.session().link().state() != LinkState::Open) {
+        *error = tr("No device is connected: connect the magnetometer the calibration is for.");
+        return false;
+    }
+    if (m_controller.session().protocol() != Protocol::MotionCal &&
+        m_controller.session().protocol() != Protocol::Uni) {
+        *error = tr("This device does not speak the MotionCal protocol, so it cannot take the "
+                    "calibration over serial; use File → Export for firmware instead.");
+        return false;
+    }
+    const ExportResult r = magbench::exportProfile(*p, ExportFormat::MotionCal);
+    const auto packet = r.ok ? CalibrationPacket::fromBytes(r.bytes, error) : std::nullopt;
+    if (!packet) {
+        if (!r.ok)
+            *error = r.error;
+        return false;
+    }
+    if (m_writer->running()) {
+        *error = tr("A write is already under way.");
+        return false;
+    }
+    m_writeBack.reset();
+    m_writer->write(*packet);
+    return true;
+}
+
+void MainWindow::writeToDeviceAsked()
+{
+    QString error;
+    if (!writeToDevice(&error))
+        QMessageBox::warning(this, tr("Not written"), error);
+}
+
+void MainWindow::exportDialog()
+{
+    struct Choice
+    {
+        ExportFormat format;
+        QString filter;
+    };
+    const std::vector<Choice> choices{
+        {ExportFormat::MotionCal, tr("MotionCal / NXPMotionSense / Adafruit packet (*.bin)")},
+        {ExportFormat::ArduPilot, tr("ArduPilot Mission Planner parameters (*.param)")},
+        {ExportFormat::Px4, tr("PX4 QGroundControl parameters (*.params)")},
+        {ExportFormat::CHeader, tr("C header (*.h)")},
+        {ExportFormat::Json, tr("MagBench profile (*.json)")},
+    };
+    QStringList filters;
+    for (const auto& c : choices)
+        filters << c.filter;
+    QString chosen;
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export for firmware"), QString(),
+                                                      filters.join(";;"), &chosen);
+    if (path.isEmpty())
+        return;
+    const auto it = std::find_if(choices.begin(), choices.end(),
+                                 [&](const Choice& c) { return c.filter == chosen; });
+    QString error;
+    QStringList notes;
+    if (!exportProfile(path, it == choices.end() ? ExportFormat::Json : it->format, &error, &notes))
+        QMessageBox::warning(this, tr("Not exported"), error);
+    else
+        QMessageBox::information(this, tr("Exported"),
+                                 tr("Written %1.").arg(path) + "\n\n" + notes.join("\n\n"));
+}
+
+std::optional<CalibrationProfile> MainWindow::currentProfile(QString* error) const
+{
     const CalibrationResult* fit = currentResult();
     if (!fit) {
         *error = tr("There is no calibration yet: collect until the gates appear.");
-        return false;
+        return std::nullopt;
     }
     CalibrationProfile p = CalibrationProfile::fromCalibration(
         *fit, m_file ? m_file->units : InputUnits{}, QStringLiteral("bench"),
@@ -304,7 +415,7 @@ bool MainWindow::saveProfile(const QString& path, QString* error)
                             : QStringLiteral("unknown (scale not absolute)"));
     if (m_file)
         p.recording = m_filePath;
-    return p.save(path, error);
+    return p;
 }
 
 bool MainWindow::showTab(const QString& title)

@@ -2,6 +2,8 @@
 
 #include "calibration/BenchController.h"
 #include "calibration/RecordingCalibration.h"
+#include "device/CalibrationWriter.h"
+#include "export/FirmwareExport.h"
 #include "profile/CalibrationProfile.h"
 
 #include <atomic>
@@ -47,6 +49,16 @@ public:
     /// Finishes the collection on request, the gates as they stand; false (and says why in the
     /// status bar) when there is too little to fit.
     bool finishNow();
+    /// The calibration on show as a profile; empty with a message when there is none.
+    std::optional<CalibrationProfile> currentProfile(QString* error) const;
+    /// Exports the calibration on show for a firmware; the export's notes in *notes.
+    bool exportProfile(const QString& path, ExportFormat format, QString* error,
+                       QStringList* notes = nullptr);
+    /// Writes the calibration on show into the connected device (MotionCal packet, confirmed
+    /// by its echo); false with a message when it cannot start. The end comes as a message box
+    /// and in lastWriteBack().
+    bool writeToDevice(QString* error);
+    const std::optional<WriteBackResult>& lastWriteBack() const { return m_writeBack; }
     /// Brings the plot tab with this title to the front; false when there is none.
     bool showTab(const QString& title);
     bool recordingJobRunning() const { return m_job != nullptr; }
@@ -72,6 +84,8 @@ private:
     void saveProfileAs();
     void openProfileDialog();
     void openRecordingDialog();
+    void exportDialog();
+    void writeToDeviceAsked();
     void recordingDone(std::shared_ptr<const RecordingCalibration> run, const QString& path);
     void showResult(const CalibrationResult& result, const QString& source);
     /// Plots |B|, shake and the axes of these samples over [t0, t1] with the current correction.
@@ -96,6 +110,8 @@ private:
     std::shared_ptr<std::atomic<bool>> m_cancel;
     std::shared_ptr<const RecordingCalibration> m_file; ///< a calibrated recording on show
     QString m_filePath;
+    CalibrationWriter* m_writer;
+    std::optional<WriteBackResult> m_writeBack;
     QThreadPool m_pool;
     QTimer* m_refresh;
     int m_rawSeries = 0, m_correctedSeries = 0, m_referenceSeries = 0;
