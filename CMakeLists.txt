@@ -21,7 +21,7 @@ if(MAGBENCH_FUZZ)
     add_link_options(-fsanitize=address,undefined)
 endif()
 
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core SerialPort)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core SerialPort Sql)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Ceres 2.1 REQUIRED)
 # Debian's GeographicLib ships no CMake package config: fall back to the library and header.

@@ -10,6 +10,7 @@ PACKAGES=(
     qt6-base-dev qt6-serialport-dev qt6-charts-dev libqt6opengl6-dev libgl-dev libceres-dev libeigen3-dev libgeographiclib-dev
     libbenchmark-dev
     fonts-dejavu-core
+    libqt6sql6-sqlite libqt6sql6-psql postgresql
 )
 
 say() { printf '==> %s\n' "$*" >&2; }

@@ -30,6 +30,8 @@ add_library(magbench_core STATIC
     fit/ParameterAssessment.cpp fit/ParameterAssessment.h
     fit/ParameterText.cpp fit/ParameterText.h
     fit/ReferenceFit.cpp fit/ReferenceFit.h
+    history/CalibrationHistory.cpp history/CalibrationHistory.h
+    history/HistoryConnection.cpp history/HistoryConnection.h
     fit/ScalarFit.cpp fit/ScalarFit.h
     io/CsvTable.cpp io/CsvTable.h
     io/Recording.h
@@ -50,7 +52,7 @@ add_library(magbench_core STATIC
     sim/VirtualDevice.cpp sim/VirtualDevice.h
 )
 target_include_directories(magbench_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(magbench_core PUBLIC Qt6::Core Qt6::SerialPort Eigen3::Eigen Ceres::ceres)
+target_link_libraries(magbench_core PUBLIC Qt6::Core Qt6::SerialPort Qt6::Sql Eigen3::Eigen Ceres::ceres)
 target_link_libraries(magbench_core PRIVATE GeographicLib::GeographicLib)
 
 # The model data next to the executables (build/share/magbench/wmm), where the programs look.

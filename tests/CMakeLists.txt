@@ -35,6 +35,21 @@ magbench_test(tst_export)
 magbench_test(tst_cli_export)
 add_dependencies(tst_cli_export magbench-cli)
 
+# The calibration history on SQLite and on a real PostgreSQL server, which the pg fixture starts
+# before tst_history and stops after it (tests/pg/pg-fixture.sh; the spec lands in pg/spec).
+magbench_test(tst_history)
+set(MAGBENCH_PG_FIXTURE_DIR ${CMAKE_CURRENT_BINARY_DIR}/pg)
+add_test(NAME pg_start COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pg/pg-fixture.sh start
+    ${MAGBENCH_PG_FIXTURE_DIR})
+add_test(NAME pg_stop COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pg/pg-fixture.sh stop
+    ${MAGBENCH_PG_FIXTURE_DIR})
+set_tests_properties(pg_start PROPERTIES FIXTURES_SETUP pg TIMEOUT 240)
+set_tests_properties(pg_stop PROPERTIES FIXTURES_CLEANUP pg TIMEOUT 120)
+set_tests_properties(tst_history PROPERTIES FIXTURES_REQUIRED pg TIMEOUT 300
+    ENVIRONMENT_MODIFICATION "MAGBENCH_TEST_PG_SPEC_FILE=set:${MAGBENCH_PG_FIXTURE_DIR}/spec")
+magbench_test(tst_cli_history)
+add_dependencies(tst_cli_history magbench-cli)
+
 # The window, offscreen.
 add_executable(tst_gui tst_gui.cpp)
 target_link_libraries(tst_gui PRIVATE magbench_ui Qt6::Test)

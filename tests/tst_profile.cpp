@@ -68,6 +68,7 @@ private Q_SLOTS:
         QVERIFY(back->software.startsWith("magbench "));
         QCOMPARE(back->created.toSecsSinceEpoch(), p->created.toSecsSinceEpoch());
         QCOMPARE(back->parameterNames, p->parameterNames);
+        QCOMPARE(back->parameterNames.last(), QString("field_nT")); // the model's order, kept
         for (int i = 0; i < p->parameterNames.size(); ++i) {
             QCOMPARE(back->parameters[i], p->parameters[i]);
             QCOMPARE(back->sigma[i], p->sigma[i]);

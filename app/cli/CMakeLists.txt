@@ -7,6 +7,7 @@ add_executable(magbench-cli
     CalibrateCommand.cpp
     ApplyCommand.cpp
     ExportCommand.cpp
+    HistoryCommand.cpp
     ServeSimCommand.cpp
     RecordCommand.cpp
     PortsCommand.cpp

@@ -19,6 +19,7 @@ int main(int argc, char* argv[])
         {"calibrate", cli::runCalibrate},
         {"apply", cli::runApply},
         {"export", cli::runExport},
+        {"history", cli::runHistory},
         {"serve-sim", cli::runServeSim},
         {"record", cli::runRecord},
         {"ports", cli::runPorts},

@@ -115,6 +115,7 @@ QJsonObject CalibrationProfile::toJson() const
                                        {"offset_nT", vectorJson(correction.offset())},
                                        {"matrix", rows}}},
             {"parameters", params},
+            {"parameter_order", QJsonArray::fromStringList(parameterNames)},
             {"uncertainty", sig},
             {"correlation", correlation},
             {"quality", quality}};
@@ -200,7 +201,18 @@ std::optional<CalibrationProfile> CalibrationProfile::fromJson(const QJsonObject
         return refuse(QStringLiteral("\"parameters\" must be an object of numbers"));
     const QJsonObject params = o.value("parameters").toObject();
     const QJsonObject sig = o.value("uncertainty").toObject();
+    // JSON objects keep no order: the model's own order is kept beside them (not in version 1).
+    QStringList order;
+    for (const QJsonValue& n : o.value("parameter_order").toArray()) {
+        if (params.contains(n.toString()) && !order.contains(n.toString()))
+            order << n.toString();
+    }
     for (auto it = params.begin(); it != params.end(); ++it) {
+        if (!order.contains(it.key()))
+            order << it.key();
+    }
+    for (const QString& name : order) {
+        const auto it = params.find(name);
         const QJsonValue s = sig.value(it.key());
         const bool valueOk = it.value().isDouble() || it.value().isNull();
         const bool sigmaOk = s.isDouble() || s.isNull() || s.isUndefined();

@@ -1,0 +1,362 @@
+#include "CalibrationHistory.h"
+
+#include "HistoryConnection.h"
+
+#include <QJsonDocument>
+#include <QSet>
+#include <QSqlDatabase>
+#include <QSqlError>
+#include <QSqlQuery>
+#include <QStandardPaths>
+#include <QVariant>
+
+#include <atomic>
+#include <cmath>
+#include <limits>
+
+namespace magbench {
+namespace {
+
+using historyconnection::describe;
+using historyconnection::run;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+template <typename T> std::optional<T> failed(QString* error, const QString& message)
+{
+    if (error)
+        *error = message;
+    return std::nullopt;
+}
+
+/// A number for the database: NULL when it is not finite (SQLite has no NaN, and NULL means
+/// "unknown" in both).
+QVariant number(double v)
+{
+    return std::isfinite(v) ? QVariant(v) : QVariant(QMetaType::fromType<double>());
+}
+
+/// Text for a NOT NULL column: a null QString would be bound as NULL.
+QVariant notNull(const QString& s)
+{
+    return s.isNull() ? QVariant(QStringLiteral("")) : QVariant(s);
+}
+
+double number(const QVariant& v)
+{
+    if (v.isNull())
+        return kNaN;
+    bool ok = false;
+    const double d = v.toDouble(&ok);
+    return ok ? d : kNaN;
+}
+
+/// UTC with milliseconds and a "Z": the same width for every row, so text order is time order.
+QString timeText(const QDateTime& t)
+{
+    return t.toUTC().toString(Qt::ISODateWithMs);
+}
+
+QDateTime timeOf(const QVariant& v)
+{
+    QDateTime t = QDateTime::fromString(v.toString(), Qt::ISODateWithMs);
+    return t.isValid() ? t.toUTC() : t;
+}
+
+std::atomic<quint64> g_connections{0};
+
+} // namespace
+
+CalibrationHistory::CalibrationHistory()
+    : m_connection(QStringLiteral("magbench-history-%1").arg(++g_connections))
+{
+}
+
+CalibrationHistory::~CalibrationHistory()
+{
+    close();
+}
+
+QString CalibrationHistory::defaultPath()
+{
+    // One history for the window and the command line: not per application name.
+    return QStandardPaths::writableLocation(QStandardPaths::GenericDataLocation) +
+           QStringLiteral("/magbench/history.sqlite");
+}
+
+bool CalibrationHistory::isOpen() const
+{
+    return QSqlDatabase::contains(m_connection) &&
+           QSqlDatabase::database(m_connection, false).isOpen();
+}
+
+void CalibrationHistory::close()
+{
+    historyconnection::remove(m_connection);
+    m_description.clear();
+}
+
+bool CalibrationHistory::open(const QString& spec, QString* error)
+{
+    close();
+    const auto opened = historyconnection::open(m_connection, spec, defaultPath(), error);
+    if (!opened)
+        return false;
+    m_description = opened->description;
+    return true;
+}
+
+std::optional<qint64> CalibrationHistory::add(const CalibrationProfile& p, QString* error)
+{
+    if (!isOpen())
+        return failed<qint64>(error, QStringLiteral("no calibration history is open"));
+    if (p.sensorId.trimmed().isEmpty())
+        return failed<qint64>(error, QStringLiteral("the profile has no sensor id; the history "
+                                                    "files calibrations by sensor"));
+    if (!p.created.isValid())
+        return failed<qint64>(error, QStringLiteral("the profile has no valid creation time "
+                                                    "(\"created\"); the history orders by it"));
+    const auto n = static_cast<std::size_t>(p.parameterNames.size());
+    if (p.parameters.size() != n || p.sigma.size() != n)
+        return failed<qint64>(error, QStringLiteral("the profile has %1 parameter names but %2 "
+                                                    "values and %3 uncertainties")
+                                         .arg(n)
+                                         .arg(p.parameters.size())
+                                         .arg(p.sigma.size()));
+    if (QSet<QString>(p.parameterNames.begin(), p.parameterNames.end()).size() !=
+        p.parameterNames.size())
+        return failed<qint64>(error, QStringLiteral("the profile names a parameter twice"));
+
+    QSqlDatabase db = QSqlDatabase::database(m_connection, false);
+    if (!db.transaction())
+        return failed<qint64>(
+            error,
+            QStringLiteral("cannot store the calibration: %1").arg(describe(db.lastError())));
+    auto rollback = [&](const QString& message) {
+        db.rollback();
+        return failed<qint64>(error, message);
+    };
+    const QJsonValue passed = p.quality.value(QLatin1String("passed"));
+    const QJsonValue residual = p.quality.value(QLatin1String("residual_rms_nT"));
+    QSqlQuery q(db);
+    QString why;
+    const QString what = QStringLiteral("cannot store the calibration");
+    if (!run(q,
+             QStringLiteral("INSERT INTO calibrations (sensor_id, created, operator_name, model, "
+                            "passed, residual_rms_nt, profile) VALUES (?, ?, ?, ?, ?, ?, ?)"),
+             {p.sensorId, timeText(p.created), notNull(p.operatorName), notNull(p.model),
+              passed.isBool() ? QVariant(passed.toBool() ? 1 : 0)
+                              : QVariant(QMetaType::fromType<int>()),
+              number(residual.isDouble() ? residual.toDouble() : kNaN),
+              QString::fromUtf8(QJsonDocument(p.toJson()).toJson(QJsonDocument::Compact))},
+             what, &why))
+        return rollback(why);
+    bool ok = false;
+    const qint64 id = q.lastInsertId().toLongLong(&ok);
+    if (!ok)
+        return rollback(QStringLiteral("%1: the database gave no id for it").arg(what));
+
+    QSqlQuery pq(db);
+    if (!pq.prepare(QStringLiteral("INSERT INTO parameters (calibration_id, ordinal, name, value, "
+                                   "sigma) VALUES (?, ?, ?, ?, ?)")))
+        return rollback(QStringLiteral("%1: %2").arg(what, describe(pq.lastError())));
+    for (std::size_t i = 0; i < n; ++i) {
+        pq.bindValue(0, id);
+        pq.bindValue(1, static_cast<int>(i));
+        pq.bindValue(2, p.parameterNames[static_cast<int>(i)]);
+        pq.bindValue(3, number(p.parameters[i]));
+        pq.bindValue(4, number(p.sigma[i]));
+        if (!pq.exec())
+            return rollback(
+                QStringLiteral("%1: parameter %2: %3")
+                    .arg(what, p.parameterNames[static_cast<int>(i)], describe(pq.lastError())));
+    }
+    if (!db.commit())
+        return rollback(QStringLiteral("%1: %2").arg(what, describe(db.lastError())));
+    return id;
+}
+
+std::optional<std::vector<HistorySensor>> CalibrationHistory::sensors(QString* error) const
+{
+    using Result = std::vector<HistorySensor>;
+    if (!isOpen())
+        return failed<Result>(error, QStringLiteral("no calibration history is open"));
+    QSqlQuery q(QSqlDatabase::database(m_connection, false));
+    QString why;
+    if (!run(q,
+             QStringLiteral("SELECT sensor_id, COUNT(*), MAX(created) FROM calibrations "
+                            "GROUP BY sensor_id ORDER BY sensor_id"),
+             {}, QStringLiteral("cannot list the sensors"), &why))
+        return failed<Result>(error, why);
+    Result result;
+    while (q.next())
+        result.push_back({q.value(0).toString(), q.value(1).toInt(), timeOf(q.value(2))});
+    return result;
+}
+
+std::optional<std::vector<HistoryEntry>> CalibrationHistory::list(const QString& sensorId,
+                                                                  QString* error) const
+{
+    using Result = std::vector<HistoryEntry>;
+    if (!isOpen())
+        return failed<Result>(error, QStringLiteral("no calibration history is open"));
+    QSqlQuery q(QSqlDatabase::database(m_connection, false));
+    QString why;
+    if (!run(q,
+             QStringLiteral("SELECT id, created, operator_name, model, passed, residual_rms_nt "
+                            "FROM calibrations WHERE sensor_id = ? ORDER BY created, id"),
+             {sensorId}, QStringLiteral("cannot list the calibrations of %1").arg(sensorId), &why))
+        return failed<Result>(error, why);
+    Result result;
+    while (q.next()) {
+        HistoryEntry e;
+        e.id = q.value(0).toLongLong();
+        e.sensorId = sensorId;
+        e.created = timeOf(q.value(1));
+        e.operatorName = q.value(2).toString();
+        e.model = q.value(3).toString();
+        if (!q.value(4).isNull())
+            e.passed = q.value(4).toInt() != 0;
+        e.residualRmsNt = number(q.value(5));
+        result.push_back(e);
+    }
+    return result;
+}
+
+std::optional<CalibrationProfile> CalibrationHistory::profile(qint64 id, QString* error) const
+{
+    using Result = CalibrationProfile;
+    if (!isOpen())
+        return failed<Result>(error, QStringLiteral("no calibration history is open"));
+    const QSqlDatabase db = QSqlDatabase::database(m_connection, false);
+    QSqlQuery q(db);
+    QString why;
+    const QString what = QStringLiteral("cannot read calibration %1").arg(id);
+    if (!run(q, QStringLiteral("SELECT created, profile FROM calibrations WHERE id = ?"), {id},
+             what, &why))
+        return failed<Result>(error, why);
+    if (!q.next())
+        return failed<Result>(
+            error,
+            QStringLiteral("there is no calibration %1 in the %2").arg(id).arg(m_description));
+    const QDateTime created = timeOf(q.value(0));
+    QJsonParseError pe;
+    const QJsonDocument doc = QJsonDocument::fromJson(q.value(1).toString().toUtf8(), &pe);
+    if (!doc.isObject())
+        return failed<Result>(
+            error,
+            QStringLiteral("%1: its stored profile is not JSON (%2)").arg(what, pe.errorString()));
+    auto p = CalibrationProfile::fromJson(doc.object(), &why);
+    if (!p)
+        return failed<Result>(error, QStringLiteral("%1: %2").arg(what, why));
+    if (created.isValid())
+        p->created = created; // the JSON keeps whole seconds only
+
+    // The table keeps the parameters' order (a JSON object sorts its keys) and the NaNs.
+    QSqlQuery pq(db);
+    if (!run(pq,
+             QStringLiteral("SELECT name, value, sigma FROM parameters WHERE calibration_id = ? "
+                            "ORDER BY ordinal"),
+             {id}, what, &why))
+        return failed<Result>(error, why);
+    QStringList names;
+    std::vector<double> values, sigma;
+    while (pq.next()) {
+        names << pq.value(0).toString();
+        values.push_back(number(pq.value(1)));
+        sigma.push_back(number(pq.value(2)));
+    }
+    if (!names.isEmpty() || p->parameterNames.isEmpty()) {
+        p->parameterNames = names;
+        p->parameters = values;
+        p->sigma = sigma;
+    }
+    return p;
+}
+
+std::optional<std::vector<ParameterChange>> CalibrationHistory::compare(qint64 idA, qint64 idB,
+                                                                        QString* error) const
+{
+    using Result = std::vector<ParameterChange>;
+    if (!isOpen())
+        return failed<Result>(error, QStringLiteral("no calibration history is open"));
+    const QSqlDatabase db = QSqlDatabase::database(m_connection, false);
+    QString why;
+    for (const qint64 id : {idA, idB}) {
+        QSqlQuery q(db);
+        if (!run(q, QStringLiteral("SELECT COUNT(*) FROM calibrations WHERE id = ?"), {id},
+                 QStringLiteral("cannot compare"), &why))
+            return failed<Result>(error, why);
+        if (!q.next() || q.value(0).toInt() == 0)
+            return failed<Result>(
+                error,
+                QStringLiteral("there is no calibration %1 in the %2").arg(id).arg(m_description));
+    }
+    QSqlQuery q(db);
+    if (!run(q,
+             QStringLiteral("SELECT a.name, a.value, a.sigma, b.value, b.sigma "
+                            "FROM parameters a JOIN parameters b ON b.name = a.name "
+                            "WHERE a.calibration_id = ? AND b.calibration_id = ? "
+                            "ORDER BY a.ordinal"),
+             {idA, idB}, QStringLiteral("cannot compare %1 and %2").arg(idA).arg(idB), &why))
+        return failed<Result>(error, why);
+    Result result;
+    while (q.next()) {
+        ParameterChange c;
+        c.name = q.value(0).toString();
+        c.a = number(q.value(1));
+        c.sigmaA = number(q.value(2));
+        c.b = number(q.value(3));
+        c.sigmaB = number(q.value(4));
+        c.change = c.b - c.a; // NaN when either is
+        const double combined = std::hypot(c.sigmaA, c.sigmaB);
+        c.changeSigmas = combined > 0.0 && std::isfinite(combined) ? c.change / combined : kNaN;
+        result.push_back(c);
+    }
+    return result;
+}
+
+std::optional<std::vector<DriftPoint>> CalibrationHistory::drift(const QString& sensorId,
+                                                                 const QString& parameterName,
+                                                                 QString* error) const
+{
+    using Result = std::vector<DriftPoint>;
+    if (!isOpen())
+        return failed<Result>(error, QStringLiteral("no calibration history is open"));
+    QSqlQuery q(QSqlDatabase::database(m_connection, false));
+    QString why;
+    if (!run(q,
+             QStringLiteral("SELECT c.id, c.created, p.value, p.sigma FROM calibrations c "
+                            "JOIN parameters p ON p.calibration_id = c.id "
+                            "WHERE c.sensor_id = ? AND p.name = ? ORDER BY c.created, c.id"),
+             {sensorId, parameterName},
+             QStringLiteral("cannot read the drift of %1 of %2").arg(parameterName, sensorId),
+             &why))
+        return failed<Result>(error, why);
+    Result result;
+    while (q.next())
+        result.push_back(
+            {q.value(0).toLongLong(), timeOf(q.value(1)), number(q.value(2)), number(q.value(3))});
+    return result;
+}
+
+std::optional<QStringList> CalibrationHistory::parameterNames(const QString& sensorId,
+                                                              QString* error) const
+{
+    if (!isOpen())
+        return failed<QStringList>(error, QStringLiteral("no calibration history is open"));
+    QSqlQuery q(QSqlDatabase::database(m_connection, false));
+    QString why;
+    if (!run(q,
+             QStringLiteral("SELECT DISTINCT p.name FROM parameters p "
+                            "JOIN calibrations c ON c.id = p.calibration_id "
+                            "WHERE c.sensor_id = ? ORDER BY p.name"),
+             {sensorId}, QStringLiteral("cannot list the parameters of %1").arg(sensorId), &why))
+        return failed<QStringList>(error, why);
+    QStringList names;
+    while (q.next())
+        names << q.value(0).toString();
+    return names;
+}
+
+} // namespace magbench

@@ -1,0 +1,336 @@
+#include "HistoryConnection.h"
+
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QRegularExpression>
+#include <QSqlDatabase>
+#include <QSqlDriver>
+#include <QSqlError>
+#include <QSqlQuery>
+#include <QUrl>
+#include <QUrlQuery>
+
+namespace magbench::historyconnection {
+namespace {
+
+template <typename T> std::optional<T> failed(QString* error, const QString& message)
+{
+    if (error)
+        *error = message;
+    return std::nullopt;
+}
+
+bool setError(QString* error, const QString& message)
+{
+    if (error)
+        *error = message;
+    return false;
+}
+
+QString driverMissing(const QString& driver, const QString& package, const QString& detail = {})
+{
+    return QStringLiteral("the Qt %1 driver (%2) is not available%3: install the Debian package "
+                          "%4")
+        .arg(driver == "QSQLITE" ? QStringLiteral("SQLite") : QStringLiteral("PostgreSQL"), driver,
+             detail.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(detail), package);
+}
+
+/// A libpq connection option value, quoted for a conninfo string.
+QString quoted(const QString& value)
+{
+    QString v = value;
+    v.replace(QLatin1Char('\\'), QLatin1String("\\\\"));
+    v.replace(QLatin1Char('\''), QLatin1String("\\'"));
+    return QLatin1Char('\'') + v + QLatin1Char('\'');
+}
+
+/// Adds the connection for a driver, or says which package brings the driver.
+bool addDriver(const QString& name, const QString& driver, const QString& package, QString* error)
+{
+    if (!QSqlDatabase::isDriverAvailable(driver))
+        return setError(error, driverMissing(driver, package));
+    QString why;
+    {
+        QSqlDatabase db = QSqlDatabase::addDatabase(driver, name);
+        if (db.isValid() && db.driver() && db.lastError().type() == QSqlError::NoError)
+            return true;
+        why = describe(db.lastError());
+    }
+    remove(name);
+    // The plugin is there but did not load: usually its client library is missing.
+    return setError(error, driverMissing(driver, package,
+                                         QStringLiteral("its plugin did not load: %1").arg(why)));
+}
+
+/// Opens the added connection; on failure removes it and names the database.
+bool openAdded(const QString& name, const QString& verb, const QString& description, QString* error)
+{
+    QString why;
+    {
+        QSqlDatabase db = QSqlDatabase::database(name, false);
+        if (db.open())
+            return true;
+        why = describe(db.lastError());
+    }
+    remove(name);
+    return setError(error, QStringLiteral("cannot %1 the %2: %3").arg(verb, description, why));
+}
+
+std::optional<Opened> openPostgres(const QString& name, const QString& spec, QString* error)
+{
+    const QString expected = QStringLiteral("expected postgresql://user@host:port/dbname");
+    const QUrl url(spec, QUrl::StrictMode);
+    if (!url.isValid())
+        return failed<Opened>(error, QStringLiteral("\"%1\" is not a valid PostgreSQL URL (%2); %3")
+                                         .arg(spec, url.errorString(), expected));
+    QString dbName = url.path();
+    if (dbName.startsWith(QLatin1Char('/')))
+        dbName.remove(0, 1);
+    if (dbName.isEmpty() || dbName.contains(QLatin1Char('/')))
+        return failed<Opened>(error, QStringLiteral("\"%1\" names no database; %2")
+                                         .arg(url.toDisplayString(QUrl::RemovePassword), expected));
+    QString host = url.host();
+    QStringList options;
+    bool timeout = false;
+    static const QRegularExpression keyword(QStringLiteral("^\\w+$"));
+    for (const auto& [key, value] : QUrlQuery(url).queryItems(QUrl::FullyDecoded)) {
+        // Qt joins the options with ';', so a value cannot carry one.
+        if (value.contains(QLatin1Char(';')) || !keyword.match(key).hasMatch())
+            return failed<Opened>(
+                error,
+                QStringLiteral("PostgreSQL option \"%1=%2\" cannot be used").arg(key, value));
+        if (key == QLatin1String("host")) { // a unix socket directory, as libpq's URLs have it
+            host = value;
+            continue;
+        }
+        timeout = timeout || key == QLatin1String("connect_timeout");
+        options << key + QLatin1Char('=') + quoted(value);
+    }
+    // Never wait forever for a server that does not answer.
+    if (!timeout)
+        options << QStringLiteral("connect_timeout=5");
+
+    Opened opened;
+    opened.postgres = true;
+    opened.description =
+        QStringLiteral("PostgreSQL database \"%1\" on %2%3%4")
+            .arg(dbName, host.isEmpty() ? QStringLiteral("the local socket") : host,
+                 url.port() > 0 ? QStringLiteral(":%1").arg(url.port()) : QString(),
+                 url.userName().isEmpty() ? QString()
+                                          : QStringLiteral(" as %1").arg(url.userName()));
+    if (!addDriver(name, QStringLiteral("QPSQL"), QStringLiteral("libqt6sql6-psql"), error))
+        return std::nullopt;
+    {
+        QSqlDatabase db = QSqlDatabase::database(name, false);
+        db.setHostName(host);
+        if (url.port() > 0)
+            db.setPort(url.port());
+        db.setDatabaseName(dbName);
+        db.setUserName(url.userName());
+        db.setPassword(url.password());
+        db.setConnectOptions(options.join(QLatin1Char(';')));
+    }
+    if (!openAdded(name, QStringLiteral("connect to"), opened.description, error))
+        return std::nullopt;
+    // "relation already exists, skipping" is not news.
+    QSqlQuery q(QSqlDatabase::database(name, false));
+    q.exec(QStringLiteral("SET client_min_messages TO WARNING"));
+    return opened;
+}
+
+std::optional<Opened> openSqlite(const QString& name, const QString& path, bool isDefault,
+                                 QString* error)
+{
+    const QFileInfo fi(path);
+    const QString shown = QDir::toNativeSeparators(path);
+    const QDir dir = fi.absoluteDir();
+    const QString dirShown = QDir::toNativeSeparators(dir.absolutePath());
+    if (isDefault && !dir.exists() && !QDir().mkpath(dir.absolutePath()))
+        return failed<Opened>(
+            error, QStringLiteral("cannot create the directory %1 for the calibration history")
+                       .arg(dirShown));
+    if (QFileInfo(dir.absolutePath()).isFile())
+        return failed<Opened>(
+            error, QStringLiteral("%1: %2 is a file, not a directory").arg(shown, dirShown));
+    if (!dir.exists())
+        return failed<Opened>(
+            error, QStringLiteral("%1: the directory %2 does not exist").arg(shown, dirShown));
+    if (fi.isDir())
+        return failed<Opened>(
+            error, QStringLiteral("%1 is a directory, not a history database").arg(shown));
+    if (!fi.exists() && !QFileInfo(dir.absolutePath()).isWritable())
+        return failed<Opened>(error,
+                              QStringLiteral("cannot create %1: the directory %2 is not writable")
+                                  .arg(shown, dirShown));
+    if (fi.exists() && fi.size() > 0) {
+        // Refuse foreign files before SQLite is handed them (it would only fail later).
+        QFile f(path);
+        if (!f.open(QIODevice::ReadOnly))
+            return failed<Opened>(
+                error, QStringLiteral("%1 cannot be read (%2)").arg(shown, f.errorString()));
+        if (f.read(16) != QByteArray("SQLite format 3\0", 16))
+            return failed<Opened>(
+                error, QStringLiteral("%1 is not a calibration history (not an SQLite database)")
+                           .arg(shown));
+    }
+
+    Opened opened;
+    opened.description = QStringLiteral("SQLite database %1").arg(shown);
+    if (!addDriver(name, QStringLiteral("QSQLITE"), QStringLiteral("libqt6sql6-sqlite"), error))
+        return std::nullopt;
+    {
+        QSqlDatabase db = QSqlDatabase::database(name, false);
+        db.setDatabaseName(fi.absoluteFilePath());
+        // Wait a while for another writer instead of failing at once.
+        db.setConnectOptions(QStringLiteral("QSQLITE_BUSY_TIMEOUT=5000"));
+    }
+    if (!openAdded(name, QStringLiteral("open"), opened.description, error))
+        return std::nullopt;
+    QSqlQuery q(QSqlDatabase::database(name, false));
+    q.exec(QStringLiteral("PRAGMA foreign_keys = ON"));
+    return opened;
+}
+
+/// A schema statement: not prepared, because PostgreSQL cannot PREPARE DDL; it carries no values.
+bool runDdl(QSqlQuery& q, const QString& sql, QString* error)
+{
+    if (!q.exec(sql))
+        return setError(
+            error, QStringLiteral("cannot create the tables: %1").arg(describe(q.lastError())));
+    return true;
+}
+
+bool createSchema(QSqlDatabase db, bool postgres, QString* error)
+{
+    if (!db.transaction())
+        return setError(error, describe(db.lastError()));
+    auto rollback = [&](const QString& message) {
+        db.rollback();
+        return setError(error, message);
+    };
+    QSqlQuery q(db);
+    QString why;
+    if (!runDdl(
+            q,
+            QStringLiteral("CREATE TABLE IF NOT EXISTS schema_version (version INTEGER NOT NULL)"),
+            &why))
+        return rollback(why);
+    if (!run(q, QStringLiteral("SELECT MAX(version) FROM schema_version"), {},
+             QStringLiteral("cannot read the schema version"), &why))
+        return rollback(why);
+    const QVariant version = q.next() ? q.value(0) : QVariant();
+    if (!version.isNull() && version.toInt() > kSchemaVersion)
+        return rollback(QStringLiteral("it was written by a newer MagBench (schema version %1; "
+                                       "this one reads up to %2)")
+                            .arg(version.toInt())
+                            .arg(kSchemaVersion));
+
+    // The one thing SQLite and PostgreSQL spell differently: a generated key.
+    const QString id = postgres
+                           ? QStringLiteral("BIGINT GENERATED BY DEFAULT AS IDENTITY PRIMARY KEY")
+                           : QStringLiteral("INTEGER PRIMARY KEY");
+    const QStringList ddl = {
+        QStringLiteral("CREATE TABLE IF NOT EXISTS calibrations ("
+                       "id %1, "
+                       "sensor_id TEXT NOT NULL, "
+                       "created TEXT NOT NULL, "
+                       "operator_name TEXT NOT NULL, "
+                       "model TEXT NOT NULL, "
+                       "passed INTEGER, "
+                       "residual_rms_nt DOUBLE PRECISION, "
+                       "profile TEXT NOT NULL)")
+            .arg(id),
+        QStringLiteral("CREATE TABLE IF NOT EXISTS parameters ("
+                       "calibration_id BIGINT NOT NULL REFERENCES calibrations (id) "
+                       "ON DELETE CASCADE, "
+                       "ordinal INTEGER NOT NULL, "
+                       "name TEXT NOT NULL, "
+                       "value DOUBLE PRECISION, "
+                       "sigma DOUBLE PRECISION, "
+                       "PRIMARY KEY (calibration_id, name))"),
+        QStringLiteral("CREATE INDEX IF NOT EXISTS calibrations_by_sensor "
+                       "ON calibrations (sensor_id, created)"),
+        QStringLiteral("CREATE INDEX IF NOT EXISTS parameters_by_name ON parameters (name)"),
+    };
+    for (const QString& sql : ddl)
+        if (!runDdl(q, sql, &why))
+            return rollback(why);
+    if (version.isNull() &&
+        !run(q, QStringLiteral("INSERT INTO schema_version (version) VALUES (?)"), {kSchemaVersion},
+             QStringLiteral("cannot write the schema version"), &why))
+        return rollback(why);
+    if (!db.commit())
+        return rollback(
+            QStringLiteral("cannot create the tables: %1").arg(describe(db.lastError())));
+    return true;
+}
+
+} // namespace
+
+std::optional<Opened> open(const QString& name, const QString& spec, const QString& defaultPath,
+                           QString* error)
+{
+    remove(name);
+    const QString s = spec.trimmed();
+    const bool postgres =
+        s.startsWith(QLatin1String("postgresql://")) || s.startsWith(QLatin1String("postgres://"));
+    if (!postgres && QRegularExpression(QStringLiteral("^\\w+\\s*=")).match(s).hasMatch())
+        return failed<Opened>(
+            error, QStringLiteral(
+                       "\"%1\": PostgreSQL is given as a URL, postgresql://user@host:port/dbname")
+                       .arg(s));
+    auto opened = postgres ? openPostgres(name, s, error)
+                           : openSqlite(name, s.isEmpty() ? defaultPath : s, s.isEmpty(), error);
+    if (!opened)
+        return std::nullopt;
+    QString why;
+    if (!createSchema(QSqlDatabase::database(name, false), postgres, &why)) {
+        remove(name);
+        return failed<Opened>(error, QStringLiteral("%1: %2").arg(opened->description, why));
+    }
+    return opened;
+}
+
+void remove(const QString& name)
+{
+    if (!QSqlDatabase::contains(name))
+        return;
+    QSqlDatabase::database(name, false).close();
+    QSqlDatabase::removeDatabase(name);
+}
+
+QString describe(const QSqlError& e)
+{
+    QString text = e.databaseText().trimmed();
+    if (text.isEmpty())
+        text = e.text().trimmed();
+    if (text.isEmpty())
+        text = e.driverText().trimmed();
+    // SQLITE_BUSY / SQLITE_LOCKED, or their text.
+    if (e.nativeErrorCode() == "5" || e.nativeErrorCode() == "6" ||
+        text.contains(QLatin1String("locked"), Qt::CaseInsensitive))
+        return QStringLiteral("the database is locked by another program (%1); try again when "
+                              "it has finished")
+            .arg(text);
+    if (text.contains(QLatin1String("readonly"), Qt::CaseInsensitive) ||
+        text.contains(QLatin1String("read-only"), Qt::CaseInsensitive))
+        return QStringLiteral("the database cannot be written (%1)").arg(text);
+    if (text.contains(QLatin1String("not a database"), Qt::CaseInsensitive))
+        return QStringLiteral("the file is not a MagBench history database (%1)").arg(text);
+    return text.isEmpty() ? QStringLiteral("unknown database error") : text;
+}
+
+bool run(QSqlQuery& q, const QString& sql, const QVariantList& values, const QString& what,
+         QString* error)
+{
+    if (!q.prepare(sql))
+        return setError(error, QStringLiteral("%1: %2").arg(what, describe(q.lastError())));
+    for (const QVariant& v : values)
+        q.addBindValue(v);
+    if (!q.exec())
+        return setError(error, QStringLiteral("%1: %2").arg(what, describe(q.lastError())));
+    return true;
+}
+
+} // namespace magbench::historyconnection
