@@ -36,6 +36,7 @@ if(NOT TARGET GeographicLib::GeographicLib)
 endif()
 
 add_subdirectory(core)
+add_subdirectory(report)
 add_subdirectory(ui)
 add_subdirectory(app)
 

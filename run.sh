@@ -11,6 +11,7 @@ PACKAGES=(
     libbenchmark-dev
     fonts-dejavu-core
     libqt6sql6-sqlite libqt6sql6-psql postgresql
+    poppler-utils
 )
 
 say() { printf '==> %s\n' "$*" >&2; }

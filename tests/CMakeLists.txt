@@ -50,6 +50,12 @@ set_tests_properties(tst_history PROPERTIES FIXTURES_REQUIRED pg TIMEOUT 300
 magbench_test(tst_cli_history)
 add_dependencies(tst_cli_history magbench-cli)
 
+# The calibration certificate: pages, PDF and text; then through magbench-cli.
+magbench_test(tst_report)
+target_link_libraries(tst_report PRIVATE magbench_report)
+magbench_test(tst_cli_report)
+add_dependencies(tst_cli_report magbench-cli)
+
 # The window, offscreen.
 add_executable(tst_gui tst_gui.cpp)
 target_link_libraries(tst_gui PRIVATE magbench_ui Qt6::Test)

@@ -1,28 +1,15 @@
 #include "CoveragePanel.h"
 
+#include "CoverageMap.h"
+
 #include <QLabel>
 #include <QPainter>
 #include <QProgressBar>
 #include <QVBoxLayout>
 
 #include <cmath>
-#include <numbers>
 
 namespace magbench {
-namespace {
-
-/// Lambert's cylindrical equal-area projection: equal cells stay equal on screen.
-QPointF project(const Eigen::Vector3d& d, const QRectF& r)
-{
-    const Eigen::Vector3d u = d.normalized();
-    double lon = std::atan2(u.y(), u.x()); // 0 … 2π, as the cells count it
-    if (lon < 0.0)
-        lon += 2 * std::numbers::pi;
-    return {r.left() + lon / (2 * std::numbers::pi) * r.width(),
-            r.top() + (1.0 - u.z()) / 2.0 * r.height()};
-}
-
-} // namespace
 
 CoveragePanel::CoveragePanel(QWidget* parent)
     : QWidget(parent), m_step(new QLabel), m_instruction(new QLabel), m_coverage(new QProgressBar),
@@ -97,29 +84,12 @@ void CoveragePanel::paintEvent(QPaintEvent*)
     p.setRenderHint(QPainter::Antialiasing);
     const QRectF r = mapRect();
     const QPalette pal = palette();
-    p.fillRect(r, pal.color(QPalette::Base));
-    // Each cell as its own patch of the equal-area map: a band of z, a slice of longitude.
-    for (int i = 0; i < SphereCoverage::kCells; ++i) {
-        const auto [zTop, zBottom, lon0, lon1] = SphereCoverage::cellBounds(i);
-        const QRectF cell(r.left() + (lon0 / (2 * std::numbers::pi)) * r.width(),
-                          r.top() + (1.0 - zTop) / 2.0 * r.height(),
-                          (lon1 - lon0) / (2 * std::numbers::pi) * r.width(),
-                          (zTop - zBottom) / 2.0 * r.height());
-        const int n = m_counts[static_cast<std::size_t>(i)];
-        const QColor fill = n == 0  ? pal.color(QPalette::Mid)
-                            : n < 3 ? QColor(230, 170, 40)
-                                    : QColor(40, 170, 80);
-        p.fillRect(cell.adjusted(0.5, 0.5, -0.5, -0.5), fill);
-    }
+    drawCoverageMap(p, r, m_counts, CoverageMapStyle::fromPalette(pal));
     const double radius = std::sqrt(r.width() * r.height() / SphereCoverage::kCells) * 0.3;
-    p.setPen(QPen(pal.color(QPalette::Text), 1));
     p.setBrush(Qt::NoBrush);
-    p.drawRect(r);
-    p.drawText(r.adjusted(4, 2, 0, 0), Qt::AlignLeft | Qt::AlignTop, tr("+z"));
-    p.drawText(r.adjusted(4, 0, 0, -2), Qt::AlignLeft | Qt::AlignBottom, tr("−z"));
     if (m_next) {
         // The next move: a ring around the middle of the largest empty region.
-        const QPointF c = project(*m_next, r);
+        const QPointF c = coverageMapPoint(*m_next, r);
         p.setPen(QPen(QColor(220, 50, 50), 3));
         p.drawEllipse(c, radius * 1.8, radius * 1.8);
         p.drawText(c + QPointF(radius * 2, 4), tr("turn here"));

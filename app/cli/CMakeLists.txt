@@ -6,6 +6,7 @@ add_executable(magbench-cli
     FitReferenceCommand.cpp
     CalibrateCommand.cpp
     ApplyCommand.cpp
+    ReportCommand.cpp
     ExportCommand.cpp
     HistoryCommand.cpp
     ServeSimCommand.cpp
@@ -15,5 +16,5 @@ add_executable(magbench-cli
     WriteCommand.cpp
     Commands.h
 )
-target_link_libraries(magbench-cli PRIVATE magbench_core)
+target_link_libraries(magbench-cli PRIVATE magbench_core magbench_report)
 target_compile_options(magbench-cli PRIVATE -Wall -Wextra)

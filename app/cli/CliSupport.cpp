@@ -2,10 +2,12 @@
 
 #include "calibration/Calibration.h"
 #include "field/WorldMagneticModel.h"
+#include "fit/ParameterText.h"
 #include "io/Units.h"
 
 #include <QCoreApplication>
 #include <QFile>
+#include <QGuiApplication>
 #include <QJsonDocument>
 #include <QJsonParseError>
 
@@ -15,6 +17,35 @@
 namespace cli {
 
 using magbench::PaperParams;
+
+namespace {
+
+QtMessageHandler g_qtMessages = nullptr;
+
+/// Qt's platform start-up warns when XDG_RUNTIME_DIR is unset, as on a headless bench PC or in CI;
+/// that line is not the technician's business. Everything else goes through.
+void quietStartup(QtMsgType type, const QMessageLogContext& context, const QString& message)
+{
+    if (message.startsWith(QLatin1String("QStandardPaths: XDG_RUNTIME_DIR not set")))
+        return;
+    if (g_qtMessages)
+        g_qtMessages(type, context, message);
+}
+
+} // namespace
+
+std::unique_ptr<QCoreApplication> makeApplication(int& argc, char** argv)
+{
+    if (argc < 2 || qstrcmp(argv[1], "report") != 0)
+        return std::make_unique<QCoreApplication>(argc, argv);
+    // The certificate draws text, which needs a QGuiApplication; headless unless told otherwise.
+    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+    g_qtMessages = qInstallMessageHandler(quietStartup);
+    auto app = std::make_unique<QGuiApplication>(argc, argv);
+    qInstallMessageHandler(g_qtMessages);
+    return app;
+}
 
 QTextStream& out()
 {
@@ -158,26 +189,6 @@ QString number(double v, int precision)
     return std::isfinite(v) ? QString::number(v, 'g', precision) : QStringLiteral("—");
 }
 
-/// A parameter's value and σ in its natural unit: angles with σ in arcseconds, scales with σ in
-/// ppm, fields in nT.
-QString valueWithSigma(const QString& name, double value, double sigma)
-{
-    const bool angle =
-        name.endsWith("_rad") || name == "alpha" || name == "beta" || name == "gamma";
-    const bool field = name.endsWith("_nT");
-    const bool scale = !angle && !field && (name.startsWith('k') || name.startsWith('s'));
-    if (angle) {
-        constexpr double arcsec = 180.0 / 3.14159265358979323846 * 3600.0;
-        return QString::number(value, 'f', 7) + " rad ± " + number(sigma * arcsec, 2) + "″";
-    }
-    if (field)
-        return QString::number(value, 'f', 2) + " nT ± " + number(sigma, 2) + " nT";
-    if (scale)
-        return QString::number(value, 'f', 7) + " ± " + number(sigma / std::abs(value) * 1e6, 2) +
-               " ppm";
-    return QString::number(value, 'g', 8) + " ± " + number(sigma, 2);
-}
-
 } // namespace
 
 QString formatParameters(const magbench::ParameterAssessment& a, const std::vector<double>* given,
@@ -200,7 +211,7 @@ QString formatParameters(const magbench::ParameterAssessment& a, const std::vect
         else if (!a.determined[i])
             estimate = QStringLiteral("undetermined");
         else
-            estimate = valueWithSigma(a.names[i], a.values[i], a.sigma[i]);
+            estimate = magbench::valueWithSigma(a.names[i], a.values[i], a.sigma[i]);
         s << "  " << qSetFieldWidth(11) << a.names[i];
         if (given)
             s << qSetFieldWidth(12) << number((*given)[i], 8);
@@ -239,20 +250,10 @@ QString formatCorrelation(const magbench::ParameterAssessment& a)
 
 QString formatVerdict(const magbench::ParameterAssessment& a)
 {
-    const auto& id = a.identifiability;
-    const QString rank = QStringLiteral("rank %1 of %2").arg(id.rank).arg(id.freeCount);
-    if (a.wellDetermined)
-        return QStringLiteral("  identifiable: yes (%1, largest correlation %2)\n")
-            .arg(rank, number(a.maxAbsCorrelation, 4));
-    if (id.identifiable)
-        return QStringLiteral("  identifiable: barely (%1, largest correlation %2; mind the large "
-                              "σ)\n  advice: %3\n")
-            .arg(rank, QString::number(a.maxAbsCorrelation, 'f', 6), a.advice);
-    return QStringLiteral("  identifiable: NO (%1%2); undetermined: %3\n  advice: %4\n")
-        .arg(rank,
-             a.undeterminedBySigma ? QStringLiteral(", but with σ too large to mean anything")
-                                   : QString(),
-             a.undeterminedNames.join(", "), a.advice);
+    QString text;
+    for (const QString& line : magbench::verdictLines(magbench::VerdictFacts::of(a)))
+        text += QStringLiteral("  ") + line + QLatin1Char('\n');
+    return text;
 }
 
 QString formatFit(const magbench::ReferenceFitReport& r, const PaperParams* given,

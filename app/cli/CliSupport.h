@@ -8,10 +8,12 @@ struct InputUnits;
 } // namespace magbench
 
 #include <QCommandLineParser>
+#include <QCoreApplication>
 #include <QJsonObject>
 #include <QString>
 #include <QTextStream>
 
+#include <memory>
 #include <optional>
 
 /// What the subcommands of magbench-cli share: output streams, errors, option parsing, tables.
@@ -20,6 +22,11 @@ namespace cli {
 constexpr int kDataError = 1;   ///< the input could not be used
 constexpr int kUsageError = 2;  ///< the command line was wrong
 constexpr int kGatesFailed = 3; ///< a calibration ran, but a quality gate failed
+
+/// The application object for a command line: a QGuiApplication for the commands that draw
+/// (report; on the offscreen platform unless QT_QPA_PLATFORM says otherwise), else a
+/// QCoreApplication.
+std::unique_ptr<QCoreApplication> makeApplication(int& argc, char** argv);
 
 QTextStream& out();
 QTextStream& err();

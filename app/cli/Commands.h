@@ -11,6 +11,7 @@ int runFitReference(const QStringList& args);
 int runCalibrate(const QStringList& args);
 int runApply(const QStringList& args);
 int runExport(const QStringList& args);
+int runReport(const QStringList& args);
 int runHistory(const QStringList& args);
 int runServeSim(const QStringList& args);
 int runRecord(const QStringList& args);

@@ -5,10 +5,11 @@
 
 #include <functional>
 #include <map>
+#include <memory>
 
 int main(int argc, char* argv[])
 {
-    QCoreApplication app(argc, argv);
+    const std::unique_ptr<QCoreApplication> app = cli::makeApplication(argc, argv);
     QCoreApplication::setApplicationName(QStringLiteral("magbench-cli"));
     QCoreApplication::setApplicationVersion(QStringLiteral(MAGBENCH_VERSION));
 
@@ -18,8 +19,9 @@ int main(int argc, char* argv[])
         {"fit-reference", cli::runFitReference},
         {"calibrate", cli::runCalibrate},
         {"apply", cli::runApply},
-        {"export", cli::runExport},
+        {"report", cli::runReport},
         {"history", cli::runHistory},
+        {"export", cli::runExport},
         {"serve-sim", cli::runServeSim},
         {"record", cli::runRecord},
         {"ports", cli::runPorts},
@@ -33,9 +35,21 @@ int main(int argc, char* argv[])
         "  simulate       write a simulated recording (t,x,y,z,ref_x,ref_y,ref_z in nT)\n"
         "  fit-reference  fit the paper's 9-parameter model to a recording with true field "
         "vectors\n"
+        "  calibrate      calibrate a hand-rotated sensor from its recording alone (a profile)\n"
+        "  apply          apply a profile to a recording\n"
+        "  demo           the whole bench job on the simulated magnetometer, headless\n"
+        "  serve-sim      the simulated magnetometer on a pty, speaking a real wire format\n"
+        "  record         record a serial port: samples and every byte\n"
+        "  ports          list the serial ports\n"
+        "  export         a profile for a firmware: motioncal, ardupilot, px4, c-header, json\n"
+        "  write          write a profile into a MotionCal-protocol device, confirmed by its "
+        "echo\n"
+        "  report         the calibration certificate of a profile as PDF (and page images)\n"
+        "  history        the calibration history database: sensors, list, show, compare, drift, "
+        "add\n"
         "'magbench-cli COMMAND --help' shows a command's options.");
 
-    const QStringList args = app.arguments();
+    const QStringList args = app->arguments();
     if (args.size() < 2) {
         cli::err() << usage << Qt::endl;
         return cli::kUsageError;

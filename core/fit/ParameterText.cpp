@@ -4,6 +4,7 @@
 
 #include <QJsonArray>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -15,6 +16,18 @@ QString number(double v, int precision)
     return std::isfinite(v) ? QString::number(v, 'g', precision) : QStringLiteral("—");
 }
 
+/// A σ to two significant digits, without an exponent where none is needed.
+QString sigmaText(double v)
+{
+    if (!std::isfinite(v))
+        return QStringLiteral("—");
+    const double a = std::abs(v);
+    if (a >= 1e-4 && a < 1e6)
+        return QString::number(v, 'f',
+                               std::max(0, 1 - static_cast<int>(std::floor(std::log10(a)))));
+    return QString::number(v, 'g', 2);
+}
+
 } // namespace
 
 ParameterFigures parameterFigures(const QString& name, double value, double sigma)
@@ -23,15 +36,25 @@ ParameterFigures parameterFigures(const QString& name, double value, double sigm
         name.endsWith("_rad") || name == "alpha" || name == "beta" || name == "gamma";
     const bool field = name.endsWith("_nT");
     const bool scale = !angle && !field && (name.startsWith('k') || name.startsWith('s'));
+    // A σ that is not a number prints as "—" alone, without a unit.
+    const auto sigmaIn = [](double v, const char* unit) {
+        return std::isfinite(v) ? sigmaText(v) + QString::fromUtf8(unit) : QStringLiteral("—");
+    };
     if (angle) {
         constexpr double arcsec = 180.0 / std::numbers::pi * 3600.0;
-        return {QString::number(value, 'f', 7) + " rad", number(sigma * arcsec, 2) + "″"};
+        return {QString::number(value, 'f', 7) + " rad", sigmaIn(sigma * arcsec, "″")};
     }
     if (field)
-        return {QString::number(value, 'f', 2) + " nT", number(sigma, 2) + " nT"};
+        return {QString::number(value, 'f', 2) + " nT", sigmaIn(sigma, " nT")};
     if (scale)
-        return {QString::number(value, 'f', 7), number(sigma / std::abs(value) * 1e6, 2) + " ppm"};
-    return {QString::number(value, 'g', 8), number(sigma, 2)};
+        return {QString::number(value, 'f', 7), sigmaIn(sigma / std::abs(value) * 1e6, " ppm")};
+    // Matrix entries ("m11" … "m33") are unitless like scales, but near 0 off the diagonal: σ as
+    // is.
+    const bool matrix =
+        name.size() == 3 && name.startsWith('m') && name[1].isDigit() && name[2].isDigit();
+    if (matrix)
+        return {QString::number(value, 'f', 7), sigmaIn(sigma, "")};
+    return {QString::number(value, 'g', 8), sigmaIn(sigma, "")};
 }
 
 QString valueWithSigma(const QString& name, double value, double sigma)
@@ -67,8 +90,8 @@ VerdictFacts VerdictFacts::fromQuality(const QJsonObject& q)
 
 QStringList verdictLines(const VerdictFacts& f)
 {
-    const QString rank = f.rank >= 0 ? QStringLiteral("rank %1 of %2").arg(f.rank).arg(f.freeCount)
-                                     : QString();
+    const QString rank =
+        f.rank >= 0 ? QStringLiteral("rank %1 of %2").arg(f.rank).arg(f.freeCount) : QString();
     const QString sep = rank.isEmpty() ? QString() : QStringLiteral(", ");
     QStringList lines;
     if (f.wellDetermined) {

@@ -17,7 +17,7 @@ struct ParameterFigures
 
 /// Value and σ in natural units, from the parameter's MagBench name: angles ("alpha", "…_rad")
 /// in rad with σ in arcseconds, scales ("k…", "s…") with σ in ppm, fields and offsets ("…_nT")
-/// in nT.
+/// in nT, matrix entries ("m12") to 7 decimals. σ to two significant digits.
 ParameterFigures parameterFigures(const QString& name, double value, double sigma);
 /// The same as one string, "value ± σ".
 QString valueWithSigma(const QString& name, double value, double sigma);

@@ -1,0 +1,152 @@
+#include "TestSupport.h"
+
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QTest>
+
+/// magbench-cli report through its real executable: calibrate a real recording, then certify it.
+class TestCliReport : public QObject
+{
+    Q_OBJECT
+
+    QTemporaryDir m_dir;
+    QString m_profile;
+
+    struct Run
+    {
+        int code = -1;
+        bool crashed = false;
+        QByteArray out, err;
+    };
+
+    static Run cli(const QStringList& args, const QProcessEnvironment& env = {})
+    {
+        QProcess p;
+        if (!env.isEmpty())
+            p.setProcessEnvironment(env);
+        p.start(QStringLiteral(MAGBENCH_CLI), args);
+        Run r;
+        if (!p.waitForFinished(120000)) {
+            p.kill();
+            p.waitForFinished();
+            r.crashed = true;
+            return r;
+        }
+        r.code = p.exitCode();
+        r.crashed = p.exitStatus() != QProcess::NormalExit;
+        r.out = p.readAllStandardOutput();
+        r.err = p.readAllStandardError();
+        return r;
+    }
+
+    static QByteArray readAll(const QString& path)
+    {
+        QFile f(path);
+        return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+    }
+
+    static int pdfPages(const QByteArray& pdf)
+    {
+        int n = 0;
+        for (qsizetype at = pdf.indexOf("/Type /Page"); at >= 0;
+             at = pdf.indexOf("/Type /Page", at + 1))
+            n += pdf.mid(at + 11, 1) != "s";
+        return n;
+    }
+
+private Q_SLOTS:
+    void initTestCase()
+    {
+        QVERIFY(m_dir.isValid());
+        m_profile = m_dir.filePath("profile.json");
+        const Run r =
+            cli({"calibrate",
+                 QStringLiteral(MAGBENCH_SOURCE_DIR
+                                "/tests/data/sunsided_set2_full_sphere_hmc5883l_gauss.csv"),
+                 "--sensor-id", "HMC-CLI-1", "--operator", "Bench Tester", "--out", m_profile});
+        QVERIFY2(r.code == 0, r.err.constData());
+        QVERIFY(QFileInfo::exists(m_profile));
+    }
+
+    void reportWritesAPdfWithThePlots()
+    {
+        const QString pdf = m_dir.filePath("cert.pdf");
+        const QString pngs = m_dir.filePath("pages");
+        // No display: the command picks the offscreen platform itself.
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.remove("QT_QPA_PLATFORM");
+        env.remove("DISPLAY");
+        env.remove("WAYLAND_DISPLAY");
+        const Run r =
+            cli({"report", m_profile, "--pdf", pdf, "--png-dir", pngs, "--dpi", "60"}, env);
+        QVERIFY2(r.code == 0 && !r.crashed, r.err.constData());
+        // The profile's own recording was found: no note about it.
+        QVERIFY2(!r.err.contains("plots omitted"), r.err.constData());
+        QVERIFY(r.out.contains("Certificate written to"));
+        const QByteArray bytes = readAll(pdf);
+        QVERIFY(bytes.startsWith("%PDF-"));
+        QCOMPARE(pdfPages(bytes), 2);
+        for (const char* page : {"page-1.png", "page-2.png"}) {
+            const QByteArray png = readAll(QDir(pngs).filePath(page));
+            QVERIFY2(png.startsWith("\x89PNG\r\n\x1a\n"), page);
+            // The width in the IHDR chunk: A4 at 60 dpi.
+            const auto byte = [&](int i) { return static_cast<unsigned char>(png[i]); };
+            const int width = byte(16) << 24 | byte(17) << 16 | byte(18) << 8 | byte(19);
+            QCOMPARE(width, qRound(210 / 25.4 * 60));
+        }
+    }
+
+    void missingRecordingStillCertifies()
+    {
+        QJsonObject o = QJsonDocument::fromJson(readAll(m_profile)).object();
+        o.insert("recording", m_dir.filePath("gone.csv"));
+        const QString moved =
+            testsupport::writeFile(m_dir.filePath("moved.json"), QJsonDocument(o).toJson());
+        const QString pdf = m_dir.filePath("moved.pdf");
+        const Run r = cli({"report", moved, "--pdf", pdf});
+        QCOMPARE(r.code, 0);
+        QVERIFY(r.err.contains("not found"));
+        QVERIFY(r.out.contains("without plots"));
+        QVERIFY(readAll(pdf).startsWith("%PDF-"));
+        // The recording given on the command line is used instead.
+        const Run given = cli(
+            {"report", moved, "--pdf", pdf, "--recording",
+             QStringLiteral(MAGBENCH_SOURCE_DIR "/tests/data/"
+                                                "sunsided_set2_full_sphere_hmc5883l_gauss.csv")});
+        QCOMPARE(given.code, 0);
+        QVERIFY(!given.out.contains("without plots"));
+    }
+
+    void badProfileIsOneLineAndExitOne()
+    {
+        const QString bad = testsupport::writeFile(m_dir.filePath("bad.json"), "{\"format\": 1}");
+        const QString pdf = m_dir.filePath("bad.pdf");
+        const Run r = cli({"report", bad, "--pdf", pdf});
+        QCOMPARE(r.code, 1);
+        QVERIFY(!r.crashed);
+        QCOMPARE(r.err.trimmed().count('\n'), 0);
+        QVERIFY(r.err.startsWith("magbench-cli: "));
+        QVERIFY(!QFileInfo::exists(pdf));
+        QCOMPARE(cli({"report", m_dir.filePath("none.json"), "--pdf", pdf}).code, 1);
+        // A recording asked for but unreadable is an error too.
+        const Run norec =
+            cli({"report", m_profile, "--pdf", pdf, "--recording", m_dir.filePath("none.csv")});
+        QCOMPARE(norec.code, 1);
+        QVERIFY(!QFileInfo::exists(pdf));
+    }
+
+    void usageErrors()
+    {
+        QCOMPARE(cli({"report"}).code, 2);
+        QCOMPARE(cli({"report", m_profile}).code, 2);
+        QCOMPARE(cli({"report", "--help"}).code, 0);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCliReport)
+#include "tst_cli_report.moc"
