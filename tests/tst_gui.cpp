@@ -1,6 +1,7 @@
 #include "ConnectionPanel.h"
 #include "CoveragePanel.h"
 #include "GatesPanel.h"
+#include "HistoryPanel.h"
 #include "LivePlot.h"
 #include "MainWindow.h"
 #include "PaperView.h"
@@ -29,11 +30,18 @@ class TestGui : public QObject
 {
     Q_OBJECT
 
+    QTemporaryDir m_data; ///< the user's data directory, for the history database
+
 private Q_SLOTS:
-    void initTestCase() { QCoreApplication::setOrganizationName("MagBenchTest"); }
+    void initTestCase()
+    {
+        QCoreApplication::setOrganizationName("MagBenchTest");
+        qputenv("XDG_DATA_HOME", m_data.path().toUtf8());
+    }
 
     void simulatedBenchRunsToAPassingProfile()
     {
+        QSettings().setValue("bench/operator", "A. Technician");
         CollectionOptions o;
         o.calibration.fit.fieldNt = 50000.0;
         BenchController controller(o);
@@ -42,6 +50,9 @@ private Q_SLOTS:
         window.show();
         QVERIFY(QTest::qWaitForWindowExposed(&window));
 
+        window.connectionPanel()->setSensorId("SN-0042");
+        // The operator is remembered from the last run.
+        QCOMPARE(window.connectionPanel()->operatorName(), QString("A. Technician"));
         window.startSimulated();
         QTRY_VERIFY_WITH_TIMEOUT(window.connectionPanel()->status().contains("open"), 10000);
         QTRY_VERIFY_WITH_TIMEOUT(window.fieldPlot()->pointCount(0) > 10, 10000);
@@ -79,6 +90,25 @@ private Q_SLOTS:
         QVERIFY((back->correction.matrix() - fit.correction.matrix()).norm() < 1e-12);
         QVERIFY((back->correction.offset() - fit.correction.offset()).norm() < 1e-9);
         QVERIFY(back->quality.value("passed").toBool());
+        QCOMPARE(back->sensorId, QString("SN-0042"));
+        QCOMPARE(back->operatorName, QString("A. Technician"));
+
+        // Saved twice: both in the history, compared, and each parameter's drift plotted.
+        QVERIFY2(window.saveProfile(dir.filePath("again.json"), &error), qPrintable(error));
+        QVERIFY2(window.statusBar()->currentMessage().contains("in the history"),
+                 qPrintable(window.statusBar()->currentMessage()));
+        QVERIFY(QFile::exists(m_data.filePath("magbench/history.sqlite")));
+        QCOMPARE(window.historyPanel()->calibrationRows(), 2);
+        QVERIFY(window.historyPanel()->comparisonRows() >= 9);
+        QCOMPARE(window.historyPanel()->comparisonText(0, 0), QString("alpha_rad"));
+        window.historyPanel()->showDrift("kx");
+        QCOMPARE(window.historyPanel()->driftPlot()->pointCount(0), 2);
+
+        // The certificate of what is on show, with the samples it came from.
+        QVERIFY2(window.writeCertificate(dir.filePath("cert.pdf"), &error), qPrintable(error));
+        QFile pdf(dir.filePath("cert.pdf"));
+        QVERIFY(pdf.open(QIODevice::ReadOnly));
+        QVERIFY(pdf.read(5) == "%PDF-");
 
         // Into the firmware: every export from the window, and the write-back to the device
         // confirmed by its echo.
@@ -145,6 +175,8 @@ private Q_SLOTS:
                  qPrintable(window.resultPanel()->headline()));
         QVERIFY(window.gatesPanel()->verdict().startsWith("PASS"));
         QVERIFY(window.fieldPlot()->pointCount(0) > 50); // raw |B| of the file
+        QCOMPARE(window.coveragePanel()->stepText(), QString("A recording, calibrated"));
+        QVERIFY(window.coveragePanel()->coveragePercent() >= 95);
         QVERIFY(window.fieldPlot()->pointCount(1) > 50); // and corrected
         QTemporaryDir dir;
         QString error;

@@ -5,6 +5,7 @@ add_library(magbench_ui STATIC
     ConnectionPanel.cpp ConnectionPanel.h
     CoveragePanel.cpp CoveragePanel.h
     GatesPanel.cpp GatesPanel.h
+    HistoryPanel.cpp HistoryPanel.h
     LivePlot.cpp LivePlot.h
     MainWindow.cpp MainWindow.h
     PaperView.cpp PaperView.h

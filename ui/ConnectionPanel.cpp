@@ -4,6 +4,7 @@
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLineEdit>
 #include <QPushButton>
 #include <QSettings>
 
@@ -13,8 +14,10 @@ namespace magbench {
 
 ConnectionPanel::ConnectionPanel(QWidget* parent)
     : QWidget(parent), m_port(new QComboBox), m_baud(new QComboBox), m_format(new QComboBox),
-      m_status(new QLabel)
+      m_status(new QLabel), m_sensor(new QLineEdit), m_operator(new QLineEdit)
 {
+    m_sensor->setPlaceholderText(tr("serial number on the sensor"));
+    m_operator->setPlaceholderText(tr("your name"));
     m_port->setEditable(true); // a pty or any path can be typed
     m_port->setMinimumContentsLength(16);
     for (int b : {9600, 19200, 38400, 57600, 115200, 230400, 460800, 921600})
@@ -37,6 +40,8 @@ ConnectionPanel::ConnectionPanel(QWidget* parent)
     form->addRow(tr("Port"), portRow);
     form->addRow(tr("Baud"), m_baud);
     form->addRow(tr("Format"), m_format);
+    form->addRow(tr("Sensor id"), m_sensor);
+    form->addRow(tr("Operator"), m_operator);
     auto* buttons = new QHBoxLayout;
     buttons->addWidget(connectButton);
     buttons->addWidget(simulate);
@@ -75,6 +80,23 @@ ConnectionPanel::ConnectionPanel(QWidget* parent)
         m_baud->setCurrentText(settings.value("connection/baud").toString());
     m_format->setCurrentIndex(
         std::clamp(settings.value("connection/format", 0).toInt(), 0, m_format->count() - 1));
+    m_operator->setText(settings.value("bench/operator").toString());
+    connect(m_operator, &QLineEdit::editingFinished, this,
+            [this] { QSettings().setValue("bench/operator", m_operator->text().trimmed()); });
+}
+
+QString ConnectionPanel::sensorId() const
+{
+    const QString id = m_sensor->text().trimmed();
+    return id.isEmpty() ? QStringLiteral("unnamed") : id;
+}
+QString ConnectionPanel::operatorName() const
+{
+    return m_operator->text().trimmed();
+}
+void ConnectionPanel::setSensorId(const QString& id)
+{
+    m_sensor->setText(id);
 }
 
 QString ConnectionPanel::port() const

@@ -6,6 +6,7 @@
 
 class QComboBox;
 class QLabel;
+class QLineEdit;
 class QPushButton;
 
 namespace magbench {
@@ -27,6 +28,10 @@ public:
     int baud() const;
     /// What the Connect button does, with these values in the fields.
     void requestConnect(const QString& port, int baud);
+    /// Who and what is calibrated, for the profile, the history and the certificate.
+    QString sensorId() const;
+    QString operatorName() const;
+    void setSensorId(const QString& id);
 
 Q_SIGNALS:
     void connectRequested(const magbench::SessionOptions& options);
@@ -38,6 +43,8 @@ private:
     QComboBox* m_baud;
     QComboBox* m_format;
     QLabel* m_status;
+    QLineEdit* m_sensor;
+    QLineEdit* m_operator;
     QPushButton* m_connect;
 };
 

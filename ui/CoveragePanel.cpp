@@ -65,6 +65,20 @@ void CoveragePanel::show(const CollectionSession& c)
     update();
 }
 
+void CoveragePanel::showRecording(const SphereCoverage& cells, double coverage, int samples)
+{
+    m_step->setText(tr("A recording, calibrated"));
+    m_instruction->setText(tr("The corrected field directions of its %1 samples. Connect a "
+                              "device to collect live again.")
+                               .arg(samples));
+    m_coverage->setValue(static_cast<int>(std::lround(100.0 * coverage)));
+    m_motion->clear();
+    for (int i = 0; i < SphereCoverage::kCells; ++i)
+        m_counts[static_cast<std::size_t>(i)] = cells.count(i);
+    m_next.reset();
+    update();
+}
+
 QString CoveragePanel::stepText() const
 {
     return m_step->text();

@@ -21,6 +21,8 @@ public:
 
     /// Shows the collection as it stands.
     void show(const CollectionSession& collection);
+    /// Shows the coverage of a calibrated recording: no steps, no next move.
+    void showRecording(const SphereCoverage& cells, double coverage, int samples);
 
     QString stepText() const;
     QString motionText() const;

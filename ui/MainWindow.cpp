@@ -3,11 +3,14 @@
 #include "ConnectionPanel.h"
 #include "CoveragePanel.h"
 #include "GatesPanel.h"
+#include "HistoryPanel.h"
 #include "LivePlot.h"
 #include "PaperView.h"
 #include "ResultPanel.h"
 
+#include "Certificate.h"
 #include "analysis/Decimation.h"
+
 #include "analysis/ShakeAnalysis.h"
 #include "io/Units.h"
 #include "profile/CalibrationProfile.h"
@@ -73,6 +76,21 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
     plots->addTab(m_residuals, tr("Residuals"));
     m_result = new ResultPanel;
     plots->addTab(m_result, tr("Fit result"));
+    m_historyPanel = new HistoryPanel(m_history);
+    plots->addTab(m_historyPanel, tr("History"));
+    {
+        // The history lives where the settings say, else in the user's data directory.
+        QString error;
+        if (!m_history.open(QSettings().value("history/spec").toString(), &error))
+            statusBar()->showMessage(tr("No calibration history: %1").arg(error));
+        m_historyPanel->refresh();
+    }
+    connect(m_historyPanel, &HistoryPanel::openRequested, this,
+            [this](const CalibrationProfile& p) {
+                m_verify = p;
+                statusBar()->showMessage(
+                    tr("Verifying with the stored calibration of %1.").arg(p.sensorId));
+            });
     m_paper = new PaperView;
     plots->addTab(m_paper, tr("The paper"));
     auto* split = new QSplitter;
@@ -90,6 +108,8 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
     file->addAction(tr("&Save profile…"), QKeySequence::Save, this, &MainWindow::saveProfileAs);
     file->addAction(tr("&Export for firmware…"), QKeySequence(tr("Ctrl+E")), this,
                     &MainWindow::exportDialog);
+    file->addAction(tr("Calibration &certificate (PDF)…"), QKeySequence::Print, this,
+                    &MainWindow::certificateDialog);
     file->addSeparator();
     file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
     auto* device = menuBar()->addMenu(tr("&Device"));
@@ -307,7 +327,51 @@ void MainWindow::showResult(const CalibrationResult& result, const QString& sour
 bool MainWindow::saveProfile(const QString& path, QString* error)
 {
     const auto p = currentProfile(error);
-    return p && p->save(path, error);
+    if (!p || !p->save(path, error))
+        return false;
+    QString why;
+    const auto id = m_history.isOpen() ? m_history.add(*p, &why) : std::nullopt;
+    if (id) {
+        m_historyPanel->refresh(p->sensorId);
+        statusBar()->showMessage(tr("Saved %1; calibration %2 of %3 in the history.")
+                                     .arg(path)
+                                     .arg(*id)
+                                     .arg(p->sensorId));
+    } else {
+        statusBar()->showMessage(
+            tr("Saved %1, but not in the history: %2")
+                .arg(path, m_history.isOpen() ? why : tr("the history is not open")));
+    }
+    return true;
+}
+
+bool MainWindow::writeCertificate(const QString& path, QString* error)
+{
+    const auto p = currentProfile(error);
+    if (!p)
+        return false;
+    CertificateInput input{*p, {}, {}};
+    if (m_file) {
+        input.rawNt = m_file->rawNt;
+        if (m_file->recording.time.size() == m_file->rawNt.size())
+            input.t = m_file->recording.time;
+    } else {
+        input.rawNt = m_controller.collection().acceptedSamples();
+    }
+    return writeCertificatePdf(input, path, error);
+}
+
+void MainWindow::certificateDialog()
+{
+    const QString path = QFileDialog::getSaveFileName(this, tr("Calibration certificate"),
+                                                      QString(), tr("PDF (*.pdf)"));
+    if (path.isEmpty())
+        return;
+    QString error;
+    if (!writeCertificate(path, &error))
+        QMessageBox::warning(this, tr("No certificate"), error);
+    else
+        statusBar()->showMessage(tr("Certificate written to %1").arg(path));
 }
 
 bool MainWindow::exportProfile(const QString& path, ExportFormat format, QString* error,
@@ -410,9 +474,10 @@ std::optional<CalibrationProfile> MainWindow::currentProfile(QString* error) con
         return std::nullopt;
     }
     CalibrationProfile p = CalibrationProfile::fromCalibration(
-        *fit, m_file ? m_file->units : InputUnits{}, QStringLiteral("bench"),
+        *fit, m_file ? m_file->units : InputUnits{}, m_connection->sensorId(),
         fit->fit.fieldKnown ? QStringLiteral("given")
                             : QStringLiteral("unknown (scale not absolute)"));
+    p.operatorName = m_connection->operatorName();
     if (m_file)
         p.recording = m_filePath;
     return p;
@@ -514,6 +579,8 @@ void MainWindow::recordingDone(std::shared_ptr<const RecordingCalibration> run, 
     if (!t.empty())
         plot(t, run->rawNt, t.front(), t.back());
     showResult(run->result, tr("Recording"));
+    m_coverage->showRecording(run->result.cells, run->result.coverage,
+                              static_cast<int>(run->rawNt.size()));
     statusBar()->showMessage(tr("Recording calibrated: %1 samples, %2. Save the profile (Ctrl+S); "
                                 "connect a device to go back to the live view.")
                                  .arg(run->rawNt.size())

@@ -4,6 +4,7 @@
 #include "calibration/RecordingCalibration.h"
 #include "device/CalibrationWriter.h"
 #include "export/FirmwareExport.h"
+#include "history/CalibrationHistory.h"
 #include "profile/CalibrationProfile.h"
 
 #include <atomic>
@@ -22,6 +23,7 @@ namespace magbench {
 class ConnectionPanel;
 class CoveragePanel;
 class GatesPanel;
+class HistoryPanel;
 class LivePlot;
 class PaperView;
 class ResultPanel;
@@ -38,8 +40,11 @@ public:
 
     /// Starts the built-in simulated magnetometer (the operator follows the guidance).
     void startSimulated(double rateHz = 200.0);
-    /// Saves the current calibration; false with a message when there is none or it fails.
+    /// Saves the current calibration and adds it to the history; false with a message when
+    /// there is none or it fails (a history that cannot be written is said in the status bar).
     bool saveProfile(const QString& path, QString* error);
+    /// The calibration certificate of the calibration on show, with its samples, as PDF.
+    bool writeCertificate(const QString& path, QString* error);
     /// Opens a profile and applies it to the live stream, to verify a sensor: the corrected |B|
     /// then comes from the profile. False with a message that names the problem.
     bool openProfile(const QString& path, QString* error);
@@ -73,6 +78,7 @@ public:
     LivePlot* residualPlot() const { return m_residuals; }
     PaperView* paperView() const { return m_paper; }
     ResultPanel* resultPanel() const { return m_result; }
+    HistoryPanel* historyPanel() const { return m_historyPanel; }
     LivePlot* shakePlot() const { return m_shake; }
 
 protected:
@@ -85,6 +91,7 @@ private:
     void openProfileDialog();
     void openRecordingDialog();
     void exportDialog();
+    void certificateDialog();
     void writeToDeviceAsked();
     void recordingDone(std::shared_ptr<const RecordingCalibration> run, const QString& path);
     void showResult(const CalibrationResult& result, const QString& source);
@@ -112,6 +119,8 @@ private:
     QString m_filePath;
     CalibrationWriter* m_writer;
     std::optional<WriteBackResult> m_writeBack;
+    CalibrationHistory m_history;
+    HistoryPanel* m_historyPanel = nullptr;
     QThreadPool m_pool;
     QTimer* m_refresh;
     int m_rawSeries = 0, m_correctedSeries = 0, m_referenceSeries = 0;

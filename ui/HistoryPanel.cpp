@@ -1,0 +1,261 @@
+#include "HistoryPanel.h"
+
+#include "LivePlot.h"
+
+#include "fit/ParameterText.h"
+#include "history/CalibrationHistory.h"
+
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QPushButton>
+#include <QSplitter>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+namespace magbench {
+namespace {
+
+QTableWidget* table(const QStringList& header)
+{
+    auto* t = new QTableWidget(0, static_cast<int>(header.size()));
+    t->setHorizontalHeaderLabels(header);
+    t->verticalHeader()->hide();
+    t->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    t->setSelectionBehavior(QAbstractItemView::SelectRows);
+    t->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    t->horizontalHeader()->setStretchLastSection(true);
+    return t;
+}
+
+QString figure(const QString& name, double value, double sigma)
+{
+    if (!std::isfinite(value))
+        return QObject::tr("undetermined");
+    return valueWithSigma(name, value, sigma);
+}
+
+} // namespace
+
+HistoryPanel::HistoryPanel(CalibrationHistory& history, QWidget* parent)
+    : QWidget(parent), m_history(history), m_where(new QLabel), m_sensor(new QComboBox),
+      m_list(table({tr("id"), tr("date (UTC)"), tr("operator"), tr("model"), tr("verdict"),
+                    tr("rms (nT)")})),
+      m_compare(table({tr("parameter"), tr("older"), tr("newer"), tr("change"), tr("in σ")})),
+      m_parameter(new QComboBox),
+      m_drift(new LivePlot(tr("Drift"), tr("value"), nullptr, tr("days since the first"))),
+      m_message(new QLabel)
+{
+    m_value = m_drift->addSeries(tr("value"), QColor(40, 120, 200));
+    m_upper = m_drift->addSeries(tr("+1σ"), QColor(128, 128, 128));
+    m_lower = m_drift->addSeries(tr("−1σ"), QColor(128, 128, 128));
+    m_message->setWordWrap(true);
+    m_where->setWordWrap(true);
+    m_list->setSelectionMode(QAbstractItemView::ExtendedSelection);
+    auto* reload = new QPushButton(tr("Reload"));
+    auto* compare = new QPushButton(tr("Compare the two selected"));
+    auto* open = new QPushButton(tr("Open to verify"));
+    auto* top = new QHBoxLayout;
+    top->addWidget(new QLabel(tr("Sensor")));
+    top->addWidget(m_sensor, 1);
+    top->addWidget(reload);
+    auto* actions = new QHBoxLayout;
+    actions->addWidget(compare);
+    actions->addWidget(open);
+    actions->addStretch(1);
+    actions->addWidget(new QLabel(tr("Drift of")));
+    actions->addWidget(m_parameter);
+    auto* split = new QSplitter(Qt::Vertical);
+    split->addWidget(m_list);
+    split->addWidget(m_compare);
+    split->addWidget(m_drift);
+    auto* layout = new QVBoxLayout(this);
+    layout->addWidget(m_where);
+    layout->addLayout(top);
+    layout->addLayout(actions);
+    layout->addWidget(split, 1);
+    layout->addWidget(m_message);
+
+    connect(reload, &QPushButton::clicked, this, [this] { refresh(m_sensor->currentText()); });
+    connect(m_sensor, &QComboBox::currentTextChanged, this, [this] { showSensor(); });
+    connect(m_parameter, &QComboBox::currentTextChanged, this, &HistoryPanel::showDrift);
+    connect(compare, &QPushButton::clicked, this, [this] {
+        QList<int> rows;
+        for (const QModelIndex& i : m_list->selectionModel()->selectedRows())
+            rows << i.row();
+        std::sort(rows.begin(), rows.end());
+        if (rows.size() != 2) {
+            m_message->setText(tr("Select two calibrations to compare (Ctrl+click)."));
+            return;
+        }
+        compareRows(rows[0], rows[1]);
+    });
+    connect(open, &QPushButton::clicked, this, [this] {
+        const int row = m_list->currentRow();
+        if (row < 0 || row >= static_cast<int>(m_ids.size()))
+            return;
+        QString error;
+        const auto p = m_history.profile(m_ids[static_cast<std::size_t>(row)], &error);
+        if (p)
+            Q_EMIT openRequested(*p);
+        else
+            m_message->setText(error);
+    });
+}
+
+void HistoryPanel::refresh(const QString& sensorId)
+{
+    m_where->setText(tr("History: %1").arg(m_history.description()));
+    QString error;
+    const auto sensors = m_history.sensors(&error);
+    const QSignalBlocker block(m_sensor);
+    m_sensor->clear();
+    if (!sensors) {
+        m_message->setText(error);
+        return;
+    }
+    for (const HistorySensor& s : *sensors)
+        m_sensor->addItem(s.sensorId);
+    if (!sensorId.isEmpty() && m_sensor->findText(sensorId) >= 0)
+        m_sensor->setCurrentText(sensorId);
+    m_message->setText(sensors->empty() ? tr("No calibration saved yet: every saved profile "
+                                             "lands here.")
+                                        : QString());
+    showSensor();
+}
+
+void HistoryPanel::showSensor()
+{
+    QString error;
+    const QString sensor = m_sensor->currentText();
+    m_ids.clear();
+    m_list->setRowCount(0);
+    m_compare->setRowCount(0);
+    if (sensor.isEmpty())
+        return;
+    const auto entries = m_history.list(sensor, &error);
+    if (!entries) {
+        m_message->setText(error);
+        return;
+    }
+    m_list->setRowCount(static_cast<int>(entries->size()));
+    for (int i = 0; i < static_cast<int>(entries->size()); ++i) {
+        const HistoryEntry& e = (*entries)[static_cast<std::size_t>(i)];
+        m_ids.push_back(e.id);
+        const QStringList cells{QString::number(e.id),
+                                e.created.toString(QStringLiteral("yyyy-MM-dd hh:mm:ss")),
+                                e.operatorName,
+                                e.model,
+                                !e.passed   ? QStringLiteral("—")
+                                : *e.passed ? tr("PASS")
+                                            : tr("FAIL"),
+                                std::isfinite(e.residualRmsNt)
+                                    ? QString::number(e.residualRmsNt, 'f', 1)
+                                    : QStringLiteral("—")};
+        for (int c = 0; c < cells.size(); ++c)
+            m_list->setItem(i, c, new QTableWidgetItem(cells[c]));
+    }
+    const auto names = m_history.parameterNames(sensor, &error);
+    const QString keep = m_parameter->currentText();
+    {
+        const QSignalBlocker block(m_parameter);
+        m_parameter->clear();
+        if (names)
+            m_parameter->addItems(*names);
+        if (m_parameter->findText(keep) >= 0)
+            m_parameter->setCurrentText(keep);
+    }
+    showDrift(m_parameter->currentText());
+    if (entries->size() >= 2)
+        compareRows(static_cast<int>(entries->size()) - 2, static_cast<int>(entries->size()) - 1);
+}
+
+void HistoryPanel::compareRows(int a, int b)
+{
+    if (a < 0 || b < 0 || a >= static_cast<int>(m_ids.size()) ||
+        b >= static_cast<int>(m_ids.size()))
+        return;
+    QString error;
+    const auto changes = m_history.compare(m_ids[static_cast<std::size_t>(a)],
+                                           m_ids[static_cast<std::size_t>(b)], &error);
+    if (!changes) {
+        m_message->setText(error);
+        return;
+    }
+    m_compare->setRowCount(static_cast<int>(changes->size()));
+    for (int i = 0; i < static_cast<int>(changes->size()); ++i) {
+        const ParameterChange& c = (*changes)[static_cast<std::size_t>(i)];
+        const QStringList cells{
+            c.name, figure(c.name, c.a, c.sigmaA), figure(c.name, c.b, c.sigmaB),
+            std::isfinite(c.change) ? QString::number(c.change, 'g', 4) : QStringLiteral("—"),
+            std::isfinite(c.changeSigmas) ? QString::number(c.changeSigmas, 'f', 1)
+                                          : QStringLiteral("—")};
+        for (int col = 0; col < cells.size(); ++col) {
+            auto* item = new QTableWidgetItem(cells[col]);
+            // A change beyond 3σ is more than the two calibrations' noise: the sensor moved.
+            if (std::isfinite(c.changeSigmas) && std::abs(c.changeSigmas) > 3.0) {
+                QColor warn(220, 50, 50);
+                warn.setAlpha(90);
+                item->setBackground(warn);
+            }
+            m_compare->setItem(i, col, item);
+        }
+    }
+    m_message->setText(tr("Calibration %1 against %2: a change beyond 3σ is marked.")
+                           .arg(m_ids[static_cast<std::size_t>(b)])
+                           .arg(m_ids[static_cast<std::size_t>(a)]));
+}
+
+void HistoryPanel::showDrift(const QString& parameter)
+{
+    for (int s : {m_value, m_upper, m_lower})
+        m_drift->setPoints(s, {});
+    if (parameter.isEmpty())
+        return;
+    QString error;
+    const auto points = m_history.drift(m_sensor->currentText(), parameter, &error);
+    if (!points || points->empty()) {
+        if (!points)
+            m_message->setText(error);
+        return;
+    }
+    const QDateTime first = points->front().created;
+    std::vector<QPointF> value, upper, lower;
+    for (const DriftPoint& p : *points) {
+        if (!std::isfinite(p.value))
+            continue;
+        const double days = first.msecsTo(p.created) / 86400000.0;
+        value.emplace_back(days, p.value);
+        const double s = std::isfinite(p.sigma) ? p.sigma : 0.0;
+        upper.emplace_back(days, p.value + s);
+        lower.emplace_back(days, p.value - s);
+    }
+    const double last = value.empty() ? 1.0 : value.back().x();
+    m_drift->setXRange(0.0, std::max(last, 1e-3) * 1.05);
+    m_drift->setPoints(m_value, value);
+    m_drift->setPoints(m_upper, upper);
+    m_drift->setPoints(m_lower, lower);
+}
+
+int HistoryPanel::calibrationRows() const
+{
+    return m_list->rowCount();
+}
+int HistoryPanel::comparisonRows() const
+{
+    return m_compare->rowCount();
+}
+QString HistoryPanel::comparisonText(int row, int column) const
+{
+    const QTableWidgetItem* item = m_compare->item(row, column);
+    return item ? item->text() : QString();
+}
+QString HistoryPanel::message() const
+{
+    return m_message->text();
+}
+
+} // namespace magbench
