@@ -9,7 +9,9 @@ function(magbench_test name)
         MAGBENCH_CLI="$<TARGET_FILE:magbench-cli>"
         MAGBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     add_test(NAME ${name} COMMAND ${name})
-    set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+    # The user's data directory (the default history database) is the build's, not the home's.
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT
+        "QT_QPA_PLATFORM=offscreen;XDG_DATA_HOME=${CMAKE_BINARY_DIR}/test-data-home")
 endfunction()
 
 magbench_test(tst_paper_model)

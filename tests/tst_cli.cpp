@@ -171,6 +171,30 @@ private Q_SLOTS:
         QVERIFY2(std::abs(norm - 50000.0) < 15.0, qPrintable(QString::number(norm)));
     }
 
+    void everySavedCalibrationGoesIntoTheHistory()
+    {
+        const QString db = m_dir.filePath("history.sqlite");
+        const QString data =
+            MAGBENCH_SOURCE_DIR "/tests/data/sunsided_set2_full_sphere_hmc5883l_gauss.csv";
+        for (int n = 1; n <= 2; ++n) {
+            const Run r = cli({"calibrate", data, "--sensor-id", "HIST-1", "--out",
+                               m_dir.filePath("h.json"), "--history", db});
+            QCOMPARE(r.code, 0);
+            QVERIFY2(
+                r.out.contains(QStringLiteral("History: calibration %1 of HIST-1").arg(n).toUtf8()),
+                r.out.constData());
+        }
+        const Run none = cli({"calibrate", data, "--sensor-id", "HIST-1", "--out",
+                              m_dir.filePath("h.json"), "--history", db, "--no-history"});
+        QVERIFY(!none.out.contains("History:"));
+        // A history that cannot be written: the profile is saved all the same, and it says so.
+        const Run bad = cli({"calibrate", data, "--out", m_dir.filePath("h2.json"), "--history",
+                             "/nonexistent/dir/h.sqlite"});
+        QCOMPARE(bad.code, 0);
+        QVERIFY(QFile::exists(m_dir.filePath("h2.json")));
+        QVERIFY2(bad.err.contains("not in the history"), bad.err.constData());
+    }
+
     void calibrateFlagsAPoorRecording()
     {
         const QString raw = m_dir.filePath("yaw-only.csv");

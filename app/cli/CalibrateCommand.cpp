@@ -2,6 +2,7 @@
 #include "Commands.h"
 
 #include "calibration/RecordingCalibration.h"
+#include "history/CalibrationHistory.h"
 #include "profile/CalibrationProfile.h"
 
 #include <QFileInfo>
@@ -33,7 +34,12 @@ int runCalibrate(const QStringList& args)
         {"exact-angle", "Fit the exact-angle projection (paper eq. 1) in paper9."},
         {"sensor-id", "The sensor's identifier for the profile.", "ID", "unnamed"},
         {"operator", "Who calibrated, for the profile and the certificate.", "NAME"},
-        {"out", "Write the calibration profile here.", "PROFILE.json"},
+        {"out", "Write the calibration profile here (and add it to the history).", "PROFILE.json"},
+        {"history",
+         "The history database: a SQLite file or postgresql://… (default: the "
+         "user's data directory).",
+         "SPEC"},
+        {"no-history", "Do not add the saved profile to the history."},
         {"json", "Print the profile object on stdout instead of the summary."},
         {"min-coverage", "Gate: least share of sphere cells reached (0–1).", "SHARE", "0.7"},
         {"max-rms", "Gate: largest residual rms (nT); default 2 % of the field.", "NT"},
@@ -122,12 +128,26 @@ int runCalibrate(const QStringList& args)
     profile.recording = QFileInfo(files[0]).absoluteFilePath();
     if (parser.isSet("out") && !profile.save(parser.value("out"), &error))
         return fail(error);
+    QString historyNote;
+    if (parser.isSet("out") && !parser.isSet("no-history")) {
+        // Every saved calibration is kept; a history that cannot be written loses nothing else.
+        CalibrationHistory history;
+        const auto id = history.open(parser.value("history"), &error) ? history.add(profile, &error)
+                                                                      : std::nullopt;
+        if (id)
+            historyNote = QStringLiteral("History: calibration %1 of %2 in %3\n")
+                              .arg(*id)
+                              .arg(profile.sensorId, history.description());
+        else
+            err() << "magbench-cli: note: the profile is saved, but not in the history: " << error
+                  << Qt::endl;
+    }
     if (parser.isSet("json"))
         printJson(profile.toJson());
     else {
         out() << calibrationSummary(files[0], judged, units, field->source);
         if (parser.isSet("out"))
-            out() << "Profile written to " << parser.value("out") << "\n";
+            out() << "Profile written to " << parser.value("out") << "\n" << historyNote;
         out() << Qt::flush;
     }
     return judged.passed ? 0 : kGatesFailed;
