@@ -21,6 +21,7 @@ CoveragePanel::CoveragePanel(QWidget* parent)
     m_step->setFont(big);
     m_instruction->setWordWrap(true);
     m_motion->setWordWrap(true);
+    m_motion->setMinimumHeight(2 * m_motion->fontMetrics().lineSpacing()); // room for a hint
     m_coverage->setRange(0, 100);
     m_coverage->setFormat(tr("coverage %p %"));
     auto* layout = new QVBoxLayout(this);

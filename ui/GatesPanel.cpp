@@ -1,5 +1,6 @@
 #include "GatesPanel.h"
 
+#include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QPushButton>
@@ -29,7 +30,22 @@ GatesPanel::GatesPanel(QWidget* parent)
                           "(Ctrl+Return)"));
     finish->setObjectName("finishNow");
     connect(finish, &QPushButton::clicked, this, &GatesPanel::finishRequested);
-    layout->addWidget(finish, 0, Qt::AlignRight);
+    // What follows a calibration, one click each.
+    auto* save = new QPushButton(tr("Save profile…"));
+    auto* certificate = new QPushButton(tr("Certificate…"));
+    auto* write = new QPushButton(tr("Write to device"));
+    write->setToolTip(tr("Send the calibration to a MotionCal-protocol device and confirm its "
+                         "echo (Ctrl+W)"));
+    connect(save, &QPushButton::clicked, this, &GatesPanel::saveRequested);
+    connect(certificate, &QPushButton::clicked, this, &GatesPanel::certificateRequested);
+    connect(write, &QPushButton::clicked, this, &GatesPanel::writeRequested);
+    auto* row = new QHBoxLayout;
+    row->addWidget(save);
+    row->addWidget(certificate);
+    row->addWidget(write);
+    row->addStretch(1);
+    row->addWidget(finish);
+    layout->addLayout(row);
 }
 
 void GatesPanel::setGates(const std::vector<Gate>& gates, const QString& summary)

@@ -23,6 +23,9 @@ public:
 Q_SIGNALS:
     /// "Finish now": fit what is collected and stop, the gates as they stand.
     void finishRequested();
+    void saveRequested();
+    void certificateRequested();
+    void writeRequested();
 
 private:
     QTableWidget* m_table;

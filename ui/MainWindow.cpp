@@ -24,6 +24,7 @@
 #include <QProgressBar>
 #include <QProgressDialog>
 #include <QSaveFile>
+#include <QScrollArea>
 #include <QSettings>
 #include <QSplitter>
 #include <QStatusBar>
@@ -94,7 +95,14 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
     m_paper = new PaperView;
     plots->addTab(m_paper, tr("The paper"));
     auto* split = new QSplitter;
-    split->addWidget(left);
+    // On a small screen the left column scrolls rather than squeezing its texts together.
+    auto* leftScroll = new QScrollArea;
+    leftScroll->setWidget(left);
+    leftScroll->setWidgetResizable(true);
+    leftScroll->setFrameShape(QFrame::NoFrame);
+    leftScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    leftScroll->setMinimumWidth(left->sizeHint().width() + 16);
+    split->addWidget(leftScroll);
     split->addWidget(plots);
     split->setStretchFactor(1, 1);
     setCentralWidget(split);
@@ -130,6 +138,9 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
     m_busy->hide();
     statusBar()->addPermanentWidget(m_busy);
     connect(m_gates, &GatesPanel::finishRequested, this, &MainWindow::finishNow);
+    connect(m_gates, &GatesPanel::saveRequested, this, &MainWindow::saveProfileAs);
+    connect(m_gates, &GatesPanel::certificateRequested, this, &MainWindow::certificateDialog);
+    connect(m_gates, &GatesPanel::writeRequested, this, &MainWindow::writeToDeviceAsked);
     connect(m_writer, &CalibrationWriter::progress, this,
             [this](const QString& m) { statusBar()->showMessage(m); });
     connect(m_writer, &CalibrationWriter::finished, this, [this](const WriteBackResult& r) {
