@@ -10,6 +10,7 @@
 #include "profile/CalibrationProfile.h"
 
 #include <QApplication>
+#include <QComboBox>
 #include <QFile>
 #include <QFileInfo>
 #include <QMessageBox>
@@ -132,6 +133,51 @@ private Q_SLOTS:
         QTRY_VERIFY_WITH_TIMEOUT(std::isfinite(window.verificationRms()), 5000);
         QVERIFY2(window.verificationRms() < 200.0,
                  qPrintable(QString::number(window.verificationRms())));
+    }
+
+    void thePlotsShowAnySpanOfTheWholeSession()
+    {
+        CollectionOptions o;
+        o.calibration.fit.fieldNt = 50000.0;
+        BenchController controller(o);
+        MainWindow window(controller);
+        window.resize(1280, 820);
+        window.show();
+        auto* span = window.findChild<QComboBox*>("plotSpan");
+        QVERIFY(span);
+        QCOMPARE(span->count(), 4);
+        span->setCurrentIndex(0); // the last 30 s
+        QCOMPARE(window.plotSpan(), 30.0);
+        window.startSimulated(1000.0);
+        const auto& samples = controller.session().samples();
+        QTRY_VERIFY_WITH_TIMEOUT(!samples.empty() && samples.back().t - samples.front().t > 33.0,
+                                 60000);
+        QTest::qWait(100); // a refresh with that much
+        LivePlot* field = window.fieldPlot();
+        const double first = samples.front().t;
+        QVERIFY2(field->xMin() > first + 2.0, qPrintable(QString::number(field->xMin())));
+        QVERIFY(field->xMax() - field->xMin() <= 30.0 + 1e-9);
+        QVERIFY(field->pointCount(0) <= 2 * field->columns());
+        // Everything since the start: the first sample is on screen, still decimated.
+        span->setCurrentIndex(3);
+        QCOMPARE(window.plotSpan(), 0.0);
+        QCOMPARE(field->xMin(), first);
+        QVERIFY(field->xMax() - field->xMin() > 33.0);
+        QVERIFY(field->pointCount(0) > 50 && field->pointCount(0) <= 2 * field->columns());
+        QCOMPARE(QSettings().value("plots/span").toDouble(), 0.0);
+        {
+            // The next window starts with the span chosen here.
+            BenchController other(o);
+            MainWindow again(other);
+            QCOMPARE(again.plotSpan(), 0.0);
+        }
+        // A new connection is a new stream: the plots start again from its first sample.
+        controller.disconnectDevice();
+        window.startSimulated(1000.0);
+        QTRY_VERIFY_WITH_TIMEOUT(!samples.empty() && samples.back().t > 1.0, 10000);
+        QTRY_VERIFY_WITH_TIMEOUT(field->xMax() < 20.0, 2000);
+        QCOMPARE(field->xMin(), samples.front().t);
+        span->setCurrentIndex(0);
     }
 
     void finishingOnRequestShowsTheGatesAsTheyStand()

@@ -120,6 +120,16 @@ void LivePlot::setXRange(double x0, double x1)
     m->x->setRange(x0, x1);
 }
 
+double LivePlot::xMin() const
+{
+    return m->x->min();
+}
+
+double LivePlot::xMax() const
+{
+    return m->x->max();
+}
+
 int LivePlot::columns() const
 {
     // A min/max pair every 3 px looks the same as one every pixel, and Qt Charts strokes each

@@ -11,7 +11,8 @@
 namespace magbench {
 
 /// A line plot of a few series; the only class that touches Qt Charts. The caller hands it points
-/// already decimated to its width (decimateMinMax) at a bounded rate; it never replots per sample.
+/// already decimated to its width (decimateMinMax, LiveTraces) at a bounded rate; it never replots
+/// per sample.
 class LivePlot : public QWidget
 {
     Q_OBJECT
@@ -27,6 +28,8 @@ public:
     void setPoints(int series, const std::vector<QPointF>& points);
     /// The x range shown; y follows the data.
     void setXRange(double x0, double x1);
+    double xMin() const;
+    double xMax() const;
     /// Pixel columns available for data: what to decimate to.
     int columns() const;
     int pointCount(int series) const;

@@ -9,7 +9,7 @@
 #include "ResultPanel.h"
 
 #include "Certificate.h"
-#include "analysis/Decimation.h"
+#include "analysis/LiveTraces.h"
 
 #include "analysis/ShakeAnalysis.h"
 #include "io/Units.h"
@@ -17,6 +17,7 @@
 
 #include <QApplication>
 #include <QCloseEvent>
+#include <QComboBox>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QMenuBar>
@@ -32,12 +33,14 @@
 #include <QTimer>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 
 namespace magbench {
 namespace {
 
-constexpr double kWindowSeconds = 30.0; ///< how much time the plots show
+/// What the plots can show of the live stream (s); 0 is all of it.
+constexpr double kSpans[] = {30.0, 300.0, 3600.0, 0.0};
 
 } // namespace
 
@@ -49,7 +52,7 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
       m_xyz(new LivePlot(tr("Raw x, y, z"), tr("nT"))),
       m_residuals(new LivePlot(tr("Residuals of the fit (|B| − reference)"), tr("samples"), nullptr,
                                tr("residual (nT)"))),
-      m_refresh(new QTimer(this)), m_writer(new CalibrationWriter(controller.session(), this))
+      m_writer(new CalibrationWriter(controller.session(), this)), m_refresh(new QTimer(this))
 {
     setWindowTitle(tr("MagBench — magnetometer calibration"));
     m_rawSeries = m_field->addSeries(tr("raw"), QColor(200, 80, 60));
@@ -94,6 +97,17 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
             });
     m_paper = new PaperView;
     plots->addTab(m_paper, tr("The paper"));
+    // How much time the plots show: the whole session is kept, so any span is at hand.
+    m_span = new QComboBox;
+    m_span->addItems({tr("Last 30 s"), tr("Last 5 min"), tr("Last hour"), tr("Everything")});
+    m_span->setToolTip(tr("How much of the live stream the plots show"));
+    m_span->setObjectName("plotSpan");
+    plots->setCornerWidget(m_span, Qt::TopRightCorner);
+    setPlotSpan(QSettings().value("plots/span", kSpans[0]).toDouble());
+    connect(m_span, &QComboBox::currentIndexChanged, this, [this](int i) {
+        QSettings().setValue("plots/span", kSpans[i]);
+        refresh();
+    });
     auto* split = new QSplitter;
     // On a small screen the left column scrolls rather than squeezing its texts together.
     auto* leftScroll = new QScrollArea;
@@ -165,6 +179,7 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
             [this](LinkState state, const QString& message) {
                 if (state == LinkState::Open && m_file) {
                     m_file.reset(); // back to the live view
+                    m_fileTraces.reset();
                     m_filePath.clear();
                 }
                 statusBar()->showMessage(message);
@@ -204,29 +219,60 @@ void MainWindow::startSimulated(double rateHz)
         m_connection->setStatus(LinkState::Failed, error);
 }
 
+void MainWindow::setPlotSpan(double seconds)
+{
+    const auto* it = std::find(std::begin(kSpans), std::end(kSpans), seconds);
+    m_span->setCurrentIndex(it == std::end(kSpans) ? 0 : static_cast<int>(it - std::begin(kSpans)));
+}
+
+double MainWindow::plotSpan() const
+{
+    return kSpans[m_span->currentIndex()];
+}
+
+void MainWindow::syncLiveTraces()
+{
+    const DeviceSession& session = m_controller.session();
+    const auto& samples = session.samples();
+    if (session.generation() != m_liveGeneration || samples.size() < m_live.size()) {
+        m_live.clear();
+        m_liveGeneration = session.generation();
+    }
+    for (std::size_t i = m_live.size(); i < samples.size(); ++i)
+        m_live.append(samples[i].t, samples[i].sample.nt);
+    // Live samples are in nT, as the profiles' and the fit's corrections are.
+    const CalibrationResult* fit = currentResult();
+    m_live.setCorrection(m_verify ? std::optional(m_verify->correction)
+                         : fit    ? std::optional(fit->fit.correction)
+                                  : std::nullopt);
+}
+
 void MainWindow::refresh()
 {
     m_busy->setVisible(m_controller.refitRunning() || m_job);
-    if (m_file) // a calibrated recording is on show
+    if (m_file) { // a calibrated recording is on show, all of it
+        if (m_fileTraces && !m_fileTraces->empty())
+            plot(*m_fileTraces, m_fileTraces->firstTime(), m_fileTraces->lastTime(),
+                 m_file->result.fit.fieldNt);
         return;
-    const auto& samples = m_controller.session().samples();
-    m_coverage->show(m_controller.collection());
-    if (samples.empty())
-        return;
-    const double t1 = samples.back().t, t0 = std::max(0.0, t1 - kWindowSeconds);
-    // Only the window on screen is looked at; at 1 000 samples/s that is 30 000 samples.
-    std::size_t first = samples.size();
-    while (first > 0 && samples[first - 1].t >= t0)
-        --first;
-    std::vector<double> t;
-    std::vector<Eigen::Vector3d> nt;
-    t.reserve(samples.size() - first);
-    nt.reserve(samples.size() - first);
-    for (std::size_t i = first; i < samples.size(); ++i) {
-        t.push_back(samples[i].t);
-        nt.push_back(samples[i].sample.nt);
     }
-    plot(t, nt, t0, t1);
+    m_coverage->show(m_controller.collection());
+    syncLiveTraces();
+    m_live.advance(); // a new fit is drawn a step at a time over a long session
+    if (m_live.empty())
+        return;
+    const double span = plotSpan(), t1 = m_live.lastTime();
+    const double t0 = span > 0.0 ? std::max(m_live.firstTime(), t1 - span) : m_live.firstTime();
+    const CalibrationResult* fit = currentResult();
+    const double reference = m_verify ? m_verify->referenceFieldNt : fit ? fit->fit.fieldNt : 0.0;
+    plot(m_live, t0, t1, reference);
+    if (m_verify) {
+        m_verificationRms = m_live.correctedRms(reference, t0, t1);
+        statusBar()->showMessage(tr("Verifying with %1: |B| rms %2 nT against %3 nT")
+                                     .arg(m_verify->sensorId)
+                                     .arg(m_verificationRms, 0, 'f', 1)
+                                     .arg(reference, 0, 'f', 1));
+    }
 }
 
 const CalibrationResult* MainWindow::currentResult() const
@@ -237,58 +283,23 @@ const CalibrationResult* MainWindow::currentResult() const
     return fit && fit->ok ? &*fit : nullptr;
 }
 
-void MainWindow::plot(const std::vector<double>& t, const std::vector<Eigen::Vector3d>& nt,
-                      double t0, double t1)
+void MainWindow::plot(const LiveTraces& traces, double t0, double t1, double reference)
 {
-    const CalibrationResult* fit = currentResult();
-    const bool verify = m_verify && !m_file;
-    const bool corrected = verify || fit;
-    const AffineModel correction = verify      ? m_verify->correction
-                                   : corrected ? fit->fit.correction
-                                               : AffineModel();
-    const double reference = verify      ? m_verify->referenceFieldNt
-                             : corrected ? fit->fit.fieldNt
-                                         : 0.0;
-    std::vector<double> raw, cor, x, y, z, shakeRaw, shakeCor;
-    for (const Eigen::Vector3d& v : nt) {
-        raw.push_back(v.norm());
-        x.push_back(v.x());
-        y.push_back(v.y());
-        z.push_back(v.z());
-        if (corrected)
-            cor.push_back(verify ? m_verify->apply(v).norm() // profiles here are made in nT
-                                 : correction.correct(v).norm());
-        const std::size_t n = raw.size();
-        shakeRaw.push_back(n > 1 ? std::abs(raw[n - 1] - raw[n - 2]) : 0.0);
-        if (corrected)
-            shakeCor.push_back(n > 1 ? std::abs(cor[n - 1] - cor[n - 2]) : 0.0);
-    }
     const int cols = m_field->columns();
     for (LivePlot* p : {m_field, m_shake, m_xyz})
         p->setXRange(t0, std::max(t1, t0 + 1.0));
-    m_field->setPoints(m_rawSeries, decimateMinMax(t, raw, t0, t1, cols));
-    m_shake->setPoints(m_rawShake, decimateMinMax(t, shakeRaw, t0, t1, cols));
-    m_field->setPoints(m_correctedSeries, decimateMinMax(t, cor, t0, t1, cols));
-    m_shake->setPoints(m_correctedShake, decimateMinMax(t, shakeCor, t0, t1, cols));
-    m_field->setPoints(m_referenceSeries, corrected ? std::vector<QPointF>{QPointF(t0, reference),
-                                                                           QPointF(t1, reference)}
-                                                    : std::vector<QPointF>{});
-    if (corrected) {
-        double sum2 = 0.0;
-        for (double b : cor)
-            sum2 += (b - reference) * (b - reference);
-        m_verificationRms = verify && !cor.empty() ? std::sqrt(sum2 / cor.size())
-                                                   : std::numeric_limits<double>::quiet_NaN();
-        if (verify)
-            statusBar()->showMessage(tr("Verifying with %1: |B| rms %2 nT against %3 nT")
-                                         .arg(m_verify->sensorId)
-                                         .arg(m_verificationRms, 0, 'f', 1)
-                                         .arg(reference, 0, 'f', 1));
-    }
-    if (m_xyz->isVisible() || m_file) { // a hidden tab costs nothing while live
-        m_xyz->setPoints(m_x, decimateMinMax(t, x, t0, t1, cols));
-        m_xyz->setPoints(m_y, decimateMinMax(t, y, t0, t1, cols));
-        m_xyz->setPoints(m_z, decimateMinMax(t, z, t0, t1, cols));
+    m_field->setPoints(m_rawSeries, traces.decimate(LiveTraces::Raw, t0, t1, cols));
+    m_shake->setPoints(m_rawShake, traces.decimate(LiveTraces::ShakeRaw, t0, t1, cols));
+    m_field->setPoints(m_correctedSeries, traces.decimate(LiveTraces::Corrected, t0, t1, cols));
+    m_shake->setPoints(m_correctedShake, traces.decimate(LiveTraces::ShakeCorrected, t0, t1, cols));
+    m_field->setPoints(m_referenceSeries,
+                       traces.corrected()
+                           ? std::vector<QPointF>{QPointF(t0, reference), QPointF(t1, reference)}
+                           : std::vector<QPointF>{});
+    if (m_xyz->isVisible()) { // a hidden tab costs nothing
+        m_xyz->setPoints(m_x, traces.decimate(LiveTraces::X, t0, t1, cols));
+        m_xyz->setPoints(m_y, traces.decimate(LiveTraces::Y, t0, t1, cols));
+        m_xyz->setPoints(m_z, traces.decimate(LiveTraces::Z, t0, t1, cols));
     }
 }
 
@@ -562,11 +573,15 @@ void MainWindow::calibrateRecordingFile(const QString& path)
     m_pool.start([this, path, options] {
         auto run = std::make_shared<const RecordingCalibration>(
             calibrateRecording(path, QStringLiteral("auto"), options));
-        QMetaObject::invokeMethod(this, [this, run, path] { recordingDone(run, path); });
+        // The plots' traces too: a long recording takes a moment, and not the window's.
+        auto traces = run->ok ? std::make_shared<const LiveTraces>(plotTraces(*run)) : nullptr;
+        QMetaObject::invokeMethod(this,
+                                  [this, run, traces, path] { recordingDone(run, traces, path); });
     });
 }
 
-void MainWindow::recordingDone(std::shared_ptr<const RecordingCalibration> run, const QString& path)
+void MainWindow::recordingDone(std::shared_ptr<const RecordingCalibration> run,
+                               std::shared_ptr<const LiveTraces> traces, const QString& path)
 {
     const bool cancelled = m_cancel && *m_cancel;
     m_job->deleteLater();
@@ -580,15 +595,8 @@ void MainWindow::recordingDone(std::shared_ptr<const RecordingCalibration> run, 
     }
     m_file = run;
     m_filePath = QFileInfo(path).absoluteFilePath();
-    const auto& rec = run->recording;
-    std::vector<double> t = rec.time;
-    if (t.size() != run->rawNt.size()) {
-        t.resize(run->rawNt.size());
-        for (std::size_t i = 0; i < t.size(); ++i)
-            t[i] = static_cast<double>(i);
-    }
-    if (!t.empty())
-        plot(t, run->rawNt, t.front(), t.back());
+    m_fileTraces = std::move(traces);
+    refresh();
     showResult(run->result, tr("Recording"));
     m_coverage->showRecording(run->result.cells, run->result.coverage,
                               static_cast<int>(run->rawNt.size()));

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "analysis/LiveTraces.h"
 #include "calibration/BenchController.h"
 #include "calibration/RecordingCalibration.h"
 #include "device/CalibrationWriter.h"
@@ -14,6 +15,7 @@
 #include <QMainWindow>
 #include <QThreadPool>
 
+class QComboBox;
 class QProgressBar;
 class QProgressDialog;
 class QTimer;
@@ -66,6 +68,9 @@ public:
     const std::optional<WriteBackResult>& lastWriteBack() const { return m_writeBack; }
     /// Brings the plot tab with this title to the front; false when there is none.
     bool showTab(const QString& title);
+    /// How much of the live stream the plots show (s); 0 for all of it. Kept in the settings.
+    void setPlotSpan(double seconds);
+    double plotSpan() const;
     bool recordingJobRunning() const { return m_job != nullptr; }
     /// The rms of the verified |B| against the profile's reference over the plotted window (nT);
     /// NaN without a profile or samples.
@@ -93,11 +98,14 @@ private:
     void exportDialog();
     void certificateDialog();
     void writeToDeviceAsked();
-    void recordingDone(std::shared_ptr<const RecordingCalibration> run, const QString& path);
+    void recordingDone(std::shared_ptr<const RecordingCalibration> run,
+                       std::shared_ptr<const LiveTraces> traces, const QString& path);
     void showResult(const CalibrationResult& result, const QString& source);
-    /// Plots |B|, shake and the axes of these samples over [t0, t1] with the current correction.
-    void plot(const std::vector<double>& t, const std::vector<Eigen::Vector3d>& nt, double t0,
-              double t1);
+    /// Takes the session's new samples into the live traces (a new connection starts them
+    /// again) and gives them the current correction.
+    void syncLiveTraces();
+    /// Plots |B|, shake and the axes of the traces over [t0, t1], the reference as a line.
+    void plot(const LiveTraces& traces, double t0, double t1, double reference);
     /// The calibration on show: the recording's when one is loaded, else the live one.
     const CalibrationResult* currentResult() const;
 
@@ -126,6 +134,10 @@ private:
     int m_rawSeries = 0, m_correctedSeries = 0, m_referenceSeries = 0;
     int m_rawShake = 0, m_correctedShake = 0;
     int m_x = 0, m_y = 0, m_z = 0;
+    LiveTraces m_live; ///< the whole live session, ready to plot at any span
+    int m_liveGeneration = -1;
+    std::shared_ptr<const LiveTraces> m_fileTraces; ///< the calibrated recording on show
+    QComboBox* m_span = nullptr;
     std::optional<CalibrationProfile> m_verify;
     double m_verificationRms = std::numeric_limits<double>::quiet_NaN();
 };

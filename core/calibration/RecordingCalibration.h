@@ -1,6 +1,7 @@
 #pragma once
 
 #include "Calibration.h"
+#include "analysis/LiveTraces.h"
 #include "io/Recording.h"
 #include "io/Units.h"
 
@@ -27,5 +28,9 @@ struct RecordingCalibration
 RecordingCalibration calibrateRecording(const QString& path, const QString& unitsSpec,
                                         CalibrationOptions options,
                                         const QString& fieldColumn = QString());
+
+/// The calibrated recording's traces to plot, corrected with its fit: over its times, or the
+/// sample index where it has none.
+LiveTraces plotTraces(const RecordingCalibration& run);
 
 } // namespace magbench

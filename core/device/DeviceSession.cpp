@@ -32,6 +32,7 @@ bool DeviceSession::start(const SessionOptions& options, QString* error)
 {
     m_options = options;
     m_samples.clear();
+    ++m_generation;
     m_events.clear();
     m_undetected.clear();
     m_bytes = 0;

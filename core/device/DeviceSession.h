@@ -48,6 +48,8 @@ public:
     SerialLink& link() { return m_link; }
     std::optional<Protocol> protocol() const;
     const std::vector<TimedSample>& samples() const { return m_samples; }
+    /// Counts the starts: samples() of a new start are a new stream (a reconnect is not one).
+    int generation() const { return m_generation; }
     const std::vector<DeviceEvent>& events() const { return m_events; }
     RejectCounts rejects() const;
     long long bytesReceived() const { return m_bytes; }
@@ -77,6 +79,7 @@ private:
     std::vector<DeviceEvent> m_scratchEvents;
     RejectCounts m_detectionRejects;
     qint64 m_startNs = 0;
+    int m_generation = 0;
     long long m_bytes = 0;
     QString m_detection;
     bool m_warnedUndecodable = false;

@@ -18,6 +18,9 @@ target_link_libraries(bench_link PRIVATE magbench_core)
 add_executable(bench_decoders bench_decoders.cpp)
 target_link_libraries(bench_decoders PRIVATE magbench_core benchmark::benchmark)
 
+add_executable(bench_live_traces bench_live_traces.cpp)
+target_link_libraries(bench_live_traces PRIVATE magbench_core benchmark::benchmark)
+
 # The window's event-loop delay while streaming; prints figures.
 add_executable(bench_gui_latency bench_gui_latency.cpp)
 target_link_libraries(bench_gui_latency PRIVATE magbench_ui)

@@ -1,0 +1,101 @@
+#pragma once
+
+#include "model/AffineModel.h"
+
+#include <Eigen/Core>
+
+#include <QPointF>
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+namespace magbench {
+
+/// The values of one plotted quantity, append-only, with the minimum and maximum of every block
+/// of samples kept beside them: decimating N samples into C columns then costs
+/// O(C·block + N/block), so an hour at 1 000 samples/s decimates about as fast as a minute.
+/// The times are the caller's (ascending, one per value), shared by every trace of a stream.
+/// decimate() gives exactly what decimateMinMax gives for the same (float-stored) values.
+class PlotTrace
+{
+public:
+    static constexpr std::size_t kBlock = 256;
+
+    void clear();
+    void reserve(std::size_t n);
+    void push(float value);
+
+    std::size_t size() const { return m_v.size(); }
+    float value(std::size_t i) const { return m_v[i]; }
+
+    /// At most two points per column between t0 and t1, the extremes in time order.
+    std::vector<QPointF> decimate(const std::vector<double>& times, double t0, double t1,
+                                  int columns) const;
+
+private:
+    struct Extremes
+    {
+        std::uint32_t lo = 0, hi = 0; ///< indices of the block's minimum and maximum
+    };
+    /// The first index of the smallest and of the largest value in [begin, end).
+    void extremes(std::size_t begin, std::size_t end, std::size_t* lo, std::size_t* hi) const;
+
+    std::vector<float> m_v;
+    std::vector<Extremes> m_blocks;
+};
+
+/// What the window plots of a stream of samples, for the whole session: raw and corrected |B|,
+/// the raw axes, and the shake error (adjacent-sample ||B|ᵢ − |B|ᵢ₋₁|) raw and corrected.
+/// About 36 bytes a sample: an hour at 1 000 samples/s is 130 MB.
+class LiveTraces
+{
+public:
+    enum Trace { Raw, Corrected, X, Y, Z, ShakeRaw, ShakeCorrected, kTraces };
+
+    void clear();
+    void reserve(std::size_t n);
+    /// A time before the last one appended is taken as the last one (times stay ascending).
+    void append(double t, const Eigen::Vector3d& nt);
+    /// Samples a step of advance() corrects: a few milliseconds' work.
+    static constexpr std::size_t kStep = 200'000;
+
+    /// The correction of the corrected traces (nT in, nT out); none empties them. A different
+    /// one is computed over everything kept: at once for up to kStep samples, else a step at a
+    /// time in advance(), the traces showing the previous correction until it is done.
+    void setCorrection(const std::optional<AffineModel>& correction);
+    /// Takes the next step of a new correction; false when there is nothing (more) to do.
+    bool advance(std::size_t samples = kStep);
+    /// The corrected traces show a correction (perhaps the previous one, while updating()).
+    bool corrected() const { return m_correction.has_value(); }
+    bool updating() const { return m_pending.has_value(); }
+
+    std::size_t size() const { return m_t.size(); }
+    bool empty() const { return m_t.empty(); }
+    double firstTime() const { return m_t.front(); }
+    double lastTime() const { return m_t.back(); }
+
+    std::vector<QPointF> decimate(Trace trace, double t0, double t1, int columns) const;
+    /// The rms of corrected |B| − reference over [t0, t1] (nT); NaN without a correction or
+    /// without samples there.
+    double correctedRms(double reference, double t0, double t1) const;
+
+private:
+    /// A correction being computed over what is kept, a step at a time.
+    struct Pending
+    {
+        AffineModel correction;
+        PlotTrace field, shake;
+    };
+    /// Appends sample i's corrected |B| and its shake.
+    void pushCorrected(const AffineModel& correction, PlotTrace& field, PlotTrace& shake,
+                       std::size_t i) const;
+
+    std::vector<double> m_t;
+    std::array<PlotTrace, kTraces> m_traces;
+    std::optional<AffineModel> m_correction;
+    std::optional<Pending> m_pending;
+};
+
+} // namespace magbench
