@@ -6,6 +6,7 @@
 #include "MainWindow.h"
 #include "PaperView.h"
 #include "ResultPanel.h"
+#include "StepPicture.h"
 
 #include "profile/CalibrationProfile.h"
 
@@ -57,8 +58,13 @@ private Q_SLOTS:
         window.startSimulated();
         QTRY_VERIFY_WITH_TIMEOUT(window.connectionPanel()->status().contains("open"), 10000);
         QTRY_VERIFY_WITH_TIMEOUT(window.fieldPlot()->pointCount(0) > 10, 10000);
+        // The picture is the step's: "Step N of 4: …" shows picture N − 1.
+        QCOMPARE(window.coveragePanel()->pictureStep(),
+                 window.coveragePanel()->stepText().section(' ', 1, 1).toInt() - 1);
         QTRY_VERIFY_WITH_TIMEOUT(window.coveragePanel()->stepText().startsWith("Step 2"), 20000);
+        QCOMPARE(window.coveragePanel()->pictureStep(), 1); // tip the nose
         QTRY_VERIFY_WITH_TIMEOUT(window.gatesPanel()->verdict().startsWith("PASS"), 90000);
+        QTRY_COMPARE_WITH_TIMEOUT(window.coveragePanel()->pictureStep(), StepPicture::kDone, 2000);
         QVERIFY(window.coveragePanel()->coveragePercent() >= 70);
         QCOMPARE(window.gatesPanel()->rows(), 7);
         QVERIFY(window.fieldPlot()->pointCount(1) > 10);    // the corrected |B| is drawn
@@ -375,6 +381,37 @@ private Q_SLOTS:
         QTRY_VERIFY_WITH_TIMEOUT(window.connectionPanel()->status().contains("open"), 10000);
         QTRY_VERIFY_WITH_TIMEOUT(controller.session().samples().size() > received + 200, 10000);
         QTRY_VERIFY_WITH_TIMEOUT(window.gatesPanel()->verdict().startsWith("PASS"), 90000);
+    }
+
+    void eachStepHasItsOwnPicture()
+    {
+        // Every step's picture is drawn, and no two look alike; a blank one is blank.
+        StepPicture picture;
+        picture.resize(picture.sizeHint());
+        const QColor background = picture.palette().color(QPalette::Window);
+        auto drawn = [&](int step) {
+            picture.setStep(step);
+            QImage image = picture.grab().toImage().convertToFormat(QImage::Format_RGB32);
+            if (const QByteArray dir = qgetenv("MAGBENCH_SAVE_PICTURES"); !dir.isEmpty())
+                image.save(QString("%1/step%2.png").arg(QString(dir)).arg(step));
+            return image;
+        };
+        auto inked = [&](const QImage& image) {
+            int n = 0;
+            for (int y = 0; y < image.height(); ++y)
+                for (int x = 0; x < image.width(); ++x)
+                    n += image.pixelColor(x, y) != background;
+            return n;
+        };
+        QCOMPARE(inked(drawn(StepPicture::kNone)), 0);
+        std::vector<QImage> images;
+        for (int step : {0, 1, 2, 3, StepPicture::kDone}) {
+            images.push_back(drawn(step));
+            QVERIFY2(inked(images.back()) > 300, qPrintable(QString("step %1").arg(step)));
+        }
+        for (std::size_t i = 0; i < images.size(); ++i)
+            for (std::size_t j = i + 1; j < images.size(); ++j)
+                QVERIFY2(images[i] != images[j], qPrintable(QString("%1 and %2").arg(i).arg(j)));
     }
 
     void thePaperOnScreen()

@@ -4,6 +4,7 @@ set(CMAKE_AUTOMOC ON)
 add_library(magbench_ui STATIC
     ConnectionPanel.cpp ConnectionPanel.h
     CoveragePanel.cpp CoveragePanel.h
+    StepPicture.cpp StepPicture.h
     GatesPanel.cpp GatesPanel.h
     HistoryPanel.cpp HistoryPanel.h
     LivePlot.cpp LivePlot.h

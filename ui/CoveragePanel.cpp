@@ -1,7 +1,9 @@
 #include "CoveragePanel.h"
 
 #include "CoverageMap.h"
+#include "StepPicture.h"
 
+#include <QHBoxLayout>
 #include <QLabel>
 #include <QPainter>
 #include <QProgressBar>
@@ -13,7 +15,7 @@ namespace magbench {
 
 CoveragePanel::CoveragePanel(QWidget* parent)
     : QWidget(parent), m_step(new QLabel), m_instruction(new QLabel), m_coverage(new QProgressBar),
-      m_motion(new QLabel), m_counts(SphereCoverage::kCells, 0)
+      m_motion(new QLabel), m_picture(new StepPicture), m_counts(SphereCoverage::kCells, 0)
 {
     QFont big = m_step->font();
     big.setPointSizeF(big.pointSizeF() * 1.3);
@@ -26,7 +28,10 @@ CoveragePanel::CoveragePanel(QWidget* parent)
     m_coverage->setFormat(tr("coverage %p %"));
     auto* layout = new QVBoxLayout(this);
     layout->addWidget(m_step);
-    layout->addWidget(m_instruction);
+    auto* how = new QHBoxLayout; // the move drawn, and said
+    how->addWidget(m_picture, 0, Qt::AlignTop);
+    how->addWidget(m_instruction, 1);
+    layout->addLayout(how);
     layout->addStretch(1); // the map is painted here
     layout->addWidget(m_coverage);
     layout->addWidget(m_motion);
@@ -36,7 +41,8 @@ CoveragePanel::CoveragePanel(QWidget* parent)
 
 QRect CoveragePanel::mapRect() const
 {
-    const int top = m_instruction->geometry().bottom() + 8;
+    const int top =
+        std::max(m_instruction->geometry().bottom(), m_picture->geometry().bottom()) + 8;
     const int bottom = m_coverage->geometry().top() - 8;
     return QRect(8, top, width() - 16, std::max(40, bottom - top));
 }
@@ -47,6 +53,7 @@ void CoveragePanel::show(const CollectionSession& c)
     m_step->setText(
         tr("Step %1 of %2: %3").arg(c.stepIndex() + 1).arg(steps.size()).arg(c.step().title));
     m_instruction->setText(c.step().instruction);
+    m_picture->setStep(c.finished() ? StepPicture::kDone : c.stepIndex());
     if (c.finished()) {
         m_step->setText(tr("Done: every gate passes"));
         m_instruction->setText(tr("Save the profile (Ctrl+S), or restart the collection (Ctrl+R) "
@@ -74,6 +81,7 @@ void CoveragePanel::showRecording(const SphereCoverage& cells, double coverage, 
                                .arg(samples));
     m_coverage->setValue(static_cast<int>(std::lround(100.0 * coverage)));
     m_motion->clear();
+    m_picture->setStep(StepPicture::kNone);
     for (int i = 0; i < SphereCoverage::kCells; ++i)
         m_counts[static_cast<std::size_t>(i)] = cells.count(i);
     m_next.reset();
@@ -87,6 +95,10 @@ QString CoveragePanel::stepText() const
 QString CoveragePanel::motionText() const
 {
     return m_motion->text();
+}
+int CoveragePanel::pictureStep() const
+{
+    return m_picture->step();
 }
 int CoveragePanel::coveragePercent() const
 {

@@ -12,6 +12,8 @@ namespace magbench {
 /// The guidance: the step and its instruction, the coverage map of field directions in the
 /// sensor's frame (100 equal-area cells: filled, thin, empty) with the next move, and the motion
 /// meter with its hint.
+class StepPicture;
+
 class CoveragePanel : public QWidget
 {
     Q_OBJECT
@@ -26,6 +28,8 @@ public:
 
     QString stepText() const;
     QString motionText() const;
+    /// The step the picture shows (StepPicture's numbering).
+    int pictureStep() const;
     int coveragePercent() const;
 
 protected:
@@ -38,6 +42,7 @@ private:
     QLabel* m_instruction;
     QProgressBar* m_coverage;
     QLabel* m_motion;
+    StepPicture* m_picture;
     std::vector<int> m_counts;
     std::optional<Eigen::Vector3d> m_next;
 };
