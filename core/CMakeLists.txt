@@ -34,6 +34,7 @@ add_library(magbench_core STATIC
     history/CalibrationHistory.cpp history/CalibrationHistory.h
     history/HistoryConnection.cpp history/HistoryConnection.h
     fit/ScalarFit.cpp fit/ScalarFit.h
+    io/AtomicFile.cpp io/AtomicFile.h
     io/CsvTable.cpp io/CsvTable.h
     io/Recording.h
     io/Units.cpp io/Units.h

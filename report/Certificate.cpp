@@ -3,12 +3,13 @@
 #include "CertificateCanvas.h"
 #include "CertificatePages.h"
 
+#include "io/AtomicFile.h"
+
 #include <QBuffer>
 #include <QPageLayout>
 #include <QPageSize>
 #include <QPainter>
 #include <QPdfWriter>
-#include <QSaveFile>
 
 #include <cmath>
 
@@ -107,12 +108,7 @@ bool writeCertificatePdf(const CertificateInput& input, const QString& path, QSt
     if (!buffer.data().startsWith("%PDF"))
         return failWith(QStringLiteral("%1: the PDF came out empty").arg(path));
 
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly))
-        return failWith(QStringLiteral("%1: cannot be written (%2)").arg(path, file.errorString()));
-    if (file.write(buffer.data()) != buffer.data().size() || !file.commit())
-        return failWith(QStringLiteral("%1: cannot be written (%2)").arg(path, file.errorString()));
-    return true;
+    return writeFileAtomically(path, buffer.data(), error);
 }
 
 } // namespace magbench

@@ -4,12 +4,16 @@
 #include "profile/CalibrationProfile.h"
 
 #include <QDir>
+#include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QTemporaryDir>
 #include <QTest>
 
 #include <cmath>
+#include <csignal>
+
+#include <sys/resource.h>
 
 using namespace magbench;
 
@@ -172,6 +176,43 @@ private Q_SLOTS:
         QVERIFY(again);
         QCOMPARE(again->migratedFrom, 0);
         QCOMPARE(again->toJson().value("version").toInt(), CalibrationProfile::kVersion);
+    }
+
+    void aSaveCutOffHalfWayLeavesThePreviousProfileWhole()
+    {
+        // The disk takes only the first 300 bytes of the new profile (a file-size limit, which
+        // binds root too), as when it fills up or the power goes mid-write.
+        QTemporaryDir dir;
+        const QString path = dir.filePath("p.json");
+        QString error;
+        auto before = CalibrationProfile::fromJson(m_good, nullptr);
+        QVERIFY2(before->save(path, &error), qPrintable(error));
+        const QByteArray whole = [&] {
+            QFile f(path);
+            return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+        }();
+        QVERIFY(whole.size() > 1000);
+        auto after = *before;
+        after.sensorId = "HMC-8";
+        rlimit old{};
+        QCOMPARE(getrlimit(RLIMIT_FSIZE, &old), 0);
+        const auto previousHandler = std::signal(SIGXFSZ, SIG_IGN); // a short write, not a kill
+        rlimit small = old;
+        small.rlim_cur = 300;
+        QCOMPARE(setrlimit(RLIMIT_FSIZE, &small), 0);
+        const bool saved = after.save(path, &error);
+        setrlimit(RLIMIT_FSIZE, &old);
+        std::signal(SIGXFSZ, previousHandler);
+        QVERIFY(!saved);
+        QVERIFY2(error.contains("cannot be written"), qPrintable(error));
+        // The file is the previous profile, byte for byte, and no half-written one lies beside.
+        QFile f(path);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QCOMPARE(f.readAll(), whole);
+        QCOMPARE(QDir(dir.path()).entryList(QDir::Files), QStringList{"p.json"});
+        const auto back = CalibrationProfile::load(path, &error);
+        QVERIFY2(back, qPrintable(error));
+        QCOMPARE(back->sensorId, QString("HMC-7"));
     }
 
     void anUnwritablePathSaysSo()

@@ -12,6 +12,7 @@
 #include "analysis/LiveTraces.h"
 
 #include "analysis/ShakeAnalysis.h"
+#include "io/AtomicFile.h"
 #include "io/Units.h"
 #include "profile/CalibrationProfile.h"
 
@@ -24,7 +25,6 @@
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QProgressDialog>
-#include <QSaveFile>
 #include <QScrollArea>
 #include <QSettings>
 #include <QSplitter>
@@ -409,12 +409,7 @@ bool MainWindow::exportProfile(const QString& path, ExportFormat format, QString
     }
     if (notes)
         *notes = r.notes;
-    QSaveFile f(path);
-    if (!f.open(QIODevice::WriteOnly) || f.write(r.bytes) != r.bytes.size() || !f.commit()) {
-        *error = tr("%1: cannot be written (%2)").arg(path, f.errorString());
-        return false;
-    }
-    return true;
+    return writeFileAtomically(path, r.bytes, error);
 }
 
 bool MainWindow::writeToDevice(QString* error)

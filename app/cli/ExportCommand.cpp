@@ -4,7 +4,7 @@
 #include "export/FirmwareExport.h"
 #include "profile/CalibrationProfile.h"
 
-#include <QSaveFile>
+#include "io/AtomicFile.h"
 
 #include <limits>
 
@@ -65,10 +65,8 @@ int runExport(const QStringList& args)
         return fail(QStringLiteral("%1: %2").arg(pos[0], result.error));
 
     const QString path = parser.value("out");
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly) || file.write(result.bytes) != result.bytes.size() ||
-        !file.commit())
-        return fail(QStringLiteral("%1: cannot be written (%2)").arg(path, file.errorString()));
+    if (!writeFileAtomically(path, result.bytes, &error))
+        return fail(error);
     for (const QString& note : result.notes)
         out() << note << Qt::endl;
     out() << "Written " << path << " (" << result.bytes.size() << " bytes)" << Qt::endl;

@@ -1,8 +1,8 @@
 #include "RecordingCsv.h"
 
+#include "AtomicFile.h"
 #include "CsvTable.h"
 
-#include <QSaveFile>
 #include <QTextStream>
 
 namespace magbench::recordingcsv {
@@ -68,13 +68,8 @@ std::optional<Recording> read(const QString& path, Reference reference, QString*
 
 bool write(const QString& path, const Recording& rec, QString* error)
 {
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly | QIODevice::Text)) {
-        if (error)
-            *error = QStringLiteral("%1: cannot be written (%2)").arg(path, file.errorString());
-        return false;
-    }
-    QTextStream out(&file);
+    QByteArray bytes;
+    QTextStream out(&bytes);
     out.setRealNumberNotation(QTextStream::SmartNotation);
     out.setRealNumberPrecision(15);
     const bool withRef = rec.hasReference();
@@ -90,12 +85,7 @@ bool write(const QString& path, const Recording& rec, QString* error)
         out << '\n';
     }
     out.flush();
-    if (!file.commit()) {
-        if (error)
-            *error = QStringLiteral("%1: cannot be written (%2)").arg(path, file.errorString());
-        return false;
-    }
-    return true;
+    return writeFileAtomically(path, bytes, error);
 }
 
 } // namespace magbench::recordingcsv

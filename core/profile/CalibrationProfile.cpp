@@ -1,6 +1,7 @@
 #include "CalibrationProfile.h"
 
 #include "calibration/Calibration.h"
+#include "io/AtomicFile.h"
 #include "io/Units.h"
 
 #include <Eigen/Eigenvalues>
@@ -9,7 +10,6 @@
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
-#include <QSaveFile>
 
 #include <cmath>
 
@@ -251,15 +251,8 @@ std::optional<CalibrationProfile> CalibrationProfile::load(const QString& path, 
 
 bool CalibrationProfile::save(const QString& path, QString* error) const
 {
-    QSaveFile f(path);
-    if (!f.open(QIODevice::WriteOnly))
-        return setError(error,
-                        QStringLiteral("%1: cannot be written (%2)").arg(path, f.errorString()));
-    f.write(QJsonDocument(toJson()).toJson(QJsonDocument::Indented));
-    if (!f.commit())
-        return setError(error,
-                        QStringLiteral("%1: cannot be written (%2)").arg(path, f.errorString()));
-    return true;
+    return writeFileAtomically(path, QJsonDocument(toJson()).toJson(QJsonDocument::Indented),
+                               error);
 }
 
 } // namespace magbench
