@@ -139,6 +139,17 @@ private Q_SLOTS:
         QTRY_VERIFY_WITH_TIMEOUT(std::isfinite(window.verificationRms()), 5000);
         QVERIFY2(window.verificationRms() < 200.0,
                  qPrintable(QString::number(window.verificationRms())));
+        // The same calibration for a device that sends gauss: the live samples are already nT,
+        // so it verifies the same (the units say how the device's raw numbers convert).
+        auto gauss = *back;
+        gauss.inputUnits = "gauss";
+        gauss.inputNtPerUnit = 1e5;
+        const QString gaussPath = dir.filePath("gauss.json");
+        QVERIFY2(gauss.save(gaussPath, &error), qPrintable(error));
+        QVERIFY2(window.openProfile(gaussPath, &error), qPrintable(error));
+        QTest::qWait(200);
+        QVERIFY2(window.verificationRms() < 200.0,
+                 qPrintable(QString::number(window.verificationRms())));
     }
 
     void thePlotsShowAnySpanOfTheWholeSession()
