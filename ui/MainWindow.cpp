@@ -342,7 +342,9 @@ void MainWindow::showResult(const CalibrationResult& result, const QString& sour
                                               .arg(scalarmodel::name(fit->fit.model))
                                               .arg(fit->fit.residualRms, 0, 'f', 1)
                                               .arg(fit->fit.samples)
-                                        : tr("Not yet: %1").arg(failed.join(", "));
+                                        : tr("Not yet: %1 (as of the last fit, %2 samples)")
+                                              .arg(failed.join(", "))
+                                              .arg(fit->fit.samples);
     m_gates->setGates(fit->gates, summary);
 }
 
