@@ -2,6 +2,7 @@
 set(CMAKE_AUTOMOC ON)
 add_library(magbench_core STATIC
     analysis/Decimation.cpp analysis/Decimation.h
+    analysis/ChunkedArray.h
     analysis/LiveTraces.cpp analysis/LiveTraces.h
     analysis/QualityGates.cpp analysis/QualityGates.h
     analysis/ShakeAnalysis.cpp analysis/ShakeAnalysis.h

@@ -1,5 +1,6 @@
 // What the window plots: min/max decimation, and the session-long traces that decimate an hour
 // as fast as a minute while giving exactly the same points.
+#include "analysis/ChunkedArray.h"
 #include "analysis/Decimation.h"
 #include "analysis/LiveTraces.h"
 
@@ -89,6 +90,7 @@ private Q_SLOTS:
         std::uniform_real_distribution<double> value(-1000.0, 1000.0), gap(0.0, 2e-3);
         std::uniform_int_distribution<int> level(0, std::max(levels - 1, 0));
         std::vector<double> t, y;
+        PlotTrace::Times times;
         PlotTrace trace;
         double now = 0.0;
         for (int i = 0; i < samples; ++i) {
@@ -97,6 +99,7 @@ private Q_SLOTS:
                 static_cast<float>(plateaus ? std::round(levels * std::sin(i * 2.0 * M_PI / 7000.0))
                                             : (levels ? level(rng) : value(rng)));
             t.push_back(now);
+            times.push_back(now);
             y.push_back(v);
             trace.push(v);
         }
@@ -111,7 +114,7 @@ private Q_SLOTS:
             }
             const int c = columns(rng);
             const auto want = decimateMinMax(t, y, t0, t1, c);
-            const auto got = trace.decimate(t, t0, t1, c);
+            const auto got = trace.decimate(times, t0, t1, c);
             const long d = firstDifference(got, want);
             if (d >= 0)
                 QFAIL(qPrintable(QStringLiteral("window [%1, %2] in %3 columns: %4 points, a "
@@ -124,6 +127,48 @@ private Q_SLOTS:
                                      .arg(d)));
             QVERIFY(got.size() <= static_cast<std::size_t>(2 * c));
         }
+    }
+
+    void chunkedArrayKeepsItsElementsAndSearchesLikeTheStandard()
+    {
+        // Small chunks (8 elements), so a few hundred elements cross many chunk boundaries.
+        ChunkedArray<double, 3> a;
+        QVERIFY(a.empty());
+        std::vector<double> v;
+        std::mt19937_64 rng(11);
+        std::uniform_int_distribution<int> step(0, 2); // repeats: equal runs for the bounds
+        double x = 0.0;
+        for (int i = 0; i < 8 * 40 + 5; ++i) {
+            x += step(rng);
+            a.push_back(x);
+            v.push_back(x);
+        }
+        QCOMPARE(a.size(), v.size());
+        for (std::size_t i = 0; i < v.size(); ++i)
+            QCOMPARE(a[i], v[i]);
+        QCOMPARE(a.front(), v.front());
+        QCOMPARE(a.back(), v.back());
+        std::uniform_int_distribution<std::size_t> index(0, v.size());
+        for (int k = 0; k < 2000; ++k) {
+            std::size_t b = index(rng), e = index(rng);
+            if (b > e)
+                std::swap(b, e);
+            const double q = std::uniform_real_distribution<double>(-1.0, x + 1.0)(rng);
+            const double value = k % 2 ? q : std::round(q); // present values half the time
+            const auto first = v.begin() + static_cast<long>(b),
+                       last = v.begin() + static_cast<long>(e);
+            QCOMPARE(a.lowerBound(b, e, value),
+                     static_cast<std::size_t>(std::lower_bound(first, last, value) - v.begin()));
+            QCOMPARE(a.upperBound(b, e, value),
+                     static_cast<std::size_t>(std::upper_bound(first, last, value) - v.begin()));
+        }
+        a[3] = -7.0;
+        QCOMPARE(a[3], -7.0);
+        a.clear();
+        QVERIFY(a.empty());
+        a.push_back(1.5);
+        QCOMPARE(a.size(), std::size_t(1));
+        QCOMPARE(a.back(), 1.5);
     }
 
     void tracesHoldMagnitudeAxesAndShake()

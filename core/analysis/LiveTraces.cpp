@@ -12,12 +12,6 @@ void PlotTrace::clear()
     m_blocks.clear();
 }
 
-void PlotTrace::reserve(std::size_t n)
-{
-    m_v.reserve(n);
-    m_blocks.reserve(n / kBlock + 1);
-}
-
 void PlotTrace::push(float value)
 {
     const auto i = static_cast<std::uint32_t>(m_v.size());
@@ -56,17 +50,15 @@ void PlotTrace::extremes(std::size_t begin, std::size_t end, std::size_t* lo, st
         take(i);
 }
 
-std::vector<QPointF> PlotTrace::decimate(const std::vector<double>& times, double t0, double t1,
+std::vector<QPointF> PlotTrace::decimate(const Times& times, double t0, double t1,
                                          int columns) const
 {
     std::vector<QPointF> out;
     const std::size_t n = std::min(times.size(), m_v.size());
     if (n == 0 || columns <= 0 || !(t1 > t0))
         return out;
-    const auto first = times.begin(), last = times.begin() + static_cast<long>(n);
-    const auto from = std::lower_bound(first, last, t0);
-    const auto begin = static_cast<std::size_t>(from - first);
-    const auto end = static_cast<std::size_t>(std::upper_bound(from, last, t1) - first);
+    const std::size_t begin = times.lowerBound(0, n, t0);
+    const std::size_t end = times.upperBound(begin, n, t1);
     if (end - begin <= static_cast<std::size_t>(2 * columns)) {
         for (std::size_t i = begin; i < end; ++i)
             out.emplace_back(times[i], m_v[i]);
@@ -78,12 +70,7 @@ std::vector<QPointF> PlotTrace::decimate(const std::vector<double>& times, doubl
     for (int c = 0; c < columns && i < end; ++c) {
         // The column's samples are those before its right edge; the last column takes the rest.
         const std::size_t stop =
-            c == columns - 1
-                ? end
-                : static_cast<std::size_t>(std::lower_bound(first + static_cast<long>(i),
-                                                            first + static_cast<long>(end),
-                                                            t0 + (c + 1) * width) -
-                                           first);
+            c == columns - 1 ? end : times.lowerBound(i, end, t0 + (c + 1) * width);
         if (stop == i)
             continue; // an empty column
         std::size_t lo = 0, hi = 0;
@@ -119,13 +106,6 @@ void LiveTraces::clear()
         m_pending->field.clear();
         m_pending->shake.clear();
     }
-}
-
-void LiveTraces::reserve(std::size_t n)
-{
-    m_t.reserve(n);
-    for (PlotTrace& t : m_traces)
-        t.reserve(n);
 }
 
 void LiveTraces::append(double t, const Eigen::Vector3d& nt)
@@ -167,8 +147,6 @@ void LiveTraces::setCorrection(const std::optional<AffineModel>& correction)
         return;
     }
     m_pending = Pending{*correction, {}, {}};
-    m_pending->field.reserve(m_t.capacity());
-    m_pending->shake.reserve(m_t.capacity());
     if (m_t.size() <= kStep)
         advance(kStep);
 }
@@ -200,8 +178,7 @@ double LiveTraces::correctedRms(double reference, double t0, double t1) const
     const PlotTrace& c = m_traces[Corrected];
     double sum2 = 0.0;
     std::size_t n = 0;
-    const auto from = std::lower_bound(m_t.begin(), m_t.end(), t0);
-    for (auto i = static_cast<std::size_t>(from - m_t.begin()); i < c.size() && m_t[i] <= t1;
+    for (std::size_t i = m_t.lowerBound(0, m_t.size(), t0); i < c.size() && m_t[i] <= t1;
          ++i, ++n) {
         const double d = c.value(i) - reference;
         sum2 += d * d;

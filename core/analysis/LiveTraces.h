@@ -1,5 +1,6 @@
 #pragma once
 
+#include "ChunkedArray.h"
 #include "model/AffineModel.h"
 
 #include <Eigen/Core>
@@ -23,16 +24,16 @@ class PlotTrace
 public:
     static constexpr std::size_t kBlock = 256;
 
+    using Times = ChunkedArray<double>;
+
     void clear();
-    void reserve(std::size_t n);
     void push(float value);
 
     std::size_t size() const { return m_v.size(); }
     float value(std::size_t i) const { return m_v[i]; }
 
     /// At most two points per column between t0 and t1, the extremes in time order.
-    std::vector<QPointF> decimate(const std::vector<double>& times, double t0, double t1,
-                                  int columns) const;
+    std::vector<QPointF> decimate(const Times& times, double t0, double t1, int columns) const;
 
 private:
     struct Extremes
@@ -42,8 +43,8 @@ private:
     /// The first index of the smallest and of the largest value in [begin, end).
     void extremes(std::size_t begin, std::size_t end, std::size_t* lo, std::size_t* hi) const;
 
-    std::vector<float> m_v;
-    std::vector<Extremes> m_blocks;
+    ChunkedArray<float> m_v;
+    std::vector<Extremes> m_blocks; ///< small: 8 bytes per kBlock samples
 };
 
 /// What the window plots of a stream of samples, for the whole session: raw and corrected |B|,
@@ -55,11 +56,10 @@ public:
     enum Trace { Raw, Corrected, X, Y, Z, ShakeRaw, ShakeCorrected, kTraces };
 
     void clear();
-    void reserve(std::size_t n);
     /// A time before the last one appended is taken as the last one (times stay ascending).
     void append(double t, const Eigen::Vector3d& nt);
     /// Samples a step of advance() corrects: a few milliseconds' work.
-    static constexpr std::size_t kStep = 200'000;
+    static constexpr std::size_t kStep = 100'000;
 
     /// The correction of the corrected traces (nT in, nT out); none empties them. A different
     /// one is computed over everything kept: at once for up to kStep samples, else a step at a
@@ -92,7 +92,7 @@ private:
     void pushCorrected(const AffineModel& correction, PlotTrace& field, PlotTrace& shake,
                        std::size_t i) const;
 
-    std::vector<double> m_t;
+    PlotTrace::Times m_t;
     std::array<PlotTrace, kTraces> m_traces;
     std::optional<AffineModel> m_correction;
     std::optional<Pending> m_pending;

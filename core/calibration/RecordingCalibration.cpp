@@ -75,7 +75,6 @@ LiveTraces plotTraces(const RecordingCalibration& run)
     const std::vector<double>& t = run.recording.time;
     const bool timed = t.size() == run.rawNt.size();
     LiveTraces traces;
-    traces.reserve(run.rawNt.size());
     for (std::size_t i = 0; i < run.rawNt.size(); ++i)
         traces.append(timed ? t[i] : static_cast<double>(i), run.rawNt[i]);
     if (run.ok && run.result.fit.ok)

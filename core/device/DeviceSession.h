@@ -6,6 +6,7 @@
 
 #include <QObject>
 
+#include <deque>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -47,7 +48,9 @@ public:
 
     SerialLink& link() { return m_link; }
     std::optional<Protocol> protocol() const;
-    const std::vector<TimedSample>& samples() const { return m_samples; }
+    /// Every sample since start(). A deque: growing it never copies what is there, so an hour
+    /// at 1 000 samples/s never stalls the thread on a reallocation.
+    const std::deque<TimedSample>& samples() const { return m_samples; }
     /// Counts the starts: samples() of a new start are a new stream (a reconnect is not one).
     int generation() const { return m_generation; }
     const std::vector<DeviceEvent>& events() const { return m_events; }
@@ -73,7 +76,7 @@ private:
     std::unique_ptr<Decoder> m_decoder;
     Recorder m_recorder;
     QByteArray m_undetected; ///< bytes held until the format is known
-    std::vector<TimedSample> m_samples;
+    std::deque<TimedSample> m_samples;
     std::vector<DeviceEvent> m_events;
     std::vector<DecodedSample> m_scratch;
     std::vector<DeviceEvent> m_scratchEvents;

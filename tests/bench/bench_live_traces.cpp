@@ -10,7 +10,9 @@
 
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <cmath>
+#include <deque>
 #include <random>
 
 using namespace magbench;
@@ -27,7 +29,6 @@ LiveTraces session(double seconds, std::vector<Eigen::Vector3d>* nt = nullptr)
     std::mt19937_64 rng(3);
     std::normal_distribution<double> noise(0.0, 5.0);
     LiveTraces traces;
-    traces.reserve(n);
     for (std::size_t i = 0; i < n; ++i) {
         const double t = static_cast<double>(i) / kRate, a = 0.7 * t, b = 0.31 * t;
         const Eigen::Vector3d v(50000.0 * std::cos(a) * std::cos(b) + noise(rng),
@@ -134,5 +135,37 @@ static void BM_NewCorrection(benchmark::State& state)
     state.counters["refreshes"] = static_cast<double>(steps); // a step each: time / refreshes
 }
 BENCHMARK(BM_NewCorrection)->Arg(300)->Arg(3600)->Unit(benchmark::kMillisecond);
+
+/// The size of a TimedSample: arrival time, raw and nT vectors, steady-clock stamp.
+struct SampleLike
+{
+    double t = 0.0;
+    double v[6] = {};
+    long long ns = 0;
+};
+
+/// An hour of samples into a container, one at a time: the longest single append is what the
+/// GUI thread feels. A vector copies everything when it grows; a deque or ChunkedArray never.
+template <typename Container> static void BM_LongestAppendInAnHour(benchmark::State& state)
+{
+    double longest = 0.0;
+    for (auto _ : state) {
+        Container c;
+        for (std::size_t i = 0; i < 3'600'000; ++i) {
+            const auto start = std::chrono::steady_clock::now();
+            c.push_back(SampleLike{static_cast<double>(i), {}, 0});
+            const std::chrono::duration<double, std::milli> d =
+                std::chrono::steady_clock::now() - start;
+            longest = std::max(longest, d.count());
+        }
+        benchmark::DoNotOptimize(c.size());
+    }
+    state.counters["longest_append_ms"] = longest;
+}
+BENCHMARK_TEMPLATE(BM_LongestAppendInAnHour, std::vector<SampleLike>)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_LongestAppendInAnHour, std::deque<SampleLike>)->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_LongestAppendInAnHour, ChunkedArray<SampleLike>)
+    ->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();
