@@ -266,7 +266,11 @@ void MainWindow::refresh()
     const CalibrationResult* fit = currentResult();
     const double reference = m_verify ? m_verify->referenceFieldNt : fit ? fit->fit.fieldNt : 0.0;
     plot(m_live, t0, t1, reference);
-    if (m_verify) {
+    if (m_verify && m_live.updating()) { // a long session takes the profile a step at a time
+        m_verificationRms = std::numeric_limits<double>::quiet_NaN();
+        statusBar()->showMessage(
+            tr("Verifying with %1: applying it to the session so far…").arg(m_verify->sensorId));
+    } else if (m_verify) {
         m_verificationRms = m_live.correctedRms(reference, t0, t1);
         statusBar()->showMessage(tr("Verifying with %1: |B| rms %2 nT against %3 nT")
                                      .arg(m_verify->sensorId)
