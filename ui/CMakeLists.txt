@@ -8,7 +8,7 @@ add_library(magbench_ui STATIC
     GatesPanel.cpp GatesPanel.h
     HistoryPanel.cpp HistoryPanel.h
     LivePlot.cpp LivePlot.h
-    MainWindow.cpp MainWindow.h
+    MainWindow.cpp MainWindow.h MainWindowOutputs.cpp
     PaperView.cpp PaperView.h
     ResultPanel.cpp ResultPanel.h
 )
