@@ -16,11 +16,12 @@ bool writeFileAtomically(const QString& path, const QByteArray& bytes, QString* 
         return fail(file.errorString());
     const qint64 written = file.write(bytes);
     if (written != bytes.size()) {
-        file.cancelWriting();
+        // The reason first: cancelling replaces it with "Writing canceled by application".
         const QString why =
             written < 0
                 ? file.errorString()
                 : QStringLiteral("the disk took %1 of %2 bytes").arg(written).arg(bytes.size());
+        file.cancelWriting();
         file.commit(); // cancelled: only the temporary file goes
         return fail(why + QStringLiteral("; any previous file is unchanged"));
     }
