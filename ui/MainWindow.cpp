@@ -178,6 +178,7 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
                 if (state == LinkState::Open && m_file) {
                     m_file.reset(); // back to the live view
                     m_fileTraces.reset();
+                    m_plotted.reset();
                     m_filePath.clear();
                 }
                 statusBar()->showMessage(message);
@@ -288,6 +289,10 @@ const CalibrationResult* MainWindow::currentResult() const
 void MainWindow::plot(const LiveTraces& traces, double t0, double t1, double reference)
 {
     const int cols = m_field->columns();
+    const PlotKey key{&traces, traces.revision(), t0, t1, reference, cols, m_xyz->isVisible()};
+    if (m_plotted == key)
+        return;
+    m_plotted = key;
     for (LivePlot* p : {m_field, m_shake, m_xyz})
         p->setXRange(t0, std::max(t1, t0 + 1.0));
     m_field->setPoints(m_rawSeries, traces.decimate(LiveTraces::Raw, t0, t1, cols));
@@ -298,7 +303,7 @@ void MainWindow::plot(const LiveTraces& traces, double t0, double t1, double ref
                        traces.corrected()
                            ? std::vector<QPointF>{QPointF(t0, reference), QPointF(t1, reference)}
                            : std::vector<QPointF>{});
-    if (m_xyz->isVisible()) { // a hidden tab costs nothing
+    if (key.axes) { // a hidden tab costs nothing
         m_xyz->setPoints(m_x, traces.decimate(LiveTraces::X, t0, t1, cols));
         m_xyz->setPoints(m_y, traces.decimate(LiveTraces::Y, t0, t1, cols));
         m_xyz->setPoints(m_z, traces.decimate(LiveTraces::Z, t0, t1, cols));
@@ -441,6 +446,7 @@ void MainWindow::recordingDone(std::shared_ptr<const RecordingCalibration> run,
     m_file = run;
     m_filePath = QFileInfo(path).absoluteFilePath();
     m_fileTraces = std::move(traces);
+    m_plotted.reset(); // new traces, perhaps where the last ones were
     refresh();
     showResult(run->result, tr("Recording"));
     m_coverage->showRecording(run->result.cells, run->result.coverage,

@@ -138,6 +138,18 @@ private:
     int m_liveGeneration = -1;
     std::shared_ptr<const LiveTraces> m_fileTraces; ///< the calibrated recording on show
     QComboBox* m_span = nullptr;
+    /// What the plots were last drawn from: the same again is not drawn again (a stopped
+    /// stream, a recording on show).
+    struct PlotKey
+    {
+        const LiveTraces* traces = nullptr;
+        std::uint64_t revision = 0;
+        double t0 = 0, t1 = 0, reference = 0;
+        int columns = 0;
+        bool axes = false;
+        bool operator==(const PlotKey&) const = default;
+    };
+    std::optional<PlotKey> m_plotted;
     std::optional<CalibrationProfile> m_verify;
     double m_verificationRms = std::numeric_limits<double>::quiet_NaN();
 };

@@ -99,6 +99,7 @@ bool sameModel(const AffineModel& a, const AffineModel& b)
 
 void LiveTraces::clear()
 {
+    ++m_revision;
     m_t.clear();
     for (PlotTrace& t : m_traces)
         t.clear();
@@ -111,6 +112,7 @@ void LiveTraces::clear()
 void LiveTraces::append(double t, const Eigen::Vector3d& nt)
 {
     const std::size_t i = m_t.size();
+    ++m_revision;
     m_t.push_back(m_t.empty() ? t : std::max(t, m_t.back())); // kept ascending for the search
     const auto b = static_cast<float>(nt.norm());
     m_traces[X].push(static_cast<float>(nt.x()));
@@ -142,6 +144,7 @@ void LiveTraces::setCorrection(const std::optional<AffineModel>& correction)
     m_pending.reset();
     if (!correction) {
         m_correction.reset();
+        ++m_revision;
         m_traces[Corrected].clear();
         m_traces[ShakeCorrected].clear();
         return;
@@ -165,6 +168,7 @@ bool LiveTraces::advance(std::size_t samples)
     m_traces[ShakeCorrected] = std::move(p.shake);
     m_correction = p.correction;
     m_pending.reset();
+    ++m_revision;
     return false;
 }
 

@@ -73,6 +73,9 @@ public:
 
     std::size_t size() const { return m_t.size(); }
     bool empty() const { return m_t.empty(); }
+    /// Changes whenever what decimate() gives may change (a sample, a correction, a clear):
+    /// a plot drawn at one revision need not be drawn again until it moves.
+    std::uint64_t revision() const { return m_revision; }
     double firstTime() const { return m_t.front(); }
     double lastTime() const { return m_t.back(); }
 
@@ -96,6 +99,7 @@ private:
     std::array<PlotTrace, kTraces> m_traces;
     std::optional<AffineModel> m_correction;
     std::optional<Pending> m_pending;
+    std::uint64_t m_revision = 0;
 };
 
 } // namespace magbench
