@@ -41,8 +41,8 @@ CoveragePanel::CoveragePanel(QWidget* parent)
 
 QRect CoveragePanel::mapRect() const
 {
-    const int top =
-        std::max(m_instruction->geometry().bottom(), m_picture->geometry().bottom()) + 8;
+    const int picture = m_picture->isHidden() ? 0 : m_picture->geometry().bottom();
+    const int top = std::max(m_instruction->geometry().bottom(), picture) + 8;
     const int bottom = m_coverage->geometry().top() - 8;
     return QRect(8, top, width() - 16, std::max(40, bottom - top));
 }

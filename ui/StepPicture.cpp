@@ -75,6 +75,7 @@ StepPicture::StepPicture(QWidget* parent) : QWidget(parent)
 {
     setMinimumSize(96, 80);
     setSizePolicy(QSizePolicy::Fixed, QSizePolicy::Fixed);
+    hide(); // until there is a step to draw
 }
 
 QSize StepPicture::sizeHint() const
@@ -87,6 +88,7 @@ void StepPicture::setStep(int step)
     if (step == m_step)
         return;
     m_step = step;
+    setVisible(step != kNone); // no picture, no gap beside the text
     setAccessibleDescription(step >= 0 ? tr("Picture of step %1").arg(step + 1) : QString());
     update();
 }
