@@ -175,10 +175,8 @@ void MainWindow::saveProfileAs()
     if (path.isEmpty())
         return;
     QString error;
-    if (!saveProfile(path, &error))
+    if (!saveProfile(path, &error)) // which says where it went, history included
         QMessageBox::warning(this, tr("Not saved"), error);
-    else
-        statusBar()->showMessage(tr("Saved %1").arg(path));
 }
 
 } // namespace magbench
