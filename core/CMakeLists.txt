@@ -25,6 +25,7 @@ add_library(magbench_core STATIC
     device/SerialWorker.cpp device/SerialWorker.h
     device/TextDecoder.cpp device/TextDecoder.h
     export/FirmwareExport.cpp export/FirmwareExport.h
+    field/ReferenceField.cpp field/ReferenceField.h
     field/WorldMagneticModel.cpp field/WorldMagneticModel.h
     fit/EllipsoidFit.cpp fit/EllipsoidFit.h
     fit/Identifiability.cpp fit/Identifiability.h

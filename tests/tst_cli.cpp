@@ -262,7 +262,7 @@ private Q_SLOTS:
         device.waitForFinished(5000);
         QCOMPARE(r.code, 0);
         QVERIFY2(r.out.contains("(hmr2300-ascii)"), r.out.constData());
-        QVERIFY2(r.out.contains("rejected: nothing"), r.out.constData());
+        QVERIFY2(r.out.contains("; nothing rejected"), r.out.constData());
         const int samples = QString::fromUtf8(r.out).section(' ', 1, 1).toInt();
         QVERIFY2(samples > 300, r.out.constData()); // ~200/s for ~3 s, after the port opens
         QVERIFY(QFile::exists(out + ".bytes"));

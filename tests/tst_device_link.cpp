@@ -363,12 +363,17 @@ private Q_SLOTS:
         o.serial.baud = 115200;
         QString error;
         QVERIFY(session.start(o, &error));
-        QTRY_VERIFY_WITH_TIMEOUT(warned.count() == 1, 20000);
-        QVERIFY(warned.at(0).at(0).toString().contains("baud"));
+        // Within seconds, with the byte rate and what to check, and said again while it lasts.
+        QTRY_VERIFY_WITH_TIMEOUT(warned.count() >= 1, 5000);
+        const QString said = warned.at(0).at(0).toString();
+        QVERIFY2(said.contains("B/s") && said.contains("baud") && said.contains("format"),
+                 qPrintable(said));
+        QTRY_VERIFY_WITH_TIMEOUT(warned.count() >= 2, 5000);
         QVERIFY(session.samples().empty());
+        QCOMPARE(session.undecodableMessage(), warned.last().at(0).toString());
     }
 
-    void silenceIsReportedOnceThenRecovers()
+    void silenceIsReportedAndCountsUp()
     {
         VirtualDeviceConfig c;
         c.rateHz = 200;
@@ -385,11 +390,19 @@ private Q_SLOTS:
         QTRY_COMPARE_WITH_TIMEOUT(session.link().state(), LinkState::NoData, 5000);
         QVERIFY(session.link().message().contains("no data"));
         QVERIFY(session.link().message().contains("baud"));
-        QTest::qWait(1000);
-        int noData = 0;
-        for (const auto& args : states)
-            noData += args.at(0).value<LinkState>() == LinkState::NoData;
-        QCOMPARE(noData, 1);
+        const QString first = session.link().message();
+        QTest::qWait(2200);
+        // One change of state, then the same state said again each second, counting up.
+        int entered = 0;
+        for (qsizetype i = 0; i < states.size(); ++i)
+            entered += states.at(i).at(0).value<LinkState>() == LinkState::NoData &&
+                       (i == 0 || states.at(i - 1).at(0).value<LinkState>() != LinkState::NoData);
+        QCOMPARE(entered, 1);
+        QVERIFY(states.size() >= 3);
+        const QString later = session.link().message();
+        QVERIFY2(later != first, qPrintable(later));
+        const double seconds = later.section("no data for ", 1).section(' ', 0, 0).toDouble();
+        QVERIFY2(seconds >= 2.0, qPrintable(later));
         QCOMPARE(static_cast<int>(session.samples().size()), 20);
     }
 

@@ -10,6 +10,7 @@
 
 #include "profile/CalibrationProfile.h"
 
+#include <QAction>
 #include <QApplication>
 #include <QComboBox>
 #include <QFile>
@@ -204,13 +205,14 @@ private Q_SLOTS:
         BenchController controller(o);
         MainWindow window(controller);
         window.show();
-        auto* finish = window.gatesPanel()->findChild<QPushButton*>("finishNow");
-        QVERIFY(finish);
-        finish->click(); // nothing collected yet: it says so and goes on
+        QAction* finish = window.finishAction();
+        QVERIFY(!finish->isEnabled()); // nothing collected yet
+        QVERIFY(!window.finishNow());
         QVERIFY(window.statusBar()->currentMessage().contains("Too little"));
         window.startSimulated();
         QTRY_VERIFY_WITH_TIMEOUT(controller.collection().accepted() > 60, 20000);
-        finish->click();
+        QTRY_VERIFY(finish->isEnabled());
+        finish->trigger();
         QCOMPARE(window.gatesPanel()->rows(), 7);
         const QString said = window.statusBar()->currentMessage();
         QVERIFY2(said.startsWith("Finished"), qPrintable(said));
@@ -220,6 +222,7 @@ private Q_SLOTS:
         QCOMPARE(controller.collection().accepted(), kept); // it stopped collecting
         QString error;
         QTemporaryDir dir;
+        window.connectionPanel()->setSensorId("SN-ASIS");
         QVERIFY2(window.saveProfile(dir.filePath("asis.json"), &error), qPrintable(error));
     }
 
@@ -243,6 +246,9 @@ private Q_SLOTS:
         QVERIFY(window.fieldPlot()->pointCount(1) > 50); // and corrected
         QTemporaryDir dir;
         QString error;
+        QVERIFY(!window.saveProfile(dir.filePath("file.json"), &error)); // no sensor id
+        QVERIFY2(error.contains("sensor id"), qPrintable(error));
+        window.connectionPanel()->setSensorId("HMC-1");
         QVERIFY2(window.saveProfile(dir.filePath("file.json"), &error), qPrintable(error));
         const auto p = CalibrationProfile::load(dir.filePath("file.json"), &error);
         QVERIFY2(p, qPrintable(error));

@@ -2,15 +2,17 @@
 find_package(Qt6 REQUIRED COMPONENTS Widgets Charts)
 set(CMAKE_AUTOMOC ON)
 add_library(magbench_ui STATIC
+    BenchSettings.cpp BenchSettings.h
     ConnectionPanel.cpp ConnectionPanel.h
     CoveragePanel.cpp CoveragePanel.h
     StepPicture.cpp StepPicture.h
     GatesPanel.cpp GatesPanel.h
     HistoryPanel.cpp HistoryPanel.h
     LivePlot.cpp LivePlot.h
-    MainWindow.cpp MainWindow.h MainWindowOutputs.cpp
+    MainWindow.cpp MainWindow.h MainWindowOutputs.cpp MainWindowSession.cpp
     PaperView.cpp PaperView.h
     ResultPanel.cpp ResultPanel.h
+    VerdictBanner.cpp VerdictBanner.h
 )
 target_include_directories(magbench_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(magbench_ui PUBLIC magbench_core Qt6::Widgets PRIVATE Qt6::Charts magbench_report)

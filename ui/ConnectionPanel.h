@@ -11,8 +11,10 @@ class QPushButton;
 
 namespace magbench {
 
-/// Where the magnetometer is: a listed port or a typed path, baud, wire format, or the built-in
-/// simulated magnetometer; and what the link says, in a technician's words.
+/// Where the magnetometer is: a listed port or a typed path, baud (or auto), wire format, or the
+/// built-in simulated magnetometer; and what the link says, in a technician's words. Once
+/// connected the form folds to one line (what is connected, found at which rate); the sensor id
+/// and the operator stay in view.
 class ConnectionPanel : public QWidget
 {
     Q_OBJECT
@@ -22,13 +24,20 @@ public:
 
     void setStatus(LinkState state, const QString& message);
     QString status() const;
+    /// Folds the form to one line saying `summary` while connected (or waiting for a lost port);
+    /// unfolds it otherwise.
+    void setConnected(bool connected, const QString& summary = {});
+    bool folded() const;
+    QString summary() const;
     /// Refills the port list from the system.
     void refreshPorts();
     QString port() const;
+    /// The baud rate chosen; 0 for auto.
     int baud() const;
-    /// What the Connect button does, with these values in the fields.
+    /// What the Connect button does, with these values in the fields (baud 0: auto).
     void requestConnect(const QString& port, int baud);
-    /// Who and what is calibrated, for the profile, the history and the certificate.
+    /// Who and what is calibrated, for the profile, the history and the certificate; empty
+    /// when not given.
     QString sensorId() const;
     QString operatorName() const;
     void setSensorId(const QString& id);
@@ -39,6 +48,9 @@ Q_SIGNALS:
     void disconnectRequested();
 
 private:
+    QWidget* m_form;
+    QWidget* m_line;
+    QLabel* m_summary;
     QComboBox* m_port;
     QComboBox* m_baud;
     QComboBox* m_format;
@@ -46,6 +58,7 @@ private:
     QLineEdit* m_sensor;
     QLineEdit* m_operator;
     QPushButton* m_connect;
+    bool m_connected = false;
 };
 
 } // namespace magbench

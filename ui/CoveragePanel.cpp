@@ -7,6 +7,7 @@
 #include <QLabel>
 #include <QPainter>
 #include <QProgressBar>
+#include <QSpacerItem>
 #include <QVBoxLayout>
 
 #include <cmath>
@@ -27,15 +28,19 @@ CoveragePanel::CoveragePanel(QWidget* parent)
     m_coverage->setRange(0, 100);
     m_coverage->setFormat(tr("coverage %p %"));
     auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 4, 0, 0);
+    // The step is said in the window's banner; here it is kept for what reads it.
+    m_step->hide();
     layout->addWidget(m_step);
     auto* how = new QHBoxLayout; // the move drawn, and said
     how->addWidget(m_picture, 0, Qt::AlignTop);
     how->addWidget(m_instruction, 1);
     layout->addLayout(how);
-    layout->addStretch(1); // the map is painted here
+    // The map is painted here: at least a readable strip, and all that is left.
+    layout->addItem(new QSpacerItem(0, 72, QSizePolicy::Minimum, QSizePolicy::Expanding));
     layout->addWidget(m_coverage);
     layout->addWidget(m_motion);
-    setMinimumSize(360, 320);
+    setMinimumWidth(360);
     m_step->setText(tr("Connect a magnetometer to begin"));
 }
 
@@ -44,10 +49,10 @@ QRect CoveragePanel::mapRect() const
     const int picture = m_picture->isHidden() ? 0 : m_picture->geometry().bottom();
     const int top = std::max(m_instruction->geometry().bottom(), picture) + 8;
     const int bottom = m_coverage->geometry().top() - 8;
-    return QRect(8, top, width() - 16, std::max(40, bottom - top));
+    return QRect(0, top, width(), std::max(40, bottom - top));
 }
 
-void CoveragePanel::show(const CollectionSession& c)
+void CoveragePanel::show(const CollectionSession& c, bool stopped)
 {
     const auto& steps = CollectionSession::steps();
     m_step->setText(
@@ -58,6 +63,11 @@ void CoveragePanel::show(const CollectionSession& c)
         m_step->setText(tr("Done: every gate passes"));
         m_instruction->setText(tr("Save the profile (Ctrl+S), or restart the collection (Ctrl+R) "
                                   "for another sensor."));
+    } else if (stopped) { // finished on request: the guidance is over
+        m_step->setText(tr("Finished on request"));
+        m_instruction->setText(tr("The collection stopped with the gates as they stand. Restart "
+                                  "(Ctrl+R) to collect again."));
+        m_picture->setStep(StepPicture::kNone);
     }
     m_coverage->setValue(static_cast<int>(std::lround(100.0 * c.coverage())));
     const MotionReading m = c.motion();
@@ -69,7 +79,7 @@ void CoveragePanel::show(const CollectionSession& c)
                           .arg(m.hint.isEmpty() ? QString() : QStringLiteral(" — ") + m.hint));
     for (int i = 0; i < SphereCoverage::kCells; ++i)
         m_counts[static_cast<std::size_t>(i)] = c.cells().count(i);
-    m_next = c.finished() || c.accepted() == 0 ? std::nullopt : c.nextDirection();
+    m_next = stopped || c.finished() || c.accepted() == 0 ? std::nullopt : c.nextDirection();
     update();
 }
 

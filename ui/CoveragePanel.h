@@ -21,8 +21,9 @@ class CoveragePanel : public QWidget
 public:
     explicit CoveragePanel(QWidget* parent = nullptr);
 
-    /// Shows the collection as it stands.
-    void show(const CollectionSession& collection);
+    /// Shows the collection as it stands; `stopped`: it ended (finished on request, or every
+    /// gate passed), so there is no step and no next move.
+    void show(const CollectionSession& collection, bool stopped = false);
     /// Shows the coverage of a calibrated recording: no steps, no next move.
     void showRecording(const SphereCoverage& cells, double coverage, int samples);
 
@@ -31,6 +32,8 @@ public:
     /// The step the picture shows (StepPicture's numbering).
     int pictureStep() const;
     int coveragePercent() const;
+    /// A next move is drawn on the map ("turn here").
+    bool hasNextMove() const { return m_next.has_value(); }
 
 protected:
     void paintEvent(QPaintEvent*) override;

@@ -1,11 +1,11 @@
 #include "GatesPanel.h"
 
-#include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
-#include <QPushButton>
 #include <QTableWidget>
 #include <QVBoxLayout>
+
+#include <algorithm>
 
 namespace magbench {
 
@@ -16,36 +16,27 @@ GatesPanel::GatesPanel(QWidget* parent)
     m_table->horizontalHeader()->setSectionResizeMode(1, QHeaderView::Stretch);
     m_table->verticalHeader()->hide();
     m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    m_table->setColumnWidth(0, 28);
+    m_table->horizontalHeader()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
     QFont bold = m_verdict->font();
     bold.setBold(true);
     m_verdict->setFont(bold);
     m_verdict->setWordWrap(true);
-    m_verdict->setText(tr("No fit yet: the gates appear once enough directions are covered."));
     auto* layout = new QVBoxLayout(this);
     layout->addWidget(m_verdict);
     layout->addWidget(m_table);
-    auto* finish = new QPushButton(tr("Finish now"));
-    finish->setToolTip(tr("Fit what is collected and stop, with the gates as they stand "
-                          "(Ctrl+Return)"));
-    finish->setObjectName("finishNow");
-    connect(finish, &QPushButton::clicked, this, &GatesPanel::finishRequested);
-    // What follows a calibration, one click each.
-    auto* save = new QPushButton(tr("Save profile…"));
-    auto* certificate = new QPushButton(tr("Certificate…"));
-    auto* write = new QPushButton(tr("Write to device"));
-    write->setToolTip(tr("Send the calibration to a MotionCal-protocol device and confirm its "
-                         "echo (Ctrl+W)"));
-    connect(save, &QPushButton::clicked, this, &GatesPanel::saveRequested);
-    connect(certificate, &QPushButton::clicked, this, &GatesPanel::certificateRequested);
-    connect(write, &QPushButton::clicked, this, &GatesPanel::writeRequested);
-    auto* row = new QHBoxLayout;
-    row->addWidget(save);
-    row->addWidget(certificate);
-    row->addWidget(write);
-    row->addStretch(1);
-    row->addWidget(finish);
-    layout->addLayout(row);
+    m_table->setVerticalScrollBarPolicy(Qt::ScrollBarAsNeeded);
+    // Three rows at least, so that a short window scrolls the list rather than cutting it.
+    m_table->setMinimumHeight(m_table->horizontalHeader()->sizeHint().height() +
+                              3 * m_table->verticalHeader()->defaultSectionSize() + 4);
+    layout->setContentsMargins(0, 0, 0, 0);
+    clear();
+}
+
+void GatesPanel::clear()
+{
+    m_table->setRowCount(0);
+    m_table->setMaximumHeight(m_table->minimumHeight());
+    m_verdict->setText(tr("No fit yet: the gates appear once enough directions are covered."));
 }
 
 void GatesPanel::setGates(const std::vector<Gate>& gates, const QString& summary)
@@ -53,12 +44,20 @@ void GatesPanel::setGates(const std::vector<Gate>& gates, const QString& summary
     m_table->setRowCount(static_cast<int>(gates.size()));
     for (int i = 0; i < static_cast<int>(gates.size()); ++i) {
         const Gate& g = gates[static_cast<std::size_t>(i)];
-        auto* light = new QTableWidgetItem(g.pass ? QStringLiteral("●") : QStringLiteral("●"));
+        // The word beside the light: colour is never the only cue.
+        auto* light = new QTableWidgetItem(g.pass ? tr("● pass") : tr("● FAIL"));
         light->setForeground(g.pass ? QColor(40, 170, 80) : QColor(220, 50, 50));
         light->setTextAlignment(Qt::AlignCenter);
         m_table->setItem(i, 0, light);
         m_table->setItem(i, 1, new QTableWidgetItem(g.describe()));
     }
+    m_table->resizeRowsToContents();
+    // As tall as its rows and no taller, so the map above keeps the room; a short window
+    // scrolls the list (never below three rows).
+    int height = m_table->horizontalHeader()->height() + 2 * m_table->frameWidth();
+    for (int i = 0; i < m_table->rowCount(); ++i)
+        height += m_table->rowHeight(i);
+    m_table->setMaximumHeight(std::max(height, m_table->minimumHeight()));
     m_verdict->setText(summary);
 }
 

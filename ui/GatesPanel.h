@@ -9,7 +9,8 @@ class QTableWidget;
 
 namespace magbench {
 
-/// The quality gates as traffic lights, each with value and threshold, and the verdict.
+/// The quality gates as traffic lights, each with value and threshold, under a line that says
+/// which fit they are of. The actions that follow a calibration are the window's action bar.
 class GatesPanel : public QWidget
 {
     Q_OBJECT
@@ -17,15 +18,10 @@ class GatesPanel : public QWidget
 public:
     explicit GatesPanel(QWidget* parent = nullptr);
     void setGates(const std::vector<Gate>& gates, const QString& summary);
+    /// No gates: a new session, nothing fitted yet.
+    void clear();
     QString verdict() const;
     int rows() const;
-
-Q_SIGNALS:
-    /// "Finish now": fit what is collected and stop, the gates as they stand.
-    void finishRequested();
-    void saveRequested();
-    void certificateRequested();
-    void writeRequested();
 
 private:
     QTableWidget* m_table;

@@ -97,6 +97,16 @@ int LivePlot::addSeries(const QString& name, const QColor& color)
     return static_cast<int>(m->series.size()) - 1;
 }
 
+void LivePlot::setSeriesName(int series, const QString& name)
+{
+    m->series[static_cast<std::size_t>(series)]->setName(name);
+}
+
+QString LivePlot::seriesName(int series) const
+{
+    return m->series[static_cast<std::size_t>(series)]->name();
+}
+
 void LivePlot::setPoints(int series, const std::vector<QPointF>& points)
 {
     m->data[static_cast<std::size_t>(series)] = points;

@@ -24,6 +24,9 @@ public:
 
     /// Adds a series; returns its index.
     int addSeries(const QString& name, const QColor& color);
+    /// The series' name in the legend (what it shows, e.g. which correction).
+    void setSeriesName(int series, const QString& name);
+    QString seriesName(int series) const;
     /// Replaces a series' points.
     void setPoints(int series, const std::vector<QPointF>& points);
     /// The x range shown; y follows the data.

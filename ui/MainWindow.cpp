@@ -1,3 +1,4 @@
+// The window's layout, its actions, and the live view drawn 30 times a second.
 #include "MainWindow.h"
 
 #include "ConnectionPanel.h"
@@ -7,18 +8,14 @@
 #include "LivePlot.h"
 #include "PaperView.h"
 #include "ResultPanel.h"
-
-#include "analysis/LiveTraces.h"
+#include "VerdictBanner.h"
 
 #include "analysis/ShakeAnalysis.h"
-#include "io/Units.h"
-#include "profile/CalibrationProfile.h"
 
-#include <QApplication>
+#include <QAction>
 #include <QCloseEvent>
 #include <QComboBox>
-#include <QFileDialog>
-#include <QFileInfo>
+#include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QProgressBar>
@@ -29,6 +26,7 @@
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QTimer>
+#include <QToolBar>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -43,8 +41,9 @@ constexpr double kSpans[] = {30.0, 300.0, 3600.0, 0.0};
 } // namespace
 
 MainWindow::MainWindow(BenchController& controller, QWidget* parent)
-    : QMainWindow(parent), m_controller(controller), m_connection(new ConnectionPanel),
-      m_coverage(new CoveragePanel), m_gates(new GatesPanel),
+    : QMainWindow(parent), m_controller(controller), m_bench(BenchSettings::load()),
+      m_connection(new ConnectionPanel), m_coverage(new CoveragePanel), m_gates(new GatesPanel),
+      m_verdict(new VerdictBanner), m_verifyBanner(new VerdictBanner(true)),
       m_field(new LivePlot(tr("Total field |B|"), tr("nT"))),
       m_shake(new LivePlot(tr("Shake error (adjacent-sample |ΔB|)"), tr("nT"))),
       m_xyz(new LivePlot(tr("Raw x, y, z"), tr("nT"))),
@@ -62,12 +61,26 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
     m_y = m_xyz->addSeries(tr("y"), QColor(60, 160, 60));
     m_z = m_xyz->addSeries(tr("z"), QColor(60, 90, 200));
     m_residualSeries = m_residuals->addSeries(tr("samples per bin"), QColor(40, 120, 200));
+    m_verdict->setObjectName("verdictBanner");
+    m_verifyBanner->setObjectName("verifyBanner");
+    m_verifyBanner->hide();
+    connect(m_verifyBanner, &VerdictBanner::closeRequested, this, &MainWindow::closeVerification);
 
+    // The left column: the verdict first, then where the samples come from, the guidance and
+    // the gates. It scrolls on a small screen rather than squeezing its texts together.
     auto* left = new QWidget;
     auto* leftLayout = new QVBoxLayout(left);
+    leftLayout->setContentsMargins(6, 6, 6, 6);
+    leftLayout->setSpacing(5);
+    leftLayout->addWidget(m_verdict);
     leftLayout->addWidget(m_connection);
+    m_benchLine = new QLabel;
+    m_benchLine->setObjectName("benchLine");
+    m_benchLine->setWordWrap(true);
+    m_benchLine->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    leftLayout->addWidget(m_benchLine);
     leftLayout->addWidget(m_coverage, 1);
-    leftLayout->addWidget(m_gates, 1);
+    leftLayout->addWidget(m_gates, 0);
     auto* plots = new QTabWidget;
     auto* live = new QWidget;
     auto* liveLayout = new QVBoxLayout(live);
@@ -89,9 +102,7 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
     }
     connect(m_historyPanel, &HistoryPanel::openRequested, this,
             [this](const CalibrationProfile& p) {
-                m_verify = p;
-                statusBar()->showMessage(
-                    tr("Verifying with the stored calibration of %1.").arg(p.sensorId));
+                verifyProfile(p, tr("the stored calibration of %1").arg(p.sensorId));
             });
     m_paper = new PaperView;
     plots->addTab(m_paper, tr("The paper"));
@@ -106,8 +117,12 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
         QSettings().setValue("plots/span", kSpans[i]);
         refresh();
     });
+    auto* right = new QWidget;
+    auto* rightLayout = new QVBoxLayout(right);
+    rightLayout->setContentsMargins(0, 0, 0, 0);
+    rightLayout->addWidget(m_verifyBanner);
+    rightLayout->addWidget(plots, 1);
     auto* split = new QSplitter;
-    // On a small screen the left column scrolls rather than squeezing its texts together.
     auto* leftScroll = new QScrollArea;
     leftScroll->setWidget(left);
     leftScroll->setWidgetResizable(true);
@@ -115,44 +130,18 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
     leftScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     leftScroll->setMinimumWidth(left->sizeHint().width() + 16);
     split->addWidget(leftScroll);
-    split->addWidget(plots);
+    split->addWidget(right);
     split->setStretchFactor(1, 1);
     setCentralWidget(split);
-    setMinimumSize(900, 600);
+    setMinimumSize(1024, 640);
 
-    auto* file = menuBar()->addMenu(tr("&File"));
-    file->addAction(tr("&Open profile to verify…"), QKeySequence::Open, this,
-                    &MainWindow::openProfileDialog);
-    file->addAction(tr("&Calibrate a recording…"), QKeySequence(tr("Ctrl+L")), this,
-                    &MainWindow::openRecordingDialog);
-    file->addAction(tr("&Save profile…"), QKeySequence::Save, this, &MainWindow::saveProfileAs);
-    file->addAction(tr("&Export for firmware…"), QKeySequence(tr("Ctrl+E")), this,
-                    &MainWindow::exportDialog);
-    file->addAction(tr("Calibration &certificate (PDF)…"), QKeySequence::Print, this,
-                    &MainWindow::certificateDialog);
-    file->addSeparator();
-    file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
-    auto* device = menuBar()->addMenu(tr("&Device"));
-    device->addAction(tr("&Simulated magnetometer"), QKeySequence(tr("Ctrl+M")), this,
-                      [this] { startSimulated(); });
-    device->addAction(tr("&Disconnect"), QKeySequence(tr("Ctrl+D")), &m_controller,
-                      &BenchController::disconnectDevice);
-    device->addAction(tr("&Finish now"), QKeySequence(tr("Ctrl+Return")), this,
-                      &MainWindow::finishNow);
-    device->addAction(tr("&Write calibration to device"), QKeySequence(tr("Ctrl+W")), this,
-                      &MainWindow::writeToDeviceAsked);
-    device->addAction(tr("&Restart collection"), QKeySequence(tr("Ctrl+R")), &m_controller,
-                      &BenchController::restartCollection);
+    buildActions();
     m_busy = new QProgressBar;
     m_busy->setRange(0, 0); // busy: a fit runs in the background
     m_busy->setMaximumWidth(120);
     m_busy->setFormat(tr("fitting"));
     m_busy->hide();
     statusBar()->addPermanentWidget(m_busy);
-    connect(m_gates, &GatesPanel::finishRequested, this, &MainWindow::finishNow);
-    connect(m_gates, &GatesPanel::saveRequested, this, &MainWindow::saveProfileAs);
-    connect(m_gates, &GatesPanel::certificateRequested, this, &MainWindow::certificateDialog);
-    connect(m_gates, &GatesPanel::writeRequested, this, &MainWindow::writeToDeviceAsked);
     connect(m_writer, &CalibrationWriter::progress, this,
             [this](const QString& m) { statusBar()->showMessage(m); });
     connect(m_writer, &CalibrationWriter::finished, this, [this](const WriteBackResult& r) {
@@ -165,37 +154,48 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
     connect(m_connection, &ConnectionPanel::simulateRequested, this, [this] { startSimulated(); });
     connect(m_connection, &ConnectionPanel::disconnectRequested, &m_controller,
             &BenchController::disconnectDevice);
-    connect(m_connection, &ConnectionPanel::connectRequested, this,
-            [this](const SessionOptions& o) {
-                QString error;
-                if (!m_controller.connectPort(o, &error))
-                    m_connection->setStatus(LinkState::Failed, error);
-            });
-    connect(&m_controller, &BenchController::stateChanged, m_connection,
-            &ConnectionPanel::setStatus);
+    connect(m_connection, &ConnectionPanel::connectRequested, this, &MainWindow::connectTo);
+    connect(&m_controller, &BenchController::sessionStarted, this, &MainWindow::clearSession);
     connect(&m_controller, &BenchController::stateChanged, this,
             [this](LinkState state, const QString& message) {
-                if (state == LinkState::Open && m_file) {
-                    m_file.reset(); // back to the live view
-                    m_fileTraces.reset();
-                    m_plotted.reset();
-                    m_filePath.clear();
-                }
-                statusBar()->showMessage(message);
+                QString said = message;
+                if (state == LinkState::Failed &&
+                    m_controller.session().link().failure() == LinkFailure::NoSuchPort &&
+                    !m_controller.reconnectingNow())
+                    said += QLatin1Char(' ') + tr("Pick a port from the list (Refresh updates "
+                                                  "it), or type its path.");
+                m_connection->setStatus(state, said);
+                statusBar()->showMessage(said);
+                updateLink();
             });
     connect(&m_controller, &BenchController::reconnecting, this, [this](const QString& message) {
         m_connection->setStatus(LinkState::Failed, message);
         statusBar()->showMessage(message);
+        updateLink();
+    });
+    DeviceSession& session = m_controller.session();
+    connect(&session, &DeviceSession::formatFoundChanged, this, [this] {
+        m_connection->setStatus(LinkState::Open, QString());
+        updateLink();
+    });
+    connect(&session, &DeviceSession::undecodable, this, [this](const QString& message) {
+        m_connection->setStatus(LinkState::NoData, message);
+        updateLink();
+    });
+    connect(&session, &DeviceSession::probing, this, [this](const QString& message) {
+        m_connection->setStatus(LinkState::Open, message);
+        updateLink();
     });
     connect(&m_controller, &BenchController::fitUpdated, this, &MainWindow::showFit);
-    connect(&m_controller, &BenchController::finished, this, [this] {
-        statusBar()->showMessage(tr("Every gate passes: save the profile (Ctrl+S)."));
-    });
+    connect(&m_controller, &BenchController::finished, this, &MainWindow::onPassed);
     connect(m_refresh, &QTimer::timeout, this, &MainWindow::refresh);
     m_refresh->start(33); // ~30 Hz, whatever the sample rate
 
     QSettings settings;
     restoreGeometry(settings.value("window/geometry").toByteArray());
+    m_controller.setOptions(benchOptions());
+    updateBenchLine();
+    clearSession();
     statusBar()->showMessage(tr("Connect a magnetometer, or try the simulated one (Ctrl+M)."));
 }
 
@@ -205,17 +205,81 @@ MainWindow::~MainWindow()
         *m_cancel = true; // a running recording job stops at its next iteration
 }
 
+void MainWindow::buildActions()
+{
+    // One action each, shared by the action bar and the menus: enabled only when it can act
+    // on what is on show (updateActions()).
+    m_saveAction = new QAction(tr("&Save profile…"), this);
+    m_saveAction->setShortcut(QKeySequence::Save);
+    connect(m_saveAction, &QAction::triggered, this, &MainWindow::saveProfileAs);
+    m_certificateAction = new QAction(tr("&Certificate…"), this);
+    m_certificateAction->setShortcut(QKeySequence::Print);
+    connect(m_certificateAction, &QAction::triggered, this, &MainWindow::certificateDialog);
+    m_exportAction = new QAction(tr("&Export for firmware…"), this);
+    m_exportAction->setShortcut(QKeySequence(tr("Ctrl+E")));
+    connect(m_exportAction, &QAction::triggered, this, &MainWindow::exportDialog);
+    m_writeAction = new QAction(tr("&Write to device…"), this);
+    // Not Ctrl+W (or Ctrl+Shift+W): those close windows on every desktop.
+    m_writeAction->setShortcut(QKeySequence(tr("Ctrl+U")));
+    connect(m_writeAction, &QAction::triggered, this, &MainWindow::writeToDeviceAsked);
+    m_finishAction = new QAction(tr("&Finish now"), this);
+    m_finishAction->setShortcut(QKeySequence(tr("Ctrl+Return")));
+    connect(m_finishAction, &QAction::triggered, this, &MainWindow::finishNow);
+    m_restartAction = new QAction(tr("&Restart"), this);
+    m_restartAction->setShortcut(QKeySequence(tr("Ctrl+R")));
+    connect(m_restartAction, &QAction::triggered, this, &MainWindow::restart);
+    m_saveAction->setObjectName("actionSave");
+    m_certificateAction->setObjectName("actionCertificate");
+    m_writeAction->setObjectName("actionWrite");
+    m_finishAction->setObjectName("actionFinish");
+    m_restartAction->setObjectName("actionRestart");
+    auto* settingsAction = new QAction(tr("&Bench settings…"), this);
+    connect(settingsAction, &QAction::triggered, this, &MainWindow::benchSettingsDialog);
+
+    auto* bar = new QToolBar(tr("Actions"));
+    bar->setObjectName("actionBar");
+    bar->setMovable(false);
+    bar->setFloatable(false);
+    bar->setContextMenuPolicy(Qt::PreventContextMenu); // it cannot be hidden by mistake
+    bar->setToolButtonStyle(Qt::ToolButtonTextOnly);
+    for (QAction* a : {m_saveAction, m_certificateAction, m_writeAction})
+        bar->addAction(a);
+    bar->addSeparator();
+    bar->addAction(m_finishAction);
+    bar->addAction(m_restartAction);
+    auto* spacer = new QWidget;
+    spacer->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Preferred);
+    bar->addWidget(spacer);
+    bar->addAction(settingsAction);
+    addToolBar(Qt::TopToolBarArea, bar);
+    setContextMenuPolicy(Qt::NoContextMenu);
+
+    auto* file = menuBar()->addMenu(tr("&File"));
+    file->addAction(tr("&Open profile to verify…"), QKeySequence::Open, this,
+                    &MainWindow::openProfileDialog);
+    file->addAction(tr("&Calibrate a recording…"), QKeySequence(tr("Ctrl+L")), this,
+                    &MainWindow::openRecordingDialog);
+    file->addAction(m_saveAction);
+    file->addAction(m_exportAction);
+    file->addAction(m_certificateAction);
+    file->addSeparator();
+    file->addAction(settingsAction);
+    file->addSeparator();
+    file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+    auto* device = menuBar()->addMenu(tr("&Device"));
+    device->addAction(tr("&Simulated magnetometer"), QKeySequence(tr("Ctrl+M")), this,
+                      [this] { startSimulated(); });
+    device->addAction(tr("&Disconnect"), QKeySequence(tr("Ctrl+D")), &m_controller,
+                      &BenchController::disconnectDevice);
+    device->addAction(m_finishAction);
+    device->addAction(m_writeAction);
+    device->addAction(m_restartAction);
+}
+
 void MainWindow::closeEvent(QCloseEvent* event)
 {
     QSettings().setValue("window/geometry", saveGeometry());
     event->accept();
-}
-
-void MainWindow::startSimulated(double rateHz)
-{
-    QString error;
-    if (!m_controller.connectSimulated(BenchController::simulatedBench(rateHz), &error))
-        m_connection->setStatus(LinkState::Failed, error);
 }
 
 void MainWindow::setPlotSpan(double seconds)
@@ -241,7 +305,7 @@ void MainWindow::syncLiveTraces()
         m_live.append(samples[i].t, samples[i].sample.nt);
     // Live samples are in nT, as the profiles' and the fit's corrections are.
     const CalibrationResult* fit = currentResult();
-    m_live.setCorrection(m_verify ? std::optional(m_verify->correction)
+    m_live.setCorrection(m_verify ? std::optional(m_verify->profile.correction)
                          : fit    ? std::optional(fit->fit.correction)
                                   : std::nullopt);
 }
@@ -250,38 +314,35 @@ void MainWindow::refresh()
 {
     m_busy->setVisible(m_controller.refitRunning() || m_job);
     if (m_file) { // a calibrated recording is on show, all of it
-        if (m_fileTraces && !m_fileTraces->empty())
-            plot(*m_fileTraces, m_fileTraces->firstTime(), m_fileTraces->lastTime(),
-                 m_file->result.fit.fieldNt);
-        return;
+        const LiveTraces* traces =
+            m_verify && m_verify->recording ? m_verify->recording.get() : m_file->traces.get();
+        if (traces && !traces->empty()) {
+            const auto reference = shownReference();
+            plot(*traces, traces->firstTime(), traces->lastTime(),
+                 reference ? reference->first : m_file->run->result.fit.fieldNt);
+            updateVerification(traces->firstTime(), traces->lastTime());
+        }
+    } else {
+        m_coverage->show(m_controller.collection(), m_controller.stopped());
+        syncLiveTraces();
+        m_live.advance(); // a new fit is drawn a step at a time over a long session
+        if (!m_live.empty()) {
+            const double span = plotSpan(), t1 = m_live.lastTime();
+            const double t0 =
+                span > 0.0 ? std::max(m_live.firstTime(), t1 - span) : m_live.firstTime();
+            const auto reference = shownReference();
+            plot(m_live, t0, t1, reference ? reference->first : 0.0);
+            updateVerification(t0, t1);
+        }
     }
-    m_coverage->show(m_controller.collection());
-    syncLiveTraces();
-    m_live.advance(); // a new fit is drawn a step at a time over a long session
-    if (m_live.empty())
-        return;
-    const double span = plotSpan(), t1 = m_live.lastTime();
-    const double t0 = span > 0.0 ? std::max(m_live.firstTime(), t1 - span) : m_live.firstTime();
-    const CalibrationResult* fit = currentResult();
-    const double reference = m_verify ? m_verify->referenceFieldNt : fit ? fit->fit.fieldNt : 0.0;
-    plot(m_live, t0, t1, reference);
-    if (m_verify && m_live.updating()) { // a long session takes the profile a step at a time
-        m_verificationRms = std::numeric_limits<double>::quiet_NaN();
-        statusBar()->showMessage(
-            tr("Verifying with %1: applying it to the session so far…").arg(m_verify->sensorId));
-    } else if (m_verify) {
-        m_verificationRms = m_live.correctedRms(reference, t0, t1);
-        statusBar()->showMessage(tr("Verifying with %1: |B| rms %2 nT against %3 nT")
-                                     .arg(m_verify->sensorId)
-                                     .arg(m_verificationRms, 0, 'f', 1)
-                                     .arg(reference, 0, 'f', 1));
-    }
+    updateVerdict();
+    updateActions();
 }
 
 const CalibrationResult* MainWindow::currentResult() const
 {
     if (m_file)
-        return &m_file->result;
+        return &m_file->run->result;
     const auto& fit = m_controller.collection().fit();
     return fit && fit->ok ? &*fit : nullptr;
 }
@@ -300,7 +361,7 @@ void MainWindow::plot(const LiveTraces& traces, double t0, double t1, double ref
     m_field->setPoints(m_correctedSeries, traces.decimate(LiveTraces::Corrected, t0, t1, cols));
     m_shake->setPoints(m_correctedShake, traces.decimate(LiveTraces::ShakeCorrected, t0, t1, cols));
     m_field->setPoints(m_referenceSeries,
-                       traces.corrected()
+                       traces.corrected() && reference > 0.0
                            ? std::vector<QPointF>{QPointF(t0, reference), QPointF(t1, reference)}
                            : std::vector<QPointF>{});
     if (key.axes) { // a hidden tab costs nothing
@@ -321,10 +382,10 @@ void MainWindow::showFit()
         m_gates->setGates({}, tr("The fit failed: %1").arg(live->error));
         return;
     }
-    showResult(*live, tr("Live collection"));
+    showResult(*live, tr("Live collection"), m_controller.stopped());
 }
 
-void MainWindow::showResult(const CalibrationResult& result, const QString& source)
+void MainWindow::showResult(const CalibrationResult& result, const QString& source, bool final)
 {
     const CalibrationResult* fit = &result;
     m_result->show(result, source);
@@ -345,13 +406,14 @@ void MainWindow::showResult(const CalibrationResult& result, const QString& sour
         if (!g.pass)
             failed << g.label;
     }
-    const QString summary = fit->passed ? tr("PASS — %1, residual %2 nT over %3 samples")
-                                              .arg(scalarmodel::name(fit->fit.model))
-                                              .arg(fit->fit.residualRms, 0, 'f', 1)
-                                              .arg(fit->fit.samples)
-                                        : tr("Not yet: %1 (as of the last fit, %2 samples)")
-                                              .arg(failed.join(", "))
-                                              .arg(fit->fit.samples);
+    const QString summary =
+        fit->passed ? tr("PASS — %1, residual %2 nT over %3 samples")
+                          .arg(scalarmodel::name(fit->fit.model))
+                          .arg(fit->fit.residualRms, 0, 'f', 1)
+                          .arg(fit->fit.samples)
+                    : (final ? tr("FAIL — %1 (%2 samples)") : tr("Not yet: %1 (fit of %2 samples)"))
+                          .arg(failed.join(", "))
+                          .arg(fit->fit.samples);
     m_gates->setGates(fit->gates, summary);
 }
 
@@ -365,116 +427,6 @@ bool MainWindow::showTab(const QString& title)
         }
     }
     return false;
-}
-
-bool MainWindow::finishNow()
-{
-    if (m_file) {
-        statusBar()->showMessage(tr("A recording is on show: connect a device to collect."));
-        return false;
-    }
-    if (!m_controller.finishNow()) {
-        statusBar()->showMessage(
-            tr("Too little to fit yet: keep turning until at least 20 samples are kept."));
-        return false;
-    }
-    const auto& fit = m_controller.collection().fit();
-    statusBar()->showMessage(fit && fit->passed
-                                 ? tr("Finished: every gate passes. Save the profile (Ctrl+S).")
-                                 : tr("Finished on request: the gates as they stand. Save the "
-                                      "profile (Ctrl+S) or restart (Ctrl+R)."));
-    return true;
-}
-
-void MainWindow::openRecordingDialog()
-{
-    const QString path =
-        QFileDialog::getOpenFileName(this, tr("Calibrate a recording"), QString(),
-                                     tr("Recordings (*.csv *.txt);;All files (*)"));
-    if (!path.isEmpty())
-        calibrateRecordingFile(path);
-}
-
-void MainWindow::calibrateRecordingFile(const QString& path)
-{
-    if (m_job)
-        return; // one at a time; the dialog is modal anyway
-    m_cancel = std::make_shared<std::atomic<bool>>(false);
-    m_job = new QProgressDialog(tr("Reading %1…").arg(path), tr("Cancel"), 0,
-                                CalibrationOptions::kProgressSteps, this);
-    m_job->setWindowTitle(tr("Calibrating a recording"));
-    m_job->setWindowModality(Qt::WindowModal);
-    m_job->setMinimumDuration(300); // a quick file never flashes a dialog
-    m_job->setValue(0);
-    connect(m_job, &QProgressDialog::canceled, this, [cancel = m_cancel] { *cancel = true; });
-    CalibrationOptions options = m_controller.options().calibration;
-    options.fit.cancel = [cancel = m_cancel] { return cancel->load(); };
-    // Progress comes from the worker thread; the dialog is touched only here.
-    options.progress = [this](int step, int, const QString& what) {
-        QMetaObject::invokeMethod(this, [this, step, what] {
-            if (m_job) {
-                m_job->setValue(step);
-                m_job->setLabelText(what);
-            }
-        });
-    };
-    // The pool is waited for before this window goes, and Qt drops calls queued to a deleted
-    // object, so the worker may name `this`.
-    m_pool.start([this, path, options] {
-        auto run = std::make_shared<const RecordingCalibration>(
-            calibrateRecording(path, QStringLiteral("auto"), options));
-        // The plots' traces too: a long recording takes a moment, and not the window's.
-        auto traces = run->ok ? std::make_shared<const LiveTraces>(plotTraces(*run)) : nullptr;
-        QMetaObject::invokeMethod(this,
-                                  [this, run, traces, path] { recordingDone(run, traces, path); });
-    });
-}
-
-void MainWindow::recordingDone(std::shared_ptr<const RecordingCalibration> run,
-                               std::shared_ptr<const LiveTraces> traces, const QString& path)
-{
-    const bool cancelled = m_cancel && *m_cancel;
-    m_job->deleteLater();
-    m_job = nullptr;
-    m_cancel.reset();
-    if (!run->ok) {
-        if (!cancelled)
-            QMessageBox::warning(this, tr("Not calibrated"), run->error);
-        statusBar()->showMessage(cancelled ? tr("Cancelled.") : run->error);
-        return;
-    }
-    m_file = run;
-    m_filePath = QFileInfo(path).absoluteFilePath();
-    m_fileTraces = std::move(traces);
-    m_plotted.reset(); // new traces, perhaps where the last ones were
-    refresh();
-    showResult(run->result, tr("Recording"));
-    m_coverage->showRecording(run->result.cells, run->result.coverage,
-                              static_cast<int>(run->rawNt.size()));
-    statusBar()->showMessage(tr("Recording calibrated: %1 samples, %2. Save the profile (Ctrl+S); "
-                                "connect a device to go back to the live view.")
-                                 .arg(run->rawNt.size())
-                                 .arg(run->result.passed ? tr("PASS") : tr("FAIL")));
-}
-
-bool MainWindow::openProfile(const QString& path, QString* error)
-{
-    auto p = CalibrationProfile::load(path, error);
-    if (!p)
-        return false;
-    m_verify = std::move(p);
-    return true;
-}
-
-void MainWindow::openProfileDialog()
-{
-    const QString path = QFileDialog::getOpenFileName(this, tr("Open calibration profile"),
-                                                      QString(), tr("Profiles (*.json)"));
-    if (path.isEmpty())
-        return;
-    QString error;
-    if (!openProfile(path, &error))
-        QMessageBox::warning(this, tr("Not a usable profile"), error);
 }
 
 } // namespace magbench

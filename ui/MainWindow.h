@@ -1,5 +1,7 @@
 #pragma once
 
+#include "BenchSettings.h"
+
 #include "analysis/LiveTraces.h"
 #include "calibration/BenchController.h"
 #include "calibration/RecordingCalibration.h"
@@ -13,11 +15,14 @@
 #include <optional>
 
 #include <QMainWindow>
+#include <QPointer>
+#include <QProgressDialog>
 #include <QThreadPool>
 
+class QAction;
 class QComboBox;
+class QLabel;
 class QProgressBar;
-class QProgressDialog;
 class QTimer;
 
 namespace magbench {
@@ -29,52 +34,101 @@ class HistoryPanel;
 class LivePlot;
 class PaperView;
 class ResultPanel;
+class VerdictBanner;
+
+/// What writing the calibration on show into the connected device would do: whether it can
+/// at all, what the operator is told, and what is unusual about it (each needs "Write anyway").
+struct WriteCheck
+{
+    bool possible = false;
+    QString whyNot; ///< when it is not possible, in a sentence
+    QString port, device, connectionSensor, calibration, verdict;
+    QStringList unusual;
+    /// The confirmation's text: the port, both sensor ids, the verdict and residual, and why it
+    /// is unusual when it is.
+    QString text() const;
+};
 
 /// The workstation window: panels and plots over a BenchController. It shows and asks; the
 /// controller does the work. Plots are refreshed from the session's buffer at 30 Hz.
+///
+/// What is on show is one thing: the live session of the connected source, or a calibrated
+/// recording; connecting, opening a recording and Restart each start it afresh. A profile being
+/// verified is an overlay on it, with its own banner, until it is closed. Every action asks
+/// what is on show whether it may act (the action bar is enabled from the same answers).
 class MainWindow : public QMainWindow
 {
     Q_OBJECT
 
 public:
+    /// Where the calibration on show comes from.
+    enum class Origin { None, LiveSession, Recording, Profile };
+
     explicit MainWindow(BenchController& controller, QWidget* parent = nullptr);
     ~MainWindow() override;
 
+    // --- sources: each starts a new session on show ---
     /// Starts the built-in simulated magnetometer (the operator follows the guidance).
     void startSimulated(double rateHz = 200.0);
-    /// Saves the current calibration and adds it to the history; false with a message when
-    /// there is none or it fails (a history that cannot be written is said in the status bar).
-    bool saveProfile(const QString& path, QString* error);
-    /// The calibration certificate of the calibration on show, with its samples, as PDF.
-    bool writeCertificate(const QString& path, QString* error);
-    /// Opens a profile and applies it to the live stream, to verify a sensor: the corrected |B|
-    /// then comes from the profile. False with a message that names the problem.
-    bool openProfile(const QString& path, QString* error);
     /// Reads and calibrates a recording off the GUI thread, with a progress dialog that can
-    /// cancel; the result replaces the live view until a device is connected again.
+    /// cancel; the result replaces the live view until a device is connected or Restart.
     void calibrateRecordingFile(const QString& path);
+    /// Starts the collection afresh; a recording on show is put away.
+    void restart();
     /// Finishes the collection on request, the gates as they stand; false (and says why in the
     /// status bar) when there is too little to fit.
     bool finishNow();
+
+    // --- the bench ---
+    const BenchSettings& benchSettings() const { return m_bench; }
+    /// Takes bench settings for the sessions started from now on; kept in the settings when
+    /// `remember`. False with the reason when the reference cannot be evaluated.
+    bool setBenchSettings(const BenchSettings& settings, bool remember, QString* error);
+    /// The bench settings dialog; applied when accepted.
+    void benchSettingsDialog();
+    /// The number of times the PASS sound was played.
+    int chimes() const { return m_chimes; }
+
+    // --- what is on show ---
+    Origin origin() const;
     /// The calibration on show as a profile; empty with a message when there is none.
     std::optional<CalibrationProfile> currentProfile(QString* error) const;
+    /// Opens a profile and applies it to what is on show (the live stream or the recording), to
+    /// verify a sensor, under a banner with a Close button. False with a message that names the
+    /// problem.
+    bool openProfile(const QString& path, QString* error);
+    void verifyProfile(const CalibrationProfile& profile, const QString& label);
+    /// Back to the live fit (or the recording's): the verified profile is put away.
+    void closeVerification();
+    bool verifying() const { return m_verify.has_value(); }
+    /// The rms of the verified |B| against the reference over the plotted window (nT); NaN
+    /// without a profile or samples.
+    double verificationRms() const { return m_verificationRms; }
+
+    // --- what leaves the window ---
+    /// Saves the calibration on show and adds it to the history; false with a message when
+    /// there is none, it has no sensor id (the history keeps calibrations by sensor), or it
+    /// fails. A history that cannot be written is said in the status bar.
+    bool saveProfile(const QString& path, QString* error);
+    /// The calibration certificate of the calibration on show, with its samples, as PDF.
+    bool writeCertificate(const QString& path, QString* error);
     /// Exports the calibration on show for a firmware; the export's notes in *notes.
     bool exportProfile(const QString& path, ExportFormat format, QString* error,
                        QStringList* notes = nullptr);
+    WriteCheck checkWrite() const;
     /// Writes the calibration on show into the connected device (MotionCal packet, confirmed
-    /// by its echo); false with a message when it cannot start. The end comes as a message box
-    /// and in lastWriteBack().
-    bool writeToDevice(QString* error);
+    /// by its echo). Refused with the reason when checkWrite() says it cannot, or when it is
+    /// unusual and not `anyway`. The end comes in the status bar and lastWriteBack().
+    bool writeToDevice(QString* error, bool anyway = false);
     const std::optional<WriteBackResult>& lastWriteBack() const { return m_writeBack; }
+
+    // --- views ---
     /// Brings the plot tab with this title to the front; false when there is none.
     bool showTab(const QString& title);
     /// How much of the live stream the plots show (s); 0 for all of it. Kept in the settings.
     void setPlotSpan(double seconds);
     double plotSpan() const;
     bool recordingJobRunning() const { return m_job != nullptr; }
-    /// The rms of the verified |B| against the profile's reference over the plotted window (nT);
-    /// NaN without a profile or samples.
-    double verificationRms() const { return m_verificationRms; }
 
     ConnectionPanel* connectionPanel() const { return m_connection; }
     CoveragePanel* coveragePanel() const { return m_coverage; }
@@ -85,22 +139,27 @@ public:
     ResultPanel* resultPanel() const { return m_result; }
     HistoryPanel* historyPanel() const { return m_historyPanel; }
     LivePlot* shakePlot() const { return m_shake; }
+    VerdictBanner* verdictBanner() const { return m_verdict; }
+    VerdictBanner* verifyBanner() const { return m_verifyBanner; }
+    QLabel* benchLine() const { return m_benchLine; }
+    QAction* saveAction() const { return m_saveAction; }
+    QAction* certificateAction() const { return m_certificateAction; }
+    QAction* exportAction() const { return m_exportAction; }
+    QAction* writeAction() const { return m_writeAction; }
+    QAction* finishAction() const { return m_finishAction; }
+    QAction* restartAction() const { return m_restartAction; }
 
 protected:
     void closeEvent(QCloseEvent* event) override;
 
 private:
+    // MainWindow.cpp: layout and the live view
+    void buildActions();
     void refresh();
     void showFit();
-    void saveProfileAs();
-    void openProfileDialog();
-    void openRecordingDialog();
-    void exportDialog();
-    void certificateDialog();
-    void writeToDeviceAsked();
-    void recordingDone(std::shared_ptr<const RecordingCalibration> run,
-                       std::shared_ptr<const LiveTraces> traces, const QString& path);
-    void showResult(const CalibrationResult& result, const QString& source);
+    /// `final`: the calibration is done (a recording, or a collection that stopped), so a
+    /// failing gate is a FAIL and not a "not yet".
+    void showResult(const CalibrationResult& result, const QString& source, bool final);
     /// Takes the session's new samples into the live traces (a new connection starts them
     /// again) and gives them the current correction.
     void syncLiveTraces();
@@ -109,10 +168,48 @@ private:
     /// The calibration on show: the recording's when one is loaded, else the live one.
     const CalibrationResult* currentResult() const;
 
+    // MainWindowSession.cpp: sources, sessions, the verification, banners and actions
+    void connectTo(SessionOptions options);
+    /// Everything derived from the last session goes: collection view, gates, fit, verdict.
+    void clearSession();
+    void recordingDone(std::shared_ptr<const RecordingCalibration> run,
+                       std::shared_ptr<const LiveTraces> traces, const QString& path,
+                       const QString& referenceSource);
+    void openRecordingDialog();
+    void openProfileDialog();
+    void updateVerification(double t0, double t1);
+    void updateVerdict();
+    void updateLink();
+    void updateActions();
+    void updateBenchLine();
+    void onPassed();
+    /// The reference field of what is on show (nT) and its source; empty when unknown.
+    std::optional<std::pair<double, QString>> shownReference() const;
+    CollectionOptions benchOptions() const;
+
+    // MainWindowOutputs.cpp: what leaves the window
+    void saveProfileAs();
+    void exportDialog();
+    void certificateDialog();
+    void writeToDeviceAsked();
+    /// Asks about something unusual; true when the operator chose `anyway` (Cancel is the
+    /// default).
+    bool askAnyway(const QString& title, const QString& text, const QString& anyway);
+    /// Asks for a sensor id when there is none; false when the operator gives none.
+    bool ensureSensorId(const QString& purpose);
+    /// A save file dialog that proposes "SENSOR_DATE.ext" and adds the extension when none is
+    /// typed; empty when cancelled.
+    QString askSavePath(const QString& title, const QString& filter, const QString& extension,
+                        QString* chosenFilter = nullptr);
+
     BenchController& m_controller;
+    BenchSettings m_bench;
     ConnectionPanel* m_connection;
     CoveragePanel* m_coverage;
     GatesPanel* m_gates;
+    VerdictBanner* m_verdict;
+    VerdictBanner* m_verifyBanner;
+    QLabel* m_benchLine = nullptr;
     LivePlot* m_field;
     LivePlot* m_shake;
     LivePlot* m_xyz;
@@ -121,22 +218,50 @@ private:
     PaperView* m_paper = nullptr;
     ResultPanel* m_result = nullptr;
     QProgressBar* m_busy = nullptr;
-    QProgressDialog* m_job = nullptr;
+    QPointer<QProgressDialog> m_job;
     std::shared_ptr<std::atomic<bool>> m_cancel;
-    std::shared_ptr<const RecordingCalibration> m_file; ///< a calibrated recording on show
-    QString m_filePath;
     CalibrationWriter* m_writer;
     std::optional<WriteBackResult> m_writeBack;
     CalibrationHistory m_history;
     HistoryPanel* m_historyPanel = nullptr;
     QThreadPool m_pool;
     QTimer* m_refresh;
+    QAction* m_saveAction = nullptr;
+    QAction* m_certificateAction = nullptr;
+    QAction* m_exportAction = nullptr;
+    QAction* m_writeAction = nullptr;
+    QAction* m_finishAction = nullptr;
+    QAction* m_restartAction = nullptr;
     int m_rawSeries = 0, m_correctedSeries = 0, m_referenceSeries = 0;
     int m_rawShake = 0, m_correctedShake = 0;
     int m_x = 0, m_y = 0, m_z = 0;
     LiveTraces m_live; ///< the whole live session, ready to plot at any span
     int m_liveGeneration = -1;
-    std::shared_ptr<const LiveTraces> m_fileTraces; ///< the calibrated recording on show
+    int m_chimes = 0;
+
+    /// A calibrated recording on show, instead of the live session.
+    struct Recording
+    {
+        std::shared_ptr<const RecordingCalibration> run;
+        std::shared_ptr<const LiveTraces> traces;
+        QString path;
+        QString referenceSource; ///< of the bench reference it was fitted to
+    };
+    std::optional<Recording> m_file;
+
+    /// A profile applied to what is on show, to verify a sensor.
+    struct Verification
+    {
+        CalibrationProfile profile;
+        QString label; ///< the file, or the history entry
+        /// The recording on show with this correction, once built off the GUI thread.
+        std::shared_ptr<const LiveTraces> recording;
+        int generation = 0;
+    };
+    int m_verifyGeneration = 0;
+    std::optional<Verification> m_verify;
+    double m_verificationRms = std::numeric_limits<double>::quiet_NaN();
+
     QComboBox* m_span = nullptr;
     /// What the plots were last drawn from: the same again is not drawn again (a stopped
     /// stream, a recording on show).
@@ -150,8 +275,6 @@ private:
         bool operator==(const PlotKey&) const = default;
     };
     std::optional<PlotKey> m_plotted;
-    std::optional<CalibrationProfile> m_verify;
-    double m_verificationRms = std::numeric_limits<double>::quiet_NaN();
 };
 
 } // namespace magbench

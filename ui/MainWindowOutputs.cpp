@@ -1,5 +1,7 @@
 // What leaves the window: the profile saved (and kept in the history), the calibration
-// certificate, the firmware exports and the write into the connected device.
+// certificate, the firmware exports and the write into the connected device — each of the
+// calibration on show, each guarded: a FAIL, a missing sensor id or another sensor's
+// calibration is asked about in words that say what is unusual.
 #include "MainWindow.h"
 
 #include "Certificate.h"
@@ -8,16 +10,73 @@
 #include "io/AtomicFile.h"
 #include "profile/CalibrationProfile.h"
 
+#include <QDate>
 #include <QFileDialog>
+#include <QFileInfo>
+#include <QInputDialog>
 #include <QMessageBox>
+#include <QPushButton>
+#include <QSettings>
 #include <QStatusBar>
 
+#include <cmath>
+
 namespace magbench {
+namespace {
+
+/// A sensor id as part of a file name: letters, digits, '-', '_' and '.'; the rest '_'.
+QString fileSafe(const QString& text)
+{
+    QString out;
+    for (const QChar c : text)
+        out +=
+            c.isLetterOrNumber() || c == QLatin1Char('-') || c == QLatin1Char('.') ? c : QChar('_');
+    return out.isEmpty() ? QStringLiteral("calibration") : out;
+}
+
+QString verdictOf(const CalibrationProfile& p)
+{
+    const double rms = p.quality.value("residual_rms_nT").toDouble(NAN);
+    const QString residual =
+        std::isfinite(rms) ? QObject::tr(", residual %1 nT").arg(rms, 0, 'f', 1) : QString();
+    return (p.passed() ? QObject::tr("PASS") : QObject::tr("FAIL")) + residual;
+}
+
+} // namespace
+
+QString WriteCheck::text() const
+{
+    QStringList lines{
+        QObject::tr("Write this calibration into the device?"),
+        QString(),
+        QObject::tr("Device: %1 (%2)").arg(port, device),
+        QObject::tr("Connected sensor: %1")
+            .arg(connectionSensor.isEmpty() ? QObject::tr("no sensor id typed") : connectionSensor),
+        QObject::tr("Calibration: %1").arg(calibration),
+        QObject::tr("Verdict: %1").arg(verdict),
+    };
+    if (!unusual.isEmpty()) {
+        lines << QString() << QObject::tr("This is unusual:");
+        for (const QString& u : unusual)
+            lines << QStringLiteral("• ") + u;
+        lines << QString()
+              << QObject::tr("Write it only if you are sure it belongs in this device.");
+    }
+    return lines.join(QLatin1Char('\n'));
+}
 
 bool MainWindow::saveProfile(const QString& path, QString* error)
 {
     const auto p = currentProfile(error);
-    if (!p || !p->save(path, error))
+    if (!p)
+        return false;
+    if (p->sensorId.isEmpty()) {
+        *error = tr("The calibration has no sensor id: type the sensor's serial number first (the "
+                    "history keeps calibrations by sensor, and two sensors under one name would "
+                    "look like drift).");
+        return false;
+    }
+    if (!p->save(path, error))
         return false;
     QString why;
     const auto id = m_history.isOpen() ? m_history.add(*p, &why) : std::nullopt;
@@ -41,20 +100,73 @@ bool MainWindow::writeCertificate(const QString& path, QString* error)
     if (!p)
         return false;
     CertificateInput input{*p, {}, {}};
-    if (m_file) {
-        input.rawNt = m_file->rawNt;
-        if (m_file->recording.time.size() == m_file->rawNt.size())
-            input.t = m_file->recording.time;
-    } else {
+    if (origin() == Origin::Recording) {
+        input.rawNt = m_file->run->rawNt;
+        if (m_file->run->recording.time.size() == m_file->run->rawNt.size())
+            input.t = m_file->run->recording.time;
+    } else if (origin() == Origin::LiveSession) {
         input.rawNt = m_controller.collection().acceptedSamples();
-    }
+    } // a stored profile: its samples are not here
     return writeCertificatePdf(input, path, error);
+}
+
+bool MainWindow::askAnyway(const QString& title, const QString& text, const QString& anyway)
+{
+    QMessageBox box(QMessageBox::Warning, title, text, QMessageBox::NoButton, this);
+    QPushButton* yes = box.addButton(anyway, QMessageBox::AcceptRole);
+    yes->setObjectName("anyway");
+    box.setDefaultButton(box.addButton(QMessageBox::Cancel));
+    box.exec();
+    return box.clickedButton() == yes;
+}
+
+bool MainWindow::ensureSensorId(const QString& purpose)
+{
+    if (origin() == Origin::Profile || !m_connection->sensorId().isEmpty())
+        return true;
+    bool ok = false;
+    const QString id = QInputDialog::getText(this, tr("Sensor id"),
+                                             tr("Which sensor is this? Type its serial number for "
+                                                "%1 (the history keeps calibrations "
+                                                "by sensor).")
+                                                 .arg(purpose),
+                                             QLineEdit::Normal, QString(), &ok)
+                           .trimmed();
+    if (!ok || id.isEmpty()) {
+        statusBar()->showMessage(tr("Not done: no sensor id."));
+        return false;
+    }
+    m_connection->setSensorId(id);
+    return true;
+}
+
+QString MainWindow::askSavePath(const QString& title, const QString& filter,
+                                const QString& extension, QString* chosenFilter)
+{
+    QString error;
+    const auto p = currentProfile(&error);
+    const QString sensor = p ? p->sensorId : m_connection->sensorId();
+    QSettings settings;
+    const QString dir = settings.value("files/lastDir").toString();
+    QString proposed =
+        QStringLiteral("%1_%2").arg(fileSafe(sensor), QDate::currentDate().toString(Qt::ISODate));
+    if (!extension.isEmpty())
+        proposed += QLatin1Char('.') + extension;
+    QString path = QFileDialog::getSaveFileName(
+        this, title, dir.isEmpty() ? proposed : QDir(dir).filePath(proposed), filter, chosenFilter);
+    if (path.isEmpty())
+        return path;
+    settings.setValue("files/lastDir", QFileInfo(path).absolutePath());
+    if (!extension.isEmpty() && QFileInfo(path).suffix().isEmpty())
+        path += QLatin1Char('.') + extension;
+    return path;
 }
 
 void MainWindow::certificateDialog()
 {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Calibration certificate"),
-                                                      QString(), tr("PDF (*.pdf)"));
+    if (!ensureSensorId(tr("the certificate")))
+        return;
+    const QString path = askSavePath(tr("Calibration certificate"), tr("PDF (*.pdf)"), "pdf");
     if (path.isEmpty())
         return;
     QString error;
@@ -80,30 +192,88 @@ bool MainWindow::exportProfile(const QString& path, ExportFormat format, QString
     return writeFileAtomically(path, r.bytes, error);
 }
 
-bool MainWindow::writeToDevice(QString* error)
+WriteCheck MainWindow::checkWrite() const
 {
+    WriteCheck w;
+    DeviceSession& session = m_controller.session();
+    const LinkState state = session.link().state();
+    w.port = m_controller.source() == BenchController::Source::Simulated
+                 ? tr("the simulated magnetometer (%1)").arg(session.options().serial.port)
+                 : session.options().serial.port;
+    w.device = session.formatSummary();
+    w.connectionSensor = m_connection->sensorId();
+    const Origin o = origin();
+    if (o == Origin::None) {
+        w.whyNot = tr("There is no calibration on show to write.");
+        return w;
+    }
+    if (state != LinkState::Open && state != LinkState::NoData) {
+        w.whyNot = tr("No device is connected: connect the magnetometer the calibration is for.");
+        return w;
+    }
+    const auto protocol = session.protocol();
+    if (!protocol || (*protocol != Protocol::MotionCal && *protocol != Protocol::Uni)) {
+        w.whyNot = protocol ? tr("This device speaks %1, which cannot take a calibration over "
+                                 "serial; use File → Export for firmware instead.")
+                                  .arg(protocol::displayName(*protocol))
+                            : tr("The device's format is not known yet.");
+        return w;
+    }
+    if (m_writer->running()) {
+        w.whyNot = tr("A write is already under way.");
+        return w;
+    }
+    w.possible = true;
+    QString error;
+    const auto p = currentProfile(&error);
+    const QString sensor = p->sensorId.isEmpty() ? tr("no sensor id") : p->sensorId;
+    switch (o) {
+    case Origin::LiveSession:
+        w.calibration = tr("this connection's live session (sensor %1), %2").arg(sensor, p->model);
+        break;
+    case Origin::Recording:
+        w.calibration = tr("the recording %1 (sensor %2), %3")
+                            .arg(QFileInfo(m_file->path).fileName(), sensor, p->model);
+        w.unusual << tr("It is the calibration of a recording (%1), not of the sensor connected "
+                        "now: a recording is often of another sensor.")
+                         .arg(QFileInfo(m_file->path).fileName());
+        break;
+    case Origin::Profile:
+        w.calibration = tr("the profile %1 (sensor %2, %3), %4")
+                            .arg(m_verify->label, sensor,
+                                 p->created.toLocalTime().toString("yyyy-MM-dd"), p->model);
+        if (p->sensorId != w.connectionSensor)
+            w.unusual << tr("It is the stored calibration of sensor %1, but the connected sensor "
+                            "is %2.")
+                             .arg(sensor, w.connectionSensor.isEmpty() ? tr("not named")
+                                                                       : w.connectionSensor);
+        break;
+    case Origin::None:
+        break;
+    }
+    w.verdict = verdictOf(*p);
+    if (!p->passed())
+        w.unusual << tr("Its verdict is FAIL: %1.").arg(p->failedGates().join("; "));
+    return w;
+}
+
+bool MainWindow::writeToDevice(QString* error, bool anyway)
+{
+    const WriteCheck w = checkWrite();
+    if (!w.possible) {
+        *error = w.whyNot;
+        return false;
+    }
+    if (!w.unusual.isEmpty() && !anyway) {
+        *error = tr("Not written: %1").arg(w.unusual.join(' '));
+        return false;
+    }
     const auto p = currentProfile(error);
-    if (!p)
-        return false;
-    if (m_controller.session().link().state() != LinkState::Open) {
-        *error = tr("No device is connected: connect the magnetometer the calibration is for.");
-        return false;
-    }
-    if (m_controller.session().protocol() != Protocol::MotionCal &&
-        m_controller.session().protocol() != Protocol::Uni) {
-        *error = tr("This device does not speak the MotionCal protocol, so it cannot take the "
-                    "calibration over serial; use File → Export for firmware instead.");
-        return false;
-    }
     const ExportResult r = magbench::exportProfile(*p, ExportFormat::MotionCal);
     const auto packet = r.ok ? CalibrationPacket::fromBytes(r.bytes, error) : std::nullopt;
     if (!packet) {
         if (!r.ok)
             *error = r.error;
-        return false;
-    }
-    if (m_writer->running()) {
-        *error = tr("A write is already under way.");
         return false;
     }
     m_writeBack.reset();
@@ -113,8 +283,27 @@ bool MainWindow::writeToDevice(QString* error)
 
 void MainWindow::writeToDeviceAsked()
 {
+    const WriteCheck w = checkWrite();
     QString error;
-    if (!writeToDevice(&error))
+    if (!w.possible) {
+        QMessageBox::warning(this, tr("Not written"), w.whyNot);
+        return;
+    }
+    // Always asked: what goes where, and what is unusual about it in words.
+    QMessageBox box(w.unusual.isEmpty() ? QMessageBox::Question : QMessageBox::Warning,
+                    tr("Write to device"), w.text(), QMessageBox::NoButton, this);
+    box.setObjectName("writeConfirmation");
+    QPushButton* write = box.addButton(w.unusual.isEmpty() ? tr("Write") : tr("Write anyway"),
+                                       QMessageBox::AcceptRole);
+    write->setObjectName(w.unusual.isEmpty() ? "write" : "writeAnyway");
+    QPushButton* cancel = box.addButton(QMessageBox::Cancel);
+    box.setDefaultButton(w.unusual.isEmpty() ? write : cancel);
+    box.exec();
+    if (box.clickedButton() != write) {
+        statusBar()->showMessage(tr("Not written."));
+        return;
+    }
+    if (!writeToDevice(&error, true))
         QMessageBox::warning(this, tr("Not written"), error);
 }
 
@@ -123,28 +312,46 @@ void MainWindow::exportDialog()
     struct Choice
     {
         ExportFormat format;
-        QString filter;
+        QString filter, extension;
     };
     const std::vector<Choice> choices{
-        {ExportFormat::MotionCal, tr("MotionCal / NXPMotionSense / Adafruit packet (*.bin)")},
-        {ExportFormat::ArduPilot, tr("ArduPilot Mission Planner parameters (*.param)")},
-        {ExportFormat::Px4, tr("PX4 QGroundControl parameters (*.params)")},
-        {ExportFormat::CHeader, tr("C header (*.h)")},
-        {ExportFormat::Json, tr("MagBench profile (*.json)")},
+        {ExportFormat::MotionCal, tr("MotionCal / NXPMotionSense / Adafruit packet (*.bin)"),
+         "bin"},
+        {ExportFormat::ArduPilot, tr("ArduPilot Mission Planner parameters (*.param)"), "param"},
+        {ExportFormat::Px4, tr("PX4 QGroundControl parameters (*.params)"), "params"},
+        {ExportFormat::CHeader, tr("C header (*.h)"), "h"},
+        {ExportFormat::Json, tr("MagBench profile (*.json)"), "json"},
     };
+    QString error;
+    const auto p = currentProfile(&error);
+    if (!p) {
+        QMessageBox::warning(this, tr("Not exported"), error);
+        return;
+    }
+    if (!ensureSensorId(tr("the firmware file")))
+        return;
+    if (!p->passed() &&
+        !askAnyway(tr("Export a FAIL calibration?"),
+                   tr("This calibration did not pass: %1.\n\nA firmware file of it puts a failed "
+                      "calibration into a device.")
+                       .arg(p->failedGates().join("; ")),
+                   tr("Export anyway")))
+        return;
     QStringList filters;
     for (const auto& c : choices)
         filters << c.filter;
-    QString chosen;
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export for firmware"), QString(),
-                                                      filters.join(";;"), &chosen);
+    QString chosen = choices[1].filter;
+    // The extension follows the format chosen, when the operator types none.
+    QString path = askSavePath(tr("Export for firmware"), filters.join(";;"), {}, &chosen);
     if (path.isEmpty())
         return;
     const auto it = std::find_if(choices.begin(), choices.end(),
                                  [&](const Choice& c) { return c.filter == chosen; });
-    QString error;
+    const Choice& c = it == choices.end() ? choices.back() : *it;
+    if (QFileInfo(path).suffix().isEmpty())
+        path += QLatin1Char('.') + c.extension;
     QStringList notes;
-    if (!exportProfile(path, it == choices.end() ? ExportFormat::Json : it->format, &error, &notes))
+    if (!exportProfile(path, c.format, &error, &notes))
         QMessageBox::warning(this, tr("Not exported"), error);
     else
         QMessageBox::information(this, tr("Exported"),
@@ -153,28 +360,46 @@ void MainWindow::exportDialog()
 
 std::optional<CalibrationProfile> MainWindow::currentProfile(QString* error) const
 {
+    if (m_verify)
+        return m_verify->profile; // the profile on show, as it was stored
     const CalibrationResult* fit = currentResult();
     if (!fit) {
         *error = tr("There is no calibration yet: collect until the gates appear.");
         return std::nullopt;
     }
+    const auto reference = shownReference();
     CalibrationProfile p = CalibrationProfile::fromCalibration(
-        *fit, m_file ? m_file->units : InputUnits{}, m_connection->sensorId(),
-        fit->fit.fieldKnown ? QStringLiteral("given")
-                            : QStringLiteral("unknown (scale not absolute)"));
+        *fit, m_file ? m_file->run->units : InputUnits{}, m_connection->sensorId(),
+        fit->fit.fieldKnown && reference ? reference->second
+                                         : QStringLiteral("unknown (scale not absolute)"));
     p.operatorName = m_connection->operatorName();
     if (m_file)
-        p.recording = m_filePath;
+        p.recording = m_file->path;
     return p;
 }
 
 void MainWindow::saveProfileAs()
 {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Save calibration profile"),
-                                                      QString(), tr("Profiles (*.json)"));
+    QString error;
+    const auto p = currentProfile(&error);
+    if (!p || origin() == Origin::Profile) {
+        QMessageBox::warning(this, tr("Not saved"),
+                             p ? tr("The profile on show is saved already.") : error);
+        return;
+    }
+    if (!ensureSensorId(tr("the profile")))
+        return;
+    if (!p->passed() &&
+        !askAnyway(tr("Save a FAIL calibration?"),
+                   tr("This calibration did not pass: %1.\n\nSaved, it goes into the history "
+                      "marked FAIL.")
+                       .arg(p->failedGates().join("; ")),
+                   tr("Save anyway")))
+        return;
+    const QString path =
+        askSavePath(tr("Save calibration profile"), tr("Profiles (*.json)"), "json");
     if (path.isEmpty())
         return;
-    QString error;
     if (!saveProfile(path, &error)) // which says where it went, history included
         QMessageBox::warning(this, tr("Not saved"), error);
 }

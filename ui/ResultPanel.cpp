@@ -130,6 +130,17 @@ void ResultPanel::show(const CalibrationResult& r, const QString& source)
     m_verdict->setText(verdictLines(VerdictFacts::of(a)).join('\n'));
 }
 
+void ResultPanel::clear()
+{
+    m_headline->setText(tr("No fit yet."));
+    m_ladder->setRowCount(0);
+    m_parameters->setRowCount(0);
+    m_correlation->clear();
+    m_correlation->setRowCount(0);
+    m_correlation->setColumnCount(0);
+    m_verdict->clear();
+}
+
 QString ResultPanel::headline() const
 {
     return m_headline->text();

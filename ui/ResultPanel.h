@@ -18,6 +18,8 @@ class ResultPanel : public QWidget
 public:
     explicit ResultPanel(QWidget* parent = nullptr);
     void show(const CalibrationResult& result, const QString& source);
+    /// Nothing fitted: a new session.
+    void clear();
 
     QString headline() const;
     QString verdict() const;

@@ -2,6 +2,7 @@
 #include "Commands.h"
 
 #include "calibration/RecordingCalibration.h"
+#include "field/ReferenceField.h"
 #include "history/CalibrationHistory.h"
 #include "profile/CalibrationProfile.h"
 
@@ -105,11 +106,12 @@ int runCalibrate(const QStringList& args)
 
     const QString fieldSpec = parser.value("field");
     const bool fieldColumn = fieldSpec.startsWith(QLatin1String("column:"));
-    const auto field = fieldColumn ? std::optional<FieldChoice>(FieldChoice{
-                                         std::nullopt, QStringLiteral("reference magnetometer, "
-                                                                      "column %1")
-                                                           .arg(fieldSpec.mid(7))})
-                                   : resolveField(fieldSpec, &error);
+    const auto field =
+        fieldColumn
+            ? std::optional<ReferenceField>(ReferenceField{
+                  std::nullopt,
+                  QStringLiteral("reference magnetometer, column %1").arg(fieldSpec.mid(7))})
+            : resolveReference(fieldSpec, &error);
     if (!field)
         return fail(QStringLiteral("--field: %1").arg(error), kUsageError);
     options.fit.fieldNt = field->nt;

@@ -117,41 +117,6 @@ std::optional<Eigen::Vector3d> parseTriple(const QString& text, QString* error)
     return v;
 }
 
-QString wmmDirectory()
-{
-    const QString env = qEnvironmentVariable("MAGBENCH_WMM_DIR");
-    if (!env.isEmpty())
-        return env;
-    return QCoreApplication::applicationDirPath() + QStringLiteral("/../share/magbench/wmm");
-}
-
-std::optional<FieldChoice> resolveField(const QString& spec, QString* error)
-{
-    if (spec == QLatin1String("auto"))
-        return FieldChoice{std::nullopt, QStringLiteral("unknown")};
-    if (spec.startsWith(QLatin1String("wmm:"))) {
-        const auto query = magbench::WorldMagneticModel::parseQuery(spec.mid(4), error);
-        if (!query)
-            return std::nullopt;
-        const magbench::WorldMagneticModel wmm(wmmDirectory());
-        const auto f = wmm.field(*query, error);
-        if (!f)
-            return std::nullopt;
-        return FieldChoice{f->total, QStringLiteral("WMM2025 at %1: F %2 nT, I %3°, D %4°")
-                                         .arg(spec.mid(4))
-                                         .arg(f->total, 0, 'f', 1)
-                                         .arg(f->inclination, 0, 'f', 2)
-                                         .arg(f->declination, 0, 'f', 2)};
-    }
-    bool ok = false;
-    const double nt = spec.toDouble(&ok);
-    if (ok && std::isfinite(nt) && nt > 0.0)
-        return FieldChoice{nt, QStringLiteral("given")};
-    *error =
-        QStringLiteral("\"%1\": give a field in nT, auto, or wmm:LAT,LON,ALT_M,DATE").arg(spec);
-    return std::nullopt;
-}
-
 std::optional<PaperParams> loadParams(const QString& spec, std::uint64_t seed, QString* error)
 {
     if (spec == QLatin1String("paper"))

@@ -44,17 +44,6 @@ std::optional<double> numberOption(const QCommandLineParser& parser, const QStri
 /// "X,Y,Z" as three finite numbers.
 std::optional<Eigen::Vector3d> parseTriple(const QString& text, QString* error);
 
-/// A reference field from the command line: a number of nT, "auto" (unknown) or
-/// "wmm:LAT,LON,ALT_M,DATE" (the World Magnetic Model 2025).
-struct FieldChoice
-{
-    std::optional<double> nt;
-    QString source; ///< "given", "wmm:…", or "unknown"
-};
-std::optional<FieldChoice> resolveField(const QString& spec, QString* error);
-/// Where the WMM data are: $MAGBENCH_WMM_DIR, else share/magbench/wmm beside bin/.
-QString wmmDirectory();
-
 /// Sensor errors from "paper", "random" (realistic, from the seed) or a JSON file with alpha …
 /// qz_nT.
 std::optional<magbench::PaperParams> loadParams(const QString& spec, std::uint64_t seed,

@@ -26,11 +26,13 @@ int runRecord(const QStringList& args)
     QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral(
         "Records from a serial port: decoded samples to FILE.csv (t,x,y,z in nT, then the raw "
-        "numbers) and every byte to FILE.csv.bytes, flushed as they arrive."));
+        "numbers) and every byte to FILE.csv.bytes, flushed as they arrive. Exit 0 with samples, "
+        "1 when none were recorded (the reason is said), 2 usage."));
     parser.addOptions({
-        {"port", "The port: /dev/ttyUSB0, a pty, …", "PATH"},
+        {"port", "The port: /dev/ttyUSB0, a pty, … (magbench-cli ports lists them)", "PATH"},
         {"protocol", "auto, motioncal, uni, hmr2300-ascii, hmr2300-binary or csv.", "P", "auto"},
-        {"baud", "Baud rate.", "N", "115200"},
+        {"baud", "Baud rate, or auto (try the usual rates until the format is recognised).", "N",
+         "115200"},
         {"seconds", "Stop after this long (default: until Ctrl-C).", "S"},
         {"out", "The recording to write.", "FILE.csv"},
     });
@@ -42,8 +44,10 @@ int runRecord(const QStringList& args)
     SessionOptions o;
     o.serial.port = parser.value("port");
     QString error;
-    o.serial.baud =
-        static_cast<qint32>(numberOption(parser, "baud", 115200, &error, 50, 1e7).value_or(0));
+    o.autoBaud = parser.value("baud") == QLatin1String("auto");
+    if (!o.autoBaud)
+        o.serial.baud =
+            static_cast<qint32>(numberOption(parser, "baud", 115200, &error, 50, 1e7).value_or(0));
     const double seconds = numberOption(parser, "seconds", 0, &error, 0, 1e7).value_or(0);
     if (!error.isEmpty())
         return fail(error, kUsageError);
@@ -58,13 +62,27 @@ int runRecord(const QStringList& args)
     o.recordPath = parser.value("out");
 
     DeviceSession session;
-    int exitCode = 0;
+    QString failure; ///< why the port failed, when it did
     QObject::connect(&session, &DeviceSession::stateChanged, [&](LinkState s, const QString& m) {
-        err() << "magbench-cli: " << m << Qt::endl;
+        QString line = m;
+        if (s == LinkState::Failed && session.link().failure() == LinkFailure::NoSuchPort)
+            line += QStringLiteral(" (magbench-cli ports lists the ports there are)");
+        err() << "magbench-cli: " << line << Qt::endl;
         if (s == LinkState::Failed) {
-            exitCode = kDataError;
+            failure = line;
             QCoreApplication::quit();
         }
+    });
+    QObject::connect(&session, &DeviceSession::formatFoundChanged, [](const QString& summary) {
+        err() << "magbench-cli: receiving " << summary << Qt::endl;
+    });
+    QObject::connect(&session, &DeviceSession::probing,
+                     [](const QString& m) { err() << "magbench-cli: " << m << Qt::endl; });
+    QString lastWarning;
+    QObject::connect(&session, &DeviceSession::undecodable, [&](const QString& m) {
+        if (m.section(QLatin1Char('('), 0, 0) != lastWarning.section(QLatin1Char('('), 0, 0))
+            err() << "magbench-cli: " << m << Qt::endl; // said once, not every second
+        lastWarning = m;
     });
     QObject::connect(&session, &DeviceSession::protocolChosen, [](Protocol p, const QString& why) {
         err() << "magbench-cli: decoding " << protocol::name(p) << " (" << why << ")" << Qt::endl;
@@ -79,13 +97,30 @@ int runRecord(const QStringList& args)
     QCoreApplication::exec();
     session.stop();
     const RejectCounts rejects = session.rejects();
-    out() << "recorded " << session.samples().size() << " samples ("
+    const auto samples = session.samples().size();
+    out() << "recorded " << samples << " samples ("
           << (session.protocol() ? protocol::name(*session.protocol())
                                  : QStringLiteral("format not recognised"))
-          << ") from " << session.bytesReceived() << " bytes to " << o.recordPath
-          << "; rejected: " << (rejects.total() ? rejects.summary() : QStringLiteral("nothing"))
-          << Qt::endl;
-    return exitCode;
+          << ") from " << session.bytesReceived() << " bytes"
+          << (session.link().failure() == LinkFailure::None || samples > 0
+                  ? QStringLiteral(" to ") + o.recordPath
+                  : QString())
+          << "; " << rejects.summary() << Qt::endl;
+    if (!failure.isEmpty())
+        return kDataError;
+    if (samples > 0)
+        return 0;
+    // Nothing recorded is a failure, with its reason.
+    if (session.bytesReceived() == 0)
+        return fail(QStringLiteral("no sample: nothing arrived from %1. Is the device on and "
+                                   "sending? Check the cable and the baud rate (--baud).")
+                        .arg(o.serial.port));
+    return fail(QStringLiteral("no sample: %1")
+                    .arg(!session.undecodableMessage().isEmpty()
+                             ? session.undecodableMessage()
+                             : QStringLiteral("%1 bytes arrived but none decoded. Check the baud "
+                                              "rate (--baud) and the format (--protocol).")
+                                   .arg(session.bytesReceived())));
 }
 
 } // namespace cli

@@ -15,6 +15,7 @@ using namespace magbench;
 
 namespace {
 constexpr int kNotConfirmed = 4; ///< sent, but the device's echo never confirmed it
+constexpr int kRefused = 5;      ///< a FAIL calibration, not sent (--force sends it)
 } // namespace
 
 int runWrite(const QStringList& args)
@@ -23,13 +24,15 @@ int runWrite(const QStringList& args)
     parser.setApplicationDescription(QStringLiteral(
         "Writes a profile into a device running NXPMotionSense or Adafruit Sensor_Calibration "
         "firmware: the 68-byte MotionCal packet, confirmed by the firmware's Cal1:/Cal2: echo. "
-        "Exit 0 confirmed, 1 bad profile or port, 2 usage, 4 sent but not confirmed."));
+        "Exit 0 confirmed, 1 bad profile or port, 2 usage, 4 sent but not confirmed, 5 refused: "
+        "the calibration failed its quality gates (--force writes it anyway)."));
     parser.addPositionalArgument("PROFILE.json", "The calibration profile.");
     parser.addOptions({
         {"port", "The device's port: /dev/ttyACM0, a pty, …", "PATH"},
         {"baud", "Baud rate.", "N", "115200"},
         {"attempts", "How often to send before giving up.", "N", "3"},
         {"timeout-ms", "How long to wait for the echo of each attempt.", "MS", "2000"},
+        {"force", "Write a calibration whose quality gates failed."},
     });
     int code = 0;
     if (!parse(parser, args, &code))
@@ -52,6 +55,15 @@ int runWrite(const QStringList& args)
     const auto profile = CalibrationProfile::load(files[0], &error);
     if (!profile)
         return fail(error);
+    // A calibration that failed its gates does not go into a device unless asked for by name.
+    if (!profile->passed() && !parser.isSet("force"))
+        return fail(QStringLiteral("%1 (sensor %2) did not pass: %3. Nothing was sent; give "
+                                   "--force to write it anyway.")
+                        .arg(files[0], profile->sensorId, profile->failedGates().join("; ")),
+                    kRefused);
+    if (!profile->passed())
+        err() << "magbench-cli: writing a calibration that did not pass (--force): "
+              << profile->failedGates().join("; ") << Qt::endl;
     const ExportResult packetBytes = exportProfile(*profile, ExportFormat::MotionCal);
     if (!packetBytes.ok)
         return fail(QStringLiteral("%1: %2").arg(files[0], packetBytes.error));

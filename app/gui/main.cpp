@@ -2,18 +2,24 @@
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QRegularExpression>
+#include <QSettings>
 #include <QTimer>
 
 #include <cstdio>
+#include <cstring>
 
-int main(int argc, char* argv[])
+namespace {
+
+void nameApplication()
 {
-    QApplication app(argc, argv);
-    QApplication::setApplicationName(QStringLiteral("magbench"));
-    QApplication::setOrganizationName(QStringLiteral("MagBench"));
-    QApplication::setApplicationVersion(QStringLiteral(MAGBENCH_VERSION));
+    QCoreApplication::setApplicationName(QStringLiteral("magbench"));
+    QCoreApplication::setOrganizationName(QStringLiteral("MagBench"));
+    QCoreApplication::setApplicationVersion(QStringLiteral(MAGBENCH_VERSION));
+}
 
-    QCommandLineParser parser;
+void describe(QCommandLineParser& parser)
+{
     parser.setApplicationDescription(
         QStringLiteral("MagBench, the magnetometer calibration workstation."));
     parser.addHelpOption();
@@ -23,29 +29,71 @@ int main(int argc, char* argv[])
         {"screenshot", "Save a picture of the window when --quit-after runs out.", "FILE.png"},
         {"quit-after", "Quit after this many seconds.", "SECONDS"},
         {"field",
-         "The reference field magnitude at the bench (nT); unknown by default, and "
-         "50 000 with --simulate.",
+         "The reference field magnitude at the bench (nT) for this run; otherwise the bench "
+         "settings' reference (fitted from the data unless set).",
          "NT"},
+        {"size", "The window's size, e.g. 1024x640 (for screenshots and tests).", "WxH"},
         {"tab", "Show this tab of the plots first (e.g. \"Fit result\").", "TITLE"},
         {"recording", "Calibrate this recording (CSV) on start.", "FILE.csv"},
     });
+}
+
+/// --help and --version are answered without a display: a QApplication would abort first.
+bool asksOnlyForText(int argc, char* argv[])
+{
+    for (int i = 1; i < argc; ++i) {
+        for (const char* flag : {"-h", "--help", "-?", "--help-all", "-v", "--version"}) {
+            if (std::strcmp(argv[i], flag) == 0)
+                return true;
+        }
+    }
+    return false;
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+    if (asksOnlyForText(argc, argv)) {
+        QCoreApplication app(argc, argv);
+        nameApplication();
+        QCommandLineParser parser;
+        describe(parser);
+        parser.process(app); // prints and exits
+        return 0;
+    }
+    QApplication app(argc, argv);
+    nameApplication();
+    QCommandLineParser parser;
+    describe(parser);
     parser.process(app);
 
-    magbench::CollectionOptions options;
+    QSize size(1280, 820);
+    if (parser.isSet("size")) {
+        const auto m =
+            QRegularExpression(QStringLiteral("^(\\d+)[x×](\\d+)$")).match(parser.value("size"));
+        if (!m.hasMatch()) {
+            std::fprintf(stderr, "magbench: --size needs WIDTHxHEIGHT, e.g. 1024x640\n");
+            return 2;
+        }
+        size = QSize(m.captured(1).toInt(), m.captured(2).toInt());
+    }
+    magbench::BenchController controller;
+    magbench::MainWindow window(controller);
     if (parser.isSet("field")) {
         bool ok = false;
         const double f = parser.value("field").toDouble(&ok);
-        if (!ok || !(f > 0.0)) {
+        magbench::BenchSettings bench = window.benchSettings();
+        bench.reference.kind = magbench::BenchReference::Kind::Value;
+        bench.reference.valueNt = f;
+        QString error;
+        if (!ok || !(f > 0.0) || !window.setBenchSettings(bench, false, &error)) {
             std::fprintf(stderr, "magbench: --field needs a positive number of nT\n");
             return 2;
         }
-        options.calibration.fit.fieldNt = f;
-    } else if (parser.isSet("simulate")) {
-        options.calibration.fit.fieldNt = 50000.0; // the simulated magnetometer's field
     }
-    magbench::BenchController controller(options);
-    magbench::MainWindow window(controller);
-    window.resize(1280, 820);
+    if (parser.isSet("size") || !QSettings().contains("window/geometry"))
+        window.resize(size);
     window.show();
     if (parser.isSet("simulate"))
         window.startSimulated();

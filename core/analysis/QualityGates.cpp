@@ -144,4 +144,29 @@ QJsonArray gatesToJson(const std::vector<Gate>& gates)
     return a;
 }
 
+std::vector<Gate> gatesFromJson(const QJsonArray& array)
+{
+    std::vector<Gate> gates;
+    for (const QJsonValue& v : array) {
+        if (!v.isObject())
+            continue;
+        const QJsonObject o = v.toObject();
+        Gate g;
+        g.name = o.value("name").toString();
+        g.label = o.value("label").toString(g.name);
+        g.value = o.value("value").toDouble();
+        g.threshold = o.value("threshold").toDouble();
+        g.threshold2 = o.value("threshold_max").toDouble();
+        const QString rule = o.value("rule").toString();
+        g.kind = rule == QLatin1String("<=")       ? Gate::Kind::AtMost
+                 : rule == QLatin1String("within") ? Gate::Kind::Within
+                                                   : Gate::Kind::AtLeast;
+        g.unit = o.value("unit").toString();
+        g.pass = o.value("pass").toBool();
+        g.hint = o.value("hint").toString();
+        gates.push_back(g);
+    }
+    return gates;
+}
+
 } // namespace magbench

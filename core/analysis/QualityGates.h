@@ -46,5 +46,7 @@ std::vector<Gate> evaluateGates(const ScalarFitReport& fit, double coverage, int
 
 bool allPass(const std::vector<Gate>& gates);
 QJsonArray gatesToJson(const std::vector<Gate>& gates);
+/// The gates as gatesToJson() wrote them (a profile's); entries that are not objects are skipped.
+std::vector<Gate> gatesFromJson(const QJsonArray& array);
 
 } // namespace magbench

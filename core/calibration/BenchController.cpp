@@ -5,18 +5,33 @@
 namespace magbench {
 
 BenchController::BenchController(const CollectionOptions& options, QObject* parent)
-    : QObject(parent), m_options(options), m_collection(options)
+    : QObject(parent), m_options(options), m_sessionOptions(options), m_collection(options)
 {
     m_pool.setMaxThreadCount(1);
     connect(&m_session, &DeviceSession::samplesAdded, this, &BenchController::onSamples);
     connect(&m_session, &DeviceSession::stateChanged, this,
             [this](LinkState state, const QString& message) {
+                if (state == LinkState::Open || state == LinkState::NoData) {
+                    m_opened = true;
+                    m_waiting = false;
+                    m_attempts = 0;
+                }
                 Q_EMIT stateChanged(state, message);
+                // A port that never opened is not waited for: it is not there, or not ours.
+                // One that was open and went away is, until the operator says stop.
+                if (state == LinkState::Failed && m_wantConnected && !m_opened)
+                    m_wantConnected = false;
                 if (state == LinkState::Failed && m_wantConnected && !m_retry->isActive()) {
+                    m_waiting = true;
                     m_retry->start();
-                    Q_EMIT reconnecting(tr("%1 Reconnecting; the %2 samples so far are kept.")
-                                            .arg(message)
-                                            .arg(m_session.samples().size()));
+                    Q_EMIT reconnecting(
+                        tr("%1 Reconnecting to %2 (attempt %3): the %4 samples so far are kept. "
+                           "Disconnect to stop waiting.")
+                            .arg(message, m_source == Source::Simulated
+                                              ? tr("the simulated magnetometer")
+                                              : m_session.options().serial.port)
+                            .arg(++m_attempts)
+                            .arg(m_session.samples().size()));
                 }
             });
     m_retry = new QTimer(this);
@@ -53,12 +68,37 @@ BenchController::~BenchController()
     m_pool.waitForDone();
 }
 
+void BenchController::setOptions(const CollectionOptions& options)
+{
+    m_options = options;
+}
+
+void BenchController::beginSession(Source source, const CollectionOptions& options)
+{
+    m_retry->stop();
+    m_source = source;
+    m_sessionOptions = options;
+    m_collection = CollectionSession(options);
+    m_taken = 0;
+    m_lastStep = -1;
+    m_finished = false;
+    m_finishedOnRequest = false;
+    m_paused = false;
+    m_opened = false;
+    m_waiting = false;
+    m_attempts = 0;
+    Q_EMIT sessionStarted();
+}
+
 bool BenchController::connectPort(const SessionOptions& options, QString* error)
 {
+    m_session.stop();
     stopDevice();
     m_simulated.reset();
-    m_taken = 0;
+    beginSession(Source::Port, m_options);
     m_wantConnected = m_session.start(options, error);
+    if (!m_wantConnected)
+        m_source = Source::None;
     return m_wantConnected;
 }
 
@@ -85,6 +125,7 @@ void BenchController::reconnect()
 
 bool BenchController::connectSimulated(const VirtualDeviceConfig& config, QString* error)
 {
+    m_session.stop();
     stopDevice();
     m_device = std::make_unique<VirtualDevice>(config);
     if (!m_device->isOpen()) {
@@ -97,18 +138,28 @@ bool BenchController::connectSimulated(const VirtualDeviceConfig& config, QStrin
     m_deviceThread = std::thread([this] { m_device->run(m_stopDevice); });
     SessionOptions o;
     o.serial.port = m_device->path();
-    m_taken = 0;
     m_simulated = config;
+    // The simulator's field is known exactly, and is this session's alone: the bench's own
+    // reference stays as the operator set it.
+    CollectionOptions simulated = m_options;
+    simulated.calibration.fit.fieldNt = config.sensor.field.magnitude;
+    simulated.calibration.referenceSource = tr("the simulated magnetometer's own field");
+    beginSession(Source::Simulated, simulated);
     m_wantConnected = m_session.start(o, error);
     return m_wantConnected;
 }
 
 void BenchController::disconnectDevice()
 {
+    const bool waiting = m_waiting || m_retry->isActive();
     m_wantConnected = false;
+    m_waiting = false;
     m_retry->stop();
     m_session.stop();
     stopDevice();
+    // An open port says "closed" itself; a lost one being waited for has nothing left to say it.
+    if (waiting)
+        Q_EMIT stateChanged(LinkState::Closed, tr("Stopped waiting for the port."));
 }
 
 void BenchController::stopDevice()
@@ -124,6 +175,7 @@ bool BenchController::finishNow()
     if (m_collection.accepted() < 20)
         return false;
     m_finished = true;
+    m_finishedOnRequest = true;
     const bool ok = m_collection.refit().ok;
     Q_EMIT fitUpdated();
     return ok;
@@ -131,16 +183,23 @@ bool BenchController::finishNow()
 
 void BenchController::restartCollection()
 {
-    m_collection = CollectionSession(m_options);
+    const bool opened = m_opened, waiting = m_waiting;
+    // The bench's options as they are now, but the simulator keeps its own field.
+    CollectionOptions options = m_options;
+    if (m_source == Source::Simulated)
+        options.calibration = m_sessionOptions.calibration;
+    beginSession(m_source, options);
+    m_opened = opened;
+    m_waiting = waiting;
+    if (waiting)
+        m_retry->start(); // the lost port is still waited for
     m_taken = m_session.samples().size();
-    m_lastStep = -1;
-    m_finished = false;
 }
 
 void BenchController::onSamples()
 {
     const auto& samples = m_session.samples();
-    if (m_finished) { // the job is done: the calibration stands until a restart
+    if (m_finished || m_paused) { // the job is done: the calibration stands until a restart
         m_taken = samples.size();
         return;
     }
@@ -160,7 +219,7 @@ void BenchController::startRefit()
     // result comes back as a value.
     m_refitRunning = true;
     auto samples = m_collection.acceptedSamples();
-    const CalibrationOptions options = m_options.calibration;
+    const CalibrationOptions options = m_sessionOptions.calibration;
     // The destructor waits for the pool, and Qt drops calls queued to a deleted object, so the
     // worker may name `this`.
     m_pool.start([this, samples = std::move(samples), options] {

@@ -30,25 +30,44 @@ public:
     static VirtualDeviceConfig simulatedBench(double rateHz = 200.0, double speed = 2.0,
                                               std::uint64_t seed = 7);
 
-    /// Connects to a port.
+    /// Where the samples of the session come from.
+    enum class Source { None, Port, Simulated };
+
+    /// The options of the sessions started from now on (the bench's reference field, gates…).
+    void setOptions(const CollectionOptions& options);
+    /// Connects to a port: a new session (collection, coverage, motion, fits, verdict).
     bool connectPort(const SessionOptions& options, QString* error);
     /// Starts the built-in simulated magnetometer on a pty and connects to it through the real
-    /// serial stack. `guided`: its operator follows the guidance.
+    /// serial stack: a new session, fitted to the simulator's own field (for this session only).
     bool connectSimulated(const VirtualDeviceConfig& config, QString* error);
+    /// Closes the port; also stops waiting for a lost one to come back.
     void disconnectDevice();
     /// Finishes on request: fits what was accepted now and stops collecting, the gates as they
     /// stand. False when there is not enough to fit (fewer than 20 samples).
     bool finishNow();
-    /// Starts the collection afresh (the samples received so far are kept in the session).
+    /// Stops feeding the collection (a recording is on show instead) until the next session.
+    void pauseCollection() { m_paused = true; }
+    bool paused() const { return m_paused; }
+    /// A new session on the same source (the samples received so far stay in the device
+    /// session; the collection starts from nothing).
     void restartCollection();
 
-    const CollectionOptions& options() const { return m_options; }
+    /// The options of the session on show (its reference field and where it came from).
+    const CollectionOptions& options() const { return m_sessionOptions; }
+    Source source() const { return m_source; }
+    /// The collection has ended: every gate passed, or it was finished on request.
+    bool stopped() const { return m_finished; }
+    bool finishedOnRequest() const { return m_finishedOnRequest; }
+    /// A lost link is being waited for (it was open, then went away).
+    bool reconnectingNow() const { return m_retry->isActive() || m_waiting; }
     DeviceSession& session() { return m_session; }
     const CollectionSession& collection() const { return m_collection; }
     VirtualDevice* simulatedDevice() { return m_device.get(); }
     bool refitRunning() const { return m_refitRunning; }
 
 Q_SIGNALS:
+    /// A new session began: nothing of the last one's collection, fit or verdict stands.
+    void sessionStarted();
     void stateChanged(magbench::LinkState state, const QString& message);
     /// A lost device is being reconnected; the samples and the collection so far are kept.
     void reconnecting(const QString& message);
@@ -63,8 +82,11 @@ private:
     void startRefit();
     void stopDevice();
     void reconnect();
+    void beginSession(Source source, const CollectionOptions& options);
 
-    CollectionOptions m_options;
+    CollectionOptions m_options;        ///< the bench's, for new sessions
+    CollectionOptions m_sessionOptions; ///< the session's (the simulator brings its own field)
+    Source m_source = Source::None;
     DeviceSession m_session;
     CollectionSession m_collection;
     std::unique_ptr<VirtualDevice> m_device;
@@ -74,6 +96,11 @@ private:
     int m_lastStep = -1;
     bool m_refitRunning = false;
     bool m_finished = false;
+    bool m_finishedOnRequest = false;
+    bool m_paused = false;
+    bool m_opened = false;  ///< the session's port opened at least once
+    bool m_waiting = false; ///< a lost port is being waited for
+    int m_attempts = 0;     ///< reconnection attempts since the port was lost
     QThreadPool m_pool;
     bool m_wantConnected = false; ///< a lost link is reopened until the user disconnects
     std::optional<VirtualDeviceConfig> m_simulated;

@@ -14,7 +14,10 @@ namespace magbench {
 /// How a bench calibration runs.
 struct CalibrationOptions
 {
-    ScalarFitOptions fit;  ///< fit.model is used when autoModel is false
+    ScalarFitOptions fit; ///< fit.model is used when autoModel is false
+    /// Where fit.fieldNt comes from, for the profile and the certificate ("given", "WMM2025 at
+    /// …", "the simulated magnetometer's field"); empty when the field is unknown.
+    QString referenceSource;
     bool autoModel = true; ///< take the ladder's recommendation
     GateThresholds gates;
     int holdOutEvery = 5; ///< every n-th sample is kept out of the held-out fit

@@ -70,14 +70,16 @@ RecordingCalibration calibrateRecording(const QString& path, const QString& unit
     return out;
 }
 
-LiveTraces plotTraces(const RecordingCalibration& run)
+LiveTraces plotTraces(const RecordingCalibration& run, const std::optional<AffineModel>& correction)
 {
     const std::vector<double>& t = run.recording.time;
     const bool timed = t.size() == run.rawNt.size();
     LiveTraces traces;
     for (std::size_t i = 0; i < run.rawNt.size(); ++i)
         traces.append(timed ? t[i] : static_cast<double>(i), run.rawNt[i]);
-    if (run.ok && run.result.fit.ok)
+    if (correction)
+        traces.setCorrection(correction);
+    else if (run.ok && run.result.fit.ok)
         traces.setCorrection(run.result.fit.correction);
     traces.advance(traces.size()); // all of it, here
     return traces;

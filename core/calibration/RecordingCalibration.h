@@ -29,8 +29,10 @@ RecordingCalibration calibrateRecording(const QString& path, const QString& unit
                                         CalibrationOptions options,
                                         const QString& fieldColumn = QString());
 
-/// The calibrated recording's traces to plot, corrected with its fit: over its times, or the
-/// sample index where it has none.
-LiveTraces plotTraces(const RecordingCalibration& run);
+/// The calibrated recording's traces to plot, corrected with its fit (or with `correction`
+/// when one is given: a profile being verified): over its times, or the sample index where it
+/// has none.
+LiveTraces plotTraces(const RecordingCalibration& run,
+                      const std::optional<AffineModel>& correction = std::nullopt);
 
 } // namespace magbench

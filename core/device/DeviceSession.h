@@ -4,7 +4,9 @@
 #include "Recorder.h"
 #include "SerialLink.h"
 
+#include <QElapsedTimer>
 #include <QObject>
+#include <QTimer>
 
 #include <deque>
 #include <memory>
@@ -25,28 +27,43 @@ struct TimedSample
 struct SessionOptions
 {
     SerialSettings serial;
+    /// Try the usual rates (kAutoBaudRates) until the format is recognised, instead of
+    /// serial.baud alone.
+    bool autoBaud = false;
     std::optional<Protocol> protocol; ///< empty: detect from the first bytes
     TextFormat text;
+    /// A text stream's units are guessed from its first samples (text.ntPerUnit is then 1).
+    bool guessTextUnits = false;
     QString recordPath; ///< empty: no recording
 };
 
 /// One connection to a magnetometer: link → (detection) → decoder → samples and recording.
-/// Lives in the caller's thread; the port itself runs in the link's thread.
+/// Lives in the caller's thread; the port itself runs in the link's thread. It says what it
+/// found ("HMR2300 ASCII at 9 600 baud") and what is wrong (bytes that do not decode, with their
+/// rate), never just nothing.
 class DeviceSession : public QObject
 {
     Q_OBJECT
 
 public:
+    /// The rates baud "auto" tries, the most common first.
+    static constexpr int kAutoBaudRates[] = {115200, 9600,   57600,  38400,
+                                             19200,  230400, 460800, 921600};
+    /// Bytes arriving without a sample for this long are said to be undecodable.
+    static constexpr int kUndecodableMs = 2000;
+
     explicit DeviceSession(QObject* parent = nullptr);
     ~DeviceSession() override;
 
-    /// Starts; false with a message when the recording cannot be opened (nothing is started).
+    /// Starts; false with a message when the recording cannot be written (nothing is started,
+    /// nothing is created). The recording's files are created once the port is open.
     bool start(const SessionOptions& options, QString* error);
     void stop();
     /// Opens the link again (on another path if given), keeping every sample received so far.
     void reconnect(const QString& port = {});
 
     SerialLink& link() { return m_link; }
+    const SessionOptions& options() const { return m_options; }
     std::optional<Protocol> protocol() const;
     /// Every sample since start(). A deque: growing it never copies what is there, so an hour
     /// at 1 000 samples/s never stalls the thread on a reallocation.
@@ -57,6 +74,15 @@ public:
     RejectCounts rejects() const;
     long long bytesReceived() const { return m_bytes; }
     QString detectionReason() const { return m_detection; }
+    /// The baud rate in use (the one found, with autoBaud).
+    int baud() const { return m_options.serial.baud; }
+    /// What was found, in a technician's words: "HMR2300 ASCII at 9 600 baud"; while looking,
+    /// what is being tried.
+    QString formatSummary() const;
+    /// Samples decode at this rate (with autoBaud: the rate is found).
+    bool formatFound() const { return m_found; }
+    /// Bytes arrive but none decode, as of the last check (the message of undecodable()).
+    QString undecodableMessage() const { return m_undecodable; }
 
 Q_SIGNALS:
     void stateChanged(magbench::LinkState state, const QString& message);
@@ -64,12 +90,22 @@ Q_SIGNALS:
     void eventReceived(const magbench::DeviceEvent& event);
     /// The format was detected (or given) and decoding began.
     void protocolChosen(magbench::Protocol protocol, const QString& reason);
-    /// Said once: bytes arrive, but nothing decodes (wrong baud rate or format).
+    /// Samples decode: formatSummary() says in what and at which rate.
+    void formatFoundChanged(const QString& summary);
+    /// Bytes arrive, but for kUndecodableMs not one sample decoded: said every second while it
+    /// lasts, with the byte rate and what to check (wrong baud rate or format).
     void undecodable(const QString& message);
+    /// Baud "auto" moves on to the next rate.
+    void probing(const QString& message);
 
 private:
     void onBytes(const QByteArray& bytes, qint64 receivedNs);
     void decode(QByteArrayView bytes, qint64 receivedNs);
+    void emitSamples(qint64 receivedNs);
+    void checkHealth();
+    void tryNextBaud();
+    void resetDecoding();
+    QString bytesNote(double bytesPerSecond) const;
 
     SerialLink m_link;
     SessionOptions m_options;
@@ -80,15 +116,35 @@ private:
     std::vector<DeviceEvent> m_events;
     std::vector<DecodedSample> m_scratch;
     std::vector<DeviceEvent> m_scratchEvents;
-    RejectCounts m_detectionRejects;
+    std::vector<DecodedSample> m_unitsHeld; ///< text samples held until their units are guessed
+    std::optional<double> m_textScale;      ///< nT per unit of a text stream, once guessed
+    QString m_unitsNote;
     qint64 m_startNs = 0;
     int m_generation = 0;
     long long m_bytes = 0;
     QString m_detection;
-    bool m_warnedUndecodable = false;
     bool m_checkFirstLine = true; ///< a text stream may have been joined mid-line
     QByteArray m_firstLines;
     RejectCounts m_sessionRejects; ///< what the session itself threw away
+
+    // Link health, checked twice a second while the port is open.
+    QTimer m_health;
+    struct Tick
+    {
+        qint64 ms;
+        long long bytes, samples;
+    };
+    std::deque<Tick> m_ticks; ///< the last kUndecodableMs of counts
+    QElapsedTimer m_clock;
+    qint64 m_lastSaidMs = -1000000;
+    QString m_undecodable;
+    bool m_found = false;
+    QString m_recordPending; ///< the recording to create once the port opens
+    int m_baudIndex = 0, m_baudRounds = 0;
+    bool m_switchingBaud = false;
+    qint64 m_rateSinceMs = 0;  ///< when the port opened at this rate
+    long long m_rateBytes = 0; ///< bytes at this rate
+    long long m_rateSamples = 0;
 };
 
 } // namespace magbench

@@ -32,6 +32,23 @@ QString name(Protocol p)
     return {};
 }
 
+QString displayName(Protocol p)
+{
+    switch (p) {
+    case Protocol::Csv:
+        return QStringLiteral("text (CSV)");
+    case Protocol::MotionCal:
+        return QStringLiteral("MotionCal Raw:");
+    case Protocol::Uni:
+        return QStringLiteral("Adafruit Uni:");
+    case Protocol::Hmr2300Ascii:
+        return QStringLiteral("HMR2300 ASCII");
+    case Protocol::Hmr2300Binary:
+        return QStringLiteral("HMR2300 binary");
+    }
+    return name(p);
+}
+
 std::optional<Protocol> fromName(const QString& name)
 {
     const QString n = name.trimmed().toLower();

@@ -1,5 +1,7 @@
 #include "Recorder.h"
 
+#include <QFileInfo>
+
 #include <charconv>
 
 namespace magbench {
@@ -17,6 +19,24 @@ void appendNumber(QByteArray& out, double v)
 Recorder::~Recorder()
 {
     close();
+}
+
+bool Recorder::canCreate(const QString& csvPath, QString* error)
+{
+    const QFileInfo file(csvPath);
+    const QFileInfo dir(file.absolutePath());
+    QString why;
+    if (file.isDir())
+        why = QStringLiteral("it is a folder");
+    else if (!dir.isDir())
+        why = QStringLiteral("the folder %1 does not exist").arg(dir.filePath());
+    else if (file.exists() ? !file.isWritable() : !dir.isWritable())
+        why = QStringLiteral("permission denied");
+    if (why.isEmpty())
+        return true;
+    if (error)
+        *error = QStringLiteral("%1: cannot be written (%2)").arg(csvPath, why);
+    return false;
 }
 
 bool Recorder::open(const QString& csvPath, QString* error)

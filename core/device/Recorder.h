@@ -17,6 +17,8 @@ public:
     Recorder() = default;
     ~Recorder();
 
+    /// Whether open() could create csvPath and its .bytes, without creating anything.
+    static bool canCreate(const QString& csvPath, QString* error);
     bool open(const QString& csvPath, QString* error);
     bool isOpen() const { return m_csv.isOpen(); }
     QString path() const { return m_csv.fileName(); }

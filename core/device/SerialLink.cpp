@@ -9,12 +9,14 @@ namespace magbench {
 SerialLink::SerialLink(QObject* parent) : QObject(parent), m_worker(new SerialWorker(&m_pending))
 {
     qRegisterMetaType<magbench::LinkState>("magbench::LinkState");
+    qRegisterMetaType<magbench::LinkFailure>("magbench::LinkFailure");
     m_worker->moveToThread(&m_thread);
     connect(&m_thread, &QThread::finished, m_worker, &QObject::deleteLater);
     connect(m_worker, &SerialWorker::stateChanged, this,
-            [this](LinkState s, const QString& message) {
+            [this](LinkState s, const QString& message, LinkFailure failure) {
                 m_state = s;
                 m_message = message;
+                m_failure = failure;
                 Q_EMIT stateChanged(s, message);
             });
     connect(m_worker, &SerialWorker::bytesReceived, this, &SerialLink::bytesReceived);
@@ -33,6 +35,7 @@ SerialLink::~SerialLink()
 
 void SerialLink::open(const SerialSettings& settings)
 {
+    m_settings = settings;
     QMetaObject::invokeMethod(m_worker, [w = m_worker, settings] { w->open(settings); });
 }
 

@@ -34,6 +34,10 @@ public:
 
     LinkState state() const { return m_state; }
     QString message() const { return m_message; }
+    /// Why the link failed, while state() is Failed.
+    LinkFailure failure() const { return m_failure; }
+    /// The settings of the last open().
+    const SerialSettings& settings() const { return m_settings; }
 
     /// The ports the system lists, as paths (/dev/ttyUSB0, …), with a description.
     struct PortInfo
@@ -52,6 +56,8 @@ private:
     std::atomic<qint64> m_pending{0};
     LinkState m_state = LinkState::Closed;
     QString m_message;
+    LinkFailure m_failure = LinkFailure::None;
+    SerialSettings m_settings;
 };
 
 } // namespace magbench

@@ -28,4 +28,16 @@ enum class LinkState {
     Failed, ///< could not open, or lost: the message says why
 };
 
+/// Why a link failed, for callers that act on it: a port that never existed is not waited for,
+/// a vanished one is.
+enum class LinkFailure {
+    None,
+    NoSuchPort, ///< nothing at that path
+    Permission, ///< it exists, but this user may not open it
+    Busy,       ///< another program has it open
+    Settings,   ///< it refuses the baud rate or the framing
+    Vanished,   ///< it was open and went away (cable pulled, device reset)
+    Other,
+};
+
 } // namespace magbench

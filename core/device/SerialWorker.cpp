@@ -5,6 +5,7 @@
 #include <QTimer>
 
 #include <chrono>
+#include <cmath>
 
 namespace magbench {
 namespace {
@@ -16,24 +17,32 @@ qint64 nowNs()
         .count();
 }
 
-QString openFailure(const QString& port, QSerialPort::SerialPortError e, const QString& detail)
+struct Failure
+{
+    LinkFailure kind;
+    QString message;
+};
+
+Failure openFailure(const QString& port, QSerialPort::SerialPortError e, const QString& detail)
 {
     switch (e) {
     case QSerialPort::DeviceNotFoundError:
-        return QStringLiteral("%1: no such port. Is the device plugged in? Pick a port from the "
-                              "list, or type its path.")
-            .arg(port);
+        return {LinkFailure::NoSuchPort,
+                QStringLiteral("%1: no such port. Is the device plugged in?").arg(port)};
     case QSerialPort::PermissionError:
         if (QFileInfo::exists(port))
-            return QStringLiteral("%1: permission denied. Join the serial-port group and log in "
-                                  "again: sudo usermod -aG dialout $USER (or the port is in use "
-                                  "by another program)")
-                .arg(port);
-        return QStringLiteral("%1: no such port").arg(port);
+            return {LinkFailure::Permission,
+                    QStringLiteral("%1: permission denied. Join the serial-port group and log in "
+                                   "again: sudo usermod -aG dialout $USER (or the port is in use "
+                                   "by another program)")
+                        .arg(port)};
+        return {LinkFailure::NoSuchPort, QStringLiteral("%1: no such port").arg(port)};
     case QSerialPort::OpenError:
-        return QStringLiteral("%1: already open").arg(port);
+        return {LinkFailure::Busy, QStringLiteral("%1: already open").arg(port)};
     default:
-        return QStringLiteral("%1: cannot be opened (%2)").arg(port, detail);
+        if (!QFileInfo::exists(port))
+            return {LinkFailure::NoSuchPort, QStringLiteral("%1: no such port").arg(port)};
+        return {LinkFailure::Other, QStringLiteral("%1: cannot be opened (%2)").arg(port, detail)};
     }
 }
 
@@ -43,10 +52,10 @@ SerialWorker::SerialWorker(std::atomic<qint64>* pendingBytes) : m_pending(pendin
 
 SerialWorker::~SerialWorker() = default;
 
-void SerialWorker::setState(LinkState state, const QString& message)
+void SerialWorker::setState(LinkState state, const QString& message, LinkFailure failure)
 {
     m_state = state;
-    Q_EMIT stateChanged(state, message);
+    Q_EMIT stateChanged(state, message, failure);
 }
 
 void SerialWorker::open(const SerialSettings& settings)
@@ -56,9 +65,9 @@ void SerialWorker::open(const SerialSettings& settings)
     m_port = std::make_unique<QSerialPort>();
     m_port->setPortName(settings.port);
     if (!m_port->open(QIODevice::ReadWrite)) {
-        const QString why = openFailure(settings.port, m_port->error(), m_port->errorString());
+        const Failure why = openFailure(settings.port, m_port->error(), m_port->errorString());
         m_port.reset();
-        setState(LinkState::Failed, why);
+        setState(LinkState::Failed, why.message, why.kind);
         return;
     }
     // Settings after open(): some drivers only accept them on an open port.
@@ -68,7 +77,7 @@ void SerialWorker::open(const SerialSettings& settings)
         const QString why = QStringLiteral("%1: the port refuses these settings (%2)")
                                 .arg(settings.port, m_port->errorString());
         m_port.reset();
-        setState(LinkState::Failed, why);
+        setState(LinkState::Failed, why, LinkFailure::Settings);
         return;
     }
     if (settings.dtr)
@@ -84,6 +93,7 @@ void SerialWorker::open(const SerialSettings& settings)
         connect(m_watchdog, &QTimer::timeout, this, &SerialWorker::onSilence);
     }
     m_watchdog->start(settings.noDataTimeoutMs);
+    m_lastBytes.start();
     setState(LinkState::Open,
              QStringLiteral("%1 open at %2 baud").arg(settings.port).arg(settings.baud));
     // Bytes that arrived before the connection was made.
@@ -122,6 +132,7 @@ void SerialWorker::onReadyRead()
     if (bytes.isEmpty())
         return;
     m_watchdog->start(m_settings.noDataTimeoutMs);
+    m_lastBytes.start();
     if (m_state == LinkState::NoData)
         setState(LinkState::Open, QStringLiteral("%1: data again").arg(m_settings.port));
     Q_EMIT bytesReceived(bytes, nowNs());
@@ -129,12 +140,17 @@ void SerialWorker::onReadyRead()
 
 void SerialWorker::onSilence()
 {
-    if (m_port && m_state == LinkState::Open)
-        setState(LinkState::NoData,
-                 QStringLiteral("%1: no data for %2 s. Check the baud rate and the wire format, "
-                                "and that the device is sending.")
-                     .arg(m_settings.port)
-                     .arg(m_settings.noDataTimeoutMs / 1000.0, 0, 'g', 3));
+    if (!m_port || (m_state != LinkState::Open && m_state != LinkState::NoData))
+        return;
+    // Said again every second, counting up, until bytes come: a silence that goes on is seen
+    // to go on.
+    setState(
+        LinkState::NoData,
+        QStringLiteral("%1: no data for %2 s. Check that the device is sending, the cable "
+                       "and the baud rate.")
+            .arg(m_settings.port)
+            .arg(m_lastBytes.elapsed() / 1000.0, 0, 'f', m_lastBytes.elapsed() < 10000 ? 1 : 0));
+    m_watchdog->start(1000);
 }
 
 void SerialWorker::onError(int code)
@@ -148,6 +164,7 @@ void SerialWorker::onError(int code)
     // A pulled USB adapter reports a resource error; a vanished pty an ioctl error on a port
     // whose path is gone. Both are the same thing to the technician.
     const bool vanished = e == QSerialPort::ResourceError || !QFileInfo::exists(m_settings.port);
+    const LinkFailure kind = vanished ? LinkFailure::Vanished : LinkFailure::Other;
     const QString why = vanished
                             ? QStringLiteral("%1 vanished: the cable was pulled or the device "
                                              "reset. Everything received so far is kept.")
@@ -158,7 +175,7 @@ void SerialWorker::onError(int code)
     m_port->close();
     m_port.reset();
     m_pending->store(0);
-    setState(LinkState::Failed, why);
+    setState(LinkState::Failed, why, kind);
 }
 
 } // namespace magbench

@@ -3,6 +3,7 @@
 #include "SerialSettings.h"
 
 #include <QByteArray>
+#include <QElapsedTimer>
 #include <QObject>
 
 #include <atomic>
@@ -28,7 +29,8 @@ public:
     void write(const QByteArray& bytes);
 
 Q_SIGNALS:
-    void stateChanged(magbench::LinkState state, const QString& message);
+    void stateChanged(magbench::LinkState state, const QString& message,
+                      magbench::LinkFailure failure);
     /// Bytes as they arrive, with the steady-clock time (ns) they were read.
     void bytesReceived(const QByteArray& bytes, qint64 receivedNs);
 
@@ -36,10 +38,11 @@ private:
     void onReadyRead();
     void onError(int error);
     void onSilence();
-    void setState(LinkState state, const QString& message);
+    void setState(LinkState state, const QString& message, LinkFailure failure = LinkFailure::None);
 
     std::unique_ptr<QSerialPort> m_port;
     QTimer* m_watchdog = nullptr;
+    QElapsedTimer m_lastBytes; ///< since the last byte, or the opening
     SerialSettings m_settings;
     LinkState m_state = LinkState::Closed;
     std::atomic<qint64>* m_pending;

@@ -83,6 +83,25 @@ CalibrationProfile CalibrationProfile::fromCalibration(const CalibrationResult& 
     return p;
 }
 
+bool CalibrationProfile::passed() const
+{
+    return quality.value("passed").toBool(false);
+}
+
+QStringList CalibrationProfile::failedGates() const
+{
+    if (!quality.value("passed").isBool())
+        return {QStringLiteral("the profile records no verdict")};
+    QStringList failed;
+    for (const Gate& g : gatesFromJson(quality.value("gates").toArray())) {
+        if (!g.pass)
+            failed << g.describe();
+    }
+    if (failed.isEmpty() && !passed())
+        failed << QStringLiteral("the verdict is FAIL");
+    return failed;
+}
+
 Eigen::Vector3d CalibrationProfile::apply(const Eigen::Vector3d& raw) const
 {
     return correction.correct(raw * inputNtPerUnit);

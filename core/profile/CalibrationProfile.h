@@ -49,6 +49,13 @@ struct CalibrationProfile
                                               const InputUnits& units, const QString& sensorId,
                                               const QString& referenceSource);
 
+    /// Every quality gate passed when the calibration was made (false when the profile does not
+    /// say).
+    bool passed() const;
+    /// The gates that failed, each as "label: value (needs …)"; "no verdict" when the profile
+    /// has none; empty for a PASS.
+    QStringList failedGates() const;
+
     /// The corrected field (nT) of one raw sample in the device's own units.
     Eigen::Vector3d apply(const Eigen::Vector3d& raw) const;
 

@@ -1,0 +1,64 @@
+#include "ReferenceField.h"
+
+#include "WorldMagneticModel.h"
+
+#include <QCoreApplication>
+
+#include <cmath>
+
+namespace magbench {
+
+QString wmmDirectory()
+{
+    const QString env = qEnvironmentVariable("MAGBENCH_WMM_DIR");
+    if (!env.isEmpty())
+        return env;
+    return QCoreApplication::applicationDirPath() + QStringLiteral("/../share/magbench/wmm");
+}
+
+std::optional<ReferenceField> resolveReference(const QString& spec, QString* error)
+{
+    if (spec == QLatin1String("auto"))
+        return ReferenceField{std::nullopt, QStringLiteral("unknown")};
+    if (spec.startsWith(QLatin1String("wmm:"))) {
+        const auto query = WorldMagneticModel::parseQuery(spec.mid(4), error);
+        if (!query)
+            return std::nullopt;
+        const WorldMagneticModel wmm(wmmDirectory());
+        const auto f = wmm.field(*query, error);
+        if (!f)
+            return std::nullopt;
+        return ReferenceField{f->total, QStringLiteral("WMM2025 at %1: F %2 nT, I %3°, D %4°")
+                                            .arg(spec.mid(4))
+                                            .arg(f->total, 0, 'f', 1)
+                                            .arg(f->inclination, 0, 'f', 2)
+                                            .arg(f->declination, 0, 'f', 2)};
+    }
+    bool ok = false;
+    const double nt = spec.toDouble(&ok);
+    if (ok && std::isfinite(nt) && nt > 0.0)
+        return ReferenceField{nt, QStringLiteral("given")};
+    if (error)
+        *error =
+            QStringLiteral("\"%1\": give a field in nT, auto, or wmm:LAT,LON,ALT_M,DATE").arg(spec);
+    return std::nullopt;
+}
+
+QString BenchReference::spec() const
+{
+    switch (kind) {
+    case Kind::Fitted:
+        return QStringLiteral("auto");
+    case Kind::Value:
+        return QString::number(valueNt, 'g', 12);
+    case Kind::Wmm:
+        return QStringLiteral("wmm:%1,%2,%3,%4")
+            .arg(latitude, 0, 'g', 10)
+            .arg(longitude, 0, 'g', 10)
+            .arg(altitudeM, 0, 'g', 10)
+            .arg((date.isValid() ? date : QDate::currentDate()).toString(Qt::ISODate));
+    }
+    return QStringLiteral("auto");
+}
+
+} // namespace magbench

@@ -1,0 +1,240 @@
+#include "GuiTestSupport.h"
+
+#include "ConnectionPanel.h"
+#include "GatesPanel.h"
+#include "MainWindow.h"
+#include "VerdictBanner.h"
+
+#include "sim/PseudoTerminal.h"
+#include "sim/VirtualDevice.h"
+
+#include <QAbstractButton>
+#include <QAction>
+#include <QScrollArea>
+#include <QScrollBar>
+#include <QSettings>
+#include <QTableWidget>
+#include <QTest>
+#include <QToolBar>
+#include <QToolButton>
+
+#include <atomic>
+#include <thread>
+
+using namespace magbench;
+
+namespace {
+
+/// A device on a pty of its own, streaming from a thread until the end of the scope.
+struct Running
+{
+    explicit Running(const VirtualDeviceConfig& c) : device(c)
+    {
+        thread = std::thread([this] { device.run(stop); });
+    }
+    ~Running()
+    {
+        stop.store(true);
+        thread.join();
+    }
+    VirtualDevice device;
+    std::atomic<bool> stop{false};
+    std::thread thread;
+};
+
+struct Bench
+{
+    BenchController controller;
+    MainWindow window{controller};
+    explicit Bench(QSize size = {1280, 820})
+    {
+        window.resize(size);
+        window.show();
+    }
+};
+
+/// Every gate row can be seen, or there is a scroll bar to reach it.
+bool gatesReachable(const MainWindow& window)
+{
+    auto* table = window.gatesPanel()->findChild<QTableWidget*>();
+    auto* scroll = window.findChild<QScrollArea*>();
+    if (!table || !scroll)
+        return false;
+    if (table->verticalScrollBar()->isVisible() || scroll->verticalScrollBar()->isVisible())
+        return true;
+    const QRect view(scroll->viewport()->mapTo(&window, QPoint(0, 0)), scroll->viewport()->size());
+    for (int r = 0; r < table->rowCount(); ++r) {
+        const QRect row = table->visualRect(table->model()->index(r, 1));
+        const QRect inWindow(table->viewport()->mapTo(&window, row.topLeft()), row.size());
+        if (!view.contains(inWindow) || !table->viewport()->rect().contains(row))
+            return false;
+    }
+    return true;
+}
+
+} // namespace
+
+/// The link explains itself, and what the technician must press is in view, in the window.
+class TestGuiLink : public QObject
+{
+    Q_OBJECT
+
+private Q_SLOTS:
+    void initTestCase()
+    {
+        QCoreApplication::setOrganizationName("MagBenchTestLink");
+        QSettings().clear();
+        QSettings().setValue("bench/sound", false);
+    }
+
+    void aWrongBaudRateIsSaidWithTheByteRate()
+    {
+        VirtualDeviceConfig c;
+        c.rateHz = 200;
+        c.deviceBaud = 9600;
+        Running dev(c);
+        Bench b;
+        b.window.connectionPanel()->requestConnect(dev.device.path(), 115200);
+        QTRY_VERIFY_WITH_TIMEOUT(b.window.connectionPanel()->status().contains("B/s"), 5000);
+        const QString said = b.window.connectionPanel()->status();
+        QVERIFY2(said.startsWith("Bytes arrive (") && said.contains("at 115 200 baud") &&
+                     said.contains("check the baud rate and the format"),
+                 qPrintable(said));
+        QVERIFY(b.window.verdictBanner()->text().startsWith("Waiting for samples"));
+        QVERIFY(b.controller.session().samples().empty());
+        QString shot = qEnvironmentVariable("MAGBENCH_SHOT_DIR");
+        if (!shot.isEmpty())
+            b.window.grab().save(shot + "/wrong-baud.png");
+    }
+
+    void autoBaudFindsTheRateAndSaysWhat()
+    {
+        VirtualDeviceConfig c;
+        c.protocol = Protocol::Hmr2300Ascii;
+        c.rateHz = 50;
+        c.deviceBaud = 9600;
+        Running dev(c);
+        Bench b;
+        b.window.connectionPanel()->requestConnect(dev.device.path(), 0); // auto
+        QTRY_VERIFY_WITH_TIMEOUT(
+            b.window.connectionPanel()->summary().contains("HMR2300 ASCII at 9 600 baud"), 15000);
+        QTRY_VERIFY_WITH_TIMEOUT(b.controller.session().samples().size() > 10, 5000);
+        QVERIFY(b.window.connectionPanel()->folded());
+        QCOMPARE(b.controller.session().baud(), 9600);
+    }
+
+    void aSilenceCountsUp()
+    {
+        PseudoTerminal quiet; // a port where nothing ever comes
+        Bench b;
+        b.window.connectionPanel()->requestConnect(quiet.slavePath(), 115200);
+        QTRY_VERIFY_WITH_TIMEOUT(b.window.connectionPanel()->status().contains("no data for 3"),
+                                 6000);
+        QTRY_VERIFY_WITH_TIMEOUT(b.window.connectionPanel()->status().contains("no data for 5"),
+                                 6000);
+        QVERIFY(b.window.connectionPanel()->folded()); // open, only silent
+    }
+
+    void aMissingPortIsSaidAndNotWaitedFor()
+    {
+        Bench b;
+        b.window.connectionPanel()->requestConnect("/dev/magbench-none", 115200);
+        QTRY_VERIFY_WITH_TIMEOUT(b.window.connectionPanel()->status().contains("no such port"),
+                                 5000);
+        QVERIFY(b.window.connectionPanel()->status().contains("Pick a port from the list"));
+        QTest::qWait(2500);
+        QVERIFY(!b.controller.reconnectingNow());
+        QVERIFY(!b.window.connectionPanel()->status().contains("Reconnecting"));
+        QVERIFY(!b.window.connectionPanel()->folded()); // the form is there to try another
+    }
+
+    void aLostPortIsWaitedForVisiblyAndCanBeCancelled()
+    {
+        auto dev = std::make_unique<Running>(VirtualDeviceConfig{});
+        Bench b;
+        const QString path = dev->device.path();
+        b.window.connectionPanel()->requestConnect(path, 115200);
+        QTRY_VERIFY_WITH_TIMEOUT(b.controller.session().samples().size() > 50, 10000);
+        dev.reset(); // the cable is pulled, and stays out
+        QTRY_VERIFY_WITH_TIMEOUT(b.window.connectionPanel()->status().contains("attempt 2"), 10000);
+        const QString said = b.window.connectionPanel()->status();
+        QVERIFY2(said.contains("Reconnecting to " + path) && said.contains("kept") &&
+                     said.contains("Disconnect to stop waiting"),
+                 qPrintable(said));
+        QVERIFY(b.controller.reconnectingNow());
+        QVERIFY(b.window.connectionPanel()->folded());
+        auto* disconnect = b.window.connectionPanel()->findChild<QAbstractButton*>("disconnect");
+        QVERIFY(disconnect && disconnect->isVisible());
+        disconnect->click();
+        QVERIFY(!b.controller.reconnectingNow());
+        QTest::qWait(1500);
+        QVERIFY(!b.window.connectionPanel()->status().contains("attempt 3"));
+        QVERIFY(!b.window.connectionPanel()->folded());
+    }
+
+    void theUnitsOfATextStreamAreGuessed()
+    {
+        PseudoTerminal pty; // a sensor printing µT as text
+        Bench b;
+        QVERIFY(b.window.benchSettings().units == "auto");
+        b.window.connectionPanel()->requestConnect(pty.slavePath(), 115200);
+        QTRY_COMPARE_WITH_TIMEOUT(b.controller.session().link().state(), LinkState::Open, 5000);
+        QByteArray lines;
+        for (int i = 0; i < 40; ++i)
+            lines += QByteArray::number(20.0 + 0.01 * i) + ",-15.5," +
+                     QByteArray::number(41 - 0.02 * i) + "\n";
+        QVERIFY(pty.writeAll(lines));
+        QTRY_VERIFY_WITH_TIMEOUT(b.controller.session().samples().size() >= 30, 5000);
+        const auto& s = b.controller.session().samples()[5].sample;
+        QVERIFY2(std::abs(s.nt.x() - s.raw.x() * 1000.0) < 1e-6,
+                 qPrintable(QString::number(s.nt.x())));
+        QTRY_VERIFY(b.window.connectionPanel()->summary().contains("uT (guessed)"));
+    }
+
+    void theActionsAreInViewAtEverySize()
+    {
+        Bench b(QSize(1024, 640));
+        QVERIFY(QTest::qWaitForWindowExposed(&b.window));
+        QCOMPARE(b.window.size(), QSize(1024, 640));
+        auto* bar = b.window.findChild<QToolBar*>("actionBar");
+        QVERIFY(bar && bar->isVisible());
+        auto inView = [&](QAction* a) {
+            QWidget* w = bar->widgetForAction(a);
+            return w && w->isVisible() &&
+                   b.window.rect().contains(QRect(w->mapTo(&b.window, QPoint(0, 0)), w->size()));
+        };
+        const QList<QAction*> actions{b.window.saveAction(), b.window.certificateAction(),
+                                      b.window.writeAction(), b.window.finishAction(),
+                                      b.window.restartAction()};
+        for (QAction* a : actions) {
+            QVERIFY2(inView(a), qPrintable(a->text()));
+            QVERIFY2(!a->isEnabled(), qPrintable(a->text())); // nothing to act on yet
+        }
+        QVERIFY(!b.window.connectionPanel()->folded());
+        b.window.startSimulated();
+        QTRY_VERIFY(b.window.connectionPanel()->folded()); // one line once connected
+        QTRY_VERIFY(b.window.restartAction()->isEnabled());
+        QTRY_VERIFY_WITH_TIMEOUT(b.window.finishAction()->isEnabled(), 20000); // 20 samples kept
+        QVERIFY(!b.window.saveAction()->isEnabled() || b.controller.collection().fit());
+        QTRY_VERIFY_WITH_TIMEOUT(b.controller.stopped(), 90000);
+        QTRY_VERIFY(b.window.saveAction()->isEnabled());
+        QVERIFY(b.window.certificateAction()->isEnabled());
+        QVERIFY(b.window.writeAction()->isEnabled());   // it speaks MotionCal
+        QVERIFY(!b.window.finishAction()->isEnabled()); // finished
+        QCOMPARE(b.window.verdictBanner()->kind(), VerdictBanner::Kind::Pass);
+        QCOMPARE(b.window.gatesPanel()->rows(), 7);
+        QVERIFY(gatesReachable(b.window));
+        for (QAction* a : actions)
+            QVERIFY2(inView(a), qPrintable(a->text()));
+        QString shot = qEnvironmentVariable("MAGBENCH_SHOT_DIR");
+        if (!shot.isEmpty())
+            b.window.grab().save(shot + "/pass-1024x640.png");
+        b.controller.disconnectDevice();
+        QTRY_VERIFY(!b.window.connectionPanel()->folded());
+        QTRY_VERIFY(!b.window.writeAction()->isEnabled()); // no device
+        QVERIFY(b.window.saveAction()->isEnabled());       // the calibration is still on show
+    }
+};
+
+QTEST_MAIN(TestGuiLink)
+#include "tst_gui_link.moc"

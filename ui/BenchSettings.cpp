@@ -1,0 +1,269 @@
+#include "BenchSettings.h"
+
+#include <QButtonGroup>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDateEdit>
+#include <QDialogButtonBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QRadioButton>
+#include <QSettings>
+#include <QVBoxLayout>
+
+namespace magbench {
+namespace {
+
+/// The units choices of the settings, as units::parse spells them.
+const QStringList kUnits = {QStringLiteral("auto"), QStringLiteral("nT"), QStringLiteral("uT"),
+                            QStringLiteral("gauss"), QStringLiteral("counts")};
+
+} // namespace
+
+BenchSettings BenchSettings::load()
+{
+    QSettings s;
+    BenchSettings b;
+    const QString kind = s.value("bench/reference", "fitted").toString();
+    b.reference.kind = kind == QLatin1String("value") ? BenchReference::Kind::Value
+                       : kind == QLatin1String("wmm") ? BenchReference::Kind::Wmm
+                                                      : BenchReference::Kind::Fitted;
+    b.reference.valueNt = s.value("bench/referenceNt", 50000.0).toDouble();
+    b.reference.latitude = s.value("bench/latitude", 0.0).toDouble();
+    b.reference.longitude = s.value("bench/longitude", 0.0).toDouble();
+    b.reference.altitudeM = s.value("bench/altitudeM", 0.0).toDouble();
+    b.reference.date = QDate::fromString(s.value("bench/date").toString(), Qt::ISODate);
+    b.units = s.value("bench/units", b.units).toString();
+    b.sound = s.value("bench/sound", true).toBool();
+    return b;
+}
+
+void BenchSettings::save() const
+{
+    QSettings s;
+    s.setValue("bench/reference", reference.kind == BenchReference::Kind::Value ? "value"
+                                  : reference.kind == BenchReference::Kind::Wmm ? "wmm"
+                                                                                : "fitted");
+    s.setValue("bench/referenceNt", reference.valueNt);
+    s.setValue("bench/latitude", reference.latitude);
+    s.setValue("bench/longitude", reference.longitude);
+    s.setValue("bench/altitudeM", reference.altitudeM);
+    s.setValue("bench/date",
+               reference.date.isValid() ? reference.date.toString(Qt::ISODate) : QString());
+    s.setValue("bench/units", units);
+    s.setValue("bench/sound", sound);
+}
+
+std::optional<ReferenceField> BenchSettings::resolve(QString* error) const
+{
+    auto r = resolveReference(reference.spec(), error);
+    if (r && reference.kind == BenchReference::Kind::Value)
+        r->source = QObject::tr("given by the operator (bench settings)");
+    if (r && reference.kind == BenchReference::Kind::Fitted)
+        r->source.clear();
+    return r;
+}
+
+QString BenchSettings::describe() const
+{
+    QString why;
+    const auto r = resolve(&why);
+    QString ref;
+    if (!r)
+        ref = QObject::tr("Reference: not usable (%1)").arg(why);
+    else if (!r->nt)
+        ref = QObject::tr("Reference: none, fitted from the data");
+    else if (reference.kind == BenchReference::Kind::Wmm)
+        ref = QObject::tr("Reference: %1 nT, WMM2025 at %2°, %3°, %4 m")
+                  .arg(*r->nt, 0, 'f', 0)
+                  .arg(reference.latitude)
+                  .arg(reference.longitude)
+                  .arg(reference.altitudeM);
+    else
+        ref = QObject::tr("Reference: %1 nT, given").arg(*r->nt, 0, 'f', 0);
+    return QObject::tr("%1 · units: %2").arg(ref, units);
+}
+
+BenchSettingsDialog::BenchSettingsDialog(const BenchSettings& b, QWidget* parent)
+    : QDialog(parent), m_kind(new QButtonGroup(this)), m_value(new QDoubleSpinBox),
+      m_valueUnit(new QComboBox), m_lat(new QDoubleSpinBox), m_lon(new QDoubleSpinBox),
+      m_alt(new QDoubleSpinBox), m_date(new QDateEdit), m_today(new QCheckBox),
+      m_resolved(new QLabel), m_units(new QComboBox), m_perCount(new QDoubleSpinBox),
+      m_sound(new QCheckBox)
+{
+    setWindowTitle(tr("Bench settings"));
+    auto* fitted = new QRadioButton(tr("Fitted from the data (the field is not known; the "
+                                       "absolute scale is then unknown)"));
+    auto* value = new QRadioButton(tr("A known value"));
+    auto* wmm = new QRadioButton(tr("The World Magnetic Model (WMM2025) at the bench"));
+    fitted->setObjectName("referenceFitted");
+    value->setObjectName("referenceValue");
+    wmm->setObjectName("referenceWmm");
+    m_kind->addButton(fitted, static_cast<int>(BenchReference::Kind::Fitted));
+    m_kind->addButton(value, static_cast<int>(BenchReference::Kind::Value));
+    m_kind->addButton(wmm, static_cast<int>(BenchReference::Kind::Wmm));
+    m_kind->button(static_cast<int>(b.reference.kind))->setChecked(true);
+
+    m_value->setObjectName("referenceValueNumber");
+    m_valueUnit->addItems({tr("nT"), tr("µT")});
+    m_valueUnit->setObjectName("referenceValueUnit");
+    m_value->setDecimals(1);
+    m_value->setRange(1.0, 1e7);
+    m_value->setValue(b.reference.valueNt);
+    connect(m_valueUnit, &QComboBox::currentIndexChanged, this, [this](int i) {
+        // The same field in the other unit.
+        const QSignalBlocker block(m_value);
+        m_value->setValue(i == 1 ? m_value->value() / 1000.0 : m_value->value() * 1000.0);
+        update();
+    });
+    m_lat->setRange(-90.0, 90.0);
+    m_lon->setRange(-180.0, 180.0);
+    m_alt->setRange(-1000.0, 850000.0);
+    for (QDoubleSpinBox* d : {m_lat, m_lon})
+        d->setDecimals(4);
+    m_lat->setSuffix(tr(" °N"));
+    m_lon->setSuffix(tr(" °E"));
+    m_alt->setSuffix(tr(" m"));
+    m_lat->setObjectName("latitude");
+    m_lon->setObjectName("longitude");
+    m_alt->setObjectName("altitude");
+    m_lat->setValue(b.reference.latitude);
+    m_lon->setValue(b.reference.longitude);
+    m_alt->setValue(b.reference.altitudeM);
+    m_date->setCalendarPopup(true);
+    m_date->setDisplayFormat(QStringLiteral("yyyy-MM-dd"));
+    m_date->setDate(b.reference.date.isValid() ? b.reference.date : QDate::currentDate());
+    m_date->setObjectName("wmmDate");
+    m_today->setText(tr("the day of each calibration"));
+    m_today->setObjectName("wmmToday");
+    m_today->setChecked(!b.reference.date.isValid());
+    m_resolved->setObjectName("referenceResolved");
+    m_resolved->setWordWrap(true);
+
+    auto* reference = new QGroupBox(tr("Reference field"));
+    auto* r = new QVBoxLayout(reference);
+    r->addWidget(fitted);
+    auto* valueRow = new QHBoxLayout;
+    valueRow->addWidget(value);
+    valueRow->addWidget(m_value);
+    valueRow->addWidget(m_valueUnit);
+    valueRow->addStretch(1);
+    r->addLayout(valueRow);
+    r->addWidget(wmm);
+    auto* place = new QFormLayout;
+    place->addRow(tr("Latitude"), m_lat);
+    place->addRow(tr("Longitude"), m_lon);
+    place->addRow(tr("Altitude above the ellipsoid"), m_alt);
+    auto* dateRow = new QHBoxLayout;
+    dateRow->addWidget(m_date);
+    dateRow->addWidget(m_today);
+    place->addRow(tr("Date"), dateRow);
+    place->setContentsMargins(24, 0, 0, 0);
+    r->addLayout(place);
+    r->addWidget(m_resolved);
+
+    auto* input = new QGroupBox(tr("Input units (text streams and recordings)"));
+    auto* in = new QFormLayout(input);
+    m_units->addItems(
+        {tr("auto (guessed from the magnitude)"), tr("nT"), tr("µT"), tr("gauss"), tr("counts")});
+    m_units->setObjectName("inputUnits");
+    m_perCount->setRange(1e-6, 1e6);
+    m_perCount->setDecimals(4);
+    m_perCount->setSuffix(tr(" nT per count"));
+    m_perCount->setValue(1.0);
+    m_perCount->setObjectName("nTPerCount");
+    const QString u = b.units;
+    if (u.startsWith(QLatin1String("counts:"))) {
+        m_units->setCurrentIndex(4);
+        m_perCount->setValue(u.mid(7).toDouble());
+    } else {
+        m_units->setCurrentIndex(std::max(0, static_cast<int>(kUnits.indexOf(u))));
+    }
+    in->addRow(tr("Units"), m_units);
+    in->addRow(QString(), m_perCount);
+    auto* note =
+        new QLabel(tr("MotionCal, Adafruit Uni: and HMR2300 streams carry their own units."));
+    note->setWordWrap(true);
+    in->addRow(note);
+
+    m_sound->setText(tr("Sound when every gate passes"));
+    m_sound->setChecked(b.sound);
+    m_sound->setObjectName("sound");
+
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
+    connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
+    connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
+    auto* layout = new QVBoxLayout(this);
+    layout->addWidget(reference);
+    layout->addWidget(input);
+    layout->addWidget(m_sound);
+    layout->addWidget(buttons);
+
+    connect(m_kind, &QButtonGroup::idClicked, this, &BenchSettingsDialog::update);
+    for (QDoubleSpinBox* d : {m_value, m_lat, m_lon, m_alt, m_perCount})
+        connect(d, &QDoubleSpinBox::valueChanged, this, &BenchSettingsDialog::update);
+    connect(m_date, &QDateEdit::dateChanged, this, &BenchSettingsDialog::update);
+    connect(m_today, &QCheckBox::toggled, this, &BenchSettingsDialog::update);
+    connect(m_units, &QComboBox::currentIndexChanged, this, &BenchSettingsDialog::update);
+    update();
+}
+
+BenchSettings BenchSettingsDialog::settings() const
+{
+    BenchSettings b;
+    b.reference.kind = static_cast<BenchReference::Kind>(m_kind->checkedId());
+    b.reference.valueNt = m_value->value() * (m_valueUnit->currentIndex() == 1 ? 1000.0 : 1.0);
+    b.reference.latitude = m_lat->value();
+    b.reference.longitude = m_lon->value();
+    b.reference.altitudeM = m_alt->value();
+    b.reference.date = m_today->isChecked() ? QDate() : m_date->date();
+    const int u = m_units->currentIndex();
+    b.units = u == 4 ? QStringLiteral("counts:%1").arg(m_perCount->value(), 0, 'g', 10)
+                     : kUnits.value(u, QStringLiteral("auto"));
+    b.sound = m_sound->isChecked();
+    return b;
+}
+
+QString BenchSettingsDialog::referenceText() const
+{
+    return m_resolved->text();
+}
+
+void BenchSettingsDialog::update()
+{
+    const auto kind = static_cast<BenchReference::Kind>(m_kind->checkedId());
+    const bool wmm = kind == BenchReference::Kind::Wmm;
+    for (QWidget* w : std::initializer_list<QWidget*>{m_lat, m_lon, m_alt, m_today})
+        w->setEnabled(wmm);
+    m_date->setEnabled(wmm && !m_today->isChecked());
+    m_value->setEnabled(kind == BenchReference::Kind::Value);
+    m_valueUnit->setEnabled(kind == BenchReference::Kind::Value);
+    m_perCount->setVisible(m_units->currentIndex() == 4);
+    QString why;
+    const auto r = settings().resolve(&why);
+    if (!r)
+        m_resolved->setText(tr("Cannot be used: %1").arg(why));
+    else if (!r->nt)
+        m_resolved->setText(tr("The field's magnitude is fitted from each calibration's samples."));
+    else
+        m_resolved->setText(tr("Reference: %1 nT (%2 µT)%3")
+                                .arg(*r->nt, 0, 'f', 1)
+                                .arg(*r->nt / 1000.0, 0, 'f', 3)
+                                .arg(wmm ? tr(" — %1").arg(r->source) : QString()));
+    if (auto* ok = findChild<QDialogButtonBox*>())
+        ok->button(QDialogButtonBox::Ok)->setEnabled(r.has_value());
+}
+
+void BenchSettingsDialog::accept()
+{
+    QString why;
+    if (!settings().resolve(&why))
+        return; // the reason is on show; OK is greyed out anyway
+    QDialog::accept();
+}
+
+} // namespace magbench

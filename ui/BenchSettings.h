@@ -1,0 +1,69 @@
+#pragma once
+
+#include "field/ReferenceField.h"
+
+#include <QDialog>
+
+#include <optional>
+
+class QButtonGroup;
+class QCheckBox;
+class QComboBox;
+class QDateEdit;
+class QDoubleSpinBox;
+class QLabel;
+
+namespace magbench {
+
+/// What the operator sets once for a bench and MagBench remembers (QSettings "bench/…"): the
+/// reference field the calibrations are fitted to, the units of text streams and recordings, and
+/// whether a PASS is sounded.
+struct BenchSettings
+{
+    BenchReference reference;
+    /// "auto", "nT", "uT", "gauss" or "counts:NT_PER_COUNT" (units::parse).
+    QString units = QStringLiteral("auto");
+    bool sound = true;
+
+    static BenchSettings load();
+    void save() const;
+    /// The reference as a field and its source for the profile; empty with a message when the
+    /// WMM cannot be evaluated there.
+    std::optional<ReferenceField> resolve(QString* error) const;
+    /// One line for the window: "reference 48 793 nT (WMM2025 at …) · units auto".
+    QString describe() const;
+};
+
+/// The bench settings, edited: the reference (fitted from the data, a value in nT or µT, or the
+/// WMM2025 at a place and date, its magnitude shown as it is typed), the input units and the
+/// sound. OK is refused, with the reason beside it, while the reference cannot be evaluated.
+class BenchSettingsDialog : public QDialog
+{
+    Q_OBJECT
+
+public:
+    explicit BenchSettingsDialog(const BenchSettings& settings, QWidget* parent = nullptr);
+    BenchSettings settings() const;
+    /// What the reference comes to as it stands ("48 793.1 nT", or why not).
+    QString referenceText() const;
+
+    void accept() override;
+
+private:
+    void update();
+
+    QButtonGroup* m_kind;
+    QDoubleSpinBox* m_value;
+    QComboBox* m_valueUnit;
+    QDoubleSpinBox* m_lat;
+    QDoubleSpinBox* m_lon;
+    QDoubleSpinBox* m_alt;
+    QDateEdit* m_date;
+    QCheckBox* m_today;
+    QLabel* m_resolved;
+    QComboBox* m_units;
+    QDoubleSpinBox* m_perCount;
+    QCheckBox* m_sound;
+};
+
+} // namespace magbench

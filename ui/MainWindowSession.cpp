@@ -1,0 +1,502 @@
+// What is on show: the sources (a port, the simulated magnetometer, a recording), each starting
+// a new session; the profile verified over it; the banners, the link's line and the actions
+// that follow from them; the bench settings.
+#include "MainWindow.h"
+
+#include "ConnectionPanel.h"
+#include "CoveragePanel.h"
+#include "GatesPanel.h"
+#include "LivePlot.h"
+#include "ResultPanel.h"
+#include "VerdictBanner.h"
+
+#include "io/Units.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMessageBox>
+#include <QProgressDialog>
+#include <QStatusBar>
+
+#include <cmath>
+
+namespace magbench {
+namespace {
+
+QString nT(double v)
+{
+    return QString::number(v, 'f', std::abs(v) >= 1000.0 ? 0 : 1);
+}
+
+/// The failing gates of a result, each with its value, threshold and what to do.
+QString failures(const CalibrationResult& r)
+{
+    if (!r.ok)
+        return QObject::tr("the fit failed: %1").arg(r.error);
+    QStringList failed;
+    for (const Gate& g : r.gates) {
+        if (!g.pass)
+            failed << g.describe();
+    }
+    return failed.join(QStringLiteral("; "));
+}
+
+} // namespace
+
+// --- sources ------------------------------------------------------------------------------
+
+void MainWindow::startSimulated(double rateHz)
+{
+    QString error;
+    if (!m_controller.connectSimulated(BenchController::simulatedBench(rateHz), &error))
+        m_connection->setStatus(LinkState::Failed, error);
+}
+
+void MainWindow::connectTo(SessionOptions options)
+{
+    // A text stream's units are the bench's; the other protocols carry their own.
+    if (m_bench.units == QLatin1String("auto")) {
+        options.guessTextUnits = true;
+    } else if (const auto u = units::parse(m_bench.units, {}, nullptr)) {
+        options.text.ntPerUnit = u->ntPerUnit;
+    }
+    QString error;
+    if (!m_controller.connectPort(options, &error))
+        m_connection->setStatus(LinkState::Failed, error);
+}
+
+void MainWindow::clearSession()
+{
+    m_file.reset();
+    if (m_verify)
+        m_verify->recording.reset();
+    m_plotted.reset();
+    m_gates->clear();
+    m_result->clear();
+    m_residuals->setPoints(m_residualSeries, {});
+    m_coverage->show(m_controller.collection(), false);
+    m_writeBack.reset();
+    m_verificationRms = std::numeric_limits<double>::quiet_NaN();
+    updateBenchLine();
+    updateLink();
+    updateVerdict();
+    updateActions();
+}
+
+void MainWindow::restart()
+{
+    const bool hadRecording = m_file.has_value();
+    m_controller.restartCollection(); // a new session: clearSession() follows
+    statusBar()->showMessage(hadRecording ? tr("The recording is put away: back to the live view.")
+                                          : tr("Restarted: a new collection from nothing."));
+}
+
+bool MainWindow::finishNow()
+{
+    if (m_file) {
+        statusBar()->showMessage(tr("A recording is on show: connect a device to collect."));
+        return false;
+    }
+    if (!m_controller.finishNow()) {
+        statusBar()->showMessage(
+            tr("Too little to fit yet: keep turning until at least 20 samples are kept."));
+        return false;
+    }
+    const auto& fit = m_controller.collection().fit();
+    statusBar()->showMessage(fit && fit->passed
+                                 ? tr("Finished: every gate passes. Save the profile (Ctrl+S).")
+                                 : tr("Finished on request: the gates as they stand. Save the "
+                                      "profile (Ctrl+S) or restart (Ctrl+R)."));
+    refresh();
+    return true;
+}
+
+void MainWindow::openRecordingDialog()
+{
+    const QString path =
+        QFileDialog::getOpenFileName(this, tr("Calibrate a recording"), QString(),
+                                     tr("Recordings (*.csv *.txt);;All files (*)"));
+    if (!path.isEmpty())
+        calibrateRecordingFile(path);
+}
+
+void MainWindow::calibrateRecordingFile(const QString& path)
+{
+    if (m_job)
+        return; // one at a time; the dialog is modal anyway
+    m_cancel = std::make_shared<std::atomic<bool>>(false);
+    m_job = new QProgressDialog(tr("Reading %1…").arg(path), tr("Cancel"), 0,
+                                CalibrationOptions::kProgressSteps, this);
+    m_job->setWindowTitle(tr("Calibrating a recording"));
+    m_job->setWindowModality(Qt::WindowModal);
+    m_job->setMinimumDuration(300); // a quick file never flashes a dialog
+    m_job->setAutoClose(false);
+    m_job->setValue(0);
+    connect(m_job, &QProgressDialog::canceled, this, [cancel = m_cancel] { *cancel = true; });
+    // The bench's reference and units, never a simulated session's.
+    CalibrationOptions options = benchOptions().calibration;
+    const QString referenceSource = options.referenceSource;
+    const QString units = m_bench.units;
+    options.fit.cancel = [cancel = m_cancel] { return cancel->load(); };
+    // Progress comes from the worker thread; the dialog is touched only here. setValue() on a
+    // modal dialog runs the event loop, where the job may end and the dialog go: nothing of it
+    // is touched after.
+    options.progress = [this, job = m_job](int step, int, const QString& what) {
+        QMetaObject::invokeMethod(this, [job, step, what] {
+            if (job) {
+                job->setLabelText(what);
+                job->setValue(step);
+            }
+        });
+    };
+    // The pool is waited for before this window goes, and Qt drops calls queued to a deleted
+    // object, so the worker may name `this`.
+    m_pool.start([this, path, options, units, referenceSource] {
+        auto run =
+            std::make_shared<const RecordingCalibration>(calibrateRecording(path, units, options));
+        // The plots' traces too: a long recording takes a moment, and not the window's.
+        auto traces = run->ok ? std::make_shared<const LiveTraces>(plotTraces(*run)) : nullptr;
+        QMetaObject::invokeMethod(this, [this, run, traces, path, referenceSource] {
+            recordingDone(run, traces, path, referenceSource);
+        });
+    });
+}
+
+void MainWindow::recordingDone(std::shared_ptr<const RecordingCalibration> run,
+                               std::shared_ptr<const LiveTraces> traces, const QString& path,
+                               const QString& referenceSource)
+{
+    const bool cancelled = m_cancel && *m_cancel;
+    // The progress dialog goes before anything is said: no message under a dialog at 0 %.
+    if (QProgressDialog* job = m_job) {
+        m_job = nullptr;
+        job->hide();
+        job->deleteLater();
+    }
+    m_cancel.reset();
+    if (!run->ok) {
+        statusBar()->showMessage(cancelled ? tr("Cancelled.") : run->error);
+        if (!cancelled)
+            QMessageBox::warning(this, tr("Not calibrated"), run->error);
+        return;
+    }
+    // A new session on show: the recording's, with nothing of the live one.
+    m_controller.pauseCollection();
+    clearSession();
+    m_file = Recording{run, std::move(traces), QFileInfo(path).absoluteFilePath(),
+                       run->result.fit.fieldKnown ? referenceSource : QString()};
+    if (m_verify)
+        verifyProfile(m_verify->profile, m_verify->label); // now over the recording
+    m_plotted.reset();
+    showResult(run->result, tr("Recording"), true);
+    m_coverage->showRecording(run->result.cells, run->result.coverage,
+                              static_cast<int>(run->rawNt.size()));
+    updateBenchLine();
+    refresh();
+    statusBar()->showMessage(tr("Recording calibrated: %1 samples, %2. Save the profile (Ctrl+S); "
+                                "Restart or connect a device to go back to the live view.")
+                                 .arg(run->rawNt.size())
+                                 .arg(run->result.passed ? tr("PASS") : tr("FAIL")));
+}
+
+// --- the verification overlay -----------------------------------------------------------------
+
+bool MainWindow::openProfile(const QString& path, QString* error)
+{
+    auto p = CalibrationProfile::load(path, error);
+    if (!p)
+        return false;
+    verifyProfile(*p, QFileInfo(path).fileName());
+    return true;
+}
+
+void MainWindow::openProfileDialog()
+{
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open calibration profile"),
+                                                      QString(), tr("Profiles (*.json)"));
+    if (path.isEmpty())
+        return;
+    QString error;
+    if (!openProfile(path, &error))
+        QMessageBox::warning(this, tr("Not a usable profile"), error);
+}
+
+void MainWindow::verifyProfile(const CalibrationProfile& profile, const QString& label)
+{
+    m_verify = Verification{profile, label, nullptr, ++m_verifyGeneration};
+    if (m_file) {
+        // The recording's samples with the profile's correction, built where the recording's
+        // own traces were: a long recording takes a moment, and not the window's.
+        m_pool.start([this, run = m_file->run, correction = profile.correction,
+                      generation = m_verifyGeneration] {
+            auto traces = std::make_shared<const LiveTraces>(plotTraces(*run, correction));
+            QMetaObject::invokeMethod(this, [this, traces, generation] {
+                if (m_verify && m_verify->generation == generation && m_file) {
+                    m_verify->recording = traces;
+                    m_plotted.reset();
+                }
+            });
+        });
+    }
+    m_verificationRms = std::numeric_limits<double>::quiet_NaN();
+    m_plotted.reset();
+    m_verifyBanner->setVisible(true);
+    statusBar()->showMessage(tr("Verifying with %1 (sensor %2): the corrected traces show the "
+                                "profile's correction until the banner is closed.")
+                                 .arg(label, profile.sensorId));
+    refresh();
+}
+
+void MainWindow::closeVerification()
+{
+    if (!m_verify)
+        return;
+    m_verify.reset();
+    m_verifyBanner->hide();
+    m_verificationRms = std::numeric_limits<double>::quiet_NaN();
+    m_plotted.reset();
+    statusBar()->showMessage(tr("Verification closed: the corrected traces show the %1 again.")
+                                 .arg(m_file ? tr("recording's fit") : tr("live fit")));
+    refresh();
+}
+
+std::optional<std::pair<double, QString>> MainWindow::shownReference() const
+{
+    if (m_file) {
+        const ScalarFitReport& f = m_file->run->result.fit;
+        if (f.fieldKnown)
+            return std::pair(f.fieldNt, m_file->referenceSource);
+        return std::nullopt;
+    }
+    const CalibrationOptions& o = m_controller.options().calibration;
+    if (o.fit.fieldNt)
+        return std::pair(*o.fit.fieldNt, o.referenceSource);
+    return std::nullopt;
+}
+
+void MainWindow::updateVerification(double t0, double t1)
+{
+    // The legend says which correction the corrected traces show.
+    const QString corrected = m_verify
+                                  ? tr("corrected (profile of %1)").arg(m_verify->profile.sensorId)
+                              : m_file ? tr("corrected (the recording's fit)")
+                                       : tr("corrected (live fit)");
+    if (m_field->seriesName(m_correctedSeries) != corrected) {
+        m_field->setSeriesName(m_correctedSeries, corrected);
+        m_shake->setSeriesName(m_correctedShake, corrected);
+    }
+    if (!m_verify)
+        return;
+    if (m_file && !m_verify->recording) {
+        m_verificationRms = std::numeric_limits<double>::quiet_NaN();
+        m_verifyBanner->say(VerdictBanner::Kind::Verify, tr("Verifying"),
+                            tr("%1 (sensor %2): applying it to the recording…")
+                                .arg(m_verify->label, m_verify->profile.sensorId));
+        return;
+    }
+    const LiveTraces& traces = m_file ? *m_verify->recording : m_live;
+    const auto bench = shownReference();
+    const double reference = bench ? bench->first : m_verify->profile.referenceFieldNt;
+    const QString against = bench ? (bench->second.isEmpty() ? tr("the reference") : bench->second)
+                                  : tr("the profile's own reference");
+    const GateThresholds& gates = m_controller.options().calibration.gates;
+    const double limit = gates.maxResidualNt.value_or(gates.maxResidualRelative * reference);
+    const QString who = tr("%1 (sensor %2)").arg(m_verify->label, m_verify->profile.sensorId);
+    QString detail;
+    VerdictBanner::Kind kind = VerdictBanner::Kind::Verify;
+    if (traces.empty()) {
+        m_verificationRms = std::numeric_limits<double>::quiet_NaN();
+        detail = tr("%1: waiting for samples to apply it to.").arg(who);
+    } else if (traces.updating()) { // a long session takes the profile a step at a time
+        m_verificationRms = std::numeric_limits<double>::quiet_NaN();
+        detail = tr("%1: applying it to the samples so far…").arg(who);
+    } else {
+        m_verificationRms = traces.correctedRms(reference, t0, t1);
+        const bool pass = std::isfinite(m_verificationRms) && m_verificationRms <= limit;
+        kind = pass ? VerdictBanner::Kind::Verify : VerdictBanner::Kind::Fail;
+        detail = tr("%1: rms %2 nT against %3 nT (%4) — %5 (needs ≤ %6 nT)")
+                     .arg(who, nT(m_verificationRms), nT(reference), against,
+                          pass ? tr("PASS") : tr("FAIL"), nT(limit));
+    }
+    m_verifyBanner->say(kind, tr("Verifying"), detail);
+}
+
+// --- banners, the link's line, the actions -------------------------------------------------
+
+MainWindow::Origin MainWindow::origin() const
+{
+    if (m_verify)
+        return Origin::Profile;
+    if (m_file)
+        return Origin::Recording;
+    return currentResult() ? Origin::LiveSession : Origin::None;
+}
+
+void MainWindow::updateVerdict()
+{
+    using Kind = VerdictBanner::Kind;
+    if (m_file) {
+        const CalibrationResult& r = m_file->run->result;
+        m_verdict->say(r.passed ? Kind::Pass : Kind::Fail,
+                       tr("A recording, calibrated — %1").arg(r.passed ? tr("PASS") : tr("FAIL")),
+                       r.passed ? tr("%1, residual %2 nT over %3 samples")
+                                      .arg(scalarmodel::name(r.fit.model), nT(r.fit.residualRms))
+                                      .arg(r.fit.samples)
+                                : failures(r));
+        return;
+    }
+    const CollectionSession& c = m_controller.collection();
+    if (m_controller.stopped()) {
+        const auto& fit = c.fit();
+        if (fit && fit->ok && fit->passed)
+            m_verdict->say(Kind::Pass, tr("PASS"),
+                           tr("%1, residual %2 nT over %3 samples. Save the profile next.")
+                               .arg(scalarmodel::name(fit->fit.model), nT(fit->fit.residualRms))
+                               .arg(fit->fit.samples));
+        else
+            m_verdict->say(Kind::Fail, tr("FAIL"),
+                           (fit ? failures(*fit) : tr("nothing was fitted")) +
+                               QStringLiteral(". ") +
+                               tr("Restart (Ctrl+R) and turn the sensor through the missing "
+                                  "directions."));
+        return;
+    }
+    if (m_controller.source() == BenchController::Source::None) {
+        m_verdict->say(Kind::Neutral, tr("Not connected"),
+                       tr("Connect a magnetometer, or try the simulated one (Ctrl+M)."));
+        return;
+    }
+    if (c.received() == 0) {
+        m_verdict->say(Kind::Neutral, tr("Waiting for samples"),
+                       m_controller.session().formatSummary());
+        return;
+    }
+    m_verdict->say(
+        Kind::Neutral,
+        tr("Step %1 of %2").arg(c.stepIndex() + 1).arg(CollectionSession::steps().size()),
+        tr("%1 · coverage %2 %").arg(c.step().title).arg(std::lround(100.0 * c.coverage())));
+}
+
+void MainWindow::updateLink()
+{
+    const DeviceSession& session = m_controller.session();
+    const LinkState state = m_controller.session().link().state();
+    const bool connected =
+        state == LinkState::Open || state == LinkState::NoData || m_controller.reconnectingNow();
+    // A pty has no baud rate worth saying: the simulator is named by what it speaks.
+    const auto protocol = session.protocol();
+    const QString summary =
+        m_controller.source() == BenchController::Source::Simulated
+            ? tr("Simulated magnetometer · %1")
+                  .arg(protocol ? protocol::displayName(*protocol) : tr("starting"))
+            : tr("%1 · %2").arg(session.options().serial.port, session.formatSummary());
+    m_connection->setConnected(connected, summary);
+}
+
+void MainWindow::updateActions()
+{
+    const Origin o = origin();
+    const bool any = o != Origin::None;
+    m_saveAction->setEnabled(any && o != Origin::Profile);
+    m_saveAction->setToolTip(!any ? tr("Nothing to save yet: collect until the gates appear.")
+                             : o == Origin::Profile
+                                 ? tr("The profile on show is saved already; close the "
+                                      "verification to save the live fit.")
+                                 : tr("Save the calibration on show as a profile (Ctrl+S)."));
+    m_certificateAction->setEnabled(any);
+    m_exportAction->setEnabled(any);
+    const WriteCheck w = checkWrite();
+    m_writeAction->setEnabled(w.possible);
+    m_writeAction->setToolTip(w.possible ? tr("Write the calibration on show into the device on "
+                                              "%1; asks first (Ctrl+U).")
+                                               .arg(w.port)
+                                         : w.whyNot);
+    const bool collecting = !m_file && m_controller.source() != BenchController::Source::None &&
+                            !m_controller.stopped();
+    m_finishAction->setEnabled(collecting && m_controller.collection().accepted() >= 20);
+    m_finishAction->setToolTip(collecting ? tr("Fit what is collected and stop, the gates as they "
+                                               "stand (Ctrl+Return).")
+                                          : tr("Nothing is being collected."));
+    m_restartAction->setEnabled(m_file || m_controller.source() != BenchController::Source::None);
+}
+
+void MainWindow::onPassed()
+{
+    statusBar()->showMessage(tr("Every gate passes: save the profile (Ctrl+S)."));
+    if (m_bench.sound && !m_file) {
+        QApplication::beep();
+        ++m_chimes;
+    }
+    refresh();
+}
+
+// --- the bench settings ---------------------------------------------------------------------
+
+CollectionOptions MainWindow::benchOptions() const
+{
+    CollectionOptions o;
+    QString why;
+    if (const auto r = m_bench.resolve(&why); r && r->nt) {
+        o.calibration.fit.fieldNt = r->nt;
+        o.calibration.referenceSource = r->source;
+    }
+    return o;
+}
+
+bool MainWindow::setBenchSettings(const BenchSettings& settings, bool remember, QString* error)
+{
+    QString why;
+    if (!settings.resolve(&why)) {
+        if (error)
+            *error = why;
+        return false;
+    }
+    m_bench = settings;
+    if (remember)
+        m_bench.save();
+    m_controller.setOptions(benchOptions());
+    updateBenchLine();
+    return true;
+}
+
+void MainWindow::benchSettingsDialog()
+{
+    BenchSettingsDialog dialog(m_bench, this);
+    if (dialog.exec() != QDialog::Accepted)
+        return;
+    QString error;
+    if (!setBenchSettings(dialog.settings(), true, &error))
+        QMessageBox::warning(this, tr("Bench settings not taken"), error);
+    else
+        statusBar()->showMessage(tr("Bench settings saved: %1. They apply from the next session "
+                                    "(Restart, connect or open a recording).")
+                                     .arg(m_bench.describe()));
+}
+
+void MainWindow::updateBenchLine()
+{
+    QString line;
+    if (m_file) {
+        const auto r = shownReference();
+        line = r ? tr("This recording was fitted to %1 nT (%2).").arg(nT(r->first), r->second)
+                 : tr("This recording was fitted without a reference (absolute scale unknown).");
+    } else if (m_controller.source() == BenchController::Source::Simulated) {
+        const auto r = shownReference();
+        line = tr("Reference: %1 nT, the simulator's (this session only)")
+                   .arg(r ? nT(r->first) : tr("none"));
+        m_benchLine->setToolTip(
+            tr("The bench's own settings, for the other sources: %1").arg(m_bench.describe()));
+    } else {
+        line = m_bench.describe();
+        if (m_controller.options().calibration.fit.fieldNt !=
+            benchOptions().calibration.fit.fieldNt)
+            line += QLatin1Char(' ') +
+                    tr("(this session was started with another reference: Restart to use it)");
+    }
+    m_benchLine->setText(line);
+}
+
+} // namespace magbench
