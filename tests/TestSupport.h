@@ -3,6 +3,7 @@
 #include "model/PaperParams.h"
 
 #include <QFile>
+#include <QProcess>
 #include <QString>
 
 #include <random>
@@ -35,6 +36,37 @@ inline QString writeFile(const QString& path, const QByteArray& content)
     if (f.open(QIODevice::WriteOnly))
         f.write(content);
     return path;
+}
+
+/// How a program run ended: its exit code and what it printed.
+struct Run
+{
+    int code = -1;
+    bool crashed = false; ///< crashed, or killed for taking longer than allowed
+    QByteArray out, err;
+};
+
+/// Runs a program to its end, in `env` when one is given; killed (and marked crashed) after
+/// timeoutMs.
+inline Run run(const QString& program, const QStringList& args,
+               const QProcessEnvironment& env = {}, int timeoutMs = 120000)
+{
+    QProcess p;
+    if (!env.isEmpty())
+        p.setProcessEnvironment(env);
+    p.start(program, args);
+    Run r;
+    if (!p.waitForFinished(timeoutMs)) {
+        p.kill();
+        p.waitForFinished();
+        r.crashed = true;
+        return r;
+    }
+    r.code = p.exitCode();
+    r.crashed = p.exitStatus() != QProcess::NormalExit;
+    r.out = p.readAllStandardOutput();
+    r.err = p.readAllStandardError();
+    return r;
 }
 
 } // namespace testsupport

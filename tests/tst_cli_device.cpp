@@ -1,3 +1,4 @@
+#include "TestSupport.h"
 #include "sim/PseudoTerminal.h"
 
 #include <QDate>
@@ -16,31 +17,12 @@ class TestCliDevice : public QObject
 
     QTemporaryDir m_dir;
 
-    struct Run
-    {
-        int code = -1;
-        bool crashed = false;
-        QByteArray out, err;
-    };
+    using Run = testsupport::Run;
 
     static Run run(const QString& program, const QStringList& args,
-                   const QProcessEnvironment& env = QProcessEnvironment::systemEnvironment())
+                   const QProcessEnvironment& env = {})
     {
-        QProcess p;
-        p.setProcessEnvironment(env);
-        p.start(program, args);
-        Run r;
-        if (!p.waitForFinished(60000)) {
-            p.kill();
-            p.waitForFinished();
-            r.crashed = true;
-            return r;
-        }
-        r.code = p.exitCode();
-        r.crashed = p.exitStatus() != QProcess::NormalExit;
-        r.out = p.readAllStandardOutput();
-        r.err = p.readAllStandardError();
-        return r;
+        return testsupport::run(program, args, env);
     }
     static Run cli(const QStringList& args) { return run(QStringLiteral(MAGBENCH_CLI), args); }
 

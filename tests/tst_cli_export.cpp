@@ -17,29 +17,11 @@ class TestCliExport : public QObject
     QTemporaryDir m_dir;
     QString m_profile;
 
-    struct Run
-    {
-        int code = -1;
-        bool crashed = false;
-        QByteArray out, err;
-    };
+    using Run = testsupport::Run;
 
     static Run cli(const QStringList& args)
     {
-        QProcess p;
-        p.start(QStringLiteral(MAGBENCH_CLI), args);
-        Run r;
-        if (!p.waitForFinished(120000)) {
-            p.kill();
-            p.waitForFinished();
-            r.crashed = true;
-            return r;
-        }
-        r.code = p.exitCode();
-        r.crashed = p.exitStatus() != QProcess::NormalExit;
-        r.out = p.readAllStandardOutput();
-        r.err = p.readAllStandardError();
-        return r;
+        return testsupport::run(QStringLiteral(MAGBENCH_CLI), args);
     }
 
     static QByteArray contents(const QString& path)

@@ -18,29 +18,11 @@ class TestCliHistory : public QObject
     QString m_db;
     QStringList m_profiles; ///< three calibrations of SIM-7, the offset drifting between them
 
-    struct Run
-    {
-        int code = -1;
-        bool crashed = false;
-        QByteArray out, err;
-    };
+    using Run = testsupport::Run;
 
     static Run cli(const QStringList& args)
     {
-        QProcess p;
-        p.start(QStringLiteral(MAGBENCH_CLI), args);
-        Run r;
-        if (!p.waitForFinished(60000)) {
-            p.kill();
-            p.waitForFinished();
-            r.crashed = true;
-            return r;
-        }
-        r.code = p.exitCode();
-        r.crashed = p.exitStatus() != QProcess::NormalExit;
-        r.out = p.readAllStandardOutput();
-        r.err = p.readAllStandardError();
-        return r;
+        return testsupport::run(QStringLiteral(MAGBENCH_CLI), args);
     }
 
     Run history(QStringList args) const

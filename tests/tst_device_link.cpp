@@ -1,3 +1,5 @@
+#include "DeviceTestSupport.h"
+
 #include "device/CalibrationPacket.h"
 #include "device/CalibrationWriter.h"
 #include "device/DeviceSession.h"
@@ -24,21 +26,7 @@ class TestDeviceLink : public QObject
     QTemporaryDir m_dir;
 
     /// A device streaming in a thread of its own for the length of a test.
-    struct Running
-    {
-        explicit Running(const VirtualDeviceConfig& c) : device(c)
-        {
-            thread = std::thread([this] { device.run(stop); });
-        }
-        ~Running()
-        {
-            stop.store(true);
-            thread.join();
-        }
-        VirtualDevice device;
-        std::atomic<bool> stop{false};
-        std::thread thread;
-    };
+    using Running = testsupport::RunningDevice;
 
     static std::vector<DecodedSample> decodeAll(Protocol p, const QByteArray& bytes)
     {

@@ -1,3 +1,4 @@
+#include "DeviceTestSupport.h"
 #include "GuiTestSupport.h"
 
 #include "ConnectionPanel.h"
@@ -25,22 +26,7 @@ using namespace magbench;
 
 namespace {
 
-/// A device on a pty of its own, streaming from a thread until the end of the scope.
-struct Running
-{
-    explicit Running(const VirtualDeviceConfig& c) : device(c)
-    {
-        thread = std::thread([this] { device.run(stop); });
-    }
-    ~Running()
-    {
-        stop.store(true);
-        thread.join();
-    }
-    VirtualDevice device;
-    std::atomic<bool> stop{false};
-    std::thread thread;
-};
+using Running = testsupport::RunningDevice;
 
 struct Bench
 {
