@@ -44,6 +44,16 @@ const QString kHmc =
 const QString kPhone =
     QStringLiteral(MAGBENCH_SOURCE_DIR "/tests/data/phone_simorxb_mag_uncal_uT.csv");
 
+/// Saves a picture for the README when MAGBENCH_SHOT_DIR says where.
+void shoot(QWidget& w, const QString& name)
+{
+    const QString dir = qEnvironmentVariable("MAGBENCH_SHOT_DIR");
+    if (dir.isEmpty())
+        return;
+    QTest::qWait(150); // laid out and drawn as the operator would see it
+    w.grab().save(dir + '/' + name);
+}
+
 /// A window over its own controller, as the program makes it.
 struct Bench
 {
@@ -189,6 +199,7 @@ private Q_SLOTS:
     void aFailNeedsWriteAnyway()
     {
         Bench b;
+        b.window.resize(1024, 640);
         b.window.connectionPanel()->setSensorId("SN-F");
         collectToFail(b);
         if (QTest::currentTestFailed())
@@ -197,10 +208,12 @@ private Q_SLOTS:
         QString asked;
         QStringList buttons;
         bool anyway = false;
+        shoot(b.window, "fail-banner.png");
         guitest::DialogAnswerer answer([&](QWidget* w) {
             auto* box = qobject_cast<QMessageBox*>(w);
             QVERIFY(box);
             asked = box->text();
+            shoot(*box, "write-confirmation.png");
             for (QAbstractButton* x : box->buttons())
                 buttons << x->objectName();
             guitest::button(box, anyway ? "writeAnyway" : "Cancel")->click();
@@ -245,6 +258,8 @@ private Q_SLOTS:
                  qPrintable(said));
         QCOMPARE(b.window.fieldPlot()->seriesName(1), QString("corrected (profile of SN-V)"));
         QCOMPARE(b.window.shakePlot()->seriesName(1), QString("corrected (profile of SN-V)"));
+        QTest::qWait(100); // drawn
+        shoot(b.window, "verify-banner.png");
         // The gates stay the live fit's; the banner says what the verified trace gives.
         QVERIFY(b.window.gatesPanel()->verdict().startsWith("PASS"));
 

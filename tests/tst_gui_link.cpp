@@ -11,6 +11,8 @@
 
 #include <QAbstractButton>
 #include <QAction>
+#include <QComboBox>
+#include <QElapsedTimer>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QSettings>
@@ -66,31 +68,51 @@ class TestGuiLink : public QObject
     Q_OBJECT
 
 private Q_SLOTS:
-    void initTestCase()
+    void initTestCase() { QCoreApplication::setOrganizationName("MagBenchTestLink"); }
+
+    void init()
     {
-        QCoreApplication::setOrganizationName("MagBenchTestLink");
+        // Each test as on a new bench: the last connection's format and port are remembered.
         QSettings().clear();
         QSettings().setValue("bench/sound", false);
     }
 
+    void aWrongBaudRateIsSaidWithTheByteRate_data()
+    {
+        QTest::addColumn<int>("format"); // the format combo's index: 0 auto
+        QTest::addColumn<QString>("says");
+        QTest::newRow("format auto") << 0 << "in no format MagBench knows";
+        QTest::newRow("MotionCal")
+            << 1 + static_cast<int>(Protocol::MotionCal) << "none decode as MotionCal Raw:";
+    }
+
     void aWrongBaudRateIsSaidWithTheByteRate()
     {
+        QFETCH(int, format);
+        QFETCH(QString, says);
         VirtualDeviceConfig c;
         c.rateHz = 200;
         c.deviceBaud = 9600;
         Running dev(c);
-        Bench b;
+        Bench b(QSize(1024, 640));
+        b.window.connectionPanel()->findChild<QComboBox*>("format")->setCurrentIndex(format);
         b.window.connectionPanel()->requestConnect(dev.device.path(), 115200);
+        QElapsedTimer clock;
+        clock.start();
         QTRY_VERIFY_WITH_TIMEOUT(b.window.connectionPanel()->status().contains("B/s"), 5000);
+        QVERIFY(clock.elapsed() < 4000); // said within seconds, not after kilobytes
         const QString said = b.window.connectionPanel()->status();
         QVERIFY2(said.startsWith("Bytes arrive (") && said.contains("at 115 200 baud") &&
-                     said.contains("check the baud rate and the format"),
+                     said.contains(says) && said.contains("check the baud rate and the format"),
                  qPrintable(said));
-        QVERIFY(b.window.verdictBanner()->text().startsWith("Waiting for samples"));
+        QTRY_VERIFY(
+            b.window.verdictBanner()->text().startsWith("Waiting for samples — Bytes arrive"));
         QVERIFY(b.controller.session().samples().empty());
         QString shot = qEnvironmentVariable("MAGBENCH_SHOT_DIR");
-        if (!shot.isEmpty())
+        if (!shot.isEmpty() && format > 0) {
+            QTest::qWait(150);
             b.window.grab().save(shot + "/wrong-baud.png");
+        }
     }
 
     void autoBaudFindsTheRateAndSaysWhat()

@@ -29,6 +29,8 @@ ConnectionPanel::ConnectionPanel(QWidget* parent)
     for (int b : sorted)
         m_baud->addItem(QString::number(b), b);
     m_baud->setToolTip(tr("auto tries the usual rates until the format is recognised"));
+    m_format->setObjectName("format");
+    m_baud->setObjectName("baud");
     m_format->addItem(tr("auto (detect)"));
     for (Protocol p : protocol::all())
         m_format->addItem(protocol::displayName(p), static_cast<int>(p));

@@ -58,7 +58,10 @@ void CoveragePanel::show(const CollectionSession& c, bool stopped)
     m_step->setText(
         tr("Step %1 of %2: %3").arg(c.stepIndex() + 1).arg(steps.size()).arg(c.step().title));
     m_instruction->setText(c.step().instruction);
-    m_picture->setStep(c.finished() ? StepPicture::kDone : c.stepIndex());
+    // Set once a refresh: a picture shown and hidden in turn would shake the layout.
+    m_picture->setStep(c.finished() ? StepPicture::kDone
+                       : stopped    ? StepPicture::kNone
+                                    : c.stepIndex());
     if (c.finished()) {
         m_step->setText(tr("Done: every gate passes"));
         m_instruction->setText(tr("Save the profile (Ctrl+S), or restart the collection (Ctrl+R) "
@@ -67,7 +70,6 @@ void CoveragePanel::show(const CollectionSession& c, bool stopped)
         m_step->setText(tr("Finished on request"));
         m_instruction->setText(tr("The collection stopped with the gates as they stand. Restart "
                                   "(Ctrl+R) to collect again."));
-        m_picture->setStep(StepPicture::kNone);
     }
     m_coverage->setValue(static_cast<int>(std::lround(100.0 * c.coverage())));
     const MotionReading m = c.motion();

@@ -35,12 +35,14 @@ GatesPanel::GatesPanel(QWidget* parent)
 void GatesPanel::clear()
 {
     m_table->setRowCount(0);
+    m_table->hide(); // an empty table says nothing the line above does not
     m_table->setMaximumHeight(m_table->minimumHeight());
     m_verdict->setText(tr("No fit yet: the gates appear once enough directions are covered."));
 }
 
 void GatesPanel::setGates(const std::vector<Gate>& gates, const QString& summary)
 {
+    m_table->setVisible(!gates.empty());
     m_table->setRowCount(static_cast<int>(gates.size()));
     for (int i = 0; i < static_cast<int>(gates.size()); ++i) {
         const Gate& g = gates[static_cast<std::size_t>(i)];

@@ -49,7 +49,7 @@ QString WriteCheck::text() const
     QStringList lines{
         QObject::tr("Write this calibration into the device?"),
         QString(),
-        QObject::tr("Device: %1 (%2)").arg(port, device),
+        QObject::tr("Port: %1 — %2").arg(port, device),
         QObject::tr("Connected sensor: %1")
             .arg(connectionSensor.isEmpty() ? QObject::tr("no sensor id typed") : connectionSensor),
         QObject::tr("Calibration: %1").arg(calibration),
@@ -198,7 +198,7 @@ WriteCheck MainWindow::checkWrite() const
     DeviceSession& session = m_controller.session();
     const LinkState state = session.link().state();
     w.port = m_controller.source() == BenchController::Source::Simulated
-                 ? tr("the simulated magnetometer (%1)").arg(session.options().serial.port)
+                 ? tr("%1, the simulated magnetometer").arg(session.options().serial.port)
                  : session.options().serial.port;
     w.device = session.formatSummary();
     w.connectionSensor = m_connection->sensorId();
@@ -229,17 +229,18 @@ WriteCheck MainWindow::checkWrite() const
     const QString sensor = p->sensorId.isEmpty() ? tr("no sensor id") : p->sensorId;
     switch (o) {
     case Origin::LiveSession:
-        w.calibration = tr("this connection's live session (sensor %1), %2").arg(sensor, p->model);
+        w.calibration =
+            tr("this connection's live session (sensor %1), model %2").arg(sensor, p->model);
         break;
     case Origin::Recording:
-        w.calibration = tr("the recording %1 (sensor %2), %3")
+        w.calibration = tr("the recording %1 (sensor %2), model %3")
                             .arg(QFileInfo(m_file->path).fileName(), sensor, p->model);
         w.unusual << tr("It is the calibration of a recording (%1), not of the sensor connected "
                         "now: a recording is often of another sensor.")
                          .arg(QFileInfo(m_file->path).fileName());
         break;
     case Origin::Profile:
-        w.calibration = tr("the profile %1 (sensor %2, %3), %4")
+        w.calibration = tr("the profile %1 (sensor %2, %3), model %4")
                             .arg(m_verify->label, sensor,
                                  p->created.toLocalTime().toString("yyyy-MM-dd"), p->model);
         if (p->sensorId != w.connectionSensor)
@@ -253,7 +254,7 @@ WriteCheck MainWindow::checkWrite() const
     }
     w.verdict = verdictOf(*p);
     if (!p->passed())
-        w.unusual << tr("Its verdict is FAIL: %1.").arg(p->failedGates().join("; "));
+        w.unusual << tr("Its verdict is FAIL: %1.").arg(p->failedGates(false).join("; "));
     return w;
 }
 

@@ -31,17 +31,25 @@ QString nT(double v)
     return QString::number(v, 'f', std::abs(v) >= 1000.0 ? 0 : 1);
 }
 
-/// The failing gates of a result, each with its value, threshold and what to do.
+/// The failing gates of a result with their values and thresholds, then what to do about the
+/// first: short enough for a banner.
 QString failures(const CalibrationResult& r)
 {
     if (!r.ok)
         return QObject::tr("the fit failed: %1").arg(r.error);
     QStringList failed;
+    QString todo;
     for (const Gate& g : r.gates) {
-        if (!g.pass)
-            failed << g.describe();
+        if (g.pass)
+            continue;
+        failed << g.brief();
+        if (todo.isEmpty())
+            todo = g.hint;
     }
-    return failed.join(QStringLiteral("; "));
+    QString text = failed.join(QStringLiteral("; ")) + QLatin1Char('.');
+    if (!todo.isEmpty())
+        text += QLatin1Char(' ') + todo.left(1).toUpper() + todo.mid(1) + QLatin1Char('.');
+    return text;
 }
 
 } // namespace
@@ -358,20 +366,33 @@ void MainWindow::updateVerdict()
                                .arg(fit->fit.samples));
         else
             m_verdict->say(Kind::Fail, tr("FAIL"),
-                           (fit ? failures(*fit) : tr("nothing was fitted")) +
-                               QStringLiteral(". ") +
-                               tr("Restart (Ctrl+R) and turn the sensor through the missing "
-                                  "directions."));
+                           (fit ? failures(*fit) : tr("Nothing was fitted.")) + QLatin1Char(' ') +
+                               tr("Restart (Ctrl+R) to collect again."));
         return;
     }
-    if (m_controller.source() == BenchController::Source::None) {
+    const LinkState link = m_controller.session().link().state();
+    const bool linked =
+        link == LinkState::Open || link == LinkState::NoData || m_controller.reconnectingNow();
+    if (m_controller.source() == BenchController::Source::None || !linked) {
+        // Never "step 2, turn here" with nothing connected to turn.
+        const QString why =
+            link == LinkState::Failed ? m_controller.session().link().message() + ' ' : QString();
         m_verdict->say(Kind::Neutral, tr("Not connected"),
-                       tr("Connect a magnetometer, or try the simulated one (Ctrl+M)."));
+                       why + (c.accepted() > 0
+                                  ? tr("The %1 samples kept so far are on show; connect to "
+                                       "start a new collection.")
+                                        .arg(c.accepted())
+                                  : tr("Connect a magnetometer, or try the simulated one "
+                                       "(Ctrl+M).")));
         return;
     }
     if (c.received() == 0) {
-        m_verdict->say(Kind::Neutral, tr("Waiting for samples"),
-                       m_controller.session().formatSummary());
+        // What stands in the way, when something does: bytes that do not decode, a silence.
+        const DeviceSession& session = m_controller.session();
+        const QString why = !session.undecodableMessage().isEmpty() ? session.undecodableMessage()
+                            : session.link().state() == LinkState::NoData ? session.link().message()
+                                                                          : session.formatSummary();
+        m_verdict->say(Kind::Neutral, tr("Waiting for samples"), why);
         return;
     }
     m_verdict->say(

@@ -10,6 +10,11 @@ VerdictBanner::VerdictBanner(bool closable, QWidget* parent) : QFrame(parent), m
 {
     setFrameShape(QFrame::StyledPanel);
     setAutoFillBackground(true);
+    // As tall as its text wrapped, never squeezed to a line by a short window.
+    QSizePolicy policy(QSizePolicy::Preferred, QSizePolicy::Minimum);
+    policy.setHeightForWidth(true);
+    setSizePolicy(policy);
+    m_label->setSizePolicy(policy);
     m_label->setWordWrap(true);
     m_label->setTextFormat(Qt::RichText);
     m_label->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -67,6 +72,20 @@ void VerdictBanner::say(Kind kind, const QString& word, const QString& detail)
     if (!detail.isEmpty())
         html += (word.isEmpty() ? QString() : QStringLiteral(" — ")) + detail.toHtmlEscaped();
     m_label->setText(html);
+    keepTextHeight();
+}
+
+void VerdictBanner::resizeEvent(QResizeEvent* event)
+{
+    QFrame::resizeEvent(event);
+    keepTextHeight();
+}
+
+void VerdictBanner::keepTextHeight()
+{
+    const int width = m_label->width();
+    if (width > 0)
+        m_label->setMinimumHeight(m_label->heightForWidth(width));
 }
 
 QString VerdictBanner::text() const

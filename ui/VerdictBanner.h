@@ -33,7 +33,14 @@ public:
 Q_SIGNALS:
     void closeRequested();
 
+protected:
+    void resizeEvent(QResizeEvent* event) override;
+
 private:
+    /// Keeps the whole wrapped text in view, however short the window: layouts squeeze a
+    /// word-wrapped label to one line otherwise.
+    void keepTextHeight();
+
     QLabel* m_label;
     QPushButton* m_close = nullptr;
     Kind m_kind = Kind::Neutral;

@@ -40,6 +40,14 @@ QString figure(double v, const QString& unit)
 
 QString Gate::describe() const
 {
+    QString text = brief();
+    if (!pass && !hint.isEmpty())
+        text += QStringLiteral(" — ") + hint;
+    return text;
+}
+
+QString Gate::brief() const
+{
     QString rule;
     switch (kind) {
     case Kind::AtLeast:
@@ -53,10 +61,7 @@ QString Gate::describe() const
                figure(threshold2, unit);
         break;
     }
-    QString text = QStringLiteral("%1: %2 (needs %3)").arg(label, figure(value, unit), rule);
-    if (!pass && !hint.isEmpty())
-        text += QStringLiteral(" — ") + hint;
-    return text;
+    return QStringLiteral("%1: %2 (needs %3)").arg(label, figure(value, unit), rule);
 }
 
 std::vector<Gate> evaluateGates(const ScalarFitReport& fit, double coverage, int samplesTotal,

@@ -23,8 +23,10 @@ struct Gate
     bool pass = false;
     QString hint; ///< what to do when it fails
 
-    /// "coverage 56 % ≥ 70 %: FAIL — …"
+    /// "orientation coverage: 56.0 % (needs ≥ 70.0 %) — turn the sensor into …"
     QString describe() const;
+    /// The same without the hint: "orientation coverage: 56.0 % (needs ≥ 70.0 %)".
+    QString brief() const;
 };
 
 /// Default thresholds; every one can be set.

@@ -109,6 +109,7 @@ void DeviceSession::resetDecoding()
     m_firstLines.clear();
     m_unitsHeld.clear();
     m_decoder = m_options.protocol ? makeDecoder(*m_options.protocol, m_options.text) : nullptr;
+    m_weakGuess = false;
     m_rateBytes = 0;
     m_rateSamples = 0;
     m_ticks.clear();
@@ -171,8 +172,9 @@ QString DeviceSession::bytesNote(double bytesPerSecond) const
     const long long rate = bytesPerSecond >= 100.0 ? std::llround(bytesPerSecond / 10.0) * 10
                                                    : std::llround(bytesPerSecond);
     const QString what =
-        m_decoder ? tr("none decode as %1").arg(protocol::displayName(m_decoder->protocol()))
-                  : tr("in no format MagBench knows");
+        m_decoder && !m_weakGuess
+            ? tr("none decode as %1").arg(protocol::displayName(m_decoder->protocol()))
+            : tr("in no format MagBench knows");
     return tr("Bytes arrive (%1 B/s at %2 baud) but %3 — check the baud rate and the format.")
         .arg(grouped(rate), grouped(m_options.serial.baud), what);
 }
@@ -200,6 +202,7 @@ void DeviceSession::onBytes(const QByteArray& bytes, qint64 receivedNs)
             return;
     }
     m_detection = QStringLiteral("%1 (confidence %2)").arg(d.reason).arg(d.confidence, 0, 'f', 2);
+    m_weakGuess = d.confidence < 0.5;
     m_decoder = makeDecoder(d.protocol, m_options.text);
     Q_EMIT protocolChosen(d.protocol, m_detection);
     const QByteArray held = std::exchange(m_undetected, {});

@@ -63,6 +63,7 @@ public:
     void reconnect(const QString& port = {});
 
     SerialLink& link() { return m_link; }
+    const SerialLink& link() const { return m_link; }
     const SessionOptions& options() const { return m_options; }
     std::optional<Protocol> protocol() const;
     /// Every sample since start(). A deque: growing it never copies what is there, so an hour
@@ -142,6 +143,7 @@ private:
     QString m_recordPending; ///< the recording to create once the port opens
     int m_baudIndex = 0, m_baudRounds = 0;
     bool m_switchingBaud = false;
+    bool m_weakGuess = false;  ///< the decoder is a guess the detection was not sure of
     qint64 m_rateSinceMs = 0;  ///< when the port opened at this rate
     long long m_rateBytes = 0; ///< bytes at this rate
     long long m_rateSamples = 0;

@@ -88,14 +88,14 @@ bool CalibrationProfile::passed() const
     return quality.value("passed").toBool(false);
 }
 
-QStringList CalibrationProfile::failedGates() const
+QStringList CalibrationProfile::failedGates(bool hints) const
 {
     if (!quality.value("passed").isBool())
         return {QStringLiteral("the profile records no verdict")};
     QStringList failed;
     for (const Gate& g : gatesFromJson(quality.value("gates").toArray())) {
         if (!g.pass)
-            failed << g.describe();
+            failed << (hints ? g.describe() : g.brief());
     }
     if (failed.isEmpty() && !passed())
         failed << QStringLiteral("the verdict is FAIL");

@@ -52,9 +52,9 @@ struct CalibrationProfile
     /// Every quality gate passed when the calibration was made (false when the profile does not
     /// say).
     bool passed() const;
-    /// The gates that failed, each as "label: value (needs …)"; "no verdict" when the profile
-    /// has none; empty for a PASS.
-    QStringList failedGates() const;
+    /// The gates that failed, each as "label: value (needs …)" (with what to do, when
+    /// `hints`); "no verdict" when the profile has none; empty for a PASS.
+    QStringList failedGates(bool hints = true) const;
 
     /// The corrected field (nT) of one raw sample in the device's own units.
     Eigen::Vector3d apply(const Eigen::Vector3d& raw) const;
