@@ -169,6 +169,17 @@ private Q_SLOTS:
         const Run none = cli({"calibrate", data, "--sensor-id", "HIST-1", "--out",
                               m_dir.filePath("h.json"), "--history", db, "--no-history"});
         QVERIFY(!none.out.contains("History:"));
+        // Without a sensor id it is saved, but never filed under a made-up name.
+        const Run anonymous = cli({"calibrate", data, "--out", m_dir.filePath("anon.json"),
+                                   "--history", db});
+        QCOMPARE(anonymous.code, 0);
+        QVERIFY(QFile::exists(m_dir.filePath("anon.json")));
+        QVERIFY2(anonymous.err.contains("not in the history") &&
+                     anonymous.err.contains("--sensor-id"),
+                 anonymous.err.constData());
+        const Run sensors = cli({"history", "--db", db, "sensors"});
+        QVERIFY2(sensors.out.contains("HIST-1") && !sensors.out.contains("unnamed"),
+                 sensors.out.constData());
         // A history that cannot be written: the profile is saved all the same, and it says so.
         const Run bad = cli({"calibrate", data, "--out", m_dir.filePath("h2.json"), "--history",
                              "/nonexistent/dir/h.sqlite"});

@@ -33,7 +33,10 @@ int runCalibrate(const QStringList& args)
         {"robust", "none, huber or cauchy.", "LOSS", "none"},
         {"fix-offset", "Hold the offsets at these values (nT).", "X,Y,Z"},
         {"exact-angle", "Fit the exact-angle projection (paper eq. 1) in paper9."},
-        {"sensor-id", "The sensor's identifier for the profile.", "ID", "unnamed"},
+        {"sensor-id",
+         "The sensor's identifier for the profile (without one, a saved profile is not added to "
+         "the history, which keeps calibrations by sensor).",
+         "ID"},
         {"operator", "Who calibrated, for the profile and the certificate.", "NAME"},
         {"out", "Write the calibration profile here (and add it to the history).", "PROFILE.json"},
         {"history",
@@ -142,6 +145,7 @@ int runCalibrate(const QStringList& args)
                               .arg(profile.sensorId, history.description());
         else
             err() << "magbench-cli: note: the profile is saved, but not in the history: " << error
+                  << (profile.sensorId.isEmpty() ? QStringLiteral(" (give --sensor-id)") : QString())
                   << Qt::endl;
     }
     if (parser.isSet("json"))

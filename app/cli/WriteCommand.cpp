@@ -59,7 +59,10 @@ int runWrite(const QStringList& args)
     if (!profile->passed() && !parser.isSet("force"))
         return fail(QStringLiteral("%1 (sensor %2) did not pass: %3. Nothing was sent; give "
                                    "--force to write it anyway.")
-                        .arg(files[0], profile->sensorId, profile->failedGates().join("; ")),
+                        .arg(files[0],
+                             profile->sensorId.isEmpty() ? QStringLiteral("not named")
+                                                         : profile->sensorId,
+                             profile->failedGates().join("; ")),
                     kRefused);
     if (!profile->passed())
         err() << "magbench-cli: writing a calibration that did not pass (--force): "
