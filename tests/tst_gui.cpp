@@ -335,6 +335,8 @@ private Q_SLOTS:
         dark.setColor(QPalette::AlternateBase, QColor(45, 45, 45));
         dark.setColor(QPalette::Highlight, QColor(42, 130, 218));
         dark.setColor(QPalette::HighlightedText, Qt::white);
+        for (QPalette::ColorRole role : {QPalette::WindowText, QPalette::Text, QPalette::ButtonText})
+            dark.setColor(QPalette::Disabled, role, QColor(110, 110, 110));
         QApplication::setPalette(dark);
         {
             BenchController controller;

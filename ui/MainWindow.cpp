@@ -317,9 +317,7 @@ void MainWindow::refresh()
         const LiveTraces* traces =
             m_verify && m_verify->recording ? m_verify->recording.get() : m_file->traces.get();
         if (traces && !traces->empty()) {
-            const auto reference = shownReference();
-            plot(*traces, traces->firstTime(), traces->lastTime(),
-                 reference ? reference->first : m_file->run->result.fit.fieldNt);
+            plot(*traces, traces->firstTime(), traces->lastTime(), plotReference());
             updateVerification(traces->firstTime(), traces->lastTime());
         }
     } else {
@@ -330,13 +328,29 @@ void MainWindow::refresh()
             const double span = plotSpan(), t1 = m_live.lastTime();
             const double t0 =
                 span > 0.0 ? std::max(m_live.firstTime(), t1 - span) : m_live.firstTime();
-            const auto reference = shownReference();
-            plot(m_live, t0, t1, reference ? reference->first : 0.0);
+            plot(m_live, t0, t1, plotReference());
             updateVerification(t0, t1);
         }
     }
     updateVerdict();
     updateActions();
+}
+
+double MainWindow::plotReference()
+{
+    // The line the corrected |B| should lie on: the reference when there is one (the verified
+    // profile's own when the bench has none), else the magnitude the fit found, and the legend
+    // says which.
+    const auto reference = shownReference();
+    const CalibrationResult* fit = currentResult();
+    const double value = reference     ? reference->first
+                         : m_verify    ? m_verify->profile.referenceFieldNt
+                         : fit         ? fit->fit.fieldNt
+                                       : 0.0;
+    const QString name = reference || m_verify ? tr("reference") : tr("fitted |B| (no reference)");
+    if (m_field->seriesName(m_referenceSeries) != name)
+        m_field->setSeriesName(m_referenceSeries, name);
+    return value;
 }
 
 const CalibrationResult* MainWindow::currentResult() const

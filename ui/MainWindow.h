@@ -165,6 +165,8 @@ private:
     void syncLiveTraces();
     /// Plots |B|, shake and the axes of the traces over [t0, t1], the reference as a line.
     void plot(const LiveTraces& traces, double t0, double t1, double reference);
+    /// The level the plots draw the reference line at, its legend set to say what it is.
+    double plotReference();
     /// The calibration on show: the recording's when one is loaded, else the live one.
     const CalibrationResult* currentResult() const;
 
