@@ -4,6 +4,7 @@
 #include <QApplication>
 #include <QDialog>
 #include <QObject>
+#include <QProgressDialog>
 #include <QTimer>
 
 #include <functional>
@@ -11,8 +12,8 @@
 /// Helpers shared by the window's test suites.
 namespace guitest {
 
-/// Answers modal dialogs as they appear, as a technician would: each one that shows is handed to
-/// `answer` (which clicks, types or closes), polling every 20 ms.
+/// Answers modal dialogs as they appear, as a technician would: each one that shows (but a
+/// progress dialog) is handed to `answer` (which clicks, types or closes), polling every 20 ms.
 class DialogAnswerer : public QObject
 {
 public:
@@ -20,8 +21,10 @@ public:
     {
         connect(&m_timer, &QTimer::timeout, this, [this] {
             QWidget* w = QApplication::activeModalWidget();
-            // Each dialog once (a new one at the same address is a new one).
-            if (!w || !w->isVisible() || w->property("guitestAnswered").toBool())
+            // Each dialog once (a new one at the same address is a new one); a progress dialog
+            // is the window's own business, not a question.
+            if (!w || !w->isVisible() || w->property("guitestAnswered").toBool() ||
+                qobject_cast<QProgressDialog*>(w))
                 return;
             w->setProperty("guitestAnswered", true);
             ++m_answered;
