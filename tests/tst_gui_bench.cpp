@@ -288,6 +288,19 @@ private Q_SLOTS:
     void verifyingWorksOverARecording()
     {
         Bench b;
+        {
+            // Opened before anything is connected: the banner says so at once.
+            QString error;
+            CalibrationProfile early;
+            early.sensorId = "HMC-1";
+            early.correction = AffineModel(Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero());
+            early.referenceFieldNt = 50000;
+            b.window.verifyProfile(early, "early.json");
+            QVERIFY(b.window.verifyBanner()->isVisible());
+            QVERIFY2(b.window.verifyBanner()->text().contains("waiting for samples"),
+                     qPrintable(b.window.verifyBanner()->text()));
+            b.window.closeVerification();
+        }
         b.window.connectionPanel()->setSensorId("HMC-1");
         calibrate(b.window, kHmc);
         const QString path = m_dir.filePath("hmc.json");

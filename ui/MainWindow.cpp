@@ -319,6 +319,8 @@ void MainWindow::refresh()
         if (traces && !traces->empty()) {
             plot(*traces, traces->firstTime(), traces->lastTime(), plotReference());
             updateVerification(traces->firstTime(), traces->lastTime());
+        } else {
+            updateVerification(0.0, 0.0);
         }
     } else {
         m_coverage->show(m_controller.collection(), m_controller.stopped());
@@ -330,6 +332,8 @@ void MainWindow::refresh()
                 span > 0.0 ? std::max(m_live.firstTime(), t1 - span) : m_live.firstTime();
             plot(m_live, t0, t1, plotReference());
             updateVerification(t0, t1);
+        } else {
+            updateVerification(0.0, 0.0); // the banner says it waits for samples
         }
     }
     updateVerdict();
