@@ -1,10 +1,15 @@
 #pragma once
 
+#include "MainWindow.h"
+
+#include "calibration/BenchController.h"
+
 #include <QAbstractButton>
 #include <QApplication>
 #include <QDialog>
 #include <QObject>
 #include <QProgressDialog>
+#include <QTest>
 #include <QTimer>
 
 #include <functional>
@@ -58,6 +63,61 @@ inline void answer(QWidget* dialog, const QString& nameOrText)
         b->click();
     else if (auto* d = qobject_cast<QDialog*>(dialog))
         d->accept();
+}
+
+// --- the window, as the program makes it, and the bench jobs the suites start from ----------
+
+inline const QString kHmc =
+    QStringLiteral(MAGBENCH_SOURCE_DIR "/tests/data/sunsided_set2_full_sphere_hmc5883l_gauss.csv");
+inline const QString kPhone =
+    QStringLiteral(MAGBENCH_SOURCE_DIR "/tests/data/phone_simorxb_mag_uncal_uT.csv");
+
+/// Saves a picture for the README when MAGBENCH_SHOT_DIR says where.
+inline void shoot(QWidget& w, const QString& name)
+{
+    const QString dir = qEnvironmentVariable("MAGBENCH_SHOT_DIR");
+    if (dir.isEmpty())
+        return;
+    QTest::qWait(150); // laid out and drawn as the operator would see it
+    w.grab().save(dir + '/' + name);
+}
+
+/// A window over its own controller, as the program makes it.
+struct Bench
+{
+    magbench::BenchController controller;
+    magbench::MainWindow window{controller};
+    explicit Bench(QSize size = {1280, 820})
+    {
+        window.resize(size);
+        window.show();
+    }
+};
+
+/// The simulated bench collected until every gate passes.
+inline void collectToPass(Bench& b)
+{
+    b.window.startSimulated();
+    QTRY_VERIFY_WITH_TIMEOUT(b.controller.stopped(), 90000);
+    QVERIFY(b.controller.collection().finished());
+}
+
+/// The simulated bench finished on request early: a FAIL (too little coverage).
+inline void collectToFail(Bench& b)
+{
+    b.window.startSimulated();
+    QTRY_VERIFY_WITH_TIMEOUT(b.controller.collection().accepted() > 40, 20000);
+    QVERIFY(b.window.finishNow());
+    QVERIFY(b.controller.stopped());
+    QVERIFY(!b.controller.collection().fit()->passed);
+}
+
+/// A recording calibrated from the window, and on show.
+inline void calibrate(magbench::MainWindow& window, const QString& path)
+{
+    window.calibrateRecordingFile(path);
+    QTRY_VERIFY_WITH_TIMEOUT(!window.recordingJobRunning(), 60000);
+    QCOMPARE(window.origin(), magbench::MainWindow::Origin::Recording);
 }
 
 } // namespace guitest

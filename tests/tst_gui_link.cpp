@@ -30,16 +30,7 @@ namespace {
 
 using Running = testsupport::RunningDevice;
 
-struct Bench
-{
-    BenchController controller;
-    MainWindow window{controller};
-    explicit Bench(QSize size = {1280, 820})
-    {
-        window.resize(size);
-        window.show();
-    }
-};
+using guitest::Bench;
 
 /// Every gate row can be seen, or there is a scroll bar to reach it.
 bool gatesReachable(const MainWindow& window)
@@ -108,11 +99,8 @@ private Q_SLOTS:
         QTRY_VERIFY(
             b.window.verdictBanner()->text().startsWith("Waiting for samples — Bytes arrive"));
         QVERIFY(b.controller.session().samples().empty());
-        QString shot = qEnvironmentVariable("MAGBENCH_SHOT_DIR");
-        if (!shot.isEmpty() && format > 0) {
-            QTest::qWait(150);
-            b.window.grab().save(shot + "/wrong-baud.png");
-        }
+        if (format > 0)
+            guitest::shoot(b.window, "wrong-baud.png");
     }
 
     void autoBaudFindsTheRateAndSaysWhat()
@@ -234,9 +222,7 @@ private Q_SLOTS:
         QVERIFY(gatesReachable(b.window));
         for (QAction* a : actions)
             QVERIFY2(inView(a), qPrintable(a->text()));
-        QString shot = qEnvironmentVariable("MAGBENCH_SHOT_DIR");
-        if (!shot.isEmpty())
-            b.window.grab().save(shot + "/pass-1024x640.png");
+        guitest::shoot(b.window, "pass-1024x640.png");
         b.controller.disconnectDevice();
         QTRY_VERIFY(!b.window.connectionPanel()->folded());
         QTRY_VERIFY(!b.window.writeAction()->isEnabled()); // no device

@@ -36,77 +36,22 @@
 #include <cmath>
 
 using namespace magbench;
+using namespace guitest;
 
-namespace {
-
-const QString kHmc =
-    QStringLiteral(MAGBENCH_SOURCE_DIR "/tests/data/sunsided_set2_full_sphere_hmc5883l_gauss.csv");
-const QString kPhone =
-    QStringLiteral(MAGBENCH_SOURCE_DIR "/tests/data/phone_simorxb_mag_uncal_uT.csv");
-
-/// Saves a picture for the README when MAGBENCH_SHOT_DIR says where.
-void shoot(QWidget& w, const QString& name)
-{
-    const QString dir = qEnvironmentVariable("MAGBENCH_SHOT_DIR");
-    if (dir.isEmpty())
-        return;
-    QTest::qWait(150); // laid out and drawn as the operator would see it
-    w.grab().save(dir + '/' + name);
-}
-
-/// A window over its own controller, as the program makes it.
-struct Bench
-{
-    BenchController controller;
-    MainWindow window{controller};
-    Bench()
-    {
-        window.resize(1280, 820);
-        window.show();
-    }
-};
-
-} // namespace
-
-/// The window as a bench must be: nothing wrong reaches a device, a file or a certificate
-/// without being asked about; what is on show is one session; the verdict cannot be missed.
-/// Offscreen, through the real window, its actions and its dialogs (answered here).
-class TestGuiBench : public QObject
+/// What is on show is one session, truthful: a new source starts afresh, a verified profile is a
+/// visible overlay, the reference is the operator's, the verdict cannot be missed and no error
+/// hides behind a progress dialog. Offscreen, through the real window and its dialogs.
+class TestGuiSession : public QObject
 {
     Q_OBJECT
 
     QTemporaryDir m_data; ///< the user's data directory, for the history database
     QTemporaryDir m_dir;
 
-    /// The simulated bench collected until every gate passes.
-    static void collectToPass(Bench& b)
-    {
-        b.window.startSimulated();
-        QTRY_VERIFY_WITH_TIMEOUT(b.controller.stopped(), 90000);
-        QVERIFY(b.controller.collection().finished());
-    }
-
-    /// The simulated bench finished on request early: a FAIL (too little coverage).
-    static void collectToFail(Bench& b)
-    {
-        b.window.startSimulated();
-        QTRY_VERIFY_WITH_TIMEOUT(b.controller.collection().accepted() > 40, 20000);
-        QVERIFY(b.window.finishNow());
-        QVERIFY(b.controller.stopped());
-        QVERIFY(!b.controller.collection().fit()->passed);
-    }
-
-    static void calibrate(MainWindow& window, const QString& path)
-    {
-        window.calibrateRecordingFile(path);
-        QTRY_VERIFY_WITH_TIMEOUT(!window.recordingJobRunning(), 60000);
-        QCOMPARE(window.origin(), MainWindow::Origin::Recording);
-    }
-
 private Q_SLOTS:
     void initTestCase()
     {
-        QCoreApplication::setOrganizationName("MagBenchTestBench");
+        QCoreApplication::setOrganizationName("MagBenchTestSession");
         qputenv("XDG_DATA_HOME", m_data.path().toUtf8());
         QSettings().clear();
         QSettings().setValue("bench/sound", false); // quiet unless a test asks for the sound
@@ -119,123 +64,6 @@ private Q_SLOTS:
         s.clear();
         s.setValue("bench/sound", sound);
     }
-
-    // --- 1. writing to a device ---------------------------------------------------------------
-
-    void writeIsGuardedAndAlwaysAsks()
-    {
-        Bench b;
-        // Nothing closes a window by writing to a device.
-        for (QAction* a : b.window.findChildren<QAction*>()) {
-            for (const QKeySequence& k : {QKeySequence(QKeySequence::Close), QKeySequence("Ctrl+W"),
-                                          QKeySequence("Ctrl+Shift+W")})
-                QVERIFY2(a->shortcut() != k || k.isEmpty(), qPrintable(a->text()));
-        }
-        QVERIFY(!b.window.writeAction()->isEnabled()); // no device, no calibration
-        QVERIFY(b.window.writeAction()->toolTip().contains("no calibration", Qt::CaseInsensitive));
-        b.window.connectionPanel()->setSensorId("SN-0042");
-        collectToPass(b);
-        if (QTest::currentTestFailed())
-            return;
-        QTRY_VERIFY(b.window.writeAction()->isEnabled());
-        QString asked;
-        bool cancel = true;
-        guitest::DialogAnswerer answer([&](QWidget* w) {
-            auto* box = qobject_cast<QMessageBox*>(w);
-            QVERIFY(box);
-            asked = box->text();
-            guitest::button(box, cancel ? "Cancel" : "write")->click();
-        });
-        // Ctrl+W is not a write any more.
-        QTest::keyClick(&b.window, Qt::Key_W, Qt::ControlModifier);
-        QTest::qWait(200);
-        QCOMPARE(answer.answered(), 0);
-        // Asked always, with the port, both sensor ids, the verdict and the residual.
-        b.window.writeAction()->trigger();
-        QTRY_COMPARE(answer.answered(), 1);
-        const QString port = b.controller.session().options().serial.port;
-        QVERIFY2(asked.contains(port), qPrintable(asked));
-        QVERIFY2(asked.contains("Connected sensor: SN-0042"), qPrintable(asked));
-        QVERIFY2(asked.contains("live session (sensor SN-0042)"), qPrintable(asked));
-        QVERIFY2(asked.contains("Verdict: PASS, residual"), qPrintable(asked));
-        QVERIFY2(!asked.contains("unusual"), qPrintable(asked));
-        QTest::qWait(300);
-        QVERIFY(!b.window.lastWriteBack()); // cancelled: nothing went
-        cancel = false;
-        b.window.writeAction()->trigger();
-        QTRY_COMPARE(answer.answered(), 2);
-        QTRY_VERIFY_WITH_TIMEOUT(b.window.lastWriteBack().has_value(), 10000);
-        QVERIFY2(b.window.lastWriteBack()->confirmed,
-                 qPrintable(b.window.lastWriteBack()->message));
-
-        // Another sensor's stored calibration: asked about by name, "Write anyway" to do it.
-        QString error;
-        auto other = b.window.currentProfile(&error);
-        QVERIFY2(other, qPrintable(error));
-        other->sensorId = "SN-OTHER";
-        const QString otherPath = m_dir.filePath("other.json");
-        QVERIFY(other->save(otherPath, &error));
-        QVERIFY2(b.window.openProfile(otherPath, &error), qPrintable(error));
-        QCOMPARE(b.window.origin(), MainWindow::Origin::Profile);
-        QVERIFY(!b.window.writeToDevice(&error)); // not without "anyway"
-        QVERIFY2(error.contains("SN-OTHER"), qPrintable(error));
-        cancel = true;
-        b.window.writeAction()->trigger();
-        QTRY_COMPARE(answer.answered(), 3);
-        QVERIFY2(asked.contains("stored calibration of sensor SN-OTHER, but the connected sensor "
-                                "is SN-0042"),
-                 qPrintable(asked));
-        b.window.closeVerification();
-
-        // A recording's calibration, with the device still connected.
-        calibrate(b.window, kHmc);
-        QVERIFY(b.window.checkWrite().possible);
-        b.window.writeAction()->trigger();
-        QTRY_COMPARE(answer.answered(), 4);
-        QVERIFY2(asked.contains("calibration of a recording"), qPrintable(asked));
-        QVERIFY(!b.window.writeToDevice(&error));
-    }
-
-    void aFailNeedsWriteAnyway()
-    {
-        Bench b;
-        b.window.resize(1024, 640);
-        b.window.connectionPanel()->setSensorId("SN-F");
-        collectToFail(b);
-        if (QTest::currentTestFailed())
-            return;
-        QTRY_VERIFY(b.window.writeAction()->isEnabled());
-        QString asked;
-        QStringList buttons;
-        bool anyway = false;
-        shoot(b.window, "fail-banner.png");
-        guitest::DialogAnswerer answer([&](QWidget* w) {
-            auto* box = qobject_cast<QMessageBox*>(w);
-            QVERIFY(box);
-            asked = box->text();
-            shoot(*box, "write-confirmation.png");
-            for (QAbstractButton* x : box->buttons())
-                buttons << x->objectName();
-            guitest::button(box, anyway ? "writeAnyway" : "Cancel")->click();
-        });
-        b.window.writeAction()->trigger();
-        QTRY_COMPARE(answer.answered(), 1);
-        QVERIFY2(asked.contains("Its verdict is FAIL: orientation coverage"), qPrintable(asked));
-        QVERIFY(buttons.contains("writeAnyway"));
-        QVERIFY(!buttons.contains("write"));
-        QString error;
-        QVERIFY(!b.window.writeToDevice(&error));
-        QVERIFY2(error.contains("FAIL"), qPrintable(error));
-        QTest::qWait(300);
-        QVERIFY(!b.window.lastWriteBack());
-        anyway = true;
-        b.window.writeAction()->trigger();
-        QTRY_COMPARE(answer.answered(), 2);
-        QTRY_VERIFY_WITH_TIMEOUT(b.window.lastWriteBack().has_value(), 10000);
-        QVERIFY(b.window.lastWriteBack()->confirmed);
-    }
-
-    // --- 2. verifying a profile ---------------------------------------------------------------
 
     void verifyingIsVisibleAndCanBeLeft()
     {
@@ -322,8 +150,6 @@ private Q_SLOTS:
                      QString("corrected (the recording's fit)"));
     }
 
-    // --- 3. a new source, a new session ----------------------------------------------------------
-
     void aNewSourceStartsANewSession()
     {
         Bench b;
@@ -373,8 +199,6 @@ private Q_SLOTS:
         QCOMPARE(b.controller.collection().accepted(), 0);
         QVERIFY(b.window.verdictBanner()->text().startsWith("Waiting for samples"));
     }
-
-    // --- 4. the reference and the units are the operator's ------------------------------------
 
     void theReferenceIsTheOperators()
     {
@@ -455,8 +279,6 @@ private Q_SLOTS:
         }
     }
 
-    // --- 7. the verdict -----------------------------------------------------------------------
-
     void theVerdictIsUnmissable()
     {
         {
@@ -502,79 +324,6 @@ private Q_SLOTS:
                      qPrintable(said));
         }
     }
-
-    // --- 8. saving ----------------------------------------------------------------------------
-
-    void savingIsGuarded()
-    {
-        Bench b;
-        collectToFail(b);
-        if (QTest::currentTestFailed())
-            return;
-        QString proposed, failQuestion;
-        QString target;
-        QString answerFail = "Cancel"; // or "anyway"
-        QString filter;
-        guitest::DialogAnswerer answer([&](QWidget* w) {
-            if (auto* input = qobject_cast<QInputDialog*>(w)) {
-                input->setTextValue("SN-8");
-                input->accept();
-            } else if (auto* box = qobject_cast<QMessageBox*>(w)) {
-                if (box->text().contains("did not pass"))
-                    failQuestion = box->text();
-                guitest::answer(box, answerFail);
-            } else if (auto* files = qobject_cast<QFileDialog*>(w)) {
-                // Once the dialog has settled (it fills in its proposal after it shows), as
-                // the operator would: read the proposal, pick the format, type a name.
-                QTimer::singleShot(300, files, [&, files] {
-                    proposed = QFileInfo(files->selectedFiles().value(0)).fileName();
-                    if (!filter.isEmpty())
-                        files->selectNameFilter(filter);
-                    // Typed into the name field (selectFile() leaves a focused field alone).
-                    auto* name = files->findChild<QLineEdit*>("fileNameEdit");
-                    QVERIFY(name);
-                    name->setText(target);
-                    static_cast<QDialog*>(files)->accept();
-                });
-            }
-        });
-        QVERIFY(b.window.connectionPanel()->sensorId().isEmpty());
-        b.window.saveAction()->trigger(); // asks for the id, then whether to save a FAIL: no
-        QCOMPARE(answer.answered(), 2);
-        QCOMPARE(b.window.connectionPanel()->sensorId(), QString("SN-8"));
-        QVERIFY2(failQuestion.contains("did not pass: orientation coverage"),
-                 qPrintable(failQuestion));
-        QVERIFY(proposed.isEmpty()); // no file dialog after a no
-        answerFail = "anyway";
-        target = m_dir.filePath("mine");
-        b.window.saveAction()->trigger(); // the id is there now: the FAIL question, then the file
-        QCOMPARE(answer.answered(), 4);
-        const QString date = QDate::currentDate().toString(Qt::ISODate);
-        QCOMPARE(proposed, QString("SN-8_%1.json").arg(date));
-        QVERIFY2(QFile::exists(m_dir.filePath("mine.json")), // the extension added
-                 qPrintable(QDir(m_dir.path()).entryList().join(" ") + " / " + proposed));
-        QString error;
-        const auto saved = CalibrationProfile::load(m_dir.filePath("mine.json"), &error);
-        QVERIFY2(saved, qPrintable(error));
-        QCOMPARE(saved->sensorId, QString("SN-8"));
-        QVERIFY(!saved->passed());
-
-        target = m_dir.filePath("cert");
-        b.window.certificateAction()->trigger();
-        QCOMPARE(answer.answered(), 5);
-        QCOMPARE(proposed, QString("SN-8_%1.pdf").arg(date));
-        QVERIFY(QFile::exists(m_dir.filePath("cert.pdf")));
-
-        target = m_dir.filePath("firmware");
-        filter = "C header (*.h)";
-        b.window.exportAction()->trigger(); // a FAIL export is asked about too
-        QTRY_COMPARE(answer.answered(), 8); // the question, the file, the notes
-        QCOMPARE(proposed, QString("SN-8_%1").arg(date));
-        QVERIFY2(QFile::exists(m_dir.filePath("firmware.h")),
-                 qPrintable(QDir(m_dir.path()).entryList().join(" ")));
-    }
-
-    // --- 9. errors are shown, not hidden behind a progress dialog -------------------------------
 
     void aFailedRecordingSaysSoAboveAnything()
     {
@@ -624,5 +373,5 @@ private Q_SLOTS:
     }
 };
 
-QTEST_MAIN(TestGuiBench)
-#include "tst_gui_bench.moc"
+QTEST_MAIN(TestGuiSession)
+#include "tst_gui_session.moc"

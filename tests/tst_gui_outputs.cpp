@@ -1,0 +1,253 @@
+#include "GuiTestSupport.h"
+
+#include "Certificate.h"
+#include "ConnectionPanel.h"
+#include "CoveragePanel.h"
+#include "GatesPanel.h"
+#include "LivePlot.h"
+#include "MainWindow.h"
+#include "ResultPanel.h"
+#include "StepPicture.h"
+#include "VerdictBanner.h"
+
+#include "profile/CalibrationProfile.h"
+#include "sim/PseudoTerminal.h"
+
+#include <QAction>
+#include <QButtonGroup>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDate>
+#include <QDateEdit>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QInputDialog>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMessageBox>
+#include <QProgressDialog>
+#include <QRadioButton>
+#include <QSettings>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <cmath>
+
+using namespace magbench;
+using namespace guitest;
+
+/// What leaves the window, guarded: nothing is written into a device, saved, exported or
+/// certified without being asked about when it is unusual (a FAIL, a recording's or another
+/// sensor's calibration, no sensor id). Offscreen, through the real window, its actions and its
+/// dialogs (answered here).
+class TestGuiOutputs : public QObject
+{
+    Q_OBJECT
+
+    QTemporaryDir m_data; ///< the user's data directory, for the history database
+    QTemporaryDir m_dir;
+
+private Q_SLOTS:
+    void initTestCase()
+    {
+        QCoreApplication::setOrganizationName("MagBenchTestOutputs");
+        qputenv("XDG_DATA_HOME", m_data.path().toUtf8());
+        QSettings().clear();
+        QSettings().setValue("bench/sound", false); // quiet unless a test asks for the sound
+    }
+
+    void init()
+    {
+        const bool sound = false;
+        QSettings s;
+        s.clear();
+        s.setValue("bench/sound", sound);
+    }
+
+    void writeIsGuardedAndAlwaysAsks()
+    {
+        Bench b;
+        // Nothing closes a window by writing to a device.
+        for (QAction* a : b.window.findChildren<QAction*>()) {
+            for (const QKeySequence& k : {QKeySequence(QKeySequence::Close), QKeySequence("Ctrl+W"),
+                                          QKeySequence("Ctrl+Shift+W")})
+                QVERIFY2(a->shortcut() != k || k.isEmpty(), qPrintable(a->text()));
+        }
+        QVERIFY(!b.window.writeAction()->isEnabled()); // no device, no calibration
+        QVERIFY(b.window.writeAction()->toolTip().contains("no calibration", Qt::CaseInsensitive));
+        b.window.connectionPanel()->setSensorId("SN-0042");
+        collectToPass(b);
+        if (QTest::currentTestFailed())
+            return;
+        QTRY_VERIFY(b.window.writeAction()->isEnabled());
+        QString asked;
+        bool cancel = true;
+        guitest::DialogAnswerer answer([&](QWidget* w) {
+            auto* box = qobject_cast<QMessageBox*>(w);
+            QVERIFY(box);
+            asked = box->text();
+            guitest::button(box, cancel ? "Cancel" : "write")->click();
+        });
+        // Ctrl+W is not a write any more.
+        QTest::keyClick(&b.window, Qt::Key_W, Qt::ControlModifier);
+        QTest::qWait(200);
+        QCOMPARE(answer.answered(), 0);
+        // Asked always, with the port, both sensor ids, the verdict and the residual.
+        b.window.writeAction()->trigger();
+        QTRY_COMPARE(answer.answered(), 1);
+        const QString port = b.controller.session().options().serial.port;
+        QVERIFY2(asked.contains(port), qPrintable(asked));
+        QVERIFY2(asked.contains("Connected sensor: SN-0042"), qPrintable(asked));
+        QVERIFY2(asked.contains("live session (sensor SN-0042)"), qPrintable(asked));
+        QVERIFY2(asked.contains("Verdict: PASS, residual"), qPrintable(asked));
+        QVERIFY2(!asked.contains("unusual"), qPrintable(asked));
+        QTest::qWait(300);
+        QVERIFY(!b.window.lastWriteBack()); // cancelled: nothing went
+        cancel = false;
+        b.window.writeAction()->trigger();
+        QTRY_COMPARE(answer.answered(), 2);
+        QTRY_VERIFY_WITH_TIMEOUT(b.window.lastWriteBack().has_value(), 10000);
+        QVERIFY2(b.window.lastWriteBack()->confirmed,
+                 qPrintable(b.window.lastWriteBack()->message));
+
+        // Another sensor's stored calibration: asked about by name, "Write anyway" to do it.
+        QString error;
+        auto other = b.window.currentProfile(&error);
+        QVERIFY2(other, qPrintable(error));
+        other->sensorId = "SN-OTHER";
+        const QString otherPath = m_dir.filePath("other.json");
+        QVERIFY(other->save(otherPath, &error));
+        QVERIFY2(b.window.openProfile(otherPath, &error), qPrintable(error));
+        QCOMPARE(b.window.origin(), MainWindow::Origin::Profile);
+        QVERIFY(!b.window.writeToDevice(&error)); // not without "anyway"
+        QVERIFY2(error.contains("SN-OTHER"), qPrintable(error));
+        cancel = true;
+        b.window.writeAction()->trigger();
+        QTRY_COMPARE(answer.answered(), 3);
+        QVERIFY2(asked.contains("stored calibration of sensor SN-OTHER, but the connected sensor "
+                                "is SN-0042"),
+                 qPrintable(asked));
+        b.window.closeVerification();
+
+        // A recording's calibration, with the device still connected.
+        calibrate(b.window, kHmc);
+        QVERIFY(b.window.checkWrite().possible);
+        b.window.writeAction()->trigger();
+        QTRY_COMPARE(answer.answered(), 4);
+        QVERIFY2(asked.contains("calibration of a recording"), qPrintable(asked));
+        QVERIFY(!b.window.writeToDevice(&error));
+    }
+
+    void aFailNeedsWriteAnyway()
+    {
+        Bench b;
+        b.window.resize(1024, 640);
+        b.window.connectionPanel()->setSensorId("SN-F");
+        collectToFail(b);
+        if (QTest::currentTestFailed())
+            return;
+        QTRY_VERIFY(b.window.writeAction()->isEnabled());
+        QString asked;
+        QStringList buttons;
+        bool anyway = false;
+        shoot(b.window, "fail-banner.png");
+        guitest::DialogAnswerer answer([&](QWidget* w) {
+            auto* box = qobject_cast<QMessageBox*>(w);
+            QVERIFY(box);
+            asked = box->text();
+            shoot(*box, "write-confirmation.png");
+            for (QAbstractButton* x : box->buttons())
+                buttons << x->objectName();
+            guitest::button(box, anyway ? "writeAnyway" : "Cancel")->click();
+        });
+        b.window.writeAction()->trigger();
+        QTRY_COMPARE(answer.answered(), 1);
+        QVERIFY2(asked.contains("Its verdict is FAIL: orientation coverage"), qPrintable(asked));
+        QVERIFY(buttons.contains("writeAnyway"));
+        QVERIFY(!buttons.contains("write"));
+        QString error;
+        QVERIFY(!b.window.writeToDevice(&error));
+        QVERIFY2(error.contains("FAIL"), qPrintable(error));
+        QTest::qWait(300);
+        QVERIFY(!b.window.lastWriteBack());
+        anyway = true;
+        b.window.writeAction()->trigger();
+        QTRY_COMPARE(answer.answered(), 2);
+        QTRY_VERIFY_WITH_TIMEOUT(b.window.lastWriteBack().has_value(), 10000);
+        QVERIFY(b.window.lastWriteBack()->confirmed);
+    }
+
+    void savingIsGuarded()
+    {
+        Bench b;
+        collectToFail(b);
+        if (QTest::currentTestFailed())
+            return;
+        QString proposed, failQuestion;
+        QString target;
+        QString answerFail = "Cancel"; // or "anyway"
+        QString filter;
+        guitest::DialogAnswerer answer([&](QWidget* w) {
+            if (auto* input = qobject_cast<QInputDialog*>(w)) {
+                input->setTextValue("SN-8");
+                input->accept();
+            } else if (auto* box = qobject_cast<QMessageBox*>(w)) {
+                if (box->text().contains("did not pass"))
+                    failQuestion = box->text();
+                guitest::answer(box, answerFail);
+            } else if (auto* files = qobject_cast<QFileDialog*>(w)) {
+                // Once the dialog has settled (it fills in its proposal after it shows), as
+                // the operator would: read the proposal, pick the format, type a name.
+                QTimer::singleShot(300, files, [&, files] {
+                    proposed = QFileInfo(files->selectedFiles().value(0)).fileName();
+                    if (!filter.isEmpty())
+                        files->selectNameFilter(filter);
+                    // Typed into the name field (selectFile() leaves a focused field alone).
+                    auto* name = files->findChild<QLineEdit*>("fileNameEdit");
+                    QVERIFY(name);
+                    name->setText(target);
+                    static_cast<QDialog*>(files)->accept();
+                });
+            }
+        });
+        QVERIFY(b.window.connectionPanel()->sensorId().isEmpty());
+        b.window.saveAction()->trigger(); // asks for the id, then whether to save a FAIL: no
+        QCOMPARE(answer.answered(), 2);
+        QCOMPARE(b.window.connectionPanel()->sensorId(), QString("SN-8"));
+        QVERIFY2(failQuestion.contains("did not pass: orientation coverage"),
+                 qPrintable(failQuestion));
+        QVERIFY(proposed.isEmpty()); // no file dialog after a no
+        answerFail = "anyway";
+        target = m_dir.filePath("mine");
+        b.window.saveAction()->trigger(); // the id is there now: the FAIL question, then the file
+        QCOMPARE(answer.answered(), 4);
+        const QString date = QDate::currentDate().toString(Qt::ISODate);
+        QCOMPARE(proposed, QString("SN-8_%1.json").arg(date));
+        QVERIFY2(QFile::exists(m_dir.filePath("mine.json")), // the extension added
+                 qPrintable(QDir(m_dir.path()).entryList().join(" ") + " / " + proposed));
+        QString error;
+        const auto saved = CalibrationProfile::load(m_dir.filePath("mine.json"), &error);
+        QVERIFY2(saved, qPrintable(error));
+        QCOMPARE(saved->sensorId, QString("SN-8"));
+        QVERIFY(!saved->passed());
+
+        target = m_dir.filePath("cert");
+        b.window.certificateAction()->trigger();
+        QCOMPARE(answer.answered(), 5);
+        QCOMPARE(proposed, QString("SN-8_%1.pdf").arg(date));
+        QVERIFY(QFile::exists(m_dir.filePath("cert.pdf")));
+
+        target = m_dir.filePath("firmware");
+        filter = "C header (*.h)";
+        b.window.exportAction()->trigger(); // a FAIL export is asked about too
+        QTRY_COMPARE(answer.answered(), 8); // the question, the file, the notes
+        QCOMPARE(proposed, QString("SN-8_%1").arg(date));
+        QVERIFY2(QFile::exists(m_dir.filePath("firmware.h")),
+                 qPrintable(QDir(m_dir.path()).entryList().join(" ")));
+    }
+};
+
+QTEST_MAIN(TestGuiOutputs)
+#include "tst_gui_outputs.moc"
