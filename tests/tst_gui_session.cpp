@@ -200,6 +200,32 @@ private Q_SLOTS:
         QVERIFY(b.window.verdictBanner()->text().startsWith("Waiting for samples"));
     }
 
+    void aFitOfTheLastSessionNeverLandsInTheNext()
+    {
+        Bench b;
+        // Restart the moment a refit has gone off to its thread: its result comes back into
+        // the new session, which must not take it.
+        bool restarted = false;
+        int acceptedThen = -1;
+        connect(&b.controller.session(), &DeviceSession::samplesAdded, this, [&] {
+            if (!restarted && b.controller.refitRunning()) {
+                restarted = true;
+                acceptedThen = b.controller.collection().accepted();
+                b.window.restart();
+            }
+        });
+        b.window.startSimulated();
+        QTRY_VERIFY_WITH_TIMEOUT(restarted, 30000);
+        QVERIFY(acceptedThen >= 60);
+        QTRY_VERIFY_WITH_TIMEOUT(!b.controller.refitRunning(), 10000);
+        const auto& fit = b.controller.collection().fit();
+        QVERIFY2(!fit || fit->fit.samples <= b.controller.collection().accepted(),
+                 qPrintable(QString("a fit of %1 samples in a session of %2")
+                                .arg(fit->fit.samples)
+                                .arg(b.controller.collection().accepted())));
+        QCOMPARE(b.window.gatesPanel()->rows(), fit ? 7 : 0);
+    }
+
     void theReferenceIsTheOperators()
     {
         {

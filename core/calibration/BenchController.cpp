@@ -87,6 +87,7 @@ void BenchController::beginSession(Source source, const CollectionOptions& optio
     m_opened = false;
     m_waiting = false;
     m_attempts = 0;
+    ++m_generation;
     Q_EMIT sessionStarted();
 }
 
@@ -222,10 +223,12 @@ void BenchController::startRefit()
     const CalibrationOptions options = m_sessionOptions.calibration;
     // The destructor waits for the pool, and Qt drops calls queued to a deleted object, so the
     // worker may name `this`.
-    m_pool.start([this, samples = std::move(samples), options] {
+    m_pool.start([this, samples = std::move(samples), options, generation = m_generation] {
         auto result = std::make_shared<const CalibrationResult>(calibrate(samples, options));
-        QMetaObject::invokeMethod(this, [this, result] {
+        QMetaObject::invokeMethod(this, [this, result, generation] {
             m_refitRunning = false;
+            if (generation != m_generation)
+                return; // the fit of a session that is gone: nothing of it may show
             m_collection.setFit(*result);
             Q_EMIT fitUpdated();
             if (m_collection.finished() && !m_finished) {

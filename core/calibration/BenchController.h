@@ -101,6 +101,7 @@ private:
     bool m_opened = false;  ///< the session's port opened at least once
     bool m_waiting = false; ///< a lost port is being waited for
     int m_attempts = 0;     ///< reconnection attempts since the port was lost
+    int m_generation = 0;   ///< counts the sessions: a refit of an earlier one is dropped
     QThreadPool m_pool;
     bool m_wantConnected = false; ///< a lost link is reopened until the user disconnects
     std::optional<VirtualDeviceConfig> m_simulated;
