@@ -4,6 +4,7 @@
 #include "device/DeviceSession.h"
 
 #include <QCoreApplication>
+#include <QElapsedTimer>
 #include <QTimer>
 
 #include <csignal>
@@ -63,7 +64,16 @@ int runRecord(const QStringList& args)
 
     DeviceSession session;
     QString failure; ///< why the port failed, when it did
+    LinkState last = LinkState::Closed;
+    QElapsedTimer silenceSaid;
     QObject::connect(&session, &DeviceSession::stateChanged, [&](LinkState s, const QString& m) {
+        // A silence is said when it begins and then every ten seconds, not every second.
+        const bool again = s == LinkState::NoData && last == LinkState::NoData;
+        last = s;
+        if (again && silenceSaid.isValid() && silenceSaid.elapsed() < 10000)
+            return;
+        if (s == LinkState::NoData)
+            silenceSaid.start();
         QString line = m;
         if (s == LinkState::Failed && session.link().failure() == LinkFailure::NoSuchPort)
             line += QStringLiteral(" (magbench-cli ports lists the ports there are)");

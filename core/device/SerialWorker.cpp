@@ -5,7 +5,6 @@
 #include <QTimer>
 
 #include <chrono>
-#include <cmath>
 
 namespace magbench {
 namespace {
@@ -90,6 +89,7 @@ void SerialWorker::open(const SerialSettings& settings)
     if (!m_watchdog) {
         m_watchdog = new QTimer(this);
         m_watchdog->setSingleShot(true);
+        m_watchdog->setTimerType(Qt::PreciseTimer); // "no data for 3.0 s", never 2.9
         connect(m_watchdog, &QTimer::timeout, this, &SerialWorker::onSilence);
     }
     m_watchdog->start(settings.noDataTimeoutMs);
