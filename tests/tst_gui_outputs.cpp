@@ -232,6 +232,20 @@ private Q_SLOTS:
         QVERIFY2(saved, qPrintable(error));
         QCOMPARE(saved->sensorId, QString("SN-8"));
         QVERIFY(!saved->passed());
+        {
+            // Restart for the next sensor: the saved one's id is not taken for it; a sensor id
+            // of a calibration never saved stays (the same sensor, collected again).
+            Bench other;
+            other.window.connectionPanel()->setSensorId("SN-9");
+            calibrate(other.window, kHmc);
+            other.window.restart();
+            QCOMPARE(other.window.connectionPanel()->sensorId(), QString("SN-9"));
+            calibrate(other.window, kHmc);
+            QString why;
+            QVERIFY2(other.window.saveProfile(m_dir.filePath("sn9.json"), &why), qPrintable(why));
+            other.window.restart();
+            QVERIFY(other.window.connectionPanel()->sensorId().isEmpty());
+        }
 
         target = m_dir.filePath("cert");
         b.window.certificateAction()->trigger();

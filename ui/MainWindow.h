@@ -240,6 +240,8 @@ private:
     LiveTraces m_live; ///< the whole live session, ready to plot at any span
     int m_liveGeneration = -1;
     int m_chimes = 0;
+    /// The sensor id the session on show was saved under: the next session is another sensor's.
+    QString m_savedSensor;
 
     /// A calibrated recording on show, instead of the live session.
     struct Recording

@@ -78,6 +78,8 @@ bool MainWindow::saveProfile(const QString& path, QString* error)
     }
     if (!p->save(path, error))
         return false;
+    if (origin() != Origin::Profile)
+        m_savedSensor = p->sensorId;
     QString why;
     const auto id = m_history.isOpen() ? m_history.add(*p, &why) : std::nullopt;
     if (id) {

@@ -78,6 +78,15 @@ void MainWindow::connectTo(SessionOptions options)
 
 void MainWindow::clearSession()
 {
+    // A sensor saved is done: the next session's calibration must not be saved under its id by
+    // mistake (the save asks for the new one).
+    if (!m_savedSensor.isEmpty() && m_connection->sensorId() == m_savedSensor) {
+        m_connection->setSensorId(QString());
+        statusBar()->showMessage(
+            tr("%1 is saved; type the next sensor's id (the sensor id is cleared).")
+                .arg(m_savedSensor));
+    }
+    m_savedSensor.clear();
     m_file.reset();
     if (m_verify)
         m_verify->recording.reset();
