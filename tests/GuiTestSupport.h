@@ -9,6 +9,7 @@
 #include <QDialog>
 #include <QObject>
 #include <QProgressDialog>
+#include <QSettings>
 #include <QTest>
 #include <QTimer>
 
@@ -71,6 +72,15 @@ inline const QString kHmc =
     QStringLiteral(MAGBENCH_SOURCE_DIR "/tests/data/sunsided_set2_full_sphere_hmc5883l_gauss.csv");
 inline const QString kPhone =
     QStringLiteral(MAGBENCH_SOURCE_DIR "/tests/data/phone_simorxb_mag_uncal_uT.csv");
+
+/// Each test as on a new bench: nothing remembered (the last port, format, reference…), and no
+/// sound unless a test asks for it.
+inline void freshSettings()
+{
+    QSettings s;
+    s.clear();
+    s.setValue("bench/sound", false);
+}
 
 /// Saves a picture for the README when MAGBENCH_SHOT_DIR says where.
 inline void shoot(QWidget& w, const QString& name)

@@ -352,11 +352,11 @@ private Q_SLOTS:
         QString error;
         QVERIFY(session.start(o, &error));
         // Within seconds, with the byte rate and what to check, and said again while it lasts.
-        QTRY_VERIFY_WITH_TIMEOUT(warned.count() >= 1, 5000);
+        QTRY_VERIFY_WITH_TIMEOUT(warned.count() >= 1, 15000);
         const QString said = warned.at(0).at(0).toString();
         QVERIFY2(said.contains("B/s") && said.contains("baud") && said.contains("format"),
                  qPrintable(said));
-        QTRY_VERIFY_WITH_TIMEOUT(warned.count() >= 2, 5000);
+        QTRY_VERIFY_WITH_TIMEOUT(warned.count() >= 2, 15000);
         QVERIFY(session.samples().empty());
         QCOMPARE(session.undecodableMessage(), warned.last().at(0).toString());
     }

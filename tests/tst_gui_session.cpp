@@ -53,17 +53,9 @@ private Q_SLOTS:
     {
         QCoreApplication::setOrganizationName("MagBenchTestSession");
         qputenv("XDG_DATA_HOME", m_data.path().toUtf8());
-        QSettings().clear();
-        QSettings().setValue("bench/sound", false); // quiet unless a test asks for the sound
     }
 
-    void init()
-    {
-        const bool sound = false;
-        QSettings s;
-        s.clear();
-        s.setValue("bench/sound", sound);
-    }
+    void init() { freshSettings(); }
 
     void verifyingIsVisibleAndCanBeLeft()
     {
