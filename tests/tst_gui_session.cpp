@@ -279,6 +279,7 @@ private Q_SLOTS:
                 d->findChild<QCheckBox*>("wmmToday")->setChecked(false);
                 d->findChild<QDateEdit*>("wmmDate")->setDate(QDate(2026, 6, 1));
                 QVERIFY2(d->referenceText().contains("48793.1 nT"), qPrintable(d->referenceText()));
+                shoot(*d, "bench-settings.png");
                 d->findChild<QComboBox*>("inputUnits")->setCurrentIndex(4);  // counts…
                 d->findChild<QDoubleSpinBox*>("nTPerCount")->setValue(1000); // …of 1 µT
                 d->accept();
