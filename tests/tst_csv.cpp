@@ -36,8 +36,8 @@ private Q_SLOTS:
         const auto t = csv::parse(text, "test", &error);
         QVERIFY2(t, qPrintable(error));
         QCOMPARE(t->header, QStringList({"t", "x", "y", "z"}));
-        QCOMPARE(static_cast<int>(t->rows.size()), 2);
-        QCOMPARE(t->rows[1][3], 6.0);
+        QCOMPARE(static_cast<int>(t->rowCount()), 2);
+        QCOMPARE(t->at(1, 3), 6.0);
         QCOMPARE(t->column("Y"), 2);
     }
 

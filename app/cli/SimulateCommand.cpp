@@ -16,8 +16,18 @@ int runSimulate(const QStringList& args)
         QStringLiteral("Writes a simulated recording: header t,x,y,z,ref_x,ref_y,ref_z, the raw "
                        "output and the true field in nT."));
     parser.addOptions({
-        {"trajectory", "sweep, shake, sphere or yaw.", "NAME", "sphere"},
-        {"samples", "Orientations for shake, sphere and yaw.", "N", "1000"},
+        {"trajectory",
+         "sweep, shake, sphere, yaw, tumble (a hand turning it) or partial (a hand that reaches "
+         "only --coverage of the sphere).",
+         "NAME", "sphere"},
+        {"samples", "Orientations for shake, sphere, yaw, tumble and partial.", "N", "1000"},
+        {"coverage", "The share of the sphere a partial trajectory reaches (0–1).", "SHARE",
+         "0.25"},
+        {"disturbance",
+         "A slow disturbance of the field: AR(1) per axis with this standard deviation (nT).", "NT",
+         "0"},
+        {"disturbance-tau", "Its correlation time (s).", "S", "10"},
+        {"drift", "The field's magnitude drifts by this much per second (nT/s).", "NT_PER_S", "0"},
         {"step", "Sweep step in degrees (the sweep runs from 1° to 361°).", "DEG", "1"},
         {"noise", "Gaussian noise per axis (nT, standard deviation).", "NT", "0"},
         {"lsb", "Quantisation step of the output (nT); 0 for none.", "NT", "0"},
@@ -38,7 +48,8 @@ int runSimulate(const QStringList& args)
         return fail(QStringLiteral("simulate needs --out FILE.csv"), kUsageError);
     const auto kind = trajectory::kindFromName(parser.value("trajectory"));
     if (!kind)
-        return fail(QStringLiteral("--trajectory \"%1\": use sweep, shake, sphere or yaw")
+        return fail(QStringLiteral("--trajectory \"%1\": use sweep, shake, sphere, yaw, tumble or "
+                                   "partial")
                         .arg(parser.value("trajectory")),
                     kUsageError);
 
@@ -53,6 +64,10 @@ int runSimulate(const QStringList& args)
     const auto incl = numberOption(parser, "inclination", 43, &error, -90, 90);
     const auto decl = numberOption(parser, "declination", 0, &error, -360, 360);
     const auto rate = numberOption(parser, "rate", 10, &error, 1e-6, 1e7);
+    const auto coverage = numberOption(parser, "coverage", 0.25, &error, 1e-4, 1);
+    const auto disturbance = numberOption(parser, "disturbance", 0, &error, 0, 1e7);
+    const auto tau = numberOption(parser, "disturbance-tau", 10, &error, 1e-6, 1e9);
+    const auto drift = numberOption(parser, "drift", 0, &error, -1e6, 1e6);
     if (!error.isEmpty())
         return fail(error, kUsageError);
     const auto params =
@@ -69,6 +84,9 @@ int runSimulate(const QStringList& args)
     config.lsbNt = *lsb;
     config.seed = static_cast<std::uint64_t>(*seed);
     config.rateHz = *rate;
+    config.disturbanceNt = *disturbance;
+    config.disturbanceTauS = *tau;
+    config.fieldDriftNtPerS = *drift;
 
     const int n = static_cast<int>(*samples);
     Trajectory t;
@@ -84,6 +102,13 @@ int runSimulate(const QStringList& args)
         break;
     case trajectory::Kind::Yaw:
         t = trajectory::yaw(n);
+        break;
+    case trajectory::Kind::Tumble:
+        t = trajectory::tumble(n, config.rateHz, config.seed);
+        break;
+    case trajectory::Kind::Partial:
+        t = trajectory::partial(n, *coverage, config.rateHz, config.seed,
+                                config.field.worldVector());
         break;
     }
     const Recording rec = Simulator(config).run(t);

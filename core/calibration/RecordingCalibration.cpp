@@ -19,9 +19,9 @@ std::optional<std::vector<double>> csvColumn(const QString& path, const QString&
         return std::nullopt;
     }
     std::vector<double> v;
-    v.reserve(table->rows.size());
-    for (const auto& row : table->rows)
-        v.push_back(row[c]);
+    v.reserve(table->rowCount());
+    for (std::size_t r = 0; r < table->rowCount(); ++r)
+        v.push_back(table->at(r, c));
     return v;
 }
 

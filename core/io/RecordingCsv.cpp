@@ -3,8 +3,6 @@
 #include "AtomicFile.h"
 #include "CsvTable.h"
 
-#include <QTextStream>
-
 namespace magbench::recordingcsv {
 namespace {
 
@@ -56,8 +54,13 @@ std::optional<Recording> read(const QString& path, Reference reference, QString*
     }
 
     Recording rec;
-    for (std::size_t i = 0; i < table->rows.size(); ++i) {
-        const auto& row = table->rows[i];
+    const std::size_t n = table->rowCount();
+    rec.time.reserve(n);
+    rec.output.reserve(n);
+    if (ref)
+        rec.reference.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const double* row = table->values.data() + i * static_cast<std::size_t>(table->width);
         rec.time.push_back(tcol >= 0 ? row[tcol] : static_cast<double>(i));
         rec.output.emplace_back(row[xyz[0]], row[xyz[1]], row[xyz[2]]);
         if (ref)
@@ -68,23 +71,25 @@ std::optional<Recording> read(const QString& path, Reference reference, QString*
 
 bool write(const QString& path, const Recording& rec, QString* error)
 {
-    QByteArray bytes;
-    QTextStream out(&bytes);
-    out.setRealNumberNotation(QTextStream::SmartNotation);
-    out.setRealNumberPrecision(15);
+    // Each number as the shortest text that reads back to the same double.
     const bool withRef = rec.hasReference();
-    out << (withRef ? "t,x,y,z,ref_x,ref_y,ref_z\n" : "t,x,y,z\n");
+    QByteArray bytes;
+    bytes.reserve(static_cast<qsizetype>(rec.output.size()) * (withRef ? 140 : 72) + 32);
+    bytes += withRef ? "t,x,y,z,ref_x,ref_y,ref_z\n" : "t,x,y,z\n";
     for (int i = 0; i < rec.size(); ++i) {
-        const double t = i < static_cast<int>(rec.time.size()) ? rec.time[i] : i;
-        const auto& y = rec.output[i];
-        out << t << ',' << y.x() << ',' << y.y() << ',' << y.z();
-        if (withRef) {
-            const auto& r = rec.reference[i];
-            out << ',' << r.x() << ',' << r.y() << ',' << r.z();
+        csv::appendNumber(bytes, i < static_cast<int>(rec.time.size()) ? rec.time[i] : i);
+        for (int a = 0; a < 3; ++a) {
+            bytes += ',';
+            csv::appendNumber(bytes, rec.output[i][a]);
         }
-        out << '\n';
+        if (withRef) {
+            for (int a = 0; a < 3; ++a) {
+                bytes += ',';
+                csv::appendNumber(bytes, rec.reference[i][a]);
+            }
+        }
+        bytes += '\n';
     }
-    out.flush();
     return writeFileAtomically(path, bytes, error);
 }
 

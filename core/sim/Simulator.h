@@ -18,6 +18,13 @@ struct SimulatorConfig
     double noiseNt = 0.0; ///< Gaussian noise per axis, standard deviation (nT)
     double lsbNt = 0.0;   ///< quantisation step of the output (nT); 0 for none
     double rateHz = 10.0; ///< sample rate, sets the time column
+    /// A slow disturbance of the field at the sensor (nearby moving iron, a changing
+    /// environment): per world axis an AR(1) process with this standard deviation (nT) and
+    /// correlation time (s). 0: none.
+    double disturbanceNt = 0.0;
+    double disturbanceTauS = 0.0;
+    /// The field's own slow change: its magnitude drifts by this much per second (nT/s).
+    double fieldDriftNtPerS = 0.0;
     std::uint64_t seed = 1;
 };
 

@@ -27,9 +27,17 @@ Trajectory shake(double firstDeg, double secondDeg, int samples);
 Trajectory sphere(int samples, std::uint64_t seed);
 /// A turn about the sensor's z axis only: `samples` orientations spaced evenly over a full turn.
 Trajectory yaw(int samples);
+/// A hand turning the sensor (TumbleMotion): smooth, with pauses and tremor, `samples`
+/// orientations at `rateHz`; neighbouring samples share their orientation, as on a real bench.
+Trajectory tumble(int samples, double rateHz, std::uint64_t seed, double turnDegPerS = 60.0);
+/// A hand that only reaches part of the sphere: the field's direction in the sensor frame wanders
+/// smoothly inside a cap holding `coverage` (0 … 1) of the sphere around a direction drawn from
+/// the seed, turning at about `turnDegPerS`.
+Trajectory partial(int samples, double coverage, double rateHz, std::uint64_t seed,
+                   const Eigen::Vector3d& worldField, double turnDegPerS = 40.0);
 
 /// The names accepted on the command line.
-enum class Kind { Sweep, Shake, Sphere, Yaw };
+enum class Kind { Sweep, Shake, Sphere, Yaw, Tumble, Partial };
 std::optional<Kind> kindFromName(const QString& name);
 
 } // namespace trajectory
