@@ -4,6 +4,7 @@ add_library(magbench_core STATIC
     analysis/Decimation.cpp analysis/Decimation.h
     analysis/ChunkedArray.h
     analysis/LiveTraces.cpp analysis/LiveTraces.h
+    analysis/OrientationRegions.cpp analysis/OrientationRegions.h
     analysis/QualityGates.cpp analysis/QualityGates.h
     analysis/ShakeAnalysis.cpp analysis/ShakeAnalysis.h
     analysis/SphereCoverage.cpp analysis/SphereCoverage.h
@@ -28,6 +29,7 @@ add_library(magbench_core STATIC
     field/ReferenceField.cpp field/ReferenceField.h
     field/WorldMagneticModel.cpp field/WorldMagneticModel.h
     fit/EllipsoidFit.cpp fit/EllipsoidFit.h
+    fit/GroupedRefits.cpp fit/GroupedRefits.h
     fit/Identifiability.cpp fit/Identifiability.h
     fit/LmSolve.cpp fit/LmSolve.h
     fit/ParameterAssessment.cpp fit/ParameterAssessment.h

@@ -91,7 +91,7 @@ private Q_SLOTS:
         QCOMPARE(c.recommended, ScalarModel::Paper9);
         QVERIFY(c.recommendation.contains("affine12 fits the same"));
         QVERIFY(c.passed);
-        QCOMPARE(static_cast<int>(c.gates.size()), 7);
+        QCOMPARE(static_cast<int>(c.gates.size()), 8);
         // The ladder climbs: each richer model fits at least as well.
         QVERIFY(c.ladder[0].residualRms > c.ladder[1].residualRms);
         QVERIFY(c.ladder[1].residualRms > c.ladder[2].residualRms);
@@ -115,7 +115,7 @@ private Q_SLOTS:
         }
         QCOMPARE(failed, QStringList({"field", "samples"}));
         const QJsonArray json = gatesToJson(c.gates);
-        QCOMPARE(json.size(), 7);
+        QCOMPARE(json.size(), 8);
         for (const auto& v : json) {
             const QJsonObject g = v.toObject();
             QVERIFY(g.contains("value") && g.contains("threshold") && g.contains("pass"));

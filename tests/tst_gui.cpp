@@ -67,7 +67,7 @@ private Q_SLOTS:
         QTRY_VERIFY_WITH_TIMEOUT(window.gatesPanel()->verdict().startsWith("PASS"), 90000);
         QTRY_COMPARE_WITH_TIMEOUT(window.coveragePanel()->pictureStep(), StepPicture::kDone, 2000);
         QVERIFY(window.coveragePanel()->coveragePercent() >= 70);
-        QCOMPARE(window.gatesPanel()->rows(), 7);
+        QCOMPARE(window.gatesPanel()->rows(), 8);
         QVERIFY(window.fieldPlot()->pointCount(1) > 10);    // the corrected |B| is drawn
         QCOMPARE(window.residualPlot()->pointCount(0), 80); // 40 bins, drawn as steps
         QTRY_VERIFY(window.coveragePanel()->stepText().startsWith("Done"));
@@ -213,7 +213,7 @@ private Q_SLOTS:
         QTRY_VERIFY_WITH_TIMEOUT(controller.collection().accepted() > 60, 20000);
         QTRY_VERIFY(finish->isEnabled());
         finish->trigger();
-        QCOMPARE(window.gatesPanel()->rows(), 7);
+        QCOMPARE(window.gatesPanel()->rows(), 8);
         const QString said = window.statusBar()->currentMessage();
         QVERIFY2(said.startsWith("Finished"), qPrintable(said));
         const int kept = controller.collection().accepted();
@@ -335,7 +335,8 @@ private Q_SLOTS:
         dark.setColor(QPalette::AlternateBase, QColor(45, 45, 45));
         dark.setColor(QPalette::Highlight, QColor(42, 130, 218));
         dark.setColor(QPalette::HighlightedText, Qt::white);
-        for (QPalette::ColorRole role : {QPalette::WindowText, QPalette::Text, QPalette::ButtonText})
+        for (QPalette::ColorRole role :
+             {QPalette::WindowText, QPalette::Text, QPalette::ButtonText})
             dark.setColor(QPalette::Disabled, role, QColor(110, 110, 110));
         QApplication::setPalette(dark);
         {

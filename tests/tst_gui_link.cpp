@@ -211,7 +211,7 @@ private Q_SLOTS:
         QVERIFY(b.window.writeAction()->isEnabled());   // it speaks MotionCal
         QVERIFY(!b.window.finishAction()->isEnabled()); // finished
         QCOMPARE(b.window.verdictBanner()->kind(), VerdictBanner::Kind::Pass);
-        QCOMPARE(b.window.gatesPanel()->rows(), 7);
+        QCOMPARE(b.window.gatesPanel()->rows(), 8);
         QVERIFY(gatesReachable(b.window));
         for (QAction* a : actions)
             QVERIFY2(inView(a), qPrintable(a->text()));

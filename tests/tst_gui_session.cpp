@@ -147,7 +147,7 @@ private Q_SLOTS:
         Bench b;
         calibrate(b.window, kHmc);
         QVERIFY(b.window.verdictBanner()->text().startsWith("A recording, calibrated — PASS"));
-        QCOMPARE(b.window.gatesPanel()->rows(), 7);
+        QCOMPARE(b.window.gatesPanel()->rows(), 8);
         QVERIFY(b.window.coveragePanel()->coveragePercent() >= 95);
 
         // The simulated magnetometer: nothing of the recording is left.
@@ -166,7 +166,7 @@ private Q_SLOTS:
 
         // Restart with a recording on show puts it away, and its gates with it.
         calibrate(b.window, kHmc);
-        QCOMPARE(b.window.gatesPanel()->rows(), 7);
+        QCOMPARE(b.window.gatesPanel()->rows(), 8);
         QVERIFY(b.window.restartAction()->isEnabled());
         b.window.restartAction()->trigger();
         QCOMPARE(b.window.origin(), MainWindow::Origin::None);
@@ -215,7 +215,7 @@ private Q_SLOTS:
                  qPrintable(QString("a fit of %1 samples in a session of %2")
                                 .arg(fit->fit.samples)
                                 .arg(b.controller.collection().accepted())));
-        QCOMPARE(b.window.gatesPanel()->rows(), fit ? 7 : 0);
+        QCOMPARE(b.window.gatesPanel()->rows(), fit ? 8 : 0);
     }
 
     void theReferenceIsTheOperators()

@@ -78,7 +78,7 @@ private Q_SLOTS:
             QCOMPARE(back->sigma[i], p->sigma[i]);
         }
         QVERIFY((back->correction.matrix() - p->correction.matrix()).norm() == 0.0);
-        QVERIFY(back->quality.value("gates").toArray().size() == 7);
+        QVERIFY(back->quality.value("gates").toArray().size() == 8);
         QVERIFY(back->quality.value("model_ladder").toObject().contains("recommended"));
         QCOMPARE(back->quality.value("samples_total").toInt(),
                  p->quality.value("samples_total").toInt());

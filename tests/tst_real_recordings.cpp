@@ -66,9 +66,18 @@ private Q_SLOTS:
         QVERIFY(r.fit.stats.wellDetermined);
         QVERIFY2(r.coverage >= minCoverage, qPrintable(QString::number(r.coverage)));
         QVERIFY2(r.passed, qPrintable(r.recommendation));
-        // The held-out residual says the fit generalises: within 3 % of the in-sample one.
-        for (const auto& row : r.ladder)
-            QVERIFY(!row.ok || std::abs(row.heldOutRms / row.residualRms - 1.0) < 0.03);
+        // Validation by orientation: the chosen model predicts the orientation regions left out
+        // better than every simpler one, and what it leaves on them is what a real sensor shows
+        // between orientations (HMC5883L 343 nT against 245 nT in the fit, CK 411 against 387).
+        const LadderRow& chosen = r.ladder[static_cast<std::size_t>(r.recommended)];
+        QVERIFY(r.recommendation.contains("predicts the orientations left out best"));
+        for (const auto& row : r.ladder) {
+            QVERIFY(row.heldOutRms >= row.residualRms);
+            if (row.model < chosen.model)
+                QVERIFY(row.heldOutRms > 2.0 * chosen.heldOutRms);
+        }
+        QVERIFY2(chosen.heldOutRms < 1.5 * chosen.residualRms,
+                 qPrintable(QString("%1 / %2").arg(chosen.heldOutRms).arg(chosen.residualRms)));
     }
 
     void phoneRecordingIsFlaggedNotPassed()

@@ -38,8 +38,8 @@ QString nt(double v)
 
 ResultPanel::ResultPanel(QWidget* parent)
     : QWidget(parent), m_headline(new QLabel),
-      m_ladder(table({tr("model"), tr("parameters"), tr("rms (nT)"), tr("held-out (nT)"), tr("BIC"),
-                      tr("plausible")})),
+      m_ladder(table({tr("model"), tr("parameters"), tr("rms (nT)"),
+                      tr("held out by orientation (nT)"), tr("BIC"), tr("plausible")})),
       m_parameters(table({tr("parameter"), tr("estimate"), tr("1σ")})), m_correlation(table({})),
       m_verdict(new QLabel)
 {

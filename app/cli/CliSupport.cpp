@@ -250,7 +250,8 @@ QString ladderTable(const CalibrationResult& r)
     QString text;
     QTextStream s(&text);
     s.setFieldAlignment(QTextStream::AlignLeft);
-    s << "Model ladder (same samples; held-out: fitted without every 5th sample, judged on them)\n";
+    s << "Model ladder (same samples; held out: each of the orientation regions predicted by the "
+         "fit without it)\n";
     s << "    " << qSetFieldWidth(10) << "model" << qSetFieldWidth(8) << "params"
       << qSetFieldWidth(12) << "rms nT" << qSetFieldWidth(14) << "held-out nT" << qSetFieldWidth(14)
       << "BIC" << qSetFieldWidth(12) << "determined" << qSetFieldWidth(0) << "plausible\n";
@@ -263,8 +264,9 @@ QString ladderTable(const CalibrationResult& r)
         }
         s << qSetFieldWidth(8) << row.parameters << qSetFieldWidth(12)
           << QString::number(row.residualRms, 'f', 1) << qSetFieldWidth(14)
-          << QString::number(row.heldOutRms, 'f', 1) << qSetFieldWidth(14)
-          << QString::number(row.bic, 'f', 0) << qSetFieldWidth(12)
+          << (std::isfinite(row.heldOutRms) ? QString::number(row.heldOutRms, 'f', 1)
+                                            : QStringLiteral("—"))
+          << qSetFieldWidth(14) << QString::number(row.bic, 'f', 0) << qSetFieldWidth(12)
           << (row.wellDetermined ? "yes"
               : row.identifiable ? "barely"
                                  : "NO")

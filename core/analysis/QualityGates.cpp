@@ -114,6 +114,20 @@ std::vector<Gate> evaluateGates(const ScalarFitReport& fit, double coverage, int
             QStringLiteral("undetermined: %1").arg(fit.stats.undeterminedNames.join(", "));
     }
     gates.push_back(determined);
+    // The parameters the covered orientations pin down: none moves by more than it may when
+    // one orientation region is left out (docs/uncertainty.md).
+    const ParameterAssessment& a = fit.stats;
+    Gate stable = atMost("stability", "parameters stable across orientation regions",
+                         a.largestRegionShiftSigmas, ParameterAssessment::kStableSigmas, "σ",
+                         QStringLiteral("poorly determined: %1 — turn the sensor into the "
+                                        "directions still missing")
+                             .arg(a.poorlyDeterminedText().join("; ")));
+    if (a.validationRegions < 2) {
+        stable.pass = false;
+        stable.hint = QStringLiteral("the samples lie in fewer than two orientation regions: "
+                                     "nothing to check the parameters against");
+    }
+    gates.push_back(stable);
     const double used = fit.samples * (1.0 - fit.downWeightedShare);
     Gate samples = atLeast("samples", "samples used", used, t.minSamples, "",
                            "record more samples while turning");

@@ -1,6 +1,11 @@
 #include "Calibration.h"
 
+#include "fit/EllipsoidFit.h"
+
 #include <QJsonArray>
+
+#include <chrono>
+#include <future>
 
 #include <cmath>
 #include <limits>
@@ -8,32 +13,7 @@
 namespace magbench {
 namespace {
 
-double heldOutRms(const std::vector<Eigen::Vector3d>& y, const ScalarFitOptions& o, int every)
-{
-    std::vector<Eigen::Vector3d> train, test;
-    std::vector<double> testField;
-    ScalarFitOptions trainOptions = o;
-    trainOptions.fieldSeriesNt.clear();
-    for (std::size_t i = 0; i < y.size(); ++i) {
-        const bool out = static_cast<int>(i % every) == every - 1;
-        (out ? test : train).push_back(y[i]);
-        if (!o.fieldSeriesNt.empty())
-            (out ? testField : trainOptions.fieldSeriesNt).push_back(o.fieldSeriesNt[i]);
-    }
-    const ScalarFitReport f = fitScalar(train, trainOptions);
-    if (!f.ok || test.empty())
-        return std::numeric_limits<double>::quiet_NaN();
-    double sum2 = 0.0;
-    for (std::size_t i = 0; i < test.size(); ++i) {
-        const double field = testField.empty() ? f.fieldNt : testField[i];
-        const double r = f.correction.correct(test[i]).norm() - field;
-        sum2 += r * r;
-    }
-    return std::sqrt(sum2 / static_cast<double>(test.size()));
-}
-
-LadderRow rowOf(const ScalarFitReport& f, const std::vector<Eigen::Vector3d>& y,
-                const ScalarFitOptions& o, int every)
+LadderRow rowOf(const ScalarFitReport& f)
 {
     LadderRow row;
     row.model = f.model;
@@ -47,7 +27,8 @@ LadderRow rowOf(const ScalarFitReport& f, const std::vector<Eigen::Vector3d>& y,
     const double rss = std::max(f.residualRms * f.residualRms * n, 1e-300);
     row.aic = n * std::log(rss / n) + 2.0 * row.parameters;
     row.bic = n * std::log(rss / n) + row.parameters * std::log(n);
-    row.heldOutRms = heldOutRms(y, o, every);
+    row.heldOutRms = f.heldOutRms;
+    row.heldOutNote = f.heldOutNote;
     row.identifiable = f.stats.identifiability.identifiable;
     row.wellDetermined = f.stats.wellDetermined;
     return row;
@@ -63,7 +44,7 @@ double coverageOf(const ScalarFitReport& f, const std::vector<Eigen::Vector3d>& 
 }
 
 /// The gates that say whether a solution makes physical sense at all, whatever the coverage.
-constexpr const char* kPlausibility[] = {"field", "offset", "conditioning", "correlation"};
+constexpr const char* kPlausibility[] = {"field", "offset", "conditioning"};
 
 void judgePlausibility(LadderRow* row, const std::vector<Gate>& gates)
 {
@@ -78,40 +59,78 @@ void judgePlausibility(LadderRow* row, const std::vector<Gate>& gates)
     row->implausible = failed.join(", ");
 }
 
-/// The lowest BIC among the plausible models; a simpler model within 2 of it wins (the data
-/// cannot tell them apart), and so does paper9 against affine12, which a scalar fit sees as the
-/// same family up to a rotation. A model whose solution is implausible (a collapse onto a huge,
-/// flat ellipsoid, typical of poor coverage) is never recommended while another is plausible.
+/// The model that best predicts the orientations it was not fitted to (each orientation region
+/// left out in turn), among the identifiable and plausible ones; a simpler model within 5 % of
+/// that wins (the data cannot tell them apart), and paper9 wins against affine12, which a scalar
+/// fit sees as the same family up to a rotation. A model whose solution is implausible (a
+/// collapse onto a huge, flat ellipsoid, typical of poor coverage) is never recommended while
+/// another is plausible. When no model can be checked by orientation (all samples in one region)
+/// the lowest BIC decides, and the reason says so.
 std::pair<ScalarModel, QString> recommend(const std::vector<LadderRow>& ladder)
 {
-    const LadderRow* best = nullptr;
     bool onlyWeak = true;
     for (const auto& r : ladder) {
         if (r.ok && r.plausible)
             onlyWeak = false;
     }
+    auto candidate = [&](const LadderRow& r) {
+        return r.ok && r.identifiable && (onlyWeak || r.plausible);
+    };
+    const LadderRow* best = nullptr;
     for (const auto& r : ladder) {
-        if (!r.ok || !r.identifiable || (!onlyWeak && !r.plausible))
-            continue;
-        if (!best || r.bic < best->bic - 2.0)
+        if (candidate(r) && std::isfinite(r.heldOutRms) &&
+            (!best || r.heldOutRms < best->heldOutRms))
             best = &r;
+    }
+    const bool byOrientation = best != nullptr;
+    if (byOrientation) {
+        for (const auto& r : ladder) { // simplest first
+            if (candidate(r) && std::isfinite(r.heldOutRms) &&
+                r.heldOutRms <= 1.05 * best->heldOutRms) {
+                best = &r;
+                break;
+            }
+        }
+    } else {
+        for (const auto& r : ladder) {
+            if (candidate(r) && (!best || r.bic < best->bic - 2.0))
+                best = &r;
+        }
     }
     if (!best)
         return {ScalarModel::Paper9, QStringLiteral("no model is determined by these data; "
                                                     "showing paper9")};
-    QString reason = QStringLiteral("%1: lowest BIC (%2)")
-                         .arg(scalarmodel::name(best->model))
-                         .arg(best->bic, 0, 'f', 0);
+    QString reason = byOrientation
+                         ? QStringLiteral("%1: predicts the orientations left out best (%2 nT)")
+                               .arg(scalarmodel::name(best->model))
+                               .arg(best->heldOutRms, 0, 'g', 4)
+                         : QStringLiteral("%1: lowest BIC (%2), as no model can be checked by "
+                                          "orientation (%3)")
+                               .arg(scalarmodel::name(best->model))
+                               .arg(best->bic, 0, 'f', 0)
+                               .arg(best->heldOutNote);
     for (const auto& r : ladder) {
         if (&r == best || !r.ok)
             continue;
         if (r.model == ScalarModel::Affine12 && best->model == ScalarModel::Paper9 &&
-            std::abs(r.bic - best->bic) <= 2.0)
+            (!byOrientation ? std::abs(r.bic - best->bic) <= 2.0
+                            : r.heldOutRms >= best->heldOutRms / 1.05))
             reason += QStringLiteral("; affine12 fits the same, as a scalar fit cannot see the "
                                      "rotation between them, so the physical model is kept");
         else if (!r.plausible)
             reason += QStringLiteral("; %1 is implausible (%2)")
                           .arg(scalarmodel::name(r.model), r.implausible);
+        else if (byOrientation && !std::isfinite(r.heldOutRms))
+            reason += QStringLiteral("; %1 cannot be checked (%2)")
+                          .arg(scalarmodel::name(r.model), r.heldOutNote);
+        else if (byOrientation && r.model > best->model)
+            reason += QStringLiteral("; %1 predicts no better (%2 nT)")
+                          .arg(scalarmodel::name(r.model))
+                          .arg(r.heldOutRms, 0, 'g', 4);
+        else if (byOrientation)
+            reason += QStringLiteral("; %1 leaves %2 nT on the orientations left out")
+                          .arg(scalarmodel::name(r.model))
+                          .arg(r.heldOutRms, 0, 'g', 4);
         else if (r.model < best->model)
             reason += QStringLiteral("; %1 leaves %2 nT rms against %3 nT")
                           .arg(scalarmodel::name(r.model))
@@ -123,10 +142,16 @@ std::pair<ScalarModel, QString> recommend(const std::vector<LadderRow>& ladder)
     return {best->model, reason};
 }
 
+double msSince(std::chrono::steady_clock::time_point t0)
+{
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
 } // namespace
 
 CalibrationResult calibrate(const std::vector<Eigen::Vector3d>& rawNt, const CalibrationOptions& o)
 {
+    using Clock = std::chrono::steady_clock;
     CalibrationResult result;
     result.samplesTotal = static_cast<int>(rawNt.size());
     if (rawNt.size() < 20) {
@@ -135,23 +160,55 @@ CalibrationResult calibrate(const std::vector<Eigen::Vector3d>& rawNt, const Cal
                            .arg(rawNt.size());
         return result;
     }
-    std::vector<ScalarFitReport> fits;
+    // One algebraic start for every model (each fit checks the samples and says what is wrong).
+    auto t0 = Clock::now();
+    bool finite = true;
+    for (const auto& y : rawNt)
+        finite = finite && y.allFinite();
+    const std::optional<Ellipsoid> start = finite ? fitEllipsoid(rawNt) : std::nullopt;
+    result.timings.push_back({QStringLiteral("start"), msSince(t0)});
+
+    // The models of the ladder side by side, each in a thread of its own; told in order.
+    struct Timed
+    {
+        ScalarFitReport report;
+        double ms = 0.0;
+    };
+    std::vector<std::future<Timed>> running;
     for (ScalarModel m : scalarmodel::all()) {
-        if (o.fit.cancel && o.fit.cancel()) {
-            result.error = QStringLiteral("cancelled");
-            return result;
-        }
+        ScalarFitOptions fo = o.fit;
+        fo.model = m;
+        fo.start = start;
+        running.push_back(std::async(std::launch::async, [&rawNt, fo] {
+            const auto began = Clock::now();
+            Timed t{fitScalar(rawNt, fo), 0.0};
+            t.ms = msSince(began);
+            return t;
+        }));
+    }
+    std::vector<ScalarFitReport> fits;
+    double validation = 0.0;
+    for (ScalarModel m : scalarmodel::all()) {
         if (o.progress)
             o.progress(1 + static_cast<int>(m), CalibrationOptions::kProgressSteps,
                        QStringLiteral("fitting the %1 model").arg(scalarmodel::name(m)));
-        ScalarFitOptions fo = o.fit;
-        fo.model = m;
-        fits.push_back(fitScalar(rawNt, fo));
-        LadderRow row = rowOf(fits.back(), rawNt, fo, std::max(2, o.holdOutEvery));
+        Timed t = running[static_cast<std::size_t>(m)].get();
+        validation += t.report.validationMs;
+        result.timings.push_back(
+            {QStringLiteral("fit %1").arg(scalarmodel::name(m)), t.ms - t.report.validationMs});
+        fits.push_back(std::move(t.report));
+    }
+    result.timings.push_back({QStringLiteral("validation"), validation});
+    if (o.fit.cancel && o.fit.cancel()) {
+        result.error = QStringLiteral("cancelled");
+        return result;
+    }
+    t0 = Clock::now();
+    for (const ScalarFitReport& fit : fits) {
+        LadderRow row = rowOf(fit);
         if (row.ok) {
-            row.coverage = coverageOf(fits.back(), rawNt, &result.cells);
-            judgePlausibility(
-                &row, evaluateGates(fits.back(), row.coverage, result.samplesTotal, o.gates));
+            row.coverage = coverageOf(fit, rawNt, &result.cells);
+            judgePlausibility(&row, evaluateGates(fit, row.coverage, result.samplesTotal, o.gates));
         }
         result.ladder.push_back(row);
     }
@@ -167,6 +224,7 @@ CalibrationResult calibrate(const std::vector<Eigen::Vector3d>& rawNt, const Cal
     result.gates = evaluateGates(result.fit, result.coverage, result.samplesTotal, o.gates);
     result.passed = allPass(result.gates);
     result.ok = true;
+    result.timings.push_back({QStringLiteral("gates"), msSince(t0)});
     return result;
 }
 
@@ -184,6 +242,8 @@ QJsonObject CalibrationResult::ladderJson() const
             o.insert("aic", r.aic);
             o.insert("bic", r.bic);
             o.insert("held_out_rms_nT", number(r.heldOutRms));
+            if (!r.heldOutNote.isEmpty())
+                o.insert("held_out_note", r.heldOutNote);
             o.insert("identifiable", r.identifiable);
             o.insert("well_determined", r.wellDetermined);
             o.insert("coverage", r.coverage);

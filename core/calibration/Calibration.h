@@ -20,7 +20,6 @@ struct CalibrationOptions
     QString referenceSource;
     bool autoModel = true; ///< take the ladder's recommendation
     GateThresholds gates;
-    int holdOutEvery = 5; ///< every n-th sample is kept out of the held-out fit
     /// Told before each stage: reading (0), then each model of the ladder (1 … 4), of
     /// kProgressSteps; called on the calibrating thread.
     std::function<void(int step, int steps, const QString& what)> progress;
@@ -36,7 +35,10 @@ struct LadderRow
     int parameters = 0;          ///< fitted parameters
     double residualRms = 0.0;    ///< nT
     double aic = 0.0, bic = 0.0; ///< information criteria (Gaussian likelihood)
-    double heldOutRms = 0.0;     ///< nT, on the samples the held-out fit never saw
+    /// nT: each orientation region predicted by the fit without it (ScalarFitReport); NaN or
+    /// +∞ when that cannot be done, and heldOutNote says why.
+    double heldOutRms = 0.0;
+    QString heldOutNote;
     bool identifiable = false;
     bool wellDetermined = false;
     double coverage = 0.0;  ///< of this model's corrected directions
@@ -60,6 +62,14 @@ struct CalibrationResult
     std::vector<Gate> gates;
     bool passed = false;
     int samplesTotal = 0;
+
+    /// How long each stage took (ms): start, each model's fit, validation, gates.
+    struct Timing
+    {
+        QString stage;
+        double ms = 0.0;
+    };
+    std::vector<Timing> timings;
 
     QJsonObject ladderJson() const;
 };

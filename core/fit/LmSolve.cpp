@@ -19,6 +19,30 @@ private:
     const std::function<bool()>& m_cancel;
 };
 
+/// Stops a crawl: when ten iterations together gain less than 1 % of the cost, the solver is
+/// walking along a direction the data hardly fix (a turn about one axis, a small cap of
+/// orientations), where it would otherwise spend its whole budget for nothing a technician would
+/// see in the residual. A well-posed fit meets its tolerances in a few iterations first.
+class StallCallback : public ceres::IterationCallback
+{
+public:
+    ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override
+    {
+        if (s.step_is_successful || s.iteration == 0)
+            m_costs.push_back(s.cost);
+        constexpr std::size_t kWindow = 10;
+        if (m_costs.size() > kWindow) {
+            const double before = m_costs[m_costs.size() - 1 - kWindow], now = m_costs.back();
+            if (before - now < 0.01 * now)
+                return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
+        }
+        return ceres::SOLVER_CONTINUE;
+    }
+
+private:
+    std::vector<double> m_costs;
+};
+
 } // namespace
 
 bool solveLm(ceres::Problem& problem, int maxIterations, const std::function<bool()>& cancel,
@@ -37,6 +61,8 @@ bool solveLm(ceres::Problem& problem, int maxIterations, const std::function<boo
     CancelCallback callback(cancel);
     if (cancel)
         so.callbacks.push_back(&callback);
+    StallCallback stall;
+    so.callbacks.push_back(&stall);
     ceres::Solve(so, &problem, summary);
     if (summary->termination_type == ceres::USER_FAILURE) {
         *error = QStringLiteral("cancelled");

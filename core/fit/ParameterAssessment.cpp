@@ -1,5 +1,7 @@
 #include "ParameterAssessment.h"
 
+#include "analysis/OrientationRegions.h"
+
 #include <ceres/ceres.h>
 
 #include <Eigen/Eigenvalues>
@@ -194,6 +196,54 @@ ParameterAssessment assessParameters(AssessmentInput in)
             a.sigma[i] = std::sqrt(std::max(0.0, cov(i, i) * s2));
         }
     }
+    a.sigmaWhite = a.sigma;
+    // σ that survives correlated residuals: the spread of the fits without each stretch of
+    // consecutive samples (delete-a-block jackknife), never below the white-noise σ.
+    if (in.blockVariance.size() == nFree) {
+        a.sigmaBlocks = in.blocks;
+        for (int c = 0; c < nFree; ++c) {
+            const int i = freeIndex[c];
+            if (!undetermined[i])
+                a.sigma[i] = std::max(a.sigma[i], std::sqrt(std::max(0.0, in.blockVariance(c))));
+        }
+    }
+    // Stable across orientation regions: no region left out moves a parameter by more than
+    // kStableSigmas of its σ, and the others fix it without any one region. An unstable
+    // parameter's σ is at least the change seen, and it is named as poorly determined.
+    a.validationRegions = static_cast<int>(in.regionRefits.size());
+    for (int c = 0; c < nFree && !in.regionRefits.empty(); ++c) {
+        const int i = freeIndex[c];
+        if (undetermined[i])
+            continue;
+        ParameterAssessment::Unstable u{in.names[i], 0.0, 0.0, -1};
+        bool fixedWithoutEach = true;
+        for (const GroupRefit& fold : in.regionRefits) {
+            if (!fold.determined && fold.undeterminedShare(c) > 0.3) {
+                fixedWithoutEach = false;
+                u.region = fold.group;
+                break;
+            }
+            const double shift = std::abs(fold.delta(c));
+            if (fold.determined && shift > u.shift) {
+                u.shift = shift;
+                u.region = fold.group;
+            }
+        }
+        if (!fixedWithoutEach) {
+            u.shift = std::numeric_limits<double>::infinity();
+            u.sigmas = u.shift;
+        } else {
+            u.sigmas = a.sigma[i] > 0.0
+                           ? u.shift / a.sigma[i]
+                           : (u.shift > 0.0 ? std::numeric_limits<double>::infinity() : 0.0);
+        }
+        a.largestRegionShiftSigmas = std::max(a.largestRegionShiftSigmas, u.sigmas);
+        if (u.sigmas > ParameterAssessment::kStableSigmas) {
+            if (fixedWithoutEach)
+                a.sigma[i] = std::max(a.sigma[i], u.shift);
+            a.poorlyDetermined.push_back(u);
+        }
+    }
     // In practice undetermined: full rank, but a σ so large the value means nothing. Parameters
     // that go together are grouped by their correlation, for the advice.
     std::vector<int> loose;
@@ -252,27 +302,70 @@ ParameterAssessment assessParameters(AssessmentInput in)
                 a.stronglyCorrelated.push_back({in.names[i], in.names[j]});
         }
     }
-    a.wellDetermined = a.identifiability.identifiable && a.stronglyCorrelated.empty();
+    // A parameter the covered orientations cannot pin down is not undetermined (the data fix it)
+    // but poorly determined; one that the σ limits already call undetermined is said once.
+    std::erase_if(a.poorlyDetermined, [&](const ParameterAssessment::Unstable& u) {
+        return a.undeterminedNames.contains(u.name);
+    });
+    a.wellDetermined = a.identifiability.identifiable && a.stronglyCorrelated.empty() &&
+                       a.poorlyDetermined.empty();
     if (!a.identifiability.identifiable)
         a.advice = adviceFor(a.confoundedGroups, in.directions, "cannot tell apart");
-    else if (!a.wellDetermined)
+    else if (!a.stronglyCorrelated.empty())
         a.advice = adviceFor(a.stronglyCorrelated, in.directions, "can barely tell apart");
+    if (!a.poorlyDetermined.empty()) {
+        if (!a.advice.isEmpty())
+            a.advice += QLatin1Char(' ');
+        a.advice += QStringLiteral("The orientations covered cannot pin down %1: turn the sensor "
+                                   "into the directions still missing.")
+                        .arg(a.poorlyDeterminedText().join("; "));
+    }
     return a;
+}
+
+QStringList ParameterAssessment::poorlyDeterminedText() const
+{
+    QStringList out;
+    for (const Unstable& u : poorlyDetermined) {
+        const QString where = u.region >= 0 ? orientationregion::describe(u.region) : QString();
+        if (!std::isfinite(u.shift))
+            out << QStringLiteral("%1 (only %2 fix it)").arg(u.name, where);
+        else
+            out << QStringLiteral("%1 (moves by %2, %3 σ, without %4)")
+                       .arg(u.name)
+                       .arg(u.shift, 0, 'g', 3)
+                       .arg(u.sigmas, 0, 'f', 0)
+                       .arg(where);
+    }
+    return out;
 }
 
 QJsonObject ParameterAssessment::toJson() const
 {
     auto number = [](double v) { return std::isfinite(v) ? QJsonValue(v) : QJsonValue(); };
     QJsonObject o;
-    QJsonObject sig;
+    QJsonObject sig, white;
     QJsonArray heldNames;
     for (int i = 0; i < size(); ++i) {
         o.insert(names[i], number(values[i]));
         sig.insert(names[i], number(sigma[i]));
+        if (i < static_cast<int>(sigmaWhite.size()))
+            white.insert(names[i], number(sigmaWhite[i]));
         if (held[i])
             heldNames.append(names[i]);
     }
     o.insert("sigma", sig);
+    o.insert("sigma_white_noise", white);
+    o.insert("sigma_method", sigmaMethod());
+    QJsonArray poor;
+    for (const Unstable& u : poorlyDetermined)
+        poor.append(QJsonObject{{"name", u.name},
+                                {"shift", number(u.shift)},
+                                {"shift_sigmas", number(u.sigmas)},
+                                {"region", u.region}});
+    o.insert("poorly_determined", poor);
+    o.insert("orientation_regions_left_out", validationRegions);
+    o.insert("largest_region_shift_sigmas", number(largestRegionShiftSigmas));
     o.insert("held", heldNames);
     o.insert("identifiable", identifiability.identifiable);
     o.insert("well_determined", wellDetermined);
@@ -297,6 +390,16 @@ QJsonObject ParameterAssessment::toJson() const
     o.insert("max_abs_correlation", maxAbsCorrelation);
     o.insert("correlation", correlationJson());
     return o;
+}
+
+QString ParameterAssessment::sigmaMethod() const
+{
+    return sigmaBlocks > 0
+               ? QStringLiteral("larger of white-noise and delete-a-block jackknife over %1 "
+                                "stretches of consecutive samples; unstable parameters at least "
+                                "their largest change without an orientation region")
+                     .arg(sigmaBlocks)
+               : QStringLiteral("white noise (independent residuals)");
 }
 
 QJsonObject ParameterAssessment::correlationJson() const

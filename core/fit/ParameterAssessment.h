@@ -1,5 +1,6 @@
 #pragma once
 
+#include "GroupedRefits.h"
 #include "Identifiability.h"
 
 #include <Eigen/Core>
@@ -18,9 +19,32 @@ struct ParameterAssessment
 {
     static constexpr double kStrongCorrelation = 0.999;
 
-    QStringList names;              ///< machine names, in the fit's order
-    std::vector<double> values;     ///< estimates; NaN where the data leave a parameter open
-    std::vector<double> sigma;      ///< 1σ; 0 for held, NaN for undetermined
+    /// A parameter found to move more than its σ allows when one orientation region is left out
+    /// (or not fixed at all without it): the orientations covered cannot pin it down.
+    struct Unstable
+    {
+        QString name;
+        double shift = 0.0;  ///< the largest change, in the parameter's unit (∞: not fixed)
+        double sigmas = 0.0; ///< that change over the σ of correlated residuals
+        int region = -1;     ///< orientationregion whose leaving-out moved it most
+    };
+    /// A change by more than this many σ when a region is left out marks a parameter unstable:
+    /// each of twelve regions holds about a twelfth of the samples, so an honest σ lets them move
+    /// it by about 0.3 σ each, and the largest of ~100 such moves stays below about 1.3 σ.
+    static constexpr double kStableSigmas = 3.0;
+
+    QStringList names;          ///< machine names, in the fit's order
+    std::vector<double> values; ///< estimates; NaN where the data leave a parameter open
+    /// 1σ; 0 for held, NaN for undetermined. Survives correlated residuals: the larger of the
+    /// white-noise σ and the delete-a-block jackknife over consecutive samples, and at least the
+    /// largest change when an orientation region is left out for an unstable parameter.
+    std::vector<double> sigma;
+    std::vector<double> sigmaWhite; ///< the white-noise σ alone (independent residuals)
+    int sigmaBlocks = 0;            ///< blocks of the jackknife; 0 when σ is the white one alone
+    std::vector<Unstable> poorlyDetermined;
+    int validationRegions = 0; ///< orientation regions left out in turn
+    /// The gate's figure: the largest change of a parameter over its σ when a region is left out.
+    double largestRegionShiftSigmas = 0.0;
     std::vector<bool> held;         ///< held at a known value
     std::vector<bool> determined;   ///< held, or fixed by the data
     Eigen::MatrixXd correlation;    ///< NaN in rows of undetermined parameters
@@ -39,6 +63,11 @@ struct ParameterAssessment
     /// Index of a parameter's name, or -1.
     int indexOf(const QString& name) const { return static_cast<int>(names.indexOf(name)); }
 
+    /// Each poorly determined parameter and why: "kz (moves by 0.11, 370 σ, without the field
+    /// directions around (…))".
+    QStringList poorlyDeterminedText() const;
+    /// How σ was found, in a sentence.
+    QString sigmaMethod() const;
     /// Values by name, "sigma" by name, and the verdict: held, identifiable, rank, undetermined, …
     QJsonObject toJson() const;
     /// {"names": […], "matrix": [[…]…]}, null where a parameter is undetermined.
@@ -59,6 +88,13 @@ struct AssessmentInput
     /// offset to ±5 000 nT); such a parameter is undetermined in practice, whatever the rank.
     /// Empty or 0 for no limit.
     std::vector<double> sigmaLimit;
+    /// The fit without each orientation region (changes of the free parameters), for the
+    /// stability verdict; empty when not checked.
+    std::vector<GroupRefit> regionRefits;
+    /// The delete-a-block jackknife variance of the free parameters over `blocks` stretches of
+    /// consecutive samples; empty for the white-noise σ alone.
+    Eigen::VectorXd blockVariance;
+    int blocks = 0;
 };
 
 /// The σ limits of parameters named as MagBench names them: angles ("alpha", "…_rad") 0.1 rad,

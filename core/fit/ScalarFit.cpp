@@ -1,7 +1,9 @@
 #include "ScalarFit.h"
 
 #include "EllipsoidFit.h"
+#include "GroupedRefits.h"
 #include "LmSolve.h"
+#include "analysis/OrientationRegions.h"
 
 #include <ceres/ceres.h>
 
@@ -11,6 +13,7 @@
 #include <QJsonArray>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -200,7 +203,7 @@ ScalarFitReport fitModel(const std::vector<Eigen::Vector3d>& y, const ScalarFitO
     report.samples = static_cast<int>(y.size());
 
     QString why;
-    const auto ellipsoid = fitEllipsoid(y, &why);
+    const auto ellipsoid = o.start ? o.start : fitEllipsoid(y, &why);
     if (!ellipsoid) {
         report.error = QStringLiteral("no starting point: %1").arg(why);
         return report;
@@ -320,6 +323,67 @@ ScalarFitReport fitModel(const std::vector<Eigen::Vector3d>& y, const ScalarFitO
     in.held = held;
     in.residualSumSquares = weighted2;
     in.sigmaLimit = defaultSigmaLimits(in.names, field);
+
+    // What the white-noise σ cannot see (docs/uncertainty.md): the fit without each
+    // orientation region in turn, which predicts that region and shows what it alone held, and
+    // without each stretch of consecutive samples, whose spread is the σ of correlated residuals.
+    const auto validationStart = std::chrono::steady_clock::now();
+    Eigen::VectorXd rw(static_cast<Eigen::Index>(y.size()));
+    for (std::size_t i = 0; i < y.size(); ++i)
+        rw(static_cast<Eigen::Index>(i)) = std::sqrt(weights[i]) * report.residuals[i];
+    const std::vector<int> regions = orientationregion::ofSamples(y, ellipsoid->center);
+    const int minRegion = std::max(10, static_cast<int>(y.size() / 200));
+    in.regionRefits =
+        leaveGroupsOut(in.jacobian, rw, regions, orientationregion::kRegions, minRegion);
+    report.heldOutRegions = static_cast<int>(in.regionRefits.size());
+    if (report.heldOutRegions >= 2) {
+        double sum2 = 0.0;
+        long long count = 0;
+        for (const GroupRefit& fold : in.regionRefits) {
+            if (!fold.determined) {
+                sum2 = std::numeric_limits<double>::infinity();
+                report.heldOutNote =
+                    QStringLiteral("without %1 the other samples cannot fix the %2 model")
+                        .arg(orientationregion::describe(fold.group), scalarmodel::name(which));
+                break;
+            }
+            // The parameters of the fit without the region, and its prediction of the region.
+            std::vector<double> pk = p;
+            double fk = field;
+            for (std::size_t c = 0; c < freeIndex.size(); ++c) {
+                const double step = fold.delta(static_cast<Eigen::Index>(c));
+                if (freeIndex[c] == P)
+                    fk += step;
+                else
+                    pk[static_cast<std::size_t>(freeIndex[c])] += step;
+            }
+            for (std::size_t i = 0; i < y.size(); ++i) {
+                if (regions[i] != fold.group)
+                    continue;
+                double b[3];
+                Model::correct(pk.data(), y[i].data(), o.projection, b);
+                const double r = std::sqrt(b[0] * b[0] + b[1] * b[1] + b[2] * b[2]) -
+                                 fk * (share.empty() ? 1.0 : share[i]);
+                sum2 += r * r;
+                ++count;
+            }
+        }
+        report.heldOutRms = count > 0 ? std::sqrt(sum2 / static_cast<double>(count)) : sum2;
+    } else {
+        report.heldOutNote = QStringLiteral("the samples lie in fewer than two orientation "
+                                            "regions, so no region can be left out");
+    }
+    const int blocks = o.timeBlocks;
+    if (blocks >= 2 &&
+        static_cast<int>(y.size()) >= 4 * blocks * static_cast<int>(freeIndex.size())) {
+        const auto stretches = leaveGroupsOut(
+            in.jacobian, rw, contiguousBlocks(static_cast<int>(y.size()), blocks), blocks, 1);
+        in.blockVariance = jackknifeVariance(stretches);
+        in.blocks = blocks;
+    }
+    report.validationMs = std::chrono::duration<double, std::milli>(
+                              std::chrono::steady_clock::now() - validationStart)
+                              .count();
     report.stats = assessParameters(std::move(in));
 
     const Eigen::Vector3d offset(p[Model::kOffset], p[Model::kOffset + 1], p[Model::kOffset + 2]);

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "EllipsoidFit.h"
 #include "ParameterAssessment.h"
 #include "model/AffineModel.h"
 #include "model/PaperModel.h"
@@ -10,6 +11,7 @@
 #include <QString>
 
 #include <functional>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -48,6 +50,11 @@ struct ScalarFitOptions
     std::optional<Eigen::Vector3d> heldOffset; ///< offsets measured separately (nT)
     int maxIterations = 100;
     std::function<bool()> cancel; ///< polled between iterations
+    /// The algebraic start when already computed (the ladder fits every model from one).
+    std::optional<Ellipsoid> start;
+    /// Blocks of consecutive samples for the σ that survives correlated residuals (the
+    /// delete-a-block jackknife, docs/uncertainty.md); 0 for the white-noise σ alone.
+    int timeBlocks = 10;
 };
 
 /// What the scalar fit found, and how far to trust it.
@@ -68,6 +75,14 @@ struct ScalarFitReport
     std::vector<double> residuals;  ///< |B| − F of every sample (nT)
     double robustScale = 0.0;       ///< δ of the robust loss (nT); 0 without one
     double downWeightedShare = 0.0; ///< share of samples the robust loss down-weighted
+
+    /// Validation by orientation: the rms of |B| − F over the samples of each orientation region
+    /// (orientationregion), predicted by the fit without that region (nT). NaN when fewer than
+    /// two regions hold samples; +∞ when the other regions cannot fix the model without one.
+    double heldOutRms = std::numeric_limits<double>::quiet_NaN();
+    int heldOutRegions = 0;  ///< regions left out in turn
+    QString heldOutNote;     ///< why the held-out residual is not finite, when it is not
+    double validationMs = 0; ///< the time the validation and the resampled σ took
 
     /// The model's own parameters (without field_nT) in stats order, for a profile.
     std::vector<double> modelParameters() const;

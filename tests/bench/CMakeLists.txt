@@ -24,3 +24,8 @@ target_link_libraries(bench_live_traces PRIVATE magbench_core benchmark::benchma
 # The window's event-loop delay while streaming; prints figures.
 add_executable(bench_gui_latency bench_gui_latency.cpp)
 target_link_libraries(bench_gui_latency PRIVATE magbench_ui)
+
+# The σ honesty table of docs/uncertainty.md; prints figures.
+add_executable(validate_uncertainty validate_uncertainty.cpp)
+target_link_libraries(validate_uncertainty PRIVATE magbench_core)
+target_compile_definitions(validate_uncertainty PRIVATE MAGBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,40 @@
+#pragma once
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace magbench {
+
+/// A fit redone without one group of its samples, by one Gauss–Newton step from the full fit:
+/// (JᵀJ − J_gᵀJ_g)·Δ = J_gᵀ·r_g (J and r weighted as the fit weighs them). Exact for a linear
+/// model and close to a refit near the optimum; it costs one pass over the samples for all
+/// groups together.
+struct GroupRefit
+{
+    int group = 0;
+    int samples = 0;
+    Eigen::VectorXd delta; ///< the change of the free parameters
+    /// The other samples fix every parameter; false when this group alone held them (the change
+    /// is then the smallest that fits, and not to be trusted).
+    bool determined = true;
+    /// When not determined: how much each free parameter is part of what the others cannot fix
+    /// (0 … 1, the null direction's components).
+    Eigen::VectorXd undeterminedShare;
+};
+
+/// Every group with at least `minSamples` samples left out in turn (groupOf: the group of each
+/// row, 0 … groups − 1, or -1 for a row left in every fit).
+std::vector<GroupRefit> leaveGroupsOut(const Eigen::MatrixXd& jacobian,
+                                       const Eigen::VectorXd& residuals,
+                                       const std::vector<int>& groupOf, int groups, int minSamples);
+
+/// The delete-a-group jackknife variance of each free parameter, (G − 1)/G · Σ (Δ_g − Δ̄)², over
+/// the determined groups (Efron & Stein; Künsch 1989 for blocks of a series). Empty when fewer
+/// than two groups were determined.
+Eigen::VectorXd jackknifeVariance(const std::vector<GroupRefit>& refits);
+
+/// Contiguous blocks of a series: row i of n in block ⌊i·blocks/n⌋.
+std::vector<int> contiguousBlocks(int rows, int blocks);
+
+} // namespace magbench
