@@ -9,6 +9,7 @@
 #include <QFileInfo>
 #include <QJsonArray>
 
+#include <chrono>
 #include <cmath>
 
 namespace cli {
@@ -16,6 +17,7 @@ using namespace magbench;
 
 int runCalibrate(const QStringList& args)
 {
+    const auto began = std::chrono::steady_clock::now();
     QCommandLineParser parser;
     parser.setApplicationDescription(
         QStringLiteral("Calibrates a hand-rotated magnetometer from its samples alone: only the "
@@ -131,6 +133,7 @@ int runCalibrate(const QStringList& args)
         result.fit.fieldKnown ? field->source : QStringLiteral("unknown (scale not absolute)"));
     profile.operatorName = parser.value("operator");
     profile.recording = QFileInfo(files[0]).absoluteFilePath();
+    const auto writing = std::chrono::steady_clock::now();
     if (parser.isSet("out") && !profile.save(parser.value("out"), &error))
         return fail(error);
     QString historyNote;
@@ -145,12 +148,28 @@ int runCalibrate(const QStringList& args)
                               .arg(profile.sensorId, history.description());
         else
             err() << "magbench-cli: note: the profile is saved, but not in the history: " << error
-                  << (profile.sensorId.isEmpty() ? QStringLiteral(" (give --sensor-id)") : QString())
+                  << (profile.sensorId.isEmpty() ? QStringLiteral(" (give --sensor-id)")
+                                                 : QString())
                   << Qt::endl;
     }
-    if (parser.isSet("json"))
-        printJson(profile.toJson());
-    else {
+    const double writeMs =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - writing)
+            .count();
+    if (parser.isSet("json")) {
+        // What each stage took, beside the profile (never in the saved file).
+        QJsonObject printed = profile.toJson();
+        // The models are fitted side by side: their times overlap, and the total is the wall
+        // time of the whole command.
+        QJsonObject timing;
+        for (const auto& t : result.timings)
+            timing.insert(t.stage, t.ms);
+        timing.insert("write", writeMs);
+        timing.insert("total", std::chrono::duration<double, std::milli>(
+                                   std::chrono::steady_clock::now() - began)
+                                   .count());
+        printed.insert("timing_ms", timing);
+        printJson(printed);
+    } else {
         out() << calibrationSummary(files[0], judged, units, field->source);
         if (parser.isSet("out"))
             out() << "Profile written to " << parser.value("out") << "\n" << historyNote;

@@ -65,7 +65,7 @@ void judgePlausibility(LadderRow* row, const std::vector<Gate>& gates)
 /// fit sees as the same family up to a rotation. A model whose solution is implausible (a
 /// collapse onto a huge, flat ellipsoid, typical of poor coverage) is never recommended while
 /// another is plausible. When no model can be checked by orientation (all samples in one region)
-/// the lowest BIC decides, and the reason says so.
+/// the simplest determined model is kept, and the reason says so.
 std::pair<ScalarModel, QString> recommend(const std::vector<LadderRow>& ladder)
 {
     bool onlyWeak = true;
@@ -92,9 +92,13 @@ std::pair<ScalarModel, QString> recommend(const std::vector<LadderRow>& ladder)
             }
         }
     } else {
+        // Nothing can show that a richer model predicts orientations it has not seen: the
+        // simplest that the data determine is kept.
         for (const auto& r : ladder) {
-            if (candidate(r) && (!best || r.bic < best->bic - 2.0))
+            if (candidate(r)) {
                 best = &r;
+                break;
+            }
         }
     }
     if (!best)
@@ -104,11 +108,9 @@ std::pair<ScalarModel, QString> recommend(const std::vector<LadderRow>& ladder)
                          ? QStringLiteral("%1: predicts the orientations left out best (%2 nT)")
                                .arg(scalarmodel::name(best->model))
                                .arg(best->heldOutRms, 0, 'g', 4)
-                         : QStringLiteral("%1: lowest BIC (%2), as no model can be checked by "
-                                          "orientation (%3)")
-                               .arg(scalarmodel::name(best->model))
-                               .arg(best->bic, 0, 'f', 0)
-                               .arg(best->heldOutNote);
+                         : QStringLiteral("%1: the simplest model the data determine, as no "
+                                          "model can be checked by orientation (%2)")
+                               .arg(scalarmodel::name(best->model), best->heldOutNote);
     for (const auto& r : ladder) {
         if (&r == best || !r.ok)
             continue;
@@ -131,11 +133,11 @@ std::pair<ScalarModel, QString> recommend(const std::vector<LadderRow>& ladder)
             reason += QStringLiteral("; %1 leaves %2 nT on the orientations left out")
                           .arg(scalarmodel::name(r.model))
                           .arg(r.heldOutRms, 0, 'g', 4);
-        else if (r.model < best->model)
-            reason += QStringLiteral("; %1 leaves %2 nT rms against %3 nT")
+        else if (r.model > best->model)
+            reason += QStringLiteral("; %1 fits closer (%2 nT rms) but nothing shows it predicts "
+                                     "the orientations not covered")
                           .arg(scalarmodel::name(r.model))
-                          .arg(r.residualRms, 0, 'g', 4)
-                          .arg(best->residualRms, 0, 'g', 4);
+                          .arg(r.residualRms, 0, 'g', 4);
     }
     if (onlyWeak)
         reason += QStringLiteral("; no model gives a plausible solution from these data");
@@ -168,38 +170,67 @@ CalibrationResult calibrate(const std::vector<Eigen::Vector3d>& rawNt, const Cal
     const std::optional<Ellipsoid> start = finite ? fitEllipsoid(rawNt) : std::nullopt;
     result.timings.push_back({QStringLiteral("start"), msSince(t0)});
 
-    // The models of the ladder side by side, each in a thread of its own; told in order.
+    // The ladder chooses the model on at most kLadderSamples of the samples (every k-th, so
+    // every orientation stays), each model in a thread of its own; the chosen one is then fitted
+    // to all of them. A long recording starts that fit of the likely choice at once, beside the
+    // ladder.
     struct Timed
     {
         ScalarFitReport report;
         double ms = 0.0;
     };
-    std::vector<std::future<Timed>> running;
-    for (ScalarModel m : scalarmodel::all()) {
+    auto launch = [&](const std::vector<Eigen::Vector3d>& y, ScalarModel m,
+                      std::vector<double> fieldSeries, int maxIterations) {
         ScalarFitOptions fo = o.fit;
         fo.model = m;
+        fo.maxIterations = std::min(fo.maxIterations, maxIterations);
         fo.start = start;
-        running.push_back(std::async(std::launch::async, [&rawNt, fo] {
+        fo.fieldSeriesNt = std::move(fieldSeries);
+        return std::async(std::launch::async, [&y, fo] {
             const auto began = Clock::now();
-            Timed t{fitScalar(rawNt, fo), 0.0};
+            Timed t{fitScalar(y, fo), 0.0};
             t.ms = msSince(began);
             return t;
-        }));
+        });
+    };
+    const std::size_t every = (rawNt.size() + CalibrationOptions::kLadderSamples - 1) /
+                              CalibrationOptions::kLadderSamples;
+    std::vector<Eigen::Vector3d> thinned;
+    std::vector<double> thinnedField;
+    if (every > 1) {
+        for (std::size_t i = 0; i < rawNt.size(); i += every) {
+            thinned.push_back(rawNt[i]);
+            if (!o.fit.fieldSeriesNt.empty())
+                thinnedField.push_back(o.fit.fieldSeriesNt[i]);
+        }
     }
+    const std::vector<Eigen::Vector3d>& ladderY = every > 1 ? thinned : rawNt;
+    result.ladderSamples = static_cast<int>(ladderY.size());
+    const ScalarModel likely = o.autoModel ? ScalarModel::Paper9 : o.fit.model;
+    std::optional<std::future<Timed>> full;
+    if (every > 1)
+        full = launch(rawNt, likely, o.fit.fieldSeriesNt, o.fit.maxIterations);
+    std::vector<std::future<Timed>> running;
+    for (ScalarModel m : scalarmodel::all())
+        running.push_back(launch(ladderY, m, every > 1 ? thinnedField : o.fit.fieldSeriesNt,
+                                 CalibrationOptions::kLadderIterations));
     std::vector<ScalarFitReport> fits;
     double validation = 0.0;
+    const QString of =
+        every > 1 ? QStringLiteral(" (ladder, %1 samples)").arg(ladderY.size()) : QString();
     for (ScalarModel m : scalarmodel::all()) {
         if (o.progress)
             o.progress(1 + static_cast<int>(m), CalibrationOptions::kProgressSteps,
                        QStringLiteral("fitting the %1 model").arg(scalarmodel::name(m)));
         Timed t = running[static_cast<std::size_t>(m)].get();
         validation += t.report.validationMs;
-        result.timings.push_back(
-            {QStringLiteral("fit %1").arg(scalarmodel::name(m)), t.ms - t.report.validationMs});
+        result.timings.push_back({QStringLiteral("fit %1%2").arg(scalarmodel::name(m), of),
+                                  t.ms - t.report.validationMs});
         fits.push_back(std::move(t.report));
     }
-    result.timings.push_back({QStringLiteral("validation"), validation});
     if (o.fit.cancel && o.fit.cancel()) {
+        if (full)
+            full->wait();
         result.error = QStringLiteral("cancelled");
         return result;
     }
@@ -207,14 +238,32 @@ CalibrationResult calibrate(const std::vector<Eigen::Vector3d>& rawNt, const Cal
     for (const ScalarFitReport& fit : fits) {
         LadderRow row = rowOf(fit);
         if (row.ok) {
-            row.coverage = coverageOf(fit, rawNt, &result.cells);
+            row.coverage = coverageOf(fit, ladderY, &result.cells);
             judgePlausibility(&row, evaluateGates(fit, row.coverage, result.samplesTotal, o.gates));
         }
         result.ladder.push_back(row);
     }
     std::tie(result.recommended, result.recommendation) = recommend(result.ladder);
     const ScalarModel chosen = o.autoModel ? result.recommended : o.fit.model;
-    result.fit = fits[static_cast<std::size_t>(chosen)];
+    double gatesMs = msSince(t0);
+    // The chosen model fitted to all samples, to the end of its iterations: started beside the
+    // ladder, or now when it is not the likely one or the ladder's own fit was cut short.
+    const bool cutShort = !fits[static_cast<std::size_t>(chosen)].converged;
+    if (every > 1 || cutShort) {
+        Timed t = full ? full->get() : Timed{};
+        if (!full || t.report.model != chosen)
+            t = launch(rawNt, chosen, o.fit.fieldSeriesNt, o.fit.maxIterations).get();
+        validation += t.report.validationMs;
+        result.timings.push_back({QStringLiteral("fit %1 (all %2 samples)")
+                                      .arg(scalarmodel::name(chosen))
+                                      .arg(rawNt.size()),
+                                  t.ms - t.report.validationMs});
+        result.fit = std::move(t.report);
+    } else {
+        result.fit = fits[static_cast<std::size_t>(chosen)];
+    }
+    result.timings.push_back({QStringLiteral("validation"), validation});
+    t0 = Clock::now();
     if (!result.fit.ok) {
         result.error = QStringLiteral("the %1 fit failed: %2")
                            .arg(scalarmodel::name(chosen), result.fit.error);
@@ -224,7 +273,7 @@ CalibrationResult calibrate(const std::vector<Eigen::Vector3d>& rawNt, const Cal
     result.gates = evaluateGates(result.fit, result.coverage, result.samplesTotal, o.gates);
     result.passed = allPass(result.gates);
     result.ok = true;
-    result.timings.push_back({QStringLiteral("gates"), msSince(t0)});
+    result.timings.push_back({QStringLiteral("gates"), gatesMs + msSince(t0)});
     return result;
 }
 

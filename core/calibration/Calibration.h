@@ -24,6 +24,13 @@ struct CalibrationOptions
     /// kProgressSteps; called on the calibrating thread.
     std::function<void(int step, int steps, const QString& what)> progress;
     static constexpr int kProgressSteps = 5;
+    /// The ladder compares the models on at most this many samples (every k-th of a longer
+    /// recording); the model it chooses is fitted to all of them.
+    static constexpr int kLadderSamples = 20000;
+    /// The ladder's fits stop after this many iterations: a model that needs more is crawling
+    /// along what the data hardly fix, and is judged by its prediction as it stands. The model
+    /// chosen gets its whole budget.
+    static constexpr int kLadderIterations = 20;
 };
 
 /// One rung of the model ladder, fitted on the same data as the others.
@@ -62,7 +69,7 @@ struct CalibrationResult
     std::vector<Gate> gates;
     bool passed = false;
     int samplesTotal = 0;
-
+    int ladderSamples = 0; ///< the samples the ladder compared the models on
     /// How long each stage took (ms): start, each model's fit, validation, gates.
     struct Timing
     {

@@ -3,6 +3,8 @@
 #include "io/CsvTable.h"
 #include "io/RecordingCsv.h"
 
+#include <chrono>
+
 namespace magbench {
 namespace {
 
@@ -36,6 +38,7 @@ RecordingCalibration calibrateRecording(const QString& path, const QString& unit
             options.progress(step, CalibrationOptions::kProgressSteps, what);
     };
     report(0, QStringLiteral("reading %1").arg(path));
+    const auto began = std::chrono::steady_clock::now();
     auto rec = recordingcsv::read(path, recordingcsv::Reference::Optional, &out.error);
     if (!rec)
         return out;
@@ -57,7 +60,10 @@ RecordingCalibration calibrateRecording(const QString& path, const QString& unit
     }
     out.units = *units;
     out.rawNt = out.units.toNt(out.recording.output);
+    const double readMs =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - began).count();
     out.result = calibrate(out.rawNt, options);
+    out.result.timings.insert(out.result.timings.begin(), {QStringLiteral("read"), readMs});
     if (options.fit.cancel && options.fit.cancel()) {
         out.error = QStringLiteral("%1: cancelled").arg(path);
         return out;

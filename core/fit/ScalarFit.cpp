@@ -135,7 +135,7 @@ template <class Model, int K> struct ScalarResidual
     }
 };
 
-constexpr int kBlockSamples = 16;
+constexpr int kBlockSamples = 64;
 
 template <class Model, int K>
 void addBlock(ceres::Problem& problem, const Eigen::Vector3d* y, const double* share,
@@ -151,7 +151,8 @@ void addBlock(ceres::Problem& problem, const Eigen::Vector3d* y, const double* s
 template <class Model>
 bool solveOnce(const std::vector<Eigen::Vector3d>& y, const std::vector<double>& share,
                const ScalarFitOptions& o, ceres::LossFunction* loss, bool fieldFree,
-               std::vector<double>& p, double& field, int* iterations, QString* error)
+               std::vector<double>& p, double& field, int* iterations, bool* converged,
+               QString* error)
 {
     ceres::Problem::Options po;
     po.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
@@ -181,6 +182,7 @@ bool solveOnce(const std::vector<Eigen::Vector3d>& y, const std::vector<double>&
     if (!solveLm(problem, o.maxIterations, o.cancel, &summary, error))
         return false;
     *iterations += static_cast<int>(summary.iterations.size());
+    *converged = summary.termination_type != ceres::NO_CONVERGENCE;
     return true;
 }
 
@@ -232,7 +234,7 @@ ScalarFitReport fitModel(const std::vector<Eigen::Vector3d>& y, const ScalarFitO
     std::vector<double> p = Model::start(ellipsoid->center, u, ellipsoid->sphereMap(field));
 
     if (!solveOnce<Model>(y, share, o, nullptr, fieldFree, p, field, &report.iterations,
-                          &report.error))
+                          &report.converged, &report.error))
         return report;
 
     auto residualsOf = [&](const std::vector<double>& params, double f) {
@@ -260,7 +262,7 @@ ScalarFitReport fitModel(const std::vector<Eigen::Vector3d>& y, const ScalarFitO
         else
             loss = std::make_unique<ceres::CauchyLoss>(report.robustScale);
         if (!solveOnce<Model>(y, share, o, loss.get(), fieldFree, p, field, &report.iterations,
-                              &report.error))
+                              &report.converged, &report.error))
             return report;
     }
     report.residuals = residualsOf(p, field);

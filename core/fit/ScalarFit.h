@@ -71,6 +71,7 @@ struct ScalarFitReport
 
     int samples = 0;
     int iterations = 0;
+    bool converged = true;          ///< false when the iteration budget ran out first
     double residualRms = 0.0;       ///< rms of |B| − F over all samples (nT)
     std::vector<double> residuals;  ///< |B| − F of every sample (nT)
     double robustScale = 0.0;       ///< δ of the robust loss (nT); 0 without one

@@ -29,3 +29,9 @@ target_link_libraries(bench_gui_latency PRIVATE magbench_ui)
 add_executable(validate_uncertainty validate_uncertainty.cpp)
 target_link_libraries(validate_uncertainty PRIVATE magbench_core)
 target_compile_definitions(validate_uncertainty PRIVATE MAGBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# calibrate and apply as whole commands against a plain strtod parse of the same file; prints.
+add_executable(bench_cli_speed bench_cli_speed.cpp)
+target_link_libraries(bench_cli_speed PRIVATE magbench_core)
+target_compile_definitions(bench_cli_speed PRIVATE MAGBENCH_CLI="$<TARGET_FILE:magbench-cli>")
+add_dependencies(bench_cli_speed magbench-cli)

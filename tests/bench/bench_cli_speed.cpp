@@ -1,0 +1,158 @@
+// How close `magbench-cli calibrate` and `apply` come to the cost of reading their input: each
+// timed as a whole command (best of a few runs, the process included) against a plain strtod
+// parse of the same file in this process, the reference of issue 11; then recordings of up to
+// 20 000 samples of every coverage, the large-offset low-coverage ones included.
+//   build/bin/bench_cli_speed [--samples N] [--runs R]
+#include "io/RecordingCsv.h"
+#include "sim/Simulator.h"
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QFileInfo>
+#include <QProcess>
+#include <QTemporaryDir>
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <vector>
+
+using namespace magbench;
+
+namespace {
+
+/// The reference: read the file into memory and strtod every number in it (the header skipped).
+double strtodParseMs(const char* path, double* checksum)
+{
+    QElapsedTimer clock;
+    clock.start();
+    FILE* f = std::fopen(path, "rb");
+    if (!f)
+        return -1.0;
+    std::fseek(f, 0, SEEK_END);
+    const long size = std::ftell(f);
+    std::fseek(f, 0, SEEK_SET);
+    std::vector<char> text(static_cast<std::size_t>(size) + 1);
+    const std::size_t got = std::fread(text.data(), 1, static_cast<std::size_t>(size), f);
+    std::fclose(f);
+    text[got] = '\0';
+    char* p = std::strchr(text.data(), '\n');
+    double sum = 0.0;
+    while (p && *p) {
+        char* end = nullptr;
+        const double v = std::strtod(p, &end);
+        if (end == p) {
+            ++p; // a separator or a line end
+            continue;
+        }
+        sum += v;
+        p = end;
+    }
+    *checksum = sum;
+    return static_cast<double>(clock.nsecsElapsed()) * 1e-6;
+}
+
+/// Best wall time of a whole command (ms); negative when it fails unexpectedly.
+double commandMs(const QString& program, const QStringList& args, int runs, int okCode = 0)
+{
+    double best = 1e300;
+    for (int i = 0; i < runs; ++i) {
+        QProcess p;
+        QElapsedTimer clock;
+        clock.start();
+        p.start(program, args);
+        p.waitForFinished(600000);
+        const double ms = static_cast<double>(clock.nsecsElapsed()) * 1e-6;
+        if (p.exitStatus() != QProcess::NormalExit ||
+            (p.exitCode() != okCode && p.exitCode() != 3)) {
+            std::fprintf(stderr, "%s %s: exit %d\n%s\n", qPrintable(program),
+                         qPrintable(args.join(' ')), p.exitCode(),
+                         p.readAllStandardError().constData());
+            return -1.0;
+        }
+        best = std::min(best, ms);
+    }
+    return best;
+}
+
+bool writeRecording(const QString& path, const Trajectory& t, const PaperParams& params,
+                    double noise, double rateHz)
+{
+    SimulatorConfig c;
+    c.params = params;
+    c.field = {50000.0, 60.0 * M_PI / 180.0, 0.0};
+    c.noiseNt = noise;
+    c.rateHz = rateHz;
+    Recording r = Simulator(c).run(t);
+    r.reference.clear(); // t,x,y,z as a device writes it
+    QString error;
+    return recordingcsv::write(path, r, &error);
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+    QCoreApplication app(argc, argv);
+    int samples = 100000, runs = 5;
+    for (int i = 1; i + 1 < argc; ++i) {
+        if (std::strcmp(argv[i], "--samples") == 0)
+            samples = std::atoi(argv[i + 1]);
+        if (std::strcmp(argv[i], "--runs") == 0)
+            runs = std::atoi(argv[i + 1]);
+    }
+    const QString cli = QStringLiteral(MAGBENCH_CLI);
+    QTemporaryDir dir;
+    const QString big = dir.filePath("big.csv");
+    if (!writeRecording(big, trajectory::sphere(samples, 3), PaperParams::random(3), 20.0, 10.0))
+        return 1;
+    double checksum = 0.0, parse = 1e300;
+    for (int i = 0; i < runs; ++i)
+        parse = std::min(parse, strtodParseMs(qPrintable(big), &checksum));
+    const QString profile = dir.filePath("p.json");
+    const double calibrate = commandMs(
+        cli, {"calibrate", big, "--field", "50000", "--out", profile, "--no-history"}, runs);
+    const double apply =
+        commandMs(cli, {"apply", profile, big, "--out", dir.filePath("corrected.csv")}, runs);
+    std::printf("%d samples, %.1f MB (t,x,y,z): strtod parse %.1f ms (checksum %.6g)\n", samples,
+                QFileInfo(big).size() / 1e6, parse, checksum);
+    std::printf("| command | time | against the strtod parse |\n|---|---|---|\n");
+    std::printf("| calibrate | %.0f ms | %.2f× |\n", calibrate, calibrate / parse);
+    std::printf("| apply | %.0f ms | %.2f× |\n", apply, apply / parse);
+
+    // Recordings of up to 20 000 samples at every coverage, large offsets and a yaw-only turn
+    // among them: none may take longer than 0.2 s.
+    PaperParams bigOffset = PaperParams::random(5);
+    bigOffset.offset = {45000.0, -30000.0, 60000.0};
+    struct Case
+    {
+        const char* name;
+        Trajectory t;
+        PaperParams params;
+    };
+    const Eigen::Vector3d field = EarthField{50000.0, 60.0 * M_PI / 180.0, 0.0}.worldVector();
+    std::vector<Case> cases;
+    cases.push_back(
+        {"full sphere (hand), 20 000", trajectory::tumble(20000, 50.0, 1), PaperParams::random(1)});
+    for (double c : {0.05, 0.12, 0.25, 0.5})
+        cases.push_back({nullptr, trajectory::partial(20000, c, 50.0, 2, field), bigOffset});
+    cases.push_back(
+        {"a turn about one axis, large offsets, 12 000", trajectory::yaw(12000), bigOffset});
+    std::printf("\n| recording | calibrate |\n|---|---|\n");
+    const double coverages[] = {0.05, 0.12, 0.25, 0.5};
+    int k = 0;
+    for (const Case& c : cases) {
+        const QString path = dir.filePath(QStringLiteral("case%1.csv").arg(k));
+        if (!writeRecording(path, c.t, c.params, 5.0, 50.0))
+            return 1;
+        const double ms = commandMs(cli, {"calibrate", path, "--field", "50000"}, runs);
+        const QString name =
+            c.name
+                ? QString::fromUtf8(c.name)
+                : QStringLiteral("%1 of the sphere, large offsets, 20 000").arg(coverages[k - 1]);
+        std::printf("| %s | %.0f ms |\n", qPrintable(name), ms);
+        ++k;
+    }
+    return 0;
+}
