@@ -329,8 +329,14 @@ double drawParameters(Canvas& c, double y, const CalibrationProfile& p)
         c.text(QRectF(valueRight - c.mm(45), y, c.mm(45), row), Qt::AlignRight | Qt::AlignVCenter,
                f.value, mono, valueColour);
         const bool bare = f.sigma == QStringLiteral("held") || f.sigma == QStringLiteral("—");
+        // A parameter the orientations covered cannot pin down is marked at its σ.
+        bool poor = false;
+        for (const QJsonValue& v : p.quality.value("poorly_determined").toArray())
+            poor = poor || v.toString().startsWith(name + QStringLiteral(" ("));
         c.text(QRectF(x2, y, x3 - x2, row), Qt::AlignRight | Qt::AlignVCenter,
-               bare ? f.sigma : QStringLiteral("± ") + f.sigma, mono);
+               (bare ? f.sigma : QStringLiteral("± ") + f.sigma) +
+                   (poor ? QStringLiteral(" *") : QString()),
+               mono, poor ? col.fail : col.ink);
         y += row;
     }
     if (order.empty()) {

@@ -98,7 +98,10 @@ void ResultPanel::show(const CalibrationResult& r, const QString& source)
         } else {
             const ParameterFigures f = parameterFigures(a.names[i], a.values[i], a.sigma[i]);
             m_parameters->setItem(i, 1, cell(f.value));
-            m_parameters->setItem(i, 2, cell(f.sigma));
+            // The orientations covered cannot pin it down: said beside its σ, not only below.
+            const bool poor = a.isPoorlyDetermined(a.names[i]);
+            m_parameters->setItem(i, 2,
+                                  cell(poor ? tr("%1 (poorly determined)").arg(f.sigma) : f.sigma));
             shown.push_back(i);
         }
     }

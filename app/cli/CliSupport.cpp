@@ -176,7 +176,9 @@ QString formatParameters(const magbench::ParameterAssessment& a, const std::vect
         else if (!a.determined[i])
             estimate = QStringLiteral("undetermined");
         else
-            estimate = magbench::valueWithSigma(a.names[i], a.values[i], a.sigma[i]);
+            estimate = magbench::valueWithSigma(a.names[i], a.values[i], a.sigma[i]) +
+                       (a.isPoorlyDetermined(a.names[i]) ? QStringLiteral("  poorly determined")
+                                                         : QString());
         s << "  " << qSetFieldWidth(11) << a.names[i];
         if (given)
             s << qSetFieldWidth(12) << number((*given)[i], 8);

@@ -4,8 +4,10 @@
 
 #include <QJsonArray>
 
+#include <atomic>
 #include <chrono>
 #include <future>
+#include <memory>
 
 #include <cmath>
 #include <limits>
@@ -178,17 +180,30 @@ CalibrationResult calibrate(const std::vector<Eigen::Vector3d>& rawNt, const Cal
     {
         ScalarFitReport report;
         double ms = 0.0;
+        LadderRow row; ///< the fit judged as a rung of the ladder (its coverage, plausibility)
     };
+    // The likely model's fit to all samples is abandoned as soon as the ladder chooses another.
+    auto abandon = std::make_shared<std::atomic<bool>>(false);
     auto launch = [&](const std::vector<Eigen::Vector3d>& y, ScalarModel m,
-                      std::vector<double> fieldSeries, int maxIterations) {
+                      std::vector<double> fieldSeries, int maxIterations,
+                      bool abandonable = false) {
         ScalarFitOptions fo = o.fit;
         fo.model = m;
+        if (abandonable)
+            fo.cancel = [abandon, user = o.fit.cancel] { return *abandon || (user && user()); };
         fo.maxIterations = std::min(fo.maxIterations, maxIterations);
         fo.start = start;
         fo.fieldSeriesNt = std::move(fieldSeries);
-        return std::async(std::launch::async, [&y, fo] {
+        return std::async(std::launch::async, [&y, fo, gates = o.gates,
+                                               total = result.samplesTotal] {
             const auto began = Clock::now();
-            Timed t{fitScalar(y, fo), 0.0};
+            Timed t{fitScalar(y, fo), 0.0, {}};
+            t.row = rowOf(t.report);
+            if (t.row.ok) {
+                SphereCoverage cells;
+                t.row.coverage = coverageOf(t.report, y, &cells);
+                judgePlausibility(&t.row, evaluateGates(t.report, t.row.coverage, total, gates));
+            }
             t.ms = msSince(began);
             return t;
         });
@@ -209,7 +224,7 @@ CalibrationResult calibrate(const std::vector<Eigen::Vector3d>& rawNt, const Cal
     const ScalarModel likely = o.autoModel ? ScalarModel::Paper9 : o.fit.model;
     std::optional<std::future<Timed>> full;
     if (every > 1)
-        full = launch(rawNt, likely, o.fit.fieldSeriesNt, o.fit.maxIterations);
+        full = launch(rawNt, likely, o.fit.fieldSeriesNt, o.fit.maxIterations, true);
     std::vector<std::future<Timed>> running;
     for (ScalarModel m : scalarmodel::all())
         running.push_back(launch(ladderY, m, every > 1 ? thinnedField : o.fit.fieldSeriesNt,
@@ -227,6 +242,7 @@ CalibrationResult calibrate(const std::vector<Eigen::Vector3d>& rawNt, const Cal
         result.timings.push_back({QStringLiteral("fit %1%2").arg(scalarmodel::name(m), of),
                                   t.ms - t.report.validationMs});
         fits.push_back(std::move(t.report));
+        result.ladder.push_back(t.row);
     }
     if (o.fit.cancel && o.fit.cancel()) {
         if (full)
@@ -235,14 +251,6 @@ CalibrationResult calibrate(const std::vector<Eigen::Vector3d>& rawNt, const Cal
         return result;
     }
     t0 = Clock::now();
-    for (const ScalarFitReport& fit : fits) {
-        LadderRow row = rowOf(fit);
-        if (row.ok) {
-            row.coverage = coverageOf(fit, ladderY, &result.cells);
-            judgePlausibility(&row, evaluateGates(fit, row.coverage, result.samplesTotal, o.gates));
-        }
-        result.ladder.push_back(row);
-    }
     std::tie(result.recommended, result.recommendation) = recommend(result.ladder);
     const ScalarModel chosen = o.autoModel ? result.recommended : o.fit.model;
     double gatesMs = msSince(t0);
@@ -250,6 +258,8 @@ CalibrationResult calibrate(const std::vector<Eigen::Vector3d>& rawNt, const Cal
     // ladder, or now when it is not the likely one or the ladder's own fit was cut short.
     const bool cutShort = !fits[static_cast<std::size_t>(chosen)].converged;
     if (every > 1 || cutShort) {
+        if (full && likely != chosen)
+            *abandon = true;
         Timed t = full ? full->get() : Timed{};
         if (!full || t.report.model != chosen)
             t = launch(rawNt, chosen, o.fit.fieldSeriesNt, o.fit.maxIterations).get();

@@ -9,6 +9,7 @@
 #include <QString>
 #include <QStringList>
 
+#include <algorithm>
 #include <vector>
 
 namespace magbench {
@@ -66,6 +67,11 @@ struct ParameterAssessment
     /// Each poorly determined parameter and why: "kz (moves by 0.11, 370 σ, without the field
     /// directions around (…))".
     QStringList poorlyDeterminedText() const;
+    bool isPoorlyDetermined(const QString& name) const
+    {
+        return std::any_of(poorlyDetermined.begin(), poorlyDetermined.end(),
+                           [&](const Unstable& u) { return u.name == name; });
+    }
     /// How σ was found, in a sentence.
     QString sigmaMethod() const;
     /// Values by name, "sigma" by name, and the verdict: held, identifiable, rank, undetermined, …

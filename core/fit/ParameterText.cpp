@@ -73,6 +73,7 @@ VerdictFacts VerdictFacts::of(const ParameterAssessment& a)
     f.maxAbsCorrelation = a.maxAbsCorrelation;
     f.undetermined = a.undeterminedNames;
     f.undeterminedBySigma = a.undeterminedBySigma;
+    f.poorlyDetermined = a.poorlyDeterminedText();
     f.advice = a.advice;
     return f;
 }
@@ -85,6 +86,8 @@ VerdictFacts VerdictFacts::fromQuality(const QJsonObject& q)
     f.maxAbsCorrelation = q.value("max_abs_correlation").toDouble(std::nan(""));
     for (const QJsonValue& v : q.value("undetermined").toArray())
         f.undetermined << v.toString();
+    for (const QJsonValue& v : q.value("poorly_determined").toArray())
+        f.poorlyDetermined << v.toString();
     return f;
 }
 
@@ -99,7 +102,12 @@ QStringList verdictLines(const VerdictFacts& f)
                      .arg(rank, sep, number(f.maxAbsCorrelation, 4));
         return lines;
     }
-    if (f.identifiable)
+    if (f.identifiable && !f.poorlyDetermined.isEmpty())
+        lines << QStringLiteral("identifiable: yes, but poorly determined by the orientations "
+                                "covered (%1%2largest correlation %3): %4")
+                     .arg(rank, sep, number(f.maxAbsCorrelation, 4),
+                          f.poorlyDetermined.join(QStringLiteral("; ")));
+    else if (f.identifiable)
         lines << QStringLiteral("identifiable: barely (%1%2largest correlation %3; mind the large "
                                 "σ)")
                      .arg(rank, sep, QString::number(f.maxAbsCorrelation, 'f', 6));

@@ -31,6 +31,8 @@ struct VerdictFacts
     double maxAbsCorrelation = 0.0;
     QStringList undetermined;
     bool undeterminedBySigma = false;
+    /// Parameters the covered orientations cannot pin down, each with why.
+    QStringList poorlyDetermined;
     QString advice; ///< empty when not known
 
     static VerdictFacts of(const ParameterAssessment& a);

@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <future>
 #include <limits>
 
 namespace magbench {
@@ -186,6 +187,21 @@ bool solveOnce(const std::vector<Eigen::Vector3d>& y, const std::vector<double>&
     return true;
 }
 
+/// A recording this long has its per-sample work after the solve split over two threads.
+constexpr std::size_t kParallelRows = 30000;
+
+/// work(from, to) over [0, n), in two halves side by side when n is large.
+template <class Work> void inParallel(std::size_t n, Work& work)
+{
+    if (n <= kParallelRows) {
+        work(0, n);
+        return;
+    }
+    auto other = std::async(std::launch::async, [&] { work(n / 2, n); });
+    work(0, n / 2);
+    other.get();
+}
+
 double median(std::vector<double> v)
 {
     if (v.empty())
@@ -305,19 +321,24 @@ ScalarFitReport fitModel(const std::vector<Eigen::Vector3d>& y, const ScalarFitO
     AssessmentInput in;
     in.jacobian.resize(static_cast<Eigen::Index>(y.size()),
                        static_cast<Eigen::Index>(freeIndex.size()));
-    in.directions.reserve(y.size());
-    for (std::size_t i = 0; i < y.size(); ++i) {
-        Jet r;
-        ScalarResidual<Model, 1>{&y[i], share.empty() ? nullptr : &share[i],
-                                 o.projection}(pj.data(), &fj, &r);
-        const double w = std::sqrt(weights[i]);
-        for (std::size_t c = 0; c < freeIndex.size(); ++c)
-            in.jacobian(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(c)) =
-                w * r.v[freeIndex[c]];
-        double b[3];
-        Model::correct(p.data(), y[i].data(), o.projection, b);
-        in.directions.emplace_back(b[0], b[1], b[2]);
-    }
+    in.directions.resize(y.size());
+    // Rows of a long recording in two halves side by side: this runs after the solve, when the
+    // other core is usually free.
+    auto rows = [&](std::size_t from, std::size_t to) {
+        for (std::size_t i = from; i < to; ++i) {
+            Jet r;
+            ScalarResidual<Model, 1>{&y[i], share.empty() ? nullptr : &share[i],
+                                     o.projection}(pj.data(), &fj, &r);
+            const double w = std::sqrt(weights[i]);
+            for (std::size_t c = 0; c < freeIndex.size(); ++c)
+                in.jacobian(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(c)) =
+                    w * r.v[freeIndex[c]];
+            double b[3];
+            Model::correct(p.data(), y[i].data(), o.projection, b);
+            in.directions[i] = Eigen::Vector3d(b[0], b[1], b[2]);
+        }
+    };
+    inParallel(y.size(), rows);
     in.names = Model::names();
     in.names << QStringLiteral("field_nT");
     in.values = p;
@@ -335,6 +356,18 @@ ScalarFitReport fitModel(const std::vector<Eigen::Vector3d>& y, const ScalarFitO
         rw(static_cast<Eigen::Index>(i)) = std::sqrt(weights[i]) * report.residuals[i];
     const std::vector<int> regions = orientationregion::ofSamples(y, ellipsoid->center);
     const int minRegion = std::max(10, static_cast<int>(y.size() / 200));
+    // The stretches' refits beside the regions' (both only read the Jacobian).
+    const int blocks = o.timeBlocks;
+    const bool blocked = blocks >= 2 && static_cast<int>(y.size()) >=
+                                            4 * blocks * static_cast<int>(freeIndex.size());
+    std::future<std::vector<GroupRefit>> stretches;
+    if (blocked)
+        stretches =
+            std::async(y.size() > kParallelRows ? std::launch::async : std::launch::deferred, [&] {
+                return leaveGroupsOut(in.jacobian, rw,
+                                      contiguousBlocks(static_cast<int>(y.size()), blocks), blocks,
+                                      1);
+            });
     in.regionRefits =
         leaveGroupsOut(in.jacobian, rw, regions, orientationregion::kRegions, minRegion);
     report.heldOutRegions = static_cast<int>(in.regionRefits.size());
@@ -375,12 +408,8 @@ ScalarFitReport fitModel(const std::vector<Eigen::Vector3d>& y, const ScalarFitO
         report.heldOutNote = QStringLiteral("the samples lie in fewer than two orientation "
                                             "regions, so no region can be left out");
     }
-    const int blocks = o.timeBlocks;
-    if (blocks >= 2 &&
-        static_cast<int>(y.size()) >= 4 * blocks * static_cast<int>(freeIndex.size())) {
-        const auto stretches = leaveGroupsOut(
-            in.jacobian, rw, contiguousBlocks(static_cast<int>(y.size()), blocks), blocks, 1);
-        in.blockVariance = jackknifeVariance(stretches);
+    if (blocked) {
+        in.blockVariance = jackknifeVariance(stretches.get());
         in.blocks = blocks;
     }
     report.validationMs = std::chrono::duration<double, std::milli>(

@@ -3,8 +3,11 @@
 #include <QFile>
 #include <QFileInfo>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstring>
+#include <future>
 
 namespace magbench {
 
@@ -133,16 +136,20 @@ std::optional<CsvTable> parse(const QString& text, const QString& source, QStrin
     return parse(QByteArrayView(bytes), source, error);
 }
 
-std::optional<CsvTable> parse(QByteArrayView text, const QString& source, QString* error)
+namespace {
+
+/// The lines of text[from, to), the first of them line `firstLine` of the file, appended to
+/// `table`; a header is taken from the first line only when `headerAllowed`. Empty on success,
+/// else the message.
+QString parseLines(QByteArrayView text, qsizetype from, qsizetype to, int firstLine,
+                   bool headerAllowed, const QString& source, CsvTable& table)
 {
-    CsvTable table;
     std::vector<QByteArrayView> fields;
-    bool first = true;
-    int ln = 0;
-    for (qsizetype pos = 0; pos < text.size();) {
-        qsizetype end = pos;
-        while (end < text.size() && text[end] != '\n')
-            ++end;
+    bool first = headerAllowed;
+    int ln = firstLine - 1;
+    for (qsizetype pos = from; pos < to;) {
+        const void* nl = std::memchr(text.data() + pos, '\n', static_cast<std::size_t>(to - pos));
+        const qsizetype end = nl ? static_cast<const char*>(nl) - text.data() : to;
         const QByteArrayView line = trimmed(text.sliced(pos, end - pos));
         pos = end + 1;
         ++ln;
@@ -174,28 +181,88 @@ std::optional<CsvTable> parse(QByteArrayView text, const QString& source, QStrin
         const QString where = QStringLiteral("%1, line %2").arg(source).arg(ln);
         if (bad >= 0) {
             const QString field = excerpt(fields[static_cast<std::size_t>(bad)]);
-            setError(error, why == Number::NotFinite
-                                ? QStringLiteral("%1, column %2: %3 is not a usable value")
-                                      .arg(where)
-                                      .arg(bad + 1)
-                                      .arg(field)
-                                : QStringLiteral("%1, column %2: \"%3\" is not a number")
-                                      .arg(where)
-                                      .arg(bad + 1)
-                                      .arg(field));
-            return std::nullopt;
+            return why == Number::NotFinite
+                       ? QStringLiteral("%1, column %2: %3 is not a usable value")
+                             .arg(where)
+                             .arg(bad + 1)
+                             .arg(field)
+                       : QStringLiteral("%1, column %2: \"%3\" is not a number")
+                             .arg(where)
+                             .arg(bad + 1)
+                             .arg(field);
         }
         const int count = static_cast<int>(fields.size());
         if (table.width == 0)
             table.width = count;
-        if (count != table.width) {
-            setError(error, QStringLiteral("%1: %2 values where %3 columns are expected")
-                                .arg(where)
-                                .arg(count)
-                                .arg(table.width));
-            return std::nullopt;
-        }
+        if (count != table.width)
+            return QStringLiteral("%1: %2 values where %3 columns are expected")
+                .arg(where)
+                .arg(count)
+                .arg(table.width);
         table.lineOfRow.push_back(ln);
+    }
+    return {};
+}
+
+/// Text this long is parsed in two halves side by side.
+constexpr qsizetype kParallelBytes = 1 << 20;
+
+} // namespace
+
+std::optional<CsvTable> parse(QByteArrayView text, const QString& source, QString* error)
+{
+    CsvTable table;
+    QString problem;
+    // A long file in two halves, split at a line end: the second knows its first line's number
+    // and checks its rows against the first half's width when both are done.
+    const void* cut = text.size() > kParallelBytes
+                          ? std::memchr(text.data() + text.size() / 2, '\n',
+                                        static_cast<std::size_t>(text.size() - text.size() / 2))
+                          : nullptr;
+    // The width every row must have is the first content line's (header or row), known before
+    // either half starts, so that the second half judges its rows as one pass would.
+    int width = 0;
+    qsizetype firstContent = 0;
+    std::vector<QByteArrayView> firstFields;
+    for (qsizetype pos = 0; cut && pos < text.size() && width == 0;) {
+        firstContent = pos;
+        const void* nl =
+            std::memchr(text.data() + pos, '\n', static_cast<std::size_t>(text.size() - pos));
+        const qsizetype end = nl ? static_cast<const char*>(nl) - text.data() : text.size();
+        const QByteArrayView line = trimmed(text.sliced(pos, end - pos));
+        pos = end + 1;
+        if (!line.isEmpty() && line[0] != '#') {
+            splitFields(line, firstFields);
+            width = static_cast<int>(firstFields.size());
+        }
+    }
+    const qsizetype mid = cut ? static_cast<const char*>(cut) - text.data() + 1 : 0;
+    if (cut && width > 0 && firstContent < mid) {
+        const int secondLine =
+            1 + static_cast<int>(std::count(text.data(), text.data() + mid, '\n'));
+        CsvTable second;
+        second.width = width;
+        second.values.reserve(static_cast<std::size_t>((text.size() - mid) / 8));
+        auto later = std::async(std::launch::async, [&] {
+            return parseLines(text, mid, text.size(), secondLine, false, source, second);
+        });
+        table.values.reserve(static_cast<std::size_t>(mid / 8));
+        problem = parseLines(text, 0, mid, 1, true, source, table);
+        const QString secondProblem = later.get();
+        if (problem.isEmpty() && !secondProblem.isEmpty()) {
+            problem = secondProblem;
+        } else if (problem.isEmpty()) {
+            table.values.insert(table.values.end(), second.values.begin(), second.values.end());
+            table.lineOfRow.insert(table.lineOfRow.end(), second.lineOfRow.begin(),
+                                   second.lineOfRow.end());
+        }
+    } else {
+        table.values.reserve(static_cast<std::size_t>(text.size() / 8)); // ~8 bytes a number
+        problem = parseLines(text, 0, text.size(), 1, true, source, table);
+    }
+    if (!problem.isEmpty()) {
+        setError(error, problem);
+        return std::nullopt;
     }
     if (table.rowCount() == 0) {
         setError(error, QStringLiteral("%1: no data rows").arg(source));

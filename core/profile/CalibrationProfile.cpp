@@ -74,6 +74,14 @@ CalibrationProfile CalibrationProfile::fromCalibration(const CalibrationResult& 
     q.insert("well_determined", s.wellDetermined);
     q.insert("undetermined", QJsonArray::fromStringList(s.undeterminedNames));
     q.insert("max_abs_correlation", s.maxAbsCorrelation);
+    // σ above is the one that survives correlated residuals; the white-noise one beside it.
+    QJsonObject white;
+    for (int i = 0; i < s.size() && i < static_cast<int>(s.sigmaWhite.size()); ++i)
+        white.insert(s.names[i],
+                     std::isfinite(s.sigmaWhite[i]) ? QJsonValue(s.sigmaWhite[i]) : QJsonValue());
+    q.insert("sigma_white_noise", white);
+    q.insert("sigma_method", s.sigmaMethod());
+    q.insert("poorly_determined", QJsonArray::fromStringList(s.poorlyDeterminedText()));
     q.insert("passed", r.passed);
     q.insert("gates", gatesToJson(r.gates));
     q.insert("model_ladder", r.ladderJson());

@@ -2,7 +2,8 @@
 // timed as a whole command (best of a few runs, the process included) against a plain strtod
 // parse of the same file in this process, the reference of issue 11; then recordings of up to
 // 20 000 samples of every coverage, the large-offset low-coverage ones included.
-//   build/bin/bench_cli_speed [--samples N] [--runs R]
+//   build/bin/bench_cli_speed [--samples N] [--runs R] [--cli PATH]   (PATH: another build's
+//   magbench-cli, to measure it the same way)
 #include "io/RecordingCsv.h"
 #include "sim/Simulator.h"
 
@@ -96,13 +97,15 @@ int main(int argc, char* argv[])
 {
     QCoreApplication app(argc, argv);
     int samples = 100000, runs = 5;
+    QString cli = QStringLiteral(MAGBENCH_CLI);
     for (int i = 1; i + 1 < argc; ++i) {
+        if (std::strcmp(argv[i], "--cli") == 0)
+            cli = QString::fromLocal8Bit(argv[i + 1]);
         if (std::strcmp(argv[i], "--samples") == 0)
             samples = std::atoi(argv[i + 1]);
         if (std::strcmp(argv[i], "--runs") == 0)
             runs = std::atoi(argv[i + 1]);
     }
-    const QString cli = QStringLiteral(MAGBENCH_CLI);
     QTemporaryDir dir;
     const QString big = dir.filePath("big.csv");
     if (!writeRecording(big, trajectory::sphere(samples, 3), PaperParams::random(3), 20.0, 10.0))
