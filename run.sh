@@ -72,9 +72,11 @@ bench)
         case "$b" in
         */bench_link) "$b" --rate 1000 --seconds 60 ;;
         */bench_gui_latency) QT_QPA_PLATFORM=offscreen "$b" --rate 1000 --seconds 30 ;;
+        */bench_cli_speed) "$b" --runs 5 ;;
         *) "$b" --benchmark_min_time=1 ;;
         esac
     done
+    "$BUILD_DIR/bin/validate_uncertainty" --pairs 20 # the table of docs/uncertainty.md
     ;;
 build)
     build

@@ -204,18 +204,16 @@ QString parseLines(QByteArrayView text, qsizetype from, qsizetype to, int firstL
     return {};
 }
 
-/// Text this long is parsed in two halves side by side.
-constexpr qsizetype kParallelBytes = 1 << 20;
-
 } // namespace
 
-std::optional<CsvTable> parse(QByteArrayView text, const QString& source, QString* error)
+std::optional<CsvTable> parse(QByteArrayView text, const QString& source, QString* error,
+                              qsizetype splitAbove)
 {
     CsvTable table;
     QString problem;
     // A long file in two halves, split at a line end: the second knows its first line's number
     // and checks its rows against the first half's width when both are done.
-    const void* cut = text.size() > kParallelBytes
+    const void* cut = text.size() > splitAbove
                           ? std::memchr(text.data() + text.size() / 2, '\n',
                                         static_cast<std::size_t>(text.size() - text.size() / 2))
                           : nullptr;

@@ -32,8 +32,12 @@ namespace csv {
 /// Reads the whole file. Any line that is not numbers, a NaN or infinity, or a ragged row is an
 /// error naming the line, never a silent skip. Blank lines and lines starting with '#' are ignored.
 std::optional<CsvTable> read(const QString& path, QString* error);
-/// The same from text already in memory (UTF-8 bytes); `source` names it in messages.
-std::optional<CsvTable> parse(QByteArrayView text, const QString& source, QString* error);
+/// Text longer than this is parsed in two halves side by side.
+constexpr qsizetype kParallelBytes = 1 << 20;
+/// The same from text already in memory (UTF-8 bytes); `source` names it in messages. Text
+/// longer than `splitAbove` is parsed in two halves at once, with the same result.
+std::optional<CsvTable> parse(QByteArrayView text, const QString& source, QString* error,
+                              qsizetype splitAbove = kParallelBytes);
 std::optional<CsvTable> parse(const QString& text, const QString& source, QString* error);
 
 /// Appends a number as the shortest text that reads back to the same double.
