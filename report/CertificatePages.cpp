@@ -423,7 +423,7 @@ double drawGates(Canvas& c, double y, const CalibrationProfile& p)
     y = heading(c, y, QStringLiteral("4  Quality gates"));
     const QRectF area = c.content();
     const QFont head = c.font(8.0, true), body = c.font(8.5), result = c.font(8.5, true);
-    const double row = c.mm(5.0);
+    const double row = c.mm(4.6);
     const double x0 = area.left() + c.mm(1.5);
     const double xValue = area.left() + c.mm(88), xNeed = area.left() + c.mm(132);
     const double xResult = area.right() - c.mm(1.5);
@@ -466,10 +466,21 @@ double drawGates(Canvas& c, double y, const CalibrationProfile& p)
     c.rule(y, area.left(), area.right(), col.rule, 0.25);
     y += c.mm(2);
     const QFont small = c.font(8.0, false, true);
-    for (const QString& h : hints) {
-        const double lh = c.lineHeight(small);
+    // What to do, for as many failed gates as the page holds above its footer.
+    const double lh = c.lineHeight(small);
+    const double last = area.bottom() - c.mm(7);
+    for (qsizetype k = 0; k < hints.size(); ++k) {
+        const bool room = y + 2 * (lh + c.mm(0.3)) <= last || k + 1 == hints.size();
+        if (!room || y + lh > last) {
+            c.text(QRectF(x0, y, area.width() - c.mm(3), lh), Qt::AlignLeft | Qt::AlignVCenter,
+                   QStringLiteral("→ and %1 more: see the gates above").arg(hints.size() - k),
+                   small, col.fail);
+            y += lh + c.mm(0.3);
+            break;
+        }
         c.text(QRectF(x0, y, area.width() - c.mm(3), lh), Qt::AlignLeft | Qt::AlignVCenter,
-               c.elided(small, QStringLiteral("→ ") + h, area.width() - c.mm(3)), small, col.fail);
+               c.elided(small, QStringLiteral("→ ") + hints[k], area.width() - c.mm(3)), small,
+               col.fail);
         y += lh + c.mm(0.3);
     }
     return y + c.mm(4);

@@ -117,11 +117,11 @@ std::vector<Gate> evaluateGates(const ScalarFitReport& fit, double coverage, int
     // The parameters the covered orientations pin down: none moves by more than it may when
     // one orientation region is left out (docs/uncertainty.md).
     const ParameterAssessment& a = fit.stats;
-    Gate stable = atMost("stability", "parameters stable across orientation regions",
-                         a.largestRegionShiftSigmas, ParameterAssessment::kStableSigmas, "σ",
+    Gate stable = atMost("stability", "stable across orientations", a.largestRegionShiftSigmas,
+                         ParameterAssessment::kStableSigmas, "σ",
                          QStringLiteral("poorly determined: %1 — turn the sensor into the "
                                         "directions still missing")
-                             .arg(a.poorlyDeterminedText().join("; ")));
+                             .arg(a.poorlyDeterminedNames().join(", ")));
     if (a.validationRegions < 2) {
         stable.pass = false;
         stable.hint = QStringLiteral("the samples lie in fewer than two orientation regions: "

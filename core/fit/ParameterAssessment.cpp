@@ -316,11 +316,39 @@ ParameterAssessment assessParameters(AssessmentInput in)
     if (!a.poorlyDetermined.empty()) {
         if (!a.advice.isEmpty())
             a.advice += QLatin1Char(' ');
-        a.advice += QStringLiteral("The orientations covered cannot pin down %1: turn the sensor "
-                                   "into the directions still missing.")
-                        .arg(a.poorlyDeterminedText().join("; "));
+        // The worst move, with its region, says where the samples are missing.
+        const ParameterAssessment::Unstable* worst = &a.poorlyDetermined.front();
+        double least = std::numeric_limits<double>::infinity();
+        for (const auto& u : a.poorlyDetermined) {
+            if (u.sigmas > worst->sigmas)
+                worst = &u;
+            least = std::min(least, u.sigmas);
+        }
+        const QString region =
+            worst->region >= 0 ? orientationregion::describe(worst->region) : QString();
+        a.advice +=
+            std::isfinite(worst->sigmas)
+                ? QStringLiteral("The orientations covered cannot pin down %1: leaving out one "
+                                 "region of them moves each by %2 σ or more (%3 by %4 σ without "
+                                 "%5). Turn the sensor into the directions still missing.")
+                      .arg(a.poorlyDeterminedNames().join(", "))
+                      .arg(least, 0, 'f', 0)
+                      .arg(worst->name)
+                      .arg(worst->sigmas, 0, 'f', 0)
+                      .arg(region)
+                : QStringLiteral("The orientations covered cannot pin down %1: only %2 fix %3. "
+                                 "Turn the sensor into the directions still missing.")
+                      .arg(a.poorlyDeterminedNames().join(", "), region, worst->name);
     }
     return a;
+}
+
+QStringList ParameterAssessment::poorlyDeterminedNames() const
+{
+    QStringList out;
+    for (const Unstable& u : poorlyDetermined)
+        out << u.name;
+    return out;
 }
 
 QStringList ParameterAssessment::poorlyDeterminedText() const

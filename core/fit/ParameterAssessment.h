@@ -67,6 +67,7 @@ struct ParameterAssessment
     /// Each poorly determined parameter and why: "kz (moves by 0.11, 370 σ, without the field
     /// directions around (…))".
     QStringList poorlyDeterminedText() const;
+    QStringList poorlyDeterminedNames() const;
     bool isPoorlyDetermined(const QString& name) const
     {
         return std::any_of(poorlyDetermined.begin(), poorlyDetermined.end(),

@@ -73,7 +73,7 @@ VerdictFacts VerdictFacts::of(const ParameterAssessment& a)
     f.maxAbsCorrelation = a.maxAbsCorrelation;
     f.undetermined = a.undeterminedNames;
     f.undeterminedBySigma = a.undeterminedBySigma;
-    f.poorlyDetermined = a.poorlyDeterminedText();
+    f.poorlyDetermined = a.poorlyDeterminedNames();
     f.advice = a.advice;
     return f;
 }
@@ -87,7 +87,7 @@ VerdictFacts VerdictFacts::fromQuality(const QJsonObject& q)
     for (const QJsonValue& v : q.value("undetermined").toArray())
         f.undetermined << v.toString();
     for (const QJsonValue& v : q.value("poorly_determined").toArray())
-        f.poorlyDetermined << v.toString();
+        f.poorlyDetermined << v.toString().section(QStringLiteral(" ("), 0, 0);
     return f;
 }
 
@@ -103,10 +103,13 @@ QStringList verdictLines(const VerdictFacts& f)
         return lines;
     }
     if (f.identifiable && !f.poorlyDetermined.isEmpty())
-        lines << QStringLiteral("identifiable: yes, but poorly determined by the orientations "
-                                "covered (%1%2largest correlation %3): %4")
+        lines << QStringLiteral("identifiable: yes (%1%2largest correlation %3), but the "
+                                "orientations covered cannot pin down %4")
                      .arg(rank, sep, number(f.maxAbsCorrelation, 4),
-                          f.poorlyDetermined.join(QStringLiteral("; ")));
+                          f.poorlyDetermined.size() <= 3
+                              ? f.poorlyDetermined.join(QStringLiteral(", "))
+                              : QStringLiteral("%1 parameters (marked in the table)")
+                                    .arg(f.poorlyDetermined.size()));
     else if (f.identifiable)
         lines << QStringLiteral("identifiable: barely (%1%2largest correlation %3; mind the large "
                                 "σ)")

@@ -31,7 +31,7 @@ struct VerdictFacts
     double maxAbsCorrelation = 0.0;
     QStringList undetermined;
     bool undeterminedBySigma = false;
-    /// Parameters the covered orientations cannot pin down, each with why.
+    /// Parameters the covered orientations cannot pin down (their names).
     QStringList poorlyDetermined;
     QString advice; ///< empty when not known
 
