@@ -41,6 +41,7 @@ add_library(magbench_core STATIC
     io/AtomicFile.cpp io/AtomicFile.h
     io/CsvTable.cpp io/CsvTable.h
     io/Recording.h
+    io/SafeText.cpp io/SafeText.h
     io/Units.cpp io/Units.h
     io/RecordingCsv.cpp io/RecordingCsv.h
     model/AffineModel.cpp model/AffineModel.h

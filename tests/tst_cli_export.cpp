@@ -103,7 +103,8 @@ private Q_SLOTS:
         QTest::newRow("bad profile")
             << QStringList{"export", bad, "--format", "px4", "--out", out} << 1 << "offset_nT";
         QTest::newRow("flat profile")
-            << QStringList{"export", flat, "--format", "c-header", "--out", out} << 1 << "singular";
+            << QStringList{"export", flat, "--format", "c-header", "--out", out} << 1
+            << "correction.matrix scales by";
         QTest::newRow("missing profile")
             << QStringList{"export", m_dir.filePath("nope.json"), "--format", "json", "--out", out}
             << 1 << "cannot be read";

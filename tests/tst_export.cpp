@@ -475,6 +475,74 @@ int main(void)
         }
     }
 
+    void hostileTextNeverBecomesCodeOrALine()
+    {
+        // A sensor id is typed by an operator or read from a profile someone sent: whatever it
+        // holds, the generated files keep it inside their comment, on its line.
+        const QStringList hostile = {
+            QStringLiteral("a*\\\r/ int injected = 42; /*"),
+            QStringLiteral("HMC-1\rARMING_CHECK,0"),
+            QStringLiteral("HMC-1\nARMING_CHECK,0"),
+            QStringLiteral("x\u2028int injected = 42;"),
+            QStringLiteral("x\u0085int injected = 42;"),
+            QStringLiteral("*/ int injected = 42; /*"),
+            QStringLiteral("\\"),   // a line splice in a comment
+            QStringLiteral("?\?/"), // a trigraph splice
+        };
+        QString cc;
+        for (const char* name : {"cc", "gcc", "clang"})
+            if (cc.isEmpty())
+                cc = QStandardPaths::findExecutable(name);
+        QTemporaryDir dir;
+        const QString uses =
+            testsupport::writeFile(dir.filePath("uses.c"), "#include \"calibration.h\"\n"
+                                                           "int main(void) { return injected; }\n");
+        for (const QString& id : hostile) {
+            CalibrationProfile p = cases()[0].profile;
+            p.sensorId = id;
+            p.software = id;
+            p.referenceSource = id;
+            const QByteArray what = id.toUtf8().toPercentEncoding();
+
+            for (ExportFormat f : {ExportFormat::ArduPilot, ExportFormat::Px4}) {
+                const ExportResult r = exportProfile(p, f);
+                QVERIFY2(r.ok, qPrintable(r.error));
+                const QByteArray benign = exportProfile(cases()[0].profile, f).bytes;
+                QVERIFY2(!r.bytes.contains('\r'), what.constData());
+                QVERIFY2(!r.bytes.contains("\xe2\x80\xa8") && !r.bytes.contains("\xc2\x85"),
+                         what.constData());
+                auto parameters = [](const QByteArray& bytes) {
+                    QList<QByteArray> lines;
+                    for (const QByteArray& line : bytes.split('\n'))
+                        if (!line.trimmed().isEmpty() && !line.startsWith('#'))
+                            lines << line;
+                    return lines;
+                };
+                QCOMPARE(parameters(r.bytes), parameters(benign));
+            }
+
+            const ExportResult r = exportProfile(p, ExportFormat::CHeader);
+            QVERIFY2(r.ok, qPrintable(r.error));
+            QVERIFY2(!r.bytes.contains('\r'), what.constData());
+            if (cc.isEmpty())
+                continue;
+            testsupport::writeFile(dir.filePath("calibration.h"), r.bytes);
+            QProcess build;
+            build.setWorkingDirectory(dir.path());
+            // The header alone compiles without a warning; a program that uses 'injected' does not
+            // (the text defined nothing).
+            build.start(cc, {"-std=c99", "-trigraphs", "-Wall", "-Wextra", "-Werror",
+                             "-fsyntax-only", "-x", "c", "calibration.h"});
+            QVERIFY(build.waitForFinished(60000));
+            QVERIFY2(build.exitCode() == 0,
+                     (what + ": " + build.readAllStandardError()).constData());
+            build.start(cc, {"-std=c99", "-trigraphs", "-fsyntax-only", uses});
+            QVERIFY(build.waitForFinished(60000));
+            QVERIFY2(build.exitCode() != 0, what.constData());
+            QVERIFY2(build.readAllStandardError().contains("injected"), what.constData());
+        }
+    }
+
     void jsonIsTheProfile()
     {
         const CalibrationProfile p = cases()[0].profile;
@@ -493,12 +561,12 @@ int main(void)
     {
         QTest::addColumn<int>("which");
         QTest::addColumn<QString>("message");
-        QTest::newRow("NaN in matrix") << 0 << "non-finite";
-        QTest::newRow("infinite offset") << 1 << "non-finite";
-        QTest::newRow("singular matrix") << 2 << "singular";
+        QTest::newRow("NaN in matrix") << 0 << "correction.matrix is not finite";
+        QTest::newRow("infinite offset") << 1 << "beyond any magnetometer's range";
+        QTest::newRow("singular matrix") << 2 << "correction.matrix scales by";
         QTest::newRow("NaN unit scale") << 3 << "nT_per_unit";
         QTest::newRow("NaN reference field") << 4 << "reference_field_nT";
-        QTest::newRow("zero matrix") << 5 << "singular";
+        QTest::newRow("zero matrix") << 5 << "correction.matrix scales by 0";
     }
 
     void badProfilesFailWithAMessage()

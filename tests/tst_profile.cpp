@@ -119,6 +119,33 @@ private Q_SLOTS:
         QTest::newRow("parameter text") << set(m_good, "parameters.kx", "1.0") << "\"kx\"";
         QTest::newRow("negative sigma") << set(m_good, "uncertainty.ky", -1) << "\"ky\"";
         QTest::newRow("parameters") << set(m_good, "parameters", 5) << "\"parameters\"";
+        // Wrong types are refused by name, never read as a default (issue 12).
+        QTest::newRow("units as text")
+            << set(m_good, "input_units.nT_per_unit", "100") << "nT_per_unit must be a number";
+        QTest::newRow("units object as text")
+            << set(m_good, "input_units", "uT") << "input_units must be an object";
+        QTest::newRow("operator as number")
+            << set(m_good, "operator", 7) << "\"operator\" must be text";
+        // Values no magnetometer can have are refused on reading: docs/profile-format.md.
+        const QJsonArray huge{QJsonArray{1e300, 0.0, 0.0}, QJsonArray{0.0, 1e300, 0.0},
+                              QJsonArray{0.0, 0.0, 1e300}};
+        QTest::newRow("offset 1e308")
+            << set(m_good, "correction.offset_nT", QJsonArray{1e308, 0.0, 0.0})
+            << "beyond any magnetometer's range";
+        QTest::newRow("matrix 1e300")
+            << set(m_good, "correction.matrix", huge) << "correction.matrix scales by";
+        QTest::newRow("units 1e300")
+            << set(m_good, "input_units.nT_per_unit", 1e300) << "nT_per_unit must be a number from";
+        QTest::newRow("field 1e300") << set(m_good, "reference_field_nT", 1e300)
+                                     << "reference_field_nT must be a positive number up to";
+        QTest::newRow("parameter 1e300")
+            << set(m_good, "parameters.qx_nT", 1e300) << "\"qx_nT\" is 1e+300";
+        QTest::newRow("version 1e300") << set(m_good, "version", 1e300) << "version 1e+300";
+        // A sensor id that would start a new line in a firmware file is refused.
+        QTest::newRow("sensor id with CR") << set(m_good, "sensor.id", "HMC-1\rARMING_CHECK,0")
+                                           << "sensor.id holds control characters";
+        QTest::newRow("operator with ESC")
+            << set(m_good, "operator", "\x1b[2J") << "control characters";
     }
 
     void aBadProfileIsNamed()
@@ -143,6 +170,11 @@ private Q_SLOTS:
         QVERIFY(error.contains("not JSON"));
         QVERIFY(!CalibrationProfile::load(m_dir.filePath("absent.json"), &error));
         QVERIFY(error.contains("cannot be read"));
+        // JSON that is not an object: said so, not "not JSON (no error occurred)".
+        const QString array = testsupport::writeFile(m_dir.filePath("array.json"), "[1, 2, 3]");
+        QVERIFY(!CalibrationProfile::load(array, &error));
+        QVERIFY2(error.contains("JSON, but not an object") && !error.contains("no error"),
+                 qPrintable(error));
     }
 
     void undeterminedParametersStayNull()

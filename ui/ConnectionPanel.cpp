@@ -6,6 +6,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QRegularExpressionValidator>
 #include <QSettings>
 
 #include <algorithm>
@@ -18,8 +19,13 @@ ConnectionPanel::ConnectionPanel(QWidget* parent)
       m_sensor(new QLineEdit), m_operator(new QLineEdit)
 {
     m_sensor->setPlaceholderText(tr("serial number on the sensor"));
+    // Plain text only: it goes into firmware files and certificates.
+    const QRegularExpression plain(
+        QStringLiteral("[^\\x{0}-\\x{1f}\\x{7f}-\\x{9f}\\x{2028}\\x{2029}]*"));
+    m_sensor->setValidator(new QRegularExpressionValidator(plain, m_sensor));
     m_sensor->setObjectName("sensorId");
     m_operator->setPlaceholderText(tr("your name"));
+    m_operator->setValidator(new QRegularExpressionValidator(plain, m_operator));
     m_port->setEditable(true); // a pty or any path can be typed
     m_port->setMinimumContentsLength(16);
     m_baud->addItem(tr("auto"), 0);

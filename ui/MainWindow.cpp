@@ -182,6 +182,11 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
         m_connection->setStatus(LinkState::NoData, message);
         updateLink();
     });
+    connect(&session, &DeviceSession::recordingFailed, this, [this](const QString& message) {
+        // The samples stay in memory; only the file stopped.
+        m_connection->setStatus(LinkState::Failed, message);
+        statusBar()->showMessage(message);
+    });
     connect(&session, &DeviceSession::probing, this, [this](const QString& message) {
         m_connection->setStatus(LinkState::Open, message);
         updateLink();
@@ -347,10 +352,10 @@ double MainWindow::plotReference()
     // says which.
     const auto reference = shownReference();
     const CalibrationResult* fit = currentResult();
-    const double value = reference     ? reference->first
-                         : m_verify    ? m_verify->profile.referenceFieldNt
-                         : fit         ? fit->fit.fieldNt
-                                       : 0.0;
+    const double value = reference  ? reference->first
+                         : m_verify ? m_verify->profile.referenceFieldNt
+                         : fit      ? fit->fit.fieldNt
+                                    : 0.0;
     const QString name = reference || m_verify ? tr("reference") : tr("fitted |B| (no reference)");
     if (m_field->seriesName(m_referenceSeries) != name)
         m_field->setSeriesName(m_referenceSeries, name);

@@ -4,6 +4,7 @@
 #include "calibration/RecordingCalibration.h"
 #include "field/ReferenceField.h"
 #include "history/CalibrationHistory.h"
+#include "io/SafeText.h"
 #include "profile/CalibrationProfile.h"
 
 #include <QFileInfo>
@@ -61,6 +62,14 @@ int runCalibrate(const QStringList& args)
     const QStringList files = parser.positionalArguments();
     if (files.size() != 1)
         return fail(QStringLiteral("calibrate needs exactly one FILE.csv"), kUsageError);
+    // What goes into generated files and terminals is text, never a control character.
+    for (const char* flag : {"sensor-id", "operator"}) {
+        if (safetext::hasControl(parser.value(QLatin1String(flag))))
+            return fail(QStringLiteral("--%1 holds a control character (a line end, an escape): "
+                                       "give plain text")
+                            .arg(QLatin1String(flag)),
+                        kUsageError);
+    }
 
     CalibrationOptions options;
     QString error;

@@ -3,6 +3,7 @@
 #include "calibration/Calibration.h"
 #include "field/WorldMagneticModel.h"
 #include "fit/ParameterText.h"
+#include "io/SafeText.h"
 #include "io/Units.h"
 
 #include <QCoreApplication>
@@ -47,15 +48,45 @@ std::unique_ptr<QCoreApplication> makeApplication(int& argc, char** argv)
     return app;
 }
 
+namespace {
+
+/// stdout or stderr with every control byte shown as \xNN (safetext::terminal): whatever a file,
+/// a profile or a history holds, nothing printed can move the terminal's cursor or clear it.
+class TerminalDevice : public QIODevice
+{
+public:
+    explicit TerminalDevice(FILE* stream) : m_stream(stream) { open(QIODevice::WriteOnly); }
+
+protected:
+    qint64 readData(char*, qint64) override { return -1; }
+    qint64 writeData(const char* data, qint64 size) override
+    {
+        const QByteArray safe = magbench::safetext::terminal(
+            QByteArray::fromRawData(data, static_cast<qsizetype>(size)));
+        if (std::fwrite(safe.constData(), 1, static_cast<std::size_t>(safe.size()), m_stream) !=
+            static_cast<std::size_t>(safe.size()))
+            return -1;
+        std::fflush(m_stream);
+        return size;
+    }
+
+private:
+    FILE* m_stream;
+};
+
+} // namespace
+
 QTextStream& out()
 {
-    static QTextStream s(stdout);
+    static TerminalDevice device(stdout);
+    static QTextStream s(&device);
     return s;
 }
 
 QTextStream& err()
 {
-    static QTextStream s(stderr);
+    static TerminalDevice device(stderr);
+    static QTextStream s(&device);
     return s;
 }
 

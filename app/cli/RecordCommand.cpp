@@ -94,6 +94,13 @@ int runRecord(const QStringList& args)
             err() << "magbench-cli: " << m << Qt::endl; // said once, not every second
         lastWarning = m;
     });
+    // A recording that cannot be written is stopped at once and said: never "recorded 774
+    // samples" into a full disk.
+    QObject::connect(&session, &DeviceSession::recordingFailed, [&](const QString& m) {
+        err() << "magbench-cli: " << m << Qt::endl;
+        failure = m;
+        QCoreApplication::quit();
+    });
     QObject::connect(&session, &DeviceSession::protocolChosen, [](Protocol p, const QString& why) {
         err() << "magbench-cli: decoding " << protocol::name(p) << " (" << why << ")" << Qt::endl;
     });
@@ -108,6 +115,11 @@ int runRecord(const QStringList& args)
     session.stop();
     const RejectCounts rejects = session.rejects();
     const auto samples = session.samples().size();
+    if (!session.recordingError().isEmpty()) {
+        out() << "received " << samples << " samples, but " << o.recordPath
+              << " could not be written: " << session.recordingError() << Qt::endl;
+        return kDataError;
+    }
     out() << "recorded " << samples << " samples ("
           << (session.protocol() ? protocol::name(*session.protocol())
                                  : QStringLiteral("format not recognised"))

@@ -48,12 +48,18 @@ DeviceSession::DeviceSession(QObject* parent) : QObject(parent)
                     Q_EMIT stateChanged(LinkState::Failed, error);
                     return;
                 }
+                m_flush.start();
             }
         }
         Q_EMIT stateChanged(s, m);
     });
     m_health.setInterval(500);
     connect(&m_health, &QTimer::timeout, this, &DeviceSession::checkHealth);
+    m_flush.setInterval(100);
+    connect(&m_flush, &QTimer::timeout, this, [this] {
+        m_recorder.flushIfDue();
+        checkRecorder();
+    });
 }
 
 DeviceSession::~DeviceSession()
@@ -78,6 +84,8 @@ bool DeviceSession::start(const SessionOptions& options, QString* error)
     m_lastSaidMs = -1000000;
     m_recordPending.clear();
     m_recorder.close();
+    m_flush.stop();
+    m_recordingFailed = false;
     if (!options.recordPath.isEmpty()) {
         if (!Recorder::canCreate(options.recordPath, error))
             return false;
@@ -129,6 +137,15 @@ void DeviceSession::stop()
     m_health.stop();
     m_link.close();
     m_recorder.flush();
+    checkRecorder();
+}
+
+void DeviceSession::checkRecorder()
+{
+    if (m_recordingFailed || m_recorder.error().isEmpty())
+        return;
+    m_recordingFailed = true;
+    Q_EMIT recordingFailed(m_recorder.error());
 }
 
 std::optional<Protocol> DeviceSession::protocol() const
@@ -184,6 +201,7 @@ void DeviceSession::onBytes(const QByteArray& bytes, qint64 receivedNs)
     m_bytes += bytes.size();
     m_rateBytes += bytes.size();
     m_recorder.addBytes(bytes);
+    checkRecorder();
     if (m_decoder) {
         decode(bytes, receivedNs);
         return;
@@ -300,6 +318,7 @@ void DeviceSession::emitSamples(qint64 receivedNs)
         m_samples.push_back({t, s, receivedNs});
         m_recorder.addSample(t, s);
     }
+    checkRecorder();
     m_rateSamples += static_cast<long long>(m_scratch.size());
     if (!m_found && m_rateSamples >= kFoundAfterSamples) {
         m_found = true;

@@ -49,6 +49,8 @@ public:
     /// The rates baud "auto" tries, the most common first.
     static constexpr int kAutoBaudRates[] = {115200, 9600,   57600,  38400,
                                              19200,  230400, 460800, 921600};
+    /// The recording's error, once writing failed; empty while everything is written.
+    QString recordingError() const { return m_recorder.error(); }
     /// Bytes arriving without a sample for this long are said to be undecodable.
     static constexpr int kUndecodableMs = 2000;
 
@@ -98,6 +100,9 @@ Q_SIGNALS:
     void undecodable(const QString& message);
     /// Baud "auto" moves on to the next rate.
     void probing(const QString& message);
+    /// Writing the recording failed (a full disk, the file gone): said once, at once; the
+    /// samples go on being received and kept in memory.
+    void recordingFailed(const QString& message);
 
 private:
     void onBytes(const QByteArray& bytes, qint64 receivedNs);
@@ -107,6 +112,7 @@ private:
     void tryNextBaud();
     void resetDecoding();
     QString bytesNote(double bytesPerSecond) const;
+    void checkRecorder();
 
     SerialLink m_link;
     SessionOptions m_options;
@@ -141,6 +147,8 @@ private:
     QString m_undecodable;
     bool m_found = false;
     QString m_recordPending; ///< the recording to create once the port opens
+    QTimer m_flush;          ///< writes the recording out while the stream is stalled, too
+    bool m_recordingFailed = false;
     int m_baudIndex = 0, m_baudRounds = 0;
     bool m_switchingBaud = false;
     bool m_weakGuess = false;  ///< the decoder is a guess the detection was not sure of

@@ -56,21 +56,36 @@ bool Recorder::open(const QString& csvPath, QString* error)
     }
     m_pending = "t,x,y,z,raw_x,raw_y,raw_z\n";
     m_samples = 0;
+    m_error.clear();
     m_sinceFlush.start();
-    flush();
+    if (!flush()) {
+        if (error)
+            *error = m_error;
+        close();
+        return false;
+    }
     return true;
+}
+
+void Recorder::failed(const QFile& file)
+{
+    if (!m_error.isEmpty())
+        return;
+    m_error = QStringLiteral("%1: writing failed (%2); nothing more is written to it")
+                  .arg(file.fileName(), file.errorString());
 }
 
 void Recorder::addBytes(QByteArrayView bytes)
 {
-    if (m_bytes.isOpen())
-        m_bytes.write(bytes.data(), bytes.size());
+    if (m_bytes.isOpen() && m_error.isEmpty() &&
+        m_bytes.write(bytes.data(), bytes.size()) != bytes.size())
+        failed(m_bytes);
     flushIfDue();
 }
 
 void Recorder::addSample(double t, const DecodedSample& s)
 {
-    if (!m_csv.isOpen())
+    if (!m_csv.isOpen() || !m_error.isEmpty())
         return;
     appendNumber(m_pending, t);
     for (int a = 0; a < 3; ++a) {
@@ -88,20 +103,27 @@ void Recorder::addSample(double t, const DecodedSample& s)
 
 void Recorder::flushIfDue()
 {
-    if (m_sinceFlush.isValid() && m_sinceFlush.elapsed() >= 250)
+    if (m_sinceFlush.isValid() && m_sinceFlush.elapsed() >= kFlushMs)
         flush();
 }
 
-void Recorder::flush()
+bool Recorder::flush()
 {
-    if (m_csv.isOpen()) {
-        m_csv.write(m_pending);
-        m_pending.clear();
-        m_csv.flush();
-    }
-    if (m_bytes.isOpen())
-        m_bytes.flush();
     m_sinceFlush.restart();
+    if (!m_error.isEmpty())
+        return false;
+    if (m_csv.isOpen() && !m_pending.isEmpty()) {
+        if (m_csv.write(m_pending) != m_pending.size() || !m_csv.flush()) {
+            failed(m_csv);
+            return false;
+        }
+        m_pending.clear();
+    }
+    if (m_bytes.isOpen() && !m_bytes.flush()) {
+        failed(m_bytes);
+        return false;
+    }
+    return true;
 }
 
 void Recorder::close()

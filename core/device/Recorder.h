@@ -9,8 +9,10 @@
 namespace magbench {
 
 /// Writes a session as it arrives: decoded samples to a CSV (t,x,y,z in nT, then the raw numbers)
-/// that `magbench-cli calibrate` reads, and every received byte to FILE.bytes. Flushed at least
-/// once a second, so a crash or a pulled cable loses at most the last second.
+/// that `magbench-cli calibrate` reads, and every received byte to FILE.bytes. What is received is
+/// handed to the system within kFlushMs (the owner calls flushIfDue() on a timer, so a stalled
+/// stream is written too), so a crash or a pulled cable loses at most that. The first write that
+/// fails (a full disk, a file gone) is kept as error() and nothing more is written.
 class Recorder
 {
 public:
@@ -23,22 +25,29 @@ public:
     bool isOpen() const { return m_csv.isOpen(); }
     QString path() const { return m_csv.fileName(); }
 
+    static constexpr int kFlushMs = 150;
+
     void addBytes(QByteArrayView bytes);
     void addSample(double t, const DecodedSample& s);
-    /// Writes out what is buffered now.
-    void flush();
+    /// Writes out what is buffered now; false when a write failed (now or before).
+    bool flush();
+    /// Writes out what is buffered when it has waited kFlushMs.
+    void flushIfDue();
     void close();
 
     long long samples() const { return m_samples; }
+    /// Why writing stopped, after the first failed write; empty while all is written.
+    QString error() const { return m_error; }
 
 private:
-    void flushIfDue();
+    void failed(const QFile& file);
 
     QFile m_csv;
     QFile m_bytes;
     QByteArray m_pending;
     QElapsedTimer m_sinceFlush;
     long long m_samples = 0;
+    QString m_error;
 };
 
 } // namespace magbench

@@ -2,10 +2,12 @@
 
 #include "calibration/Calibration.h"
 #include "io/AtomicFile.h"
+#include "io/SafeText.h"
 #include "io/Units.h"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
+#include <Eigen/SVD>
 
 #include <QFile>
 #include <QJsonArray>
@@ -160,6 +162,11 @@ std::optional<CalibrationProfile> CalibrationProfile::fromJson(const QJsonObject
     const QJsonValue v = o.value("version");
     if (!v.isDouble() || v.toDouble() != std::floor(v.toDouble()))
         return refuse(QStringLiteral("\"version\" must be a whole number"));
+    if (std::abs(v.toDouble()) > 1e6) // not a version any MagBench will ever write
+        return refuse(QStringLiteral("profile version %1 is not supported (this MagBench reads "
+                                     "versions 1 to %2)")
+                          .arg(v.toDouble(), 0, 'g', 6)
+                          .arg(kVersion));
     const int version = v.toInt();
     if (version > kVersion)
         return refuse(QStringLiteral("profile version %1 is newer than this MagBench reads (up to "
@@ -177,6 +184,7 @@ std::optional<CalibrationProfile> CalibrationProfile::fromJson(const QJsonObject
     Eigen::Vector3d offset;
     if (!readVector(c.value("offset_nT"), &offset))
         return refuse(QStringLiteral("correction.offset_nT must be three finite numbers"));
+
     const QJsonArray rows = c.value("matrix").toArray();
     Eigen::Matrix3d m;
     for (int r = 0; r < 3; ++r) {
@@ -196,17 +204,25 @@ std::optional<CalibrationProfile> CalibrationProfile::fromJson(const QJsonObject
                                      "axis")
                           .arg(smallest));
     p.correction = AffineModel(m, offset);
-    const QJsonObject units = o.value("input_units").toObject();
+    const QJsonValue unitsValue = o.value("input_units");
+    if (!unitsValue.isUndefined() && !unitsValue.isObject())
+        return refuse(QStringLiteral("input_units must be an object {\"name\", \"nT_per_unit\"}"));
+    const QJsonObject units = unitsValue.toObject();
     if (!units.value("name").isUndefined() && !units.value("name").isString())
         return refuse(QStringLiteral("input_units.name must be text"));
     p.inputUnits = units.value("name").toString("nT");
-    p.inputNtPerUnit = units.value("nT_per_unit").toDouble(1.0);
-    if (!(p.inputNtPerUnit > 0.0) || !std::isfinite(p.inputNtPerUnit))
-        return refuse(QStringLiteral("input_units.nT_per_unit must be a positive number"));
+    const QJsonValue perUnit = units.value("nT_per_unit");
+    if (!perUnit.isUndefined() && !perUnit.isDouble())
+        return refuse(
+            QStringLiteral("input_units.nT_per_unit must be a number, not %1")
+                .arg(perUnit.isString() ? QStringLiteral("text") : QStringLiteral("that")));
+    p.inputNtPerUnit = perUnit.toDouble(1.0);
     const QJsonValue sensor = o.value("sensor").toObject().value("id");
     if (!sensor.isString())
         return refuse(QStringLiteral("sensor.id must be text"));
     p.sensorId = sensor.toString();
+    if (safetext::hasControl(p.sensorId))
+        return refuse(QStringLiteral("sensor.id holds control characters"));
     p.created = QDateTime::fromString(o.value("created").toString(), Qt::ISODate);
     if (!p.created.isValid())
         return refuse(QStringLiteral("\"created\" must be an ISO 8601 date and time, not \"%1\"")
@@ -216,13 +232,20 @@ std::optional<CalibrationProfile> CalibrationProfile::fromJson(const QJsonObject
         return refuse(QStringLiteral("\"model\" \"%1\" is none of offset, scale, paper9, affine12")
                           .arg(p.model));
     const QJsonValue field = o.value("reference_field_nT");
-    if (!field.isDouble() || !(field.toDouble() > 0.0) || !std::isfinite(field.toDouble()))
-        return refuse(QStringLiteral("reference_field_nT must be a positive number"));
+    if (!field.isDouble())
+        return refuse(QStringLiteral("reference_field_nT must be a number"));
     p.referenceFieldNt = field.toDouble();
     p.referenceSource = o.value("reference_source").toString();
     p.software = o.value("software").toString();
     // Version 1 had no operator and no recording: they stay empty.
+    for (const char* key : {"operator", "recording", "reference_source", "software", "model"}) {
+        const QJsonValue text = o.value(QLatin1String(key));
+        if (!text.isUndefined() && !text.isString())
+            return refuse(QStringLiteral("\"%1\" must be text").arg(QLatin1String(key)));
+    }
     p.operatorName = o.value("operator").toString();
+    if (safetext::hasControl(p.operatorName))
+        return refuse(QStringLiteral("\"operator\" holds control characters"));
     p.recording = o.value("recording").toString();
     if (!o.value("parameters").isObject())
         return refuse(QStringLiteral("\"parameters\" must be an object of numbers"));
@@ -253,7 +276,47 @@ std::optional<CalibrationProfile> CalibrationProfile::fromJson(const QJsonObject
     }
     p.correlation = o.value("correlation").toObject();
     p.quality = o.value("quality").toObject();
+    const QString impossible = p.implausible();
+    if (!impossible.isEmpty())
+        return refuse(impossible);
     return p;
+}
+
+QString CalibrationProfile::implausible() const
+{
+    const Eigen::Vector3d offset = correction.offset();
+    if (!offset.allFinite() || offset.cwiseAbs().maxCoeff() > kMaxOffsetNt)
+        return QStringLiteral("correction.offset_nT %1 nT is beyond any magnetometer's range (at "
+                              "most %2 nT)")
+            .arg(offset.cwiseAbs().maxCoeff(), 0, 'g', 4)
+            .arg(kMaxOffsetNt, 0, 'g', 3);
+    // A correction's scales are near one: a singular value outside kMinScale … kMaxScale would
+    // turn a magnetometer's reading into something no field is.
+    const Eigen::Matrix3d& m = correction.matrix();
+    if (!m.allFinite())
+        return QStringLiteral("correction.matrix is not finite");
+    const Eigen::Vector3d sv = Eigen::JacobiSVD<Eigen::Matrix3d>(m).singularValues();
+    if (sv.maxCoeff() > kMaxScale || sv.minCoeff() < kMinScale)
+        return QStringLiteral("correction.matrix scales by %1 … %2, outside %3 … %4: no sensor "
+                              "needs that")
+            .arg(sv.minCoeff(), 0, 'g', 3)
+            .arg(sv.maxCoeff(), 0, 'g', 3)
+            .arg(kMinScale)
+            .arg(kMaxScale);
+    if (!(inputNtPerUnit >= kMinNtPerUnit && inputNtPerUnit <= kMaxNtPerUnit))
+        return QStringLiteral("input_units.nT_per_unit must be a number from %1 to %2")
+            .arg(kMinNtPerUnit)
+            .arg(kMaxNtPerUnit, 0, 'g', 3);
+    if (!(referenceFieldNt > 0.0 && referenceFieldNt <= kMaxFieldNt))
+        return QStringLiteral("reference_field_nT must be a positive number up to %1 nT")
+            .arg(kMaxFieldNt, 0, 'g', 3);
+    for (std::size_t i = 0; i < parameters.size(); ++i) {
+        if (std::isfinite(parameters[i]) && std::abs(parameters[i]) > kMaxOffsetNt)
+            return QStringLiteral("parameter \"%1\" is %2, beyond any magnetometer's range")
+                .arg(parameterNames.value(static_cast<qsizetype>(i)))
+                .arg(parameters[i], 0, 'g', 4);
+    }
+    return {};
 }
 
 std::optional<CalibrationProfile> CalibrationProfile::load(const QString& path, QString* error)
@@ -265,8 +328,15 @@ std::optional<CalibrationProfile> CalibrationProfile::load(const QString& path, 
     }
     QJsonParseError pe;
     const QJsonDocument doc = QJsonDocument::fromJson(f.readAll(), &pe);
+    if (pe.error != QJsonParseError::NoError) {
+        setError(error, QStringLiteral("%1: not JSON (%2 at byte %3)")
+                            .arg(path, pe.errorString())
+                            .arg(pe.offset));
+        return std::nullopt;
+    }
     if (!doc.isObject()) {
-        setError(error, QStringLiteral("%1: not JSON (%2)").arg(path, pe.errorString()));
+        setError(error,
+                 QStringLiteral("%1: JSON, but not an object: not a MagBench profile").arg(path));
         return std::nullopt;
     }
     QString why;

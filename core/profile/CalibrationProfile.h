@@ -21,6 +21,12 @@ struct CalibrationProfile
 {
     static constexpr int kVersion = 2; ///< version 1 files are read and migrated
 
+    /// What no magnetometer's calibration can be, refused on reading (docs/profile-format.md).
+    static constexpr double kMaxOffsetNt = 1e7; ///< 100 gauss, past any sensor's range
+    static constexpr double kMinScale = 1e-3, kMaxScale = 1e3; ///< the matrix's singular values
+    static constexpr double kMinNtPerUnit = 1e-3, kMaxNtPerUnit = 1e7; ///< units of the raw input
+    static constexpr double kMaxFieldNt = 1e7;                         ///< the reference field
+
     QString sensorId;
     QString operatorName; ///< who calibrated; empty when not given
     QDateTime created;
@@ -55,6 +61,10 @@ struct CalibrationProfile
     /// The gates that failed, each as "label: value (needs …)" (with what to do, when
     /// `hints`); "no verdict" when the profile has none; empty for a PASS.
     QStringList failedGates(bool hints = true) const;
+
+    /// Why no magnetometer could have this calibration (an offset, a scale, the units or the
+    /// reference beyond the bounds above, or a number that is not finite); empty when it could.
+    QString implausible() const;
 
     /// The corrected field (nT) of one raw sample in the device's own units.
     Eigen::Vector3d apply(const Eigen::Vector3d& raw) const;
