@@ -39,7 +39,9 @@ add_library(magbench_core STATIC
     history/HistoryConnection.cpp history/HistoryConnection.h
     fit/ScalarFit.cpp fit/ScalarFit.h
     io/AtomicFile.cpp io/AtomicFile.h
+    io/AxisNames.cpp io/AxisNames.h
     io/CsvTable.cpp io/CsvTable.h
+    io/Limits.h
     io/Recording.h
     io/SafeText.cpp io/SafeText.h
     io/Units.cpp io/Units.h

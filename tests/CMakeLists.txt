@@ -42,6 +42,9 @@ magbench_test(tst_cli_device)
 add_dependencies(tst_cli_device magbench-cli magbench)
 target_compile_definitions(tst_cli_device PRIVATE MAGBENCH_GUI="$<TARGET_FILE:magbench>")
 magbench_test(tst_export)
+# Malformed recordings, profiles and flags through the real command line, as a table.
+magbench_test(tst_bad_input)
+add_dependencies(tst_bad_input magbench-cli)
 magbench_test(tst_cli_export)
 add_dependencies(tst_cli_export magbench-cli)
 

@@ -6,6 +6,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -58,7 +59,8 @@ private Q_SLOTS:
                                 << "line 3: 2 values where 3";
         QTest::newRow("empty") << "x,y,z\n"
                                << "no data rows";
-        QTest::newRow("binary") << QString::fromLatin1("\x01\x02\xff,\x7f\n\x03\n") << "line 2";
+        QTest::newRow("binary") << QString::fromLatin1("\x01\x02\xff,\x7f\n\x03\n")
+                                << "line 1: not text (the byte \\x01 at column 1)";
         // A control byte is shown, never sent to the terminal as it is.
         QTest::newRow("escape") << QString::fromLatin1("x,y,z\n1,\x1b[2J,3\n")
                                 << "column 2: \"\\x1b[2J\" is not a number";
@@ -122,6 +124,138 @@ private Q_SLOTS:
         QVERIFY2(error.contains("2 values where 4 columns are expected"), qPrintable(error));
     }
 
+    void encodingsAndLineEndsReadTheSame_data()
+    {
+        QTest::addColumn<QByteArray>("bytes");
+        const QByteArray plain = "t,x,y,z\n0,1,2,3\n1,4,5,6\n";
+        auto utf16 = [](const QByteArray& utf8, bool bigEndian, bool mark) {
+            QByteArray out;
+            if (mark)
+                out += bigEndian ? QByteArray("\xfe\xff", 2) : QByteArray("\xff\xfe", 2);
+            for (const QChar c : QString::fromUtf8(utf8)) {
+                const char hi = static_cast<char>(c.unicode() >> 8);
+                const char lo = static_cast<char>(c.unicode() & 0xff);
+                out += bigEndian ? hi : lo;
+                out += bigEndian ? lo : hi;
+            }
+            return out;
+        };
+        QTest::newRow("lf") << plain;
+        QTest::newRow("cr only") << QByteArray("t,x,y,z\r0,1,2,3\r1,4,5,6\r");
+        QTest::newRow("cr lf") << QByteArray("t,x,y,z\r\n0,1,2,3\r\n1,4,5,6\r\n");
+        QTest::newRow("utf-8 mark") << QByteArray("\xef\xbb\xbf") + plain;
+        QTest::newRow("utf-16 le mark") << utf16(plain, false, true);
+        QTest::newRow("utf-16 be mark") << utf16(plain, true, true);
+        QTest::newRow("utf-16 le bare") << utf16(plain, false, false);
+        QTest::newRow("quoted") << QByteArray("\"t\",\"x\",\"y\",\"z\"\n\"0\",\"1\",\"2\",\"3\"\n"
+                                              "1,4,5,6\n");
+    }
+
+    void encodingsAndLineEndsReadTheSame()
+    {
+        // Each read as the plain file is, fed whole, byte by byte and cut at every point.
+        QFETCH(QByteArray, bytes);
+        QString error;
+        const auto t = csv::parse(QByteArrayView(bytes), "test", &error);
+        QVERIFY2(t, qPrintable(error));
+        QCOMPARE(t->header, QStringList({"t", "x", "y", "z"}));
+        QCOMPARE(t->values, std::vector<double>({0, 1, 2, 3, 1, 4, 5, 6}));
+        QCOMPARE(t->lineOfRow, std::vector<int>({2, 3}));
+        for (qsizetype step : {qsizetype(1), qsizetype(2), qsizetype(3), qsizetype(7)}) {
+            csv::Reader reader("test");
+            for (qsizetype i = 0; i < bytes.size(); i += step)
+                reader.feed(QByteArrayView(bytes).sliced(i, std::min(step, bytes.size() - i)));
+            const auto cut = reader.finish(&error);
+            QVERIFY2(cut, qPrintable(error));
+            QCOMPARE(cut->values, t->values);
+            QCOMPARE(cut->lineOfRow, t->lineOfRow);
+        }
+    }
+
+    void notTextIsSaidAtOnce()
+    {
+        QString error;
+        // A file of zeros (a disk image, a sparse file): the first chunk says it, the rest is
+        // never read.
+        const QString zeros = m_dir.filePath("zeros.csv");
+        {
+            QFile f(zeros);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            QVERIFY(f.resize(qint64(256) << 20)); // sparse: no disk used
+        }
+        QVERIFY(!csv::read(zeros, &error));
+        QVERIFY2(error.contains("line 1: a NUL byte: this is not a text file"), qPrintable(error));
+        // The lines before a NUL are read first, and their errors come first.
+        QVERIFY(!csv::parse(QByteArrayView("x,y,z\n1,2,3\n4,5,6\n7,8\0,9\n", 24), "t", &error));
+        QVERIFY2(error.contains("line 4: a NUL byte"), qPrintable(error));
+        // A line without an end in sight.
+        QByteArray endless(3 << 20, '7');
+        endless.prepend("x,y,z\n");
+        QVERIFY(!csv::parse(QByteArrayView(endless), "t", &error));
+        QVERIFY2(error.contains("line 2: longer than 1 MiB without a line end"),
+                 qPrintable(error));
+        // A folder is a folder, not "no such file".
+        QVERIFY(!csv::read(m_dir.path(), &error));
+        QVERIFY2(error.contains("is a folder, not a recording"), qPrintable(error));
+        // A header and nothing else.
+        QVERIFY(!csv::parse(QString("x,y,z\n# only a comment\n"), "t", &error));
+        QVERIFY2(error.contains("no data rows (only the header x,y,z)"), qPrintable(error));
+    }
+
+    void aRecordingsAxesByTheOneRule_data()
+    {
+        QTest::addColumn<QByteArray>("text");
+        QTest::addColumn<double>("x");
+        QTest::newRow("x,y,z") << QByteArray("t,x,y,z\n0,1,2,3\n") << 1.0;
+        QTest::newRow("mx before x") << QByteArray("x,y,z,mx,my,mz\n9,9,9,1,2,3\n") << 1.0;
+        QTest::newRow("imu") << QByteArray("time,ax,ay,az,gx,gy,gz,Mag_X,Mag_Y,Mag_Z\n"
+                                           "0,9,9,9,9,9,9,1,2,3\n")
+                             << 1.0;
+        QTest::newRow("units, quoted") << QByteArray("\"B1x_nT\";\"B1y_nT\";\"B1z_nT\"\n1;2;3\n")
+                                       << 1.0;
+    }
+
+    void aRecordingsAxesByTheOneRule()
+    {
+        QFETCH(QByteArray, text);
+        QFETCH(double, x);
+        QString error;
+        const auto r = recordingcsv::read(write("axes.csv", text), recordingcsv::Reference::Optional,
+                                          &error);
+        QVERIFY2(r, qPrintable(error));
+        QCOMPARE(r->output[0], Eigen::Vector3d(x, 2, 3));
+        QCOMPARE(r->line, std::vector<int>({2}));
+    }
+
+    void valuesNoMagnetometerGivesAreNamed()
+    {
+        QString error;
+        QByteArray text = "t,x,y,z\n";
+        for (int i = 0; i < 50; ++i)
+            text += QByteArray::number(i) + ",20000,-3000,41000\n";
+        text += "50,20000,1e300,41000\n";
+        QVERIFY(!recordingcsv::read(write("huge.csv", text), recordingcsv::Reference::Optional,
+                                    &error));
+        QVERIFY2(error.contains("line 52, column 3: 1e+300 is outside any magnetometer's range"),
+                 qPrintable(error));
+        // The time column is no field: a large time is a time.
+        QVERIFY2(recordingcsv::read(write("late.csv", "t,x,y,z\n1e12,1,2,3\n"),
+                                    recordingcsv::Reference::Optional, &error),
+                 qPrintable(error));
+        // A column named for the fit is read in the same pass, or named as missing.
+        std::vector<double> field;
+        const auto r = recordingcsv::read(write("f.csv", "x,y,z,f\n1,2,3,50000\n4,5,6,50001\n"),
+                                          recordingcsv::Reference::Optional, &error, "F", &field);
+        QVERIFY2(r, qPrintable(error));
+        QCOMPARE(field, std::vector<double>({50000, 50001}));
+        QVERIFY(!recordingcsv::read(write("g.csv", "x,y,z\n1,2,3\n"),
+                                    recordingcsv::Reference::Optional, &error, "f", &field));
+        QVERIFY2(error.contains("has no column \"f\" (columns: x, y, z)"), qPrintable(error));
+        QVERIFY(!recordingcsv::read(write("h.csv", "a,b,c\n1,2,3\n"),
+                                    recordingcsv::Reference::Optional, &error));
+        QVERIFY2(error.contains("names taken: x,y,z, mx,my,mz"), qPrintable(error));
+    }
+
     void writtenNumbersReadBackExactly()
     {
         // Each number written as the shortest text that reads back to the same double.
@@ -130,8 +264,8 @@ private Q_SLOTS:
         std::uniform_real_distribution<double> u(-1.0, 1.0);
         for (int i = 0; i < 2000; ++i) {
             r.time.push_back(i * 0.013);
-            r.output.emplace_back(60000.0 * u(rng), 1e-7 * u(rng), std::ldexp(u(rng), 40));
-            r.reference.emplace_back(u(rng), 3.0 * u(rng), 1e300 * u(rng));
+            r.output.emplace_back(60000.0 * u(rng), 1e-7 * u(rng), std::ldexp(u(rng), 33));
+            r.reference.emplace_back(u(rng), 3.0 * u(rng), 1e10 * u(rng)); // the largest allowed
         }
         QString error;
         const QString path = m_dir.filePath("exact.csv");

@@ -410,6 +410,61 @@ private Q_SLOTS:
         QCOMPARE(session.rejects().byReason.at("partial first line"), 1LL);
     }
 
+    void aStalledStreamIsOnDiskWithinAFlush()
+    {
+        PseudoTerminal pty;
+        QByteArray lines = "\n";
+        for (int i = 0; i < 40; ++i)
+            lines += QByteArray::number(12000 + i) + ",-3400,41000\n";
+        QVERIFY(pty.writeAll(lines));
+        DeviceSession session;
+        SessionOptions o;
+        o.serial.port = pty.slavePath();
+        o.protocol = Protocol::Csv;
+        o.recordPath = m_dir.filePath("stalled.csv");
+        QString error;
+        QVERIFY2(session.start(o, &error), qPrintable(error));
+        QTRY_COMPARE_WITH_TIMEOUT(static_cast<int>(session.samples().size()), 40, 5000);
+        // Nothing more arrives: what came is on disk all the same (within Recorder::kFlushMs;
+        // the wait allowed here is only generous for a busy machine), while the session is open.
+        auto onDisk = [&] {
+            QFile f(o.recordPath);
+            return f.open(QIODevice::ReadOnly) ? f.readAll().count('\n') - 1 : -1;
+        };
+        QTRY_COMPARE_WITH_TIMEOUT(onDisk(), 40LL, 3000);
+        QVERIFY(session.recordingError().isEmpty());
+    }
+
+    void aFailedWriteIsSaidAtOnceAndCollectionGoesOn()
+    {
+        // The raw bytes' file on a full disk: the header is written, the first flush fails.
+        const QString path = m_dir.filePath("full.csv");
+        QFile::remove(path + ".bytes");
+        QVERIFY(QFile::link("/dev/full", path + ".bytes"));
+        PseudoTerminal pty;
+        DeviceSession session;
+        QSignalSpy failed(&session, &DeviceSession::recordingFailed);
+        SessionOptions o;
+        o.serial.port = pty.slavePath();
+        o.protocol = Protocol::Csv;
+        o.recordPath = path;
+        QString error;
+        QVERIFY2(session.start(o, &error), qPrintable(error));
+        QVERIFY(pty.writeAll("\n12000,-3400,41000\n12001,-3400,41000\n"));
+        QTRY_COMPARE_WITH_TIMEOUT(failed.count(), 1, 3000);
+        const QString message = failed.first().first().toString();
+        QVERIFY2(message.contains("full.csv.bytes") && message.contains("writing failed") &&
+                     message.contains("No space left"),
+                 qPrintable(message));
+        QCOMPARE(session.recordingError(), message);
+        // The samples keep coming into memory, and the failure is said once.
+        QVERIFY(pty.writeAll("12002,-3400,41000\n12003,-3400,41000\n"));
+        QTRY_COMPARE_WITH_TIMEOUT(static_cast<int>(session.samples().size()), 4, 5000);
+        QTest::qWait(300);
+        QCOMPARE(failed.count(), 1);
+        QFile::remove(path + ".bytes");
+    }
+
     void closeAndReopenCarriesOn()
     {
         VirtualDeviceConfig c;

@@ -14,6 +14,9 @@
 #include <csignal>
 
 #include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 using namespace magbench;
 
@@ -245,6 +248,43 @@ private Q_SLOTS:
         const auto back = CalibrationProfile::load(path, &error);
         QVERIFY2(back, qPrintable(error));
         QCOMPARE(back->sensorId, QString("HMC-7"));
+    }
+
+    void leftoversOfAKilledWriteAreRemoved()
+    {
+        // A write killed between its temporary file and the rename leaves that file: the next
+        // write of the same profile removes it, and leaves alone one whose process still runs.
+        QTemporaryDir dir;
+        const QString path = dir.filePath("p.json");
+        const pid_t child = fork();
+        if (child == 0)
+            _exit(0);
+        QVERIFY(child > 0);
+        waitpid(child, nullptr, 0); // gone: its pid names no process now
+        const QString dead = QStringLiteral("p.json.magbench-tmp-%1-0badf00d").arg(child);
+        const QString live = QStringLiteral("p.json.magbench-tmp-%1-0000beef").arg(getppid());
+        const QString other = QStringLiteral("q.json.magbench-tmp-%1-00000001").arg(child);
+        for (const QString& name : {dead, live, other})
+            testsupport::writeFile(dir.filePath(name), "{\"half\":");
+        const auto p = CalibrationProfile::fromJson(m_good, nullptr);
+        QString error;
+        QVERIFY2(p->save(path, &error), qPrintable(error));
+        QStringList left = QDir(dir.path()).entryList(QDir::Files);
+        left.sort();
+        QCOMPARE(left, QStringList({"p.json", live, other}));
+        // Written through a link to its target; the mode of an existing file is kept.
+        QVERIFY(QFile::setPermissions(path, QFile::ReadOwner | QFile::WriteOwner));
+        QVERIFY(QFile::link(path, dir.filePath("link.json")));
+        QVERIFY2(p->save(dir.filePath("link.json"), &error), qPrintable(error));
+        QVERIFY(QFileInfo(dir.filePath("link.json")).isSymLink());
+        struct stat st {};
+        QCOMPARE(::stat(QFile::encodeName(path).constData(), &st), 0);
+        QCOMPARE(st.st_mode & 0777, 0600u);
+        // A device is written to, never replaced: /dev/full says it is full.
+        QVERIFY(QFile::link("/dev/full", dir.filePath("full.json")));
+        QVERIFY(!p->save(dir.filePath("full.json"), &error));
+        QVERIFY2(error.contains("No space left on device"), qPrintable(error));
+        QVERIFY(QFileInfo("/dev/full").exists() && !QFileInfo("/dev/full").isFile());
     }
 
     void anUnwritablePathSaysSo()

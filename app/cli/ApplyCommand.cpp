@@ -20,7 +20,7 @@ int runApply(const QStringList& args)
     parser.addPositionalArgument("FILE.csv", "The raw recording (x,y,z in the device's units).");
     parser.addOptions({
         {"units", "The raw units, if not those the profile was made from.", "UNITS"},
-        {"out", "The corrected CSV to write.", "OUT.csv"},
+        {"out", "The corrected CSV to write (never the profile or the recording).", "OUT.csv"},
     });
     int code = 0;
     if (!parse(parser, args, &code))
@@ -31,7 +31,11 @@ int runApply(const QStringList& args)
     if (!parser.isSet("out"))
         return fail(QStringLiteral("apply needs --out OUT.csv"), kUsageError);
 
+    if (const QString same = outputIsInput("out", parser.value("out"), pos); !same.isEmpty())
+        return fail(same, kUsageError);
     QString error;
+    if (parser.isSet("units") && !units::valid(parser.value("units"), &error))
+        return fail(QStringLiteral("--units: %1").arg(error), kUsageError);
     auto profile = CalibrationProfile::load(pos[0], &error);
     if (!profile)
         return fail(error);

@@ -5,6 +5,7 @@
 #include "field/ReferenceField.h"
 #include "history/CalibrationHistory.h"
 #include "io/SafeText.h"
+#include "io/Units.h"
 #include "profile/CalibrationProfile.h"
 
 #include <QFileInfo>
@@ -41,7 +42,13 @@ int runCalibrate(const QStringList& args)
          "the history, which keeps calibrations by sensor).",
          "ID"},
         {"operator", "Who calibrated, for the profile and the certificate.", "NAME"},
-        {"out", "Write the calibration profile here (and add it to the history).", "PROFILE.json"},
+        {"out",
+         "Write the calibration profile here (and add it to the history). It is never the "
+         "recording itself, and a calibration that fails a gate does not replace a passing "
+         "profile already there: it is refused with the reason (nothing is written) unless "
+         "--force is given.",
+         "PROFILE.json"},
+        {"force", "Let a failing calibration replace a passing profile at --out."},
         {"history",
          "The history database: a SQLite file or postgresql://… (default: the "
          "user's data directory).",
@@ -93,7 +100,7 @@ int runCalibrate(const QStringList& args)
         return fail(QStringLiteral("--robust \"%1\": use none, huber or cauchy").arg(robust),
                     kUsageError);
     if (parser.isSet("fix-offset")) {
-        const auto q = parseTriple(parser.value("fix-offset"), &error);
+        const auto q = parseTriple(parser.value("fix-offset"), &error, CalibrationProfile::kMaxOffsetNt);
         if (!q)
             return fail(QStringLiteral("--fix-offset: %1").arg(error), kUsageError);
         options.fit.heldOffset = *q;
@@ -112,14 +119,30 @@ int runCalibrate(const QStringList& args)
         numberOption(parser, "min-samples", g.minSamples, &error, 0, 1e9).value_or(0));
     if (parser.isSet("max-rms"))
         g.maxResidualNt = numberOption(parser, "max-rms", 0, &error, 0, 1e12);
-    const auto range = parseTriple(parser.value("field-range") + ",0", &error);
     if (!error.isEmpty())
         return fail(error, kUsageError);
-    g.fieldMinNt = range->x();
-    g.fieldMaxNt = range->y();
+    const auto range =
+        parseNumbers(parser.value("field-range"), 2, &error, CalibrationProfile::kMaxFieldNt);
+    if (!range)
+        return fail(QStringLiteral("--field-range: %1").arg(error), kUsageError);
+    if (!((*range)[0] > 0.0 && (*range)[0] < (*range)[1]))
+        return fail(QStringLiteral("--field-range %1: give MIN,MAX with 0 < MIN < MAX (nT)")
+                        .arg(parser.value("field-range")),
+                    kUsageError);
+    g.fieldMinNt = (*range)[0];
+    g.fieldMaxNt = (*range)[1];
+    if (!units::valid(parser.value("units"), &error))
+        return fail(QStringLiteral("--units: %1").arg(error), kUsageError);
+    if (parser.isSet("out")) {
+        if (const QString same = outputIsInput("out", parser.value("out"), files); !same.isEmpty())
+            return fail(same, kUsageError);
+    }
 
     const QString fieldSpec = parser.value("field");
     const bool fieldColumn = fieldSpec.startsWith(QLatin1String("column:"));
+    if (fieldColumn && fieldSpec.mid(7).trimmed().isEmpty())
+        return fail(QStringLiteral("--field column: needs the column's name (column:NAME)"),
+                    kUsageError);
     const auto field =
         fieldColumn
             ? std::optional<ReferenceField>(ReferenceField{
@@ -143,6 +166,24 @@ int runCalibrate(const QStringList& args)
     profile.operatorName = parser.value("operator");
     profile.recording = QFileInfo(files[0]).absoluteFilePath();
     const auto writing = std::chrono::steady_clock::now();
+    if (parser.isSet("out") && !judged.passed && !parser.isSet("force")) {
+        // A FAIL never takes the place of a PASS: the good calibration stays where it is.
+        const QString target = parser.value("out");
+        QString ignored;
+        const auto there = QFileInfo::exists(target) ? CalibrationProfile::load(target, &ignored)
+                                                     : std::nullopt;
+        if (there && there->passed()) {
+            out() << calibrationSummary(files[0], judged, units, field->source) << Qt::flush;
+            return fail(QStringLiteral("not written: %1 holds a passing calibration (sensor %2, "
+                                       "%3) and this one failed its gates; give another --out, "
+                                       "or --force to replace it")
+                            .arg(target,
+                                 there->sensorId.isEmpty() ? QStringLiteral("without an id")
+                                                           : there->sensorId,
+                                 there->created.toString(Qt::ISODate)),
+                        kGatesFailed);
+        }
+    }
     if (parser.isSet("out") && !profile.save(parser.value("out"), &error))
         return fail(error);
     QString historyNote;

@@ -15,6 +15,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include <sys/stat.h>
+
 namespace cli {
 
 using magbench::PaperParams;
@@ -126,26 +128,63 @@ std::optional<double> numberOption(const QCommandLineParser& parser, const QStri
     }
     if (v < min || v > max) {
         *error =
-            QStringLiteral("--%1 %2 is out of range (%3 to %4)").arg(name, text).arg(min).arg(max);
+            QStringLiteral("--%1 %2 is out of range (%3 to %4)")
+                .arg(name, text, QString::number(min, 'g', 12), QString::number(max, 'g', 12));
         return std::nullopt;
     }
     return v;
 }
 
-std::optional<Eigen::Vector3d> parseTriple(const QString& text, QString* error)
+std::optional<std::vector<double>> parseNumbers(const QString& text, int count, QString* error,
+                                                double maxAbs)
 {
     const QStringList parts = text.split(QLatin1Char(','));
-    Eigen::Vector3d v;
-    bool good = parts.size() == 3;
-    for (int i = 0; good && i < 3; ++i) {
-        v[i] = parts[i].trimmed().toDouble(&good);
-        good = good && std::isfinite(v[i]);
+    std::vector<double> v(static_cast<std::size_t>(count));
+    bool good = parts.size() == count;
+    for (int i = 0; good && i < count; ++i) {
+        v[static_cast<std::size_t>(i)] = parts[i].trimmed().toDouble(&good);
+        good = good && std::isfinite(v[static_cast<std::size_t>(i)]);
     }
     if (!good) {
-        *error = QStringLiteral("\"%1\" is not three numbers X,Y,Z").arg(text);
+        static const char* const names[] = {"", "a number", "two numbers A,B",
+                                            "three numbers X,Y,Z"};
+        *error = QStringLiteral("\"%1\" is not %2")
+                     .arg(text, count >= 1 && count <= 3 ? QLatin1String(names[count])
+                                                         : QStringLiteral("%1 numbers").arg(count));
         return std::nullopt;
     }
+    for (const double x : v) {
+        if (std::abs(x) > maxAbs) {
+            *error = QStringLiteral("\"%1\": %2 is out of range (at most %3 in size)")
+                         .arg(text, QString::number(x, 'g', 12), QString::number(maxAbs, 'g', 12));
+            return std::nullopt;
+        }
+    }
     return v;
+}
+
+std::optional<Eigen::Vector3d> parseTriple(const QString& text, QString* error, double maxAbs)
+{
+    const auto v = parseNumbers(text, 3, error, maxAbs);
+    if (!v)
+        return std::nullopt;
+    return Eigen::Vector3d((*v)[0], (*v)[1], (*v)[2]);
+}
+
+QString outputIsInput(const QString& flag, const QString& output, const QStringList& inputs)
+{
+    struct stat o {};
+    if (::stat(QFile::encodeName(output).constData(), &o) != 0)
+        return {}; // nothing there yet: no input either
+    for (const QString& in : inputs) {
+        struct stat i {};
+        if (::stat(QFile::encodeName(in).constData(), &i) == 0 && i.st_dev == o.st_dev &&
+            i.st_ino == o.st_ino)
+            return QStringLiteral("--%1 %2 is the input %3: it would be replaced; give another "
+                                  "file")
+                .arg(flag, output, in);
+    }
+    return {};
 }
 
 std::optional<PaperParams> loadParams(const QString& spec, std::uint64_t seed, QString* error)

@@ -41,8 +41,16 @@ bool parse(QCommandLineParser& parser, const QStringList& args, int* exitCode);
 std::optional<double> numberOption(const QCommandLineParser& parser, const QString& name,
                                    double fallback, QString* error, double min = -1e300,
                                    double max = 1e300);
-/// "X,Y,Z" as three finite numbers.
-std::optional<Eigen::Vector3d> parseTriple(const QString& text, QString* error);
+/// `count` comma-separated finite numbers, each with |v| ≤ `maxAbs`.
+std::optional<std::vector<double>> parseNumbers(const QString& text, int count, QString* error,
+                                                double maxAbs = 1e300);
+/// "X,Y,Z" as three finite numbers, each with |v| ≤ `maxAbs`.
+std::optional<Eigen::Vector3d> parseTriple(const QString& text, QString* error,
+                                           double maxAbs = 1e300);
+
+/// A message when the file `--flag` names is one of `inputs` (the same file by any path: a
+/// link, "..", another name of it), else empty: an output never replaces what is read.
+QString outputIsInput(const QString& flag, const QString& output, const QStringList& inputs);
 
 /// Sensor errors from "paper", "random" (realistic, from the seed) or a JSON file with alpha …
 /// qz_nT.

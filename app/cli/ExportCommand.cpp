@@ -22,7 +22,7 @@ int runExport(const QStringList& args)
         {"format",
          "motioncal (68-byte packet), ardupilot (.param), px4 (.params), c-header or json.",
          "FORMAT"},
-        {"out", "The file to write.", "FILE"},
+        {"out", "The file to write (never the profile itself).", "FILE"},
         {"instance", "ArduPilot compass 1..3 (default 1), PX4 magnetometer 0..3 (default 0).", "N"},
         {"device-id", "PX4: the sensor's device id, written as CAL_MAGn_ID.", "ID"},
     });
@@ -34,6 +34,8 @@ int runExport(const QStringList& args)
         return fail(QStringLiteral("export needs one PROFILE.json"), kUsageError);
     if (!parser.isSet("out"))
         return fail(QStringLiteral("export needs --out FILE"), kUsageError);
+    if (const QString same = outputIsInput("out", parser.value("out"), pos); !same.isEmpty())
+        return fail(same, kUsageError);
     const auto format = formatFromName(parser.value("format"));
     if (!format)
         return fail(QStringLiteral("--format must be one of %1").arg(formatNames().join(", ")),

@@ -267,6 +267,16 @@ int runHistory(const QStringList& args)
          "SPEC"},
         {"json", "One JSON object on stdout."},
     });
+    // "-1" would be taken for an option; as an id it gets the id's own message.
+    for (const QString& a : args.mid(1)) {
+        bool number = false;
+        a.toLongLong(&number);
+        if (number && a.startsWith(QLatin1Char('-'))) {
+            QString error;
+            idArgument(a, &error);
+            return fail(error, kUsageError);
+        }
+    }
     int code = 0;
     if (!parse(parser, args, &code))
         return code;

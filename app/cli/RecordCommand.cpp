@@ -34,7 +34,7 @@ int runRecord(const QStringList& args)
         {"protocol", "auto, motioncal, uni, hmr2300-ascii, hmr2300-binary or csv.", "P", "auto"},
         {"baud", "Baud rate, or auto (try the usual rates until the format is recognised).", "N",
          "115200"},
-        {"seconds", "Stop after this long (default: until Ctrl-C).", "S"},
+        {"seconds", "Stop after this long, up to 2 000 000 s (default: until Ctrl-C).", "S"},
         {"out", "The recording to write.", "FILE.csv"},
     });
     int code = 0;
@@ -49,7 +49,7 @@ int runRecord(const QStringList& args)
     if (!o.autoBaud)
         o.serial.baud =
             static_cast<qint32>(numberOption(parser, "baud", 115200, &error, 50, 1e7).value_or(0));
-    const double seconds = numberOption(parser, "seconds", 0, &error, 0, 1e7).value_or(0);
+    const double seconds = numberOption(parser, "seconds", 0, &error, 0, 2e6).value_or(0);
     if (!error.isEmpty())
         return fail(error, kUsageError);
     if (parser.value("protocol") != "auto") {

@@ -1,30 +1,34 @@
 #include "RecordingCalibration.h"
 
-#include "io/CsvTable.h"
+#include "io/Limits.h"
 #include "io/RecordingCsv.h"
 
+#include <algorithm>
 #include <chrono>
 
 namespace magbench {
 namespace {
 
-std::optional<std::vector<double>> csvColumn(const QString& path, const QString& name,
-                                             QString* error)
+/// A message when the samples, in nT, are not a magnetometer's: their median magnitude below
+/// 1 nT or above 1 T says the units are wrong.
+QString implausibleMagnitude(const QString& path, const RecordingCalibration& run)
 {
-    const auto table = csv::read(path, error);
-    if (!table)
-        return std::nullopt;
-    const int c = table->column(name);
-    if (c < 0) {
-        *error = QStringLiteral("%1 has no column \"%2\" (columns: %3)")
-                     .arg(path, name, table->header.join(", "));
-        return std::nullopt;
-    }
-    std::vector<double> v;
-    v.reserve(table->rowCount());
-    for (std::size_t r = 0; r < table->rowCount(); ++r)
-        v.push_back(table->at(r, c));
-    return v;
+    std::vector<double> m;
+    m.reserve(run.rawNt.size());
+    for (const auto& b : run.rawNt)
+        m.push_back(b.stableNorm());
+    if (m.empty())
+        return {};
+    std::nth_element(m.begin(), m.begin() + static_cast<std::ptrdiff_t>(m.size() / 2), m.end());
+    const double median = m[m.size() / 2];
+    if (median >= limits::kMinMedianNt && median <= limits::kMaxMedianNt)
+        return {};
+    return QStringLiteral("%1: in %2 the median magnitude is %3 nT, which no magnetometer on a "
+                          "bench measures (%4 to %5 nT): the units are wrong; give --units")
+        .arg(path, run.units.name)
+        .arg(median, 0, 'g', 3)
+        .arg(limits::kMinMedianNt)
+        .arg(limits::kMaxMedianNt, 0, 'g', 3);
 }
 
 } // namespace
@@ -39,20 +43,22 @@ RecordingCalibration calibrateRecording(const QString& path, const QString& unit
     };
     report(0, QStringLiteral("reading %1").arg(path));
     const auto began = std::chrono::steady_clock::now();
-    auto rec = recordingcsv::read(path, recordingcsv::Reference::Optional, &out.error);
-    if (!rec)
-        return out;
-    out.recording = std::move(*rec);
-    if (!fieldColumn.isEmpty()) {
-        QString why;
-        const auto series = csvColumn(path, fieldColumn, &why);
-        if (!series) {
-            out.error = QStringLiteral("the reference field: %1").arg(why);
-            return out;
-        }
-        options.fit.fieldSeriesNt = *series;
-    }
     QString why;
+    if (!units::valid(unitsSpec, &why)) {
+        out.error = why;
+        return out;
+    }
+    std::vector<double> series;
+    auto rec = recordingcsv::read(path, recordingcsv::Reference::Optional, &out.error,
+                                  fieldColumn, &series);
+    if (!rec) {
+        if (!fieldColumn.isEmpty() && out.error.contains(QLatin1String("has no column")))
+            out.error = QStringLiteral("the reference field: %1").arg(out.error);
+        return out;
+    }
+    out.recording = std::move(*rec);
+    if (!fieldColumn.isEmpty())
+        options.fit.fieldSeriesNt = std::move(series);
     const auto units = units::parse(unitsSpec, out.recording.output, &why);
     if (!units) {
         out.error = QStringLiteral("%1: %2").arg(path, why);
@@ -60,6 +66,10 @@ RecordingCalibration calibrateRecording(const QString& path, const QString& unit
     }
     out.units = *units;
     out.rawNt = out.units.toNt(out.recording.output);
+    if (const QString bad = implausibleMagnitude(path, out); !bad.isEmpty()) {
+        out.error = bad;
+        return out;
+    }
     const double readMs =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - began).count();
     out.result = calibrate(out.rawNt, options);

@@ -31,8 +31,6 @@ public:
     static NumberStatus parseNumber(QByteArrayView field, double& value);
     /// The reject reason for a failed number: "not a number", "not finite" or "out of range".
     static QString reason(NumberStatus status);
-    /// The columns of x, y and z among names such as "t,mx,my,mz" or "Timestamp_ms,B1x_nT,…".
-    static std::optional<std::array<int, 3>> axisColumns(const std::vector<QByteArrayView>& names);
 
 private:
     struct Field

@@ -1,6 +1,7 @@
 #include "ReferenceField.h"
 
 #include "WorldMagneticModel.h"
+#include "io/Limits.h"
 
 #include <QCoreApplication>
 
@@ -36,8 +37,15 @@ std::optional<ReferenceField> resolveReference(const QString& spec, QString* err
     }
     bool ok = false;
     const double nt = spec.toDouble(&ok);
-    if (ok && std::isfinite(nt) && nt > 0.0)
+    if (ok && std::isfinite(nt) && nt > 0.0 && nt <= limits::kMaxFieldNt)
         return ReferenceField{nt, QStringLiteral("given")};
+    if (ok && std::isfinite(nt) && nt > 0.0) {
+        if (error)
+            *error = QStringLiteral("%1 nT is no magnetometer's field (at most %2 nT, 100 gauss)")
+                         .arg(spec)
+                         .arg(limits::kMaxFieldNt, 0, 'g', 3);
+        return std::nullopt;
+    }
     if (error)
         *error =
             QStringLiteral("\"%1\": give a field in nT, auto, or wmm:LAT,LON,ALT_M,DATE").arg(spec);

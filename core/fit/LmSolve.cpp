@@ -1,6 +1,9 @@
 #include "LmSolve.h"
 
 #include <ceres/ceres.h>
+#include <glog/logging.h>
+
+#include <mutex>
 
 namespace magbench {
 namespace {
@@ -45,9 +48,23 @@ private:
 
 } // namespace
 
+void quietCeresLog()
+{
+    static std::once_flag once;
+    std::call_once(once, [] {
+        // Only a fatal check would print (and abort); nothing is written to files.
+        FLAGS_logtostderr = true;
+        FLAGS_minloglevel = google::GLOG_FATAL;
+        FLAGS_stderrthreshold = google::GLOG_FATAL;
+        if (!google::IsGoogleLoggingInitialized())
+            google::InitGoogleLogging("magbench");
+    });
+}
+
 bool solveLm(ceres::Problem& problem, int maxIterations, const std::function<bool()>& cancel,
              ceres::Solver::Summary* summary, QString* error)
 {
+    quietCeresLog();
     ceres::Solver::Options so;
     so.minimizer_type = ceres::TRUST_REGION;
     so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;

@@ -9,6 +9,11 @@
 
 namespace magbench {
 
+/// Ceres' log (glog) initialised once and silenced: a fit's troubles reach the operator in
+/// MagBench's own words (the error of solveLm, the assessment's verdict), never as glog lines on
+/// stderr or log files in /tmp. Called by every fit and covariance; idempotent and thread-safe.
+void quietCeresLog();
+
 /// Levenberg–Marquardt as every MagBench fit runs it: dense normal equations, tight tolerances,
 /// one thread, and a cancel hook polled between iterations. On failure returns false with a
 /// message for the operator ("cancelled", or why the solver gave up).

@@ -1,5 +1,6 @@
 #include "ParameterAssessment.h"
 
+#include "LmSolve.h"
 #include "analysis/OrientationRegions.h"
 
 #include <ceres/ceres.h>
@@ -47,6 +48,7 @@ private:
 /// dropped, so the parameters the data do fix keep an honest σ. Empty on failure.
 Eigen::MatrixXd ceresCovariance(const Eigen::MatrixXd& r, int nullity)
 {
+    quietCeresLog();
     const int n = static_cast<int>(r.cols());
     std::vector<double> theta(n, 0.0);
     ceres::Problem problem;

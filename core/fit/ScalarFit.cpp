@@ -4,6 +4,7 @@
 #include "GroupedRefits.h"
 #include "LmSolve.h"
 #include "analysis/OrientationRegions.h"
+#include "io/Limits.h"
 
 #include <ceres/ceres.h>
 
@@ -431,20 +432,28 @@ QString checkInput(const std::vector<Eigen::Vector3d>& y, const ScalarFitOptions
         if (!y[i].allFinite())
             return QStringLiteral("sample %1 is not a finite number").arg(i + 1);
     }
-    if (o.fieldNt && !(*o.fieldNt > 0.0 && std::isfinite(*o.fieldNt)))
-        return QStringLiteral("the reference field must be a positive number of nT");
+    if (o.fieldNt && !(*o.fieldNt > 0.0 && *o.fieldNt <= limits::kMaxFieldNt))
+        return QStringLiteral("the reference field must be a positive number of nT, at most %1 "
+                              "(100 gauss)")
+            .arg(limits::kMaxFieldNt, 0, 'g', 3);
     if (!o.fieldSeriesNt.empty()) {
         if (o.fieldSeriesNt.size() != y.size())
             return QStringLiteral("%1 reference magnitudes for %2 samples: they must pair up")
                 .arg(o.fieldSeriesNt.size())
                 .arg(y.size());
         for (std::size_t i = 0; i < o.fieldSeriesNt.size(); ++i) {
-            if (!(o.fieldSeriesNt[i] > 0.0) || !std::isfinite(o.fieldSeriesNt[i]))
-                return QStringLiteral("reference magnitude %1 is not a positive number").arg(i + 1);
+            if (!(o.fieldSeriesNt[i] > 0.0 && o.fieldSeriesNt[i] <= limits::kMaxFieldNt))
+                return QStringLiteral("reference magnitude %1 (%2) is not a positive number of "
+                                      "nT up to %3")
+                    .arg(i + 1)
+                    .arg(o.fieldSeriesNt[i], 0, 'g', 6)
+                    .arg(limits::kMaxFieldNt, 0, 'g', 3);
         }
     }
-    if (o.heldOffset && !o.heldOffset->allFinite())
-        return QStringLiteral("the held offsets must be finite");
+    if (o.heldOffset && !(o.heldOffset->allFinite() &&
+                          o.heldOffset->cwiseAbs().maxCoeff() <= limits::kMaxOffsetNt))
+        return QStringLiteral("the held offsets must be finite, each at most %1 nT")
+            .arg(limits::kMaxOffsetNt, 0, 'g', 3);
     return {};
 }
 

@@ -1,8 +1,82 @@
 #include "AtomicFile.h"
 
-#include <QSaveFile>
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QRandomGenerator>
+
+#include <cerrno>
+#include <csignal>
+#include <cstring>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace magbench {
+namespace {
+
+const QLatin1String kTag(".magbench-tmp-");
+
+/// The file a write of `path` replaces: the target of a link, else `path` itself.
+QString finalName(const QString& path)
+{
+    const QFileInfo info(path);
+    if (!info.isSymLink())
+        return path;
+    const QString target = info.symLinkTarget();
+    return target.isEmpty() ? path : target;
+}
+
+QString systemError(int code)
+{
+    return QString::fromLocal8Bit(std::strerror(code));
+}
+
+bool writeAll(int fd, const QByteArray& bytes, QString* why)
+{
+    qsizetype done = 0;
+    while (done < bytes.size()) {
+        const ssize_t n = ::write(fd, bytes.constData() + done,
+                                  static_cast<std::size_t>(bytes.size() - done));
+        if (n < 0 && errno == EINTR)
+            continue;
+        if (n <= 0) {
+            *why = n < 0 ? systemError(errno)
+                         : QStringLiteral("the disk took %1 of %2 bytes").arg(done).arg(bytes.size());
+            if (n < 0 && done > 0)
+                *why += QStringLiteral(" after %1 of %2 bytes").arg(done).arg(bytes.size());
+            return false;
+        }
+        done += n;
+    }
+    return true;
+}
+
+} // namespace
+
+int removeAtomicLeftovers(const QString& path)
+{
+    const QFileInfo target(finalName(path));
+    QDir dir = target.absoluteDir();
+    const QString prefix = target.fileName() + kTag;
+    int removed = 0;
+    const QStringList names =
+        dir.entryList({prefix + QLatin1Char('*')}, QDir::Files | QDir::Hidden | QDir::System);
+    for (const QString& name : names) {
+        // PREFIX PID-RANDOM: a write in progress (its process alive) is left alone.
+        const QString rest = name.mid(prefix.size());
+        bool ok = false;
+        const qint64 pid = rest.section(QLatin1Char('-'), 0, 0).toLongLong(&ok);
+        if (!ok || pid <= 0)
+            continue;
+        const bool alive = pid != ::getpid() && (::kill(static_cast<pid_t>(pid), 0) == 0 ||
+                                                 errno == EPERM);
+        if (!alive && dir.remove(name))
+            ++removed;
+    }
+    return removed;
+}
 
 bool writeFileAtomically(const QString& path, const QByteArray& bytes, QString* error)
 {
@@ -11,22 +85,53 @@ bool writeFileAtomically(const QString& path, const QByteArray& bytes, QString* 
             *error = QStringLiteral("%1: cannot be written (%2)").arg(path, why);
         return false;
     };
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly | QIODevice::Unbuffered))
-        return fail(file.errorString());
-    const qint64 written = file.write(bytes);
-    if (written != bytes.size()) {
-        // The reason first: cancelling replaces it with "Writing canceled by application".
-        const QString why =
-            written < 0
-                ? file.errorString()
-                : QStringLiteral("the disk took %1 of %2 bytes").arg(written).arg(bytes.size());
-        file.cancelWriting();
-        file.commit(); // cancelled: only the temporary file goes
+    const QString target = finalName(path);
+    removeAtomicLeftovers(path);
+    const QString temporary = QStringLiteral("%1%2%3-%4")
+                                  .arg(target, kTag)
+                                  .arg(::getpid())
+                                  .arg(QRandomGenerator::global()->generate(), 8, 16,
+                                       QLatin1Char('0'));
+    const QByteArray tmp = QFile::encodeName(temporary);
+    const QByteArray final = QFile::encodeName(target);
+    struct stat existing {};
+    const bool had = ::stat(final.constData(), &existing) == 0;
+    if (had && S_ISDIR(existing.st_mode))
+        return fail(QStringLiteral("it is a folder"));
+    if (had && !S_ISREG(existing.st_mode)) {
+        // A device or a pipe (/dev/null, /dev/full, a FIFO) is written to, never replaced.
+        const int fd = ::open(final.constData(), O_WRONLY | O_NONBLOCK | O_CLOEXEC);
+        if (fd < 0)
+            return fail(systemError(errno));
+        QString why;
+        const bool ok = writeAll(fd, bytes, &why);
+        ::close(fd);
+        return ok || fail(why);
+    }
+    const int fd = ::open(tmp.constData(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC,
+                          had ? (existing.st_mode & 07777) : 0666);
+    if (fd < 0)
+        return fail(systemError(errno));
+    QString why;
+    bool ok = writeAll(fd, bytes, &why);
+    if (ok && had)
+        (void)::fchmod(fd, existing.st_mode & 07777); // the umask does not narrow a kept mode
+    if (ok && ::fsync(fd) != 0) {
+        why = systemError(errno);
+        ok = false;
+    }
+    if (::close(fd) != 0 && ok) {
+        why = systemError(errno);
+        ok = false;
+    }
+    if (ok && ::rename(tmp.constData(), final.constData()) != 0) {
+        why = systemError(errno);
+        ok = false;
+    }
+    if (!ok) {
+        ::unlink(tmp.constData());
         return fail(why + QStringLiteral("; any previous file is unchanged"));
     }
-    if (!file.commit())
-        return fail(file.errorString());
     return true;
 }
 

@@ -1,13 +1,19 @@
 #include "CsvTable.h"
 
+#include "AxisNames.h"
+#include "SafeText.h"
+
 #include <QFile>
 #include <QFileInfo>
+#include <QStringDecoder>
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstring>
 #include <future>
+#include <new>
+#include <utility>
 
 namespace magbench {
 
@@ -18,6 +24,8 @@ int CsvTable::column(const QString& name) const
 
 namespace csv {
 namespace {
+
+using axisnames::unquoted;
 
 bool setError(QString* error, const QString& message)
 {
@@ -46,19 +54,29 @@ QByteArrayView trimmed(QByteArrayView s)
     return s.sliced(b, e - b);
 }
 
-/// A field as it may be shown in a message: at most 40 characters, control bytes as \xNN, so
-/// that nothing a file holds can move a terminal's cursor.
+/// A field as it may be shown in a message: at most 40 bytes, read as UTF-8, control characters
+/// as \xNN, so that nothing a file holds can move a terminal's cursor.
 QString excerpt(QByteArrayView field)
 {
     QString out;
-    for (const char c : field.first(std::min<qsizetype>(field.size(), 40))) {
-        const auto u = static_cast<unsigned char>(c);
-        if (u < 0x20 || u == 0x7f)
-            out += QStringLiteral("\\x%1").arg(u, 2, 16, QLatin1Char('0'));
+    for (const QChar c : QString::fromUtf8(field.first(std::min<qsizetype>(field.size(), 40)))) {
+        if (safetext::isControl(c))
+            out += QStringLiteral("\\x%1").arg(c.unicode(), 2, 16, QLatin1Char('0'));
         else
-            out += QChar::fromLatin1(c);
+            out += c;
     }
     return out;
+}
+
+/// The first control byte of a line (a tab is none), or -1.
+qsizetype firstControl(QByteArrayView line)
+{
+    for (qsizetype i = 0; i < line.size(); ++i) {
+        const auto u = static_cast<unsigned char>(line[i]);
+        if ((u < 0x20 && u != '\t') || u == 0x7f)
+            return i;
+    }
+    return -1;
 }
 
 enum class Number { Ok, NotANumber, NotFinite };
@@ -66,6 +84,8 @@ enum class Number { Ok, NotANumber, NotFinite };
 /// The whole field as one number, as strtod would read it (a leading '+' allowed).
 Number toNumber(QByteArrayView field, double* v)
 {
+    if (!field.isEmpty() && field.front() == '"')
+        field = axisnames::unquoted(field); // "1.5", as spreadsheets may write it
     const char* first = field.data();
     const char* last = first + field.size();
     if (first != last && *first == '+' && last - first > 1 && first[1] != '-')
@@ -113,36 +133,21 @@ void splitFields(QByteArrayView line, std::vector<QByteArrayView>& fields)
     }
 }
 
-} // namespace
-
-std::optional<CsvTable> read(const QString& path, QString* error)
+/// The message for a line without an end in sight.
+QString tooLong(const QString& source, int line)
 {
-    QFile file(path);
-    if (!QFileInfo(path).isFile()) {
-        setError(error, QStringLiteral("%1: no such file").arg(path));
-        return std::nullopt;
-    }
-    if (!file.open(QIODevice::ReadOnly)) {
-        setError(error, QStringLiteral("%1: cannot be read (%2)").arg(path, file.errorString()));
-        return std::nullopt;
-    }
-    const QByteArray bytes = file.readAll();
-    return parse(QByteArrayView(bytes), path, error);
+    return QStringLiteral("%1, line %2: longer than %3 MiB without a line end: this is not a "
+                          "recording")
+        .arg(source)
+        .arg(line)
+        .arg(kMaxLineBytes >> 20);
 }
 
-std::optional<CsvTable> parse(const QString& text, const QString& source, QString* error)
-{
-    const QByteArray bytes = text.toUtf8();
-    return parse(QByteArrayView(bytes), source, error);
-}
-
-namespace {
-
-/// The lines of text[from, to), the first of them line `firstLine` of the file, appended to
-/// `table`; a header is taken from the first line only when `headerAllowed`. Empty on success,
-/// else the message.
+/// The lines of text[from, to) (ending with '\n'), the first of them line `firstLine` of the
+/// file, appended to `table`; a header is taken from the first content line only when
+/// `headerAllowed`. Empty on success, else the message; *lastLine is the number of the last line.
 QString parseLines(QByteArrayView text, qsizetype from, qsizetype to, int firstLine,
-                   bool headerAllowed, const QString& source, CsvTable& table)
+                   bool headerAllowed, const QString& source, CsvTable& table, int* lastLine)
 {
     std::vector<QByteArrayView> fields;
     bool first = headerAllowed;
@@ -151,8 +156,12 @@ QString parseLines(QByteArrayView text, qsizetype from, qsizetype to, int firstL
         const void* nl = std::memchr(text.data() + pos, '\n', static_cast<std::size_t>(to - pos));
         const qsizetype end = nl ? static_cast<const char*>(nl) - text.data() : to;
         const QByteArrayView line = trimmed(text.sliced(pos, end - pos));
-        pos = end + 1;
         ++ln;
+        if (end - pos > kMaxLineBytes) {
+            *lastLine = ln;
+            return tooLong(source, ln);
+        }
+        pos = end + 1;
         if (line.isEmpty() || line[0] == '#')
             continue;
         splitFields(line, fields);
@@ -168,18 +177,27 @@ QString parseLines(QByteArrayView text, qsizetype from, qsizetype to, int firstL
             }
             table.values.push_back(v);
         }
+        const QString where = QStringLiteral("%1, line %2").arg(source).arg(ln);
         if (bad >= 0 && first && why == Number::NotANumber) {
-            // A first line that is not numbers is the header.
+            // A first line that is not numbers is the header, when it is text.
             table.values.resize(rowStart);
+            if (const qsizetype c = firstControl(line); c >= 0) {
+                *lastLine = ln;
+                return QStringLiteral("%1: not text (the byte \\x%2 at column %3): this is not a "
+                                      "recording")
+                    .arg(where)
+                    .arg(static_cast<unsigned char>(line[c]), 2, 16, QLatin1Char('0'))
+                    .arg(c + 1);
+            }
             for (const auto f : fields)
-                table.header << QString::fromUtf8(f).toLower();
+                table.header << QString::fromUtf8(unquoted(f)).toLower();
             table.width = static_cast<int>(fields.size());
             first = false;
             continue;
         }
         first = false;
-        const QString where = QStringLiteral("%1, line %2").arg(source).arg(ln);
         if (bad >= 0) {
+            *lastLine = ln;
             const QString field = excerpt(fields[static_cast<std::size_t>(bad)]);
             return why == Number::NotFinite
                        ? QStringLiteral("%1, column %2: %3 is not a usable value")
@@ -194,32 +212,191 @@ QString parseLines(QByteArrayView text, qsizetype from, qsizetype to, int firstL
         const int count = static_cast<int>(fields.size());
         if (table.width == 0)
             table.width = count;
-        if (count != table.width)
+        if (count != table.width) {
+            *lastLine = ln;
             return QStringLiteral("%1: %2 values where %3 columns are expected")
                 .arg(where)
                 .arg(count)
                 .arg(table.width);
+        }
         table.lineOfRow.push_back(ln);
     }
+    *lastLine = ln;
     return {};
+}
+
+/// Room for `more` values beyond those held, growing geometrically (never by exact steps, which
+/// would copy the table at every block).
+void makeRoom(std::vector<double>& v, std::size_t more)
+{
+    if (v.capacity() - v.size() < more)
+        v.reserve(std::max(v.size() + more, 2 * v.capacity()));
+}
+
+/// Line ends in text: '\n', and a '\r' that no '\n' follows.
+int countLineEnds(QByteArrayView text)
+{
+    int n = 0;
+    for (qsizetype i = 0; i < text.size(); ++i)
+        n += text[i] == '\n' || (text[i] == '\r' && (i + 1 == text.size() || text[i + 1] != '\n'));
+    return n;
 }
 
 } // namespace
 
-std::optional<CsvTable> parse(QByteArrayView text, const QString& source, QString* error,
-                              qsizetype splitAbove)
+Reader::Reader(QString source, qsizetype splitAbove)
+    : m_source(std::move(source)), m_splitAbove(splitAbove)
 {
-    CsvTable table;
-    QString problem;
-    // A long file in two halves, split at a line end: the second knows its first line's number
-    // and checks its rows against the first half's width when both are done.
-    const void* cut = text.size() > splitAbove
+}
+
+Reader::~Reader() = default;
+
+void Reader::outOfMemory()
+{
+    m_table = CsvTable{};
+    m_buf = QByteArray();
+    m_problem = QStringLiteral("%1: too large to hold in memory (after line %2)")
+                    .arg(m_source)
+                    .arg(m_line);
+}
+
+bool Reader::feed(QByteArrayView bytes)
+{
+    if (!m_problem.isEmpty())
+        return false;
+    try {
+        if (!m_decided) {
+            m_head.append(bytes);
+            if (!decideEncoding(false))
+                return true;
+            const QByteArray head = std::exchange(m_head, QByteArray());
+            take(head, false);
+        } else {
+            take(bytes, false);
+        }
+    } catch (const std::bad_alloc&) {
+        outOfMemory();
+    }
+    return m_problem.isEmpty();
+}
+
+std::optional<CsvTable> Reader::finish(QString* error)
+{
+    try {
+        if (m_problem.isEmpty() && !m_decided) {
+            decideEncoding(true);
+            const QByteArray head = std::exchange(m_head, QByteArray());
+            take(head, true);
+        } else if (m_problem.isEmpty()) {
+            take({}, true);
+        }
+    } catch (const std::bad_alloc&) {
+        outOfMemory();
+    }
+    if (m_problem.isEmpty() && m_table.rowCount() == 0)
+        m_problem = m_table.header.isEmpty()
+                        ? QStringLiteral("%1: no data rows").arg(m_source)
+                        : QStringLiteral("%1: no data rows (only the header %2)")
+                              .arg(m_source, m_table.header.join(','));
+    if (!m_problem.isEmpty()) {
+        setError(error, m_problem);
+        return std::nullopt;
+    }
+    return std::move(m_table);
+}
+
+bool Reader::decideEncoding(bool final)
+{
+    const QByteArrayView h(m_head);
+    if (h.size() < 4 && !final)
+        return false;
+    m_decided = true;
+    auto at = [&](qsizetype i) { return i < h.size() ? static_cast<unsigned char>(h[i]) : 1; };
+    std::optional<QStringConverter::Encoding> utf16;
+    qsizetype mark = 0;
+    if (h.startsWith("\xef\xbb\xbf")) {
+        mark = 3;
+    } else if (h.startsWith("\xff\xfe")) {
+        utf16 = QStringConverter::Utf16LE;
+        mark = 2;
+    } else if (h.startsWith("\xfe\xff")) {
+        utf16 = QStringConverter::Utf16BE;
+        mark = 2;
+    } else if (h.size() >= 4 && at(0) != 0 && at(1) == 0 && at(2) != 0 && at(3) == 0) {
+        utf16 = QStringConverter::Utf16LE; // "1\0,\0": UTF-16 without its mark
+    } else if (h.size() >= 4 && at(0) == 0 && at(1) != 0 && at(2) == 0 && at(3) != 0) {
+        utf16 = QStringConverter::Utf16BE;
+    }
+    if (utf16)
+        m_utf16 = std::make_unique<QStringDecoder>(*utf16);
+    m_head.remove(0, mark);
+    return true;
+}
+
+void Reader::take(QByteArrayView input, bool final)
+{
+    QByteArray converted;
+    QByteArrayView text = input;
+    if (m_utf16) {
+        converted = QString(m_utf16->decode(input)).toUtf8();
+        text = converted;
+    }
+    // A NUL is not text: the lines before it are read (their errors come first, as in one pass),
+    // then reading stops at it.
+    const void* nul = std::memchr(text.data(), 0, static_cast<std::size_t>(text.size()));
+    const qsizetype usable = nul ? static_cast<const char*>(nul) - text.data() : text.size();
+    const qsizetype old = m_buf.size();
+    m_buf.append(text.first(usable));
+    final = final && !nul;
+    // The last line end: a '\n', or a '\r' with something after it that is not a '\n' (a '\r'
+    // last of all may be the first half of a CR LF).
+    qsizetype cut = final ? m_buf.size() : 0;
+    for (qsizetype i = m_buf.size() - 1; !final && i >= std::min(m_scanned, old); --i) {
+        const char c = m_buf[i];
+        if (c == '\n' || (c == '\r' && i + 1 < m_buf.size())) {
+            cut = i + 1;
+            break;
+        }
+    }
+    if (cut > 0) {
+        parseBlock(m_buf.data(), cut);
+        if (!m_problem.isEmpty())
+            return;
+        m_buf.remove(0, cut);
+    }
+    m_scanned = m_buf.size() - (m_buf.endsWith('\r') ? 1 : 0);
+    if (m_buf.size() > kMaxLineBytes) {
+        m_problem = tooLong(m_source, m_line + 1);
+    } else if (nul) {
+        m_problem = QStringLiteral("%1, line %2: a NUL byte: this is not a text file (binary "
+                                   "data, a disk image?)")
+                        .arg(m_source)
+                        .arg(m_line + 1 + countLineEnds(m_buf));
+    }
+}
+
+void Reader::parseBlock(char* data, qsizetype size)
+{
+    // A lone CR ends a line as LF does (old Mac files, some loggers); CR LF stays as it is and
+    // the CR is trimmed with the line's blanks.
+    for (char* cr = static_cast<char*>(std::memchr(data, '\r', static_cast<std::size_t>(size)));
+         cr;) {
+        const qsizetype i = cr - data;
+        if (i + 1 >= size || data[i + 1] != '\n')
+            *cr = '\n';
+        cr = i + 1 < size
+                 ? static_cast<char*>(std::memchr(cr + 1, '\r', static_cast<std::size_t>(size - i - 1)))
+                 : nullptr;
+    }
+    const QByteArrayView text(data, size);
+    // A long block in two halves, split at a line end: the second knows its first line's number
+    // and checks its rows against the width, known before either half starts (the first content
+    // line's, header or row, when the block holds it), so that both judge rows as one pass would.
+    const void* cut = text.size() > m_splitAbove
                           ? std::memchr(text.data() + text.size() / 2, '\n',
                                         static_cast<std::size_t>(text.size() - text.size() / 2))
                           : nullptr;
-    // The width every row must have is the first content line's (header or row), known before
-    // either half starts, so that the second half judges its rows as one pass would.
-    int width = 0;
+    int width = m_table.width;
     qsizetype firstContent = 0;
     std::vector<QByteArrayView> firstFields;
     for (qsizetype pos = 0; cut && pos < text.size() && width == 0;) {
@@ -234,39 +411,86 @@ std::optional<CsvTable> parse(QByteArrayView text, const QString& source, QStrin
             width = static_cast<int>(firstFields.size());
         }
     }
+    const bool headerAllowed = m_table.width == 0;
     const qsizetype mid = cut ? static_cast<const char*>(cut) - text.data() + 1 : 0;
+    int last = m_line;
     if (cut && width > 0 && firstContent < mid) {
         const int secondLine =
-            1 + static_cast<int>(std::count(text.data(), text.data() + mid, '\n'));
+            m_line + 1 + static_cast<int>(std::count(text.data(), text.data() + mid, '\n'));
         CsvTable second;
         second.width = width;
         second.values.reserve(static_cast<std::size_t>((text.size() - mid) / 8));
+        int secondLast = 0;
         auto later = std::async(std::launch::async, [&] {
-            return parseLines(text, mid, text.size(), secondLine, false, source, second);
+            return parseLines(text, mid, text.size(), secondLine, false, m_source, second,
+                              &secondLast);
         });
-        table.values.reserve(static_cast<std::size_t>(mid / 8));
-        problem = parseLines(text, 0, mid, 1, true, source, table);
+        makeRoom(m_table.values, static_cast<std::size_t>(mid / 8));
+        m_problem =
+            parseLines(text, 0, mid, m_line + 1, headerAllowed, m_source, m_table, &last);
         const QString secondProblem = later.get();
-        if (problem.isEmpty() && !secondProblem.isEmpty()) {
-            problem = secondProblem;
-        } else if (problem.isEmpty()) {
-            table.values.insert(table.values.end(), second.values.begin(), second.values.end());
-            table.lineOfRow.insert(table.lineOfRow.end(), second.lineOfRow.begin(),
-                                   second.lineOfRow.end());
+        if (m_problem.isEmpty() && !secondProblem.isEmpty()) {
+            m_problem = secondProblem;
+        } else if (m_problem.isEmpty()) {
+            m_table.values.insert(m_table.values.end(), second.values.begin(),
+                                  second.values.end());
+            m_table.lineOfRow.insert(m_table.lineOfRow.end(), second.lineOfRow.begin(),
+                                     second.lineOfRow.end());
+            last = secondLast;
         }
     } else {
-        table.values.reserve(static_cast<std::size_t>(text.size() / 8)); // ~8 bytes a number
-        problem = parseLines(text, 0, text.size(), 1, true, source, table);
+        makeRoom(m_table.values, static_cast<std::size_t>(text.size() / 8)); // ~8 bytes a number
+        m_problem =
+            parseLines(text, 0, text.size(), m_line + 1, headerAllowed, m_source, m_table, &last);
     }
-    if (!problem.isEmpty()) {
-        setError(error, problem);
+    m_line = last;
+}
+
+std::optional<CsvTable> read(const QString& path, QString* error)
+{
+    const QFileInfo info(path);
+    if (info.isDir()) {
+        setError(error, QStringLiteral("%1 is a folder, not a recording").arg(path));
         return std::nullopt;
     }
-    if (table.rowCount() == 0) {
-        setError(error, QStringLiteral("%1: no data rows").arg(source));
+    if (!info.exists()) {
+        setError(error, QStringLiteral("%1: no such file").arg(path));
         return std::nullopt;
     }
-    return table;
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly)) {
+        setError(error, QStringLiteral("%1: cannot be read (%2)").arg(path, file.errorString()));
+        return std::nullopt;
+    }
+    Reader reader(path);
+    QByteArray chunk(kChunkBytes, Qt::Uninitialized);
+    for (;;) {
+        const qint64 n = file.read(chunk.data(), chunk.size());
+        if (n < 0) {
+            setError(error, QStringLiteral("%1: reading failed after line %2 (%3)")
+                                .arg(path)
+                                .arg(reader.rows())
+                                .arg(file.errorString()));
+            return std::nullopt;
+        }
+        if (n == 0 || !reader.feed(QByteArrayView(chunk.constData(), n)))
+            break;
+    }
+    return reader.finish(error);
+}
+
+std::optional<CsvTable> parse(const QString& text, const QString& source, QString* error)
+{
+    const QByteArray bytes = text.toUtf8();
+    return parse(QByteArrayView(bytes), source, error);
+}
+
+std::optional<CsvTable> parse(QByteArrayView text, const QString& source, QString* error,
+                              qsizetype splitAbove)
+{
+    Reader reader(source, splitAbove);
+    reader.feed(text);
+    return reader.finish(error);
 }
 
 void appendNumber(QByteArray& out, double value)

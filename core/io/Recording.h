@@ -12,6 +12,7 @@ struct Recording
     std::vector<double> time;
     std::vector<Eigen::Vector3d> output;
     std::vector<Eigen::Vector3d> reference; ///< empty when the true field is not known
+    std::vector<int> line; ///< the file line of each sample, when read from a file, else empty
 
     int size() const { return static_cast<int>(output.size()); }
     bool hasReference() const { return !reference.empty() && reference.size() == output.size(); }

@@ -1,5 +1,7 @@
 #include "Units.h"
 
+#include "Limits.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -16,27 +18,62 @@ std::vector<Eigen::Vector3d> InputUnits::toNt(const std::vector<Eigen::Vector3d>
 
 namespace units {
 
-std::optional<InputUnits> parse(const QString& spec, const std::vector<Eigen::Vector3d>& raw,
-                                QString* error)
+namespace {
+
+/// The units a spec names, or "auto" as nullopt with no error; a message when it names none.
+std::optional<InputUnits> named(const QString& spec, QString* error)
 {
+    if (error)
+        error->clear();
     const QString s = spec.trimmed();
     if (s.compare("auto", Qt::CaseInsensitive) == 0 || s.isEmpty())
-        return guess(raw, error);
+        return std::nullopt;
     if (s == "nT")
         return InputUnits{"nT", 1.0, false, {}};
     if (s == "uT" || s == QStringLiteral("µT"))
         return InputUnits{"uT", 1000.0, false, {}};
     if (s.compare("gauss", Qt::CaseInsensitive) == 0 || s == "G")
         return InputUnits{"gauss", 100000.0, false, {}};
+    QString why = QStringLiteral("units \"%1\": use nT, uT, gauss, counts:NT_PER_COUNT or auto")
+                      .arg(spec);
     if (s.startsWith("counts:")) {
         bool ok = false;
         const double perCount = s.mid(7).toDouble(&ok);
-        if (ok && std::isfinite(perCount) && perCount > 0.0)
+        if (ok && perCount >= limits::kMinNtPerUnit && perCount <= limits::kMaxNtPerUnit)
             return InputUnits{s, perCount, false, {}};
+        if (ok && std::isfinite(perCount))
+            why = QStringLiteral("units \"%1\": a count of %2 nT is no magnetometer's (give "
+                                 "%3 to %4 nT per count)")
+                      .arg(spec, s.mid(7))
+                      .arg(limits::kMinNtPerUnit)
+                      .arg(limits::kMaxNtPerUnit, 0, 'g', 3);
     }
     if (error)
-        *error = QStringLiteral("units \"%1\": use nT, uT, gauss, counts:NT_PER_COUNT or auto")
-                     .arg(spec);
+        *error = why;
+    return std::nullopt;
+}
+
+} // namespace
+
+bool valid(const QString& spec, QString* error)
+{
+    QString why;
+    named(spec, &why);
+    if (error)
+        *error = why;
+    return why.isEmpty();
+}
+
+std::optional<InputUnits> parse(const QString& spec, const std::vector<Eigen::Vector3d>& raw,
+                                QString* error)
+{
+    QString why;
+    if (auto u = named(spec, &why))
+        return u;
+    if (why.isEmpty())
+        return guess(raw, error);
+    if (error)
+        *error = why;
     return std::nullopt;
 }
 
@@ -45,7 +82,7 @@ std::optional<InputUnits> guess(const std::vector<Eigen::Vector3d>& raw, QString
     std::vector<double> m;
     m.reserve(raw.size());
     for (const auto& y : raw)
-        m.push_back(y.norm());
+        m.push_back(y.stableNorm()); // 1e-300 · a field is not 0
     if (m.empty()) {
         if (error)
             *error = QStringLiteral("no samples to guess the units from");

@@ -23,9 +23,12 @@ struct InputUnits
 
 namespace units {
 
-/// "nT", "uT" (or "µT"), "gauss" (or "G"), "counts:NT_PER_COUNT", or "auto" (then `raw` decides).
+/// "nT", "uT" (or "µT"), "gauss" (or "G"), "counts:NT_PER_COUNT" (limits::kMinNtPerUnit to
+/// kMaxNtPerUnit), or "auto" (then `raw` decides).
 std::optional<InputUnits> parse(const QString& spec, const std::vector<Eigen::Vector3d>& raw,
                                 QString* error);
+/// Whether `spec` is one parse() takes, before any data is read; the message says why not.
+bool valid(const QString& spec, QString* error);
 /// Guesses from the median magnitude, assuming an Earth-like field of 20–70 µT plus hard iron.
 std::optional<InputUnits> guess(const std::vector<Eigen::Vector3d>& raw, QString* error);
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "io/Limits.h"
 #include "model/AffineModel.h"
 
 #include <QDateTime>
@@ -22,10 +23,11 @@ struct CalibrationProfile
     static constexpr int kVersion = 2; ///< version 1 files are read and migrated
 
     /// What no magnetometer's calibration can be, refused on reading (docs/profile-format.md).
-    static constexpr double kMaxOffsetNt = 1e7; ///< 100 gauss, past any sensor's range
+    static constexpr double kMaxOffsetNt = limits::kMaxOffsetNt;
     static constexpr double kMinScale = 1e-3, kMaxScale = 1e3; ///< the matrix's singular values
-    static constexpr double kMinNtPerUnit = 1e-3, kMaxNtPerUnit = 1e7; ///< units of the raw input
-    static constexpr double kMaxFieldNt = 1e7;                         ///< the reference field
+    static constexpr double kMinNtPerUnit = limits::kMinNtPerUnit; ///< units of the raw input
+    static constexpr double kMaxNtPerUnit = limits::kMaxNtPerUnit;
+    static constexpr double kMaxFieldNt = limits::kMaxFieldNt; ///< the reference field
 
     QString sensorId;
     QString operatorName; ///< who calibrated; empty when not given
