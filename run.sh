@@ -1,10 +1,15 @@
 #!/usr/bin/env bash
 # MagBench's one script: installs what is missing, builds, and runs the tests, the demo or the
-# benchmarks.   ./run.sh test | demo | bench | build
+# benchmarks.   ./run.sh test | demo | bench | build | sanitize | fuzz [SECONDS]
+#   test      the suite, then the same suite built with AddressSanitizer and UBSan, then each
+#             fuzzer for 30 s (MAGBENCH_FUZZ_SECONDS) on its seed corpus: what CI runs
+#   sanitize  only the sanitized suite;  fuzz [SECONDS]  only the fuzzers, each for SECONDS
 set -euo pipefail
 cd "$(dirname "$0")"
 
 BUILD_DIR=${MAGBENCH_BUILD_DIR:-build}
+SAN_DIR=${MAGBENCH_SANITIZE_DIR:-build-sanitize}
+FUZZERS=(fuzz_decoders fuzz_receivers fuzz_csv fuzz_profile)
 PACKAGES=(
     cmake ninja-build g++ pkg-config
     qt6-base-dev qt6-serialport-dev qt6-charts-dev libqt6opengl6-dev libgl-dev libceres-dev libeigen3-dev libgeographiclib-dev
@@ -12,6 +17,7 @@ PACKAGES=(
     fonts-dejavu-core
     libqt6sql6-sqlite libqt6sql6-psql postgresql
     poppler-utils
+    clang libclang-rt-14-dev libfuzzer-14-dev
 )
 
 say() { printf '==> %s\n' "$*" >&2; }
@@ -50,10 +56,68 @@ build() {
     cmake --build "$BUILD_DIR" --parallel
 }
 
+# The whole suite with AddressSanitizer and UndefinedBehaviorSanitizer (clang, so that
+# float-cast-overflow is checked too), every report fatal, in its own build folder; the fuzz
+# harnesses are built there as well (the library's coverage instrumentation costs the tests
+# little). Leak checking is off: Qt's and fontconfig's caches live until exit by design.
+sanitized_build() {
+    ensure_packages
+    cmake -S . -B "$SAN_DIR" -G Ninja -DCMAKE_BUILD_TYPE= -DCMAKE_CXX_COMPILER=clang++ \
+        -DCMAKE_C_COMPILER=clang \
+        -DCMAKE_CXX_FLAGS="-O1 -g1 -fno-omit-frame-pointer -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all" \
+        -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined,float-cast-overflow" \
+        -DMAGBENCH_BUILD_TESTS=ON -DMAGBENCH_BUILD_BENCHMARKS=OFF -DMAGBENCH_FUZZ=ON \
+        -DMAGBENCH_TIMEOUT_SCALE=4 >/dev/null
+    cmake --build "$SAN_DIR" --parallel
+}
+
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=0:abort_on_error=1:strict_string_checks=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+
+sanitized_suite() {
+    sanitized_build
+    say "the suite under AddressSanitizer and UBSan ($SAN_DIR)"
+    ctest --test-dir "$SAN_DIR" --output-on-failure --no-tests=error --parallel 2
+    # A report that a test survived (a child process's, say) still fails the run.
+    if grep -nE "runtime error:|ERROR: AddressSanitizer|SUMMARY: (Address|UndefinedBehavior)Sanitizer" \
+        "$SAN_DIR/Testing/Temporary/LastTest.log"; then
+        say "sanitizer reports above"
+        exit 1
+    fi
+}
+
+# Each harness for $1 seconds, on a copy of its seed corpus (tests/fuzz/corpus/NAME): new inputs
+# go to $SAN_DIR/fuzz-corpus/NAME, findings to $SAN_DIR/fuzz-findings/.
+run_fuzzers() {
+    local seconds=$1 f
+    mkdir -p "$SAN_DIR/fuzz-findings"
+    for f in "${FUZZERS[@]}"; do
+        mkdir -p "$SAN_DIR/fuzz-corpus/$f"
+        say "$f for $seconds s"
+        "$SAN_DIR/bin/$f" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=4096 \
+            -print_final_stats=1 -artifact_prefix="$SAN_DIR/fuzz-findings/$f-" \
+            "$SAN_DIR/fuzz-corpus/$f" "tests/fuzz/corpus/${f#fuzz_}" 2>"$SAN_DIR/fuzz-$f.log" || {
+            tail -40 "$SAN_DIR/fuzz-$f.log" >&2
+            say "$f found a problem (log: $SAN_DIR/fuzz-$f.log)"
+            exit 1
+        }
+        grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$SAN_DIR/fuzz-$f.log" >&2 || true
+    done
+}
+
 case "${1:-}" in
 test)
     build
     ctest --test-dir "$BUILD_DIR" --output-on-failure --no-tests=error --parallel 2
+    sanitized_suite
+    run_fuzzers "${MAGBENCH_FUZZ_SECONDS:-30}"
+    ;;
+sanitize)
+    sanitized_suite
+    ;;
+fuzz)
+    sanitized_build
+    run_fuzzers "${2:-600}"
     ;;
 demo)
     build
@@ -82,7 +146,7 @@ build)
     build
     ;;
 *)
-    echo "usage: ./run.sh test|demo|bench|build" >&2
+    echo "usage: ./run.sh test|demo|bench|build|sanitize|fuzz [SECONDS]" >&2
     exit 2
     ;;
 esac

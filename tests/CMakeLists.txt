@@ -1,4 +1,10 @@
 find_package(Qt6 REQUIRED COMPONENTS Test)
+# A sanitized build runs several times slower: its timeouts are scaled (./run.sh sets 4).
+set(MAGBENCH_TIMEOUT_SCALE 1 CACHE STRING "Factor on every test's timeout")
+function(magbench_timeout seconds out)
+    math(EXPR scaled "${seconds} * ${MAGBENCH_TIMEOUT_SCALE}")
+    set(${out} ${scaled} PARENT_SCOPE)
+endfunction()
 set(CMAKE_AUTOMOC ON)
 
 # One Qt Test suite per file; each links the library target and never re-lists its sources.
@@ -13,6 +19,10 @@ function(magbench_test name)
     set_tests_properties(${name} PROPERTIES ENVIRONMENT
         "QT_QPA_PLATFORM=offscreen;XDG_DATA_HOME=${CMAKE_BINARY_DIR}/test-data-home")
 endfunction()
+magbench_timeout(120 T_120)
+magbench_timeout(240 T_240)
+magbench_timeout(300 T_300)
+magbench_timeout(400 T_400)
 
 magbench_test(tst_paper_model)
 magbench_test(tst_simulator)
@@ -28,7 +38,7 @@ magbench_test(tst_profile)
 magbench_test(tst_real_recordings)
 magbench_test(tst_uncertainty)
 add_dependencies(tst_uncertainty magbench-cli)
-set_tests_properties(tst_uncertainty PROPERTIES TIMEOUT 300)
+set_tests_properties(tst_uncertainty PROPERTIES TIMEOUT ${T_300})
 magbench_test(tst_collection_session)
 magbench_test(tst_device_link)
 magbench_test(tst_decoders)
@@ -56,9 +66,9 @@ add_test(NAME pg_start COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pg/pg-fixture.sh
     ${MAGBENCH_PG_FIXTURE_DIR})
 add_test(NAME pg_stop COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pg/pg-fixture.sh stop
     ${MAGBENCH_PG_FIXTURE_DIR})
-set_tests_properties(pg_start PROPERTIES FIXTURES_SETUP pg TIMEOUT 240)
-set_tests_properties(pg_stop PROPERTIES FIXTURES_CLEANUP pg TIMEOUT 120)
-set_tests_properties(tst_history PROPERTIES FIXTURES_REQUIRED pg TIMEOUT 300
+set_tests_properties(pg_start PROPERTIES FIXTURES_SETUP pg TIMEOUT ${T_240})
+set_tests_properties(pg_stop PROPERTIES FIXTURES_CLEANUP pg TIMEOUT ${T_120})
+set_tests_properties(tst_history PROPERTIES FIXTURES_REQUIRED pg TIMEOUT ${T_300}
     ENVIRONMENT_MODIFICATION "MAGBENCH_TEST_PG_SPEC_FILE=set:${MAGBENCH_PG_FIXTURE_DIR}/spec")
 magbench_test(tst_cli_history)
 add_dependencies(tst_cli_history magbench-cli)
@@ -74,7 +84,7 @@ add_executable(tst_gui tst_gui.cpp)
 target_link_libraries(tst_gui PRIVATE magbench_ui Qt6::Test)
 target_compile_definitions(tst_gui PRIVATE MAGBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME tst_gui COMMAND tst_gui)
-set_tests_properties(tst_gui PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)
+set_tests_properties(tst_gui PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT ${T_300})
 # The window as a bench must be (guards, sessions, reference, verdict), and its link's words.
 foreach(suite tst_gui_outputs tst_gui_session tst_gui_link)
     add_executable(${suite} ${suite}.cpp GuiTestSupport.h)
@@ -82,7 +92,7 @@ foreach(suite tst_gui_outputs tst_gui_session tst_gui_link)
     target_compile_definitions(${suite} PRIVATE MAGBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     add_test(NAME ${suite} COMMAND ${suite})
     set_tests_properties(${suite} PROPERTIES ENVIRONMENT
-        "QT_QPA_PLATFORM=offscreen;XDG_DATA_HOME=${CMAKE_BINARY_DIR}/test-data-home" TIMEOUT 400)
+        "QT_QPA_PLATFORM=offscreen;XDG_DATA_HOME=${CMAKE_BINARY_DIR}/test-data-home" TIMEOUT ${T_400})
 endforeach()
 
 if(MAGBENCH_FUZZ)
