@@ -109,6 +109,28 @@ private Q_SLOTS:
         QVERIFY(found.out.contains("(hmr2300-ascii)"));
     }
 
+    void recordToAFullDiskFailsAtOnce()
+    {
+        // The first failed write stops the recording and is said; never "recorded N samples".
+        QProcess device;
+        const QString port =
+            serve(device, {"--protocol", "motioncal", "--rate", "50", "--seconds", "60"});
+        QVERIFY(!port.isEmpty());
+        const QString out = m_dir.filePath("full.csv");
+        QVERIFY(QFile::link("/dev/full", out));
+        const Run r = cli({"record", "--port", port, "--seconds", "50", "--out", out});
+        device.terminate();
+        device.waitForFinished(5000);
+        QCOMPARE(r.code, 1);
+        QVERIFY2(r.err.contains("No space left on device"), r.err.constData());
+        QVERIFY2(r.out.contains("could not be written") && !r.out.contains("recorded"),
+                 r.out.constData());
+        // Stopped at the failure, not at the end of the 50 s asked for.
+        const int received =
+            QString::fromUtf8(r.out).section("received ", 1).section(QLatin1Char(' '), 0, 0).toInt();
+        QVERIFY2(received < 50 * 50 / 2, r.out.constData());
+    }
+
     void theWindowAnswersHelpAndVersionWithoutADisplay()
     {
         QProcessEnvironment env = QProcessEnvironment::systemEnvironment();

@@ -1,4 +1,6 @@
 #include "TestSupport.h"
+#include "history/CalibrationHistory.h"
+#include "profile/CalibrationProfile.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -35,6 +37,38 @@ class TestCliHistory : public QObject
     static QJsonObject json(const Run& r) { return QJsonDocument::fromJson(r.out).object(); }
 
 private Q_SLOTS:
+    void anEscapeInTheDatabaseNeverReachesTheTerminal()
+    {
+        // A database written by another program (or an older MagBench) may hold anything: what
+        // the history prints is shown, control bytes as \xNN, never sent to the terminal.
+        const QString db = m_dir.filePath("escape.sqlite");
+        QString error;
+        {
+            magbench::CalibrationHistory h;
+            QVERIFY2(h.open(db, &error), qPrintable(error));
+            auto p = magbench::CalibrationProfile::load(m_profiles.value(0), &error);
+            QVERIFY2(p, qPrintable(error));
+            p->sensorId = QStringLiteral("EVIL\x1b[2J\a");
+            p->operatorName = QStringLiteral("x\x1b]0;title\a");
+            QVERIFY2(h.add(*p, &error), qPrintable(error));
+        }
+        const QList<QStringList> commands = {{"sensors"},
+                                             {"list", QStringLiteral("EVIL\x1b[2J\a")},
+                                             {"show", "1"}};
+        for (const QStringList& c : commands) {
+            const Run r = cli(QStringList{"history"} + c + QStringList{"--db", db});
+            // The stored profile itself is refused as a profile: shown, it would be used.
+            QVERIFY2(r.code == (c[0] == "show" ? 1 : 0), r.err.constData());
+            if (c[0] == "show")
+                QVERIFY2(r.err.contains("sensor.id holds control characters"), r.err.constData());
+            for (const char b : r.out + r.err)
+                QVERIFY2(static_cast<unsigned char>(b) >= 0x20 || b == '\n' || b == '\t',
+                         qPrintable(c.join(' ')));
+            if (c[0] == "sensors") // the list of one sensor does not repeat its id
+                QVERIFY2(r.out.contains("EVIL\\x1b[2J\\x07"), r.out.constData());
+        }
+    }
+
     void initTestCase()
     {
         QVERIFY(m_dir.isValid());
