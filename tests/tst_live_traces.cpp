@@ -6,6 +6,7 @@
 
 #include <QTest>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -240,6 +241,66 @@ private Q_SLOTS:
         live.setCorrection(std::nullopt);
         QVERIFY(live.decimate(LiveTraces::Corrected, 0.0, 2.0, 100).empty());
         QVERIFY(live.decimate(LiveTraces::ShakeCorrected, 0.0, 2.0, 100).empty());
+    }
+
+    void aLongSessionIsBoundedAndItsHistoryIsRealSamples()
+    {
+        // Small limits so that the history is decimated and thinned again many times.
+        const std::size_t full = 1000, history = 200, total = 100000;
+        const AffineModel first(Eigen::Matrix3d::Identity() * 1.1, Eigen::Vector3d(100, -50, 20));
+        Eigen::Matrix3d m;
+        m << 0.98, 0.01, 0.0, 0.0, 1.03, -0.02, 0.0, 0.0, 0.97;
+        const AffineModel second(m, Eigen::Vector3d(-300, 120, 80));
+        std::mt19937_64 rng(9);
+        std::normal_distribution<double> n(0.0, 2000.0);
+        std::vector<Eigen::Vector3d> nt;
+        LiveTraces live(full, history);
+        live.setCorrection(first);
+        for (std::size_t i = 0; i < total; ++i) {
+            const double a = 1e-3 * static_cast<double>(i);
+            nt.emplace_back(30000 * std::cos(a) + n(rng), 30000 * std::sin(a) + n(rng), 20000.0);
+            if (i == 12345)
+                nt.back() *= 3.0; // one spike, long past
+            live.append(1e-3 * static_cast<double>(i), nt.back());
+            QVERIFY(live.size() <= full + history + 1);
+        }
+        QCOMPARE(live.appended(), total);
+        QVERIFY(live.history() > 0 && live.history() <= history);
+        const auto raw = live.decimate(LiveTraces::Raw, 0.0, 1e3, 1 << 20);
+        const auto shake = live.decimate(LiveTraces::ShakeCorrected, 0.0, 1e3, 1 << 20);
+        QCOMPARE(raw.size(), live.size());
+        auto sampleAt = [&](double t) { return static_cast<std::size_t>(std::lround(t * 1e3)); };
+        auto kept = [](const Eigen::Vector3d& v) { return v.cast<float>().cast<double>(); };
+        for (std::size_t j = 0; j < raw.size(); ++j) {
+            // Each point is a real sample, its shake against the sample that came before it.
+            const std::size_t i = sampleAt(raw[j].x());
+            QCOMPARE(raw[j].y(), static_cast<double>(static_cast<float>(nt[i].norm())));
+            if (j > 0)
+                QVERIFY(raw[j].x() > raw[j - 1].x());
+            if (i > 0) {
+                const float b = static_cast<float>(first.correct(kept(nt[i])).norm());
+                const float before = static_cast<float>(first.correct(kept(nt[i - 1])).norm());
+                // To a float's rounding of |B| (computed here and there: a last bit may differ);
+                // another predecessor would be thousands of nT off.
+                QVERIFY(std::abs(shake[j].y() - std::abs(b - before)) <= 1e-6 * b);
+            }
+        }
+        // The samples since the last decimation are all there, and the spike in the history.
+        for (std::size_t k = 1; k <= full / 2; ++k)
+            QCOMPARE(sampleAt(raw[raw.size() - k].x()), total - k);
+        const double spike = static_cast<float>(nt[12345].norm());
+        QVERIFY(std::any_of(raw.begin(), raw.end(), [&](const QPointF& p) { return p.y() == spike; }));
+        // A new correction over what is kept gives what appending with it would have.
+        live.setCorrection(second);
+        while (live.advance()) {
+        }
+        const auto again = live.decimate(LiveTraces::ShakeCorrected, 0.0, 1e3, 1 << 20);
+        for (std::size_t j = 1; j < again.size(); ++j) {
+            const std::size_t i = sampleAt(again[j].x());
+            const float b = static_cast<float>(second.correct(kept(nt[i])).norm());
+            const float before = static_cast<float>(second.correct(kept(nt[i - 1])).norm());
+            QVERIFY(std::abs(again[j].y() - std::abs(b - before)) <= 1e-6 * b);
+        }
     }
 
     void aLongSessionTakesANewCorrectionAStepAtATime()

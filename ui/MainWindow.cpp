@@ -302,12 +302,16 @@ void MainWindow::syncLiveTraces()
 {
     const DeviceSession& session = m_controller.session();
     const auto& samples = session.samples();
-    if (session.generation() != m_liveGeneration || samples.size() < m_live.size()) {
+    if (session.generation() != m_liveGeneration || session.sampleCount() < m_liveTaken) {
         m_live.clear();
         m_liveGeneration = session.generation();
+        m_liveTaken = session.firstKept();
     }
-    for (std::size_t i = m_live.size(); i < samples.size(); ++i)
-        m_live.append(samples[i].t, samples[i].sample.nt);
+    // Each sample as it comes, by its number since the start (the session keeps only the last).
+    const std::size_t first = session.firstKept();
+    for (m_liveTaken = std::max(m_liveTaken, first); m_liveTaken < session.sampleCount();
+         ++m_liveTaken)
+        m_live.append(samples[m_liveTaken - first].t, samples[m_liveTaken - first].sample.nt);
     // Live samples are in nT, as the profiles' and the fit's corrections are.
     const CalibrationResult* fit = currentResult();
     m_live.setCorrection(m_verify ? std::optional(m_verify->profile.correction)

@@ -237,8 +237,9 @@ private:
     int m_rawSeries = 0, m_correctedSeries = 0, m_referenceSeries = 0;
     int m_rawShake = 0, m_correctedShake = 0;
     int m_x = 0, m_y = 0, m_z = 0;
-    LiveTraces m_live; ///< the whole live session, ready to plot at any span
+    LiveTraces m_live; ///< the live session, ready to plot at any span (older parts decimated)
     int m_liveGeneration = -1;
+    std::size_t m_liveTaken = 0; ///< the session's samples appended to m_live
     int m_chimes = 0;
     /// The sensor id the session on show was saved under: the next session is another sensor's.
     QString m_savedSensor;

@@ -114,7 +114,7 @@ int runRecord(const QStringList& args)
     QCoreApplication::exec();
     session.stop();
     const RejectCounts rejects = session.rejects();
-    const auto samples = session.samples().size();
+    const auto samples = session.sampleCount();
     if (!session.recordingError().isEmpty()) {
         out() << "received " << samples << " samples, but " << o.recordPath
               << " could not be written: " << session.recordingError() << Qt::endl;

@@ -97,9 +97,19 @@ bool sameModel(const AffineModel& a, const AffineModel& b)
 
 } // namespace
 
+LiveTraces::LiveTraces(std::size_t fullSamples, std::size_t historyPoints)
+    : m_fullSamples(std::max<std::size_t>(fullSamples, 2 * kDecimation)),
+      m_historyPoints(std::max<std::size_t>(historyPoints, 8))
+{
+}
+
 void LiveTraces::clear()
 {
     ++m_revision;
+    m_history = 0;
+    m_appended = 0;
+    m_before.clear();
+    m_boundaryBefore.reset();
     m_t.clear();
     for (PlotTrace& t : m_traces)
         t.clear();
@@ -111,8 +121,11 @@ void LiveTraces::clear()
 
 void LiveTraces::append(double t, const Eigen::Vector3d& nt)
 {
+    if (m_t.size() - m_history >= m_fullSamples)
+        compact();
     const std::size_t i = m_t.size();
     ++m_revision;
+    ++m_appended;
     m_t.push_back(m_t.empty() ? t : std::max(t, m_t.back())); // kept ascending for the search
     const auto b = static_cast<float>(nt.norm());
     m_traces[X].push(static_cast<float>(nt.x()));
@@ -124,14 +137,123 @@ void LiveTraces::append(double t, const Eigen::Vector3d& nt)
         pushCorrected(*m_correction, m_traces[Corrected], m_traces[ShakeCorrected], i);
 }
 
+LiveTraces::Axes LiveTraces::axes(std::size_t i) const
+{
+    return {m_traces[X].value(i), m_traces[Y].value(i), m_traces[Z].value(i)};
+}
+
+std::optional<LiveTraces::Axes> LiveTraces::before(std::size_t i) const
+{
+    if (i < m_history)
+        return m_before[i];
+    if (i == m_history && m_history > 0)
+        return m_boundaryBefore;
+    if (i == 0)
+        return std::nullopt;
+    return axes(i - 1);
+}
+
 void LiveTraces::pushCorrected(const AffineModel& correction, PlotTrace& field, PlotTrace& shake,
                                std::size_t i) const
 {
-    // The axes as kept (float), so computing again gives what appending gave.
-    const Eigen::Vector3d nt(m_traces[X].value(i), m_traces[Y].value(i), m_traces[Z].value(i));
-    const auto b = static_cast<float>(correction.correct(nt).norm());
-    shake.push(i == 0 ? 0.0f : std::abs(b - field.value(i - 1)));
+    // The axes as kept (float), so computing again gives what appending gave; the shake against
+    // the sample that came before, kept beside a point of history.
+    auto corrected = [&](const Axes& a) {
+        return static_cast<float>(correction.correct(Eigen::Vector3d(a[0], a[1], a[2])).norm());
+    };
+    const float b = corrected(axes(i));
+    const std::optional<Axes> prior = before(i);
+    shake.push(!prior ? 0.0f
+               : i > m_history ? std::abs(b - field.value(i - 1))
+                               : std::abs(b - corrected(*prior)));
     field.push(b);
+}
+
+std::vector<std::size_t> LiveTraces::thin(std::size_t begin, std::size_t end, std::size_t k) const
+{
+    std::vector<std::size_t> kept;
+    kept.reserve(2 * ((end - begin) / k + 1));
+    const PlotTrace& raw = m_traces[Raw];
+    for (std::size_t b = begin; b < end; b += k) {
+        const std::size_t e = std::min(end, b + k);
+        std::size_t lo = b, hi = b;
+        for (std::size_t i = b + 1; i < e; ++i) {
+            if (raw.value(i) < raw.value(lo))
+                lo = i;
+            if (raw.value(i) > raw.value(hi))
+                hi = i;
+        }
+        kept.push_back(std::min(lo, hi));
+        if (lo != hi)
+            kept.push_back(std::max(lo, hi));
+    }
+    return kept;
+}
+
+void LiveTraces::compact()
+{
+    // The older half of the whole samples becomes history; a history grown too long is
+    // thinned by half again. Every point kept is a real sample with all its values.
+    const std::size_t full = m_t.size() - m_history;
+    const std::size_t cut = m_history + (full - m_fullSamples / 2);
+    std::vector<std::size_t> keep;
+    keep.reserve(m_history + 2 * (cut - m_history) / kDecimation + 2 + (m_t.size() - cut));
+    for (std::size_t i = 0; i < m_history; ++i)
+        keep.push_back(i);
+    const std::vector<std::size_t> thinned = thin(m_history, cut, kDecimation);
+    keep.insert(keep.end(), thinned.begin(), thinned.end());
+    std::size_t history = keep.size();
+    while (history > m_historyPoints) {
+        // Thinned in place: two of every four points.
+        std::vector<std::size_t> again;
+        again.reserve(history / 2 + 2);
+        const PlotTrace& raw = m_traces[Raw];
+        for (std::size_t b = 0; b < history; b += 4) {
+            const std::size_t e = std::min(history, b + 4);
+            std::size_t lo = b, hi = b;
+            for (std::size_t j = b + 1; j < e; ++j) {
+                if (raw.value(keep[j]) < raw.value(keep[lo]))
+                    lo = j;
+                if (raw.value(keep[j]) > raw.value(keep[hi]))
+                    hi = j;
+            }
+            again.push_back(keep[std::min(lo, hi)]);
+            if (lo != hi)
+                again.push_back(keep[std::max(lo, hi)]);
+        }
+        history = again.size();
+        keep.resize(history);
+        std::copy(again.begin(), again.end(), keep.begin());
+    }
+    keep.resize(history);
+    for (std::size_t i = cut; i < m_t.size(); ++i)
+        keep.push_back(i);
+
+    PlotTrace::Times t;
+    std::array<PlotTrace, kTraces> traces;
+    ChunkedArray<Axes> priors;
+    const bool corrected = m_traces[Corrected].size() == m_t.size();
+    for (std::size_t j = 0; j < keep.size(); ++j) {
+        const std::size_t i = keep[j];
+        t.push_back(m_t[i]);
+        for (int k = 0; k < kTraces; ++k) {
+            if ((k != Corrected && k != ShakeCorrected) || corrected)
+                traces[k].push(m_traces[k].value(i));
+        }
+        if (j < history)
+            priors.push_back(before(i).value_or(axes(i)));
+    }
+    const std::optional<Axes> boundary = cut < m_t.size() ? before(cut) : std::nullopt;
+    m_t = std::move(t);
+    m_traces = std::move(traces);
+    m_before = std::move(priors);
+    m_boundaryBefore = boundary;
+    m_history = history;
+    if (m_pending) { // computed again over what is kept now
+        m_pending->field.clear();
+        m_pending->shake.clear();
+    }
+    ++m_revision;
 }
 
 void LiveTraces::setCorrection(const std::optional<AffineModel>& correction)

@@ -49,11 +49,26 @@ private:
 
 /// What the window plots of a stream of samples, for the whole session: raw and corrected |B|,
 /// the raw axes, and the shake error (adjacent-sample ||B|ᵢ − |B|ᵢ₋₁|) raw and corrected.
-/// About 36 bytes a sample: an hour at 1 000 samples/s is 130 MB.
+/// About 36 bytes a sample. Memory is bounded: the last fullSamples() samples are kept whole,
+/// everything before them as a decimated history of at most historyPoints() points (real
+/// samples: those of least and greatest raw |B| of each stretch, each with its predecessor's
+/// axes so that its corrected shake stays exact). With the defaults at most about 130 MB
+/// (2 M whole samples, 75 MB; 1 M points of history, 48 MB) however long the bench streams;
+/// at 1 000 samples/s the last 17 to 35 minutes are whole, at 200 samples/s the last 1.5 to 3 h.
 class LiveTraces
 {
 public:
     enum Trace { Raw, Corrected, X, Y, Z, ShakeRaw, ShakeCorrected, kTraces };
+
+    /// Samples kept whole before the older half of them is decimated into the history.
+    static constexpr std::size_t kFullSamples = std::size_t(1) << 21;
+    /// Points of decimated history kept before it is decimated again (by half).
+    static constexpr std::size_t kHistoryPoints = std::size_t(1) << 20;
+    /// Samples of a stretch that become two points of history.
+    static constexpr std::size_t kDecimation = 32;
+
+    explicit LiveTraces(std::size_t fullSamples = kFullSamples,
+                        std::size_t historyPoints = kHistoryPoints);
 
     void clear();
     /// A time before the last one appended is taken as the last one (times stay ascending).
@@ -71,7 +86,12 @@ public:
     bool corrected() const { return m_correction.has_value(); }
     bool updating() const { return m_pending.has_value(); }
 
+    /// Points kept: the history's, then every sample since.
     std::size_t size() const { return m_t.size(); }
+    /// How many of the first size() points are decimated history.
+    std::size_t history() const { return m_history; }
+    /// Every sample appended since clear(), kept or decimated.
+    std::size_t appended() const { return m_appended; }
     bool empty() const { return m_t.empty(); }
     /// Changes whenever what decimate() gives may change (a sample, a correction, a clear):
     /// a plot drawn at one revision need not be drawn again until it moves.
@@ -91,10 +111,23 @@ private:
         AffineModel correction;
         PlotTrace field, shake;
     };
-    /// Appends sample i's corrected |B| and its shake.
+    using Axes = std::array<float, 3>;
+    /// Appends point i's corrected |B| and its shake.
     void pushCorrected(const AffineModel& correction, PlotTrace& field, PlotTrace& shake,
                        std::size_t i) const;
+    Axes axes(std::size_t i) const;
+    /// The raw axes of the sample before point i (nullopt for the very first).
+    std::optional<Axes> before(std::size_t i) const;
+    /// The older half of the whole samples into the history, the history halved if too long.
+    void compact();
+    /// Two of every `k` points of [begin, end): those of least and greatest raw |B|.
+    std::vector<std::size_t> thin(std::size_t begin, std::size_t end, std::size_t k) const;
 
+    std::size_t m_fullSamples, m_historyPoints;
+    std::size_t m_history = 0;  ///< points [0, m_history) are decimated history
+    std::size_t m_appended = 0;
+    ChunkedArray<Axes> m_before; ///< the predecessor's axes of each history point
+    std::optional<Axes> m_boundaryBefore; ///< that of the first whole sample after the history
     PlotTrace::Times m_t;
     std::array<PlotTrace, kTraces> m_traces;
     std::optional<AffineModel> m_correction;

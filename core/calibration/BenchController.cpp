@@ -194,18 +194,20 @@ void BenchController::restartCollection()
     m_waiting = waiting;
     if (waiting)
         m_retry->start(); // the lost port is still waited for
-    m_taken = m_session.samples().size();
+    m_taken = m_session.sampleCount();
 }
 
 void BenchController::onSamples()
 {
     const auto& samples = m_session.samples();
     if (m_finished || m_paused) { // the job is done: the calibration stands until a restart
-        m_taken = samples.size();
+        m_taken = m_session.sampleCount();
         return;
     }
-    for (; m_taken < samples.size(); ++m_taken)
-        m_collection.addSample(samples[m_taken].t, samples[m_taken].sample.nt);
+    // Each sample as it comes (by its number since the start: the session keeps only the last).
+    const std::size_t first = m_session.firstKept();
+    for (m_taken = std::max(m_taken, first); m_taken < m_session.sampleCount(); ++m_taken)
+        m_collection.addSample(samples[m_taken - first].t, samples[m_taken - first].sample.nt);
     if (m_collection.stepIndex() != m_lastStep) {
         m_lastStep = m_collection.stepIndex();
         Q_EMIT stepChanged(m_lastStep);

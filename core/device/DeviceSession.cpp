@@ -71,6 +71,7 @@ bool DeviceSession::start(const SessionOptions& options, QString* error)
 {
     m_options = options;
     m_samples.clear();
+    m_dropped = 0;
     ++m_generation;
     m_events.clear();
     m_bytes = 0;
@@ -316,6 +317,10 @@ void DeviceSession::emitSamples(qint64 receivedNs)
     const double t = static_cast<double>(receivedNs - m_startNs) * 1e-9;
     for (const auto& s : m_scratch) {
         m_samples.push_back({t, s, receivedNs});
+        if (m_samples.size() > kKeptSamples) {
+            m_samples.pop_front();
+            ++m_dropped;
+        }
         m_recorder.addSample(t, s);
     }
     checkRecorder();
@@ -336,7 +341,7 @@ void DeviceSession::checkHealth()
         return;
     }
     const qint64 now = m_clock.elapsed();
-    const auto decoded = static_cast<long long>(m_samples.size() + m_unitsHeld.size());
+    const auto decoded = static_cast<long long>(sampleCount() + m_unitsHeld.size());
     m_ticks.push_back({now, m_bytes, decoded});
     while (m_ticks.size() > 1 && now - m_ticks[1].ms >= kUndecodableMs)
         m_ticks.pop_front();

@@ -68,9 +68,16 @@ public:
     const SerialLink& link() const { return m_link; }
     const SessionOptions& options() const { return m_options; }
     std::optional<Protocol> protocol() const;
-    /// Every sample since start(). A deque: growing it never copies what is there, so an hour
-    /// at 1 000 samples/s never stalls the thread on a reallocation.
+    /// Samples kept for those who take them as they come (the collection, the window's plots):
+    /// at 1 000 samples/s about four minutes, 16 MB. None of them needs the whole session here.
+    static constexpr std::size_t kKeptSamples = std::size_t(1) << 18;
+    /// The last kKeptSamples samples since start() (all of them, in a shorter session). A
+    /// deque: growing it never copies what is there.
     const std::deque<TimedSample>& samples() const { return m_samples; }
+    /// How many samples since start(), kept or not: sample number i (from 0) is
+    /// samples()[i - firstKept()] while i ≥ firstKept().
+    std::size_t sampleCount() const { return m_dropped + m_samples.size(); }
+    std::size_t firstKept() const { return m_dropped; }
     /// Counts the starts: samples() of a new start are a new stream (a reconnect is not one).
     int generation() const { return m_generation; }
     const std::vector<DeviceEvent>& events() const { return m_events; }
@@ -120,6 +127,7 @@ private:
     Recorder m_recorder;
     QByteArray m_undetected; ///< bytes held until the format is known
     std::deque<TimedSample> m_samples;
+    std::size_t m_dropped = 0; ///< samples since start() no longer kept
     std::vector<DeviceEvent> m_events;
     std::vector<DecodedSample> m_scratch;
     std::vector<DeviceEvent> m_scratchEvents;

@@ -343,7 +343,9 @@ void Reader::take(QByteArrayView input, bool final)
     }
     // A NUL is not text: the lines before it are read (their errors come first, as in one pass),
     // then reading stops at it.
-    const void* nul = std::memchr(text.data(), 0, static_cast<std::size_t>(text.size()));
+    const void* nul =
+        text.isEmpty() ? nullptr
+                       : std::memchr(text.data(), 0, static_cast<std::size_t>(text.size()));
     const qsizetype usable = nul ? static_cast<const char*>(nul) - text.data() : text.size();
     const qsizetype old = m_buf.size();
     m_buf.append(text.first(usable));

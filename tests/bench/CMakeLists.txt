@@ -24,6 +24,9 @@ target_link_libraries(bench_live_traces PRIVATE magbench_core benchmark::benchma
 # The window's event-loop delay while streaming; prints figures.
 add_executable(bench_gui_latency bench_gui_latency.cpp)
 target_link_libraries(bench_gui_latency PRIVATE magbench_ui)
+# A day of streaming in minutes: the window's resident memory per simulated hour.
+add_executable(bench_soak bench_soak.cpp)
+target_link_libraries(bench_soak PRIVATE magbench_ui)
 
 # The σ honesty table of docs/uncertainty.md; prints figures.
 add_executable(validate_uncertainty validate_uncertainty.cpp)

@@ -78,7 +78,7 @@ int main(int argc, char* argv[])
     QObject::connect(&report, &QTimer::timeout, [&] {
         std::printf(
             "after %5.0f s: %8zu samples in the session; lateness %s; peak memory %.0f MB\n",
-            clock.elapsed() / 1000.0, controller.session().samples().size(),
+            clock.elapsed() / 1000.0, controller.session().sampleCount(),
             qPrintable(line(periodMs)), residentMb());
         std::fflush(stdout);
         periodMs.clear();
@@ -89,7 +89,7 @@ int main(int argc, char* argv[])
     app.exec();
 
     std::printf("GUI event loop at %.0f samples/s for %.0f s: %zu samples received, %d kept\n",
-                rate, seconds, controller.session().samples().size(),
+                rate, seconds, controller.session().sampleCount(),
                 controller.collection().accepted());
     std::printf("lateness of a 10 ms timer: %s\n", qPrintable(line(lateMs)));
     std::printf("plots showing %s; peak resident memory %.0f MB\n",
