@@ -38,8 +38,8 @@ class TestBadInput : public QObject
     Q_OBJECT
 
     QTemporaryDir m_dir;
-    QByteArray m_good;       ///< the good recording's bytes
-    QJsonObject m_profile;   ///< the good profile
+    QByteArray m_good;     ///< the good recording's bytes
+    QJsonObject m_profile; ///< the good profile
 
     QString path(const QString& name) const { return m_dir.filePath(name); }
 
@@ -116,35 +116,52 @@ private Q_SLOTS:
         const QStringList cal = {"calibrate", "{in}"};
         addRow("empty file", {"", cal, 1, {"no data rows"}});
         addRow("header only", {"t,x,y,z\n", cal, 1, {"no data rows (only the header t,x,y,z)"}});
-        addRow("binary", {QByteArray("\x01\x02\x03\xfe,\x7f\n\x05\n"), cal, 1,
+        addRow("binary", {QByteArray("\x01\x02\x03\xfe,\x7f\n\x05\n"),
+                          cal,
+                          1,
                           {"line 1: not text", "this is not a recording"}});
         addRow("zeros", {QByteArray(70000, '\0'), cal, 1, {"line 1: a NUL byte"}});
-        addRow("nul mid-file", {goodWithLine(40, QByteArray("1,2\0,3", 6)), cal, 1,
-                                {"line 40: a NUL byte"}});
+        addRow("nul mid-file",
+               {goodWithLine(40, QByteArray("1,2\0,3", 6)), cal, 1, {"line 40: a NUL byte"}});
         addRow("folder", {"", {"calibrate", "{dir}/folder"}, 1, {"is a folder, not a recording"}});
         addRow("missing", {"", {"calibrate", "{dir}/nothing.csv"}, 1, {"no such file"}});
-        addRow("ragged", {goodWithLine(30, "1,2,3"), cal, 1,
+        addRow("ragged", {goodWithLine(30, "1,2,3"),
+                          cal,
+                          1,
                           {"line 30: 3 values where 7 columns are expected"}});
-        addRow("word", {goodWithLine(31, "1,2,abc,4,5,6,7"), cal, 1,
+        addRow("word", {goodWithLine(31, "1,2,abc,4,5,6,7"),
+                        cal,
+                        1,
                         {"line 31, column 3: \"abc\" is not a number"}});
-        addRow("nan", {goodWithLine(32, "1,2,nan,4,5,6,7"), cal, 1,
+        addRow("nan", {goodWithLine(32, "1,2,nan,4,5,6,7"),
+                       cal,
+                       1,
                        {"line 32, column 3: nan is not a usable value"}});
-        addRow("escape", {goodWithLine(33, "1,\x1b[2J,3,4,5,6,7"), cal, 1,
-                          {"line 33, column 2", "\\x1b[2J"}});
+        addRow(
+            "escape",
+            {goodWithLine(33, "1,\x1b[2J,3,4,5,6,7"), cal, 1, {"line 33, column 2", "\\x1b[2J"}});
         addRow("1e300 among good rows",
-               {goodWithLine(500, "5,20000,1e300,3000,1,1,1"), cal, 1,
+               {goodWithLine(500, "5,20000,1e300,3000,1,1,1"),
+                cal,
+                1,
                 {"line 500, column 3", "outside any magnetometer's range"}});
-        addRow("all x1e-300", {goodScaled(1e-300), cal, 1, {"cannot guess the units",
-                                                            "give --units"}});
-        addRow("all x1e-300 in nT", {goodScaled(1e-300), {"calibrate", "{in}", "--units", "nT"}, 1,
+        addRow("all x1e-300",
+               {goodScaled(1e-300), cal, 1, {"cannot guess the units", "give --units"}});
+        addRow("all x1e-300 in nT", {goodScaled(1e-300),
+                                     {"calibrate", "{in}", "--units", "nT"},
+                                     1,
                                      {"median magnitude", "the units are wrong"}});
-        addRow("identical samples",
-               {"x,y,z\n" + QByteArray("20000,-3000,41000\n").repeated(500), cal, 1,
-                {"the samples do not move"}});
-        addRow("no axis names", {"a,b,c\n1,2,3\n", cal, 1,
-                                 {"has no x, y, z columns", "names taken: x,y,z, mx,my,mz"}});
+        addRow("identical samples", {"x,y,z\n" + QByteArray("20000,-3000,41000\n").repeated(500),
+                                     cal,
+                                     1,
+                                     {"the samples do not move"}});
+        addRow(
+            "no axis names",
+            {"a,b,c\n1,2,3\n", cal, 1, {"has no x, y, z columns", "names taken: x,y,z, mx,my,mz"}});
         addRow("two columns", {"1,2\n3,4\n", cal, 1, {"2 columns; x, y, z need three"}});
-        addRow("endless line", {"x,y,z\n" + QByteArray(2 << 20, '5'), cal, 1,
+        addRow("endless line", {"x,y,z\n" + QByteArray(2 << 20, '5'),
+                                cal,
+                                1,
                                 {"line 2: longer than 1 MiB without a line end"}});
         // Read, not refused: the same samples in other clothes.
         QByteArray cr = m_good;
@@ -152,8 +169,8 @@ private Q_SLOTS:
         QByteArray mag = m_good;
         addRow("mx,my,mz header", {mag.replace("t,x,y,z,", "time,mx,my,mz,"), cal, 0, {"PASS"}});
         QByteArray quoted = m_good;
-        addRow("quoted header", {quoted.replace("t,x,y,z,", "\"t\",\"x\",\"y\",\"z\","), cal, 0,
-                                 {"PASS"}});
+        addRow("quoted header",
+               {quoted.replace("t,x,y,z,", "\"t\",\"x\",\"y\",\"z\","), cal, 0, {"PASS"}});
         QByteArray utf16("\xff\xfe", 2);
         for (const char c : m_good) {
             utf16 += c;
@@ -161,8 +178,10 @@ private Q_SLOTS:
         }
         addRow("utf-16", {utf16, cal, 0, {"PASS"}});
         // apply reads recordings too.
-        addRow("apply: binary", {QByteArray("\x01\x02\n"), {"apply", "{profile}", "{in}", "--out",
-                                                           "{dir}/o.csv"}, 1, {"not text"}});
+        addRow("apply: binary", {QByteArray("\x01\x02\n"),
+                                 {"apply", "{profile}", "{in}", "--out", "{dir}/o.csv"},
+                                 1,
+                                 {"not text"}});
     }
 
     void badRecordings() { checkRow(); }
@@ -210,7 +229,8 @@ private Q_SLOTS:
              }),
              "singular"},
             {"two rows", profileWith([](QJsonObject& o) {
-                 setIn(o, "correction", "matrix", QJsonArray{QJsonArray{1, 0, 0}, QJsonArray{0, 1, 0}});
+                 setIn(o, "correction", "matrix",
+                       QJsonArray{QJsonArray{1, 0, 0}, QJsonArray{0, 1, 0}});
              }),
              "3 rows of 3 finite numbers"},
             {"no correction", profileWith([](QJsonObject& o) { o.remove("correction"); }),
@@ -226,7 +246,8 @@ private Q_SLOTS:
         const QList<QPair<const char*, QStringList>> commands = {
             {"apply", {"apply", "{in}", "{good}", "--out", "{dir}/o.csv"}},
             {"export c-header", {"export", "{in}", "--format", "c-header", "--out", "{dir}/o.h"}},
-            {"export motioncal", {"export", "{in}", "--format", "motioncal", "--out", "{dir}/o.bin"}},
+            {"export motioncal",
+             {"export", "{in}", "--format", "motioncal", "--out", "{dir}/o.bin"}},
             {"history add", {"history", "add", "{in}", "--db", "{dir}/h.sqlite"}},
         };
         for (const Bad& b : bad) {
@@ -247,36 +268,40 @@ private Q_SLOTS:
         const QStringList cal = {"calibrate", "{good}"};
         auto with = [&](QStringList more) { return cal + more; };
         addRow("units bogus", {"", with({"--units", "bogus"}), 2, {"--units", "\"bogus\""}});
-        addRow("units counts 1e300", {"", with({"--units", "counts:1e300"}), 2,
-                                      {"no magnetometer's", "0.001 to 1e+07"}});
+        addRow("units counts 1e300",
+               {"", with({"--units", "counts:1e300"}), 2, {"no magnetometer's", "0.001 to 1e+07"}});
         addRow("units counts 0", {"", with({"--units", "counts:0"}), 2, {"counts:0"}});
-        addRow("field column empty", {"", with({"--field", "column:"}), 2,
-                                      {"needs the column's name"}});
-        addRow("field column missing", {"", with({"--field", "column:nope"}), 1,
-                                        {"has no column \"nope\""}});
-        addRow("field range reversed", {"", with({"--field-range", "67000,22000"}), 2,
-                                        {"0 < MIN < MAX"}});
-        addRow("field range words", {"", with({"--field-range", "low,high"}), 2,
-                                     {"--field-range", "is not two numbers"}});
-        addRow("field range three", {"", with({"--field-range", "1,2,3"}), 2,
-                                     {"is not two numbers"}});
+        addRow("field column empty",
+               {"", with({"--field", "column:"}), 2, {"needs the column's name"}});
+        addRow("field column missing",
+               {"", with({"--field", "column:nope"}), 1, {"has no column \"nope\""}});
+        addRow("field range reversed",
+               {"", with({"--field-range", "67000,22000"}), 2, {"0 < MIN < MAX"}});
+        addRow(
+            "field range words",
+            {"", with({"--field-range", "low,high"}), 2, {"--field-range", "is not two numbers"}});
+        addRow("field range three",
+               {"", with({"--field-range", "1,2,3"}), 2, {"is not two numbers"}});
         addRow("field 1e300", {"", with({"--field", "1e300"}), 2, {"no magnetometer's field"}});
         addRow("field -1", {"", with({"--field", "-1"}), 2, {"give a field in nT"}});
-        addRow("fix-offset 1e300", {"", with({"--fix-offset", "1e300,0,0"}), 2,
-                                    {"--fix-offset", "out of range"}});
-        addRow("fix-offset two", {"", with({"--fix-offset", "1,2"}), 2,
-                                  {"is not three numbers X,Y,Z"}});
-        addRow("min-coverage 2", {"", with({"--min-coverage", "2"}), 2,
-                                  {"--min-coverage 2 is out of range (0 to 1)"}});
-        addRow("max-rms word", {"", with({"--max-rms", "x"}), 2, {"--max-rms \"x\" is not a number"}});
+        addRow("fix-offset 1e300",
+               {"", with({"--fix-offset", "1e300,0,0"}), 2, {"--fix-offset", "out of range"}});
+        addRow("fix-offset two",
+               {"", with({"--fix-offset", "1,2"}), 2, {"is not three numbers X,Y,Z"}});
+        addRow(
+            "min-coverage 2",
+            {"", with({"--min-coverage", "2"}), 2, {"--min-coverage 2 is out of range (0 to 1)"}});
+        addRow("max-rms word",
+               {"", with({"--max-rms", "x"}), 2, {"--max-rms \"x\" is not a number"}});
         addRow("model bogus", {"", with({"--model", "bogus"}), 2, {"--model \"bogus\""}});
         addRow("robust bogus", {"", with({"--robust", "x"}), 2, {"--robust \"x\""}});
-        addRow("sensor id with CR", {"", with({"--sensor-id", "a\rb"}), 2,
-                                     {"--sensor-id holds a control character"}});
-        addRow("operator with ESC", {"", with({"--operator", "a\x1b[2Jb"}), 2,
-                                     {"--operator holds a control character"}});
-        addRow("out is the input", {"", with({"--out", "{good}"}), 2,
-                                    {"is the input", "it would be replaced"}});
+        addRow("sensor id with CR",
+               {"", with({"--sensor-id", "a\rb"}), 2, {"--sensor-id holds a control character"}});
+        addRow(
+            "operator with ESC",
+            {"", with({"--operator", "a\x1b[2Jb"}), 2, {"--operator holds a control character"}});
+        addRow("out is the input",
+               {"", with({"--out", "{good}"}), 2, {"is the input", "it would be replaced"}});
         addRow("two files", {"", with({"{good}"}), 2, {"exactly one FILE.csv"}});
         addRow("unknown option", {"", with({"--bogus"}), 2, {"Unknown option 'bogus'"}});
         addRow("apply out is the recording",
@@ -284,22 +309,34 @@ private Q_SLOTS:
         addRow("apply out is the profile",
                {"", {"apply", "{profile}", "{good}", "--out", "{profile}"}, 2, {"is the input"}});
         addRow("apply units bogus",
-               {"", {"apply", "{profile}", "{good}", "--out", "{dir}/o.csv", "--units", "x"}, 2,
+               {"",
+                {"apply", "{profile}", "{good}", "--out", "{dir}/o.csv", "--units", "x"},
+                2,
                 {"--units"}});
         addRow("export out is the profile",
-               {"", {"export", "{profile}", "--format", "json", "--out", "{profile}"}, 2,
+               {"",
+                {"export", "{profile}", "--format", "json", "--out", "{profile}"},
+                2,
                 {"is the input"}});
-        addRow("export format bogus",
-               {"", {"export", "{profile}", "--format", "x", "--out", "{dir}/o"}, 2,
-                {"--format must be one of"}});
-        addRow("history show -1", {"", {"history", "show", "-1", "--db", "{dir}/h.sqlite"}, 2,
+        addRow("export format bogus", {"",
+                                       {"export", "{profile}", "--format", "x", "--out", "{dir}/o"},
+                                       2,
+                                       {"--format must be one of"}});
+        addRow("history show -1", {"",
+                                   {"history", "show", "-1", "--db", "{dir}/h.sqlite"},
+                                   2,
                                    {"\"-1\" is not a calibration id"}});
-        addRow("history show word", {"", {"history", "show", "x", "--db", "{dir}/h.sqlite"}, 2,
+        addRow("history show word", {"",
+                                     {"history", "show", "x", "--db", "{dir}/h.sqlite"},
+                                     2,
                                      {"\"x\" is not a calibration id"}});
-        addRow("record seconds huge", {"", {"record", "--port", "/dev/null", "--out",
-                                            "{dir}/r.csv", "--seconds", "2200000"},
-                                       2, {"--seconds 2200000 is out of range"}});
-        addRow("unknown command", {"", {"calibrat"}, 2, {"unknown command \"calibrat\"", "usage:"}});
+        addRow("record seconds huge",
+               {"",
+                {"record", "--port", "/dev/null", "--out", "{dir}/r.csv", "--seconds", "2200000"},
+                2,
+                {"--seconds 2200000 is out of range"}});
+        addRow("unknown command",
+               {"", {"calibrat"}, 2, {"unknown command \"calibrat\"", "usage:"}});
     }
 
     void badFlags() { checkRow(); }
@@ -311,8 +348,8 @@ private Q_SLOTS:
         const QString target = path("pass.json");
         QVERIFY(QFile::copy(path("good.json"), target));
         const QByteArray before = readAll(target);
-        const QStringList failing = {"calibrate", path("good.csv"), "--min-samples", "100000",
-                                     "--no-history", "--out", target};
+        const QStringList failing = {"calibrate",    path("good.csv"), "--min-samples", "100000",
+                                     "--no-history", "--out",          target};
         auto r = cli(failing);
         QCOMPARE(r.code, 3);
         QVERIFY2(r.err.contains("not written") && r.err.contains("holds a passing calibration") &&
@@ -356,8 +393,9 @@ private:
                                                 .arg(code)
                                                 .arg(QString::fromUtf8(r.err))));
         for (const QString& w : words)
-            QVERIFY2(said.contains(w.toUtf8()),
-                     qPrintable(QStringLiteral("\"%1\" not in: %2").arg(w, QString::fromUtf8(said))));
+            QVERIFY2(
+                said.contains(w.toUtf8()),
+                qPrintable(QStringLiteral("\"%1\" not in: %2").arg(w, QString::fromUtf8(said))));
         for (const char c : said)
             QVERIFY2(static_cast<unsigned char>(c) >= 0x20 || c == '\n' || c == '\t',
                      "a control byte reached the terminal");

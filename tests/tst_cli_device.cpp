@@ -126,8 +126,10 @@ private Q_SLOTS:
         QVERIFY2(r.out.contains("could not be written") && !r.out.contains("recorded"),
                  r.out.constData());
         // Stopped at the failure, not at the end of the 50 s asked for.
-        const int received =
-            QString::fromUtf8(r.out).section("received ", 1).section(QLatin1Char(' '), 0, 0).toInt();
+        const int received = QString::fromUtf8(r.out)
+                                 .section("received ", 1)
+                                 .section(QLatin1Char(' '), 0, 0)
+                                 .toInt();
         QVERIFY2(received < 50 * 50 / 2, r.out.constData());
     }
 

@@ -52,9 +52,8 @@ private Q_SLOTS:
             p->operatorName = QStringLiteral("x\x1b]0;title\a");
             QVERIFY2(h.add(*p, &error), qPrintable(error));
         }
-        const QList<QStringList> commands = {{"sensors"},
-                                             {"list", QStringLiteral("EVIL\x1b[2J\a")},
-                                             {"show", "1"}};
+        const QList<QStringList> commands = {
+            {"sensors"}, {"list", QStringLiteral("EVIL\x1b[2J\a")}, {"show", "1"}};
         for (const QStringList& c : commands) {
             const Run r = cli(QStringList{"history"} + c + QStringList{"--db", db});
             // The stored profile itself is refused as a profile: shown, it would be used.

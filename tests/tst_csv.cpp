@@ -192,8 +192,7 @@ private Q_SLOTS:
         QByteArray endless(3 << 20, '7');
         endless.prepend("x,y,z\n");
         QVERIFY(!csv::parse(QByteArrayView(endless), "t", &error));
-        QVERIFY2(error.contains("line 2: longer than 1 MiB without a line end"),
-                 qPrintable(error));
+        QVERIFY2(error.contains("line 2: longer than 1 MiB without a line end"), qPrintable(error));
         // A folder is a folder, not "no such file".
         QVERIFY(!csv::read(m_dir.path(), &error));
         QVERIFY2(error.contains("is a folder, not a recording"), qPrintable(error));
@@ -211,8 +210,8 @@ private Q_SLOTS:
         QTest::newRow("imu") << QByteArray("time,ax,ay,az,gx,gy,gz,Mag_X,Mag_Y,Mag_Z\n"
                                            "0,9,9,9,9,9,9,1,2,3\n")
                              << 1.0;
-        QTest::newRow("units, quoted") << QByteArray("\"B1x_nT\";\"B1y_nT\";\"B1z_nT\"\n1;2;3\n")
-                                       << 1.0;
+        QTest::newRow("units, quoted")
+            << QByteArray("\"B1x_nT\";\"B1y_nT\";\"B1z_nT\"\n1;2;3\n") << 1.0;
     }
 
     void aRecordingsAxesByTheOneRule()
@@ -220,8 +219,8 @@ private Q_SLOTS:
         QFETCH(QByteArray, text);
         QFETCH(double, x);
         QString error;
-        const auto r = recordingcsv::read(write("axes.csv", text), recordingcsv::Reference::Optional,
-                                          &error);
+        const auto r =
+            recordingcsv::read(write("axes.csv", text), recordingcsv::Reference::Optional, &error);
         QVERIFY2(r, qPrintable(error));
         QCOMPARE(r->output[0], Eigen::Vector3d(x, 2, 3));
         QCOMPARE(r->line, std::vector<int>({2}));

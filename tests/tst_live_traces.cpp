@@ -289,7 +289,8 @@ private Q_SLOTS:
         for (std::size_t k = 1; k <= full / 2; ++k)
             QCOMPARE(sampleAt(raw[raw.size() - k].x()), total - k);
         const double spike = static_cast<float>(nt[12345].norm());
-        QVERIFY(std::any_of(raw.begin(), raw.end(), [&](const QPointF& p) { return p.y() == spike; }));
+        QVERIFY(
+            std::any_of(raw.begin(), raw.end(), [&](const QPointF& p) { return p.y() == spike; }));
         // A new correction over what is kept gives what appending with it would have.
         live.setCorrection(second);
         while (live.advance()) {

@@ -277,7 +277,9 @@ private Q_SLOTS:
         QVERIFY(QFile::link(path, dir.filePath("link.json")));
         QVERIFY2(p->save(dir.filePath("link.json"), &error), qPrintable(error));
         QVERIFY(QFileInfo(dir.filePath("link.json")).isSymLink());
-        struct stat st {};
+        struct stat st
+        {
+        };
         QCOMPARE(::stat(QFile::encodeName(path).constData(), &st), 0);
         QCOMPARE(st.st_mode & 0777, 0600u);
         // A device is written to, never replaced: /dev/full says it is full.

@@ -100,7 +100,8 @@ int runCalibrate(const QStringList& args)
         return fail(QStringLiteral("--robust \"%1\": use none, huber or cauchy").arg(robust),
                     kUsageError);
     if (parser.isSet("fix-offset")) {
-        const auto q = parseTriple(parser.value("fix-offset"), &error, CalibrationProfile::kMaxOffsetNt);
+        const auto q =
+            parseTriple(parser.value("fix-offset"), &error, CalibrationProfile::kMaxOffsetNt);
         if (!q)
             return fail(QStringLiteral("--fix-offset: %1").arg(error), kUsageError);
         options.fit.heldOffset = *q;
@@ -170,8 +171,8 @@ int runCalibrate(const QStringList& args)
         // A FAIL never takes the place of a PASS: the good calibration stays where it is.
         const QString target = parser.value("out");
         QString ignored;
-        const auto there = QFileInfo::exists(target) ? CalibrationProfile::load(target, &ignored)
-                                                     : std::nullopt;
+        const auto there =
+            QFileInfo::exists(target) ? CalibrationProfile::load(target, &ignored) : std::nullopt;
         if (there && there->passed()) {
             out() << calibrationSummary(files[0], judged, units, field->source) << Qt::flush;
             return fail(QStringLiteral("not written: %1 holds a passing calibration (sensor %2, "

@@ -127,9 +127,8 @@ std::optional<double> numberOption(const QCommandLineParser& parser, const QStri
         return std::nullopt;
     }
     if (v < min || v > max) {
-        *error =
-            QStringLiteral("--%1 %2 is out of range (%3 to %4)")
-                .arg(name, text, QString::number(min, 'g', 12), QString::number(max, 'g', 12));
+        *error = QStringLiteral("--%1 %2 is out of range (%3 to %4)")
+                     .arg(name, text, QString::number(min, 'g', 12), QString::number(max, 'g', 12));
         return std::nullopt;
     }
     return v;
@@ -173,11 +172,15 @@ std::optional<Eigen::Vector3d> parseTriple(const QString& text, QString* error, 
 
 QString outputIsInput(const QString& flag, const QString& output, const QStringList& inputs)
 {
-    struct stat o {};
+    struct stat o
+    {
+    };
     if (::stat(QFile::encodeName(output).constData(), &o) != 0)
         return {}; // nothing there yet: no input either
     for (const QString& in : inputs) {
-        struct stat i {};
+        struct stat i
+        {
+        };
         if (::stat(QFile::encodeName(in).constData(), &i) == 0 && i.st_dev == o.st_dev &&
             i.st_ino == o.st_ino)
             return QStringLiteral("--%1 %2 is the input %3: it would be replaced; give another "

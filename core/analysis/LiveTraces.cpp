@@ -163,7 +163,7 @@ void LiveTraces::pushCorrected(const AffineModel& correction, PlotTrace& field, 
     };
     const float b = corrected(axes(i));
     const std::optional<Axes> prior = before(i);
-    shake.push(!prior ? 0.0f
+    shake.push(!prior          ? 0.0f
                : i > m_history ? std::abs(b - field.value(i - 1))
                                : std::abs(b - corrected(*prior)));
     field.push(b);

@@ -124,9 +124,9 @@ private:
     std::vector<std::size_t> thin(std::size_t begin, std::size_t end, std::size_t k) const;
 
     std::size_t m_fullSamples, m_historyPoints;
-    std::size_t m_history = 0;  ///< points [0, m_history) are decimated history
+    std::size_t m_history = 0; ///< points [0, m_history) are decimated history
     std::size_t m_appended = 0;
-    ChunkedArray<Axes> m_before; ///< the predecessor's axes of each history point
+    ChunkedArray<Axes> m_before;          ///< the predecessor's axes of each history point
     std::optional<Axes> m_boundaryBefore; ///< that of the first whole sample after the history
     PlotTrace::Times m_t;
     std::array<PlotTrace, kTraces> m_traces;

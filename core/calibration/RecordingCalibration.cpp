@@ -49,8 +49,8 @@ RecordingCalibration calibrateRecording(const QString& path, const QString& unit
         return out;
     }
     std::vector<double> series;
-    auto rec = recordingcsv::read(path, recordingcsv::Reference::Optional, &out.error,
-                                  fieldColumn, &series);
+    auto rec = recordingcsv::read(path, recordingcsv::Reference::Optional, &out.error, fieldColumn,
+                                  &series);
     if (!rec) {
         if (!fieldColumn.isEmpty() && out.error.contains(QLatin1String("has no column")))
             out.error = QStringLiteral("the reference field: %1").arg(out.error);

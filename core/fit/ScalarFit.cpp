@@ -450,8 +450,8 @@ QString checkInput(const std::vector<Eigen::Vector3d>& y, const ScalarFitOptions
                     .arg(limits::kMaxFieldNt, 0, 'g', 3);
         }
     }
-    if (o.heldOffset && !(o.heldOffset->allFinite() &&
-                          o.heldOffset->cwiseAbs().maxCoeff() <= limits::kMaxOffsetNt))
+    if (o.heldOffset &&
+        !(o.heldOffset->allFinite() && o.heldOffset->cwiseAbs().maxCoeff() <= limits::kMaxOffsetNt))
         return QStringLiteral("the held offsets must be finite, each at most %1 nT")
             .arg(limits::kMaxOffsetNt, 0, 'g', 3);
     return {};

@@ -37,13 +37,14 @@ bool writeAll(int fd, const QByteArray& bytes, QString* why)
 {
     qsizetype done = 0;
     while (done < bytes.size()) {
-        const ssize_t n = ::write(fd, bytes.constData() + done,
-                                  static_cast<std::size_t>(bytes.size() - done));
+        const ssize_t n =
+            ::write(fd, bytes.constData() + done, static_cast<std::size_t>(bytes.size() - done));
         if (n < 0 && errno == EINTR)
             continue;
         if (n <= 0) {
-            *why = n < 0 ? systemError(errno)
-                         : QStringLiteral("the disk took %1 of %2 bytes").arg(done).arg(bytes.size());
+            *why = n < 0
+                       ? systemError(errno)
+                       : QStringLiteral("the disk took %1 of %2 bytes").arg(done).arg(bytes.size());
             if (n < 0 && done > 0)
                 *why += QStringLiteral(" after %1 of %2 bytes").arg(done).arg(bytes.size());
             return false;
@@ -70,8 +71,8 @@ int removeAtomicLeftovers(const QString& path)
         const qint64 pid = rest.section(QLatin1Char('-'), 0, 0).toLongLong(&ok);
         if (!ok || pid <= 0)
             continue;
-        const bool alive = pid != ::getpid() && (::kill(static_cast<pid_t>(pid), 0) == 0 ||
-                                                 errno == EPERM);
+        const bool alive =
+            pid != ::getpid() && (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM);
         if (!alive && dir.remove(name))
             ++removed;
     }
@@ -87,14 +88,16 @@ bool writeFileAtomically(const QString& path, const QByteArray& bytes, QString* 
     };
     const QString target = finalName(path);
     removeAtomicLeftovers(path);
-    const QString temporary = QStringLiteral("%1%2%3-%4")
-                                  .arg(target, kTag)
-                                  .arg(::getpid())
-                                  .arg(QRandomGenerator::global()->generate(), 8, 16,
-                                       QLatin1Char('0'));
+    const QString temporary =
+        QStringLiteral("%1%2%3-%4")
+            .arg(target, kTag)
+            .arg(::getpid())
+            .arg(QRandomGenerator::global()->generate(), 8, 16, QLatin1Char('0'));
     const QByteArray tmp = QFile::encodeName(temporary);
     const QByteArray final = QFile::encodeName(target);
-    struct stat existing {};
+    struct stat existing
+    {
+    };
     const bool had = ::stat(final.constData(), &existing) == 0;
     if (had && S_ISDIR(existing.st_mode))
         return fail(QStringLiteral("it is a folder"));

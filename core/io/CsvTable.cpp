@@ -255,9 +255,8 @@ void Reader::outOfMemory()
 {
     m_table = CsvTable{};
     m_buf = QByteArray();
-    m_problem = QStringLiteral("%1: too large to hold in memory (after line %2)")
-                    .arg(m_source)
-                    .arg(m_line);
+    m_problem =
+        QStringLiteral("%1: too large to hold in memory (after line %2)").arg(m_source).arg(m_line);
 }
 
 bool Reader::feed(QByteArrayView bytes)
@@ -343,9 +342,9 @@ void Reader::take(QByteArrayView input, bool final)
     }
     // A NUL is not text: the lines before it are read (their errors come first, as in one pass),
     // then reading stops at it.
-    const void* nul =
-        text.isEmpty() ? nullptr
-                       : std::memchr(text.data(), 0, static_cast<std::size_t>(text.size()));
+    const void* nul = text.isEmpty()
+                          ? nullptr
+                          : std::memchr(text.data(), 0, static_cast<std::size_t>(text.size()));
     const qsizetype usable = nul ? static_cast<const char*>(nul) - text.data() : text.size();
     const qsizetype old = m_buf.size();
     m_buf.append(text.first(usable));
@@ -386,9 +385,9 @@ void Reader::parseBlock(char* data, qsizetype size)
         const qsizetype i = cr - data;
         if (i + 1 >= size || data[i + 1] != '\n')
             *cr = '\n';
-        cr = i + 1 < size
-                 ? static_cast<char*>(std::memchr(cr + 1, '\r', static_cast<std::size_t>(size - i - 1)))
-                 : nullptr;
+        cr = i + 1 < size ? static_cast<char*>(
+                                std::memchr(cr + 1, '\r', static_cast<std::size_t>(size - i - 1)))
+                          : nullptr;
     }
     const QByteArrayView text(data, size);
     // A long block in two halves, split at a line end: the second knows its first line's number
@@ -428,14 +427,12 @@ void Reader::parseBlock(char* data, qsizetype size)
                               &secondLast);
         });
         makeRoom(m_table.values, static_cast<std::size_t>(mid / 8));
-        m_problem =
-            parseLines(text, 0, mid, m_line + 1, headerAllowed, m_source, m_table, &last);
+        m_problem = parseLines(text, 0, mid, m_line + 1, headerAllowed, m_source, m_table, &last);
         const QString secondProblem = later.get();
         if (m_problem.isEmpty() && !secondProblem.isEmpty()) {
             m_problem = secondProblem;
         } else if (m_problem.isEmpty()) {
-            m_table.values.insert(m_table.values.end(), second.values.begin(),
-                                  second.values.end());
+            m_table.values.insert(m_table.values.end(), second.values.begin(), second.values.end());
             m_table.lineOfRow.insert(m_table.lineOfRow.end(), second.lineOfRow.begin(),
                                      second.lineOfRow.end());
             last = secondLast;

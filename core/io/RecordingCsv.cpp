@@ -96,9 +96,9 @@ std::optional<Recording> fromTable(const CsvTable& table, const QString& path, R
         if (tcol < 0)
             tcol = table.column("time");
     } else if (table.columns() < 3) {
-        setError(error, QStringLiteral("%1: %2 columns; x, y, z need three")
-                            .arg(path)
-                            .arg(table.columns()));
+        setError(
+            error,
+            QStringLiteral("%1: %2 columns; x, y, z need three").arg(path).arg(table.columns()));
         return std::nullopt;
     }
     if (reference == Reference::Required && !ref) {
@@ -112,7 +112,7 @@ std::optional<Recording> fromTable(const CsvTable& table, const QString& path, R
         setError(error, QStringLiteral("%1 has no column \"%2\" (columns: %3)")
                             .arg(path, extraColumn,
                                  table.header.isEmpty() ? QStringLiteral("none named")
-                                                         : table.header.join(", ")));
+                                                        : table.header.join(", ")));
         return std::nullopt;
     }
     std::vector<int> checked(xyz.begin(), xyz.end());

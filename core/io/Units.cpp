@@ -34,8 +34,8 @@ std::optional<InputUnits> named(const QString& spec, QString* error)
         return InputUnits{"uT", 1000.0, false, {}};
     if (s.compare("gauss", Qt::CaseInsensitive) == 0 || s == "G")
         return InputUnits{"gauss", 100000.0, false, {}};
-    QString why = QStringLiteral("units \"%1\": use nT, uT, gauss, counts:NT_PER_COUNT or auto")
-                      .arg(spec);
+    QString why =
+        QStringLiteral("units \"%1\": use nT, uT, gauss, counts:NT_PER_COUNT or auto").arg(spec);
     if (s.startsWith("counts:")) {
         bool ok = false;
         const double perCount = s.mid(7).toDouble(&ok);

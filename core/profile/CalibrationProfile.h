@@ -24,7 +24,7 @@ struct CalibrationProfile
 
     /// What no magnetometer's calibration can be, refused on reading (docs/profile-format.md).
     static constexpr double kMaxOffsetNt = limits::kMaxOffsetNt;
-    static constexpr double kMinScale = 1e-3, kMaxScale = 1e3; ///< the matrix's singular values
+    static constexpr double kMinScale = 1e-3, kMaxScale = 1e3;     ///< the matrix's singular values
     static constexpr double kMinNtPerUnit = limits::kMinNtPerUnit; ///< units of the raw input
     static constexpr double kMaxNtPerUnit = limits::kMaxNtPerUnit;
     static constexpr double kMaxFieldNt = limits::kMaxFieldNt; ///< the reference field

@@ -49,8 +49,10 @@ struct Input
         for (int i = 0; i < count; ++i) {
             const std::size_t at = from + 2 * static_cast<std::size_t>(i);
             const unsigned v = at + 1 < choices.size() ? (choices[at] << 8 | choices[at + 1]) : 0;
-            c.push_back(static_cast<qsizetype>(
-                (static_cast<unsigned long long>(v) * static_cast<unsigned long long>(payload.size() + 1)) >> 16));
+            c.push_back(
+                static_cast<qsizetype>((static_cast<unsigned long long>(v) *
+                                        static_cast<unsigned long long>(payload.size() + 1)) >>
+                                       16));
         }
         std::sort(c.begin(), c.end());
         return c;

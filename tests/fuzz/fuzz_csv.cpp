@@ -86,17 +86,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     require(rec->line == t.lineOfRow && rec->size() == static_cast<int>(t.rowCount()),
             "a recording that lost rows");
-    static const char* const specs[] = {"auto", "nT", "uT", "gauss", "counts:0.001",
-                                        "counts:1e7", "counts:4.35", "bogus"};
-    const auto units = units::parse(QString::fromLatin1(specs[in.choice(0) % 8]), rec->output,
-                                    &error);
+    static const char* const specs[] = {"auto",         "nT",         "uT",          "gauss",
+                                        "counts:0.001", "counts:1e7", "counts:4.35", "bogus"};
+    const auto units =
+        units::parse(QString::fromLatin1(specs[in.choice(0) % 8]), rec->output, &error);
     if (!units) {
         require(!error.isEmpty(), "units refused without a message");
         return 0;
     }
     for (const auto& b : units->toNt(rec->output))
-        require(b.allFinite() && b.cwiseAbs().maxCoeff() <=
-                                     limits::kMaxRawValue * limits::kMaxNtPerUnit,
+        require(b.allFinite() &&
+                    b.cwiseAbs().maxCoeff() <= limits::kMaxRawValue * limits::kMaxNtPerUnit,
                 "a sample in nT that is not finite");
     return 0;
 }

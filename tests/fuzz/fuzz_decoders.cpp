@@ -70,8 +70,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const fuzzsupport::Input in(data, size, 7);
     TextFormat text;
     if (in.choice(0) & 1)
-        text.columns = std::array<int, 3>{in.choice(0) >> 1 & 3, in.choice(0) >> 3 & 3,
-                                          in.choice(0) >> 5 & 3};
+        text.columns =
+            std::array<int, 3>{in.choice(0) >> 1 & 3, in.choice(0) >> 3 & 3, in.choice(0) >> 5 & 3};
     text.ntPerUnit = (in.choice(0) & 0x80) ? 1e5 : 1.0;
     const auto whole = std::vector<QByteArrayView>{in.payload};
     const auto cut = in.pieces(in.cuts(1, 3));

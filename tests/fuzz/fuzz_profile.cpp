@@ -82,9 +82,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     require(back.has_value(), "a loaded profile does not load back");
     require(back->toJson() == saved, "a profile changes when saved and read back");
 
-    for (const ExportFormat format : {ExportFormat::MotionCal, ExportFormat::ArduPilot,
-                                      ExportFormat::Px4, ExportFormat::CHeader,
-                                      ExportFormat::Json}) {
+    for (const ExportFormat format :
+         {ExportFormat::MotionCal, ExportFormat::ArduPilot, ExportFormat::Px4,
+          ExportFormat::CHeader, ExportFormat::Json}) {
         const ExportResult r = exportProfile(*profile, format, {});
         if (!r.ok) {
             require(!r.error.isEmpty(), "an export refused without a message");
