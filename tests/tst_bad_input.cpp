@@ -86,6 +86,14 @@ class TestBadInput : public QObject
         o[group] = g;
     }
 
+    static void addColumns()
+    {
+        QTest::addColumn<QByteArray>("input");
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<int>("code");
+        QTest::addColumn<QStringList>("words");
+    }
+
     void addRow(const char* name, const Row& row)
     {
         QTest::newRow(name) << row.input << row.args << row.code << row.words;
@@ -109,10 +117,7 @@ private Q_SLOTS:
 
     void badRecordings_data()
     {
-        QTest::addColumn<QByteArray>("input");
-        QTest::addColumn<QStringList>("args");
-        QTest::addColumn<int>("code");
-        QTest::addColumn<QStringList>("words");
+        addColumns();
         const QStringList cal = {"calibrate", "{in}"};
         addRow("empty file", {"", cal, 1, {"no data rows"}});
         addRow("header only", {"t,x,y,z\n", cal, 1, {"no data rows (only the header t,x,y,z)"}});
@@ -188,10 +193,7 @@ private Q_SLOTS:
 
     void badProfiles_data()
     {
-        QTest::addColumn<QByteArray>("input");
-        QTest::addColumn<QStringList>("args");
-        QTest::addColumn<int>("code");
-        QTest::addColumn<QStringList>("words");
+        addColumns();
         struct Bad
         {
             const char* name;
@@ -261,10 +263,7 @@ private Q_SLOTS:
 
     void badFlags_data()
     {
-        QTest::addColumn<QByteArray>("input");
-        QTest::addColumn<QStringList>("args");
-        QTest::addColumn<int>("code");
-        QTest::addColumn<QStringList>("words");
+        addColumns();
         const QStringList cal = {"calibrate", "{good}"};
         auto with = [&](QStringList more) { return cal + more; };
         addRow("units bogus", {"", with({"--units", "bogus"}), 2, {"--units", "\"bogus\""}});

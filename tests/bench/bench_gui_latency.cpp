@@ -7,7 +7,7 @@
 //
 // --span is how much of the stream the plots show (s; 0: everything since the start).
 
-#include "MainWindow.h"
+#include "StreamingBench.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -32,14 +32,9 @@ int main(int argc, char* argv[])
     const double rate = parser.value("rate").toDouble();
     const double seconds = parser.value("seconds").toDouble();
 
-    magbench::CollectionOptions o;
-    o.calibration.fit.fieldNt = 50000.0;
-    magbench::BenchController controller(o);
-    magbench::MainWindow window(controller);
-    window.resize(1280, 820);
-    window.show();
-    window.setPlotSpan(parser.value("span").toDouble());
-    window.startSimulated(rate);
+    StreamingBench bench(rate, parser.value("span").toDouble());
+    auto& controller = bench.controller;
+    auto& window = bench.window;
 
     std::vector<double> lateMs, periodMs; // the whole run's, and since the last report
     QElapsedTimer clock;

@@ -7,7 +7,7 @@
 //
 // --rate is what the simulator sends per second of wall time; --span what the plots show.
 
-#include "MainWindow.h"
+#include "StreamingBench.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -45,14 +45,8 @@ int main(int argc, char* argv[])
     const double rate = parser.value("rate").toDouble();
     constexpr double kSimulatedRate = 1000.0;
 
-    magbench::CollectionOptions o;
-    o.calibration.fit.fieldNt = 50000.0;
-    magbench::BenchController controller(o);
-    magbench::MainWindow window(controller);
-    window.resize(1280, 820);
-    window.show();
-    window.setPlotSpan(parser.value("span").toDouble());
-    window.startSimulated(rate);
+    StreamingBench bench(rate, parser.value("span").toDouble());
+    auto& controller = bench.controller;
 
     std::printf("simulated h  samples      resident MB  wall s\n");
     QElapsedTimer wall;
