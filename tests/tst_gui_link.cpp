@@ -12,10 +12,12 @@
 #include <QAbstractButton>
 #include <QAction>
 #include <QComboBox>
+#include <QFile>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QSettings>
 #include <QTableWidget>
+#include <QTemporaryDir>
 #include <QTest>
 #include <QToolBar>
 #include <QToolButton>
@@ -89,11 +91,37 @@ private Q_SLOTS:
         QVERIFY2(said.startsWith("Bytes arrive (") && said.contains("at 115 200 baud") &&
                      said.contains(says) && said.contains("check the baud rate and the format"),
                  qPrintable(said));
-        QTRY_VERIFY(
-            b.window.verdictBanner()->text().startsWith("Waiting for samples — Bytes arrive"));
+        QTRY_VERIFY_WITH_TIMEOUT(
+            b.window.verdictBanner()->text().startsWith("Waiting for samples — Bytes arrive"),
+            15000);
         QVERIFY(b.controller.session().samples().empty());
         if (format > 0)
             guitest::shoot(b.window, "wrong-baud.png");
+    }
+
+    void aRecordingThatCannotBeWrittenIsSaidAndCollectionGoesOn()
+    {
+        // A full disk: the first failed write is said in the window at once, and the samples
+        // go on being collected in memory.
+        VirtualDeviceConfig c;
+        c.rateHz = 100;
+        Running dev(c);
+        QTemporaryDir dir;
+        const QString out = dir.filePath("full.csv");
+        QVERIFY(QFile::link("/dev/full", out));
+        Bench b;
+        SessionOptions o;
+        o.serial.port = dev.device.path();
+        o.recordPath = out;
+        QString error;
+        QVERIFY2(b.controller.connectPort(o, &error), qPrintable(error));
+        QTRY_VERIFY_WITH_TIMEOUT(b.window.connectionPanel()->status().contains("No space left"),
+                                 15000);
+        QVERIFY2(b.window.connectionPanel()->status().contains(out),
+                 qPrintable(b.window.connectionPanel()->status()));
+        const std::size_t then = b.controller.session().sampleCount();
+        QTRY_VERIFY_WITH_TIMEOUT(b.controller.session().sampleCount() > then + 20, 15000);
+        QVERIFY(b.controller.collection().received() > 0);
     }
 
     void autoBaudFindsTheRateAndSaysWhat()

@@ -43,12 +43,17 @@ DeviceSession::DeviceSession(QObject* parent) : QObject(parent)
                 // Created only now: a port that never opens leaves no empty files behind.
                 QString error;
                 const QString path = std::exchange(m_recordPending, {});
-                if (!m_recorder.open(path, &error)) {
-                    m_link.close();
-                    Q_EMIT stateChanged(LinkState::Failed, error);
+                // A recording that cannot be written is said at once; the samples go on being
+                // received and kept (the CLI's record stops on it, the window collects on).
+                if (m_recorder.open(path, &error)) {
+                    m_flush.start();
+                } else {
+                    m_recordingFailed = true;
+                    m_recordingFailure = error;
+                    Q_EMIT stateChanged(s, m);
+                    Q_EMIT recordingFailed(error);
                     return;
                 }
-                m_flush.start();
             }
         }
         Q_EMIT stateChanged(s, m);
@@ -87,6 +92,7 @@ bool DeviceSession::start(const SessionOptions& options, QString* error)
     m_recorder.close();
     m_flush.stop();
     m_recordingFailed = false;
+    m_recordingFailure.clear();
     if (!options.recordPath.isEmpty()) {
         if (!Recorder::canCreate(options.recordPath, error))
             return false;

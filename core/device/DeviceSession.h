@@ -50,7 +50,10 @@ public:
     static constexpr int kAutoBaudRates[] = {115200, 9600,   57600,  38400,
                                              19200,  230400, 460800, 921600};
     /// The recording's error, once writing failed; empty while everything is written.
-    QString recordingError() const { return m_recorder.error(); }
+    QString recordingError() const
+    {
+        return m_recordingFailure.isEmpty() ? m_recorder.error() : m_recordingFailure;
+    }
     /// Bytes arriving without a sample for this long are said to be undecodable.
     static constexpr int kUndecodableMs = 2000;
 
@@ -157,6 +160,7 @@ private:
     QString m_recordPending; ///< the recording to create once the port opens
     QTimer m_flush;          ///< writes the recording out while the stream is stalled, too
     bool m_recordingFailed = false;
+    QString m_recordingFailure; ///< why the recording could not even be created
     int m_baudIndex = 0, m_baudRounds = 0;
     bool m_switchingBaud = false;
     bool m_weakGuess = false;  ///< the decoder is a guess the detection was not sure of
