@@ -1,5 +1,9 @@
 #include "LiveTraces.h"
 
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -254,6 +258,11 @@ void LiveTraces::compact()
         m_pending->shake.clear();
     }
     ++m_revision;
+#ifdef __GLIBC__
+    // The old arrays' pages go back to the system: freed, glibc would keep them in its heap, and
+    // a bench streaming for days would hold the peak of every compaction.
+    malloc_trim(0);
+#endif
 }
 
 void LiveTraces::setCorrection(const std::optional<AffineModel>& correction)
