@@ -136,6 +136,7 @@ bench)
         case "$b" in
         */bench_link) "$b" --rate 1000 --seconds 60 ;;
         */bench_gui_latency) QT_QPA_PLATFORM=offscreen "$b" --rate 1000 --seconds 30 ;;
+        */bench_soak) QT_QPA_PLATFORM=offscreen "$b" --hours 24 --rate 100000 ;; # ~20 min
         */bench_cli_speed) "$b" --runs 5 ;;
         *) "$b" --benchmark_min_time=1 ;;
         esac
