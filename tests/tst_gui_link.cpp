@@ -13,6 +13,7 @@
 #include <QAction>
 #include <QComboBox>
 #include <QFile>
+#include <QLabel>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QSettings>
@@ -115,13 +116,20 @@ private Q_SLOTS:
         o.recordPath = out;
         QString error;
         QVERIFY2(b.controller.connectPort(o, &error), qPrintable(error));
-        QTRY_VERIFY_WITH_TIMEOUT(b.window.connectionPanel()->status().contains("No space left"),
-                                 15000);
-        QVERIFY2(b.window.connectionPanel()->status().contains(out),
-                 qPrintable(b.window.connectionPanel()->status()));
+        auto* panel = b.window.connectionPanel();
+        QTRY_VERIFY_WITH_TIMEOUT(panel->warning().contains("No space left"), 15000);
+        QVERIFY2(panel->warning().contains(out) && panel->warning().contains("still collected"),
+                 qPrintable(panel->warning()));
         const std::size_t then = b.controller.session().sampleCount();
         QTRY_VERIFY_WITH_TIMEOUT(b.controller.session().sampleCount() > then + 20, 15000);
         QVERIFY(b.controller.collection().received() > 0);
+        // It stays in view while the link goes on saying what it says, until the next session.
+        QTest::qWait(1500);
+        QVERIFY(panel->findChild<QLabel*>("connectionWarning")->isVisible());
+        QVERIFY(panel->warning().contains("No space left"));
+        guitest::shoot(b.window, "recording-failed.png");
+        b.window.startSimulated();
+        QTRY_VERIFY(panel->warning().isEmpty());
     }
 
     void autoBaudFindsTheRateAndSaysWhat()

@@ -16,7 +16,7 @@ namespace magbench {
 ConnectionPanel::ConnectionPanel(QWidget* parent)
     : QWidget(parent), m_form(new QWidget), m_line(new QWidget), m_summary(new QLabel),
       m_port(new QComboBox), m_baud(new QComboBox), m_format(new QComboBox), m_status(new QLabel),
-      m_sensor(new QLineEdit), m_operator(new QLineEdit)
+      m_warning(new QLabel), m_sensor(new QLineEdit), m_operator(new QLineEdit)
 {
     m_sensor->setPlaceholderText(tr("serial number on the sensor"));
     // Plain text only: it goes into firmware files and certificates.
@@ -49,6 +49,10 @@ ConnectionPanel::ConnectionPanel(QWidget* parent)
                                     "to connect elsewhere"));
     m_status->setWordWrap(true);
     m_status->setText(tr("Not connected."));
+    m_warning->setWordWrap(true);
+    m_warning->setObjectName("connectionWarning");
+    m_warning->setStyleSheet(QStringLiteral("color: #c62828; font-weight: bold"));
+    m_warning->hide();
     m_summary->setWordWrap(true);
     m_summary->setObjectName("connectionSummary");
 
@@ -86,6 +90,7 @@ ConnectionPanel::ConnectionPanel(QWidget* parent)
     layout->addWidget(m_form);
     layout->addWidget(m_line);
     layout->addWidget(m_status);
+    layout->addWidget(m_warning);
     layout->addLayout(who);
 
     connect(refresh, &QPushButton::clicked, this, &ConnectionPanel::refreshPorts);
@@ -199,6 +204,17 @@ void ConnectionPanel::setStatus(LinkState state, const QString& message)
 QString ConnectionPanel::status() const
 {
     return m_status->text();
+}
+
+void ConnectionPanel::setWarning(const QString& message)
+{
+    m_warning->setText(message);
+    m_warning->setVisible(!message.isEmpty());
+}
+
+QString ConnectionPanel::warning() const
+{
+    return m_warning->text();
 }
 
 } // namespace magbench

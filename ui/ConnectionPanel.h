@@ -24,6 +24,10 @@ public:
 
     void setStatus(LinkState state, const QString& message);
     QString status() const;
+    /// A warning that stays until cleared, whatever the link says meanwhile (a recording that
+    /// cannot be written while the samples go on); empty clears it.
+    void setWarning(const QString& message);
+    QString warning() const;
     /// Folds the form to one line saying `summary` while connected (or waiting for a lost port);
     /// unfolds it otherwise.
     void setConnected(bool connected, const QString& summary = {});
@@ -55,6 +59,7 @@ private:
     QComboBox* m_baud;
     QComboBox* m_format;
     QLabel* m_status;
+    QLabel* m_warning;
     QLineEdit* m_sensor;
     QLineEdit* m_operator;
     QPushButton* m_connect;

@@ -158,6 +158,10 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
     connect(&m_controller, &BenchController::sessionStarted, this, &MainWindow::clearSession);
     connect(&m_controller, &BenchController::stateChanged, this,
             [this](LinkState state, const QString& message) {
+                // A recording's failure is said as long as its device session runs (a Restart
+                // of the collection does not mend it); a new connection starts without it.
+                if (m_controller.session().generation() != m_warningGeneration)
+                    m_connection->setWarning(QString());
                 QString said = message;
                 if (state == LinkState::Failed &&
                     m_controller.session().link().failure() == LinkFailure::NoSuchPort &&
@@ -183,8 +187,11 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
         updateLink();
     });
     connect(&session, &DeviceSession::recordingFailed, this, [this](const QString& message) {
-        // The samples stay in memory; only the file stopped.
-        m_connection->setStatus(LinkState::Failed, message);
+        // The samples stay in memory; only the file stopped. Said until the next session,
+        // whatever the link says meanwhile.
+        m_warningGeneration = m_controller.session().generation();
+        m_connection->setWarning(
+            tr("Recording stopped: %1. The samples are still collected here.").arg(message));
         statusBar()->showMessage(message);
     });
     connect(&session, &DeviceSession::probing, this, [this](const QString& message) {

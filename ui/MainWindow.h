@@ -239,7 +239,8 @@ private:
     int m_x = 0, m_y = 0, m_z = 0;
     LiveTraces m_live; ///< the live session, ready to plot at any span (older parts decimated)
     int m_liveGeneration = -1;
-    std::size_t m_liveTaken = 0; ///< the session's samples appended to m_live
+    std::size_t m_liveTaken = 0;  ///< the session's samples appended to m_live
+    int m_warningGeneration = -1; ///< the device session whose recording failed
     int m_chimes = 0;
     /// The sensor id the session on show was saved under: the next session is another sensor's.
     QString m_savedSensor;

@@ -149,7 +149,9 @@ void DeviceSession::stop()
 
 void DeviceSession::checkRecorder()
 {
-    if (m_recordingFailed || m_recorder.error().isEmpty())
+    // Only the recording being written: a closed one's last error was said (or belongs to the
+    // session before).
+    if (m_recordingFailed || !m_recorder.isOpen() || m_recorder.error().isEmpty())
         return;
     m_recordingFailed = true;
     Q_EMIT recordingFailed(m_recorder.error());

@@ -52,6 +52,8 @@ public:
     /// The recording's error, once writing failed; empty while everything is written.
     QString recordingError() const
     {
+        if (!m_recordingFailed)
+            return {};
         return m_recordingFailure.isEmpty() ? m_recorder.error() : m_recordingFailure;
     }
     /// Bytes arriving without a sample for this long are said to be undecodable.
