@@ -1,4 +1,4 @@
-#include "TestSupport.h"
+#include "ExportTestSupport.h"
 
 #include "device/CalibrationPacket.h"
 #include "export/FirmwareExport.h"
@@ -26,69 +26,7 @@ using Eigen::Vector3d;
 
 namespace {
 
-struct Case
-{
-    QString name;
-    CalibrationProfile profile;
-};
-
-CalibrationProfile baseProfile(const QString& model, const QString& units, double ntPerUnit)
-{
-    CalibrationProfile p;
-    p.sensorId = QStringLiteral("SN-*/42"); // "*/" must not end the C header's comment
-    p.created = QDateTime(QDate(2026, 3, 4), QTime(5, 6, 7), Qt::UTC);
-    p.model = model;
-    p.inputUnits = units;
-    p.inputNtPerUnit = ntPerUnit;
-    p.referenceFieldNt = 48793.1;
-    p.referenceSource = QStringLiteral("given");
-    return p;
-}
-
-/// The paper's triangular (C·P)⁻¹ with realistic errors and offsets of tens of µT.
-CalibrationProfile paper9(std::uint64_t seed, const QString& units, double ntPerUnit)
-{
-    std::mt19937_64 rng(seed);
-    CalibrationProfile p = baseProfile("paper9", units, ntPerUnit);
-    p.correction = PaperModel(testsupport::randomParams(rng, 0.05, 60000.0)).toAffine();
-    return p;
-}
-
-/// A symmetric positive-definite matrix near scale·I.
-CalibrationProfile affine12(std::uint64_t seed, const QString& units, double ntPerUnit,
-                            double scale = 1.0)
-{
-    std::mt19937_64 rng(seed);
-    std::uniform_real_distribution<double> d(-0.12, 0.12), o(-0.04, 0.04), q(-60000.0, 60000.0);
-    Matrix3d m;
-    m << 1 + d(rng), o(rng), o(rng), 0, 1 + d(rng), o(rng), 0, 0, 1 + d(rng);
-    m.triangularView<Eigen::StrictlyLower>() = m.transpose().triangularView<Eigen::StrictlyLower>();
-    CalibrationProfile p = baseProfile("affine12", units, ntPerUnit);
-    p.correction = AffineModel(scale * m, Vector3d(q(rng), q(rng), q(rng)));
-    return p;
-}
-
-std::vector<Case> cases()
-{
-    return {{"paper9 gauss", paper9(1, "gauss", 1e5)},
-            {"paper9 0.1 uT counts", paper9(2, "counts", 100.0)},
-            {"paper9 nT", paper9(3, "nT", 1.0)},
-            {"affine12 uT", affine12(4, "uT", 1000.0)},
-            {"affine12 gauss, scale 0.6", affine12(5, "gauss", 1e5, 0.6)}};
-}
-
-/// Raw samples (the profile's units) of the reference field in random directions.
-std::vector<Vector3d> rawSamples(const CalibrationProfile& p, int n = 200, std::uint64_t seed = 7)
-{
-    std::mt19937_64 rng(seed);
-    std::normal_distribution<double> g;
-    std::vector<Vector3d> raw;
-    for (int i = 0; i < n; ++i) {
-        const Vector3d u = Vector3d(g(rng), g(rng), g(rng)).normalized();
-        raw.push_back(p.correction.output(p.referenceFieldNt * u) / p.inputNtPerUnit);
-    }
-    return raw;
-}
+using namespace exporttest;
 
 /// A firmware's corrected field (nT) against MagBench's: |B| always, and the vector itself for a
 /// symmetric profile, or the symmetric frame's vector for a non-symmetric one.
@@ -475,74 +413,6 @@ int main(void)
         }
     }
 
-    void hostileTextNeverBecomesCodeOrALine()
-    {
-        // A sensor id is typed by an operator or read from a profile someone sent: whatever it
-        // holds, the generated files keep it inside their comment, on its line.
-        const QStringList hostile = {
-            QStringLiteral("a*\\\r/ int injected = 42; /*"),
-            QStringLiteral("HMC-1\rARMING_CHECK,0"),
-            QStringLiteral("HMC-1\nARMING_CHECK,0"),
-            QStringLiteral("x\u2028int injected = 42;"),
-            QStringLiteral("x\u0085int injected = 42;"),
-            QStringLiteral("*/ int injected = 42; /*"),
-            QStringLiteral("\\"),   // a line splice in a comment
-            QStringLiteral("?\?/"), // a trigraph splice
-        };
-        QString cc;
-        for (const char* name : {"cc", "gcc", "clang"})
-            if (cc.isEmpty())
-                cc = QStandardPaths::findExecutable(name);
-        QTemporaryDir dir;
-        const QString uses =
-            testsupport::writeFile(dir.filePath("uses.c"), "#include \"calibration.h\"\n"
-                                                           "int main(void) { return injected; }\n");
-        for (const QString& id : hostile) {
-            CalibrationProfile p = cases()[0].profile;
-            p.sensorId = id;
-            p.software = id;
-            p.referenceSource = id;
-            const QByteArray what = id.toUtf8().toPercentEncoding();
-
-            for (ExportFormat f : {ExportFormat::ArduPilot, ExportFormat::Px4}) {
-                const ExportResult r = exportProfile(p, f);
-                QVERIFY2(r.ok, qPrintable(r.error));
-                const QByteArray benign = exportProfile(cases()[0].profile, f).bytes;
-                QVERIFY2(!r.bytes.contains('\r'), what.constData());
-                QVERIFY2(!r.bytes.contains("\xe2\x80\xa8") && !r.bytes.contains("\xc2\x85"),
-                         what.constData());
-                auto parameters = [](const QByteArray& bytes) {
-                    QList<QByteArray> lines;
-                    for (const QByteArray& line : bytes.split('\n'))
-                        if (!line.trimmed().isEmpty() && !line.startsWith('#'))
-                            lines << line;
-                    return lines;
-                };
-                QCOMPARE(parameters(r.bytes), parameters(benign));
-            }
-
-            const ExportResult r = exportProfile(p, ExportFormat::CHeader);
-            QVERIFY2(r.ok, qPrintable(r.error));
-            QVERIFY2(!r.bytes.contains('\r'), what.constData());
-            if (cc.isEmpty())
-                continue;
-            testsupport::writeFile(dir.filePath("calibration.h"), r.bytes);
-            QProcess build;
-            build.setWorkingDirectory(dir.path());
-            // The header alone compiles without a warning; a program that uses 'injected' does not
-            // (the text defined nothing).
-            build.start(cc, {"-std=c99", "-trigraphs", "-Wall", "-Wextra", "-Werror",
-                             "-fsyntax-only", "-x", "c", "calibration.h"});
-            QVERIFY(build.waitForFinished(60000));
-            QVERIFY2(build.exitCode() == 0,
-                     (what + ": " + build.readAllStandardError()).constData());
-            build.start(cc, {"-std=c99", "-trigraphs", "-fsyntax-only", uses});
-            QVERIFY(build.waitForFinished(60000));
-            QVERIFY2(build.exitCode() != 0, what.constData());
-            QVERIFY2(build.readAllStandardError().contains("injected"), what.constData());
-        }
-    }
-
     void jsonIsTheProfile()
     {
         const CalibrationProfile p = cases()[0].profile;
@@ -555,61 +425,6 @@ int main(void)
         QVERIFY2(back, qPrintable(error));
         for (const Vector3d& raw : rawSamples(p, 10))
             QVERIFY((back->apply(raw) - p.apply(raw)).norm() < 1e-9 * p.apply(raw).norm());
-    }
-
-    void badProfilesFailWithAMessage_data()
-    {
-        QTest::addColumn<int>("which");
-        QTest::addColumn<QString>("message");
-        QTest::newRow("NaN in matrix") << 0 << "correction.matrix is not finite";
-        QTest::newRow("infinite offset") << 1 << "beyond any magnetometer's range";
-        QTest::newRow("singular matrix") << 2 << "correction.matrix scales by";
-        QTest::newRow("NaN unit scale") << 3 << "nT_per_unit";
-        QTest::newRow("NaN reference field") << 4 << "reference_field_nT";
-        QTest::newRow("zero matrix") << 5 << "correction.matrix scales by 0";
-    }
-
-    void badProfilesFailWithAMessage()
-    {
-        QFETCH(int, which);
-        QFETCH(QString, message);
-        CalibrationProfile p = cases()[0].profile;
-        Matrix3d m = p.correction.matrix();
-        Vector3d o = p.correction.offset();
-        if (which == 0)
-            m(1, 2) = std::nan("");
-        if (which == 1)
-            o[2] = INFINITY;
-        if (which == 2)
-            m.row(2) = m.row(0) + m.row(1);
-        if (which == 3)
-            p.inputNtPerUnit = std::nan("");
-        if (which == 4)
-            p.referenceFieldNt = std::nan("");
-        if (which == 5)
-            m.setZero();
-        p.correction = AffineModel(m, o);
-        for (const QString& name : formatNames()) {
-            const ExportResult r = exportProfile(p, *formatFromName(name));
-            QVERIFY(!r.ok);
-            QVERIFY(r.bytes.isEmpty());
-            QVERIFY2(r.error.contains(message), qPrintable(name + ": " + r.error));
-        }
-    }
-
-    void instancesOutOfRange()
-    {
-        const CalibrationProfile p = cases()[0].profile;
-        for (const auto& [format, n] :
-             {std::pair(ExportFormat::ArduPilot, 0), std::pair(ExportFormat::ArduPilot, 4),
-              std::pair(ExportFormat::Px4, -1), std::pair(ExportFormat::Px4, 4)}) {
-            ExportOptions options;
-            options.instance = n;
-            const ExportResult r = exportProfile(p, format, options);
-            QVERIFY(!r.ok);
-            QVERIFY2(r.error.contains(QString::number(n)), qPrintable(r.error));
-            QCOMPARE(optionsError(format, options), r.error);
-        }
     }
 };
 
