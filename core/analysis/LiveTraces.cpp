@@ -173,26 +173,30 @@ void LiveTraces::pushCorrected(const AffineModel& correction, PlotTrace& field, 
     field.push(b);
 }
 
-std::vector<std::size_t> LiveTraces::thin(std::size_t begin, std::size_t end, std::size_t k) const
+namespace {
+
+/// Two of every `k` of the `count` points sample(0) … sample(count − 1), appended to `out` in
+/// order: those of least and greatest raw |B| of each stretch (one when they are the same).
+template <typename Sample>
+void thinInto(const PlotTrace& raw, std::size_t count, std::size_t k, Sample sample,
+              std::vector<std::size_t>& out)
 {
-    std::vector<std::size_t> kept;
-    kept.reserve(2 * ((end - begin) / k + 1));
-    const PlotTrace& raw = m_traces[Raw];
-    for (std::size_t b = begin; b < end; b += k) {
-        const std::size_t e = std::min(end, b + k);
+    for (std::size_t b = 0; b < count; b += k) {
+        const std::size_t e = std::min(count, b + k);
         std::size_t lo = b, hi = b;
-        for (std::size_t i = b + 1; i < e; ++i) {
-            if (raw.value(i) < raw.value(lo))
-                lo = i;
-            if (raw.value(i) > raw.value(hi))
-                hi = i;
+        for (std::size_t j = b + 1; j < e; ++j) {
+            if (raw.value(sample(j)) < raw.value(sample(lo)))
+                lo = j;
+            if (raw.value(sample(j)) > raw.value(sample(hi)))
+                hi = j;
         }
-        kept.push_back(std::min(lo, hi));
+        out.push_back(sample(std::min(lo, hi)));
         if (lo != hi)
-            kept.push_back(std::max(lo, hi));
+            out.push_back(sample(std::max(lo, hi)));
     }
-    return kept;
 }
+
+} // namespace
 
 void LiveTraces::compact()
 {
@@ -200,36 +204,21 @@ void LiveTraces::compact()
     // thinned by half again. Every point kept is a real sample with all its values.
     const std::size_t full = m_t.size() - m_history;
     const std::size_t cut = m_history + (full - m_fullSamples / 2);
+    const PlotTrace& raw = m_traces[Raw];
     std::vector<std::size_t> keep;
     keep.reserve(m_history + 2 * (cut - m_history) / kDecimation + 2 + (m_t.size() - cut));
     for (std::size_t i = 0; i < m_history; ++i)
         keep.push_back(i);
-    const std::vector<std::size_t> thinned = thin(m_history, cut, kDecimation);
-    keep.insert(keep.end(), thinned.begin(), thinned.end());
-    std::size_t history = keep.size();
-    while (history > m_historyPoints) {
-        // Thinned in place: two of every four points.
+    thinInto(
+        raw, cut - m_history, kDecimation, [&](std::size_t j) { return m_history + j; }, keep);
+    while (keep.size() > m_historyPoints) { // two of every four points
         std::vector<std::size_t> again;
-        again.reserve(history / 2 + 2);
-        const PlotTrace& raw = m_traces[Raw];
-        for (std::size_t b = 0; b < history; b += 4) {
-            const std::size_t e = std::min(history, b + 4);
-            std::size_t lo = b, hi = b;
-            for (std::size_t j = b + 1; j < e; ++j) {
-                if (raw.value(keep[j]) < raw.value(keep[lo]))
-                    lo = j;
-                if (raw.value(keep[j]) > raw.value(keep[hi]))
-                    hi = j;
-            }
-            again.push_back(keep[std::min(lo, hi)]);
-            if (lo != hi)
-                again.push_back(keep[std::max(lo, hi)]);
-        }
-        history = again.size();
-        keep.resize(history);
-        std::copy(again.begin(), again.end(), keep.begin());
+        again.reserve(keep.size() / 2 + 2);
+        thinInto(
+            raw, keep.size(), 4, [&](std::size_t j) { return keep[j]; }, again);
+        keep = std::move(again);
     }
-    keep.resize(history);
+    const std::size_t history = keep.size();
     for (std::size_t i = cut; i < m_t.size(); ++i)
         keep.push_back(i);
 

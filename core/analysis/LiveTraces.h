@@ -120,8 +120,6 @@ private:
     std::optional<Axes> before(std::size_t i) const;
     /// The older half of the whole samples into the history, the history halved if too long.
     void compact();
-    /// Two of every `k` points of [begin, end): those of least and greatest raw |B|.
-    std::vector<std::size_t> thin(std::size_t begin, std::size_t end, std::size_t k) const;
 
     std::size_t m_fullSamples, m_historyPoints;
     std::size_t m_history = 0; ///< points [0, m_history) are decimated history

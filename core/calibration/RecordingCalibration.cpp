@@ -3,7 +3,6 @@
 #include "io/Limits.h"
 #include "io/RecordingCsv.h"
 
-#include <algorithm>
 #include <chrono>
 
 namespace magbench {
@@ -13,14 +12,10 @@ namespace {
 /// 1 nT or above 1 T says the units are wrong.
 QString implausibleMagnitude(const QString& path, const RecordingCalibration& run)
 {
-    std::vector<double> m;
-    m.reserve(run.rawNt.size());
-    for (const auto& b : run.rawNt)
-        m.push_back(b.stableNorm());
-    if (m.empty())
+    const std::optional<double> middle = units::medianMagnitude(run.rawNt);
+    if (!middle)
         return {};
-    std::nth_element(m.begin(), m.begin() + static_cast<std::ptrdiff_t>(m.size() / 2), m.end());
-    const double median = m[m.size() / 2];
+    const double median = *middle;
     if (median >= limits::kMinMedianNt && median <= limits::kMaxMedianNt)
         return {};
     return QStringLiteral("%1: in %2 the median magnitude is %3 nT, which no magnetometer on a "

@@ -72,8 +72,7 @@ QString excerpt(QByteArrayView field)
 qsizetype firstControl(QByteArrayView line)
 {
     for (qsizetype i = 0; i < line.size(); ++i) {
-        const auto u = static_cast<unsigned char>(line[i]);
-        if ((u < 0x20 && u != '\t') || u == 0x7f)
+        if (line[i] != '\t' && safetext::isControlByte(static_cast<unsigned char>(line[i])))
             return i;
     }
     return -1;

@@ -5,7 +5,8 @@ namespace magbench::safetext {
 bool isControl(QChar c)
 {
     const char16_t u = c.unicode();
-    return u < 0x20 || u == 0x7f || (u >= 0x80 && u <= 0x9f) || u == 0x2028 || u == 0x2029;
+    return (u < 0x80 && isControlByte(static_cast<unsigned char>(u))) || (u >= 0x80 && u <= 0x9f) ||
+           u == 0x2028 || u == 0x2029;
 }
 
 bool hasControl(const QString& text)
@@ -62,7 +63,7 @@ QByteArray terminal(const QByteArray& utf8)
     };
     for (qsizetype i = 0; i < utf8.size(); ++i) {
         const auto b = static_cast<unsigned char>(utf8[i]);
-        if ((b < 0x20 && b != '\n' && b != '\t') || b == 0x7f) {
+        if (isControlByte(b) && b != '\n' && b != '\t') {
             escape(b);
         } else if (b == 0xc2 && i + 1 < utf8.size() &&
                    static_cast<unsigned char>(utf8[i + 1]) >= 0x80 &&

@@ -11,6 +11,11 @@ namespace magbench {
 /// another program; JSON and SQL have their own (QJsonDocument escapes, queries are bound).
 namespace safetext {
 
+/// A C0 control byte or DEL, in bytes of any ASCII-compatible encoding.
+constexpr bool isControlByte(unsigned char b)
+{
+    return b < 0x20 || b == 0x7f;
+}
 /// True for a character that starts or ends lines or controls a terminal: C0 controls, DEL, the
 /// C1 controls, and the Unicode line and paragraph separators.
 bool isControl(QChar c);

@@ -77,19 +77,27 @@ std::optional<InputUnits> parse(const QString& spec, const std::vector<Eigen::Ve
     return std::nullopt;
 }
 
+std::optional<double> medianMagnitude(const std::vector<Eigen::Vector3d>& samples)
+{
+    if (samples.empty())
+        return std::nullopt;
+    std::vector<double> m;
+    m.reserve(samples.size());
+    for (const auto& y : samples)
+        m.push_back(y.stableNorm()); // 1e-300 · a field is not 0
+    std::nth_element(m.begin(), m.begin() + static_cast<std::ptrdiff_t>(m.size() / 2), m.end());
+    return m[m.size() / 2];
+}
+
 std::optional<InputUnits> guess(const std::vector<Eigen::Vector3d>& raw, QString* error)
 {
-    std::vector<double> m;
-    m.reserve(raw.size());
-    for (const auto& y : raw)
-        m.push_back(y.stableNorm()); // 1e-300 · a field is not 0
-    if (m.empty()) {
+    const std::optional<double> middle = medianMagnitude(raw);
+    if (!middle) {
         if (error)
             *error = QStringLiteral("no samples to guess the units from");
         return std::nullopt;
     }
-    std::nth_element(m.begin(), m.begin() + m.size() / 2, m.end());
-    const double median = m[m.size() / 2];
+    const double median = *middle;
     // Earth's field is 0.22–0.67 gauss = 22–67 µT = 22 000–67 000 nT; hard iron can add a few
     // times that, so the decades between the ranges decide.
     InputUnits u;

@@ -29,6 +29,9 @@ std::optional<InputUnits> parse(const QString& spec, const std::vector<Eigen::Ve
                                 QString* error);
 /// Whether `spec` is one parse() takes, before any data is read; the message says why not.
 bool valid(const QString& spec, QString* error);
+/// The median of the samples' magnitudes (computed without overflow or underflow); none for no
+/// samples.
+std::optional<double> medianMagnitude(const std::vector<Eigen::Vector3d>& samples);
 /// Guesses from the median magnitude, assuming an Earth-like field of 20–70 µT plus hard iron.
 std::optional<InputUnits> guess(const std::vector<Eigen::Vector3d>& raw, QString* error);
 
