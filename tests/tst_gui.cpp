@@ -57,7 +57,11 @@ private Q_SLOTS:
         // The operator is remembered from the last run.
         QCOMPARE(window.connectionPanel()->operatorName(), QString("A. Technician"));
         window.startSimulated();
-        QTRY_VERIFY_WITH_TIMEOUT(window.connectionPanel()->status().contains("open"), 10000);
+        // "… open" is said only until the format is found, and then the panel folds to one line:
+        // either shows the link open (a slow, sanitized build may pass the first between polls).
+        QTRY_VERIFY_WITH_TIMEOUT(window.connectionPanel()->status().contains("open") ||
+                                     window.connectionPanel()->folded(),
+                                 10000);
         QTRY_VERIFY_WITH_TIMEOUT(window.fieldPlot()->pointCount(0) > 10, 10000);
         // The picture is the step's: "Step N of 4: …" shows picture N − 1.
         QCOMPARE(window.coveragePanel()->pictureStep(),
