@@ -41,6 +41,7 @@ add_library(magbench_core STATIC
     io/AtomicFile.cpp io/AtomicFile.h
     io/AxisNames.cpp io/AxisNames.h
     io/CsvTable.cpp io/CsvTable.h
+    io/DisplayUnits.cpp io/DisplayUnits.h
     io/Limits.h
     io/Recording.h
     io/SafeText.cpp io/SafeText.h

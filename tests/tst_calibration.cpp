@@ -2,6 +2,7 @@
 #include "analysis/QualityGates.h"
 #include "analysis/SphereCoverage.h"
 #include "calibration/Calibration.h"
+#include "io/DisplayUnits.h"
 #include "io/Units.h"
 #include "profile/CalibrationProfile.h"
 #include "sim/Simulator.h"
@@ -78,6 +79,22 @@ private Q_SLOTS:
         QCOMPARE(units::guess({Eigen::Vector3d(30000, 20000, 0)}, &error)->name, QString("nT"));
         QCOMPARE(units::guess({Eigen::Vector3d(30, 20, 0)}, &error)->name, QString("uT"));
         QVERIFY(!units::guess({Eigen::Vector3d(1e-4, 0, 0)}, &error));
+    }
+
+    void displayUnitsConvertFromNanotesla()
+    {
+        // 50 000 nT is 50 µT and 500 mG; each unit reads back from its key and its symbol.
+        QCOMPARE(display::fromNt(50000.0, DisplayUnit::MicroTesla), 50.0);
+        QCOMPARE(display::fromNt(50000.0, DisplayUnit::MilliGauss), 500.0);
+        QCOMPARE(display::fromNt(50000.0, DisplayUnit::NanoTesla), 50000.0);
+        for (DisplayUnit u :
+             {DisplayUnit::NanoTesla, DisplayUnit::MicroTesla, DisplayUnit::MilliGauss}) {
+            QCOMPARE(display::parse(display::key(u)), std::optional<DisplayUnit>(u));
+            QCOMPARE(display::parse(display::symbol(u)), std::optional<DisplayUnit>(u));
+        }
+        QCOMPARE(display::symbol(DisplayUnit::MicroTesla), QString("µT"));
+        QVERIFY(!display::parse("gauss"));
+        QVERIFY(!display::parse(""));
     }
 
     void simulatedBenchCalibrationPasses()
