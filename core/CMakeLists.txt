@@ -1,6 +1,7 @@
 # The engine: no widgets, no charts, ever.
 set(CMAKE_AUTOMOC ON)
 add_library(magbench_core STATIC
+    analysis/AttitudeShake.cpp analysis/AttitudeShake.h
     analysis/Decimation.cpp analysis/Decimation.h
     analysis/ChunkedArray.h
     analysis/LiveTraces.cpp analysis/LiveTraces.h

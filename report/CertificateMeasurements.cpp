@@ -2,6 +2,7 @@
 #include "CertificatePlots.h"
 #include "CoverageMap.h"
 
+#include "analysis/AttitudeShake.h"
 #include "analysis/Decimation.h"
 #include "analysis/ShakeAnalysis.h"
 #include "analysis/SphereCoverage.h"
@@ -61,11 +62,13 @@ std::vector<QPointF> upperEnvelope(const std::vector<QPointF>& points, double x0
 
 QString nt(double v)
 {
-    return std::isfinite(v) ? QString::number(v, 'f', v >= 100 ? 0 : 2) + QStringLiteral(" nT")
-                            : QStringLiteral("—");
+    return std::isfinite(v)
+               ? QString::number(v, v >= 100 ? 'f' : 'g', v >= 100 ? 0 : 3) + QStringLiteral(" nT")
+               : QStringLiteral("—");
 }
 
-void drawStats(Canvas& c, const QRectF& r, const ShakeStats& raw, const ShakeStats& corrected)
+void drawStats(Canvas& c, const QRectF& r, const ShakeStats& raw, const ShakeStats& corrected,
+               const ShakeFigure& shake)
 {
     const Colours& col = colours();
     const QFont head = c.font(8.0, true), body = c.font(8.5);
@@ -88,17 +91,25 @@ void drawStats(Canvas& c, const QRectF& r, const ShakeStats& raw, const ShakeSta
         QString label;
         double raw, corrected;
     };
+    const double none = std::nan("");
     const Line lines[] = {
         {QStringLiteral("spread of |B| (max − min)"), raw.fieldMax - raw.fieldMin,
          corrected.fieldMax - corrected.fieldMin},
-        {QStringLiteral("shake error, largest |Δ|B||"), raw.shakeMax, corrected.shakeMax},
-        {QStringLiteral("shake error, rms"), raw.shakeRms, corrected.shakeRms},
-        {QStringLiteral("shake error, 95th percentile"), raw.shakeP95, corrected.shakeP95},
+        {QStringLiteral("shake error per 1° of turn, largest"), shake.valid() ? shake.rawNt : none,
+         shake.correctedNt.value_or(none)},
+        {QStringLiteral("shake error per 1° of turn, typical (median)"),
+         shake.valid() ? shake.rawMedianNt : none, shake.correctedMedianNt.value_or(none)},
+        {QStringLiteral("pairs of samples turned %1–%2°")
+             .arg(shake.pairAngleMin, 0, 'f', 2)
+             .arg(shake.pairAngleMax, 0, 'f', 2),
+         none, none},
     };
     for (const Line& l : lines) {
         c.text(QRectF(x0, y, c.mm(90), row), Qt::AlignLeft | Qt::AlignVCenter, l.label, body);
+        const bool count = !std::isfinite(l.raw) && !std::isfinite(l.corrected) &&
+                           l.label.startsWith(QStringLiteral("pairs"));
         c.text(QRectF(xRaw - c.mm(35), y, c.mm(35), row), Qt::AlignRight | Qt::AlignVCenter,
-               nt(l.raw), body);
+               count ? QString::number(shake.pairs) : nt(l.raw), body);
         c.text(QRectF(xCor - c.mm(35), y, c.mm(35), row), Qt::AlignRight | Qt::AlignVCenter,
                nt(l.corrected), body);
         const QString ratio = l.corrected > 0.0 && std::isfinite(l.raw / l.corrected)
@@ -291,26 +302,30 @@ void drawMeasurementsPage(Canvas& c, const CertificateInput& input)
                    QStringLiteral("corrected")}},
                  dev);
 
-    sectionHeading(c, 124,
-                   QStringLiteral("6  Shake error |Δ|B|| between adjacent samples, raw and "
-                                  "corrected"));
+    sectionHeading(c, 124, QStringLiteral("6  Shake error per 1° of turn, raw and corrected"));
+    std::vector<ShakePoint> points;
+    const ShakeFigure figure = shake::attitude(raw, input.profile.correction, 1.0, &points);
     std::vector<double> sx, rawShake, corShake;
-    sx.reserve(n);
-    for (std::size_t i = 0; i + 1 < n; ++i) {
-        sx.push_back(xs[i + 1]);
-        rawShake.push_back(std::abs(rawStats.shake[i]));
-        corShake.push_back(std::abs(corStats.shake[i]));
+    sx.reserve(points.size());
+    for (const ShakePoint& p : points) {
+        sx.push_back(xs[p.sample]);
+        rawShake.push_back(p.rawNt);
+        corShake.push_back(p.correctedNt);
     }
     const QRectF shakeRect = px(c, l.shake);
     PlotSpec shakeSpec;
     shakeSpec.minLeftMm = kPlotGutterMm;
     shakeSpec.xLabel = xLabel;
-    shakeSpec.yLabel = QStringLiteral("|Δ|B|| (nT)");
+    shakeSpec.yLabel = QStringLiteral("per 1° (nT)");
     shakeSpec.x0 = x0;
     shakeSpec.x1 = x1;
     shakeSpec.yFromZero = true;
     // The largest shake per column: raw as a tinted area, corrected as a line over it.
-    shakeSpec.caption = QStringLiteral("largest |Δ|B|| per column of the plot");
+    shakeSpec.caption =
+        figure.valid()
+            ? QStringLiteral("largest per column · raw ÷ corrected %1")
+                  .arg(figure.ratio ? QString::number(*figure.ratio, 'g', 3) : QStringLiteral("—"))
+            : QStringLiteral("no two samples a 1° turn apart: the sensor did not turn");
     PlotSeries rawSeries{
         upperEnvelope(decimateMinMax(sx, rawShake, x0, x1, columns), x0, x1, columns), col.raw,
         QStringLiteral("raw"), true};
@@ -318,7 +333,7 @@ void drawMeasurementsPage(Canvas& c, const CertificateInput& input)
         upperEnvelope(decimateMinMax(sx, corShake, x0, x1, columns), x0, x1, columns),
         col.corrected, QStringLiteral("corrected")};
     drawLinePlot(c, shakeRect, {rawSeries, corSeries}, shakeSpec);
-    drawStats(c, px(c, l.stats), rawStats, corStats);
+    drawStats(c, px(c, l.stats), rawStats, corStats, figure);
 
     sectionHeading(c, 213, QStringLiteral("7  Coverage of the corrected field directions"));
     drawCoverage(c, px(c, l.coverage), px(c, l.legend), corrected);

@@ -72,7 +72,14 @@ private Q_SLOTS:
         QTRY_COMPARE_WITH_TIMEOUT(window.coveragePanel()->pictureStep(), StepPicture::kDone, 2000);
         QVERIFY(window.coveragePanel()->coveragePercent() >= 70);
         QCOMPARE(window.gatesPanel()->rows(), 8);
-        QVERIFY(window.fieldPlot()->pointCount(1) > 10);    // the corrected |B| is drawn
+        QVERIFY(window.fieldPlot()->pointCount(1) > 10); // the corrected |B| is drawn
+        // The paper's shake error of the default simulated bench (30 nT of noise): the
+        // correction takes it down at least tenfold, and the legend says by how much.
+        QTRY_VERIFY_WITH_TIMEOUT(window.shakeFigure().ratio.has_value(), 5000);
+        QVERIFY2(*window.shakeFigure().ratio >= 10.0,
+                 qPrintable(QString::number(*window.shakeFigure().ratio)));
+        QVERIFY(window.shakePlot()->pointCount(0) > 10 && window.shakePlot()->pointCount(1) > 10);
+        QVERIFY(window.shakePlot()->seriesName(1).contains("× smaller"));
         QCOMPARE(window.residualPlot()->pointCount(0), 80); // 40 bins, drawn as steps
         QTRY_VERIFY(window.coveragePanel()->stepText().startsWith("Done"));
         // The fit in full: the ladder, the parameters ± σ in natural units, the verdict.

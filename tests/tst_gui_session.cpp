@@ -77,7 +77,10 @@ private Q_SLOTS:
                      said.contains("against 50000 nT") && said.contains("PASS"),
                  qPrintable(said));
         QCOMPARE(b.window.fieldPlot()->seriesName(1), QString("corrected (profile of SN-V)"));
-        QCOMPARE(b.window.shakePlot()->seriesName(1), QString("corrected (profile of SN-V)"));
+        // The shake legend names the same correction, then its figure.
+        QTRY_VERIFY_WITH_TIMEOUT(
+            b.window.shakePlot()->seriesName(1).startsWith("corrected (profile of SN-V): up to "),
+            5000);
         QTest::qWait(100); // drawn
         shoot(b.window, "verify-banner.png");
         // The gates stay the live fit's; the banner says what the verified trace gives.

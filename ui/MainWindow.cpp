@@ -15,6 +15,7 @@
 #include <QAction>
 #include <QCloseEvent>
 #include <QComboBox>
+#include <QDateTime>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -45,7 +46,9 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
       m_connection(new ConnectionPanel), m_coverage(new CoveragePanel), m_gates(new GatesPanel),
       m_verdict(new VerdictBanner), m_verifyBanner(new VerdictBanner(true)),
       m_field(new LivePlot(tr("Total field |B|"), tr("nT"))),
-      m_shake(new LivePlot(tr("Shake error (adjacent-sample |ΔB|)"), tr("nT"))),
+      m_shake(new LivePlot(tr("Shake error per 1° of turn (the change of |B| the sensor's own "
+                              "errors cause)"),
+                           tr("nT"))),
       m_xyz(new LivePlot(tr("Raw x, y, z"), tr("nT"))),
       m_residuals(new LivePlot(tr("Residuals of the fit (|B| − reference)"), tr("samples"), nullptr,
                                tr("residual (nT)"))),
@@ -391,9 +394,8 @@ void MainWindow::plot(const LiveTraces& traces, double t0, double t1, double ref
     for (LivePlot* p : {m_field, m_shake, m_xyz})
         p->setXRange(t0, std::max(t1, t0 + 1.0));
     m_field->setPoints(m_rawSeries, traces.decimate(LiveTraces::Raw, t0, t1, cols));
-    m_shake->setPoints(m_rawShake, traces.decimate(LiveTraces::ShakeRaw, t0, t1, cols));
     m_field->setPoints(m_correctedSeries, traces.decimate(LiveTraces::Corrected, t0, t1, cols));
-    m_shake->setPoints(m_correctedShake, traces.decimate(LiveTraces::ShakeCorrected, t0, t1, cols));
+    plotShake(traces, t0, t1, cols);
     m_field->setPoints(m_referenceSeries,
                        traces.corrected() && reference > 0.0
                            ? std::vector<QPointF>{QPointF(t0, reference), QPointF(t1, reference)}
@@ -403,6 +405,38 @@ void MainWindow::plot(const LiveTraces& traces, double t0, double t1, double ref
         m_xyz->setPoints(m_y, traces.decimate(LiveTraces::Y, t0, t1, cols));
         m_xyz->setPoints(m_z, traces.decimate(LiveTraces::Z, t0, t1, cols));
     }
+}
+
+void MainWindow::plotShake(const LiveTraces& traces, double t0, double t1, int columns)
+{
+    // A model fitted over up to 20 000 samples: once a second is plenty for a growing stream,
+    // and a new stream, span or correction is shown at once.
+    const qint64 now = QDateTime::currentMSecsSinceEpoch();
+    if (&traces == m_shakeTraces && traces.corrected() == m_shakeCorrected && m_shakeAtMs >= 0 &&
+        now - m_shakeAtMs < 1000)
+        return;
+    m_shakeTraces = &traces;
+    m_shakeCorrected = traces.corrected();
+    m_shakeAtMs = now;
+    std::vector<QPointF> raw, corrected;
+    m_shakeFigure = traces.shake(t0, t1, 1.0, columns, &raw, &corrected);
+    m_shake->setPoints(m_rawShake, raw);
+    m_shake->setPoints(m_correctedShake, corrected);
+    // The legend gives the figures: the largest of each, and how much smaller corrected is.
+    const ShakeFigure& f = m_shakeFigure;
+    auto nt = [](double v) { return QString::number(v, v < 10.0 ? 'g' : 'f', v < 10.0 ? 2 : 0); };
+    const QString rawName =
+        f.valid() ? tr("raw: up to %1 nT").arg(nt(f.rawNt)) : tr("raw (not yet turned 1°)");
+    if (m_shake->seriesName(m_rawShake) != rawName)
+        m_shake->setSeriesName(m_rawShake, rawName);
+    QString correctedName = m_correctedLabel;
+    if (f.correctedNt) {
+        correctedName += tr(": up to %1 nT").arg(nt(*f.correctedNt));
+        if (f.ratio)
+            correctedName += tr(", %1× smaller").arg(QString::number(*f.ratio, 'g', 3));
+    }
+    if (m_shake->seriesName(m_correctedShake) != correctedName)
+        m_shake->setSeriesName(m_correctedShake, correctedName);
 }
 
 void MainWindow::showFit()

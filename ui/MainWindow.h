@@ -139,6 +139,8 @@ public:
     ResultPanel* resultPanel() const { return m_result; }
     HistoryPanel* historyPanel() const { return m_historyPanel; }
     LivePlot* shakePlot() const { return m_shake; }
+    /// The paper's shake error per 1° of turn of what the plots show (shake::attitude).
+    const ShakeFigure& shakeFigure() const { return m_shakeFigure; }
     VerdictBanner* verdictBanner() const { return m_verdict; }
     VerdictBanner* verifyBanner() const { return m_verifyBanner; }
     QLabel* benchLine() const { return m_benchLine; }
@@ -281,6 +283,13 @@ private:
         bool operator==(const PlotKey&) const = default;
     };
     std::optional<PlotKey> m_plotted;
+    /// The shake figure shown, computed at most once a second while the stream grows.
+    ShakeFigure m_shakeFigure;
+    const LiveTraces* m_shakeTraces = nullptr;
+    bool m_shakeCorrected = false;
+    qint64 m_shakeAtMs = -1;
+    QString m_correctedLabel = tr("corrected");
+    void plotShake(const LiveTraces& traces, double t0, double t1, int columns);
 };
 
 } // namespace magbench

@@ -303,7 +303,8 @@ void MainWindow::updateVerification(double t0, double t1)
                                        : tr("corrected (live fit)");
     if (m_field->seriesName(m_correctedSeries) != corrected) {
         m_field->setSeriesName(m_correctedSeries, corrected);
-        m_shake->setSeriesName(m_correctedShake, corrected);
+        m_correctedLabel = corrected; // the shake plot adds its figures
+        m_shakeAtMs = -1;
     }
     if (!m_verify)
         return;

@@ -14,6 +14,7 @@ add_executable(magbench-cli
     PortsCommand.cpp
     DemoCommand.cpp
     WriteCommand.cpp
+    ShakeCommand.cpp
     Commands.h
 )
 target_link_libraries(magbench-cli PRIVATE magbench_core magbench_report)

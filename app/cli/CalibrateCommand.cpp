@@ -206,6 +206,8 @@ int runCalibrate(const QStringList& args)
     const double writeMs =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - writing)
             .count();
+    // The paper's shake error, raw and after this calibration, per 1° of turn.
+    const ShakeFigure shake = shake::attitude(run.rawNt, profile.correction, 1.0);
     if (parser.isSet("json")) {
         // What each stage took, beside the profile (never in the saved file).
         QJsonObject printed = profile.toJson();
@@ -219,9 +221,11 @@ int runCalibrate(const QStringList& args)
                                    std::chrono::steady_clock::now() - began)
                                    .count());
         printed.insert("timing_ms", timing);
+        printed.insert("shake", shakeJson(shake));
         printJson(printed);
     } else {
-        out() << calibrationSummary(files[0], judged, units, field->source);
+        out() << calibrationSummary(files[0], judged, units, field->source)
+              << shakeText(shake, DisplayUnit::NanoTesla) << "\n";
         if (parser.isSet("out"))
             out() << "Profile written to " << parser.value("out") << "\n" << historyNote;
         out() << Qt::flush;

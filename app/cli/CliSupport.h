@@ -1,6 +1,8 @@
 #pragma once
 
+#include "analysis/AttitudeShake.h"
 #include "fit/ReferenceFit.h"
+#include "io/DisplayUnits.h"
 
 namespace magbench {
 struct CalibrationResult;
@@ -66,6 +68,11 @@ QString formatParameters(const magbench::ParameterAssessment& a,
                          const std::vector<double>* printed = nullptr);
 /// The correlation matrix of the fitted, determined parameters.
 QString formatCorrelation(const magbench::ParameterAssessment& a);
+/// The shake figure as the JSON object `shake` (in nT), as calibrate --json and shake --json
+/// print it.
+QJsonObject shakeJson(const magbench::ShakeFigure& figure);
+/// The shake figure in a line or two, fields in `unit`.
+QString shakeText(const magbench::ShakeFigure& figure, magbench::DisplayUnit unit);
 /// The identifiability verdict and its advice, in a line or three.
 QString formatVerdict(const magbench::ParameterAssessment& a);
 

@@ -18,5 +18,6 @@ int runRecord(const QStringList& args);
 int runPorts(const QStringList& args);
 int runDemo(const QStringList& args);
 int runWrite(const QStringList& args);
+int runShake(const QStringList& args);
 
 } // namespace cli

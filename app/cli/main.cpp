@@ -19,6 +19,7 @@ int main(int argc, char* argv[])
         {"fit-reference", cli::runFitReference},
         {"calibrate", cli::runCalibrate},
         {"apply", cli::runApply},
+        {"shake", cli::runShake},
         {"report", cli::runReport},
         {"history", cli::runHistory},
         {"export", cli::runExport},
@@ -37,6 +38,7 @@ int main(int argc, char* argv[])
         "vectors\n"
         "  calibrate      calibrate a hand-rotated sensor from its recording alone (a profile)\n"
         "  apply          apply a profile to a recording\n"
+        "  shake          the paper's shake error of a recording, raw and corrected\n"
         "  demo           the whole bench job on the simulated magnetometer, headless\n"
         "  serve-sim      the simulated magnetometer on a pty, speaking a real wire format\n"
         "  record         record a serial port: samples and every byte\n"

@@ -297,6 +297,47 @@ std::vector<QPointF> LiveTraces::decimate(Trace trace, double t0, double t1, int
     return m_traces[trace].decimate(m_t, t0, t1, columns);
 }
 
+ShakeFigure LiveTraces::shake(double t0, double t1, double stepDeg, int columns,
+                              std::vector<QPointF>* raw, std::vector<QPointF>* corrected) const
+{
+    raw->clear();
+    corrected->clear();
+    // Pairs are of neighbouring samples: the whole ones only, never the decimated history.
+    std::size_t begin = std::max(m_history, m_t.lowerBound(0, m_t.size(), t0));
+    const std::size_t end = m_t.upperBound(begin, m_t.size(), t1);
+    if (end <= begin)
+        return {};
+    begin = std::max(begin, end > kShakeSamples ? end - kShakeSamples : 0);
+    std::vector<Eigen::Vector3d> samples;
+    samples.reserve(end - begin);
+    for (std::size_t i = begin; i < end; ++i) {
+        const Axes a = axes(i);
+        samples.emplace_back(a[0], a[1], a[2]);
+    }
+    // The model from at most 20 000 of them, evenly spread: it has 25 coefficients.
+    std::vector<ShakePoint> series;
+    const ShakeFigure figure = shake::attitude(samples, m_correction, stepDeg, &series, 20'000);
+    // The largest of each column, as the figure is the largest of all.
+    const double width = columns > 0 ? (t1 - t0) / columns : 0.0;
+    std::size_t k = 0;
+    while (k < series.size()) {
+        const double t = m_t[begin + series[k].sample];
+        const int column = width > 0.0 ? static_cast<int>((t - t0) / width) : 0;
+        ShakePoint top = series[k];
+        for (++k; k < series.size(); ++k) {
+            const double tk = m_t[begin + series[k].sample];
+            if (width > 0.0 && static_cast<int>((tk - t0) / width) != column)
+                break;
+            top.rawNt = std::max(top.rawNt, series[k].rawNt);
+            top.correctedNt = std::max(top.correctedNt, series[k].correctedNt);
+        }
+        raw->emplace_back(t, top.rawNt);
+        if (m_correction)
+            corrected->emplace_back(t, top.correctedNt);
+    }
+    return figure;
+}
+
 double LiveTraces::correctedRms(double reference, double t0, double t1) const
 {
     const PlotTrace& c = m_traces[Corrected];

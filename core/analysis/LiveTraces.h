@@ -1,5 +1,6 @@
 #pragma once
 
+#include "AttitudeShake.h"
 #include "ChunkedArray.h"
 #include "model/AffineModel.h"
 
@@ -100,6 +101,12 @@ public:
     double lastTime() const { return m_t.back(); }
 
     std::vector<QPointF> decimate(Trace trace, double t0, double t1, int columns) const;
+    /// The paper's shake error (shake::attitude) of the whole samples in [t0, t1] (at most the
+    /// last kShakeSamples of them), raw and with the correction; each pair's as a point at its
+    /// later sample's time, at most two per column. A few tens of milliseconds for the most.
+    static constexpr std::size_t kShakeSamples = std::size_t(1) << 19;
+    ShakeFigure shake(double t0, double t1, double stepDeg, int columns, std::vector<QPointF>* raw,
+                      std::vector<QPointF>* corrected) const;
     /// The rms of corrected |B| − reference over [t0, t1] (nT); NaN without a correction or
     /// without samples there.
     double correctedRms(double reference, double t0, double t1) const;

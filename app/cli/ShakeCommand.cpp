@@ -1,0 +1,130 @@
+#include "CliSupport.h"
+#include "Commands.h"
+
+#include "analysis/AttitudeShake.h"
+#include "io/DisplayUnits.h"
+#include "io/RecordingCsv.h"
+#include "io/Units.h"
+#include "profile/CalibrationProfile.h"
+
+#include <QJsonArray>
+#include <QJsonObject>
+
+namespace cli {
+
+using namespace magbench;
+
+QJsonObject shakeJson(const ShakeFigure& f)
+{
+    QJsonObject o;
+    o["definition"] = shake::definition(f.stepDeg);
+    o["step_deg"] = f.stepDeg;
+    o["raw_nT"] = f.rawNt;
+    o["corrected_nT"] = f.correctedNt ? QJsonValue(*f.correctedNt) : QJsonValue();
+    o["ratio"] = f.ratio ? QJsonValue(*f.ratio) : QJsonValue();
+    o["raw_median_nT"] = f.rawMedianNt;
+    o["corrected_median_nT"] =
+        f.correctedMedianNt ? QJsonValue(*f.correctedMedianNt) : QJsonValue();
+    o["pairs"] = static_cast<double>(f.pairs);
+    o["pair_turn_deg"] = QJsonArray{f.pairAngleMin, f.pairAngleMax};
+    o["model_degree"] = f.degree;
+    return o;
+}
+
+QString shakeText(const ShakeFigure& f, DisplayUnit unit)
+{
+    auto value = [&](double nt) {
+        return QStringLiteral("%1 %2").arg(QString::number(display::fromNt(nt, unit), 'g', 4),
+                                           display::symbol(unit));
+    };
+    const QString step = QString::number(f.stepDeg);
+    if (!f.valid())
+        return QStringLiteral("no shake error: no two samples are %1° apart in direction")
+            .arg(step);
+    QString s =
+        QStringLiteral("shake error per %1° of attitude change: raw %2").arg(step, value(f.rawNt));
+    if (f.correctedNt) {
+        s += QStringLiteral(", corrected %1").arg(value(*f.correctedNt));
+        if (f.ratio)
+            s += QStringLiteral(" (%1× smaller)").arg(QString::number(*f.ratio, 'g', 3));
+    }
+    s += QStringLiteral("\n  typical (median): raw %1").arg(value(f.rawMedianNt));
+    if (f.correctedMedianNt)
+        s += QStringLiteral(", corrected %1").arg(value(*f.correctedMedianNt));
+    s += QStringLiteral("\n  %1 pairs of samples turned %2–%3° apart; |B| modelled to degree %4")
+             .arg(f.pairs)
+             .arg(QString::number(f.pairAngleMin, 'f', 2), QString::number(f.pairAngleMax, 'f', 2))
+             .arg(f.degree);
+    return s;
+}
+
+int runShake(const QStringList& args)
+{
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral(
+        "The paper's shake error of a recording: how much the total field changes when the "
+        "sensor turns by a step, because of the sensor's own errors (raw, and corrected with a "
+        "profile)."));
+    parser.addPositionalArgument("FILE.csv", "The raw recording (x,y,z in the device's units).");
+    parser.addOptions({
+        {"profile", "Also the shake error after this calibration.", "PROFILE.json"},
+        {"step", "The attitude change (degrees, 0.1–30).", "DEG", "1"},
+        {"units", "The unit to print fields in: nT, uT (µT) or mG.", "U", "nT"},
+        {"input-units",
+         "The recording's raw units (nT, uT, gauss, counts:NT, auto); default the profile's, "
+         "else auto.",
+         "UNITS"},
+        {"json", "Print one JSON object (always nT)."},
+    });
+    int code = 0;
+    if (!parse(parser, args, &code))
+        return code;
+    const QStringList pos = parser.positionalArguments();
+    if (pos.size() != 1)
+        return fail(QStringLiteral("shake needs one FILE.csv"), kUsageError);
+    QString error;
+    const auto step = numberOption(parser, "step", 1.0, &error, 0.1, 30.0);
+    if (!step)
+        return fail(error, kUsageError);
+    const auto unit = display::parse(parser.value("units"));
+    if (!unit) {
+        return fail(
+            QStringLiteral("--units \"%1\": use %2").arg(parser.value("units"), display::choices()),
+            kUsageError);
+    }
+    if (parser.isSet("input-units") && !units::valid(parser.value("input-units"), &error))
+        return fail(QStringLiteral("--input-units: %1").arg(error), kUsageError);
+    std::optional<CalibrationProfile> profile;
+    if (parser.isSet("profile")) {
+        profile = CalibrationProfile::load(parser.value("profile"), &error);
+        if (!profile)
+            return fail(error);
+    }
+    const auto rec = recordingcsv::read(pos[0], recordingcsv::Reference::Optional, &error);
+    if (!rec)
+        return fail(error);
+    const QString inputSpec = parser.isSet("input-units") ? parser.value("input-units")
+                              : profile                   ? QString()
+                                                          : QStringLiteral("auto");
+    double ntPerUnit = profile ? profile->inputNtPerUnit : 1.0;
+    if (!inputSpec.isEmpty()) {
+        const auto u = units::parse(inputSpec, rec->output, &error);
+        if (!u)
+            return fail(error, kUsageError);
+        ntPerUnit = u->ntPerUnit;
+    }
+    std::vector<Eigen::Vector3d> raw;
+    raw.reserve(rec->output.size());
+    for (const auto& y : rec->output)
+        raw.push_back(y * ntPerUnit);
+    const ShakeFigure f =
+        shake::attitude(raw, profile ? std::optional(profile->correction) : std::nullopt, *step);
+    if (parser.isSet("json")) {
+        printJson(shakeJson(f));
+    } else {
+        out() << shakeText(f, *unit) << Qt::endl;
+    }
+    return f.valid() ? 0 : 1;
+}
+
+} // namespace cli
