@@ -7,6 +7,7 @@ add_library(magbench_ui STATIC
     CoveragePanel.cpp CoveragePanel.h
     StepPicture.cpp StepPicture.h
     GatesPanel.cpp GatesPanel.h
+    HelpDialog.cpp HelpDialog.h
     HistoryPanel.cpp HistoryPanel.h
     LivePlot.cpp LivePlot.h
     MainWindow.cpp MainWindow.h MainWindowOutputs.cpp MainWindowSession.cpp

@@ -12,6 +12,43 @@
 #include <algorithm>
 
 namespace magbench {
+namespace {
+
+/// Selects the listed port with this path, or types the path when it is not listed.
+void choosePort(QComboBox* combo, const QString& path)
+{
+    const int i = combo->findData(path);
+    if (i >= 0)
+        combo->setCurrentIndex(i);
+    else
+        combo->setCurrentText(path);
+}
+
+} // namespace
+
+QString ConnectionPanel::portLabel(const QString& path, const QString& description,
+                                   const QString& manufacturer, const QString& serialNumber)
+{
+    QStringList about;
+    if (!description.trimmed().isEmpty())
+        about << description.trimmed();
+    // A manufacturer the description already names says nothing new.
+    if (!manufacturer.trimmed().isEmpty() &&
+        !description.contains(manufacturer.trimmed(), Qt::CaseInsensitive))
+        about << manufacturer.trimmed();
+    if (!serialNumber.trimmed().isEmpty())
+        about << tr("SN %1").arg(serialNumber.trimmed());
+    return about.isEmpty() ? path : tr("%1 — %2").arg(path, about.join(QStringLiteral(" · ")));
+}
+
+QString ConnectionPanel::portToolTip(const QString& path, const QString& description,
+                                     const QString& manufacturer, const QString& serialNumber)
+{
+    const QString unknown = tr("not given");
+    auto said = [&](const QString& v) { return v.trimmed().isEmpty() ? unknown : v.trimmed(); };
+    return tr("Port: %1\nDescription: %2\nManufacturer: %3\nSerial number: %4")
+        .arg(path, said(description), said(manufacturer), said(serialNumber));
+}
 
 ConnectionPanel::ConnectionPanel(QWidget* parent)
     : QWidget(parent), m_form(new QWidget), m_line(new QWidget), m_summary(new QLabel),
@@ -19,6 +56,14 @@ ConnectionPanel::ConnectionPanel(QWidget* parent)
       m_warning(new QLabel), m_sensor(new QLineEdit), m_operator(new QLineEdit)
 {
     m_sensor->setPlaceholderText(tr("serial number on the sensor"));
+    m_sensor->setToolTip(tr("The sensor's serial number: the profile, the history and the "
+                            "certificate keep the calibration under it"));
+    m_operator->setToolTip(tr("Who calibrates: written on the profile and the certificate"));
+    m_port->setToolTip(tr("The serial port of the magnetometer, with what the system says of it "
+                          "(description, manufacturer, serial number); any path (a pty, a "
+                          "symlink) can be typed"));
+    m_format->setToolTip(tr("The wire format the device speaks; auto recognises it from the "
+                            "first lines"));
     // Plain text only: it goes into firmware files and certificates.
     const QRegularExpression plain(
         QStringLiteral("[^\\x{0}-\\x{1f}\\x{7f}-\\x{9f}\\x{2028}\\x{2029}]*"));
@@ -27,6 +72,7 @@ ConnectionPanel::ConnectionPanel(QWidget* parent)
     m_operator->setPlaceholderText(tr("your name"));
     m_operator->setValidator(new QRegularExpressionValidator(plain, m_operator));
     m_port->setEditable(true); // a pty or any path can be typed
+    m_port->lineEdit()->setToolTip(m_port->toolTip());
     m_port->setMinimumContentsLength(16);
     m_baud->addItem(tr("auto"), 0);
     std::vector<int> sorted(std::begin(DeviceSession::kAutoBaudRates),
@@ -45,6 +91,14 @@ ConnectionPanel::ConnectionPanel(QWidget* parent)
     auto* simulate = new QPushButton(tr("&Simulated magnetometer"));
     auto* disconnectButton = new QPushButton(tr("&Disconnect"));
     disconnectButton->setObjectName("disconnect");
+    refresh->setObjectName("refreshPorts");
+    refresh->setToolTip(tr("List the serial ports again (after plugging in an adapter)"));
+    connectButton->setObjectName("connect");
+    connectButton->setToolTip(tr("Open the port with this baud rate and format, and start "
+                                 "collecting"));
+    simulate->setObjectName("simulate");
+    simulate->setToolTip(tr("Start the built-in simulated magnetometer, to try the bench "
+                            "without a sensor (Ctrl+M)"));
     disconnectButton->setToolTip(tr("Close the port (or stop waiting for it); the form comes back "
                                     "to connect elsewhere"));
     m_status->setWordWrap(true);
@@ -98,7 +152,7 @@ ConnectionPanel::ConnectionPanel(QWidget* parent)
     connect(disconnectButton, &QPushButton::clicked, this, &ConnectionPanel::disconnectRequested);
     connect(connectButton, &QPushButton::clicked, this, [this] {
         SessionOptions o;
-        o.serial.port = m_port->currentText().trimmed();
+        o.serial.port = port();
         o.serial.baud = m_baud->currentData().toInt();
         o.autoBaud = o.serial.baud == 0;
         if (o.autoBaud)
@@ -120,7 +174,7 @@ ConnectionPanel::ConnectionPanel(QWidget* parent)
     refreshPorts();
     QSettings settings;
     if (settings.contains("connection/port"))
-        m_port->setCurrentText(settings.value("connection/port").toString());
+        choosePort(m_port, settings.value("connection/port").toString());
     const int baud = m_baud->findData(settings.value("connection/baud", 0).toInt());
     m_baud->setCurrentIndex(std::max(0, baud));
     m_format->setCurrentIndex(
@@ -145,7 +199,11 @@ void ConnectionPanel::setSensorId(const QString& id)
 
 QString ConnectionPanel::port() const
 {
-    return m_port->currentText();
+    // A listed port shows its description too: its item's data is the path.
+    const QString text = m_port->currentText().trimmed();
+    const int i = m_port->findText(text);
+    return i >= 0 && !m_port->itemData(i).toString().isEmpty() ? m_port->itemData(i).toString()
+                                                               : text;
 }
 int ConnectionPanel::baud() const
 {
@@ -154,23 +212,37 @@ int ConnectionPanel::baud() const
 
 void ConnectionPanel::requestConnect(const QString& port, int baud)
 {
-    m_port->setCurrentText(port);
+    choosePort(m_port, port);
     m_baud->setCurrentIndex(std::max(0, m_baud->findData(baud)));
+    connectNow();
+}
+
+void ConnectionPanel::connectNow()
+{
     m_connect->click();
 }
 
 void ConnectionPanel::refreshPorts()
 {
-    const QString current = m_port->currentText();
+    const QString current = port();
     m_port->clear();
-    for (const auto& p : SerialLink::availablePorts())
-        m_port->addItem(p.path);
+    for (const auto& p : SerialLink::availablePorts()) {
+        m_port->addItem(portLabel(p.path, p.description, p.manufacturer, p.serialNumber), p.path);
+        m_port->setItemData(m_port->count() - 1,
+                            portToolTip(p.path, p.description, p.manufacturer, p.serialNumber),
+                            Qt::ToolTipRole);
+    }
     if (!current.isEmpty())
-        m_port->setCurrentText(current);
+        choosePort(m_port, current);
 }
 
-void ConnectionPanel::setConnected(bool connected, const QString& summary)
+void ConnectionPanel::setConnected(bool connected, const QString& summary, const QString& port)
 {
+    m_connectedPort = connected ? port : QString();
+    m_summary->setToolTip(m_connectedPort.isEmpty()
+                              ? QString()
+                              : tr("Connected to %1; Disconnect (Ctrl+D) to choose another port")
+                                    .arg(m_connectedPort));
     if (connected != m_connected) {
         m_connected = connected;
         m_form->setVisible(!connected);

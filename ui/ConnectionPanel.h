@@ -30,12 +30,24 @@ public:
     QString warning() const;
     /// Folds the form to one line saying `summary` while connected (or waiting for a lost port);
     /// unfolds it otherwise.
-    void setConnected(bool connected, const QString& summary = {});
+    void setConnected(bool connected, const QString& summary = {}, const QString& port = {});
     bool folded() const;
     QString summary() const;
     /// Refills the port list from the system.
     void refreshPorts();
+    /// The port chosen: the path of a listed port (its item's data), or the path typed.
     QString port() const;
+    /// The port the live link is on (empty when none): what the folded line names.
+    QString connectedPort() const { return m_connectedPort; }
+    /// A listed port as the combo shows it: "/dev/ttyUSB0 — FT232R USB UART · FTDI · SN A5028"
+    /// (the parts the system does not know are left out).
+    static QString portLabel(const QString& path, const QString& description,
+                             const QString& manufacturer, const QString& serialNumber);
+    /// The same, one fact a line, for the item's tooltip.
+    static QString portToolTip(const QString& path, const QString& description,
+                               const QString& manufacturer, const QString& serialNumber);
+    /// Connects with the values in the form, as the Connect button does.
+    void connectNow();
     /// The baud rate chosen; 0 for auto.
     int baud() const;
     /// What the Connect button does, with these values in the fields (baud 0: auto).
@@ -64,6 +76,7 @@ private:
     QLineEdit* m_operator;
     QPushButton* m_connect;
     bool m_connected = false;
+    QString m_connectedPort;
 };
 
 } // namespace magbench

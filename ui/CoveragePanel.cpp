@@ -27,6 +27,8 @@ CoveragePanel::CoveragePanel(QWidget* parent)
     m_motion->setMinimumHeight(2 * m_motion->fontMetrics().lineSpacing()); // room for a hint
     m_coverage->setRange(0, 100);
     m_coverage->setFormat(tr("coverage %p %"));
+    m_coverage->setToolTip(tr("The share of the 100 equal-area cells of field directions that "
+                              "hold a sample; the fit needs 70 % by default"));
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 4, 0, 0);
     // The step is said in the window's banner; here it is kept for what reads it.
@@ -73,12 +75,34 @@ void CoveragePanel::show(const CollectionSession& c, bool stopped)
     }
     m_coverage->setValue(static_cast<int>(std::lround(100.0 * c.coverage())));
     const MotionReading m = c.motion();
-    m_motion->setText(tr("turning %1°/s · shake %2 nT · %3 of %4 samples kept%5")
-                          .arg(m.rateDegPerS, 0, 'f', 0)
-                          .arg(m.shakeNt, 0, 'f', 1)
-                          .arg(c.accepted())
-                          .arg(c.received())
-                          .arg(m.hint.isEmpty() ? QString() : QStringLiteral(" — ") + m.hint));
+    const bool over = c.finished() || stopped;
+    // Once the collection is over no sample reaches the meter: it says so, rather than
+    // standing on the last rate as if the sensor still turned.
+    const bool warn = !over && m.tooFast;
+    m_motion->setText(
+        over ? tr("idle: the collection is over, the sensor may rest · %1 of %2 samples kept")
+                   .arg(c.accepted())
+                   .arg(c.received())
+             : tr("turning %1°/s · shake %2 nT · %3 of %4 samples kept%5")
+                   .arg(m.rateDegPerS, 0, 'f', 0)
+                   .arg(m.shakeNt, 0, 'f', 1)
+                   .arg(c.accepted())
+                   .arg(c.received())
+                   .arg(m.hint.isEmpty() ? QString() : QStringLiteral(" — ") + m.hint));
+    if (warn != m_tooFast) { // a style sheet set 30 times a second would relayout each time
+        m_tooFast = warn;
+        m_motion->setStyleSheet(warn ? QStringLiteral("color: #b36b00; font-weight: bold")
+                                     : QString());
+    }
+    m_motion->setToolTip(
+        tr("How fast the field direction turns in the sensor (°/s; under %1°/s while a step "
+           "says \"slowly\", under %2°/s otherwise), how much |B| jumps between samples, and "
+           "the samples kept: a sample is kept for the fit only when its direction is at least "
+           "%3° from every one kept so far, so holding still or going over covered directions "
+           "adds nothing. All samples are plotted and recorded.")
+            .arg(c.options().slowlyDegPerS, 0, 'f', 0)
+            .arg(c.options().tooFastDegPerS, 0, 'f', 0)
+            .arg(c.options().minSpacingDeg, 0, 'f', 0));
     for (int i = 0; i < SphereCoverage::kCells; ++i)
         m_counts[static_cast<std::size_t>(i)] = c.cells().count(i);
     m_next = stopped || c.finished() || c.accepted() == 0 ? std::nullopt : c.nextDirection();
@@ -92,7 +116,13 @@ void CoveragePanel::showRecording(const SphereCoverage& cells, double coverage, 
                               "device to collect live again.")
                                .arg(samples));
     m_coverage->setValue(static_cast<int>(std::lround(100.0 * coverage)));
-    m_motion->clear();
+    m_motion->setText(tr("%1 samples, from a file: no motion to measure").arg(samples));
+    m_motion->setToolTip(tr("A recording is on show: its samples were all fitted, the robust "
+                            "loss weighing down the outliers"));
+    if (m_tooFast) {
+        m_tooFast = false;
+        m_motion->setStyleSheet(QString());
+    }
     m_picture->setStep(StepPicture::kNone);
     for (int i = 0; i < SphereCoverage::kCells; ++i)
         m_counts[static_cast<std::size_t>(i)] = cells.count(i);
@@ -107,6 +137,10 @@ QString CoveragePanel::stepText() const
 QString CoveragePanel::motionText() const
 {
     return m_motion->text();
+}
+QString CoveragePanel::motionToolTip() const
+{
+    return m_motion->toolTip();
 }
 int CoveragePanel::pictureStep() const
 {

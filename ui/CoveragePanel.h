@@ -29,6 +29,9 @@ public:
 
     QString stepText() const;
     QString motionText() const;
+    QString motionToolTip() const;
+    /// The motion meter warns (in colour) that the sensor turns too fast for the step.
+    bool motionWarning() const { return m_tooFast; }
     /// The step the picture shows (StepPicture's numbering).
     int pictureStep() const;
     int coveragePercent() const;
@@ -48,6 +51,7 @@ private:
     StepPicture* m_picture;
     std::vector<int> m_counts;
     std::optional<Eigen::Vector3d> m_next;
+    bool m_tooFast = false;
 };
 
 } // namespace magbench

@@ -9,6 +9,19 @@
 
 namespace magbench {
 
+QString GatesPanel::gateToolTip(const Gate& g)
+{
+    QString tip = QStringLiteral("<b>%1</b>: %2")
+                      .arg(g.label.toHtmlEscaped(), g.brief().section(": ", 1, -1).toHtmlEscaped());
+    if (const GateInfo* info = gateInfo(g.name)) {
+        tip += QStringLiteral("<br>") + info->meaning.toHtmlEscaped();
+        tip += QStringLiteral("<br>") + tr("When it fails: %1").arg(info->remedy.toHtmlEscaped());
+    } else if (!g.hint.isEmpty()) {
+        tip += QStringLiteral("<br>") + tr("When it fails: %1").arg(g.hint.toHtmlEscaped());
+    }
+    return tip;
+}
+
 GatesPanel::GatesPanel(QWidget* parent)
     : QWidget(parent), m_table(new QTableWidget(0, 2)), m_verdict(new QLabel)
 {
@@ -21,6 +34,9 @@ GatesPanel::GatesPanel(QWidget* parent)
     bold.setBold(true);
     m_verdict->setFont(bold);
     m_verdict->setWordWrap(true);
+    m_table->setObjectName("gateTable");
+    m_table->setToolTip(tr("Each quality gate of the fit: pass or FAIL, its value and what it "
+                           "needs. Point at a row for what it checks and what to do."));
     auto* layout = new QVBoxLayout(this);
     layout->addWidget(m_verdict);
     layout->addWidget(m_table);
@@ -50,8 +66,12 @@ void GatesPanel::setGates(const std::vector<Gate>& gates, const QString& summary
         auto* light = new QTableWidgetItem(g.pass ? tr("● pass") : tr("● FAIL"));
         light->setForeground(g.pass ? QColor(40, 170, 80) : QColor(220, 50, 50));
         light->setTextAlignment(Qt::AlignCenter);
+        auto* text = new QTableWidgetItem(g.describe());
+        const QString tip = gateToolTip(g);
+        light->setToolTip(tip);
+        text->setToolTip(tip);
         m_table->setItem(i, 0, light);
-        m_table->setItem(i, 1, new QTableWidgetItem(g.describe()));
+        m_table->setItem(i, 1, text);
     }
     m_table->resizeRowsToContents();
     // As tall as its rows and no taller, so the map above keeps the room; a short window
@@ -70,6 +90,10 @@ QString GatesPanel::verdict() const
 int GatesPanel::rows() const
 {
     return m_table->rowCount();
+}
+bool GatesPanel::tableShown() const
+{
+    return m_table->isVisibleTo(this);
 }
 
 } // namespace magbench

@@ -22,6 +22,10 @@ public:
     void clear();
     QString verdict() const;
     int rows() const;
+    /// The table of gates is in view (there is a fit); before one, only the line above it.
+    bool tableShown() const;
+    /// A gate's tooltip: its figures, what it checks and what to do when it fails.
+    static QString gateToolTip(const Gate& g);
 
 private:
     QTableWidget* m_table;

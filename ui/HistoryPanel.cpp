@@ -58,6 +58,14 @@ HistoryPanel::HistoryPanel(CalibrationHistory& history, QWidget* parent)
     auto* reload = new QPushButton(tr("Reload"));
     auto* compare = new QPushButton(tr("Compare the two selected"));
     auto* open = new QPushButton(tr("Open to verify"));
+    m_sensor->setToolTip(tr("The sensor whose calibrations are listed (by its serial number)"));
+    m_parameter->setToolTip(tr("The parameter whose value over time the drift chart draws, "
+                               "with ±1σ"));
+    reload->setToolTip(tr("Read the history again (another bench may have saved into it)"));
+    compare->setToolTip(tr("Select two calibrations (Ctrl+click) and compare their parameters; "
+                           "a change beyond 3σ is marked"));
+    open->setToolTip(tr("Apply the selected calibration to what is on show, to verify the "
+                        "sensor"));
     auto* top = new QHBoxLayout;
     top->addWidget(new QLabel(tr("Sensor")));
     top->addWidget(m_sensor, 1);

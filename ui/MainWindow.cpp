@@ -4,6 +4,7 @@
 #include "ConnectionPanel.h"
 #include "CoveragePanel.h"
 #include "GatesPanel.h"
+#include "HelpDialog.h"
 #include "HistoryPanel.h"
 #include "LivePlot.h"
 #include "PaperView.h"
@@ -279,13 +280,54 @@ void MainWindow::buildActions()
     file->addSeparator();
     file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
     auto* device = menuBar()->addMenu(tr("&Device"));
+    // Connect with what the connection panel says; each enabled when it applies (updateLink()).
+    m_connectAction = device->addAction(tr("&Connect"), QKeySequence(tr("Ctrl+K")), m_connection,
+                                        &ConnectionPanel::connectNow);
+    m_connectAction->setObjectName("actionConnect");
+    m_connectAction->setToolTip(tr("Open the port chosen in the connection panel (Ctrl+K)."));
+    m_disconnectAction = device->addAction(tr("&Disconnect"), QKeySequence(tr("Ctrl+D")),
+                                           &m_controller, &BenchController::disconnectDevice);
+    m_disconnectAction->setObjectName("actionDisconnect");
+    m_disconnectAction->setToolTip(tr("Close the port, or stop waiting for it (Ctrl+D)."));
+    m_disconnectAction->setEnabled(false);
     device->addAction(tr("&Simulated magnetometer"), QKeySequence(tr("Ctrl+M")), this,
                       [this] { startSimulated(); });
-    device->addAction(tr("&Disconnect"), QKeySequence(tr("Ctrl+D")), &m_controller,
-                      &BenchController::disconnectDevice);
+    device->addSeparator();
     device->addAction(m_finishAction);
     device->addAction(m_writeAction);
     device->addAction(m_restartAction);
+    auto* help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&Quick guide"), QKeySequence::HelpContents, this, &MainWindow::showGuide)
+        ->setObjectName("actionGuide");
+    help->addAction(tr("&Keyboard shortcuts"), this, [this] {
+        auto* dialog = new HelpDialog(this, HelpDialog::Shortcuts);
+        dialog->setAttribute(Qt::WA_DeleteOnClose);
+        dialog->open();
+    });
+    help->addAction(tr("&About MagBench"), this, &MainWindow::showAbout)
+        ->setObjectName("actionAbout");
+    // The toolbar's buttons say what they do when pointed at.
+    m_certificateAction->setToolTip(tr("The calibration certificate of what is on show, as PDF "
+                                       "(Ctrl+P)."));
+    m_exportAction->setToolTip(tr("Write the calibration for a firmware: MotionCal, ArduPilot, "
+                                  "PX4, a C header or JSON (Ctrl+E)."));
+    m_restartAction->setToolTip(tr("Start the collection afresh, for another sensor or another "
+                                   "try (Ctrl+R)."));
+    settingsAction->setToolTip(tr("The bench: reference field, units, gates, history, sound."));
+}
+
+void MainWindow::showGuide()
+{
+    auto* dialog = new HelpDialog(this, HelpDialog::Guide);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    dialog->open();
+}
+
+void MainWindow::showAbout()
+{
+    auto* dialog = new HelpDialog(this, HelpDialog::About);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    dialog->open();
 }
 
 void MainWindow::closeEvent(QCloseEvent* event)

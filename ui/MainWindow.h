@@ -148,6 +148,11 @@ public:
     QAction* writeAction() const { return m_writeAction; }
     QAction* finishAction() const { return m_finishAction; }
     QAction* restartAction() const { return m_restartAction; }
+    QAction* connectAction() const { return m_connectAction; }
+    QAction* disconnectAction() const { return m_disconnectAction; }
+    /// The Help menu's quick guide (the steps, the gates, the shortcuts) and About.
+    void showGuide();
+    void showAbout();
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -234,6 +239,8 @@ private:
     QAction* m_writeAction = nullptr;
     QAction* m_finishAction = nullptr;
     QAction* m_restartAction = nullptr;
+    QAction* m_connectAction = nullptr;
+    QAction* m_disconnectAction = nullptr;
     int m_rawSeries = 0, m_correctedSeries = 0, m_referenceSeries = 0;
     int m_rawShake = 0, m_correctedShake = 0;
     int m_x = 0, m_y = 0, m_z = 0;

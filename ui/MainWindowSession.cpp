@@ -416,14 +416,18 @@ void MainWindow::updateLink()
     const LinkState state = m_controller.session().link().state();
     const bool connected =
         state == LinkState::Open || state == LinkState::NoData || m_controller.reconnectingNow();
-    // A pty has no baud rate worth saying: the simulator is named by what it speaks.
+    // The port the link opened last (a lost device may come back elsewhere). A pty has no baud
+    // rate worth saying: the simulator is named by what it speaks.
     const auto protocol = session.protocol();
+    const QString port = session.link().settings().port;
     const QString summary =
         m_controller.source() == BenchController::Source::Simulated
-            ? tr("Simulated magnetometer · %1")
-                  .arg(protocol ? protocol::displayName(*protocol) : tr("starting"))
-            : tr("%1 · %2").arg(session.options().serial.port, session.formatSummary());
-    m_connection->setConnected(connected, summary);
+            ? tr("Simulated magnetometer on %1 · %2")
+                  .arg(port, protocol ? protocol::displayName(*protocol) : tr("starting"))
+            : tr("%1 · %2").arg(port, session.formatSummary());
+    m_connection->setConnected(connected, summary, port);
+    m_connectAction->setEnabled(!connected);
+    m_disconnectAction->setEnabled(connected);
 }
 
 void MainWindow::updateActions()

@@ -24,6 +24,7 @@ VerdictBanner::VerdictBanner(bool closable, QWidget* parent) : QFrame(parent), m
     if (closable) {
         m_close = new QPushButton(tr("Close"));
         m_close->setObjectName("bannerClose");
+        m_close->setToolTip(tr("Put the verified profile away: back to the live fit"));
         connect(m_close, &QPushButton::clicked, this, &VerdictBanner::closeRequested);
         layout->addWidget(m_close, 0, Qt::AlignTop);
     }

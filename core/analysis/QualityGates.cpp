@@ -36,7 +36,63 @@ QString figure(double v, const QString& unit)
     return unit.isEmpty() ? n : n + ' ' + unit;
 }
 
+/// The technician's name of a gate of the catalogue.
+QString labelOf(const char* name)
+{
+    const GateInfo* info = gateInfo(QLatin1String(name));
+    return info ? info->label : QString::fromLatin1(name);
+}
+
 } // namespace
+
+const std::vector<GateInfo>& gateCatalogue()
+{
+    static const std::vector<GateInfo> gates = {
+        {"coverage", "orientation coverage",
+         "The share of the 100 equal-area cells of field directions that hold a sample: a fit "
+         "sees the sensor's errors only in the directions it was turned into.",
+         "Turn the sensor into the directions still empty on the map (follow the ring)."},
+        {"residual_rms", "residual rms",
+         "How far the corrected |B| scatters about the fitted field: noise, vibration and "
+         "magnetic disturbances the model cannot explain.",
+         "Move away from iron, steel benches, motors and electronics; hold the sensor steadier; "
+         "or try the robust loss."},
+        {"field", "field magnitude",
+         "The fitted field strength must be one the Earth has (22–67 µT unless the bench says "
+         "otherwise).",
+         "Check the reference field in the bench settings and the input units of the sensor."},
+        {"offset", "largest offset",
+         "The hard-iron offset must lie within the sensor's range, or the samples saturate.",
+         "Take magnets and magnetised tools away from the sensor, or check the units."},
+        {"conditioning", "matrix condition",
+         "The soft-iron correction must be a mild, positive definite matrix: a large ratio of "
+         "its largest to its smallest stretch means the fit is unsure or the sensor is near "
+         "magnetised parts.",
+         "Cover more directions; look for a magnetised part near the sensor."},
+        {"correlation", "largest parameter correlation",
+         "No two fitted parameters may trade off against each other: a correlation near 1 "
+         "means the samples cannot tell them apart.",
+         "Turn the sensor through more directions, in all three steps."},
+        {"stability", "stable across orientations",
+         "Every parameter stays within 3σ when one orientation region is left out of the fit.",
+         "Turn the sensor into the directions still missing, so that no region carries the "
+         "fit alone."},
+        {"samples", "samples used",
+         "Enough samples, each in a new direction, carry the fit (those the robust loss "
+         "down-weights do not count).",
+         "Keep turning: a sample is kept only when its direction is new."},
+    };
+    return gates;
+}
+
+const GateInfo* gateInfo(const QString& name)
+{
+    for (const GateInfo& g : gateCatalogue()) {
+        if (g.name == name)
+            return &g;
+    }
+    return nullptr;
+}
 
 QString Gate::describe() const
 {
@@ -68,14 +124,14 @@ std::vector<Gate> evaluateGates(const ScalarFitReport& fit, double coverage, int
                                 const GateThresholds& t)
 {
     std::vector<Gate> gates;
-    gates.push_back(atLeast("coverage", "orientation coverage", coverage, t.minCoverage, "%",
+    gates.push_back(atLeast("coverage", labelOf("coverage"), coverage, t.minCoverage, "%",
                             "turn the sensor into the directions still missing"));
-    gates.push_back(atMost("residual_rms", "residual rms", fit.residualRms,
+    gates.push_back(atMost("residual_rms", labelOf("residual_rms"), fit.residualRms,
                            t.maxResidualNt.value_or(t.maxResidualRelative * fit.fieldNt), "nT",
                            "move the sensor away from iron and electronics, hold it steadier, or "
                            "try the robust loss"));
     Gate field{"field",
-               "field magnitude",
+               labelOf("field"),
                fit.fieldNt,
                t.fieldMinNt,
                t.fieldMaxNt,
@@ -85,7 +141,7 @@ std::vector<Gate> evaluateGates(const ScalarFitReport& fit, double coverage, int
                fit.fieldKnown ? "check the reference field" : "check the units (--units)"};
     gates.push_back(field);
     const double offset = fit.correction.offset().cwiseAbs().maxCoeff();
-    gates.push_back(atMost("offset", "largest offset", offset, t.sensorRangeNt, "nT",
+    gates.push_back(atMost("offset", labelOf("offset"), offset, t.sensorRangeNt, "nT",
                            "the offset exceeds the sensor's range: a magnet nearby, or wrong "
                            "units"));
 
@@ -95,7 +151,7 @@ std::vector<Gate> evaluateGates(const ScalarFitReport& fit, double coverage, int
     const double cond = smin > 0.0 ? svd.singularValues().maxCoeff() / smin
                                    : std::numeric_limits<double>::infinity();
     const double det = fit.correction.matrix().determinant();
-    Gate conditioning = atMost("conditioning", "matrix condition", cond, t.maxCondition, "",
+    Gate conditioning = atMost("conditioning", labelOf("conditioning"), cond, t.maxCondition, "",
                                "the soft-iron correction is extreme: check the coverage, or a "
                                "magnetised part near the sensor");
     if (!(det > 0.0)) {
@@ -106,8 +162,8 @@ std::vector<Gate> evaluateGates(const ScalarFitReport& fit, double coverage, int
     }
     gates.push_back(conditioning);
     Gate determined =
-        atMost("correlation", "largest parameter correlation", fit.stats.maxAbsCorrelation,
-               t.maxCorrelation, "", "parameters trade off: turn through more directions");
+        atMost("correlation", labelOf("correlation"), fit.stats.maxAbsCorrelation, t.maxCorrelation,
+               "", "parameters trade off: turn through more directions");
     if (!fit.stats.identifiability.identifiable) {
         determined.pass = false;
         determined.hint =
@@ -117,7 +173,7 @@ std::vector<Gate> evaluateGates(const ScalarFitReport& fit, double coverage, int
     // The parameters the covered orientations pin down: none moves by more than it may when
     // one orientation region is left out (docs/uncertainty.md).
     const ParameterAssessment& a = fit.stats;
-    Gate stable = atMost("stability", "stable across orientations", a.largestRegionShiftSigmas,
+    Gate stable = atMost("stability", labelOf("stability"), a.largestRegionShiftSigmas,
                          ParameterAssessment::kStableSigmas, "σ",
                          QStringLiteral("poorly determined: %1 — turn the sensor into the "
                                         "directions still missing")
@@ -129,7 +185,7 @@ std::vector<Gate> evaluateGates(const ScalarFitReport& fit, double coverage, int
     }
     gates.push_back(stable);
     const double used = fit.samples * (1.0 - fit.downWeightedShare);
-    Gate samples = atLeast("samples", "samples used", used, t.minSamples, "",
+    Gate samples = atLeast("samples", labelOf("samples"), used, t.minSamples, "",
                            "record more samples while turning");
     samples.hint += QStringLiteral(" (%1 of %2 recorded)").arg(used, 0, 'f', 0).arg(samplesTotal);
     gates.push_back(samples);

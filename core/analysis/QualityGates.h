@@ -29,6 +29,21 @@ struct Gate
     QString brief() const;
 };
 
+/// What a gate is, for the guide and the tooltips: its machine and technician's names (those
+/// evaluateGates() gives it), what it checks and what to do when it fails.
+struct GateInfo
+{
+    QString name;    ///< as Gate::name
+    QString label;   ///< as Gate::label
+    QString meaning; ///< what it checks, in a sentence
+    QString remedy;  ///< what to do when it fails
+};
+
+/// Every gate evaluateGates() gives, in its order.
+const std::vector<GateInfo>& gateCatalogue();
+/// The entry of this gate name; nullptr for a name that is not a gate.
+const GateInfo* gateInfo(const QString& name);
+
 /// Default thresholds; every one can be set.
 struct GateThresholds
 {

@@ -36,6 +36,12 @@ const std::vector<GuidanceStep>& CollectionSession::steps()
     return s;
 }
 
+double CollectionSession::speedLimit() const
+{
+    return step().slowly() ? std::min(m_options.slowlyDegPerS, m_options.tooFastDegPerS)
+                           : m_options.tooFastDegPerS;
+}
+
 Eigen::Vector3d CollectionSession::direction(const Eigen::Vector3d& nt) const
 {
     // Before a fit a sphere through what was accepted stands in for the offset: rough, but it
@@ -71,9 +77,16 @@ bool CollectionSession::addSample(double t, const Eigen::Vector3d& nt)
     m_lastField = field;
     m_lastDirection = d;
     m_lastT = t;
-    if (m_motion.rateDegPerS > m_options.tooFastDegPerS)
-        m_motion.hint = QStringLiteral("slow down: %1°/s is too fast for clean samples")
-                            .arg(m_motion.rateDegPerS, 0, 'f', 0);
+    const double limit = speedLimit();
+    m_motion.tooFast = m_motion.rateDegPerS > limit && !finished();
+    if (m_motion.tooFast)
+        m_motion.hint = step().slowly()
+                            ? QStringLiteral("slow down: %1°/s is too fast for this step (turn "
+                                             "slowly, under %2°/s)")
+                                  .arg(m_motion.rateDegPerS, 0, 'f', 0)
+                                  .arg(limit, 0, 'f', 0)
+                            : QStringLiteral("slow down: %1°/s is too fast for clean samples")
+                                  .arg(m_motion.rateDegPerS, 0, 'f', 0);
     else if (m_fit && m_motion.shakeNt > m_options.shakyNt) // raw |B| varies by design
         m_motion.hint = QStringLiteral("hold it steadier: the field jumps %1 nT between samples")
                             .arg(m_motion.shakeNt, 0, 'f', 0);

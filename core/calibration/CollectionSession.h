@@ -19,6 +19,9 @@ struct GuidanceStep
     QString title;
     QString instruction;
     double untilCoverage = 0.0; ///< the step is done at this share of the sphere's cells
+    /// The instruction asks for a slow move: the motion meter warns above
+    /// CollectionOptions::slowlyDegPerS (the text and the warning cannot disagree).
+    bool slowly() const { return instruction.contains(QLatin1String("slowly")); }
 };
 
 /// How the operator is moving, with a hint when it hurts the calibration.
@@ -29,6 +32,7 @@ struct MotionReading
     double rateDegPerS = 0.0;
     double shakeNt = 0.0; ///< the paper's shake error: |ΔF| of adjacent samples, smoothed
     QString hint;         ///< "slow down", "hold steadier", "keep turning", or empty
+    bool tooFast = false; ///< faster than the step allows (the hint says "slow down")
 };
 
 /// Settings of a guided collection.
@@ -40,6 +44,7 @@ struct CollectionOptions
     double minSpacingDeg = 5.0;
     int refitEvery = 60; ///< accepted samples between background refits
     double tooFastDegPerS = 200.0;
+    double slowlyDegPerS = 150.0; ///< the limit of a step that says "slowly" (at most the above)
     double shakyNt = 500.0;
     CalibrationOptions calibration;
 };
@@ -70,6 +75,9 @@ public:
     /// Where to turn next, in the sensor frame: the middle of the largest empty region.
     std::optional<Eigen::Vector3d> nextDirection() const;
     MotionReading motion() const { return m_motion; }
+    /// The fastest turn the current step allows before the meter says "slow down" (°/s).
+    double speedLimit() const;
+    const CollectionOptions& options() const { return m_options; }
 
     /// True when enough new samples came since the last fit.
     bool refitDue() const;

@@ -36,11 +36,11 @@ QString displayName(Protocol p)
 {
     switch (p) {
     case Protocol::Csv:
-        return QStringLiteral("text (CSV)");
+        return QStringLiteral("CSV / Arduino plotter");
     case Protocol::MotionCal:
-        return QStringLiteral("MotionCal Raw:");
+        return QStringLiteral("MotionCal Raw: (Teensy, Adafruit)");
     case Protocol::Uni:
-        return QStringLiteral("Adafruit Uni:");
+        return QStringLiteral("NXP Uni:");
     case Protocol::Hmr2300Ascii:
         return QStringLiteral("HMR2300 ASCII");
     case Protocol::Hmr2300Binary:

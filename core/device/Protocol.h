@@ -27,7 +27,8 @@ enum class Protocol {
 namespace protocol {
 /// "csv", "motioncal", "uni", "hmr2300-ascii", "hmr2300-binary".
 QString name(Protocol p);
-/// As a technician knows it: "MotionCal Raw:", "Adafruit Uni:", "HMR2300 ASCII", …
+/// As a technician knows it: "MotionCal Raw: (Teensy, Adafruit)", "NXP Uni:", "HMR2300 ASCII",
+/// "HMR2300 binary", "CSV / Arduino plotter" (name() is the key files and flags use).
 QString displayName(Protocol p);
 std::optional<Protocol> fromName(const QString& name);
 std::vector<Protocol> all();

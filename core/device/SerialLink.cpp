@@ -57,7 +57,8 @@ QList<SerialLink::PortInfo> SerialLink::availablePorts()
 {
     QList<PortInfo> ports;
     for (const QSerialPortInfo& info : QSerialPortInfo::availablePorts())
-        ports.append({info.systemLocation(), info.description()});
+        ports.append(
+            {info.systemLocation(), info.description(), info.manufacturer(), info.serialNumber()});
     return ports;
 }
 

@@ -39,10 +39,11 @@ public:
     /// The settings of the last open().
     const SerialSettings& settings() const { return m_settings; }
 
-    /// The ports the system lists, as paths (/dev/ttyUSB0, …), with a description.
+    /// The ports the system lists, as paths (/dev/ttyUSB0, …), with what the system says of
+    /// them (QSerialPortInfo's description, manufacturer and serial number; each may be empty).
     struct PortInfo
     {
-        QString path, description;
+        QString path, description, manufacturer, serialNumber;
     };
     static QList<PortInfo> availablePorts();
 
