@@ -45,11 +45,12 @@ HistoryPanel::HistoryPanel(CalibrationHistory& history, QWidget* parent)
       m_list(table({tr("id"), tr("date (UTC)"), tr("operator"), tr("model"), tr("verdict"),
                     tr("rms (nT)")})),
       m_compare(table({tr("parameter"), tr("older"), tr("newer"), tr("change"), tr("in σ")})),
-      m_parameter(new QComboBox),
-      m_drift(new LivePlot(tr("Drift"), tr("value"), nullptr, tr("days since the first"))),
+      m_parameter(new QComboBox), m_drift(new LivePlot(tr("Drift"), tr("value"), nullptr,
+                                                       tr("days since the first calibration"))),
       m_message(new QLabel)
 {
     m_value = m_drift->addSeries(tr("value"), QColor(40, 120, 200));
+    m_drift->setMarkers(m_value, true); // each calibration a dot, the line between them
     m_upper = m_drift->addSeries(tr("+1σ"), QColor(128, 128, 128));
     m_lower = m_drift->addSeries(tr("−1σ"), QColor(128, 128, 128));
     m_message->setWordWrap(true);
@@ -221,6 +222,7 @@ void HistoryPanel::showDrift(const QString& parameter)
 {
     for (int s : {m_value, m_upper, m_lower})
         m_drift->setPoints(s, {});
+    m_driftPoints.clear();
     if (parameter.isEmpty())
         return;
     QString error;
@@ -230,22 +232,33 @@ void HistoryPanel::showDrift(const QString& parameter)
             m_message->setText(error);
         return;
     }
+    // Time in the unit of the span: two calibrations of one sitting are minutes apart, and in
+    // days they sat on top of each other at the chart's left edge, drawing nothing to see.
     const QDateTime first = points->front().created;
+    const double spanMs = std::max<qint64>(0, first.msecsTo(points->back().created));
+    const double unitMs = spanMs < 2.0 * 3600e3 ? 60e3 : spanMs < 2.0 * 86400e3 ? 3600e3 : 86400e3;
+    m_drift->setXLabel(unitMs == 60e3     ? tr("minutes since the first calibration")
+                       : unitMs == 3600e3 ? tr("hours since the first calibration")
+                                          : tr("days since the first calibration"));
     std::vector<QPointF> value, upper, lower;
     for (const DriftPoint& p : *points) {
         if (!std::isfinite(p.value))
             continue;
-        const double days = first.msecsTo(p.created) / 86400000.0;
-        value.emplace_back(days, p.value);
+        const double x = first.msecsTo(p.created) / unitMs;
+        value.emplace_back(x, p.value);
         const double s = std::isfinite(p.sigma) ? p.sigma : 0.0;
-        upper.emplace_back(days, p.value + s);
-        lower.emplace_back(days, p.value - s);
+        upper.emplace_back(x, p.value + s);
+        lower.emplace_back(x, p.value - s);
     }
-    const double last = value.empty() ? 1.0 : value.back().x();
-    m_drift->setXRange(0.0, std::max(last, 1e-3) * 1.05);
+    // Every calibration inside the axes, away from their edges: one alone in the middle.
+    const double lo = value.empty() ? 0.0 : value.front().x();
+    const double hi = value.empty() ? 1.0 : value.back().x();
+    const double pad = hi > lo ? 0.05 * (hi - lo) : 0.5;
+    m_drift->setXRange(lo - pad, hi + pad);
     m_drift->setPoints(m_value, value);
     m_drift->setPoints(m_upper, upper);
     m_drift->setPoints(m_lower, lower);
+    m_driftPoints = value;
 }
 
 int HistoryPanel::calibrationRows() const

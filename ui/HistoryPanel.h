@@ -2,6 +2,7 @@
 
 #include "profile/CalibrationProfile.h"
 
+#include <QPointF>
 #include <QWidget>
 
 class QComboBox;
@@ -32,6 +33,8 @@ public:
     int comparisonRows() const;
     QString comparisonText(int row, int column) const;
     LivePlot* driftPlot() const { return m_drift; }
+    /// The calibrations the drift chart draws (x in its axis' unit, y the value).
+    const std::vector<QPointF>& driftPoints() const { return m_driftPoints; }
     QString message() const;
 
 Q_SIGNALS:
@@ -50,6 +53,7 @@ private:
     LivePlot* m_drift;
     QLabel* m_message;
     std::vector<qint64> m_ids;
+    std::vector<QPointF> m_driftPoints;
     int m_value = 0, m_upper = 0, m_lower = 0;
 };
 

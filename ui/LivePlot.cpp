@@ -125,6 +125,23 @@ void LivePlot::setPoints(int series, const std::vector<QPointF>& points)
     }
 }
 
+void LivePlot::setXLabel(const QString& label)
+{
+    m->x->setTitleText(label);
+}
+
+QString LivePlot::xLabel() const
+{
+    return m->x->titleText();
+}
+
+void LivePlot::setMarkers(int series, bool markers)
+{
+    QLineSeries* s = m->series[static_cast<std::size_t>(series)];
+    s->setPointsVisible(markers);
+    s->setMarkerSize(7.0);
+}
+
 void LivePlot::setXRange(double x0, double x1)
 {
     m->x->setRange(x0, x1);

@@ -29,6 +29,11 @@ public:
     QString seriesName(int series) const;
     /// Replaces a series' points.
     void setPoints(int series, const std::vector<QPointF>& points);
+    /// The x axis' title (what x is, in which unit).
+    void setXLabel(const QString& label);
+    QString xLabel() const;
+    /// Draws a dot at each point of a series (a few points, each a measurement).
+    void setMarkers(int series, bool markers);
     /// The x range shown; y follows the data.
     void setXRange(double x0, double x1);
     double xMin() const;

@@ -226,6 +226,7 @@ private:
     ResultPanel* m_result = nullptr;
     QProgressBar* m_busy = nullptr;
     QPointer<QProgressDialog> m_job;
+    int m_progressDepth = 0; ///< progress updates of m_job on the stack (setValue() runs events)
     std::shared_ptr<std::atomic<bool>> m_cancel;
     CalibrationWriter* m_writer;
     std::optional<WriteBackResult> m_writeBack;

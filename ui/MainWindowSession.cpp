@@ -161,12 +161,18 @@ void MainWindow::calibrateRecordingFile(const QString& path)
     // Progress comes from the worker thread; the dialog is touched only here. setValue() on a
     // modal dialog runs the event loop, where the job may end and the dialog go: nothing of it
     // is touched after.
+    // The job may end inside that event loop: then the dialog is put away once setValue() has
+    // returned (deleted inside it, setValue() went on reading its bar: a crash, seen when a
+    // short file ended between two updates).
     options.progress = [this, job = m_job](int step, int, const QString& what) {
-        QMetaObject::invokeMethod(this, [job, step, what] {
-            if (job) {
-                job->setLabelText(what);
-                job->setValue(step);
-            }
+        QMetaObject::invokeMethod(this, [this, job, step, what] {
+            if (!job || m_job != job)
+                return;
+            ++m_progressDepth;
+            job->setLabelText(what);
+            job->setValue(step);
+            if (--m_progressDepth == 0 && job && m_job != job)
+                job->deleteLater();
         });
     };
     // The pool is waited for before this window goes, and Qt drops calls queued to a deleted
@@ -191,7 +197,8 @@ void MainWindow::recordingDone(std::shared_ptr<const RecordingCalibration> run,
     if (QProgressDialog* job = m_job) {
         m_job = nullptr;
         job->hide();
-        job->deleteLater();
+        if (m_progressDepth == 0) // else the update on the stack puts it away
+            job->deleteLater();
     }
     m_cancel.reset();
     if (!run->ok) {
