@@ -1,6 +1,7 @@
 #include "DeviceTestSupport.h"
 #include "GuiTestSupport.h"
 
+#include "BenchSettings.h"
 #include "ConnectionPanel.h"
 #include "CoveragePanel.h"
 #include "GatesPanel.h"
@@ -170,6 +171,12 @@ private Q_SLOTS:
             controls += qobject_cast<QAbstractButton*>(w) || qobject_cast<QComboBox*>(w) ||
                         qobject_cast<QLineEdit*>(w);
         QVERIFY(controls >= 15); // the walk saw the window's controls, not nothing
+        // The window's dialogs too.
+        BenchSettingsDialog settings(b.window.benchSettings(), &b.window);
+        QVERIFY2(withoutToolTip(settings).isEmpty(),
+                 qPrintable(withoutToolTip(settings).join("; ")));
+        HelpDialog help(&b.window);
+        QVERIFY2(withoutToolTip(help).isEmpty(), qPrintable(withoutToolTip(help).join("; ")));
         auto* table = b.window.gatesPanel()->findChild<QTableWidget*>("gateTable");
         QVERIFY(!table->toolTip().isEmpty());
         for (int r = 0; r < table->rowCount(); ++r) {

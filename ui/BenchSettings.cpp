@@ -185,8 +185,7 @@ BenchSettingsDialog::BenchSettingsDialog(const BenchSettings& b, QWidget* parent
     }
     in->addRow(tr("Units"), m_units);
     in->addRow(QString(), m_perCount);
-    auto* note =
-        new QLabel(tr("MotionCal, Adafruit Uni: and HMR2300 streams carry their own units."));
+    auto* note = new QLabel(tr("MotionCal, NXP Uni: and HMR2300 streams carry their own units."));
     note->setWordWrap(true);
     in->addRow(note);
 
@@ -197,6 +196,27 @@ BenchSettingsDialog::BenchSettingsDialog(const BenchSettings& b, QWidget* parent
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
     connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
+    // What each control does, when pointed at.
+    fitted->setToolTip(tr("No reference: the fit finds the field's magnitude itself; offsets and "
+                          "soft iron are found, the absolute scale is not"));
+    value->setToolTip(tr("The field at the bench is known (a reference magnetometer, a survey): "
+                         "the fit is scaled to it"));
+    wmm->setToolTip(tr("The field the World Magnetic Model gives at the bench's place and date"));
+    m_value->setToolTip(tr("The known field magnitude at the bench"));
+    m_valueUnit->setToolTip(tr("The unit of the known field"));
+    m_lat->setToolTip(tr("The bench's latitude, degrees north (negative south)"));
+    m_lon->setToolTip(tr("The bench's longitude, degrees east (negative west)"));
+    m_alt->setToolTip(tr("The bench's height above the WGS84 ellipsoid, metres"));
+    m_date->setToolTip(tr("The date the model is evaluated at"));
+    m_today->setToolTip(tr("Evaluate the model on the day of each calibration"));
+    m_units->setToolTip(tr("What one unit of a text stream or a recording is; auto guesses it from "
+                           "the magnitude of the samples"));
+    m_perCount->setToolTip(tr("How many nT one count of the sensor is (its datasheet says)"));
+    m_sound->setToolTip(tr("Beep when every quality gate passes"));
+    buttons->button(QDialogButtonBox::Ok)
+        ->setToolTip(tr("Use these settings from the next "
+                        "session on"));
+    buttons->button(QDialogButtonBox::Cancel)->setToolTip(tr("Keep the settings as they were"));
     auto* layout = new QVBoxLayout(this);
     layout->addWidget(reference);
     layout->addWidget(input);

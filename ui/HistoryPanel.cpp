@@ -225,6 +225,10 @@ void HistoryPanel::showDrift(const QString& parameter)
     m_driftPoints.clear();
     if (parameter.isEmpty())
         return;
+    if (m_parameter->currentText() != parameter && m_parameter->findText(parameter) >= 0) {
+        const QSignalBlocker block(m_parameter); // the chart and its combo say the same
+        m_parameter->setCurrentText(parameter);
+    }
     QString error;
     const auto points = m_history.drift(m_sensor->currentText(), parameter, &error);
     if (!points || points->empty()) {
