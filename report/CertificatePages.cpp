@@ -82,26 +82,6 @@ int parameterRank(const QString& name)
     return name.startsWith("field") ? 4 : 5;
 }
 
-QString parameterMeaning(const QString& name)
-{
-    static const QHash<QString, QString> known = {
-        {"alpha_rad", "axis angle α: y axis towards z"},
-        {"beta_rad", "axis angle β: x axis out of plane xoz"},
-        {"gamma_rad", "axis angle γ: x axis out of plane xoy"},
-        {"field_nT", "field magnitude"},
-    };
-    if (known.contains(name))
-        return known.value(name);
-    const QString axis = name.size() >= 2 ? name.mid(1, 1) : QString();
-    if (name.startsWith('k'))
-        return QStringLiteral("scale factor, %1 axis").arg(axis);
-    if (name.startsWith('q') && name.endsWith("_nT"))
-        return QStringLiteral("offset (hard iron), %1 axis").arg(axis);
-    if (name.size() == 3 && name.startsWith('m'))
-        return QStringLiteral("correction matrix, row %1 column %2").arg(name[1]).arg(name[2]);
-    return QString();
-}
-
 struct Verdict
 {
     QString word, reason;

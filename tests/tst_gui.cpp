@@ -241,7 +241,7 @@ private Q_SLOTS:
         window.calibrateRecordingFile(path);
         QVERIFY(window.recordingJobRunning());
         QTRY_VERIFY_WITH_TIMEOUT(!window.recordingJobRunning(), 60000);
-        QVERIFY2(window.resultPanel()->headline().startsWith("Recording: paper9 (PASS)"),
+        QVERIFY2(window.resultPanel()->headline().startsWith("PASS — Recording"),
                  qPrintable(window.resultPanel()->headline()));
         QVERIFY(window.gatesPanel()->verdict().startsWith("PASS"));
         QVERIFY(window.fieldPlot()->pointCount(0) > 50); // raw |B| of the file

@@ -3,6 +3,7 @@
 #include "Certificate.h"
 #include "ConnectionPanel.h"
 #include "CoveragePanel.h"
+#include "ExportDialog.h"
 #include "GatesPanel.h"
 #include "LivePlot.h"
 #include "MainWindow.h"
@@ -189,6 +190,13 @@ private Q_SLOTS:
                 if (box->text().contains("did not pass"))
                     failQuestion = box->text();
                 guitest::answer(box, answerFail);
+            } else if (auto* dialog = qobject_cast<ExportDialog*>(w)) {
+                // The target chosen, the proposal read, a name of one's own typed.
+                dialog->findChild<QRadioButton*>("target-" + filter)->click();
+                auto* path = dialog->findChild<QLineEdit*>("exportPath");
+                proposed = QFileInfo(path->text()).fileName();
+                path->setText(target);
+                guitest::button(dialog, "export")->click();
             } else if (auto* files = qobject_cast<QFileDialog*>(w)) {
                 // Once the dialog has settled (it fills in its proposal after it shows), as
                 // the operator would: read the proposal, pick the format, type a name.
@@ -246,10 +254,10 @@ private Q_SLOTS:
         QVERIFY(QFile::exists(m_dir.filePath("cert.pdf")));
 
         target = m_dir.filePath("firmware");
-        filter = "C header (*.h)";
+        filter = "c-header";
         b.window.exportAction()->trigger(); // a FAIL export is asked about too
-        QTRY_COMPARE(answer.answered(), 8); // the question, the file, the notes
-        QCOMPARE(proposed, QString("SN-8_%1").arg(date));
+        QTRY_COMPARE(answer.answered(), 8); // the question, the export dialog, what was written
+        QCOMPARE(proposed, QString("SN-8_%1_header.h").arg(date));
         QVERIFY2(QFile::exists(m_dir.filePath("firmware.h")),
                  qPrintable(QDir(m_dir.path()).entryList().join(" ")));
     }

@@ -5,6 +5,7 @@ add_library(magbench_ui STATIC
     BenchSettings.cpp BenchSettings.h
     ConnectionPanel.cpp ConnectionPanel.h
     CoveragePanel.cpp CoveragePanel.h
+    ExportDialog.cpp ExportDialog.h
     StepPicture.cpp StepPicture.h
     GatesPanel.cpp GatesPanel.h
     HistoryPanel.cpp HistoryPanel.h

@@ -112,9 +112,10 @@ public:
     bool saveProfile(const QString& path, QString* error);
     /// The calibration certificate of the calibration on show, with its samples, as PDF.
     bool writeCertificate(const QString& path, QString* error);
-    /// Exports the calibration on show for a firmware; the export's notes in *notes.
+    /// Exports the calibration on show for a firmware (options: the instance); the export's
+    /// notes in *notes.
     bool exportProfile(const QString& path, ExportFormat format, QString* error,
-                       QStringList* notes = nullptr);
+                       QStringList* notes = nullptr, const ExportOptions& options = {});
     WriteCheck checkWrite() const;
     /// Writes the calibration on show into the connected device (MotionCal packet, confirmed
     /// by its echo). Refused with the reason when checkWrite() says it cannot, or when it is

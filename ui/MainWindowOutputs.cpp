@@ -6,6 +6,7 @@
 
 #include "Certificate.h"
 #include "ConnectionPanel.h"
+#include "ExportDialog.h"
 #include "HistoryPanel.h"
 #include "io/AtomicFile.h"
 #include "profile/CalibrationProfile.h"
@@ -179,12 +180,12 @@ void MainWindow::certificateDialog()
 }
 
 bool MainWindow::exportProfile(const QString& path, ExportFormat format, QString* error,
-                               QStringList* notes)
+                               QStringList* notes, const ExportOptions& options)
 {
     const auto p = currentProfile(error);
     if (!p)
         return false;
-    const ExportResult r = magbench::exportProfile(*p, format);
+    const ExportResult r = magbench::exportProfile(*p, format, options);
     if (!r.ok) {
         *error = r.error;
         return false;
@@ -312,19 +313,6 @@ void MainWindow::writeToDeviceAsked()
 
 void MainWindow::exportDialog()
 {
-    struct Choice
-    {
-        ExportFormat format;
-        QString filter, extension;
-    };
-    const std::vector<Choice> choices{
-        {ExportFormat::MotionCal, tr("MotionCal / NXPMotionSense / Adafruit packet (*.bin)"),
-         "bin"},
-        {ExportFormat::ArduPilot, tr("ArduPilot Mission Planner parameters (*.param)"), "param"},
-        {ExportFormat::Px4, tr("PX4 QGroundControl parameters (*.params)"), "params"},
-        {ExportFormat::CHeader, tr("C header (*.h)"), "h"},
-        {ExportFormat::Json, tr("MagBench profile (*.json)"), "json"},
-    };
     QString error;
     const auto p = currentProfile(&error);
     if (!p) {
@@ -340,25 +328,31 @@ void MainWindow::exportDialog()
                        .arg(p->failedGates().join("; ")),
                    tr("Export anyway")))
         return;
-    QStringList filters;
-    for (const auto& c : choices)
-        filters << c.filter;
-    QString chosen = choices[1].filter;
-    // The extension follows the format chosen, when the operator types none.
-    QString path = askSavePath(tr("Export for firmware"), filters.join(";;"), {}, &chosen);
-    if (path.isEmpty())
+    // The dialog chooses the target, its instance and the file; the writing is exportProfile's.
+    QSettings settings;
+    const QString dir = settings.value("files/lastDir").toString();
+    const QString sensor = origin() == Origin::Profile ? p->sensorId : m_connection->sensorId();
+    const QString stem =
+        QStringLiteral("%1_%2").arg(fileSafe(sensor), QDate::currentDate().toString(Qt::ISODate));
+    ExportDialog dialog(dir.isEmpty() ? stem : QDir(dir).filePath(stem), this);
+    if (dialog.exec() != QDialog::Accepted)
         return;
-    const auto it = std::find_if(choices.begin(), choices.end(),
-                                 [&](const Choice& c) { return c.filter == chosen; });
-    const Choice& c = it == choices.end() ? choices.back() : *it;
-    if (QFileInfo(path).suffix().isEmpty())
-        path += QLatin1Char('.') + c.extension;
+    const QString path = dialog.path();
+    settings.setValue("files/lastDir", QFileInfo(path).absolutePath());
     QStringList notes;
-    if (!exportProfile(path, c.format, &error, &notes))
+    if (!exportProfile(path, dialog.format(), &error, &notes, dialog.options())) {
         QMessageBox::warning(this, tr("Not exported"), error);
-    else
-        QMessageBox::information(this, tr("Exported"),
-                                 tr("Written %1.").arg(path) + "\n\n" + notes.join("\n\n"));
+        return;
+    }
+    // What was written for what, and where it goes, first; the frame and the warnings after.
+    const QString written = ExportDialog::writtenSentence(path, dialog.format(), dialog.options());
+    statusBar()->showMessage(written);
+    QMessageBox box(QMessageBox::Information, tr("Exported"), written, QMessageBox::Ok, this);
+    box.setObjectName("exported");
+    box.setInformativeText(
+        tr("In %1.").arg(QDir::toNativeSeparators(QFileInfo(path).absolutePath())) +
+        (notes.isEmpty() ? QString() : "\n\n" + notes.join("\n\n")));
+    box.exec();
 }
 
 std::optional<CalibrationProfile> MainWindow::currentProfile(QString* error) const

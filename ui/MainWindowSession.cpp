@@ -163,10 +163,17 @@ void MainWindow::calibrateRecordingFile(const QString& path)
     // is touched after.
     options.progress = [this, job = m_job](int step, int, const QString& what) {
         QMetaObject::invokeMethod(this, [job, step, what] {
-            if (job) {
-                job->setLabelText(what);
-                job->setValue(step);
-            }
+            if (!job)
+                return;
+            job->setLabelText(what);
+            // setValue() reads the dialog after its event loop, in which the job may end: the
+            // dialog goes only once no setValue() is under way (recordingDone, below).
+            job->setProperty("updating", job->property("updating").toInt() + 1);
+            job->setValue(step);
+            const int updating = job->property("updating").toInt() - 1;
+            job->setProperty("updating", updating);
+            if (updating == 0 && job->property("finished").toBool())
+                job->deleteLater();
         });
     };
     // The pool is waited for before this window goes, and Qt drops calls queued to a deleted
@@ -191,7 +198,10 @@ void MainWindow::recordingDone(std::shared_ptr<const RecordingCalibration> run,
     if (QProgressDialog* job = m_job) {
         m_job = nullptr;
         job->hide();
-        job->deleteLater();
+        if (job->property("updating").toInt() > 0)
+            job->setProperty("finished", true); // deleted once setValue() returns
+        else
+            job->deleteLater();
     }
     m_cancel.reset();
     if (!run->ok) {

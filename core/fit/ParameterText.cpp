@@ -2,6 +2,7 @@
 
 #include "ParameterAssessment.h"
 
+#include <QHash>
 #include <QJsonArray>
 
 #include <algorithm>
@@ -28,12 +29,21 @@ QString sigmaText(double v)
     return QString::number(v, 'g', 2);
 }
 
+bool isAngle(const QString& name)
+{
+    return name.endsWith("_rad") || name == "alpha" || name == "beta" || name == "gamma";
+}
+
 } // namespace
 
 ParameterFigures parameterFigures(const QString& name, double value, double sigma)
 {
-    const bool angle =
-        name.endsWith("_rad") || name == "alpha" || name == "beta" || name == "gamma";
+    return parameterFigures(name, value, sigma, AngleText::Radians);
+}
+
+ParameterFigures parameterFigures(const QString& name, double value, double sigma, AngleText angles)
+{
+    const bool angle = isAngle(name);
     const bool field = name.endsWith("_nT");
     const bool scale = !angle && !field && (name.startsWith('k') || name.startsWith('s'));
     // A σ that is not a number prints as "—" alone, without a unit.
@@ -41,8 +51,14 @@ ParameterFigures parameterFigures(const QString& name, double value, double sigm
         return std::isfinite(v) ? sigmaText(v) + QString::fromUtf8(unit) : QStringLiteral("—");
     };
     if (angle) {
-        constexpr double arcsec = 180.0 / std::numbers::pi * 3600.0;
-        return {QString::number(value, 'f', 7) + " rad", sigmaIn(sigma * arcsec, "″")};
+        constexpr double degrees = 180.0 / std::numbers::pi;
+        if (angles == AngleText::Degrees) {
+            // 0.00001° is 0.036″, finer than any σ a bench gives.
+            const double sd = sigma * degrees;
+            return {QString::number(value * degrees, 'f', 5) + QStringLiteral("°"),
+                    std::abs(sd) < 1.0 ? sigmaIn(sd * 3600.0, "″") : sigmaIn(sd, "°")};
+        }
+        return {QString::number(value, 'f', 7) + " rad", sigmaIn(sigma * degrees * 3600.0, "″")};
     }
     if (field)
         return {QString::number(value, 'f', 2) + " nT", sigmaIn(sigma, " nT")};
@@ -61,6 +77,40 @@ QString valueWithSigma(const QString& name, double value, double sigma)
 {
     const ParameterFigures f = parameterFigures(name, value, sigma);
     return f.value + " ± " + f.sigma;
+}
+
+QString parameterSymbol(const QString& name)
+{
+    static const QHash<QString, QString> known = {
+        {"alpha_rad", "α"}, {"beta_rad", "β"}, {"gamma_rad", "γ"}, {"alpha", "α"},
+        {"beta", "β"},      {"gamma", "γ"},    {"field_nT", "F"},
+    };
+    if (known.contains(name))
+        return known.value(name);
+    // "qx_nT" is the paper's Qx; "kx" and "m12" are as the paper and the model write them.
+    if (name.size() == 5 && name.startsWith('q') && name.endsWith("_nT"))
+        return QStringLiteral("Q") + name[1];
+    return name;
+}
+
+QString parameterMeaning(const QString& name)
+{
+    static const QHash<QString, QString> known = {
+        {"alpha_rad", "axis angle α: y axis towards z"},
+        {"beta_rad", "axis angle β: x axis out of plane xoz"},
+        {"gamma_rad", "axis angle γ: x axis out of plane xoy"},
+        {"field_nT", "field magnitude"},
+    };
+    if (known.contains(name))
+        return known.value(name);
+    const QString axis = name.size() >= 2 ? name.mid(1, 1) : QString();
+    if (name.startsWith('k'))
+        return QStringLiteral("scale factor, %1 axis").arg(axis);
+    if (name.startsWith('q') && name.endsWith("_nT"))
+        return QStringLiteral("offset (hard iron), %1 axis").arg(axis);
+    if (name.size() == 3 && name.startsWith('m'))
+        return QStringLiteral("correction matrix, row %1 column %2").arg(name[1]).arg(name[2]);
+    return QString();
 }
 
 VerdictFacts VerdictFacts::of(const ParameterAssessment& a)

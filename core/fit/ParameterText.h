@@ -22,6 +22,20 @@ ParameterFigures parameterFigures(const QString& name, double value, double sigm
 /// The same as one string, "value ± σ".
 QString valueWithSigma(const QString& name, double value, double sigma);
 
+/// How a person reads an angle: in rad (as profiles and the command line keep it) or in degrees.
+enum class AngleText { Radians, Degrees };
+/// As parameterFigures, with angles in degrees when asked: the value in degrees and σ in
+/// arcseconds (in degrees from 1° up), never rad beside arcseconds.
+ParameterFigures parameterFigures(const QString& name, double value, double sigma,
+                                  AngleText angles);
+
+/// The paper's symbol of a parameter: "α", "β", "γ", "kx", "Qx", "F" …; the name itself when
+/// the paper has none (the affine matrix's "m12").
+QString parameterSymbol(const QString& name);
+/// What a parameter is, in a few words: "axis angle α: y axis towards z", "scale factor, x
+/// axis", "offset (hard iron), x axis"; empty when unknown.
+QString parameterMeaning(const QString& name);
+
 /// What an identifiability verdict rests on, from a fit or from a saved profile.
 struct VerdictFacts
 {
