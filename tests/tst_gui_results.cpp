@@ -18,6 +18,7 @@
 #include <QMessageBox>
 #include <QRadioButton>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSettings>
 #include <QSpinBox>
 #include <QTabWidget>
@@ -165,6 +166,9 @@ private Q_SLOTS:
             explained = explained || l->text().contains("BIC (Bayesian information criterion)");
         QVERIFY(explained);
         QVERIFY(panel->verdict().startsWith("identifiable: yes"));
+        // Scrolled to them, as the operator would.
+        QTest::qWait(50);
+        scroll->verticalScrollBar()->setValue(details->mapTo(scroll->widget(), QPoint()).y() - 8);
         shoot(b.window, "fit-result-details-1024x640.png");
         QTest::mouseClick(details, Qt::LeftButton);
         QVERIFY(!area->isVisible());

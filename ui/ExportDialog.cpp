@@ -92,7 +92,10 @@ ExportDialog::ExportDialog(const QString& stem, QWidget* parent)
         radio->setToolTip(destination(f));
         m_targets->addButton(radio, static_cast<int>(f));
         grid->addWidget(radio, row++, 0, 1, 2);
-        auto* hint = new QLabel(destination(f));
+        // The line as the sentence after an export ends, said here on its own.
+        QString where = destination(f);
+        where[0] = where[0].toUpper();
+        auto* hint = new QLabel(where + QLatin1Char('.'));
         hint->setWordWrap(true);
         QPalette p = hint->palette();
         p.setColor(QPalette::WindowText, muted);

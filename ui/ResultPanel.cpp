@@ -329,15 +329,17 @@ void ResultPanel::showParameters(const CalibrationResult& r)
         const ParameterFigures fig =
             parameterFigures(name, a.values[i], a.sigma[i], AngleText::Degrees);
         m_parameters->setItem(i, 1, cell(fig.value));
-        if (a.held[i]) {
-            m_parameters->setItem(i, 2, cell(tr("held")));
-            continue;
-        }
         // The orientations covered cannot pin it down: said beside its σ, not only below.
         const bool poor = a.isPoorlyDetermined(name);
-        m_parameters->setItem(
-            i, 2,
-            cell(poor ? tr("± %1 (poorly determined)").arg(fig.sigma) : tr("± %1").arg(fig.sigma)));
+        if (a.held[i]) // the field: given, or assumed when there is no reference
+            m_parameters->setItem(i, 2,
+                                  cell(name == QLatin1String("field_nT") && !r.fit.fieldKnown
+                                           ? tr("assumed")
+                                           : tr("held")));
+        else
+            m_parameters->setItem(i, 2,
+                                  cell(poor ? tr("± %1 (poorly determined)").arg(fig.sigma)
+                                            : tr("± %1").arg(fig.sigma)));
         for (int c = 1; c <= 2; ++c)
             m_parameters->item(i, c)->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
     }
