@@ -176,6 +176,41 @@ private Q_SLOTS:
         shoot(b.window, "fit-result-1280x820.png");
     }
 
+    void fitResultFollowsADarkPalette()
+    {
+        const QPalette light = QApplication::palette();
+        QPalette dark;
+        for (auto [role, colour] : {std::pair{QPalette::Window, QColor(37, 37, 38)},
+                                    {QPalette::Base, QColor(30, 30, 30)},
+                                    {QPalette::Text, QColor(220, 220, 220)},
+                                    {QPalette::WindowText, QColor(220, 220, 220)},
+                                    {QPalette::Button, QColor(50, 50, 52)},
+                                    {QPalette::ButtonText, QColor(220, 220, 220)},
+                                    {QPalette::AlternateBase, QColor(45, 45, 45)}})
+            dark.setColor(role, colour);
+        QApplication::setPalette(dark);
+        {
+            Bench b({1024, 640});
+            calibrate(b.window, kHmc);
+            bringToFront(b.window.resultPanel());
+            QTest::qWait(100);
+            shoot(b.window, "fit-result-dark.png");
+            // The words on the dark page: no pixel darker than the page, so no black text.
+            QLabel* summary = nullptr;
+            for (QLabel* l : b.window.resultPanel()->findChildren<QLabel*>())
+                if (l->text().contains("Hard-iron offset"))
+                    summary = l;
+            QVERIFY(summary);
+            const QImage shot = summary->grab().toImage();
+            int darkest = 255;
+            for (int y = 0; y < shot.height(); ++y)
+                for (int x = 0; x < shot.width(); ++x)
+                    darkest = std::min(darkest, shot.pixelColor(x, y).lightness());
+            QVERIFY2(darkest >= 30, qPrintable(QString::number(darkest)));
+        }
+        QApplication::setPalette(light);
+    }
+
     void exportDialogWritesEachTargetWithItsInstance()
     {
         Bench b;

@@ -290,6 +290,16 @@ private Q_SLOTS:
         QCOMPARE(valueWithSigma("kx", 1.02, 1.02 * 40e-6), "1.0200000 ± 40 ppm");
         QCOMPARE(valueWithSigma("qx_nT", -123.456, 0.5), "-123.46 nT ± 0.50 nT");
         QCOMPARE(parameterFigures("qy_nT", 1.0, std::nan("")).sigma, "—");
+        // In degrees, σ stays in arcseconds below 1° and goes to degrees from there: never rad.
+        const ParameterFigures deg =
+            parameterFigures("alpha_rad", 0.0235620, 2.5 * arcsec, AngleText::Degrees);
+        QCOMPARE(deg.value, "1.35000°");
+        QCOMPARE(deg.sigma, "2.5″");
+        QCOMPARE(parameterFigures("gamma_rad", -0.1, 7200 * arcsec, AngleText::Degrees).sigma,
+                 "2.0°");
+        QCOMPARE(parameterSymbol("beta_rad"), "β");
+        QCOMPARE(parameterSymbol("qz_nT"), "Qz");
+        QCOMPARE(parameterSymbol("m12"), "m12");
         const QStringList yes = verdictLines(VerdictFacts::fromQuality(m_pass.profile.quality));
         QVERIFY(yes.value(0).startsWith("identifiable: yes (largest correlation "));
         VerdictFacts no;

@@ -80,7 +80,12 @@ ExportDialog::ExportDialog(const QString& stem, QWidget* parent)
 {
     setObjectName("exportDialog");
     setWindowTitle(tr("Export for firmware"));
-    const QColor muted = palette().color(QPalette::PlaceholderText);
+    // The hints between the palette's text and its background, on light and dark alike.
+    const QColor text = palette().color(QPalette::WindowText),
+                 back = palette().color(QPalette::Window);
+    const QColor muted((text.red() * 3 + back.red() * 2) / 5,
+                       (text.green() * 3 + back.green() * 2) / 5,
+                       (text.blue() * 3 + back.blue() * 2) / 5);
     auto* grid = new QGridLayout;
     grid->setColumnMinimumWidth(0, 22);
     grid->setColumnStretch(1, 1);

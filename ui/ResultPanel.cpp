@@ -72,6 +72,14 @@ QLabel* title(const QString& text)
     return l;
 }
 
+/// Text between the palette's text and its background: read second, on light and dark alike.
+QColor mutedColour(const QPalette& p)
+{
+    const QColor t = p.color(QPalette::WindowText), w = p.color(QPalette::Window);
+    const auto mix = [](int a, int b) { return (a * 3 + b * 2) / 5; };
+    return QColor(mix(t.red(), w.red()), mix(t.green(), w.green()), mix(t.blue(), w.blue()));
+}
+
 /// Decimals that keep 0.1 nT in each unit.
 int decimals(DisplayUnit unit)
 {
@@ -230,7 +238,7 @@ void ResultPanel::render()
                                                             : failed.join(QStringLiteral("; "))));
 
     // The bench's words: what each figure is, then the figure, then what it means.
-    const QString muted = palette().color(QPalette::PlaceholderText).name();
+    const QString muted = mutedColour(palette()).name();
     const ScalarFitReport& f = r.fit;
     const Eigen::Vector3d o = f.correction.offset();
     const Eigen::Matrix3d a = f.correction.matrix();
