@@ -87,7 +87,7 @@ target_compile_definitions(tst_gui PRIVATE MAGBENCH_SOURCE_DIR="${PROJECT_SOURCE
 add_test(NAME tst_gui COMMAND tst_gui)
 set_tests_properties(tst_gui PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT ${T_300})
 # The window as a bench must be (guards, sessions, reference, verdict), and its link's words.
-foreach(suite tst_gui_outputs tst_gui_session tst_gui_link)
+foreach(suite tst_gui_outputs tst_gui_session tst_gui_link tst_gui_cloud)
     add_executable(${suite} ${suite}.cpp GuiTestSupport.h)
     target_link_libraries(${suite} PRIVATE magbench_ui magbench_report Qt6::Test)
     target_compile_definitions(${suite} PRIVATE MAGBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -95,6 +95,9 @@ foreach(suite tst_gui_outputs tst_gui_session tst_gui_link)
     set_tests_properties(${suite} PROPERTIES ENVIRONMENT
         "QT_QPA_PLATFORM=offscreen;XDG_DATA_HOME=${CMAKE_BINARY_DIR}/test-data-home" TIMEOUT ${T_400})
 endforeach()
+# The 3-D view's suite runs the program too (--tab).
+target_compile_definitions(tst_gui_cloud PRIVATE MAGBENCH_GUI="$<TARGET_FILE:magbench>")
+add_dependencies(tst_gui_cloud magbench)
 
 if(MAGBENCH_FUZZ)
     add_subdirectory(fuzz)

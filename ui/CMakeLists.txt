@@ -3,6 +3,7 @@ find_package(Qt6 REQUIRED COMPONENTS Widgets Charts)
 set(CMAKE_AUTOMOC ON)
 add_library(magbench_ui STATIC
     BenchSettings.cpp BenchSettings.h
+    CloudView.cpp CloudView.h
     ConnectionPanel.cpp ConnectionPanel.h
     CoveragePanel.cpp CoveragePanel.h
     StepPicture.cpp StepPicture.h

@@ -1,6 +1,7 @@
 // The window's layout, its actions, and the live view drawn 30 times a second.
 #include "MainWindow.h"
 
+#include "CloudView.h"
 #include "ConnectionPanel.h"
 #include "CoveragePanel.h"
 #include "GatesPanel.h"
@@ -88,6 +89,8 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
     liveLayout->addWidget(m_shake);
     plots->addTab(live, tr("Field and shake"));
     plots->addTab(m_xyz, tr("Raw axes"));
+    m_cloud = new CloudView;
+    plots->addTab(m_cloud, tr("3-D view"));
     plots->addTab(m_residuals, tr("Residuals"));
     m_result = new ResultPanel;
     plots->addTab(m_result, tr("Fit result"));
@@ -352,8 +355,43 @@ void MainWindow::refresh()
             updateVerification(0.0, 0.0); // the banner says it waits for samples
         }
     }
+    updateCloud();
     updateVerdict();
     updateActions();
+}
+
+void MainWindow::updateCloud()
+{
+    if (!m_cloud->isVisible()) // a hidden tab costs nothing
+        return;
+    const CalibrationResult* fit = currentResult();
+    if (m_file) {
+        m_cloud->setSamples(m_file->run->rawNt);
+        m_cloud->setNextDirection(std::nullopt);
+        m_cloud->setLiveSample(std::nullopt);
+    } else {
+        const CollectionSession& c = m_controller.collection();
+        m_cloud->setSamples(c.acceptedSamples());
+        const bool next = !m_controller.stopped() && !c.finished() && c.accepted() > 0;
+        m_cloud->setNextDirection(next ? c.nextDirection() : std::nullopt);
+        const auto& stream = m_controller.session().samples();
+        const bool live = m_controller.source() != BenchController::Source::None;
+        m_cloud->setLiveSample(live && !stream.empty() ? std::optional(stream.back().sample.nt)
+                                                       : std::nullopt);
+    }
+    // A sample the fit did not keep: its corrected |B| off by more than the robust loss's δ, or
+    // than three times the fit's rms. A verified profile has no such judgement.
+    if (m_verify) {
+        const auto reference = shownReference();
+        m_cloud->setFit(m_verify->profile.correction,
+                        reference ? reference->first : m_verify->profile.referenceFieldNt, 0.0);
+    } else if (fit) {
+        m_cloud->setFit(fit->fit.correction, fit->fit.fieldNt,
+                        fit->fit.robustScale > 0.0 ? fit->fit.robustScale
+                                                   : 3.0 * fit->fit.residualRms);
+    } else {
+        m_cloud->setFit(std::nullopt, 0.0, 0.0);
+    }
 }
 
 double MainWindow::plotReference()
@@ -461,6 +499,16 @@ bool MainWindow::showTab(const QString& title)
         }
     }
     return false;
+}
+
+QStringList MainWindow::tabTitles() const
+{
+    QStringList titles;
+    if (auto* tabs = findChild<QTabWidget*>()) {
+        for (int i = 0; i < tabs->count(); ++i)
+            titles << tabs->tabText(i);
+    }
+    return titles;
 }
 
 } // namespace magbench

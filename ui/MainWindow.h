@@ -27,6 +27,7 @@ class QTimer;
 
 namespace magbench {
 
+class CloudView;
 class ConnectionPanel;
 class CoveragePanel;
 class GatesPanel;
@@ -125,6 +126,8 @@ public:
     // --- views ---
     /// Brings the plot tab with this title to the front; false when there is none.
     bool showTab(const QString& title);
+    /// The titles of the plot tabs, in order.
+    QStringList tabTitles() const;
     /// How much of the live stream the plots show (s); 0 for all of it. Kept in the settings.
     void setPlotSpan(double seconds);
     double plotSpan() const;
@@ -136,6 +139,7 @@ public:
     LivePlot* fieldPlot() const { return m_field; }
     LivePlot* residualPlot() const { return m_residuals; }
     PaperView* paperView() const { return m_paper; }
+    CloudView* cloudView() const { return m_cloud; }
     ResultPanel* resultPanel() const { return m_result; }
     HistoryPanel* historyPanel() const { return m_historyPanel; }
     LivePlot* shakePlot() const { return m_shake; }
@@ -169,6 +173,8 @@ private:
     double plotReference();
     /// The calibration on show: the recording's when one is loaded, else the live one.
     const CalibrationResult* currentResult() const;
+    /// Gives the 3-D view what is on show (when it is shown).
+    void updateCloud();
 
     // MainWindowSession.cpp: sources, sessions, the verification, banners and actions
     void connectTo(SessionOptions options);
@@ -218,6 +224,7 @@ private:
     LivePlot* m_residuals;
     int m_residualSeries = 0;
     PaperView* m_paper = nullptr;
+    CloudView* m_cloud = nullptr;
     ResultPanel* m_result = nullptr;
     QProgressBar* m_busy = nullptr;
     QPointer<QProgressDialog> m_job;

@@ -3,6 +3,7 @@
 // that follow from them; the bench settings.
 #include "MainWindow.h"
 
+#include "CloudView.h"
 #include "ConnectionPanel.h"
 #include "CoveragePanel.h"
 #include "GatesPanel.h"
@@ -93,6 +94,7 @@ void MainWindow::clearSession()
     m_plotted.reset();
     m_gates->clear();
     m_result->clear();
+    m_cloud->clear();
     m_residuals->setPoints(m_residualSeries, {});
     m_coverage->show(m_controller.collection(), false);
     m_writeBack.reset();

@@ -92,13 +92,17 @@ int main(int argc, char* argv[])
             return 2;
         }
     }
+    if (parser.isSet("tab") && !window.showTab(parser.value("tab"))) {
+        std::fprintf(stderr, "magbench: no tab \"%s\"; the tabs are: %s\n",
+                     qPrintable(parser.value("tab")),
+                     qPrintable(window.tabTitles().join(QStringLiteral(", "))));
+        return 2;
+    }
     if (parser.isSet("size") || !QSettings().contains("window/geometry"))
         window.resize(size);
     window.show();
     if (parser.isSet("simulate"))
         window.startSimulated();
-    if (parser.isSet("tab"))
-        window.showTab(parser.value("tab"));
     if (parser.isSet("recording"))
         window.calibrateRecordingFile(parser.value("recording"));
     if (parser.isSet("quit-after")) {
