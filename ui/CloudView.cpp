@@ -246,54 +246,75 @@ void CloudView::paintEvent(QPaintEvent*)
     QPainter p(this);
     p.setRenderHint(QPainter::Antialiasing);
     const QPalette pal = palette();
+    const QFontMetrics fm = fontMetrics();
     p.fillRect(rect(), pal.color(QPalette::Base));
     m_drawnPoints = m_drawnOutliers = 0;
     const int top = m_modeBox->geometry().bottom() + 6;
-    const int legendHeight = fontMetrics().lineSpacing() + 8;
-    const QRectF area(6, top, width() - 12, height() - top - legendHeight - 6);
-    p.setPen(pal.color(QPalette::Text));
     if (m_raw.empty()) {
-        p.drawText(area, Qt::AlignCenter | Qt::TextWordWrap, emptyText());
+        p.setPen(pal.color(QPalette::Text));
+        p.drawText(QRectF(6, top, width() - 12, height() - top - 6),
+                   Qt::AlignCenter | Qt::TextWordWrap, emptyText());
         return;
     }
+
+    // The legend under the views, in as many lines as the width needs.
+    struct Entry
+    {
+        QColor colour;
+        QString text;
+        int shape; ///< 0 a dot, 1 a ring, 2 a line, 3 text alone
+    };
+    std::vector<Entry> entries;
+    const int outliers = static_cast<int>(std::count(m_outlier.begin(), m_outlier.end(), 1));
+    entries.push_back({kKept, tr("kept (%1)").arg(static_cast<int>(m_raw.size()) - outliers), 0});
+    if (m_correction && m_outlierNt > 0.0)
+        entries.push_back({kOutlier, tr("far from the fit (%1)").arg(outliers), 0});
+    if (m_live)
+        entries.push_back({kLive, tr("now"), 1});
+    if (m_next)
+        entries.push_back({kArrow, tr("turn next"), 2});
+    if (m_correction)
+        entries.push_back(
+            {pal.color(QPalette::Mid), tr("fitted ellipsoid / sphere of the field"), 2});
+    if (m_given > static_cast<int>(m_raw.size()))
+        entries.push_back(
+            {QColor(), tr("%1 of %2 samples shown").arg(m_raw.size()).arg(m_given), 3});
+    const double left = 10, right = width() - 6;
+    std::vector<QPointF> at; // of each entry, its line counted from 0 in y
+    double x = left;
+    int line = 0;
+    for (const Entry& e : entries) {
+        const double w = (e.shape == 3 ? 0 : 18) + fm.horizontalAdvance(e.text) + 14;
+        if (x > left && x + w > right) {
+            x = left;
+            ++line;
+        }
+        at.emplace_back(x, line);
+        x += w;
+    }
+    const double lineHeight = fm.lineSpacing() + 4;
+    const double legendTop = height() - 6 - (line + 1) * lineHeight;
+    const QRectF area(6, top, width() - 12, legendTop - top - 4);
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+        const Entry& e = entries[i];
+        const double ex = at[i].x(), y = legendTop + (at[i].y() + 0.5) * lineHeight;
+        p.setPen(QPen(e.colour, 2));
+        p.setBrush(e.shape == 0 ? QBrush(e.colour) : QBrush(Qt::NoBrush));
+        if (e.shape == 2)
+            p.drawLine(QPointF(ex, y), QPointF(ex + 14, y));
+        else if (e.shape < 2)
+            p.drawEllipse(QPointF(ex + 7, y), e.shape == 0 ? 3.0 : 5.0, e.shape == 0 ? 3.0 : 5.0);
+        p.setPen(pal.color(QPalette::Text));
+        p.drawText(QPointF(ex + (e.shape == 3 ? 0 : 18), y + fm.ascent() / 2.0 - 1), e.text);
+    }
+    p.setBrush(Qt::NoBrush);
+
     if (m_mode == Mode::Both) {
         const double half = area.width() / 2.0;
         drawPanel(p, QRectF(area.left(), area.top(), half - 3, area.height()), false);
         drawPanel(p, QRectF(area.left() + half + 3, area.top(), half - 3, area.height()), true);
     } else {
         drawPanel(p, area, m_mode == Mode::Corrected);
-    }
-
-    // The legend, under the views.
-    const QFontMetrics fm = fontMetrics();
-    double x = area.left() + 4;
-    const double y = area.bottom() + 4 + legendHeight / 2.0;
-    auto entry = [&](const QColor& c, const QString& text, int shape) {
-        p.setPen(QPen(c, 2));
-        p.setBrush(shape == 0 ? QBrush(c) : QBrush(Qt::NoBrush));
-        if (shape == 2) { // a line: the wireframe
-            p.drawLine(QPointF(x, y), QPointF(x + 14, y));
-        } else {
-            p.drawEllipse(QPointF(x + 7, y), shape == 0 ? 3.0 : 5.0, shape == 0 ? 3.0 : 5.0);
-        }
-        p.setPen(pal.color(QPalette::Text));
-        p.drawText(QPointF(x + 18, y + fm.ascent() / 2.0 - 1), text);
-        x += 18 + fm.horizontalAdvance(text) + 14;
-    };
-    const int outliers = static_cast<int>(std::count(m_outlier.begin(), m_outlier.end(), 1));
-    entry(kKept, tr("kept (%1)").arg(static_cast<int>(m_raw.size()) - outliers), 0);
-    if (m_correction && m_outlierNt > 0.0)
-        entry(kOutlier, tr("far from the fit (%1)").arg(outliers), 0);
-    if (m_live)
-        entry(kLive, tr("now"), 1);
-    if (m_next)
-        entry(kArrow, tr("turn next"), 2);
-    if (m_correction)
-        entry(pal.color(QPalette::Mid), tr("fitted ellipsoid / sphere of the field"), 2);
-    if (m_given > static_cast<int>(m_raw.size())) {
-        p.setPen(pal.color(QPalette::Text));
-        p.drawText(QPointF(x, y + fm.ascent() / 2.0 - 1),
-                   tr("%1 of the %2 samples shown").arg(m_raw.size()).arg(m_given));
     }
 }
 
@@ -303,10 +324,6 @@ void CloudView::drawPanel(QPainter& p, const QRectF& area, bool corrected)
     const QColor text = pal.color(QPalette::Text);
     const QFontMetrics fm = fontMetrics();
     p.setPen(text);
-    const QRectF title(area.left(), area.top(), area.width(), fm.lineSpacing());
-    p.drawText(title, Qt::AlignHCenter | Qt::AlignTop,
-               corrected ? tr("Corrected: on the sphere of the field")
-                         : tr("Raw: around the fitted ellipsoid"));
     const QRectF draw = area.adjusted(0, fm.lineSpacing() + 4, 0, 0);
     if (corrected && !m_correction) {
         p.drawText(draw, Qt::AlignCenter | Qt::TextWordWrap,
@@ -317,6 +334,8 @@ void CloudView::drawPanel(QPainter& p, const QRectF& area, bool corrected)
 
     Panel v;
     v.rotation = m_rotation;
+    Eigen::Vector3d axes = Eigen::Vector3d::Zero();   ///< where the axes cross (nT)
+    Eigen::Vector3d middle = Eigen::Vector3d::Zero(); ///< of the cloud (nT)
     if (corrected) {
         double r = m_fieldNt;
         for (const auto& c : points)
@@ -328,12 +347,28 @@ void CloudView::drawPanel(QPainter& p, const QRectF& area, bool corrected)
             lo = lo.cwiseMin(y);
             hi = hi.cwiseMax(y);
         }
-        v.centre = m_correction ? m_correction->offset() : Eigen::Vector3d((lo + hi) / 2.0);
+        middle = m_correction ? m_correction->offset() : Eigen::Vector3d((lo + hi) / 2.0);
         double r = 0.0;
         for (const auto& y : points)
-            r = std::max(r, (y - v.centre).norm());
-        v.radius = r;
+            r = std::max(r, (y - middle).norm());
+        // The sensor's origin in view when it is near, so that the offset shows; else the
+        // cloud alone, the axes through its middle.
+        if (middle.norm() <= 1.5 * r) {
+            v.centre = middle / 2.0;
+            double all = v.centre.norm();
+            for (const auto& y : points)
+                all = std::max(all, (y - v.centre).norm());
+            v.radius = all;
+        } else {
+            v.centre = axes = middle;
+            v.radius = r;
+        }
     }
+    const QRectF title(area.left(), area.top(), area.width(), fm.lineSpacing());
+    p.drawText(title, Qt::AlignHCenter | Qt::AlignTop,
+               corrected          ? tr("Corrected: on the sphere of the field")
+               : axes.isZero(0.0) ? tr("Raw: around the fitted ellipsoid")
+                                  : tr("Raw: around the fitted ellipsoid (centred on it)"));
     if (!(v.radius > 0.0) || !std::isfinite(v.radius))
         v.radius = 1.0;
     v.middle = draw.center();
@@ -393,14 +428,16 @@ void CloudView::drawPanel(QPainter& p, const QRectF& area, bool corrected)
     p.setPen(QPen(withAlpha(mid, 120), 1.0, Qt::DotLine));
     p.drawPath(back);
 
-    // The axes of the sensor through the middle, labelled at their positive ends.
+    // The axes of the sensor through its origin (or the cloud's middle when that is far),
+    // labelled at their positive ends; the hard-iron offset, the ellipsoid's middle, as a cross.
     const char* names[] = {"x", "y", "z"};
+    const QPointF crossing = v.at(axes);
     for (int a = 0; a < 3; ++a) {
-        const Eigen::Vector3d e = Eigen::Vector3d::Unit(a) * 1.2;
-        const QPointF from = v.screen(v.rotation * -e), to = v.screen(v.rotation * e);
+        const Eigen::Vector3d e = Eigen::Vector3d::Unit(a) * 1.2 * v.radius;
+        const QPointF from = v.at(axes - e), to = v.at(axes + e);
         p.setPen(QPen(withAlpha(text, 150), 1.0));
         p.drawLine(from, to);
-        const QPointF away = to - v.middle;
+        const QPointF away = to - crossing;
         const double len = std::hypot(away.x(), away.y());
         const QPointF label =
             to + (len > 1e-6 ? away / len * 10.0 : QPointF(8, 0)) + QPointF(-3, 4);
@@ -412,6 +449,13 @@ void CloudView::drawPanel(QPainter& p, const QRectF& area, bool corrected)
         p.drawText(label, QString::fromLatin1(names[a]));
         p.restore();
     }
+    if (!corrected && m_correction && (middle - axes).norm() > 0.02 * v.radius) {
+        const QPointF c = v.at(middle);
+        p.setPen(QPen(text, 1.5));
+        p.drawLine(c + QPointF(-5, -5), c + QPointF(5, 5));
+        p.drawLine(c + QPointF(-5, 5), c + QPointF(5, -5));
+        p.drawText(c + QPointF(7, 12), tr("offset"));
+    }
     p.setPen(QPen(mid, 1.2));
     p.drawPath(front);
     drawBucket(2);
@@ -422,12 +466,12 @@ void CloudView::drawPanel(QPainter& p, const QRectF& area, bool corrected)
         const Eigen::Vector3d d = m_next->normalized();
         Eigen::Vector3d tip;
         if (corrected)
-            tip = 1.3 * m_fieldNt * d;
+            tip = 1.2 * m_fieldNt * d;
         else if (m_correction)
-            tip = v.centre + 1.3 * (m_correction->output(m_fieldNt * d) - v.centre);
+            tip = middle + 1.2 * (m_correction->output(m_fieldNt * d) - middle);
         else
-            tip = v.centre + 1.3 * v.radius * d;
-        const QPointF a = v.at(v.centre), b = v.at(tip);
+            tip = middle + 1.2 * (v.radius - (middle - v.centre).norm()) * d;
+        const QPointF a = v.at(corrected ? Eigen::Vector3d::Zero() : middle), b = v.at(tip);
         p.setPen(QPen(kArrow, 3.0, Qt::SolidLine, Qt::RoundCap));
         p.drawLine(a, b);
         const QPointF dir = b - a;
@@ -439,7 +483,15 @@ void CloudView::drawPanel(QPainter& p, const QRectF& area, bool corrected)
             p.drawPolygon(head, 3);
             p.setBrush(Qt::NoBrush);
         }
-        p.drawText(b + QPointF(8, -6), tr("turn here"));
+        // Said beside the tip, inside the view.
+        const QString said = tr("turn here");
+        QRectF box(b + QPointF(8, -6 - fm.ascent()),
+                   QSizeF(fm.horizontalAdvance(said) + 2, fm.height()));
+        box.moveRight(std::min(box.right(), area.right()));
+        box.moveLeft(std::max(box.left(), area.left()));
+        box.moveBottom(std::min(box.bottom(), area.bottom()));
+        box.moveTop(std::max(box.top(), draw.top()));
+        p.drawText(box, Qt::AlignLeft | Qt::AlignVCenter, said);
     }
 
     // The sample now.
