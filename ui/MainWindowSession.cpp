@@ -164,8 +164,9 @@ void MainWindow::calibrateRecordingFile(const QString& path)
     // modal dialog runs the event loop, where the job may end and the dialog go: nothing of it
     // is touched after.
     options.progress = [this, job = m_job](int step, int, const QString& what) {
-        QMetaObject::invokeMethod(this, [job, step, what] {
-            if (job) {
+        // Only while this job is on: a step that comes after its end finds the dialog gone.
+        QMetaObject::invokeMethod(this, [this, job, step, what] {
+            if (job && job == m_job) {
                 job->setLabelText(what);
                 job->setValue(step);
             }
