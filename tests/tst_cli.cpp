@@ -8,6 +8,7 @@
 #include <QJsonObject>
 #include <QProcess>
 #include <QTemporaryDir>
+#include <QRegularExpression>
 #include <QTest>
 
 #include <cmath>
@@ -328,6 +329,13 @@ private Q_SLOTS:
         QVERIFY(r.out.contains("Step 1/4"));
         QVERIFY(r.out.contains("Every gate passes"));
         QVERIFY(r.out.contains("Verdict: PASS"));
+        // The paper's shake error of the default simulated bench: corrected ≥ 10× smaller.
+        const auto m = QRegularExpression("shake error per 1° of turn: raw ([0-9.e+]+) nT, "
+                                          "corrected ([0-9.e+-]+) nT")
+                           .match(QString::fromUtf8(r.out));
+        QVERIFY2(m.hasMatch(), r.out.constData());
+        QVERIFY2(m.captured(1).toDouble() >= 10.0 * m.captured(2).toDouble(),
+                 qPrintable(m.captured(0)));
         QFile f(profile);
         QVERIFY(f.open(QIODevice::ReadOnly));
         const QJsonObject p = QJsonDocument::fromJson(f.readAll()).object();

@@ -115,7 +115,7 @@ private Q_SLOTS:
         for (int i = 0; i < 100; ++i) // the total field jumps by 2 µT from sample to sample
             shaky.addSample(20.0 + 0.01 * i,
                             (i % 2 ? 52000.0 : 50000.0) * Eigen::Vector3d(0.6, 0.0, 0.8));
-        QVERIFY(shaky.motion().shakeNt > 1000.0);
+        QVERIFY(shaky.motion().jitterNt > 1000.0);
         QVERIFY(shaky.motion().hint.contains("steadier"));
 
         CollectionSession still(knownField());

@@ -97,7 +97,11 @@ private Q_SLOTS:
         const auto seen = controller.session().samples().size();
         QTRY_VERIFY_WITH_TIMEOUT(controller.session().samples().size() > seen + 100, 5000);
         QCOMPARE(controller.collection().accepted(), kept);
-        QVERIFY(window.fieldPlot()->pointCount(0) <= 2 * window.fieldPlot()->columns());
+        // Drawn at the plot's width (once redrawn: a legend that grows narrows the plot).
+        QTRY_VERIFY2(window.fieldPlot()->pointCount(0) <= 2 * window.fieldPlot()->columns(),
+                     qPrintable(QString("%1 points, %2 columns")
+                                    .arg(window.fieldPlot()->pointCount(0))
+                                    .arg(window.fieldPlot()->columns())));
 
         QTemporaryDir dir;
         const QString path = dir.filePath("bench.json");

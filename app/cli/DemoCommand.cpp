@@ -71,14 +71,14 @@ int runDemo(const QStringList& args)
     QObject::connect(&progress, &QTimer::timeout, [&] {
         const MotionReading m = collection.motion();
         const auto& samples = bench.session().samples();
-        out() << QStringLiteral("  %1 s: coverage %2 %, %3 accepted of %4, turning %5°/s, shake "
+        out() << QStringLiteral("  %1 s: coverage %2 %, %3 accepted of %4, turning %5°/s, jitter "
                                 "%6 nT%7")
                      .arg(samples.empty() ? 0.0 : samples.back().t, 5, 'f', 1)
                      .arg(100.0 * collection.coverage(), 0, 'f', 0)
                      .arg(collection.accepted())
                      .arg(collection.received())
                      .arg(m.rateDegPerS, 0, 'f', 0)
-                     .arg(m.shakeNt, 0, 'f', 1)
+                     .arg(m.jitterNt, 0, 'f', 1)
                      .arg(m.hint.isEmpty() ? QString() : QStringLiteral(" — ") + m.hint)
               << Qt::endl;
     });
@@ -99,6 +99,12 @@ int runDemo(const QStringList& args)
           << collection.accepted() << " accepted samples.\n\n";
     InputUnits nt;
     out() << calibrationSummary(path, result, nt, QStringLiteral("given"));
+    // The paper's shake error of the whole stream, raw and with this calibration.
+    std::vector<Eigen::Vector3d> stream;
+    for (const TimedSample& s : bench.session().samples())
+        stream.push_back(s.sample.nt);
+    out() << shakeText(shake::attitude(stream, result.fit.correction, 1.0), DisplayUnit::NanoTesla)
+          << "\n";
     const CalibrationProfile profile =
         CalibrationProfile::fromCalibration(result, nt, QStringLiteral("SIM-%1").arg(seed),
                                             QStringLiteral("given (the simulator's field)"));

@@ -42,7 +42,7 @@ QString shakeText(const ShakeFigure& f, DisplayUnit unit)
         return QStringLiteral("no shake error: no two samples are %1° apart in direction")
             .arg(step);
     QString s =
-        QStringLiteral("shake error per %1° of attitude change: raw %2").arg(step, value(f.rawNt));
+        QStringLiteral("shake error per %1° of turn: raw %2").arg(step, value(f.rawNt));
     if (f.correctedNt) {
         s += QStringLiteral(", corrected %1").arg(value(*f.correctedNt));
         if (f.ratio)

@@ -59,7 +59,7 @@ bool CollectionSession::addSample(double t, const Eigen::Vector3d& nt)
     ++m_received;
     const Eigen::Vector3d d = direction(nt).normalized();
 
-    // Motion: how fast the direction turns, and the shake error of the corrected field.
+    // Motion: how fast the direction turns, and how much the corrected field jumps.
     const double dt = t - m_lastT;
     if (m_lastDirection && dt > 0.0) {
         const double angle = std::acos(std::clamp(d.dot(*m_lastDirection), -1.0, 1.0));
@@ -72,7 +72,7 @@ bool CollectionSession::addSample(double t, const Eigen::Vector3d& nt)
         (m_fit && m_fit->ok) ? m_fit->fit.correction.correct(nt).norm() : nt.norm();
     if (m_lastField) {
         const double a = std::min(1.0, std::max(dt, 0.0) / 0.3);
-        m_motion.shakeNt += a * (std::abs(field - *m_lastField) - m_motion.shakeNt);
+        m_motion.jitterNt += a * (std::abs(field - *m_lastField) - m_motion.jitterNt);
     }
     m_lastField = field;
     m_lastDirection = d;
@@ -87,9 +87,9 @@ bool CollectionSession::addSample(double t, const Eigen::Vector3d& nt)
                                   .arg(limit, 0, 'f', 0)
                             : QStringLiteral("slow down: %1°/s is too fast for clean samples")
                                   .arg(m_motion.rateDegPerS, 0, 'f', 0);
-    else if (m_fit && m_motion.shakeNt > m_options.shakyNt) // raw |B| varies by design
+    else if (m_fit && m_motion.jitterNt > m_options.shakyNt) // raw |B| varies by design
         m_motion.hint = QStringLiteral("hold it steadier: the field jumps %1 nT between samples")
-                            .arg(m_motion.shakeNt, 0, 'f', 0);
+                            .arg(m_motion.jitterNt, 0, 'f', 0);
     else if (m_stillFor > 2.0 && !finished())
         m_motion.hint = QStringLiteral("keep turning");
     else

@@ -30,7 +30,9 @@ struct MotionReading
     /// How fast the field direction turns in the sensor frame (a magnetometer alone cannot see
     /// a turn about the field itself, so this is at most the sensor's own rate).
     double rateDegPerS = 0.0;
-    double shakeNt = 0.0; ///< the paper's shake error: |ΔF| of adjacent samples, smoothed
+    /// The jump of the (corrected) |B| between adjacent samples, smoothed: noise and jolts,
+    /// what a steadier hand lowers. Not the paper's shake error (shake::attitude).
+    double jitterNt = 0.0;
     QString hint;         ///< "slow down", "hold steadier", "keep turning", or empty
     bool tooFast = false; ///< faster than the step allows (the hint says "slow down")
 };
