@@ -98,7 +98,7 @@ foreach(suite tst_gui_outputs tst_gui_session tst_gui_link tst_gui_help tst_gui_
     set_tests_properties(${suite} PROPERTIES ENVIRONMENT
         "QT_QPA_PLATFORM=offscreen;XDG_DATA_HOME=${CMAKE_BINARY_DIR}/test-data-home" TIMEOUT ${T_400})
 endforeach()
-# The 3-D view's suite runs the program too (--tab).
+# The 3-D view's suite runs the program too (--tab, --dialog).
 target_compile_definitions(tst_gui_cloud PRIVATE MAGBENCH_GUI="$<TARGET_FILE:magbench>")
 add_dependencies(tst_gui_cloud magbench)
 

@@ -248,6 +248,27 @@ private Q_SLOTS:
         QVERIFY(QImage(shot).size() == QSize(1024, 640));
         QFile::remove(shot);
     }
+
+    void aDialogIsOpenedAndPictured()
+    {
+        // --dialog opens one of the Help pages (or the export) before the picture, which is of
+        // the dialog; an unknown one lists those there are.
+        const auto bad = testsupport::run(QStringLiteral(MAGBENCH_GUI),
+                                          {"--dialog", "nope", "--quit-after", "5"});
+        QCOMPARE(bad.code, 2);
+        QVERIFY2(QString::fromUtf8(bad.err).contains("guide, gates, shortcuts, about, export"),
+                 bad.err.constData());
+        const QString shot = QDir(QDir::tempPath()).filePath("tst_gui_cloud_dialog.png");
+        QFile::remove(shot);
+        const auto ok = testsupport::run(QStringLiteral(MAGBENCH_GUI),
+                                         {"--dialog", "about", "--quit-after", "1.5", "--size",
+                                          "1280x820", "--screenshot", shot});
+        QCOMPARE(ok.code, 0);
+        const QImage about(shot);
+        QVERIFY(!about.isNull());
+        QVERIFY2(about.size() != QSize(1280, 820), "the window, not the dialog, was pictured");
+        QFile::remove(shot);
+    }
 };
 
 QTEST_MAIN(CloudTest)

@@ -160,6 +160,8 @@ public:
     /// The Help menu's quick guide (the steps, the gates, the shortcuts) and About.
     void showGuide();
     void showAbout();
+    /// File → Export: the dialog of targets, after the checks of what is exported.
+    void exportDialog();
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -205,7 +207,6 @@ private:
 
     // MainWindowOutputs.cpp: what leaves the window
     void saveProfileAs();
-    void exportDialog();
     void certificateDialog();
     void writeToDeviceAsked();
     /// Asks about something unusual; true when the operator chose `anyway` (Cancel is the

@@ -1,11 +1,15 @@
+#include "ConnectionPanel.h"
+#include "HelpDialog.h"
 #include "MainWindow.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QDialog>
 #include <QRegularExpression>
 #include <QSettings>
 #include <QTimer>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 
@@ -35,6 +39,11 @@ void describe(QCommandLineParser& parser)
         {"size", "The window's size, e.g. 1024x640 (for screenshots and tests).", "WxH"},
         {"tab", "Show this tab of the plots first (e.g. \"Fit result\").", "TITLE"},
         {"recording", "Calibrate this recording (CSV) on start.", "FILE.csv"},
+        {"sensor-id", "The sensor id of this session (as typed in the connection panel).", "ID"},
+        {"dialog",
+         "Open this dialog a second before --quit-after runs out, and save it as the "
+         "--screenshot: guide, gates, shortcuts, about or export.",
+         "NAME"},
     });
 }
 
@@ -105,10 +114,43 @@ int main(int argc, char* argv[])
         window.startSimulated();
     if (parser.isSet("recording"))
         window.calibrateRecordingFile(parser.value("recording"));
+    if (parser.isSet("sensor-id"))
+        window.connectionPanel()->setSensorId(parser.value("sensor-id"));
+    const QString dialog = parser.value("dialog");
+    const QStringList dialogs{"guide", "gates", "shortcuts", "about", "export"};
+    if (parser.isSet("dialog") && !dialogs.contains(dialog)) {
+        std::fprintf(stderr, "magbench: no dialog \"%s\"; the dialogs are: %s\n",
+                     qPrintable(dialog), qPrintable(dialogs.join(QStringLiteral(", "))));
+        return 2;
+    }
     if (parser.isSet("quit-after")) {
         const int ms = static_cast<int>(parser.value("quit-after").toDouble() * 1000);
+        if (parser.isSet("dialog")) {
+            QTimer::singleShot(std::max(0, ms - 1000), &window, [&window, dialog] {
+                if (dialog == QLatin1String("export")) {
+                    window.exportDialog(); // modal: the quit below comes inside it
+                    return;
+                }
+                const auto page = dialog == QLatin1String("gates") ? magbench::HelpDialog::Gates
+                                  : dialog == QLatin1String("shortcuts")
+                                      ? magbench::HelpDialog::Shortcuts
+                                  : dialog == QLatin1String("about") ? magbench::HelpDialog::About
+                                                                     : magbench::HelpDialog::Guide;
+                auto* d = new magbench::HelpDialog(&window, page, &window);
+                d->setAttribute(Qt::WA_DeleteOnClose);
+                d->open();
+            });
+        }
         QTimer::singleShot(ms, &app, [&] {
-            if (parser.isSet("screenshot") && !window.grab().save(parser.value("screenshot")))
+            // The dialog asked for when one is open, else the window.
+            QWidget* shown = &window;
+            if (parser.isSet("dialog")) {
+                for (QWidget* w : QApplication::topLevelWidgets()) {
+                    if (qobject_cast<QDialog*>(w) && w->isVisible())
+                        shown = w;
+                }
+            }
+            if (parser.isSet("screenshot") && !shown->grab().save(parser.value("screenshot")))
                 std::fprintf(stderr, "magbench: cannot write %s\n",
                              qPrintable(parser.value("screenshot")));
             QApplication::quit();
