@@ -3,6 +3,7 @@
 #include "analysis/ChunkedArray.h"
 #include "analysis/Decimation.h"
 #include "analysis/LiveTraces.h"
+#include "sim/Simulator.h"
 
 #include <QTest>
 
@@ -172,7 +173,7 @@ private Q_SLOTS:
         QCOMPARE(a.back(), 1.5);
     }
 
-    void tracesHoldMagnitudeAxesAndShake()
+    void tracesHoldMagnitudeAndAxes()
     {
         LiveTraces traces;
         QVERIFY(traces.empty());
@@ -185,10 +186,6 @@ private Q_SLOTS:
         QCOMPARE(raw[0].y(), 50000.0);
         QCOMPARE(raw[1].y(), 50000.0);
         QCOMPARE(raw[2].y(), 5.0);
-        const auto shake = traces.decimate(LiveTraces::ShakeRaw, 0.0, 2.0, 10);
-        QCOMPARE(shake[0].y(), 0.0);
-        QCOMPARE(shake[1].y(), 0.0);
-        QCOMPARE(shake[2].y(), 49995.0);
         QCOMPARE(traces.decimate(LiveTraces::Y, 0.0, 2.0, 10)[1].y(), 48000.0);
         // No correction, no corrected trace, no rms.
         QVERIFY(!traces.corrected());
@@ -216,10 +213,8 @@ private Q_SLOTS:
                 live.setCorrection(second); // a refit half way
         }
         later.setCorrection(second);
-        for (auto trace : {LiveTraces::Corrected, LiveTraces::ShakeCorrected}) {
-            QVERIFY(samePoints(live.decimate(trace, 0.0, 2.0, 5000),
-                               later.decimate(trace, 0.0, 2.0, 5000)));
-        }
+        QVERIFY(samePoints(live.decimate(LiveTraces::Corrected, 0.0, 2.0, 5000),
+                           later.decimate(LiveTraces::Corrected, 0.0, 2.0, 5000)));
         // And it is the correction's magnitude.
         const auto cor = live.decimate(LiveTraces::Corrected, 0.0, 2.0, 5000);
         QCOMPARE(cor.size(), nt.size());
@@ -237,10 +232,9 @@ private Q_SLOTS:
             }
         }
         QCOMPARE(live.correctedRms(50000.0, 0.5, 1.0), std::sqrt(sum2 / count));
-        // Taking the correction away empties the corrected traces.
+        // Taking the correction away empties the corrected trace.
         live.setCorrection(std::nullopt);
         QVERIFY(live.decimate(LiveTraces::Corrected, 0.0, 2.0, 100).empty());
-        QVERIFY(live.decimate(LiveTraces::ShakeCorrected, 0.0, 2.0, 100).empty());
     }
 
     void aLongSessionIsBoundedAndItsHistoryIsRealSamples()
@@ -267,23 +261,22 @@ private Q_SLOTS:
         QCOMPARE(live.appended(), total);
         QVERIFY(live.history() > 0 && live.history() <= history);
         const auto raw = live.decimate(LiveTraces::Raw, 0.0, 1e3, 1 << 20);
-        const auto shake = live.decimate(LiveTraces::ShakeCorrected, 0.0, 1e3, 1 << 20);
+        const auto cor = live.decimate(LiveTraces::Corrected, 0.0, 1e3, 1 << 20);
         QCOMPARE(raw.size(), live.size());
+        QCOMPARE(cor.size(), live.size());
         auto sampleAt = [&](double t) { return static_cast<std::size_t>(std::lround(t * 1e3)); };
         auto kept = [](const Eigen::Vector3d& v) { return v.cast<float>().cast<double>(); };
         for (std::size_t j = 0; j < raw.size(); ++j) {
-            // Each point is a real sample, its shake against the sample that came before it.
+            // Each point is a real sample, raw and corrected |B| both that sample's.
             const std::size_t i = sampleAt(raw[j].x());
             QCOMPARE(raw[j].y(), static_cast<double>(static_cast<float>(nt[i].norm())));
+            QCOMPARE(cor[j].x(), raw[j].x());
             if (j > 0)
                 QVERIFY(raw[j].x() > raw[j - 1].x());
-            if (i > 0) {
-                const float b = static_cast<float>(first.correct(kept(nt[i])).norm());
-                const float before = static_cast<float>(first.correct(kept(nt[i - 1])).norm());
-                // To a float's rounding of |B| (computed here and there: a last bit may differ);
-                // another predecessor would be thousands of nT off.
-                QVERIFY(std::abs(shake[j].y() - std::abs(b - before)) <= 1e-6 * b);
-            }
+            // To a float's rounding of |B| (computed here and there: a last bit may differ);
+            // another sample would be hundreds of nT off.
+            const double b = first.correct(kept(nt[i])).norm();
+            QVERIFY(std::abs(cor[j].y() - b) <= 1e-6 * b);
         }
         // The samples since the last decimation are all there, and the spike in the history.
         for (std::size_t k = 1; k <= full / 2; ++k)
@@ -295,12 +288,12 @@ private Q_SLOTS:
         live.setCorrection(second);
         while (live.advance()) {
         }
-        const auto again = live.decimate(LiveTraces::ShakeCorrected, 0.0, 1e3, 1 << 20);
-        for (std::size_t j = 1; j < again.size(); ++j) {
-            const std::size_t i = sampleAt(again[j].x());
-            const float b = static_cast<float>(second.correct(kept(nt[i])).norm());
-            const float before = static_cast<float>(second.correct(kept(nt[i - 1])).norm());
-            QVERIFY(std::abs(again[j].y() - std::abs(b - before)) <= 1e-6 * b);
+        const auto again = live.decimate(LiveTraces::Corrected, 0.0, 1e3, 1 << 20);
+        QCOMPARE(again.size(), live.size());
+        for (std::size_t j = 0; j < again.size(); ++j) {
+            QCOMPARE(again[j].x(), raw[j].x());
+            const double b = second.correct(kept(nt[sampleAt(again[j].x())])).norm();
+            QVERIFY(std::abs(again[j].y() - b) <= 1e-6 * b);
         }
     }
 
@@ -320,7 +313,7 @@ private Q_SLOTS:
         traces.setCorrection(b);
         QVERIFY(traces.updating());
         QVERIFY(traces.corrected());
-        // Until it is done, the corrected traces are the previous correction's, all of them.
+        // Until it is done, the corrected trace is the previous correction's, all of them.
         const double tEnd = (n - 1) * 1e-3;
         const auto before = traces.decimate(LiveTraces::Corrected, tEnd - 0.1, tEnd, 1000);
         QCOMPARE(before.back().y(),
@@ -337,18 +330,94 @@ private Q_SLOTS:
         for (std::size_t i = 0; i < n + 500; ++i)
             reference.append(i * 1e-3, sample(i));
         const double t1 = (n + 499) * 1e-3;
-        for (auto trace : {LiveTraces::Corrected, LiveTraces::ShakeCorrected}) {
-            QVERIFY(samePoints(traces.decimate(trace, 0.0, t1, 3000),
-                               reference.decimate(trace, 0.0, t1, 3000)));
-            QVERIFY(samePoints(traces.decimate(trace, t1 - 0.2, t1, 3000),
-                               reference.decimate(trace, t1 - 0.2, t1, 3000)));
-        }
-        // No correction stops one under way and empties the corrected traces.
+        QVERIFY(samePoints(traces.decimate(LiveTraces::Corrected, 0.0, t1, 3000),
+                           reference.decimate(LiveTraces::Corrected, 0.0, t1, 3000)));
+        QVERIFY(samePoints(traces.decimate(LiveTraces::Corrected, t1 - 0.2, t1, 3000),
+                           reference.decimate(LiveTraces::Corrected, t1 - 0.2, t1, 3000)));
+        // No correction stops one under way and empties the corrected trace.
         traces.setCorrection(a);
         QVERIFY(traces.updating());
         traces.setCorrection(std::nullopt);
         QVERIFY(!traces.updating() && !traces.corrected());
         QVERIFY(traces.decimate(LiveTraces::Corrected, 0.0, t1, 100).empty());
+    }
+
+    void shakeIsTheAttitudeFigureOfTheWholeSamples()
+    {
+        // A hand turning the sensor (tst_attitude_shake's motion), the true correction set.
+        SimulatorConfig c;
+        c.params = PaperParams::paperTrue();
+        c.noiseNt = 1.0;
+        c.seed = 3;
+        c.rateHz = 100.0;
+        const Recording rec = Simulator(c).run(trajectory::tumble(6000, 100.0, 3));
+        const AffineModel truth = PaperModel(c.params).toAffine();
+        auto kept = [](const std::vector<Eigen::Vector3d>& v, std::size_t from) {
+            std::vector<Eigen::Vector3d> out;
+            for (std::size_t i = from; i < v.size(); ++i)
+                out.push_back(v[i].cast<float>().cast<double>()); // as the traces store them
+            return out;
+        };
+        auto relative = [](double a, double b) { return std::abs(a - b) <= 1e-6 * std::abs(b); };
+
+        LiveTraces traces;
+        for (std::size_t i = 0; i < rec.output.size(); ++i)
+            traces.append(rec.time[i], rec.output[i]);
+        traces.setCorrection(truth);
+        QVERIFY(traces.corrected() && !traces.updating());
+        const double t0 = rec.time.front(), t1 = rec.time.back();
+        const int columns = 100;
+        std::vector<QPointF> raw, cor;
+        const ShakeFigure got = traces.shake(t0, t1, 1.0, columns, &raw, &cor);
+        const ShakeFigure want = shake::attitude(kept(rec.output, 0), truth, 1.0, nullptr, 20'000);
+        QVERIFY(want.valid() && want.correctedNt);
+        QCOMPARE(got.pairs, want.pairs);
+        QVERIFY2(relative(got.rawNt, want.rawNt),
+                 qPrintable(QString("%1 vs %2").arg(got.rawNt).arg(want.rawNt)));
+        QVERIFY(got.correctedNt);
+        QVERIFY2(relative(*got.correctedNt, *want.correctedNt),
+                 qPrintable(QString("%1 vs %2").arg(*got.correctedNt).arg(*want.correctedNt)));
+        // The points: one per column at most, in time order, the largest the figure.
+        QVERIFY(!raw.empty() && !cor.empty());
+        QCOMPARE(cor.size(), raw.size());
+        QVERIFY(raw.size() <= static_cast<std::size_t>(columns));
+        const double width = (t1 - t0) / columns;
+        auto column = [&](double x) { return std::min(columns - 1, int((x - t0) / width)); };
+        double top = 0.0, topCorrected = 0.0;
+        for (std::size_t j = 0; j < raw.size(); ++j) {
+            QVERIFY(raw[j].x() >= t0 && raw[j].x() <= t1);
+            QCOMPARE(cor[j].x(), raw[j].x());
+            if (j > 0)
+                QVERIFY2(column(raw[j].x()) > column(raw[j - 1].x()),
+                         qPrintable(QString("points %1 and %2 share a column").arg(j - 1).arg(j)));
+            top = std::max(top, raw[j].y());
+            topCorrected = std::max(topCorrected, cor[j].y());
+        }
+        QCOMPARE(top, got.rawNt);
+        QCOMPARE(topCorrected, *got.correctedNt);
+
+        // Small limits: most of the session becomes decimated history, which has no pairs.
+        LiveTraces small(1000, 200);
+        for (std::size_t i = 0; i < rec.output.size(); ++i)
+            small.append(rec.time[i], rec.output[i]);
+        small.setCorrection(truth);
+        QVERIFY(small.history() > 0);
+        const auto points = small.decimate(LiveTraces::Raw, t0, t1, 1 << 20);
+        QCOMPARE(points.size(), small.size());
+        const double historyEnd = points[small.history() - 1].x();
+        const ShakeFigure none = small.shake(t0, historyEnd, 1.0, columns, &raw, &cor);
+        QCOMPARE(none.pairs, std::size_t(0));
+        QVERIFY(!none.valid() && raw.empty() && cor.empty());
+        // Over everything, the figure is that of the whole samples alone.
+        const std::size_t whole = small.size() - small.history();
+        const ShakeFigure all = small.shake(t0, t1, 1.0, columns, &raw, &cor);
+        const ShakeFigure wholeOnly = shake::attitude(kept(rec.output, rec.output.size() - whole),
+                                                      truth, 1.0, nullptr, 20'000);
+        QVERIFY(wholeOnly.valid());
+        QCOMPARE(all.pairs, wholeOnly.pairs);
+        QVERIFY(relative(all.rawNt, wholeOnly.rawNt));
+        QVERIFY(relative(*all.correctedNt, *wholeOnly.correctedNt));
+        QVERIFY(raw.front().x() > historyEnd);
     }
 
     void timesStayAscending()

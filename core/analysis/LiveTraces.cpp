@@ -112,15 +112,11 @@ void LiveTraces::clear()
     ++m_revision;
     m_history = 0;
     m_appended = 0;
-    m_before.clear();
-    m_boundaryBefore.reset();
     m_t.clear();
     for (PlotTrace& t : m_traces)
         t.clear();
-    if (m_pending) {
+    if (m_pending)
         m_pending->field.clear();
-        m_pending->shake.clear();
-    }
 }
 
 void LiveTraces::append(double t, const Eigen::Vector3d& nt)
@@ -135,10 +131,9 @@ void LiveTraces::append(double t, const Eigen::Vector3d& nt)
     m_traces[X].push(static_cast<float>(nt.x()));
     m_traces[Y].push(static_cast<float>(nt.y()));
     m_traces[Z].push(static_cast<float>(nt.z()));
-    m_traces[ShakeRaw].push(i == 0 ? 0.0f : std::abs(b - m_traces[Raw].value(i - 1)));
     m_traces[Raw].push(b);
     if (m_correction) // a pending correction catches up in advance()
-        pushCorrected(*m_correction, m_traces[Corrected], m_traces[ShakeCorrected], i);
+        pushCorrected(*m_correction, m_traces[Corrected], i);
 }
 
 LiveTraces::Axes LiveTraces::axes(std::size_t i) const
@@ -146,31 +141,11 @@ LiveTraces::Axes LiveTraces::axes(std::size_t i) const
     return {m_traces[X].value(i), m_traces[Y].value(i), m_traces[Z].value(i)};
 }
 
-std::optional<LiveTraces::Axes> LiveTraces::before(std::size_t i) const
+void LiveTraces::pushCorrected(const AffineModel& correction, PlotTrace& field, std::size_t i) const
 {
-    if (i < m_history)
-        return m_before[i];
-    if (i == m_history && m_history > 0)
-        return m_boundaryBefore;
-    if (i == 0)
-        return std::nullopt;
-    return axes(i - 1);
-}
-
-void LiveTraces::pushCorrected(const AffineModel& correction, PlotTrace& field, PlotTrace& shake,
-                               std::size_t i) const
-{
-    // The axes as kept (float), so computing again gives what appending gave; the shake against
-    // the sample that came before, kept beside a point of history.
-    auto corrected = [&](const Axes& a) {
-        return static_cast<float>(correction.correct(Eigen::Vector3d(a[0], a[1], a[2])).norm());
-    };
-    const float b = corrected(axes(i));
-    const std::optional<Axes> prior = before(i);
-    shake.push(!prior          ? 0.0f
-               : i > m_history ? std::abs(b - field.value(i - 1))
-                               : std::abs(b - corrected(*prior)));
-    field.push(b);
+    // The axes as kept (float), so computing again gives what appending gave.
+    const Axes a = axes(i);
+    field.push(static_cast<float>(correction.correct(Eigen::Vector3d(a[0], a[1], a[2])).norm()));
 }
 
 namespace {
@@ -224,28 +199,19 @@ void LiveTraces::compact()
 
     PlotTrace::Times t;
     std::array<PlotTrace, kTraces> traces;
-    ChunkedArray<Axes> priors;
     const bool corrected = m_traces[Corrected].size() == m_t.size();
-    for (std::size_t j = 0; j < keep.size(); ++j) {
-        const std::size_t i = keep[j];
+    for (const std::size_t i : keep) {
         t.push_back(m_t[i]);
         for (int k = 0; k < kTraces; ++k) {
-            if ((k != Corrected && k != ShakeCorrected) || corrected)
+            if (k != Corrected || corrected)
                 traces[k].push(m_traces[k].value(i));
         }
-        if (j < history)
-            priors.push_back(before(i).value_or(axes(i)));
     }
-    const std::optional<Axes> boundary = cut < m_t.size() ? before(cut) : std::nullopt;
     m_t = std::move(t);
     m_traces = std::move(traces);
-    m_before = std::move(priors);
-    m_boundaryBefore = boundary;
     m_history = history;
-    if (m_pending) { // computed again over what is kept now
+    if (m_pending) // computed again over what is kept now
         m_pending->field.clear();
-        m_pending->shake.clear();
-    }
     ++m_revision;
 #ifdef __GLIBC__
     // The old arrays' pages go back to the system: freed, glibc would keep them in its heap, and
@@ -266,10 +232,9 @@ void LiveTraces::setCorrection(const std::optional<AffineModel>& correction)
         m_correction.reset();
         ++m_revision;
         m_traces[Corrected].clear();
-        m_traces[ShakeCorrected].clear();
         return;
     }
-    m_pending = Pending{*correction, {}, {}};
+    m_pending = Pending{*correction, {}};
     if (m_t.size() <= kStep)
         advance(kStep);
 }
@@ -281,11 +246,10 @@ bool LiveTraces::advance(std::size_t samples)
     Pending& p = *m_pending;
     const std::size_t end = std::min(m_t.size(), p.field.size() + samples);
     for (std::size_t i = p.field.size(); i < end; ++i)
-        pushCorrected(p.correction, p.field, p.shake, i);
+        pushCorrected(p.correction, p.field, i);
     if (p.field.size() < m_t.size())
         return true;
     m_traces[Corrected] = std::move(p.field);
-    m_traces[ShakeCorrected] = std::move(p.shake);
     m_correction = p.correction;
     m_pending.reset();
     ++m_revision;
@@ -318,15 +282,18 @@ ShakeFigure LiveTraces::shake(double t0, double t1, double stepDeg, int columns,
     std::vector<ShakePoint> series;
     const ShakeFigure figure = shake::attitude(samples, m_correction, stepDeg, &series, 20'000);
     // The largest of each column, as the figure is the largest of all.
+    // A pair at t1 belongs to the last column, as in PlotTrace::decimate.
     const double width = columns > 0 ? (t1 - t0) / columns : 0.0;
+    auto columnOf = [&](double t) {
+        return width > 0.0 ? std::min(columns - 1, static_cast<int>((t - t0) / width)) : 0;
+    };
     std::size_t k = 0;
     while (k < series.size()) {
         const double t = m_t[begin + series[k].sample];
-        const int column = width > 0.0 ? static_cast<int>((t - t0) / width) : 0;
+        const int column = columnOf(t);
         ShakePoint top = series[k];
         for (++k; k < series.size(); ++k) {
-            const double tk = m_t[begin + series[k].sample];
-            if (width > 0.0 && static_cast<int>((tk - t0) / width) != column)
+            if (columnOf(m_t[begin + series[k].sample]) != column)
                 break;
             top.rawNt = std::max(top.rawNt, series[k].rawNt);
             top.correctedNt = std::max(top.correctedNt, series[k].correctedNt);

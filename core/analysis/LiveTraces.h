@@ -48,18 +48,20 @@ private:
     std::vector<Extremes> m_blocks; ///< small: 8 bytes per kBlock samples
 };
 
-/// What the window plots of a stream of samples, for the whole session: raw and corrected |B|,
-/// the raw axes, and the shake error (adjacent-sample ||B|ᵢ − |B|ᵢ₋₁|) raw and corrected.
-/// About 36 bytes a sample. Memory is bounded: the last fullSamples() samples are kept whole,
-/// everything before them as a decimated history of at most historyPoints() points (real
-/// samples: those of least and greatest raw |B| of each stretch, each with its predecessor's
-/// axes so that its corrected shake stays exact). With the defaults at most about 130 MB
-/// (2 M whole samples, 75 MB; 1 M points of history, 48 MB) however long the bench streams;
-/// at 1 000 samples/s the last 17 to 35 minutes are whole, at 200 samples/s the last 1.5 to 3 h.
+/// What the window plots of a stream of samples, for the whole session: raw and corrected |B|
+/// and the raw axes (float), each sample's time (double), and the minimum and maximum of every
+/// block of each trace: about 28 bytes a sample. The shake plot is computed from the kept axes
+/// when drawn (shake()), not kept. Memory is bounded: the last fullSamples() samples are kept
+/// whole, everything before them as a decimated history of at most historyPoints() points (real
+/// samples: those of least and greatest raw |B| of each stretch). With the defaults at most
+/// about 89 MB (2 M whole samples, 59 MB; 1 M points of history, 30 MB), 13 MB more while a new
+/// correction is computed, however long the bench streams (a compaction holds a second copy of
+/// what it keeps for a moment); at 1 000 samples/s the last 17 to 35 minutes are whole, at
+/// 200 samples/s the last 1.5 to 3 h.
 class LiveTraces
 {
 public:
-    enum Trace { Raw, Corrected, X, Y, Z, ShakeRaw, ShakeCorrected, kTraces };
+    enum Trace { Raw, Corrected, X, Y, Z, kTraces };
 
     /// Samples kept whole before the older half of them is decimated into the history.
     static constexpr std::size_t kFullSamples = std::size_t(1) << 21;
@@ -77,13 +79,13 @@ public:
     /// Samples a step of advance() corrects: a few milliseconds' work.
     static constexpr std::size_t kStep = 100'000;
 
-    /// The correction of the corrected traces (nT in, nT out); none empties them. A different
+    /// The correction of the corrected trace (nT in, nT out); none empties it. A different
     /// one is computed over everything kept: at once for up to kStep samples, else a step at a
-    /// time in advance(), the traces showing the previous correction until it is done.
+    /// time in advance(), the trace showing the previous correction until it is done.
     void setCorrection(const std::optional<AffineModel>& correction);
     /// Takes the next step of a new correction; false when there is nothing (more) to do.
     bool advance(std::size_t samples = kStep);
-    /// The corrected traces show a correction (perhaps the previous one, while updating()).
+    /// The corrected trace shows a correction (perhaps the previous one, while updating()).
     bool corrected() const { return m_correction.has_value(); }
     bool updating() const { return m_pending.has_value(); }
 
@@ -102,8 +104,9 @@ public:
 
     std::vector<QPointF> decimate(Trace trace, double t0, double t1, int columns) const;
     /// The paper's shake error (shake::attitude) of the whole samples in [t0, t1] (at most the
-    /// last kShakeSamples of them), raw and with the correction; each pair's as a point at its
-    /// later sample's time, at most two per column. A few tens of milliseconds for the most.
+    /// last kShakeSamples of them), raw and with the correction; as points, one per column with
+    /// pairs: the largest shake of its pairs, at the later sample of its first pair. A few tens
+    /// of milliseconds for the most.
     static constexpr std::size_t kShakeSamples = std::size_t(1) << 19;
     ShakeFigure shake(double t0, double t1, double stepDeg, int columns, std::vector<QPointF>* raw,
                       std::vector<QPointF>* corrected) const;
@@ -116,23 +119,18 @@ private:
     struct Pending
     {
         AffineModel correction;
-        PlotTrace field, shake;
+        PlotTrace field;
     };
     using Axes = std::array<float, 3>;
-    /// Appends point i's corrected |B| and its shake.
-    void pushCorrected(const AffineModel& correction, PlotTrace& field, PlotTrace& shake,
-                       std::size_t i) const;
+    /// Appends point i's corrected |B|.
+    void pushCorrected(const AffineModel& correction, PlotTrace& field, std::size_t i) const;
     Axes axes(std::size_t i) const;
-    /// The raw axes of the sample before point i (nullopt for the very first).
-    std::optional<Axes> before(std::size_t i) const;
     /// The older half of the whole samples into the history, the history halved if too long.
     void compact();
 
     std::size_t m_fullSamples, m_historyPoints;
     std::size_t m_history = 0; ///< points [0, m_history) are decimated history
     std::size_t m_appended = 0;
-    ChunkedArray<Axes> m_before;          ///< the predecessor's axes of each history point
-    std::optional<Axes> m_boundaryBefore; ///< that of the first whole sample after the history
     PlotTrace::Times m_t;
     std::array<PlotTrace, kTraces> m_traces;
     std::optional<AffineModel> m_correction;

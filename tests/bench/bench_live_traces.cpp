@@ -48,7 +48,7 @@ AffineModel correction(double k)
 
 } // namespace
 
-/// Appending one sample to all seven traces (|B|, corrected |B|, x, y, z, both shakes).
+/// Appending one sample to all five traces (|B|, corrected |B|, x, y, z).
 static void BM_AppendCorrected(benchmark::State& state)
 {
     const std::vector<Eigen::Vector3d> v{{30000, 20000, 30000}, {-20000, 40000, 10000}};
@@ -68,15 +68,14 @@ static void BM_AppendCorrected(benchmark::State& state)
 }
 BENCHMARK(BM_AppendCorrected);
 
-/// One refresh of the field and shake plots: four traces over the whole session.
+/// One refresh of the field plot: its two traces over the whole session.
 static void BM_RefreshEverything(benchmark::State& state)
 {
     LiveTraces traces = session(static_cast<double>(state.range(0)));
     traces.setCorrection(correction(1.01));
     const double t0 = traces.firstTime(), t1 = traces.lastTime();
     for (auto _ : state) {
-        for (auto trace : {LiveTraces::Raw, LiveTraces::Corrected, LiveTraces::ShakeRaw,
-                           LiveTraces::ShakeCorrected})
+        for (auto trace : {LiveTraces::Raw, LiveTraces::Corrected})
             benchmark::DoNotOptimize(traces.decimate(trace, t0, t1, kColumns));
     }
     state.counters["samples"] = static_cast<double>(traces.size());
@@ -94,7 +93,7 @@ static void BM_RefreshEverythingPlainScan(benchmark::State& state)
         b.push_back(nt[i].norm());
     }
     for (auto _ : state) {
-        for (int k = 0; k < 4; ++k)
+        for (int k = 0; k < 2; ++k)
             benchmark::DoNotOptimize(decimateMinMax(t, b, t.front(), t.back(), kColumns));
     }
     state.counters["samples"] = static_cast<double>(t.size());
@@ -112,14 +111,13 @@ static void BM_RefreshLast30s(benchmark::State& state)
     traces.setCorrection(correction(1.01));
     const double t1 = traces.lastTime(), t0 = t1 - 30.0;
     for (auto _ : state) {
-        for (auto trace : {LiveTraces::Raw, LiveTraces::Corrected, LiveTraces::ShakeRaw,
-                           LiveTraces::ShakeCorrected})
+        for (auto trace : {LiveTraces::Raw, LiveTraces::Corrected})
             benchmark::DoNotOptimize(traces.decimate(trace, t0, t1, kColumns));
     }
 }
 BENCHMARK(BM_RefreshLast30s)->Unit(benchmark::kMillisecond);
 
-/// A refit lands: the corrected |B| and its shake are computed again over the whole session,
+/// A refit lands: the corrected |B| is computed again over the whole session,
 /// in steps of LiveTraces::kStep samples, one per refresh.
 static void BM_NewCorrection(benchmark::State& state)
 {
