@@ -9,7 +9,7 @@ add_library(magbench_ui STATIC
     GatesPanel.cpp GatesPanel.h
     HistoryPanel.cpp HistoryPanel.h
     LivePlot.cpp LivePlot.h
-    MainWindow.cpp MainWindow.h MainWindowOutputs.cpp MainWindowSession.cpp
+    MainWindow.cpp MainWindow.h MainWindowOutputs.cpp MainWindowSession.cpp MainWindowView.cpp
     PaperView.cpp PaperView.h
     ResultPanel.cpp ResultPanel.h
     VerdictBanner.cpp VerdictBanner.h

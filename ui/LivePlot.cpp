@@ -1,8 +1,12 @@
 #include "LivePlot.h"
 
+#include "CertificatePlots.h" // niceTicks: the certificate's round ticks, the window's too
+
 #include <QChart>
 #include <QChartView>
 #include <QEvent>
+#include <QGraphicsLayout>
+#include <QLabel>
 #include <QLegend>
 #include <QLineSeries>
 #include <QVBoxLayout>
@@ -12,6 +16,54 @@
 #include <cmath>
 
 namespace magbench {
+namespace {
+
+/// Decimals that tell ticks `step` apart, and no more.
+int decimalsFor(double step)
+{
+    return std::clamp(static_cast<int>(-std::floor(std::log10(step) + 1e-9)), 0, 12);
+}
+
+/// Sets an axis's range with round ticks, about `target` of them: a tick every 1, 2 or 5 × 10ⁿ,
+/// anchored at zero so that the values themselves are round, labelled with the decimals the
+/// step needs. The interval never lags the range: Qt Charts lays out the ticks of the old
+/// interval over the new range at once, and an interval of 1e-9 over 50 000 would be 10¹³ labels.
+void setNiceRange(QValueAxis* axis, double lo, double hi, int target)
+{
+    double step = 1.0;
+    const std::vector<double> ticks = certificate::niceTicks(lo, hi, std::max(2, target), &step);
+    if (ticks.empty() || !(step > 0.0)) {
+        axis->setRange(lo, hi);
+        return;
+    }
+    const bool dynamic = axis->tickType() == QValueAxis::TicksDynamic;
+    if (dynamic && step > axis->tickInterval())
+        axis->setTickInterval(step); // coarser first: fewer ticks over the old range
+    axis->setRange(lo, hi);
+    axis->setTickType(QValueAxis::TicksDynamic);
+    axis->setTickAnchor(0.0);
+    axis->setTickInterval(step);
+    axis->setLabelFormat(QStringLiteral("%.%1f").arg(decimalsFor(step)));
+}
+
+/// The ticks an axis with dynamic ticks draws: anchor + k · interval within its range.
+std::vector<double> ticksOf(const QValueAxis* axis)
+{
+    std::vector<double> out;
+    const double step = axis->tickInterval();
+    if (axis->tickType() != QValueAxis::TicksDynamic || !(step > 0.0))
+        return out;
+    const double a = axis->tickAnchor();
+    for (double k = std::ceil((axis->min() - a) / step - 1e-9);; ++k) {
+        const double v = a + k * step;
+        if (v > axis->max() + step * 1e-9 || out.size() > 1000)
+            break;
+        out.push_back(std::abs(v) < step * 1e-9 ? 0.0 : v);
+    }
+    return out;
+}
+
+} // namespace
 
 struct LivePlot::Impl
 {
@@ -19,8 +71,15 @@ struct LivePlot::Impl
     QChartView* view = nullptr;
     QValueAxis* x = nullptr;
     QValueAxis* y = nullptr;
+    QLabel* empty = nullptr;
     std::vector<QLineSeries*> series;
-    std::vector<std::vector<QPointF>> data;
+    std::vector<std::vector<QPointF>> data; ///< as given (nT on a field axis)
+    double x0 = 0.0, x1 = 1.0;              ///< as given
+    double y0 = 0.0, y1 = 1.0;              ///< as shown, from the data
+    QString xLabel, yLabel;
+    bool xUnit = false, yUnit = false; ///< the axis carries a field
+    DisplayUnit unit = DisplayUnit::NanoTesla;
+    QString text; ///< the empty text
 };
 
 LivePlot::LivePlot(const QString& title, const QString& yLabel, QWidget* parent,
@@ -31,21 +90,36 @@ LivePlot::LivePlot(const QString& title, const QString& yLabel, QWidget* parent,
     m->chart->setTitle(title);
     m->chart->legend()->setAlignment(Qt::AlignBottom);
     m->chart->setMargins(QMargins(4, 4, 4, 4));
+    m->xLabel = xLabel;
+    m->yLabel = yLabel;
     m->x = new QValueAxis;
-    m->x->setTitleText(xLabel);
     m->y = new QValueAxis;
-    m->y->setTitleText(yLabel);
     m->chart->addAxis(m->x, Qt::AlignBottom);
     m->chart->addAxis(m->y, Qt::AlignLeft);
     m->view = new QChartView(m->chart, this);
     // Thin, aliased lines: stroking wide antialiased pens of thousands of points at 30 Hz costs
     // more than everything else the window does.
     m->view->setRenderHint(QPainter::Antialiasing, false);
+    // The empty state: the title and a sentence in place of the chart, instead of axes with
+    // nothing on them. (The chart is hidden, not its axes: axes shown again after being hidden
+    // keep the room of no labels until the next layout, and draw their labels as "…".)
+    m->empty = new QLabel;
+    m->empty->setObjectName("plotEmptyText");
+    m->empty->setAlignment(Qt::AlignCenter);
+    m->empty->setWordWrap(true);
+    m->empty->setMargin(12);
+    m->empty->setTextFormat(Qt::PlainText);
+    m->empty->setAutoFillBackground(true);
+    m->empty->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Ignored);
+    m->empty->hide();
     applyPalette();
+    updateTitles();
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(m->view);
+    layout->addWidget(m->empty);
     setMinimumSize(320, 200);
+    updateTicks();
 }
 
 LivePlot::~LivePlot() = default;
@@ -68,6 +142,10 @@ void LivePlot::applyPalette()
         grid.setAlpha(40);
         a->setGridLineColor(grid);
     }
+    QPalette lp = m->empty->palette();
+    lp.setColor(QPalette::WindowText, p.color(QPalette::Text));
+    lp.setColor(QPalette::Window, p.color(QPalette::Base));
+    m->empty->setPalette(lp);
 }
 
 QColor LivePlot::backgroundColor() const
@@ -80,6 +158,12 @@ void LivePlot::changeEvent(QEvent* event)
     if (event->type() == QEvent::PaletteChange)
         applyPalette();
     QWidget::changeEvent(event);
+}
+
+void LivePlot::resizeEvent(QResizeEvent* event)
+{
+    QWidget::resizeEvent(event);
+    updateTicks(); // as many ticks as the new size holds
 }
 
 int LivePlot::addSeries(const QString& name, const QColor& color)
@@ -107,11 +191,60 @@ QString LivePlot::seriesName(int series) const
     return m->series[static_cast<std::size_t>(series)]->name();
 }
 
+void LivePlot::setSeriesDashed(int series, bool dashed)
+{
+    QLineSeries* s = m->series[static_cast<std::size_t>(series)];
+    QPen pen = s->pen();
+    pen.setStyle(dashed ? Qt::DashLine : Qt::SolidLine);
+    pen.setWidthF(dashed ? 2.0 : 0.0);
+    s->setPen(pen);
+}
+
+Qt::PenStyle LivePlot::seriesPenStyle(int series) const
+{
+    return m->series[static_cast<std::size_t>(series)]->pen().style();
+}
+
+double LivePlot::scale(Qt::Orientation axis) const
+{
+    const bool field = axis == Qt::Horizontal ? m->xUnit : m->yUnit;
+    return field ? display::perNt(m->unit) : 1.0;
+}
+
 void LivePlot::setPoints(int series, const std::vector<QPointF>& points)
 {
-    m->data[static_cast<std::size_t>(series)] = points;
-    m->series[static_cast<std::size_t>(series)]->replace(
-        QList<QPointF>(points.begin(), points.end()));
+    const auto i = static_cast<std::size_t>(series);
+    m->data[i] = points;
+    showSeries(i);
+    updateAxes();
+}
+
+void LivePlot::showSeries(std::size_t i)
+{
+    const double sx = scale(Qt::Horizontal), sy = scale(Qt::Vertical);
+    QList<QPointF> shown;
+    shown.reserve(static_cast<qsizetype>(m->data[i].size()));
+    for (const QPointF& p : m->data[i])
+        shown.append(QPointF(p.x() * sx, p.y() * sy));
+    m->series[i]->replace(shown);
+}
+
+void LivePlot::clear()
+{
+    for (std::size_t i = 0; i < m->series.size(); ++i) {
+        m->data[i].clear();
+        m->series[i]->clear();
+    }
+    updateAxes();
+}
+
+bool LivePlot::hasPoints() const
+{
+    return std::any_of(m->data.begin(), m->data.end(), [](const auto& d) { return !d.empty(); });
+}
+
+void LivePlot::updateAxes()
+{
     double lo = INFINITY, hi = -INFINITY;
     for (const auto& d : m->data) {
         for (const auto& p : d) {
@@ -120,14 +253,48 @@ void LivePlot::setPoints(int series, const std::vector<QPointF>& points)
         }
     }
     if (std::isfinite(lo) && std::isfinite(hi)) {
-        const double pad = std::max(1e-9, 0.08 * (hi - lo));
-        m->y->setRange(lo >= 0.0 ? std::max(0.0, lo - pad) : lo - pad, hi + pad);
+        const double s = scale(Qt::Vertical);
+        lo *= s;
+        hi *= s;
+        // A flat trace gets a little room about its level rather than a range of 1e-9.
+        const double level = std::max(std::abs(lo), std::abs(hi));
+        const double pad = hi - lo > 1e-9 * level ? 0.08 * (hi - lo) : std::max(1e-3 * level, 1e-9);
+        m->y0 = lo >= 0.0 ? std::max(0.0, lo - pad) : lo - pad;
+        m->y1 = hi + pad;
     }
+    updateTicks();
+    updateEmpty();
+}
+
+void LivePlot::updateTicks()
+{
+    // About one tick every 45 px of height and every 100 px of width.
+    const double s = scale(Qt::Horizontal);
+    setNiceRange(m->y, m->y0, m->y1, std::clamp(height() / 45, 2, 8));
+    setNiceRange(m->x, m->x0 * s, m->x1 * s, std::clamp(width() / 100, 2, 10));
+}
+
+void LivePlot::updateEmpty()
+{
+    const bool shown = !hasPoints() && !m->text.isEmpty();
+    const QString said = m->chart->title().isEmpty() ? m->text
+                                                     : m->chart->title() + "\n\n" + m->text;
+    if (m->empty->text() != said)
+        m->empty->setText(said);
+    if (shown == !m->empty->isHidden())
+        return;
+    // Axes from 0 to 1 with nothing on them say nothing: the sentence stands alone.
+    m->empty->setVisible(shown);
+    m->view->setVisible(!shown);
+    if (!shown) // back: the axes' room is laid out again for the labels they now have
+        m->chart->layout()->invalidate();
 }
 
 void LivePlot::setXRange(double x0, double x1)
 {
-    m->x->setRange(x0, x1);
+    m->x0 = x0;
+    m->x1 = x1;
+    updateTicks();
 }
 
 double LivePlot::xMin() const
@@ -140,6 +307,26 @@ double LivePlot::xMax() const
     return m->x->max();
 }
 
+double LivePlot::yMin() const
+{
+    return m->y->min();
+}
+
+double LivePlot::yMax() const
+{
+    return m->y->max();
+}
+
+std::vector<double> LivePlot::xTicks() const
+{
+    return ticksOf(m->x);
+}
+
+std::vector<double> LivePlot::yTicks() const
+{
+    return ticksOf(m->y);
+}
+
 int LivePlot::columns() const
 {
     // A min/max pair every 3 px looks the same as one every pixel, and Qt Charts strokes each
@@ -150,6 +337,94 @@ int LivePlot::columns() const
 int LivePlot::pointCount(int series) const
 {
     return static_cast<int>(m->series[static_cast<std::size_t>(series)]->count());
+}
+
+void LivePlot::setTitle(const QString& title)
+{
+    m->chart->setTitle(title);
+    updateEmpty();
+}
+
+QString LivePlot::title() const
+{
+    return m->chart->title();
+}
+
+void LivePlot::setXLabel(const QString& label)
+{
+    if (label == m->xLabel)
+        return;
+    m->xLabel = label;
+    updateTitles();
+}
+
+QString LivePlot::xTitle() const
+{
+    return m->x->titleText();
+}
+
+QString LivePlot::yTitle() const
+{
+    return m->y->titleText();
+}
+
+void LivePlot::setUnitAxis(Qt::Orientation axis, const QString& quantity)
+{
+    (axis == Qt::Horizontal ? m->xUnit : m->yUnit) = true;
+    (axis == Qt::Horizontal ? m->xLabel : m->yLabel) = quantity;
+    updateTitles();
+}
+
+void LivePlot::updateTitles()
+{
+    const QString unit = display::symbol(m->unit);
+    auto title = [&](bool field, const QString& label) {
+        return !field            ? label
+               : label.isEmpty() ? unit
+                                 : tr("%1 (%2)").arg(label, unit);
+    };
+    m->x->setTitleText(title(m->xUnit, m->xLabel));
+    m->y->setTitleText(title(m->yUnit, m->yLabel));
+}
+
+void LivePlot::setDisplayUnit(DisplayUnit unit)
+{
+    if (unit == m->unit)
+        return;
+    m->unit = unit;
+    updateTitles();
+    // Everything again from the points as given.
+    for (std::size_t i = 0; i < m->series.size(); ++i)
+        showSeries(i);
+    updateAxes();
+}
+
+DisplayUnit LivePlot::displayUnit() const
+{
+    return m->unit;
+}
+
+void LivePlot::setLegendVisible(bool visible)
+{
+    m->chart->legend()->setVisible(visible);
+}
+
+void LivePlot::setEmptyText(const QString& text)
+{
+    if (text == m->text)
+        return;
+    m->text = text;
+    updateEmpty();
+}
+
+QString LivePlot::emptyText() const
+{
+    return m->text;
+}
+
+bool LivePlot::emptyTextShown() const
+{
+    return !m->empty->isHidden();
 }
 
 } // namespace magbench

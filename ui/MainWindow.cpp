@@ -49,6 +49,7 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
       m_xyz(new LivePlot(tr("Raw x, y, z"), tr("nT"))),
       m_residuals(new LivePlot(tr("Residuals of the fit (|B| − reference)"), tr("samples"), nullptr,
                                tr("residual (nT)"))),
+      m_fieldResidual(new LivePlot(tr("Corrected − reference"), QString())),
       m_writer(new CalibrationWriter(controller.session(), this)), m_refresh(new QTimer(this))
 {
     setWindowTitle(tr("MagBench — magnetometer calibration"));
@@ -61,6 +62,19 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
     m_y = m_xyz->addSeries(tr("y"), QColor(60, 160, 60));
     m_z = m_xyz->addSeries(tr("z"), QColor(60, 90, 200));
     m_residualSeries = m_residuals->addSeries(tr("samples per bin"), QColor(40, 120, 200));
+    m_field->setSeriesDashed(m_referenceSeries, true);
+    m_fieldResidualZero = m_fieldResidual->addSeries(tr("reference"), QColor(128, 128, 128));
+    m_fieldResidual->setSeriesDashed(m_fieldResidualZero, true);
+    m_fieldResidualSeries = m_fieldResidual->addSeries(tr("corrected"), QColor(40, 120, 200));
+    m_fieldResidual->setLegendVisible(false);
+    m_fieldResidual->setMinimumHeight(120);
+    m_fieldResidual->setObjectName("fieldResidualPlot");
+    // Fields in the display unit: the axes say which.
+    m_field->setUnitAxis(Qt::Vertical, tr("|B|"));
+    m_fieldResidual->setUnitAxis(Qt::Vertical, QString());
+    m_shake->setUnitAxis(Qt::Vertical, QString());
+    m_xyz->setUnitAxis(Qt::Vertical, tr("field"));
+    m_residuals->setUnitAxis(Qt::Horizontal, tr("residual"));
     m_verdict->setObjectName("verdictBanner");
     m_verifyBanner->setObjectName("verifyBanner");
     m_verifyBanner->hide();
@@ -84,8 +98,9 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
     auto* plots = new QTabWidget;
     auto* live = new QWidget;
     auto* liveLayout = new QVBoxLayout(live);
-    liveLayout->addWidget(m_field);
-    liveLayout->addWidget(m_shake);
+    liveLayout->addWidget(m_field, 3);
+    liveLayout->addWidget(m_fieldResidual, 2); // the residual at its own scale, under |B|
+    liveLayout->addWidget(m_shake, 3);
     plots->addTab(live, tr("Field and shake"));
     plots->addTab(m_xyz, tr("Raw axes"));
     plots->addTab(m_residuals, tr("Residuals"));
@@ -112,6 +127,8 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
     m_span->setToolTip(tr("How much of the live stream the plots show"));
     m_span->setObjectName("plotSpan");
     plots->setCornerWidget(m_span, Qt::TopRightCorner);
+    m_tabs = plots;
+    connect(plots, &QTabWidget::currentChanged, this, &MainWindow::updatePlotChrome);
     setPlotSpan(QSettings().value("plots/span", kSpans[0]).toDouble());
     connect(m_span, &QComboBox::currentIndexChanged, this, [this](int i) {
         QSettings().setValue("plots/span", kSpans[i]);
@@ -136,6 +153,7 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
     setMinimumSize(1024, 640);
 
     buildActions();
+    buildViewMenu();
     m_busy = new QProgressBar;
     m_busy->setRange(0, 0); // busy: a fit runs in the background
     m_busy->setMaximumWidth(120);
@@ -349,9 +367,13 @@ void MainWindow::refresh()
             plot(m_live, t0, t1, plotReference());
             updateVerification(t0, t1);
         } else {
+            if (m_field->hasPoints()) // a new session: nothing of the last one stays drawn
+                for (LivePlot* p : {m_field, m_fieldResidual, m_shake, m_xyz})
+                    p->clear();
             updateVerification(0.0, 0.0); // the banner says it waits for samples
         }
     }
+    updatePlotChrome();
     updateVerdict();
     updateActions();
 }
@@ -368,8 +390,11 @@ double MainWindow::plotReference()
                          : fit      ? fit->fit.fieldNt
                                     : 0.0;
     const QString name = reference || m_verify ? tr("reference") : tr("fitted |B| (no reference)");
-    if (m_field->seriesName(m_referenceSeries) != name)
+    if (m_field->seriesName(m_referenceSeries) != name) {
         m_field->setSeriesName(m_referenceSeries, name);
+        m_fieldResidual->setTitle(reference || m_verify ? tr("Corrected − reference")
+                                                        : tr("Corrected − fitted |B|"));
+    }
     return value;
 }
 
@@ -388,16 +413,26 @@ void MainWindow::plot(const LiveTraces& traces, double t0, double t1, double ref
     if (m_plotted == key)
         return;
     m_plotted = key;
-    for (LivePlot* p : {m_field, m_shake, m_xyz})
+    for (LivePlot* p : {m_field, m_fieldResidual, m_shake, m_xyz})
         p->setXRange(t0, std::max(t1, t0 + 1.0));
     m_field->setPoints(m_rawSeries, traces.decimate(LiveTraces::Raw, t0, t1, cols));
     m_shake->setPoints(m_rawShake, traces.decimate(LiveTraces::ShakeRaw, t0, t1, cols));
-    m_field->setPoints(m_correctedSeries, traces.decimate(LiveTraces::Corrected, t0, t1, cols));
+    std::vector<QPointF> corrected = traces.decimate(LiveTraces::Corrected, t0, t1, cols);
+    m_field->setPoints(m_correctedSeries, corrected);
     m_shake->setPoints(m_correctedShake, traces.decimate(LiveTraces::ShakeCorrected, t0, t1, cols));
     m_field->setPoints(m_referenceSeries,
                        traces.corrected() && reference > 0.0
                            ? std::vector<QPointF>{QPointF(t0, reference), QPointF(t1, reference)}
                            : std::vector<QPointF>{});
+    // Under it, the corrected |B| less the reference at its own scale: nT where |B| is µT.
+    const bool residual = traces.corrected() && reference > 0.0;
+    for (QPointF& p : corrected)
+        p.ry() -= reference;
+    m_fieldResidual->setPoints(m_fieldResidualSeries,
+                               residual ? corrected : std::vector<QPointF>{});
+    m_fieldResidual->setPoints(m_fieldResidualZero,
+                               residual ? std::vector<QPointF>{QPointF(t0, 0.0), QPointF(t1, 0.0)}
+                                        : std::vector<QPointF>{});
     if (key.axes) { // a hidden tab costs nothing
         m_xyz->setPoints(m_x, traces.decimate(LiveTraces::X, t0, t1, cols));
         m_xyz->setPoints(m_y, traces.decimate(LiveTraces::Y, t0, t1, cols));

@@ -8,6 +8,7 @@
 #include "device/CalibrationWriter.h"
 #include "export/FirmwareExport.h"
 #include "history/CalibrationHistory.h"
+#include "io/DisplayUnits.h"
 #include "profile/CalibrationProfile.h"
 
 #include <atomic>
@@ -23,6 +24,7 @@ class QAction;
 class QComboBox;
 class QLabel;
 class QProgressBar;
+class QTabWidget;
 class QTimer;
 
 namespace magbench {
@@ -129,11 +131,18 @@ public:
     void setPlotSpan(double seconds);
     double plotSpan() const;
     bool recordingJobRunning() const { return m_job != nullptr; }
+    /// The unit fields are shown in (View → Units); files and profiles stay in nT. Kept in the
+    /// settings ("display/unit").
+    DisplayUnit displayUnit() const { return m_unit; }
+    void setDisplayUnit(DisplayUnit unit);
 
     ConnectionPanel* connectionPanel() const { return m_connection; }
     CoveragePanel* coveragePanel() const { return m_coverage; }
     GatesPanel* gatesPanel() const { return m_gates; }
     LivePlot* fieldPlot() const { return m_field; }
+    /// The strip under the field plot: corrected |B| − reference, at its own scale.
+    LivePlot* fieldResidualPlot() const { return m_fieldResidual; }
+    LivePlot* axesPlot() const { return m_xyz; }
     LivePlot* residualPlot() const { return m_residuals; }
     PaperView* paperView() const { return m_paper; }
     ResultPanel* resultPanel() const { return m_result; }
@@ -148,6 +157,9 @@ public:
     QAction* writeAction() const { return m_writeAction; }
     QAction* finishAction() const { return m_finishAction; }
     QAction* restartAction() const { return m_restartAction; }
+
+Q_SIGNALS:
+    void displayUnitChanged(magbench::DisplayUnit unit);
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -169,6 +181,15 @@ private:
     double plotReference();
     /// The calibration on show: the recording's when one is loaded, else the live one.
     const CalibrationResult* currentResult() const;
+
+    // MainWindowView.cpp: how the plots read
+    /// View → Units.
+    void buildViewMenu();
+    /// The display unit to every plot and to the menu's check marks.
+    void applyDisplayUnit();
+    /// What the plots say around their data: the empty texts, the x axis (time or sample), and
+    /// the span selector shown only where it acts.
+    void updatePlotChrome();
 
     // MainWindowSession.cpp: sources, sessions, the verification, banners and actions
     void connectTo(SessionOptions options);
@@ -217,6 +238,13 @@ private:
     LivePlot* m_xyz;
     LivePlot* m_residuals;
     int m_residualSeries = 0;
+    LivePlot* m_fieldResidual;
+    int m_fieldResidualSeries = 0, m_fieldResidualZero = 0;
+    QTabWidget* m_tabs = nullptr;
+    DisplayUnit m_unit = DisplayUnit::NanoTesla;
+    /// The recording whose x axis was decided, and whether it has times (else: sample index).
+    const RecordingCalibration* m_xAxisFor = nullptr;
+    bool m_xAxisTimed = true;
     PaperView* m_paper = nullptr;
     ResultPanel* m_result = nullptr;
     QProgressBar* m_busy = nullptr;
