@@ -10,6 +10,7 @@
 #include <QSpacerItem>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 
 namespace magbench {
@@ -36,20 +37,86 @@ CoveragePanel::CoveragePanel(QWidget* parent)
     how->addWidget(m_picture, 0, Qt::AlignTop);
     how->addWidget(m_instruction, 1);
     layout->addLayout(how);
-    // The map is painted here: at least a readable strip, and all that is left.
-    layout->addItem(new QSpacerItem(0, 72, QSizePolicy::Minimum, QSizePolicy::Expanding));
+    // The map is painted here, with its axis labels and legend: at least a readable strip, and
+    // all that is left.
+    const int line = fontMetrics().height();
+    layout->addItem(
+        new QSpacerItem(0, 72 + 2 * line + 8, QSizePolicy::Minimum, QSizePolicy::Expanding));
+    setToolTip(tr("The field directions seen so far, in the sensor's frame. Across: the heading "
+                  "about z (+x, +y, −x, −y); up and down: from +z (top) to −z (bottom). Each "
+                  "cell is the same share of the sphere."));
     layout->addWidget(m_coverage);
     layout->addWidget(m_motion);
     setMinimumWidth(360);
     m_step->setText(tr("Connect a magnetometer to begin"));
 }
 
-QRect CoveragePanel::mapRect() const
+QRect CoveragePanel::areaRect() const
 {
     const int picture = m_picture->isHidden() ? 0 : m_picture->geometry().bottom();
     const int top = std::max(m_instruction->geometry().bottom(), picture) + 8;
-    const int bottom = m_coverage->geometry().top() - 8;
+    const int bottom = m_coverage->geometry().top() - 6;
     return QRect(0, top, width(), std::max(40, bottom - top));
+}
+
+QRect CoveragePanel::mapRect() const
+{
+    // Room on the left for the elevation labels, below for the heading labels and the legend.
+    const QFontMetrics fm = fontMetrics();
+    const QRect a = areaRect();
+    const int left = fm.horizontalAdvance(QStringLiteral("−90°")) + 6;
+    const int below = 2 * fm.height() + 6;
+    return QRect(a.left() + left, a.top(), std::max(40, a.width() - left - fm.height() / 2),
+                 std::max(24, a.height() - below));
+}
+
+double CoveragePanel::ringRadius() const
+{
+    const QRect r = mapRect();
+    const double cell = std::sqrt(double(r.width()) * r.height() / SphereCoverage::kCells);
+    return std::clamp(cell * 0.55, 6.0, r.height() / 2.0 - 2.0);
+}
+
+QRectF CoveragePanel::nextMoveRing() const
+{
+    if (!m_next)
+        return {};
+    // Around the target, kept whole inside the map: never clipped at the panel's edge nor over
+    // the coverage bar (a ring is a region, not a point: a cell's shift does not mislead).
+    const QRectF r = mapRect();
+    const double radius = ringRadius(), edge = radius + 2.0;
+    QPointF c = coverageMapPoint(*m_next, r);
+    c.setX(std::clamp(c.x(), r.left() + edge, std::max(r.left() + edge, r.right() - edge)));
+    c.setY(std::clamp(c.y(), r.top() + edge, std::max(r.top() + edge, r.bottom() - edge)));
+    return QRectF(c - QPointF(radius, radius), QSizeF(2 * radius, 2 * radius));
+}
+
+std::vector<CoveragePanel::LegendEntry> CoveragePanel::legend() const
+{
+    const CoverageMapStyle style = CoverageMapStyle::fromPalette(palette());
+    const QString thin =
+        style.thinBelow <= 2 ? tr("one sample") : tr("1–%1 samples").arg(style.thinBelow - 1);
+    std::vector<LegendEntry> out = {
+        {tr("empty"), style.empty, {}}, {thin, style.thin, {}}, {tr("covered"), style.filled, {}}};
+    // In a row under the heading labels, left to right.
+    const QFontMetrics fm = fontMetrics();
+    const QRect a = areaRect();
+    const int h = fm.height(), box = std::max(8, h - 4);
+    int x = mapRect().left();
+    const int y = a.bottom() - h + 1;
+    for (LegendEntry& e : out) {
+        e.swatch = QRect(x, y + (h - box) / 2, box, box);
+        x += box + 4 + fm.horizontalAdvance(e.text) + 14;
+    }
+    return out;
+}
+
+QStringList CoveragePanel::axisLabels() const
+{
+    // The heading of the field about z at 0°, 90°, 180°, 270°, 360°, and its elevation.
+    return {QStringLiteral("+x"), QStringLiteral("+y"),  QStringLiteral("−x"),
+            QStringLiteral("−y"), QStringLiteral("+x"),  QStringLiteral("90°"),
+            QStringLiteral("0°"), QStringLiteral("−90°")};
 }
 
 void CoveragePanel::show(const CollectionSession& c, bool stopped)
@@ -123,15 +190,57 @@ void CoveragePanel::paintEvent(QPaintEvent*)
     p.setRenderHint(QPainter::Antialiasing);
     const QRectF r = mapRect();
     const QPalette pal = palette();
-    drawCoverageMap(p, r, m_counts, CoverageMapStyle::fromPalette(pal));
-    const double radius = std::sqrt(r.width() * r.height() / SphereCoverage::kCells) * 0.3;
-    p.setBrush(Qt::NoBrush);
+    const CoverageMapStyle style = CoverageMapStyle::fromPalette(pal);
+    drawCoverageMap(p, r, m_counts, style);
+
+    // The axes: heading across (where the field points in the sensor's xy plane), elevation
+    // from +z to −z (the map is equal-area, so the latitudes are not evenly spaced).
+    const QFontMetrics fm = fontMetrics();
+    const QStringList labels = axisLabels();
+    p.setPen(pal.color(QPalette::WindowText));
+    for (int i = 0; i < 5; ++i) {
+        const double x = r.left() + r.width() * i / 4.0;
+        const double w = fm.horizontalAdvance(labels[i]);
+        const double left = std::clamp(x - w / 2, 0.0, width() - w);
+        p.drawText(QPointF(left, r.bottom() + 2 + fm.ascent()), labels[i]);
+    }
+    const double lx = r.left() - 4;
+    auto leftLabel = [&](const QString& text, double y) {
+        p.drawText(QRectF(0, y - fm.height() / 2.0, lx, fm.height()),
+                   Qt::AlignRight | Qt::AlignVCenter, text);
+    };
+    leftLabel(labels[5], r.top() + fm.height() / 2.0);
+    leftLabel(labels[6], r.center().y());
+    leftLabel(labels[7], r.bottom() - fm.height() / 2.0);
+
+    // The legend: the same colours as the cells.
+    for (const LegendEntry& e : legend()) {
+        p.fillRect(e.swatch, e.colour);
+        p.setPen(QPen(style.frame, 1));
+        p.setBrush(Qt::NoBrush);
+        p.drawRect(QRectF(e.swatch).adjusted(0.5, 0.5, -0.5, -0.5));
+        p.setPen(pal.color(QPalette::WindowText));
+        p.drawText(QPointF(e.swatch.right() + 5, e.swatch.center().y() + fm.ascent() / 2.0 - 1),
+                   e.text);
+    }
+
     if (m_next) {
-        // The next move: a ring around the middle of the largest empty region.
-        const QPointF c = coverageMapPoint(*m_next, r);
+        // The next move: a ring around the middle of the largest empty region, its words on
+        // the side with room.
+        const QRectF ring = nextMoveRing();
+        p.setBrush(Qt::NoBrush);
         p.setPen(QPen(QColor(220, 50, 50), 3));
-        p.drawEllipse(c, radius * 1.8, radius * 1.8);
-        p.drawText(c + QPointF(radius * 2, 4), tr("turn here"));
+        p.drawEllipse(ring);
+        const QString said = tr("turn here");
+        const double w = fm.horizontalAdvance(said);
+        const bool right = ring.right() + 4 + w <= r.right();
+        const QPointF at(right ? ring.right() + 4 : ring.left() - 4 - w,
+                         ring.center().y() + fm.ascent() / 2.0 - 1);
+        p.setPen(Qt::NoPen);
+        p.setBrush(style.background);
+        p.drawRoundedRect(QRectF(at.x() - 2, at.y() - fm.ascent(), w + 4, fm.height()), 3, 3);
+        p.setPen(QColor(220, 50, 50));
+        p.drawText(at, said);
     }
 }
 

@@ -2,6 +2,8 @@
 
 #include "calibration/CollectionSession.h"
 
+#include <QColor>
+#include <QStringList>
 #include <QWidget>
 
 class QLabel;
@@ -35,11 +37,28 @@ public:
     /// A next move is drawn on the map ("turn here").
     bool hasNextMove() const { return m_next.has_value(); }
 
+    /// What the map's colours mean, as drawn under it.
+    struct LegendEntry
+    {
+        QString text;
+        QColor colour;
+        QRect swatch; ///< where its swatch is drawn, in the panel
+    };
+    std::vector<LegendEntry> legend() const;
+    /// The labels of the map's axes (heading across, elevation up and down), as drawn.
+    QStringList axisLabels() const;
+    /// Where the map is drawn, and the next-move ring around its target (empty without one).
+    QRect mapArea() const { return mapRect(); }
+    QRectF nextMoveRing() const;
+
 protected:
     void paintEvent(QPaintEvent*) override;
 
 private:
+    /// The room between the instruction and the coverage bar: the map, its labels, the legend.
+    QRect areaRect() const;
     QRect mapRect() const;
+    double ringRadius() const;
 
     QLabel* m_step;
     QLabel* m_instruction;

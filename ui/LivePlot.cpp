@@ -270,15 +270,15 @@ void LivePlot::updateTicks()
 {
     // About one tick every 45 px of height and every 100 px of width.
     const double s = scale(Qt::Horizontal);
-    setNiceRange(m->y, m->y0, m->y1, std::clamp(height() / 45, 2, 8));
+    setNiceRange(m->y, m->y0, m->y1, std::clamp(height() / 45, 3, 8));
     setNiceRange(m->x, m->x0 * s, m->x1 * s, std::clamp(width() / 100, 2, 10));
 }
 
 void LivePlot::updateEmpty()
 {
     const bool shown = !hasPoints() && !m->text.isEmpty();
-    const QString said = m->chart->title().isEmpty() ? m->text
-                                                     : m->chart->title() + "\n\n" + m->text;
+    const QString said =
+        m->chart->title().isEmpty() ? m->text : m->chart->title() + "\n\n" + m->text;
     if (m->empty->text() != said)
         m->empty->setText(said);
     if (shown == !m->empty->isHidden())
@@ -379,9 +379,7 @@ void LivePlot::updateTitles()
 {
     const QString unit = display::symbol(m->unit);
     auto title = [&](bool field, const QString& label) {
-        return !field            ? label
-               : label.isEmpty() ? unit
-                                 : tr("%1 (%2)").arg(label, unit);
+        return !field ? label : label.isEmpty() ? unit : tr("%1 (%2)").arg(label, unit);
     };
     m->x->setTitleText(title(m->xUnit, m->xLabel));
     m->y->setTitleText(title(m->yUnit, m->yLabel));

@@ -49,7 +49,7 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
       m_xyz(new LivePlot(tr("Raw x, y, z"), tr("nT"))),
       m_residuals(new LivePlot(tr("Residuals of the fit (|B| − reference)"), tr("samples"), nullptr,
                                tr("residual (nT)"))),
-      m_fieldResidual(new LivePlot(tr("Corrected − reference"), QString())),
+      m_fieldResidual(new LivePlot(tr("Corrected − reference"), QString(), nullptr, QString())),
       m_writer(new CalibrationWriter(controller.session(), this)), m_refresh(new QTimer(this))
 {
     setWindowTitle(tr("MagBench — magnetometer calibration"));
@@ -226,6 +226,7 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
     m_controller.setOptions(benchOptions());
     updateBenchLine();
     clearSession();
+    updatePlotChrome(); // the plots say what to do from the start
     statusBar()->showMessage(tr("Connect a magnetometer, or try the simulated one (Ctrl+M)."));
 }
 

@@ -20,7 +20,8 @@ void MainWindow::buildViewMenu()
     units->setToolTipsVisible(true);
     auto* group = new QActionGroup(this);
     group->setExclusive(true);
-    for (DisplayUnit u : {DisplayUnit::NanoTesla, DisplayUnit::MicroTesla, DisplayUnit::MilliGauss}) {
+    for (DisplayUnit u :
+         {DisplayUnit::NanoTesla, DisplayUnit::MicroTesla, DisplayUnit::MilliGauss}) {
         QAction* a = units->addAction(display::symbol(u));
         a->setObjectName(QStringLiteral("actionUnit_") + display::key(u));
         a->setCheckable(true);
@@ -60,9 +61,9 @@ void MainWindow::updatePlotChrome()
 {
     // Before anything is connected the plots say what to do; once connected, what they wait for.
     const LinkState link = m_controller.session().link().state();
-    const bool linked = m_controller.source() != BenchController::Source::None &&
-                        (link == LinkState::Open || link == LinkState::NoData ||
-                         m_controller.reconnectingNow());
+    const bool linked =
+        m_controller.source() != BenchController::Source::None &&
+        (link == LinkState::Open || link == LinkState::NoData || m_controller.reconnectingNow());
     const QString connect = tr("Connect a magnetometer or start the simulated one "
                                "(Device → Simulated magnetometer, Ctrl+M).");
     const bool waiting = linked || m_file;
@@ -86,7 +87,7 @@ void MainWindow::updatePlotChrome()
         m_xAxisFor = nullptr;
         m_xAxisTimed = true;
     }
-    for (LivePlot* p : {m_field, m_fieldResidual, m_shake, m_xyz})
+    for (LivePlot* p : {m_field, m_shake, m_xyz}) // the strip under |B| shares its x axis
         p->setXLabel(m_xAxisTimed ? tr("time (s)") : tr("sample"));
 
     // The span acts on the live stream's plots over time, nowhere else.

@@ -31,7 +31,7 @@ const std::vector<GuidanceStep>& CollectionSession::steps()
         {"Roll left and right", "Roll it slowly onto its left side, then onto its right side.",
          0.60},
         {"Tumble into the gaps",
-         "Turn it freely into the directions still empty on the map; follow the arrow.", 1.0},
+         "Turn it freely into the directions still empty on the map, toward the red ring.", 1.0},
     };
     return s;
 }
