@@ -54,6 +54,7 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
       m_xyz(new LivePlot(tr("Raw x, y, z"), tr("nT"))),
       m_residuals(new LivePlot(tr("Residuals of the fit (|B| − reference)"), tr("samples"), nullptr,
                                tr("residual (nT)"))),
+      m_fieldResidual(new LivePlot(tr("Corrected − reference"), QString(), nullptr, QString())),
       m_writer(new CalibrationWriter(controller.session(), this)), m_refresh(new QTimer(this))
 {
     setWindowTitle(tr("MagBench — magnetometer calibration"));
@@ -66,6 +67,19 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
     m_y = m_xyz->addSeries(tr("y"), QColor(60, 160, 60));
     m_z = m_xyz->addSeries(tr("z"), QColor(60, 90, 200));
     m_residualSeries = m_residuals->addSeries(tr("samples per bin"), QColor(40, 120, 200));
+    m_field->setSeriesDashed(m_referenceSeries, true);
+    m_fieldResidualZero = m_fieldResidual->addSeries(tr("reference"), QColor(128, 128, 128));
+    m_fieldResidual->setSeriesDashed(m_fieldResidualZero, true);
+    m_fieldResidualSeries = m_fieldResidual->addSeries(tr("corrected"), QColor(40, 120, 200));
+    m_fieldResidual->setLegendVisible(false);
+    m_fieldResidual->setMinimumHeight(120);
+    m_fieldResidual->setObjectName("fieldResidualPlot");
+    // Fields in the display unit: the axes say which.
+    m_field->setUnitAxis(Qt::Vertical, tr("|B|"));
+    m_fieldResidual->setUnitAxis(Qt::Vertical, QString());
+    m_shake->setUnitAxis(Qt::Vertical, QString());
+    m_xyz->setUnitAxis(Qt::Vertical, tr("field"));
+    m_residuals->setUnitAxis(Qt::Horizontal, tr("residual"));
     m_verdict->setObjectName("verdictBanner");
     m_verifyBanner->setObjectName("verifyBanner");
     m_verifyBanner->hide();
@@ -89,8 +103,9 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
     auto* plots = new QTabWidget;
     auto* live = new QWidget;
     auto* liveLayout = new QVBoxLayout(live);
-    liveLayout->addWidget(m_field);
-    liveLayout->addWidget(m_shake);
+    liveLayout->addWidget(m_field, 3);
+    liveLayout->addWidget(m_fieldResidual, 2); // the residual at its own scale, under |B|
+    liveLayout->addWidget(m_shake, 3);
     plots->addTab(live, tr("Field and shake"));
     plots->addTab(m_xyz, tr("Raw axes"));
     m_cloud = new CloudView;
@@ -119,6 +134,8 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
     m_span->setToolTip(tr("How much of the live stream the plots show"));
     m_span->setObjectName("plotSpan");
     plots->setCornerWidget(m_span, Qt::TopRightCorner);
+    m_tabs = plots;
+    connect(plots, &QTabWidget::currentChanged, this, &MainWindow::updatePlotChrome);
     setPlotSpan(QSettings().value("plots/span", kSpans[0]).toDouble());
     connect(m_span, &QComboBox::currentIndexChanged, this, [this](int i) {
         QSettings().setValue("plots/span", kSpans[i]);
@@ -143,6 +160,7 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
     setMinimumSize(1024, 640);
 
     buildActions();
+    buildViewMenu();
     m_busy = new QProgressBar;
     m_busy->setRange(0, 0); // busy: a fit runs in the background
     m_busy->setMaximumWidth(120);
@@ -215,6 +233,7 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
     m_controller.setOptions(benchOptions());
     updateBenchLine();
     clearSession();
+    updatePlotChrome(); // the plots say what to do from the start
     statusBar()->showMessage(tr("Connect a magnetometer, or try the simulated one (Ctrl+M)."));
 }
 
@@ -397,10 +416,14 @@ void MainWindow::refresh()
             plot(m_live, t0, t1, plotReference());
             updateVerification(t0, t1);
         } else {
+            if (m_field->hasPoints()) // a new session: nothing of the last one stays drawn
+                for (LivePlot* p : {m_field, m_fieldResidual, m_shake, m_xyz})
+                    p->clear();
             updateVerification(0.0, 0.0); // the banner says it waits for samples
         }
     }
     updateCloud();
+    updatePlotChrome();
     updateVerdict();
     updateActions();
 }
@@ -451,8 +474,11 @@ double MainWindow::plotReference()
                          : fit      ? fit->fit.fieldNt
                                     : 0.0;
     const QString name = reference || m_verify ? tr("reference") : tr("fitted |B| (no reference)");
-    if (m_field->seriesName(m_referenceSeries) != name)
+    if (m_field->seriesName(m_referenceSeries) != name) {
         m_field->setSeriesName(m_referenceSeries, name);
+        m_fieldResidual->setTitle(reference || m_verify ? tr("Corrected − reference")
+                                                        : tr("Corrected − fitted |B|"));
+    }
     return value;
 }
 
@@ -462,61 +488,6 @@ const CalibrationResult* MainWindow::currentResult() const
         return &m_file->run->result;
     const auto& fit = m_controller.collection().fit();
     return fit && fit->ok ? &*fit : nullptr;
-}
-
-void MainWindow::plot(const LiveTraces& traces, double t0, double t1, double reference)
-{
-    const int cols = m_field->columns();
-    const PlotKey key{&traces, traces.revision(), t0, t1, reference, cols, m_xyz->isVisible()};
-    if (m_plotted == key)
-        return;
-    m_plotted = key;
-    for (LivePlot* p : {m_field, m_shake, m_xyz})
-        p->setXRange(t0, std::max(t1, t0 + 1.0));
-    m_field->setPoints(m_rawSeries, traces.decimate(LiveTraces::Raw, t0, t1, cols));
-    m_field->setPoints(m_correctedSeries, traces.decimate(LiveTraces::Corrected, t0, t1, cols));
-    plotShake(traces, t0, t1, cols);
-    m_field->setPoints(m_referenceSeries,
-                       traces.corrected() && reference > 0.0
-                           ? std::vector<QPointF>{QPointF(t0, reference), QPointF(t1, reference)}
-                           : std::vector<QPointF>{});
-    if (key.axes) { // a hidden tab costs nothing
-        m_xyz->setPoints(m_x, traces.decimate(LiveTraces::X, t0, t1, cols));
-        m_xyz->setPoints(m_y, traces.decimate(LiveTraces::Y, t0, t1, cols));
-        m_xyz->setPoints(m_z, traces.decimate(LiveTraces::Z, t0, t1, cols));
-    }
-}
-
-void MainWindow::plotShake(const LiveTraces& traces, double t0, double t1, int columns)
-{
-    // A model fitted over up to 20 000 samples: once a second is plenty for a growing stream,
-    // and a new stream, span or correction is shown at once.
-    const qint64 now = QDateTime::currentMSecsSinceEpoch();
-    if (&traces == m_shakeTraces && traces.corrected() == m_shakeCorrected && m_shakeAtMs >= 0 &&
-        now - m_shakeAtMs < 1000)
-        return;
-    m_shakeTraces = &traces;
-    m_shakeCorrected = traces.corrected();
-    m_shakeAtMs = now;
-    std::vector<QPointF> raw, corrected;
-    m_shakeFigure = traces.shake(t0, t1, 1.0, columns, &raw, &corrected);
-    m_shake->setPoints(m_rawShake, raw);
-    m_shake->setPoints(m_correctedShake, corrected);
-    // The legend gives the figures: the largest of each, and how much smaller corrected is.
-    const ShakeFigure& f = m_shakeFigure;
-    auto nt = [](double v) { return QString::number(v, v < 10.0 ? 'g' : 'f', v < 10.0 ? 2 : 0); };
-    const QString rawName =
-        f.valid() ? tr("raw: up to %1 nT").arg(nt(f.rawNt)) : tr("raw (not yet turned 1°)");
-    if (m_shake->seriesName(m_rawShake) != rawName)
-        m_shake->setSeriesName(m_rawShake, rawName);
-    QString correctedName = m_correctedLabel;
-    if (f.correctedNt) {
-        correctedName += tr(": up to %1 nT").arg(nt(*f.correctedNt));
-        if (f.ratio)
-            correctedName += tr(", %1× smaller").arg(QString::number(*f.ratio, 'g', 3));
-    }
-    if (m_shake->seriesName(m_correctedShake) != correctedName)
-        m_shake->setSeriesName(m_correctedShake, correctedName);
 }
 
 void MainWindow::showFit()

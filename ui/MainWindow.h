@@ -8,6 +8,7 @@
 #include "device/CalibrationWriter.h"
 #include "export/FirmwareExport.h"
 #include "history/CalibrationHistory.h"
+#include "io/DisplayUnits.h"
 #include "profile/CalibrationProfile.h"
 
 #include <atomic>
@@ -23,6 +24,7 @@ class QAction;
 class QComboBox;
 class QLabel;
 class QProgressBar;
+class QTabWidget;
 class QTimer;
 
 namespace magbench {
@@ -133,11 +135,18 @@ public:
     void setPlotSpan(double seconds);
     double plotSpan() const;
     bool recordingJobRunning() const { return m_job != nullptr; }
+    /// The unit fields are shown in (View → Units); files and profiles stay in nT. Kept in the
+    /// settings ("display/unit").
+    DisplayUnit displayUnit() const { return m_unit; }
+    void setDisplayUnit(DisplayUnit unit);
 
     ConnectionPanel* connectionPanel() const { return m_connection; }
     CoveragePanel* coveragePanel() const { return m_coverage; }
     GatesPanel* gatesPanel() const { return m_gates; }
     LivePlot* fieldPlot() const { return m_field; }
+    /// The strip under the field plot: corrected |B| − reference, at its own scale.
+    LivePlot* fieldResidualPlot() const { return m_fieldResidual; }
+    LivePlot* axesPlot() const { return m_xyz; }
     LivePlot* residualPlot() const { return m_residuals; }
     PaperView* paperView() const { return m_paper; }
     CloudView* cloudView() const { return m_cloud; }
@@ -163,6 +172,9 @@ public:
     /// File → Export: the dialog of targets, after the checks of what is exported.
     void exportDialog();
 
+Q_SIGNALS:
+    void displayUnitChanged(magbench::DisplayUnit unit);
+
 protected:
     void closeEvent(QCloseEvent* event) override;
 
@@ -185,6 +197,15 @@ private:
     const CalibrationResult* currentResult() const;
     /// Gives the 3-D view what is on show (when it is shown).
     void updateCloud();
+
+    // MainWindowView.cpp: how the plots read
+    /// View → Units.
+    void buildViewMenu();
+    /// The display unit to every plot and to the menu's check marks.
+    void applyDisplayUnit();
+    /// What the plots say around their data: the empty texts, the x axis (time or sample), and
+    /// the span selector shown only where it acts.
+    void updatePlotChrome();
 
     // MainWindowSession.cpp: sources, sessions, the verification, banners and actions
     void connectTo(SessionOptions options);
@@ -232,6 +253,13 @@ private:
     LivePlot* m_xyz;
     LivePlot* m_residuals;
     int m_residualSeries = 0;
+    LivePlot* m_fieldResidual;
+    int m_fieldResidualSeries = 0, m_fieldResidualZero = 0;
+    QTabWidget* m_tabs = nullptr;
+    DisplayUnit m_unit = DisplayUnit::NanoTesla;
+    /// The recording whose x axis was decided, and whether it has times (else: sample index).
+    const RecordingCalibration* m_xAxisFor = nullptr;
+    bool m_xAxisTimed = true;
     PaperView* m_paper = nullptr;
     CloudView* m_cloud = nullptr;
     ResultPanel* m_result = nullptr;

@@ -1,0 +1,174 @@
+// How the plots read and what they draw: the display unit, the empty states, the x axis, the
+// span selector, the traces of the live stream or the recording on show.
+#include "MainWindow.h"
+
+#include "LivePlot.h"
+#include "ResultPanel.h"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QComboBox>
+#include <QDateTime>
+#include <QMenuBar>
+#include <QSettings>
+#include <QTabWidget>
+
+namespace magbench {
+
+void MainWindow::buildViewMenu()
+{
+    auto* view = menuBar()->addMenu(tr("&View"));
+    auto* units = view->addMenu(tr("&Units"));
+    units->setToolTip(tr("The unit fields are shown in; files and profiles stay in nT"));
+    units->setToolTipsVisible(true);
+    auto* group = new QActionGroup(this);
+    group->setExclusive(true);
+    for (DisplayUnit u :
+         {DisplayUnit::NanoTesla, DisplayUnit::MicroTesla, DisplayUnit::MilliGauss}) {
+        QAction* a = units->addAction(display::symbol(u));
+        a->setObjectName(QStringLiteral("actionUnit_") + display::key(u));
+        a->setCheckable(true);
+        a->setData(static_cast<int>(u));
+        a->setToolTip(tr("Show fields in %1 (1 %1 = %2 nT)")
+                          .arg(display::symbol(u))
+                          .arg(1.0 / display::perNt(u), 0, 'g', 4));
+        group->addAction(a);
+        connect(a, &QAction::triggered, this, [this, u] { setDisplayUnit(u); });
+    }
+    m_unit = display::parse(QSettings().value("display/unit").toString())
+                 .value_or(DisplayUnit::NanoTesla);
+    applyDisplayUnit();
+}
+
+void MainWindow::setDisplayUnit(DisplayUnit unit)
+{
+    if (unit == m_unit)
+        return;
+    m_unit = unit;
+    QSettings().setValue("display/unit", display::key(unit));
+    applyDisplayUnit();
+    Q_EMIT displayUnitChanged(unit);
+}
+
+void MainWindow::applyDisplayUnit()
+{
+    for (LivePlot* p : findChildren<LivePlot*>())
+        p->setDisplayUnit(m_unit);
+    if (m_result)
+        m_result->setDisplayUnit(m_unit);
+    m_shakeAtMs = -1; // the shake legend's figures, again in the unit
+    for (QAction* a : findChildren<QAction*>()) {
+        if (a->objectName().startsWith(QLatin1String("actionUnit_")))
+            a->setChecked(a->data().toInt() == static_cast<int>(m_unit));
+    }
+}
+
+void MainWindow::updatePlotChrome()
+{
+    // Before anything is connected the plots say what to do; once connected, what they wait for.
+    const LinkState link = m_controller.session().link().state();
+    const bool linked =
+        m_controller.source() != BenchController::Source::None &&
+        (link == LinkState::Open || link == LinkState::NoData || m_controller.reconnectingNow());
+    const QString connect = tr("Connect a magnetometer or start the simulated one "
+                               "(Device → Simulated magnetometer, Ctrl+M).");
+    const bool waiting = linked || m_file;
+    for (LivePlot* p : {m_field, m_shake, m_xyz})
+        p->setEmptyText(waiting ? tr("Connected: waiting for the first samples…") : connect);
+    m_fieldResidual->setEmptyText(
+        waiting ? tr("The corrected field less the reference shows here after the first fit.")
+                : connect);
+    m_residuals->setEmptyText(
+        waiting ? tr("The residuals of the fit show here after the first fit.") : connect);
+
+    // A recording without a time column is plotted by sample number, and says so.
+    if (m_file && m_file->run.get() != m_xAxisFor) {
+        m_xAxisFor = m_file->run.get();
+        const std::vector<double>& t = m_file->run->recording.time;
+        bool indexOnly = true; // the reader numbers the samples when there is no time column
+        for (std::size_t i = 0; indexOnly && i < t.size(); ++i)
+            indexOnly = t[i] == static_cast<double>(i);
+        m_xAxisTimed = !indexOnly && t.size() > 1;
+    } else if (!m_file) {
+        m_xAxisFor = nullptr;
+        m_xAxisTimed = true;
+    }
+    for (LivePlot* p : {m_field, m_shake, m_xyz}) // the strip under |B| shares its x axis
+        p->setXLabel(m_xAxisTimed ? tr("time (s)") : tr("sample"));
+
+    // The span acts on the live stream's plots over time, nowhere else.
+    QWidget* tab = m_tabs ? m_tabs->currentWidget() : nullptr;
+    const bool timeTab = tab && (tab == m_xyz || tab->isAncestorOf(m_field));
+    m_span->setVisible(!m_file && timeTab);
+}
+
+void MainWindow::plot(const LiveTraces& traces, double t0, double t1, double reference)
+{
+    const int cols = m_field->columns();
+    const PlotKey key{&traces, traces.revision(), t0, t1, reference, cols, m_xyz->isVisible()};
+    if (m_plotted == key)
+        return;
+    m_plotted = key;
+    for (LivePlot* p : {m_field, m_fieldResidual, m_shake, m_xyz})
+        p->setXRange(t0, std::max(t1, t0 + 1.0));
+    m_field->setPoints(m_rawSeries, traces.decimate(LiveTraces::Raw, t0, t1, cols));
+    std::vector<QPointF> corrected = traces.decimate(LiveTraces::Corrected, t0, t1, cols);
+    m_field->setPoints(m_correctedSeries, corrected);
+    plotShake(traces, t0, t1, cols);
+    m_field->setPoints(m_referenceSeries,
+                       traces.corrected() && reference > 0.0
+                           ? std::vector<QPointF>{QPointF(t0, reference), QPointF(t1, reference)}
+                           : std::vector<QPointF>{});
+    // Under it, the corrected |B| less the reference at its own scale: nT where |B| is µT.
+    const bool residual = traces.corrected() && reference > 0.0;
+    for (QPointF& p : corrected)
+        p.ry() -= reference;
+    m_fieldResidual->setPoints(m_fieldResidualSeries,
+                               residual ? corrected : std::vector<QPointF>{});
+    m_fieldResidual->setPoints(m_fieldResidualZero,
+                               residual ? std::vector<QPointF>{QPointF(t0, 0.0), QPointF(t1, 0.0)}
+                                        : std::vector<QPointF>{});
+    if (key.axes) { // a hidden tab costs nothing
+        m_xyz->setPoints(m_x, traces.decimate(LiveTraces::X, t0, t1, cols));
+        m_xyz->setPoints(m_y, traces.decimate(LiveTraces::Y, t0, t1, cols));
+        m_xyz->setPoints(m_z, traces.decimate(LiveTraces::Z, t0, t1, cols));
+    }
+}
+
+void MainWindow::plotShake(const LiveTraces& traces, double t0, double t1, int columns)
+{
+    // A model fitted over up to 20 000 samples: once a second is plenty for a growing stream,
+    // and a new stream, span or correction is shown at once.
+    const qint64 now = QDateTime::currentMSecsSinceEpoch();
+    if (&traces == m_shakeTraces && traces.corrected() == m_shakeCorrected && m_shakeAtMs >= 0 &&
+        now - m_shakeAtMs < 1000)
+        return;
+    m_shakeTraces = &traces;
+    m_shakeCorrected = traces.corrected();
+    m_shakeAtMs = now;
+    std::vector<QPointF> raw, corrected;
+    m_shakeFigure = traces.shake(t0, t1, 1.0, columns, &raw, &corrected);
+    m_shake->setPoints(m_rawShake, raw);
+    m_shake->setPoints(m_correctedShake, corrected);
+    // The legend gives the figures: the largest of each, and how much smaller corrected is.
+    const ShakeFigure& f = m_shakeFigure;
+    auto shown = [this](double nt) {
+        const double v = display::fromNt(nt, m_unit);
+        return QStringLiteral("%1 %2").arg(QString::number(v, 'g', v < 10.0 ? 2 : 3),
+                                           display::symbol(m_unit));
+    };
+    const QString rawName =
+        f.valid() ? tr("raw: up to %1").arg(shown(f.rawNt)) : tr("raw (not yet turned 1°)");
+    if (m_shake->seriesName(m_rawShake) != rawName)
+        m_shake->setSeriesName(m_rawShake, rawName);
+    QString correctedName = m_correctedLabel;
+    if (f.correctedNt) {
+        correctedName += tr(": up to %1").arg(shown(*f.correctedNt));
+        if (f.ratio)
+            correctedName += tr(", %1× smaller").arg(QString::number(*f.ratio, 'g', 3));
+    }
+    if (m_shake->seriesName(m_correctedShake) != correctedName)
+        m_shake->setSeriesName(m_correctedShake, correctedName);
+}
+
+} // namespace magbench
