@@ -264,10 +264,11 @@ private Q_SLOTS:
     {
         Bench b;
         auto* span = b.window.findChild<QComboBox*>("plotSpan");
+        QTRY_VERIFY(span->isHidden()); // no stream yet: nothing to span
         b.window.startSimulated();
         QTRY_VERIFY_WITH_TIMEOUT(b.window.fieldPlot()->hasPoints(), 10000);
         QCOMPARE(b.window.fieldPlot()->xTitle(), QString("time (s)"));
-        QVERIFY(!span->isHidden()); // the live stream over time: the span acts
+        QTRY_VERIFY(!span->isHidden()); // the live stream over time: the span acts
         b.window.showTab("Fit result");
         QTRY_VERIFY(span->isHidden()); // nothing there over time
         b.window.showTab("Raw axes");

@@ -9,6 +9,7 @@
 #include <QActionGroup>
 #include <QComboBox>
 #include <QDateTime>
+#include <QMenu>
 #include <QMenuBar>
 #include <QSettings>
 #include <QTabWidget>
@@ -17,7 +18,14 @@ namespace magbench {
 
 void MainWindow::buildViewMenu()
 {
-    auto* view = menuBar()->addMenu(tr("&View"));
+    // Before Help, which stays last as on every desktop.
+    QAction* before = nullptr;
+    for (QAction* a : menuBar()->actions()) {
+        if (a->menu() && a->text() == tr("&Help"))
+            before = a;
+    }
+    auto* view = new QMenu(tr("&View"), this);
+    menuBar()->insertMenu(before, view);
     auto* units = view->addMenu(tr("&Units"));
     units->setToolTip(tr("The unit fields are shown in; files and profiles stay in nT"));
     units->setToolTipsVisible(true);
@@ -96,10 +104,10 @@ void MainWindow::updatePlotChrome()
     for (LivePlot* p : {m_field, m_shake, m_xyz}) // the strip under |B| shares its x axis
         p->setXLabel(m_xAxisTimed ? tr("time (s)") : tr("sample"));
 
-    // The span acts on the live stream's plots over time, nowhere else.
+    // The span acts on the live stream's plots over time, nowhere else (nor before a stream).
     QWidget* tab = m_tabs ? m_tabs->currentWidget() : nullptr;
     const bool timeTab = tab && (tab == m_xyz || tab->isAncestorOf(m_field));
-    m_span->setVisible(!m_file && timeTab);
+    m_span->setVisible(linked && !m_file && timeTab);
 }
 
 void MainWindow::plot(const LiveTraces& traces, double t0, double t1, double reference)
