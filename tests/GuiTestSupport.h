@@ -8,6 +8,7 @@
 #include <QApplication>
 #include <QDialog>
 #include <QObject>
+#include <QPalette>
 #include <QProgressDialog>
 #include <QSettings>
 #include <QTest>
@@ -72,6 +73,28 @@ inline const QString kHmc =
     QStringLiteral(MAGBENCH_SOURCE_DIR "/tests/data/sunsided_set2_full_sphere_hmc5883l_gauss.csv");
 inline const QString kPhone =
     QStringLiteral(MAGBENCH_SOURCE_DIR "/tests/data/phone_simorxb_mag_uncal_uT.csv");
+
+/// A dark desktop palette, as the suites check the window against.
+inline QPalette darkPalette()
+{
+    QPalette dark;
+    dark.setColor(QPalette::Window, QColor(37, 37, 38));
+    dark.setColor(QPalette::Base, QColor(30, 30, 30));
+    dark.setColor(QPalette::Text, QColor(220, 220, 220));
+    dark.setColor(QPalette::WindowText, QColor(220, 220, 220));
+    dark.setColor(QPalette::Mid, QColor(70, 70, 70));
+    dark.setColor(QPalette::Button, QColor(50, 50, 52));
+    dark.setColor(QPalette::ButtonText, QColor(220, 220, 220));
+    dark.setColor(QPalette::Light, QColor(60, 60, 62));
+    dark.setColor(QPalette::Midlight, QColor(55, 55, 57));
+    dark.setColor(QPalette::Dark, QColor(20, 20, 20));
+    dark.setColor(QPalette::AlternateBase, QColor(45, 45, 45));
+    dark.setColor(QPalette::Highlight, QColor(42, 130, 218));
+    dark.setColor(QPalette::HighlightedText, Qt::white);
+    for (QPalette::ColorRole role : {QPalette::WindowText, QPalette::Text, QPalette::ButtonText})
+        dark.setColor(QPalette::Disabled, role, QColor(110, 110, 110));
+    return dark;
+}
 
 /// Each test as on a new bench: nothing remembered (the last port, format, reference…), and no
 /// sound unless a test asks for it.

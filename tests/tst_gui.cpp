@@ -3,6 +3,7 @@
 #include "GatesPanel.h"
 #include "HistoryPanel.h"
 #include "LivePlot.h"
+#include "GuiTestSupport.h"
 #include "MainWindow.h"
 #include "PaperView.h"
 #include "ResultPanel.h"
@@ -336,23 +337,7 @@ private Q_SLOTS:
     void theWindowFollowsADarkPalette()
     {
         const QPalette light = QApplication::palette();
-        QPalette dark;
-        dark.setColor(QPalette::Window, QColor(37, 37, 38));
-        dark.setColor(QPalette::Base, QColor(30, 30, 30));
-        dark.setColor(QPalette::Text, QColor(220, 220, 220));
-        dark.setColor(QPalette::WindowText, QColor(220, 220, 220));
-        dark.setColor(QPalette::Mid, QColor(70, 70, 70));
-        dark.setColor(QPalette::Button, QColor(50, 50, 52));
-        dark.setColor(QPalette::ButtonText, QColor(220, 220, 220));
-        dark.setColor(QPalette::Light, QColor(60, 60, 62));
-        dark.setColor(QPalette::Midlight, QColor(55, 55, 57));
-        dark.setColor(QPalette::Dark, QColor(20, 20, 20));
-        dark.setColor(QPalette::AlternateBase, QColor(45, 45, 45));
-        dark.setColor(QPalette::Highlight, QColor(42, 130, 218));
-        dark.setColor(QPalette::HighlightedText, Qt::white);
-        for (QPalette::ColorRole role :
-             {QPalette::WindowText, QPalette::Text, QPalette::ButtonText})
-            dark.setColor(QPalette::Disabled, role, QColor(110, 110, 110));
+        const QPalette dark = guitest::darkPalette();
         QApplication::setPalette(dark);
         {
             BenchController controller;

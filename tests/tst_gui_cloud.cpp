@@ -62,20 +62,6 @@ int samplesIn(const QString& path)
     return r ? r->size() : -1;
 }
 
-QPalette darkPalette()
-{
-    QPalette p;
-    p.setColor(QPalette::Window, QColor(40, 40, 44));
-    p.setColor(QPalette::WindowText, QColor(225, 225, 225));
-    p.setColor(QPalette::Base, QColor(28, 28, 30));
-    p.setColor(QPalette::AlternateBase, QColor(45, 45, 48));
-    p.setColor(QPalette::Text, QColor(225, 225, 225));
-    p.setColor(QPalette::Button, QColor(50, 50, 54));
-    p.setColor(QPalette::ButtonText, QColor(225, 225, 225));
-    p.setColor(QPalette::Mid, QColor(110, 110, 115));
-    return p;
-}
-
 } // namespace
 
 class CloudTest : public QObject
@@ -183,7 +169,7 @@ private Q_SLOTS:
     void followsADarkPalette()
     {
         const QPalette before = QApplication::palette();
-        QApplication::setPalette(darkPalette());
+        QApplication::setPalette(guitest::darkPalette());
         {
             Bench b;
             calibrate(b.window, kPhone);

@@ -337,15 +337,7 @@ private Q_SLOTS:
     void theDarkPaletteShots()
     {
         const QPalette light = QApplication::palette();
-        QPalette dark;
-        dark.setColor(QPalette::Window, QColor(37, 37, 38));
-        dark.setColor(QPalette::Base, QColor(30, 30, 30));
-        dark.setColor(QPalette::Text, QColor(220, 220, 220));
-        dark.setColor(QPalette::WindowText, QColor(220, 220, 220));
-        dark.setColor(QPalette::Mid, QColor(70, 70, 70));
-        dark.setColor(QPalette::Button, QColor(50, 50, 52));
-        dark.setColor(QPalette::ButtonText, QColor(220, 220, 220));
-        dark.setColor(QPalette::Highlight, QColor(42, 130, 218));
+        const QPalette dark = guitest::darkPalette();
         QApplication::setPalette(dark);
         {
             Bench b({1024, 640});

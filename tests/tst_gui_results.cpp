@@ -179,15 +179,7 @@ private Q_SLOTS:
     void fitResultFollowsADarkPalette()
     {
         const QPalette light = QApplication::palette();
-        QPalette dark;
-        for (auto [role, colour] : {std::pair{QPalette::Window, QColor(37, 37, 38)},
-                                    {QPalette::Base, QColor(30, 30, 30)},
-                                    {QPalette::Text, QColor(220, 220, 220)},
-                                    {QPalette::WindowText, QColor(220, 220, 220)},
-                                    {QPalette::Button, QColor(50, 50, 52)},
-                                    {QPalette::ButtonText, QColor(220, 220, 220)},
-                                    {QPalette::AlternateBase, QColor(45, 45, 45)}})
-            dark.setColor(role, colour);
+        const QPalette dark = guitest::darkPalette();
         QApplication::setPalette(dark);
         {
             Bench b({1024, 640});
