@@ -369,7 +369,8 @@ private Q_SLOTS:
         const int columns = 100;
         std::vector<QPointF> raw, cor;
         const ShakeFigure got = traces.shake(t0, t1, 1.0, columns, &raw, &cor);
-        const ShakeFigure want = shake::attitude(kept(rec.output, 0), truth, 1.0, nullptr, 20'000);
+        const ShakeFigure want = shake::attitude(kept(rec.output, 0), truth, 1.0, nullptr,
+                                                 LiveTraces::kShakeModelSamples);
         QVERIFY(want.valid() && want.correctedNt);
         QCOMPARE(got.pairs, want.pairs);
         QVERIFY2(relative(got.rawNt, want.rawNt),
@@ -411,8 +412,9 @@ private Q_SLOTS:
         // Over everything, the figure is that of the whole samples alone.
         const std::size_t whole = small.size() - small.history();
         const ShakeFigure all = small.shake(t0, t1, 1.0, columns, &raw, &cor);
-        const ShakeFigure wholeOnly = shake::attitude(kept(rec.output, rec.output.size() - whole),
-                                                      truth, 1.0, nullptr, 20'000);
+        const ShakeFigure wholeOnly =
+            shake::attitude(kept(rec.output, rec.output.size() - whole), truth, 1.0, nullptr,
+                            LiveTraces::kShakeModelSamples);
         QVERIFY(wholeOnly.valid());
         QCOMPARE(all.pairs, wholeOnly.pairs);
         QVERIFY(relative(all.rawNt, wholeOnly.rawNt));

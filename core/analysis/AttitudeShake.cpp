@@ -20,9 +20,17 @@ int coefficients(int degree)
     return (degree + 1) * (degree + 1);
 }
 
+/// The angle between two unit vectors, small or not (radians).
 double angleBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b)
 {
     return std::atan2(a.cross(b).norm(), a.dot(b));
+}
+
+/// The same for unit vectors, from their chord: exact, and a square root instead of an atan2
+/// and a cross product (it runs for every sample and every pair candidate).
+double unitAngle(const Eigen::Vector3d& a, const Eigen::Vector3d& b)
+{
+    return 2.0 * std::asin(std::min(1.0, 0.5 * (a - b).norm()));
 }
 
 } // namespace
@@ -145,13 +153,12 @@ QString definition(double stepDeg)
 
 namespace {
 
-/// The first sample before `from` whose direction is at least `angle` (radians) from its
-/// direction, looking at most kPairSearch samples back; -1 for none.
-int backBy(const std::vector<Eigen::Vector3d>& u, std::size_t from, double angle)
+/// The first sample in [stop, from) whose direction is at least `angle` (radians) from that of
+/// `from`, looking back; -1 for none.
+int backBy(const std::vector<Eigen::Vector3d>& u, std::size_t from, std::size_t stop, double angle)
 {
-    const std::size_t stop = from > static_cast<std::size_t>(kPairSearch) ? from - kPairSearch : 0;
     for (std::size_t j = from; j-- > stop;) {
-        if (angleBetween(u[from], u[j]) >= angle)
+        if (unitAngle(u[from], u[j]) >= angle)
             return static_cast<int>(j);
     }
     return -1;
@@ -159,7 +166,18 @@ int backBy(const std::vector<Eigen::Vector3d>& u, std::size_t from, double angle
 
 } // namespace
 
-Pair pairOf(const std::vector<Eigen::Vector3d>& directions, std::size_t i, double stepDeg)
+std::vector<double> pathOf(const std::vector<Eigen::Vector3d>& directions)
+{
+    std::vector<double> path(directions.size(), 0.0);
+    for (std::size_t i = 1; i < directions.size(); ++i) {
+        const double a = unitAngle(directions[i - 1], directions[i]);
+        path[i] = path[i - 1] + (std::isfinite(a) ? a : 0.0);
+    }
+    return path;
+}
+
+Pair pairOf(const std::vector<Eigen::Vector3d>& directions, const std::vector<double>& path,
+            std::size_t i, double stepDeg)
 {
     // A turn of the sensor moves the field's direction on a cone about the turn's axis: by
     // less than the turn unless the axis is across the field (a turn about the vertical with
@@ -168,8 +186,19 @@ Pair pairOf(const std::vector<Eigen::Vector3d>& directions, std::size_t i, doubl
     // samples is then the angle between their directions seen along the axis.
     Pair pair;
     const double step = stepDeg * kDegree;
-    const int b = backBy(directions, i, 0.5 * step);
-    const int a = b < 0 ? -1 : backBy(directions, static_cast<std::size_t>(b), 0.5 * step);
+    // Only samples within three steps of path before i, and at most kPairSearch back: the
+    // direction moves by no more than the path, so a sensor held still is passed over at once.
+    std::size_t stop = i > static_cast<std::size_t>(kPairSearch) ? i - kPairSearch : 0;
+    stop = std::max<std::size_t>(
+        stop,
+        static_cast<std::size_t>(std::lower_bound(path.begin() + static_cast<std::ptrdiff_t>(stop),
+                                                  path.begin() + static_cast<std::ptrdiff_t>(i),
+                                                  path[i] - 3.0 * step) -
+                                 path.begin()));
+    if (path[i] - path[stop] < 0.75 * kMinAcross * step)
+        return pair;
+    const int b = backBy(directions, i, stop, 0.5 * step);
+    const int a = b < 0 ? -1 : backBy(directions, static_cast<std::size_t>(b), stop, 0.5 * step);
     if (a < 0)
         return pair;
     const Eigen::Vector3d& ui = directions[i];
@@ -184,20 +213,19 @@ Pair pairOf(const std::vector<Eigen::Vector3d>& directions, std::size_t i, doubl
     auto across = [&](const Eigen::Vector3d& v) { return v - v.dot(axis) * axis; };
     const Eigen::Vector3d pi = across(ui);
     double bestOff = 0.25 * step;
-    const std::size_t stop = i > static_cast<std::size_t>(kPairSearch) ? i - kPairSearch : 0;
     for (std::size_t j = i; j-- > stop;) {
         const Eigen::Vector3d pj = across(directions[j]);
         const double turn = std::atan2(pi.cross(pj).norm(), pi.dot(pj));
         // A turn moves the direction by at most itself and, about this axis, by at least
         // kMinAcross of itself: a pair outside that has not turned about the axis.
-        const double moved = angleBetween(ui, directions[j]);
+        const double moved = unitAngle(ui, directions[j]);
         const bool aboutAxis = moved <= 1.02 * turn && moved >= kMinAcross * turn;
         if (aboutAxis && std::abs(turn - step) <= bestOff) {
             bestOff = std::abs(turn - step);
             pair.sample = static_cast<int>(j);
             pair.turnDeg = turn / kDegree;
         }
-        if (turn > 1.5 * step)
+        if (turn > 1.5 * step || moved > 1.5 * step)
             break; // moved on past the step: an earlier sample is from another pass
     }
     return pair;
@@ -216,14 +244,14 @@ ShakeFigure attitude(const std::vector<Eigen::Vector3d>& rawNt,
     // The frame attitudes are measured in: the corrected one when there is a correction.
     std::vector<Eigen::Vector3d> directions(rawNt.size());
     std::vector<double> rawField(rawNt.size()), correctedField;
+    if (correction)
+        correctedField.reserve(rawNt.size());
     for (std::size_t i = 0; i < rawNt.size(); ++i) {
         rawField[i] = rawNt[i].norm();
         directions[i] = correction ? correction->correct(rawNt[i]) : rawNt[i];
-    }
-    if (correction) {
-        correctedField.resize(rawNt.size());
-        for (std::size_t i = 0; i < rawNt.size(); ++i)
-            correctedField[i] = directions[i].norm();
+        if (correction)
+            correctedField.push_back(directions[i].norm());
+        directions[i] = directions[i].normalized();
     }
     const std::size_t stride =
         std::max<std::size_t>(1, rawNt.size() / std::max<std::size_t>(modelSamples, 1));
@@ -237,11 +265,12 @@ ShakeFigure attitude(const std::vector<Eigen::Vector3d>& rawNt,
         return figure;
     figure.degree = rawModel.degree();
 
+    const std::vector<double> path = pathOf(directions);
     double corrected = 0.0;
     std::vector<double> raws, correcteds;
     figure.pairAngleMin = 180.0;
     for (std::size_t i = 1; i < rawNt.size(); i += stride) {
-        const Pair pair = pairOf(directions, i, stepDeg);
+        const Pair pair = pairOf(directions, path, i, stepDeg);
         if (pair.sample < 0)
             continue;
         const auto j = static_cast<std::size_t>(pair.sample);

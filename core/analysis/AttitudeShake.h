@@ -77,10 +77,11 @@ namespace shake {
 QString definition(double stepDeg);
 
 /// Sample i's pair: the earlier sample the sensor had turned `stepDeg` from (the closest to it,
-/// within ±25 %, at most kPairSearch samples back), and that turn. The turn is measured from
-/// the field's direction about the axis it moves around near sample i: a turn about an axis at
-/// an angle to the field moves its direction by less than the turn. None (sample -1) where the
-/// sensor turns about the field itself (the axis within asin(kMinAcross) of it) or too little.
+/// within ±25 %, at most kPairSearch samples and three steps of path back), and that turn. The turn
+/// is measured from the field's direction about the axis it moves around near sample i: a turn
+/// about an axis at an angle to the field moves its direction by less than the turn. None (sample
+/// -1) where the sensor turns about the field itself (the axis within asin(kMinAcross) of it) or
+/// too little.
 constexpr int kPairSearch = 4096;
 constexpr double kMinAcross = 0.3;
 struct Pair
@@ -88,7 +89,10 @@ struct Pair
     int sample = -1;
     double turnDeg = 0.0;
 };
-Pair pairOf(const std::vector<Eigen::Vector3d>& directions, std::size_t i, double stepDeg);
+Pair pairOf(const std::vector<Eigen::Vector3d>& directions, const std::vector<double>& path,
+            std::size_t i, double stepDeg);
+/// The path the directions travel, summed from the first (radians): pairOf's second argument.
+std::vector<double> pathOf(const std::vector<Eigen::Vector3d>& directions);
 
 /// The shake figure of a recording (raw output in nT), raw and, with a correction, corrected:
 /// the field model of each fitted over the samples (at most kModelSamples of them, evenly

@@ -278,9 +278,11 @@ ShakeFigure LiveTraces::shake(double t0, double t1, double stepDeg, int columns,
         const Axes a = axes(i);
         samples.emplace_back(a[0], a[1], a[2]);
     }
-    // The model from at most 20 000 of them, evenly spread: it has 25 coefficients.
+    // The model from kShakeModelSamples of them, evenly spread (at most 49 coefficients), and
+    // the pairs at as many: a few milliseconds, once a second, on the window's thread.
     std::vector<ShakePoint> series;
-    const ShakeFigure figure = shake::attitude(samples, m_correction, stepDeg, &series, 20'000);
+    const ShakeFigure figure =
+        shake::attitude(samples, m_correction, stepDeg, &series, kShakeModelSamples);
     // The largest of each column, as the figure is the largest of all.
     // A pair at t1 belongs to the last column, as in PlotTrace::decimate.
     const double width = columns > 0 ? (t1 - t0) / columns : 0.0;

@@ -107,7 +107,9 @@ public:
     /// last kShakeSamples of them), raw and with the correction; as points, one per column with
     /// pairs: the largest shake of its pairs, at the later sample of its first pair. A few tens
     /// of milliseconds for the most.
-    static constexpr std::size_t kShakeSamples = std::size_t(1) << 19;
+    static constexpr std::size_t kShakeSamples = std::size_t(1) << 17;
+    /// Samples its model is fitted to, evenly spread, and the pairs read at.
+    static constexpr std::size_t kShakeModelSamples = 8'000;
     ShakeFigure shake(double t0, double t1, double stepDeg, int columns, std::vector<QPointF>* raw,
                       std::vector<QPointF>* corrected) const;
     /// The rms of corrected |B| − reference over [t0, t1] (nT); NaN without a correction or
