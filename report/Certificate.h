@@ -19,6 +19,9 @@ struct CertificateInput
     CalibrationProfile profile;
     std::vector<double> t;              ///< seconds, one per sample; may be empty
     std::vector<Eigen::Vector3d> rawNt; ///< the raw samples in nT; empty: no plots
+    /// The samples are those the calibration was fitted to: its corrected figures are
+    /// in-sample (optimistic), and the certificate says so.
+    bool ownSamples = true;
 
     bool hasSamples() const { return !rawNt.empty(); }
 };

@@ -323,8 +323,9 @@ void drawMeasurementsPage(Canvas& c, const CertificateInput& input)
     // The largest shake per column: raw as a tinted area, corrected as a line over it.
     shakeSpec.caption =
         figure.valid()
-            ? QStringLiteral("largest per column · raw ÷ corrected %1")
-                  .arg(figure.ratio ? QString::number(*figure.ratio, 'g', 3) : QStringLiteral("—"))
+            ? QStringLiteral("largest per column · raw ÷ corrected %1%2")
+                  .arg(figure.ratio ? QString::number(*figure.ratio, 'g', 3) : QStringLiteral("—"),
+                       input.ownSamples ? QStringLiteral(", in-sample") : QString())
             : QStringLiteral("no two samples a 1° turn apart: the sensor did not turn");
     PlotSeries rawSeries{
         upperEnvelope(decimateMinMax(sx, rawShake, x0, x1, columns), x0, x1, columns), col.raw,

@@ -143,8 +143,21 @@ private Q_SLOTS:
         r = cli({"shake", hand, "--profile", profile, "--json"});
         QCOMPARE(r.code, 0);
         QCOMPARE(json(r), fromCalibrate);
+        // On the calibration's own samples the corrected figure is in-sample, and says so; a
+        // figure of another file (here one simulated the same way) is not.
+        QCOMPARE(fromCalibrate["in_sample"].toBool(), true);
+        const QString other = dir.filePath("other.csv");
+        QCOMPARE(cli({"simulate", "--trajectory", "tumble", "--samples", "6000", "--noise", "1",
+                      "--rate", "100", "--params", "random", "--seed", "4", "--out", other})
+                     .code,
+                 0);
+        r = cli({"shake", other, "--profile", profile, "--json"});
+        QCOMPARE(json(r)["in_sample"].toBool(true), false);
+        QVERIFY(json(r)["corrected_nT"].isDouble());
+        QVERIFY(json(r)["in_sample"].isBool());
         r = cli({"shake", hand, "--profile", profile});
         QVERIFY(r.out.contains("corrected") && r.out.contains("× smaller"));
+        QVERIFY(r.out.contains("optimistic"));
     }
 
     void theCliRefusesWhatItCannotMeasure_data()

@@ -221,11 +221,11 @@ int runCalibrate(const QStringList& args)
                                    std::chrono::steady_clock::now() - began)
                                    .count());
         printed.insert("timing_ms", timing);
-        printed.insert("shake", shakeJson(shake));
+        printed.insert("shake", shakeJson(shake, true));
         printJson(printed);
     } else {
         out() << calibrationSummary(files[0], judged, units, field->source)
-              << shakeText(shake, DisplayUnit::NanoTesla) << "\n";
+              << shakeText(shake, DisplayUnit::NanoTesla, true) << "\n";
         if (parser.isSet("out"))
             out() << "Profile written to " << parser.value("out") << "\n" << historyNote;
         out() << Qt::flush;

@@ -70,9 +70,11 @@ QString formatParameters(const magbench::ParameterAssessment& a,
 QString formatCorrelation(const magbench::ParameterAssessment& a);
 /// The shake figure as the JSON object `shake` (in nT), as calibrate --json and shake --json
 /// print it.
-QJsonObject shakeJson(const magbench::ShakeFigure& figure);
+/// `inSample`: the correction was fitted to these very samples, so its figure is optimistic
+/// (docs/shake-error.md); said as "in_sample" beside a corrected figure.
+QJsonObject shakeJson(const magbench::ShakeFigure& figure, bool inSample);
 /// The shake figure in a line or two, fields in `unit`.
-QString shakeText(const magbench::ShakeFigure& figure, magbench::DisplayUnit unit);
+QString shakeText(const magbench::ShakeFigure& figure, magbench::DisplayUnit unit, bool inSample);
 /// The identifiability verdict and its advice, in a line or three.
 QString formatVerdict(const magbench::ParameterAssessment& a);
 

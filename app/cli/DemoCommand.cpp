@@ -103,7 +103,8 @@ int runDemo(const QStringList& args)
     std::vector<Eigen::Vector3d> stream;
     for (const TimedSample& s : bench.session().samples())
         stream.push_back(s.sample.nt);
-    out() << shakeText(shake::attitude(stream, result.fit.correction, 1.0), DisplayUnit::NanoTesla)
+    out() << shakeText(shake::attitude(stream, result.fit.correction, 1.0), DisplayUnit::NanoTesla,
+                       true)
           << "\n";
     const CalibrationProfile profile =
         CalibrationProfile::fromCalibration(result, nt, QStringLiteral("SIM-%1").arg(seed),

@@ -52,6 +52,8 @@ int runReport(const QStringList& args)
     // The samples: the recording asked for must be read; the profile's own only when it is there.
     const bool asked = parser.isSet("recording");
     const QString recording = asked ? parser.value("recording") : profile->recording;
+    input.ownSamples = QFileInfo(recording).canonicalFilePath() ==
+                       QFileInfo(profile->recording).canonicalFilePath();
     if (!recording.isEmpty() && (asked || QFileInfo::exists(recording))) {
         const auto rec = recordingcsv::read(recording, recordingcsv::Reference::Optional, &error);
         if (!rec)

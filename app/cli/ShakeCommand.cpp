@@ -7,6 +7,7 @@
 #include "io/Units.h"
 #include "profile/CalibrationProfile.h"
 
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonObject>
 
@@ -14,7 +15,7 @@ namespace cli {
 
 using namespace magbench;
 
-QJsonObject shakeJson(const ShakeFigure& f)
+QJsonObject shakeJson(const ShakeFigure& f, bool inSample)
 {
     QJsonObject o;
     o["definition"] = shake::definition(f.stepDeg);
@@ -28,10 +29,11 @@ QJsonObject shakeJson(const ShakeFigure& f)
     o["pairs"] = static_cast<double>(f.pairs);
     o["pair_turn_deg"] = QJsonArray{f.pairAngleMin, f.pairAngleMax};
     o["model_degree"] = f.degree;
+    o["in_sample"] = f.correctedNt ? QJsonValue(inSample) : QJsonValue();
     return o;
 }
 
-QString shakeText(const ShakeFigure& f, DisplayUnit unit)
+QString shakeText(const ShakeFigure& f, DisplayUnit unit, bool inSample)
 {
     auto value = [&](double nt) {
         return QStringLiteral("%1 %2").arg(QString::number(display::fromNt(nt, unit), 'g', 4),
@@ -41,8 +43,7 @@ QString shakeText(const ShakeFigure& f, DisplayUnit unit)
     if (!f.valid())
         return QStringLiteral("no shake error: no two samples are %1° apart in direction")
             .arg(step);
-    QString s =
-        QStringLiteral("shake error per %1° of turn: raw %2").arg(step, value(f.rawNt));
+    QString s = QStringLiteral("shake error per %1° of turn: raw %2").arg(step, value(f.rawNt));
     if (f.correctedNt) {
         s += QStringLiteral(", corrected %1").arg(value(*f.correctedNt));
         if (f.ratio)
@@ -55,6 +56,11 @@ QString shakeText(const ShakeFigure& f, DisplayUnit unit)
              .arg(f.pairs)
              .arg(QString::number(f.pairAngleMin, 'f', 2), QString::number(f.pairAngleMax, 'f', 2))
              .arg(f.degree);
+    if (f.correctedNt && inSample) {
+        s += QStringLiteral("\n  corrected on the samples the calibration was fitted to: "
+                            "optimistic; `magbench-cli shake OTHER.csv --profile P` on another "
+                            "recording gives an independent figure");
+    }
     return s;
 }
 
@@ -119,10 +125,14 @@ int runShake(const QStringList& args)
         raw.push_back(y * ntPerUnit);
     const ShakeFigure f =
         shake::attitude(raw, profile ? std::optional(profile->correction) : std::nullopt, *step);
+    // The profile's own recording: its corrected figure is in-sample.
+    const bool inSample =
+        profile && !profile->recording.isEmpty() &&
+        QFileInfo(profile->recording).canonicalFilePath() == QFileInfo(pos[0]).canonicalFilePath();
     if (parser.isSet("json")) {
-        printJson(shakeJson(f));
+        printJson(shakeJson(f, inSample));
     } else {
-        out() << shakeText(f, *unit) << Qt::endl;
+        out() << shakeText(f, *unit, inSample) << Qt::endl;
     }
     return f.valid() ? 0 : 1;
 }
