@@ -326,7 +326,7 @@ void drawMeasurementsPage(Canvas& c, const CertificateInput& input)
             ? QStringLiteral("largest per column · raw ÷ corrected %1%2")
                   .arg(figure.ratio ? QString::number(*figure.ratio, 'g', 3) : QStringLiteral("—"),
                        input.ownSamples ? QStringLiteral(", in-sample") : QString())
-            : QStringLiteral("no two samples a 1° turn apart: the sensor did not turn");
+            : QStringLiteral("no shake error: no pairs of samples a 1° turn apart");
     PlotSeries rawSeries{
         upperEnvelope(decimateMinMax(sx, rawShake, x0, x1, columns), x0, x1, columns), col.raw,
         QStringLiteral("raw"), true};

@@ -197,7 +197,7 @@ private Q_SLOTS:
             csv += "20000,10000,40000\n";
         const auto r = cli({"shake", testsupport::writeFile(dir.filePath("still.csv"), csv)});
         QCOMPARE(r.code, 1);
-        QVERIFY2(r.out.contains("no two samples"), r.out.constData());
+        QVERIFY2(r.out.contains("no pairs of samples"), r.out.constData());
     }
 };
 

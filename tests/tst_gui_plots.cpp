@@ -6,7 +6,9 @@
 #include "LivePlot.h"
 #include "MainWindow.h"
 
+#include "analysis/AttitudeShake.h"
 #include "calibration/CollectionSession.h"
+#include "io/RecordingCsv.h"
 
 #include <QAction>
 #include <QComboBox>
@@ -279,6 +281,23 @@ private Q_SLOTS:
         QCOMPARE(b.window.shakePlot()->xTitle(), QString("sample"));
         QCOMPARE(b.window.axesPlot()->xTitle(), QString("sample"));
         QVERIFY(span->isHidden()); // a recording is shown whole
+        // Its shake figure is that of all its samples, as the certificate and the CLI give it
+        // (to the float the plots keep the samples in).
+        {
+            QString error;
+            const auto profile = b.window.currentProfile(&error);
+            const auto rec = recordingcsv::read(kPhone, recordingcsv::Reference::Optional, &error);
+            QVERIFY(profile && rec);
+            std::vector<Eigen::Vector3d> raw;
+            for (const auto& y : rec->output)
+                raw.push_back(y * profile->inputNtPerUnit);
+            const ShakeFigure want = shake::attitude(raw, profile->correction, 1.0);
+            QTRY_VERIFY(b.window.shakeFigure().valid());
+            const ShakeFigure& got = b.window.shakeFigure();
+            QVERIFY2(std::abs(got.rawNt - want.rawNt) <= 1e-3 * want.rawNt,
+                     qPrintable(QString("%1 vs %2").arg(got.rawNt).arg(want.rawNt)));
+            QVERIFY(std::abs(*got.correctedNt - *want.correctedNt) <= 1e-3 * *want.correctedNt);
+        }
         QVERIFY(b.window.fieldPlot()->xMin() < 1.0);
         // The phone's 600 µT raw |B| and its corrected one: the strip shows the residual.
         QTRY_VERIFY(b.window.fieldResidualPlot()->hasPoints());

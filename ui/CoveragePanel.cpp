@@ -184,8 +184,7 @@ void CoveragePanel::showRecording(const SphereCoverage& cells, double coverage, 
                                .arg(samples));
     m_coverage->setValue(static_cast<int>(std::lround(100.0 * coverage)));
     m_motion->setText(tr("%1 samples, from a file: no motion to measure").arg(samples));
-    m_motion->setToolTip(tr("A recording is on show: its samples were all fitted, the robust "
-                            "loss weighing down the outliers"));
+    m_motion->setToolTip(tr("A recording is on show: all of its samples were fitted"));
     if (m_tooFast) {
         m_tooFast = false;
         m_motion->setStyleSheet(QString());

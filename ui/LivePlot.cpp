@@ -258,7 +258,10 @@ void LivePlot::updateAxes()
         hi *= s;
         // A flat trace gets a little room about its level rather than a range of 1e-9.
         const double level = std::max(std::abs(lo), std::abs(hi));
-        const double pad = hi - lo > 1e-9 * level ? 0.08 * (hi - lo) : std::max(1e-3 * level, 1e-9);
+        // (A flat zero gets one unit of the axis: 0 nT is shown as 0 to 1, not 0 to 1e-9.)
+        const double pad = hi - lo > 1e-9 * level ? 0.08 * (hi - lo)
+                           : level > 0.0          ? 1e-3 * level
+                                                  : 1.0;
         m->y0 = lo >= 0.0 ? std::max(0.0, lo - pad) : lo - pad;
         m->y1 = hi + pad;
     }

@@ -333,6 +333,8 @@ private:
     const LiveTraces* m_shakeTraces = nullptr;
     bool m_shakeCorrected = false;
     qint64 m_shakeAtMs = -1;
+    double m_shakeSpan = 0.0;
+    bool m_shakeStale = false; ///< a throttled call left newer samples out
     QString m_correctedLabel = tr("corrected");
     void plotShake(const LiveTraces& traces, double t0, double t1, int columns);
 };

@@ -314,6 +314,7 @@ void MainWindow::updateVerification(double t0, double t1)
         m_field->setSeriesName(m_correctedSeries, corrected);
         m_correctedLabel = corrected; // the shake plot adds its figures
         m_shakeAtMs = -1;
+        m_plotted.reset();
     }
     if (!m_verify)
         return;

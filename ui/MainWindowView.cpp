@@ -14,6 +14,8 @@
 #include <QSettings>
 #include <QTabWidget>
 
+#include <limits>
+
 namespace magbench {
 
 void MainWindow::buildViewMenu()
@@ -64,7 +66,9 @@ void MainWindow::applyDisplayUnit()
         p->setDisplayUnit(m_unit);
     if (m_result)
         m_result->setDisplayUnit(m_unit);
-    m_shakeAtMs = -1; // the shake legend's figures, again in the unit
+    // The shake legend's figures, again in the unit: drawn anew even if nothing else moved.
+    m_shakeAtMs = -1;
+    m_plotted.reset();
     for (QAction* a : findChildren<QAction*>()) {
         if (a->objectName().startsWith(QLatin1String("actionUnit_")))
             a->setChecked(a->data().toInt() == static_cast<int>(m_unit));
@@ -73,6 +77,10 @@ void MainWindow::applyDisplayUnit()
 
 void MainWindow::updatePlotChrome()
 {
+    // The shake figure left out by the once-a-second throttle, drawn once the second is over
+    // (a stream that stops would otherwise never show its last second).
+    if (m_shakeStale && QDateTime::currentMSecsSinceEpoch() - m_shakeAtMs >= 1000)
+        m_plotted.reset();
     // Before anything is connected the plots say what to do; once connected, what they wait for.
     const LinkState link = m_controller.session().link().state();
     const bool linked =
@@ -145,17 +153,27 @@ void MainWindow::plot(const LiveTraces& traces, double t0, double t1, double ref
 
 void MainWindow::plotShake(const LiveTraces& traces, double t0, double t1, int columns)
 {
-    // A model fitted over up to 20 000 samples: once a second is plenty for a growing stream,
-    // and a new stream, span or correction is shown at once.
+    // Once a second is plenty for a growing stream; a new stream, span or correction is shown
+    // at once, and what a throttled call left out is drawn by the next refresh (shakeStale).
     const qint64 now = QDateTime::currentMSecsSinceEpoch();
+    const double span = t1 - t0;
     if (&traces == m_shakeTraces && traces.corrected() == m_shakeCorrected && m_shakeAtMs >= 0 &&
-        now - m_shakeAtMs < 1000)
+        span == m_shakeSpan && now - m_shakeAtMs < 1000) {
+        m_shakeStale = true;
         return;
+    }
     m_shakeTraces = &traces;
     m_shakeCorrected = traces.corrected();
+    m_shakeSpan = span;
     m_shakeAtMs = now;
+    m_shakeStale = false;
     std::vector<QPointF> raw, corrected;
-    m_shakeFigure = traces.shake(t0, t1, 1.0, columns, &raw, &corrected);
+    // A recording is shown whole, and once: its figure is that of all its samples, as its
+    // certificate and `magbench-cli shake` give it.
+    m_shakeFigure =
+        m_file ? traces.shake(t0, t1, 1.0, columns, &raw, &corrected,
+                              std::numeric_limits<std::size_t>::max(), shake::kModelSamples)
+               : traces.shake(t0, t1, 1.0, columns, &raw, &corrected);
     m_shake->setPoints(m_rawShake, raw);
     m_shake->setPoints(m_correctedShake, corrected);
     // The legend gives the figures: the largest of each, and how much smaller corrected is.
@@ -165,8 +183,8 @@ void MainWindow::plotShake(const LiveTraces& traces, double t0, double t1, int c
         return QStringLiteral("%1 %2").arg(QString::number(v, 'g', v < 10.0 ? 2 : 3),
                                            display::symbol(m_unit));
     };
-    const QString rawName =
-        f.valid() ? tr("raw: up to %1").arg(shown(f.rawNt)) : tr("raw (not yet turned 1°)");
+    const QString rawName = f.valid() ? tr("raw: up to %1").arg(shown(f.rawNt))
+                                      : tr("raw (no pairs of samples a 1° turn apart yet)");
     if (m_shake->seriesName(m_rawShake) != rawName)
         m_shake->setSeriesName(m_rawShake, rawName);
     QString correctedName = m_correctedLabel;

@@ -41,8 +41,7 @@ QString shakeText(const ShakeFigure& f, DisplayUnit unit, bool inSample)
     };
     const QString step = QString::number(f.stepDeg);
     if (!f.valid())
-        return QStringLiteral("no shake error: no two samples are %1° apart in direction")
-            .arg(step);
+        return QStringLiteral("no shake error: no pairs of samples a %1° turn apart").arg(step);
     QString s = QStringLiteral("shake error per %1° of turn: raw %2").arg(step, value(f.rawNt));
     if (f.correctedNt) {
         s += QStringLiteral(", corrected %1").arg(value(*f.correctedNt));

@@ -20,14 +20,8 @@ int coefficients(int degree)
     return (degree + 1) * (degree + 1);
 }
 
-/// The angle between two unit vectors, small or not (radians).
-double angleBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b)
-{
-    return std::atan2(a.cross(b).norm(), a.dot(b));
-}
-
-/// The same for unit vectors, from their chord: exact, and a square root instead of an atan2
-/// and a cross product (it runs for every sample and every pair candidate).
+/// The angle between two unit vectors (radians), from their chord: exact, and a square root
+/// rather than an atan2 and a cross product (it runs for every sample and pair candidate).
 double unitAngle(const Eigen::Vector3d& a, const Eigen::Vector3d& b)
 {
     return 2.0 * std::asin(std::min(1.0, 0.5 * (a - b).norm()));

@@ -262,7 +262,8 @@ std::vector<QPointF> LiveTraces::decimate(Trace trace, double t0, double t1, int
 }
 
 ShakeFigure LiveTraces::shake(double t0, double t1, double stepDeg, int columns,
-                              std::vector<QPointF>* raw, std::vector<QPointF>* corrected) const
+                              std::vector<QPointF>* raw, std::vector<QPointF>* corrected,
+                              std::size_t maxSamples, std::size_t modelSamples) const
 {
     raw->clear();
     corrected->clear();
@@ -271,7 +272,7 @@ ShakeFigure LiveTraces::shake(double t0, double t1, double stepDeg, int columns,
     const std::size_t end = m_t.upperBound(begin, m_t.size(), t1);
     if (end <= begin)
         return {};
-    begin = std::max(begin, end > kShakeSamples ? end - kShakeSamples : 0);
+    begin = std::max(begin, end > maxSamples ? end - maxSamples : 0);
     std::vector<Eigen::Vector3d> samples;
     samples.reserve(end - begin);
     for (std::size_t i = begin; i < end; ++i) {
@@ -282,7 +283,7 @@ ShakeFigure LiveTraces::shake(double t0, double t1, double stepDeg, int columns,
     // the pairs at as many: a few milliseconds, once a second, on the window's thread.
     std::vector<ShakePoint> series;
     const ShakeFigure figure =
-        shake::attitude(samples, m_correction, stepDeg, &series, kShakeModelSamples);
+        shake::attitude(samples, m_correction, stepDeg, &series, modelSamples);
     // The largest of each column, as the figure is the largest of all.
     // A pair at t1 belongs to the last column, as in PlotTrace::decimate.
     const double width = columns > 0 ? (t1 - t0) / columns : 0.0;

@@ -110,8 +110,11 @@ public:
     static constexpr std::size_t kShakeSamples = std::size_t(1) << 17;
     /// Samples its model is fitted to, evenly spread, and the pairs read at.
     static constexpr std::size_t kShakeModelSamples = 8'000;
+    /// A recording shown whole passes its own limits (all of it, and shake::kModelSamples) so
+    /// that the window gives the figure its certificate and the CLI give.
     ShakeFigure shake(double t0, double t1, double stepDeg, int columns, std::vector<QPointF>* raw,
-                      std::vector<QPointF>* corrected) const;
+                      std::vector<QPointF>* corrected, std::size_t maxSamples = kShakeSamples,
+                      std::size_t modelSamples = kShakeModelSamples) const;
     /// The rms of corrected |B| − reference over [t0, t1] (nT); NaN without a correction or
     /// without samples there.
     double correctedRms(double reference, double t0, double t1) const;
