@@ -14,6 +14,7 @@ add_library(magbench_ui STATIC
     LivePlot.cpp LivePlot.h
     MainWindow.cpp MainWindow.h MainWindowOutputs.cpp MainWindowSession.cpp MainWindowView.cpp
     PaperView.cpp PaperView.h
+    MutedColour.h
     ResultPanel.cpp ResultPanel.h
     VerdictBanner.cpp VerdictBanner.h
 )

@@ -1,5 +1,7 @@
 #include "ExportDialog.h"
 
+#include "MutedColour.h"
+
 #include <QButtonGroup>
 #include <QDialogButtonBox>
 #include <QDir>
@@ -81,11 +83,7 @@ ExportDialog::ExportDialog(const QString& stem, QWidget* parent)
     setObjectName("exportDialog");
     setWindowTitle(tr("Export for firmware"));
     // The hints between the palette's text and its background, on light and dark alike.
-    const QColor text = palette().color(QPalette::WindowText),
-                 back = palette().color(QPalette::Window);
-    const QColor muted((text.red() * 3 + back.red() * 2) / 5,
-                       (text.green() * 3 + back.green() * 2) / 5,
-                       (text.blue() * 3 + back.blue() * 2) / 5);
+    const QColor muted = mutedColour(palette());
     auto* grid = new QGridLayout;
     grid->setColumnMinimumWidth(0, 22);
     grid->setColumnStretch(1, 1);

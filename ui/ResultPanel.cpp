@@ -1,5 +1,7 @@
 #include "ResultPanel.h"
 
+#include "MutedColour.h"
+
 #include "VerdictBanner.h"
 
 #include "calibration/Calibration.h"
@@ -70,14 +72,6 @@ QLabel* title(const QString& text)
     f.setBold(true);
     l->setFont(f);
     return l;
-}
-
-/// Text between the palette's text and its background: read second, on light and dark alike.
-QColor mutedColour(const QPalette& p)
-{
-    const QColor t = p.color(QPalette::WindowText), w = p.color(QPalette::Window);
-    const auto mix = [](int a, int b) { return (a * 3 + b * 2) / 5; };
-    return QColor(mix(t.red(), w.red()), mix(t.green(), w.green()), mix(t.blue(), w.blue()));
 }
 
 /// Decimals that keep 0.1 nT in each unit.
