@@ -21,7 +21,19 @@ if(MAGBENCH_FUZZ)
     add_link_options(-fsanitize=address,undefined)
 endif()
 
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core SerialPort Sql)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core SerialPort Sql LinguistTools)
+
+# Each part's Simplified Chinese catalogue (resources/translations/magbench_PART_zh_CN.ts), built
+# to a .qm embedded in the part under :/i18n. `cmake --build build --target update_translations`
+# brings the .ts files up to date with the sources (new texts come in unfinished, for a
+# translator); tst_translations fails while any is unfinished, stale or missing.
+function(magbench_translations target part)
+    qt_add_translations(${target}
+        TS_FILES ${PROJECT_SOURCE_DIR}/resources/translations/magbench_${part}_zh_CN.ts
+        RESOURCE_PREFIX /i18n
+        LUPDATE_OPTIONS -locations none -no-obsolete
+        LRELEASE_OPTIONS -silent)
+endfunction()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Ceres 2.1 REQUIRED)
 # Debian's GeographicLib ships no CMake package config: fall back to the library and header.

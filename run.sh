@@ -18,6 +18,8 @@ PACKAGES=(
     libqt6sql6-sqlite libqt6sql6-psql postgresql
     poppler-utils
     clang libclang-rt-14-dev libfuzzer-14-dev
+    qt6-tools-dev qt6-l10n-tools qt6-translations-l10n fonts-noto-cjk
+    dpkg-dev fakeroot lintian desktop-file-utils appstream librsvg2-bin
 )
 
 say() { printf '==> %s\n' "$*" >&2; }

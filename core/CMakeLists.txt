@@ -43,6 +43,7 @@ add_library(magbench_core STATIC
     io/AxisNames.cpp io/AxisNames.h
     io/CsvTable.cpp io/CsvTable.h
     io/DisplayUnits.cpp io/DisplayUnits.h
+    io/Language.cpp io/Language.h
     io/Limits.h
     io/Recording.h
     io/SafeText.cpp io/SafeText.h
@@ -79,3 +80,4 @@ add_custom_target(magbench_wmm_data ALL DEPENDS ${CMAKE_BINARY_DIR}/share/magben
 add_dependencies(magbench_core magbench_wmm_data)
 target_compile_definitions(magbench_core PUBLIC QT_NO_KEYWORDS MAGBENCH_VERSION="${PROJECT_VERSION}")
 target_compile_options(magbench_core PRIVATE -Wall -Wextra)
+magbench_translations(magbench_core core)

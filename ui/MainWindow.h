@@ -23,6 +23,7 @@
 class QAction;
 class QComboBox;
 class QLabel;
+class QMenu;
 class QProgressBar;
 class QTabWidget;
 class QTimer;
@@ -201,6 +202,8 @@ private:
     // MainWindowView.cpp: how the plots read
     /// View → Units.
     void buildViewMenu();
+    void buildLanguageMenu(QMenu* view);
+    void chooseLanguage(const QString& lang);
     /// The display unit to every plot and to the menu's check marks.
     void applyDisplayUnit();
     /// What the plots say around their data: the empty texts, the x axis (time or sample), and

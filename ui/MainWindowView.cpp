@@ -2,6 +2,8 @@
 // span selector, the traces of the live stream or the recording on show.
 #include "MainWindow.h"
 
+#include "io/Language.h"
+
 #include "LivePlot.h"
 #include "ResultPanel.h"
 
@@ -12,6 +14,7 @@
 #include <QMenu>
 #include <QMenuBar>
 #include <QSettings>
+#include <QStatusBar>
 #include <QTabWidget>
 
 #include <limits>
@@ -48,6 +51,39 @@ void MainWindow::buildViewMenu()
     m_unit = display::parse(QSettings().value("display/unit").toString())
                  .value_or(DisplayUnit::NanoTesla);
     applyDisplayUnit();
+    buildLanguageMenu(view);
+}
+
+void MainWindow::buildLanguageMenu(QMenu* view)
+{
+    // Each language named in itself, so that it can be found whatever the window speaks now.
+    auto* languages = view->addMenu(tr("&Language"));
+    languages->setObjectName(QStringLiteral("menuLanguage"));
+    languages->setToolTip(tr("The language of the window and the certificate, from the next start"));
+    languages->setToolTipsVisible(true);
+    auto* group = new QActionGroup(this);
+    group->setExclusive(true);
+    for (const QString& lang : language::available()) {
+        QAction* a = languages->addAction(language::nativeName(lang));
+        a->setObjectName(QStringLiteral("actionLanguage_") + lang);
+        a->setCheckable(true);
+        a->setChecked(lang == language::current());
+        a->setToolTip(tr("Use %1 from the next start of MagBench").arg(language::nativeName(lang)));
+        group->addAction(a);
+        connect(a, &QAction::triggered, this, [this, lang] { chooseLanguage(lang); });
+    }
+}
+
+void MainWindow::chooseLanguage(const QString& lang)
+{
+    QSettings().setValue("view/language", lang);
+    if (lang == language::current())
+        return;
+    // Widgets keep the texts they were built with: the new language comes with the next start,
+    // so that nothing collected now is lost to a restart.
+    statusBar()->showMessage(
+        tr("%1 will be used from the next start of MagBench.").arg(language::nativeName(lang)),
+        10000);
 }
 
 void MainWindow::setDisplayUnit(DisplayUnit unit)

@@ -19,3 +19,4 @@ add_executable(magbench-cli
 )
 target_link_libraries(magbench-cli PRIVATE magbench_core magbench_report)
 target_compile_options(magbench-cli PRIVATE -Wall -Wextra)
+magbench_translations(magbench-cli cli)

@@ -39,7 +39,11 @@ void quietStartup(QtMsgType type, const QMessageLogContext& context, const QStri
 
 std::unique_ptr<QCoreApplication> makeApplication(int& argc, char** argv)
 {
-    if (argc < 2 || qstrcmp(argv[1], "report") != 0)
+    // The command is the first argument that is not --lang's.
+    int command = 1;
+    while (command + 1 < argc && qstrcmp(argv[command], "--lang") == 0)
+        command += 2;
+    if (command >= argc || qstrcmp(argv[command], "report") != 0)
         return std::make_unique<QCoreApplication>(argc, argv);
     // The certificate draws text, which needs a QGuiApplication; headless unless told otherwise.
     if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))

@@ -1,6 +1,8 @@
 #include "CliSupport.h"
 #include "Commands.h"
 
+#include "io/Language.h"
+
 #include <QCoreApplication>
 
 #include <functional>
@@ -29,6 +31,19 @@ int main(int argc, char* argv[])
         {"demo", cli::runDemo},
         {"write", cli::runWrite},
     };
+
+    // --lang en|zh_CN, anywhere on the line, for every command; else the system's language.
+    QStringList args = app->arguments();
+    bool langMissing = false;
+    const QString asked = magbench::language::takeOption(args, &langMissing);
+    const QString lang = magbench::language::normalise(asked);
+    if (langMissing || (!asked.isNull() && lang.isEmpty()))
+        return cli::fail(QStringLiteral("--lang needs one of: %1")
+                             .arg(magbench::language::available().join(QStringLiteral(", "))),
+                         cli::kUsageError);
+    QString langError;
+    if (!magbench::language::install(magbench::language::choose(lang, {}), &langError))
+        cli::err() << "magbench-cli: " << langError << "; English it is" << Qt::endl;
     const QString usage = QStringLiteral(
         "usage: magbench-cli COMMAND [options]\n"
         "commands:\n"
@@ -49,9 +64,8 @@ int main(int argc, char* argv[])
         "  report         the calibration certificate of a profile as PDF (and page images)\n"
         "  history        the calibration history database: sensors, list, show, compare, drift, "
         "add\n"
+        "every command takes --lang en|zh_CN: the language of its text (default: the system's)\n"
         "'magbench-cli COMMAND --help' shows a command's options.");
-
-    const QStringList args = app->arguments();
     if (args.size() < 2) {
         cli::err() << usage << Qt::endl;
         return cli::kUsageError;

@@ -1,6 +1,7 @@
 #include "ConnectionPanel.h"
 #include "HelpDialog.h"
 #include "MainWindow.h"
+#include "io/Language.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -22,6 +23,27 @@ void nameApplication()
     QCoreApplication::setApplicationVersion(QStringLiteral(MAGBENCH_VERSION));
 }
 
+/// Installs the language of --lang, else the one chosen in View → Language, else the system's.
+/// False (after saying why) when --lang names none MagBench speaks.
+bool chooseLanguage(const QCoreApplication& app)
+{
+    QStringList args = app.arguments();
+    bool missing = false;
+    const QString asked = magbench::language::takeOption(args, &missing);
+    const QString lang = magbench::language::normalise(asked);
+    if (missing || (!asked.isNull() && lang.isEmpty())) {
+        std::fprintf(stderr, "magbench: --lang needs one of: %s\n",
+                     qPrintable(magbench::language::available().join(QStringLiteral(", "))));
+        return false;
+    }
+    const QString remembered =
+        magbench::language::normalise(QSettings().value("view/language").toString());
+    QString error;
+    if (!magbench::language::install(magbench::language::choose(lang, remembered), &error))
+        std::fprintf(stderr, "magbench: %s; English it is\n", qPrintable(error));
+    return true;
+}
+
 void describe(QCommandLineParser& parser)
 {
     parser.setApplicationDescription(
@@ -40,6 +62,9 @@ void describe(QCommandLineParser& parser)
         {"tab", "Show this tab of the plots first (e.g. \"Fit result\").", "TITLE"},
         {"recording", "Calibrate this recording (CSV) on start.", "FILE.csv"},
         {"sensor-id", "The sensor id of this session (as typed in the connection panel).", "ID"},
+        {"lang", "The language of the window: en or zh_CN (default: as chosen in View → Language, "
+                 "else the system's).",
+         "LANGUAGE"},
         {"dialog",
          "Open this dialog a second before --quit-after runs out, and save it as the "
          "--screenshot: guide, gates, shortcuts, about or export.",
@@ -66,6 +91,8 @@ int main(int argc, char* argv[])
     if (asksOnlyForText(argc, argv)) {
         QCoreApplication app(argc, argv);
         nameApplication();
+        if (!chooseLanguage(app))
+            return 2;
         QCommandLineParser parser;
         describe(parser);
         parser.process(app); // prints and exits
@@ -73,6 +100,8 @@ int main(int argc, char* argv[])
     }
     QApplication app(argc, argv);
     nameApplication();
+    if (!chooseLanguage(app))
+        return 2;
     QCommandLineParser parser;
     describe(parser);
     parser.process(app);
