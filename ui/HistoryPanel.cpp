@@ -155,7 +155,7 @@ void HistoryPanel::showSensor()
         const HistoryEntry& e = (*entries)[static_cast<std::size_t>(i)];
         m_ids.push_back(e.id);
         const QStringList cells{QString::number(e.id),
-                                e.created.toString(QStringLiteral("yyyy-MM-dd hh:mm:ss")),
+                                e.created.toString(QStringLiteral("yyyy-MM-dd hh:mm:ss")), // notr
                                 e.operatorName,
                                 e.model,
                                 !e.passed   ? QStringLiteral("—")

@@ -368,7 +368,7 @@ std::optional<CalibrationProfile> MainWindow::currentProfile(QString* error) con
     CalibrationProfile p = CalibrationProfile::fromCalibration(
         *fit, m_file ? m_file->run->units : InputUnits{}, m_connection->sensorId(),
         fit->fit.fieldKnown && reference ? reference->second
-                                         : QStringLiteral("unknown (scale not absolute)"));
+                                         : QStringLiteral("unknown (scale not absolute)")); // notr: stored
     p.operatorName = m_connection->operatorName();
     if (m_file)
         p.recording = m_file->path;

@@ -236,12 +236,12 @@ void ResultPanel::render()
     const ScalarFitReport& f = r.fit;
     const Eigen::Vector3d o = f.correction.offset();
     const Eigen::Matrix3d a = f.correction.matrix();
-    QString html = QStringLiteral("<table cellspacing='0' cellpadding='3'>");
+    QString html = QStringLiteral("<table cellspacing='0' cellpadding='3'>"); // notr
     m_summaryLines.clear();
     const auto row = [&](const QString& term, const QString& figure, const QString& meaning,
                          const QString& figureHtml = {}) {
         m_summaryLines << term + QStringLiteral(": ") + figure + QStringLiteral(" — ") + meaning;
-        html += QStringLiteral("<tr><td valign='top'><b>%1</b></td><td>%2<br><span "
+        html += QStringLiteral("<tr><td valign='top'><b>%1</b></td><td>%2<br><span " // notr
                                "style='color:%3'>%4</span></td></tr>")
                     .arg(term.toHtmlEscaped(),
                          figureHtml.isEmpty() ? figure.toHtmlEscaped() : figureHtml, muted,
@@ -252,14 +252,14 @@ void ResultPanel::render()
             .arg(field(o.x(), m_unit), field(o.y(), m_unit), field(o.z(), m_unit)),
         tr("the sensor's own constant field (magnets, magnetised steel near it), subtracted from "
            "every reading"));
-    QString matrixText, matrixHtml = QStringLiteral("<table cellspacing='0' cellpadding='1'>");
+    QString matrixText, matrixHtml = QStringLiteral("<table cellspacing='0' cellpadding='1'>"); // notr
     for (int i = 0; i < 3; ++i) {
         QStringList cells;
         matrixHtml += QStringLiteral("<tr>");
         for (int j = 0; j < 3; ++j) {
             QString v = QString::number(a(i, j), 'f', 5).replace(QLatin1Char('-'), QChar(0x2212));
             cells << v;
-            matrixHtml += QStringLiteral("<td align='right'>&nbsp;%1&nbsp;</td>").arg(v);
+            matrixHtml += QStringLiteral("<td align='right'>&nbsp;%1&nbsp;</td>").arg(v); // notr
         }
         matrixHtml += QStringLiteral("</tr>");
         matrixText += (i ? QStringLiteral(" / ") : QString()) + cells.join(QLatin1Char(' '));
