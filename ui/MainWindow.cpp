@@ -27,6 +27,7 @@
 #include <QSettings>
 #include <QSplitter>
 #include <QStatusBar>
+#include <QTabBar>
 #include <QTabWidget>
 #include <QTimer>
 #include <QToolBar>
@@ -101,20 +102,24 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
     leftLayout->addWidget(m_coverage, 1);
     leftLayout->addWidget(m_gates, 0);
     auto* plots = new QTabWidget;
+    // Each tab's English title is kept with it: --tab finds a tab by it in any language.
+    const auto addTab = [plots](QWidget* page, const char* title) {
+        plots->tabBar()->setTabData(plots->addTab(page, tr(title)), QString::fromUtf8(title));
+    };
     auto* live = new QWidget;
     auto* liveLayout = new QVBoxLayout(live);
     liveLayout->addWidget(m_field, 3);
     liveLayout->addWidget(m_fieldResidual, 2); // the residual at its own scale, under |B|
     liveLayout->addWidget(m_shake, 3);
-    plots->addTab(live, tr("Field and shake"));
-    plots->addTab(m_xyz, tr("Raw axes"));
+    addTab(live, QT_TR_NOOP("Field and shake"));
+    addTab(m_xyz, QT_TR_NOOP("Raw axes"));
     m_cloud = new CloudView;
-    plots->addTab(m_cloud, tr("3-D view"));
-    plots->addTab(m_residuals, tr("Residuals"));
+    addTab(m_cloud, QT_TR_NOOP("3-D view"));
+    addTab(m_residuals, QT_TR_NOOP("Residuals"));
     m_result = new ResultPanel;
-    plots->addTab(m_result, tr("Fit result"));
+    addTab(m_result, QT_TR_NOOP("Fit result"));
     m_historyPanel = new HistoryPanel(m_history);
-    plots->addTab(m_historyPanel, tr("History"));
+    addTab(m_historyPanel, QT_TR_NOOP("History"));
     {
         // The history lives where the settings say, else in the user's data directory.
         QString error;
@@ -127,7 +132,7 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
                 verifyProfile(p, tr("the stored calibration of %1").arg(p.sensorId));
             });
     m_paper = new PaperView;
-    plots->addTab(m_paper, tr("The paper"));
+    addTab(m_paper, QT_TR_NOOP("The paper"));
     // How much time the plots show: the whole session is kept, so any span is at hand.
     m_span = new QComboBox;
     m_span->addItems({tr("Last 30 s"), tr("Last 5 min"), tr("Last hour"), tr("Everything")});
@@ -531,7 +536,7 @@ void MainWindow::showResult(const CalibrationResult& result, const QString& sour
                           .arg(fit->fit.residualRms, 0, 'f', 1)
                           .arg(fit->fit.samples)
                     : (final ? tr("FAIL — %1 (%2 samples)") : tr("Not yet: %1 (fit of %2 samples)"))
-                          .arg(failed.join(", "))
+                          .arg(failed.join(tr(", ")))
                           .arg(fit->fit.samples);
     m_gates->setGates(fit->gates, summary);
 }
@@ -540,7 +545,8 @@ bool MainWindow::showTab(const QString& title)
 {
     auto* tabs = findChild<QTabWidget*>();
     for (int i = 0; tabs && i < tabs->count(); ++i) {
-        if (tabs->tabText(i).compare(title, Qt::CaseInsensitive) == 0) {
+        if (tabs->tabText(i).compare(title, Qt::CaseInsensitive) == 0 ||
+            tabs->tabBar()->tabData(i).toString().compare(title, Qt::CaseInsensitive) == 0) {
             tabs->setCurrentIndex(i);
             return true;
         }

@@ -257,7 +257,7 @@ WriteCheck MainWindow::checkWrite() const
     }
     w.verdict = verdictOf(*p);
     if (!p->passed())
-        w.unusual << tr("Its verdict is FAIL: %1.").arg(p->failedGates(false).join("; "));
+        w.unusual << tr("Its verdict is FAIL: %1.").arg(p->failedGates(false).join(tr("; ")));
     return w;
 }
 
@@ -325,7 +325,7 @@ void MainWindow::exportDialog()
         !askAnyway(tr("Export a FAIL calibration?"),
                    tr("This calibration did not pass: %1.\n\nA firmware file of it puts a failed "
                       "calibration into a device.")
-                       .arg(p->failedGates().join("; ")),
+                       .arg(p->failedGates().join(tr("; "))),
                    tr("Export anyway")))
         return;
     // The dialog chooses the target, its instance and the file; the writing is exportProfile's.
@@ -390,7 +390,7 @@ void MainWindow::saveProfileAs()
         !askAnyway(tr("Save a FAIL calibration?"),
                    tr("This calibration did not pass: %1.\n\nSaved, it goes into the history "
                       "marked FAIL.")
-                       .arg(p->failedGates().join("; ")),
+                       .arg(p->failedGates().join(tr("; "))),
                    tr("Save anyway")))
         return;
     const QString path =

@@ -47,9 +47,9 @@ QString failures(const CalibrationResult& r)
         if (todo.isEmpty())
             todo = g.hint;
     }
-    QString text = failed.join(QStringLiteral("; ")) + QLatin1Char('.');
+    QString text = QObject::tr("%1.").arg(failed.join(QObject::tr("; ")));
     if (!todo.isEmpty())
-        text += QLatin1Char(' ') + todo.left(1).toUpper() + todo.mid(1) + QLatin1Char('.');
+        text += QObject::tr(" %1.").arg(todo.left(1).toUpper() + todo.mid(1));
     return text;
 }
 
@@ -328,7 +328,8 @@ void MainWindow::updateVerification(double t0, double t1)
     const LiveTraces& traces = m_file ? *m_verify->recording : m_live;
     const auto bench = shownReference();
     const double reference = bench ? bench->first : m_verify->profile.referenceFieldNt;
-    const QString against = bench ? (bench->second.isEmpty() ? tr("the reference") : bench->second)
+    const QString against = bench ? (bench->second.isEmpty() ? tr("the reference")
+                                                             : BenchSettings::shownSource(bench->second))
                                   : tr("the profile's own reference");
     const GateThresholds& gates = m_controller.options().calibration.gates;
     const double limit = gates.maxResidualNt.value_or(gates.maxResidualRelative * reference);
@@ -526,7 +527,7 @@ void MainWindow::updateBenchLine()
     QString line;
     if (m_file) {
         const auto r = shownReference();
-        line = r ? tr("This recording was fitted to %1 nT (%2).").arg(nT(r->first), r->second)
+        line = r ? tr("This recording was fitted to %1 nT (%2).").arg(nT(r->first), BenchSettings::shownSource(r->second))
                  : tr("This recording was fitted without a reference (absolute scale unknown).");
     } else if (m_controller.source() == BenchController::Source::Simulated) {
         const auto r = shownReference();

@@ -229,7 +229,7 @@ void ResultPanel::render()
         m_headline->say(VerdictBanner::Kind::Fail, tr("FAIL"),
                         tr("%1: do not use this calibration yet — %2.")
                             .arg(m_source, failed.isEmpty() ? tr("the verdict is FAIL")
-                                                            : failed.join(QStringLiteral("; "))));
+                                                            : failed.join(tr("; "))));
 
     // The bench's words: what each figure is, then the figure, then what it means.
     const QString muted = mutedColour(palette()).name();

@@ -4,10 +4,6 @@
 <context>
     <name>QObject</name>
     <message>
-        <source>given by the operator (bench settings)</source>
-        <translation>由操作员给定（校准台设置）</translation>
-    </message>
-    <message>
         <source>Reference: not usable (%1)</source>
         <translation>参考磁场：不可用（%1）</translation>
     </message>
@@ -78,6 +74,25 @@
     <message>
         <source>the fit failed: %1</source>
         <translation>拟合失败：%1</translation>
+    </message>
+    <message>
+        <source>%1.</source>
+        <translation>%1。</translation>
+    </message>
+    <message>
+        <source>; </source>
+        <translation>；</translation>
+    </message>
+    <message>
+        <source> %1.</source>
+        <translation>%1。</translation>
+    </message>
+</context>
+<context>
+    <name>magbench::BenchSettings</name>
+    <message>
+        <source>given by the operator (bench settings)</source>
+        <translation>由操作员给定（校准台设置）</translation>
     </message>
 </context>
 <context>
@@ -1767,6 +1782,14 @@ Saved, it goes into the history marked FAIL.</source>
         <source>%1 will be used from the next start of MagBench.</source>
         <translation>下次启动 MagBench 时将使用 %1。</translation>
     </message>
+    <message>
+        <source>, </source>
+        <translation>、</translation>
+    </message>
+    <message>
+        <source>; </source>
+        <translation>；</translation>
+    </message>
 </context>
 <context>
     <name>magbench::PaperView</name>
@@ -2056,6 +2079,10 @@ Saved, it goes into the history marked FAIL.</source>
     <message>
         <source>Collect samples (or calibrate a recording) and the calibration shows here.</source>
         <translation>采集样本（或校准一条记录）后，校准结果显示在这里。</translation>
+    </message>
+    <message>
+        <source>; </source>
+        <translation>；</translation>
     </message>
 </context>
 <context>
