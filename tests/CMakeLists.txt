@@ -102,6 +102,17 @@ endforeach()
 target_compile_definitions(tst_gui_cloud PRIVATE MAGBENCH_GUI="$<TARGET_FILE:magbench>")
 add_dependencies(tst_gui_cloud magbench)
 
+# The translations: complete, current, and no prose literal left unmarked.
+magbench_test(tst_translations)
+target_compile_definitions(tst_translations PRIVATE MAGBENCH_LUPDATE="$<TARGET_FILE:Qt6::lupdate>")
+
+# Every suite speaks English unless it asks for another language, whatever the machine's locale.
+get_property(magbench_all_tests DIRECTORY PROPERTY TESTS)
+foreach(t ${magbench_all_tests})
+    set_property(TEST ${t} APPEND PROPERTY ENVIRONMENT_MODIFICATION
+        "LANGUAGE=unset:" "LC_ALL=unset:" "LC_MESSAGES=unset:" "LANG=set:C.UTF-8")
+endforeach()
+
 if(MAGBENCH_FUZZ)
     add_subdirectory(fuzz)
 endif()
