@@ -90,7 +90,7 @@ add_test(NAME tst_gui COMMAND tst_gui)
 set_tests_properties(tst_gui PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT ${T_300})
 # The window as a bench must be (guards, sessions, reference, verdict), and its link's words.
 foreach(suite tst_gui_outputs tst_gui_session tst_gui_link tst_gui_help tst_gui_results
-        tst_gui_cloud tst_gui_plots)
+        tst_gui_cloud tst_gui_plots tst_gui_i18n)
     add_executable(${suite} ${suite}.cpp GuiTestSupport.h)
     target_link_libraries(${suite} PRIVATE magbench_ui magbench_report Qt6::Test)
     target_compile_definitions(${suite} PRIVATE MAGBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -101,6 +101,11 @@ endforeach()
 # The 3-D view's suite runs the program too (--tab, --dialog).
 target_compile_definitions(tst_gui_cloud PRIVATE MAGBENCH_GUI="$<TARGET_FILE:magbench>")
 add_dependencies(tst_gui_cloud magbench)
+# The window in Chinese reads its charts' titles and legends, and runs the program (--lang).
+find_package(Qt6 REQUIRED COMPONENTS Charts)
+target_link_libraries(tst_gui_i18n PRIVATE Qt6::Charts)
+target_compile_definitions(tst_gui_i18n PRIVATE MAGBENCH_GUI="$<TARGET_FILE:magbench>")
+add_dependencies(tst_gui_i18n magbench)
 
 # The translations: complete, current, and no prose literal left unmarked.
 magbench_test(tst_translations)

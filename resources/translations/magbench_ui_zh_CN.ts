@@ -1004,7 +1004,7 @@ Serial number: %4</source>
     </message>
     <message>
         <source>samples per bin</source>
-        <translation>每组样本数</translation>
+        <translation>每区间样本数</translation>
     </message>
     <message>
         <source>|B|</source>
@@ -1764,7 +1764,7 @@ Saved, it goes into the history marked FAIL.</source>
     </message>
     <message>
         <source>, %1× smaller</source>
-        <translation>，小 %1 倍</translation>
+        <translation>，缩小为 1/%1</translation>
     </message>
     <message>
         <source>&amp;Language</source>
