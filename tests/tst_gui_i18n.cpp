@@ -113,9 +113,18 @@ struct Reader
             offenders << QStringLiteral("%1: \"%2\"").arg(where, readable(text).simplified());
     }
 
+    /// A widget by its class and name, under the nearest of the window's own widgets.
     static QString name(const QObject* o)
     {
-        return QStringLiteral("%1 %2").arg(o->metaObject()->className(), o->objectName());
+        QString n = QString::fromLatin1(o->metaObject()->className());
+        if (!o->objectName().isEmpty())
+            n += QLatin1Char(' ') + o->objectName();
+        for (const QObject* p = o->parent(); p; p = p->parent()) {
+            const QString owner = QString::fromLatin1(p->metaObject()->className());
+            if (owner.startsWith(QLatin1String("magbench::")))
+                return owner.mid(10) + QStringLiteral(" › ") + n;
+        }
+        return n;
     }
 
     void readMenu(const QString& path, QMenu* menu)
@@ -323,12 +332,14 @@ private Q_SLOTS:
             exportDialog.show();
             QVERIFY(QTest::qWaitForWindowExposed(&exportDialog));
             r.readWidgets(&exportDialog);
+            guitest::shoot(exportDialog, "zh-export.png");
         }
         {
             BenchSettingsDialog settings(b.window.benchSettings(), &b.window);
             settings.show();
             QVERIFY(QTest::qWaitForWindowExposed(&settings));
             r.readWidgets(&settings);
+            guitest::shoot(settings, "zh-bench-settings.png");
         }
         QVERIFY2(r.offenders.isEmpty(), qPrintable(report(r.offenders)));
     }

@@ -99,7 +99,10 @@ QString BenchSettings::describe() const
                   .arg(reference.altitudeM);
     else
         ref = QObject::tr("Reference: %1 nT, given").arg(*r->nt, 0, 'f', 0);
-    return QObject::tr("%1 · units: %2").arg(ref, units);
+    // The units as the settings keep them ("nT", "counts:…"), but the word "auto" in the window's
+    // language.
+    const QString shownUnits = units == QLatin1String("auto") ? QObject::tr("auto") : units;
+    return QObject::tr("%1 · units: %2").arg(ref, shownUnits);
 }
 
 BenchSettingsDialog::BenchSettingsDialog(const BenchSettings& b, QWidget* parent)

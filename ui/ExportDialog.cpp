@@ -98,7 +98,7 @@ ExportDialog::ExportDialog(const QString& stem, QWidget* parent)
         // The line as the sentence after an export ends, said here on its own.
         QString where = destination(f);
         where[0] = where[0].toUpper();
-        auto* hint = new QLabel(where + QLatin1Char('.'));
+        auto* hint = new QLabel(tr("%1.").arg(where));
         hint->setWordWrap(true);
         QPalette p = hint->palette();
         p.setColor(QPalette::WindowText, muted);

@@ -87,6 +87,10 @@
         <source> %1.</source>
         <translation>%1。</translation>
     </message>
+    <message>
+        <source>auto</source>
+        <translation>自动</translation>
+    </message>
 </context>
 <context>
     <name>magbench::BenchSettings</name>
@@ -601,11 +605,11 @@ Serial number: %4</source>
     </message>
     <message>
         <source>(1: COMPASS_OFS_…, 2: COMPASS_OFS2_…, 3: COMPASS_OFS3_…)</source>
-        <translation>（1：COMPASS_OFS_…，2：COMPASS_OFS2_…，3：COMPASS_OFS3_…）</translation>
+        <translation>（1 对应 COMPASS_OFS_…，2 对应 COMPASS_OFS2_…，3 对应 COMPASS_OFS3_…）</translation>
     </message>
     <message>
         <source>(n: CAL_MAGn_…; PX4 matches it to the sensor by CAL_MAGn_ID)</source>
-        <translation>（n：CAL_MAGn_…；PX4 按 CAL_MAGn_ID 将其对应到传感器）</translation>
+        <translation>（n 对应 CAL_MAGn_…；PX4 按 CAL_MAGn_ID 将其与传感器对应）</translation>
     </message>
     <message>
         <source>Browse…</source>
@@ -694,6 +698,10 @@ Serial number: %4</source>
     <message>
         <source>%1 (*.%2)</source>
         <translation>%1 (*.%2)</translation>
+    </message>
+    <message>
+        <source>%1.</source>
+        <translation>%1。</translation>
     </message>
 </context>
 <context>
