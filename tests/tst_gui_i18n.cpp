@@ -46,15 +46,15 @@ namespace {
 
 /// What rightly stays Latin in a Chinese window, word by word (a text with a Chinese character
 /// is never looked into): units, names of things, abbreviations the glossary keeps.
-const QStringList kAllowedWords = {"nT",  "µT",      "mG",      "MagBench",
-                                   "WMM", "WMM2025", "RMS", "BIC",     "English"};
+const QStringList kAllowedWords = {"nT",      "µT",  "mG",  "MagBench", "WMM",
+                                   "WMM2025", "RMS", "BIC", "English"};
 
 /// File names, port names and paths, numbers (with their units' symbols), keys.
 const QRegularExpression kAllowedPatterns(
-    QStringLiteral("(/[\\w./+-]+)"                                    // a path, a port
+    QStringLiteral("(/[\\w./+-]+)"                                              // a path, a port
                    "|\\b[\\w-]+\\.(csv|json|pdf|bin|param|params|h|png|txt)\\b" // a file
-                   "|\\bCOM\\d+\\b"                                   // a Windows port
-                   "|[-+−±]?\\d[\\d.,  ]*"),                          // a number
+                   "|\\bCOM\\d+\\b"                                             // a Windows port
+                   "|[-+−±]?\\d[\\d.,  ]*"),                                    // a number
     QRegularExpression::UseUnicodePropertiesOption);
 
 bool hasChinese(const QString& text)
@@ -223,8 +223,7 @@ struct Reader
 
 QString report(const QStringList& offenders)
 {
-    return QStringLiteral("%1 text(s) with Latin words and no Chinese:\n  ")
-               .arg(offenders.size()) +
+    return QStringLiteral("%1 text(s) with Latin words and no Chinese:\n  ").arg(offenders.size()) +
            offenders.join(QStringLiteral("\n  "));
 }
 
@@ -320,8 +319,8 @@ private Q_SLOTS:
     {
         Bench b;
         Reader r;
-        for (HelpDialog::Page page : {HelpDialog::Guide, HelpDialog::Gates,
-                                      HelpDialog::Shortcuts, HelpDialog::About}) {
+        for (HelpDialog::Page page :
+             {HelpDialog::Guide, HelpDialog::Gates, HelpDialog::Shortcuts, HelpDialog::About}) {
             HelpDialog help(&b.window, page, &b.window);
             help.show();
             QVERIFY(QTest::qWaitForWindowExposed(&help));

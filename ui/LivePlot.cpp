@@ -90,9 +90,9 @@ LivePlot::LivePlot(const QString& title, const QString& yLabel, QWidget* parent,
     m->chart->setTitle(title);
     m->chart->legend()->setAlignment(Qt::AlignBottom);
     m->chart->setMargins(QMargins(4, 4, 4, 4));
-    // Little room lost above and below the chart's frame: Qt Charts gives a bottom axis at most 40 %
-    // of the height left by the title and the legend, and elides its title ("…") past that. A
-    // Chinese line is taller than a Latin one: without this, the x axis' title was elided.
+    // Little room lost above and below the chart's frame: Qt Charts gives a bottom axis at most
+    // 40 % of the height the title and the legend leave, and elides its title ("…") past that.
+    // A Chinese line is taller than a Latin one: without this, the x axis' title was elided.
     qreal left = 0, right = 0;
     m->chart->layout()->getContentsMargins(&left, nullptr, &right, nullptr);
     m->chart->layout()->setContentsMargins(left, 3, right, 3);

@@ -367,8 +367,9 @@ std::optional<CalibrationProfile> MainWindow::currentProfile(QString* error) con
     const auto reference = shownReference();
     CalibrationProfile p = CalibrationProfile::fromCalibration(
         *fit, m_file ? m_file->run->units : InputUnits{}, m_connection->sensorId(),
-        fit->fit.fieldKnown && reference ? reference->second
-                                         : QStringLiteral("unknown (scale not absolute)")); // notr: stored
+        fit->fit.fieldKnown && reference
+            ? reference->second
+            : QStringLiteral("unknown (scale not absolute)")); // notr: stored
     p.operatorName = m_connection->operatorName();
     if (m_file)
         p.recording = m_file->path;

@@ -252,7 +252,8 @@ void ResultPanel::render()
             .arg(field(o.x(), m_unit), field(o.y(), m_unit), field(o.z(), m_unit)),
         tr("the sensor's own constant field (magnets, magnetised steel near it), subtracted from "
            "every reading"));
-    QString matrixText, matrixHtml = QStringLiteral("<table cellspacing='0' cellpadding='1'>"); // notr
+    QString matrixText,
+        matrixHtml = QStringLiteral("<table cellspacing='0' cellpadding='1'>"); // notr
     for (int i = 0; i < 3; ++i) {
         QStringList cells;
         matrixHtml += QStringLiteral("<tr>");
