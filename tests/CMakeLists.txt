@@ -60,6 +60,10 @@ magbench_test(tst_bad_input)
 add_dependencies(tst_bad_input magbench-cli)
 magbench_test(tst_cli_export)
 add_dependencies(tst_cli_export magbench-cli)
+# Both command lines in Simplified Chinese (--lang zh_CN, LANG), and --json unchanged by it.
+magbench_test(tst_cli_i18n)
+add_dependencies(tst_cli_i18n magbench-cli magbench)
+target_compile_definitions(tst_cli_i18n PRIVATE MAGBENCH_GUI="$<TARGET_FILE:magbench>")
 
 # The calibration history on SQLite and on a real PostgreSQL server, which the pg fixture starts
 # before tst_history and stops after it (tests/pg/pg-fixture.sh; the spec lands in pg/spec).

@@ -14,22 +14,35 @@ using namespace magbench;
 int runApply(const QStringList& args)
 {
     QCommandLineParser parser;
-    parser.setApplicationDescription(
-        QStringLiteral("Corrects a recording with a calibration profile: writes t,x,y,z in nT."));
-    parser.addPositionalArgument("PROFILE.json", "The calibration profile.");
-    parser.addPositionalArgument("FILE.csv", "The raw recording (x,y,z in the device's units).");
+    parser.setApplicationDescription(QCoreApplication::translate(
+        "cli::apply", "Corrects a recording with a calibration profile: writes t,x,y,z in nT."));
+    parser.addPositionalArgument(
+        "PROFILE.json", QCoreApplication::translate("cli::apply", "The calibration profile."));
+    parser.addPositionalArgument(
+        "FILE.csv", QCoreApplication::translate(
+                        "cli::apply", "The raw recording (x,y,z in the device's units)."));
     parser.addOptions({
-        {"units", "The raw units, if not those the profile was made from.", "UNITS"},
-        {"out", "The corrected CSV to write (never the profile or the recording).", "OUT.csv"},
+        {"units",
+         QCoreApplication::translate("cli::apply",
+                                     "The raw units, if not those the profile was made from."),
+         QCoreApplication::translate("cli::apply", "UNITS")},
+        {"out",
+         QCoreApplication::translate(
+             "cli::apply", "The corrected CSV to write (never the profile or the recording)."),
+         "OUT.csv"},
+
     });
     int code = 0;
     if (!parse(parser, args, &code))
         return code;
     const QStringList pos = parser.positionalArguments();
     if (pos.size() != 2)
-        return fail(QStringLiteral("apply needs PROFILE.json and FILE.csv"), kUsageError);
+        return fail(
+            QCoreApplication::translate("cli::apply", "apply needs PROFILE.json and FILE.csv"),
+            kUsageError);
     if (!parser.isSet("out"))
-        return fail(QStringLiteral("apply needs --out OUT.csv"), kUsageError);
+        return fail(QCoreApplication::translate("cli::apply", "apply needs --out OUT.csv"),
+                    kUsageError);
 
     if (const QString same = outputIsInput("out", parser.value("out"), pos); !same.isEmpty())
         return fail(same, kUsageError);
@@ -61,10 +74,14 @@ int runApply(const QStringList& args)
     if (!recordingcsv::write(parser.value("out"), corrected, &error))
         return fail(error);
     const double n = static_cast<double>(corrected.size());
-    out() << "corrected " << corrected.size() << " samples to " << parser.value("out")
-          << ": mean |B| " << QString::number(sum / n, 'f', 1) << " nT, rms against "
-          << QString::number(profile->referenceFieldNt, 'f', 1) << " nT "
-          << QString::number(std::sqrt(sum2 / n), 'f', 2) << " nT" << Qt::endl;
+    out() << QCoreApplication::translate("cli::apply",
+                                         "corrected %1 samples to %2: mean |B| %3 nT, rms "
+                                         "against %4 nT %5 nT")
+                 .arg(corrected.size())
+                 .arg(parser.value("out"), QString::number(sum / n, 'f', 1),
+                      QString::number(profile->referenceFieldNt, 'f', 1),
+                      QString::number(std::sqrt(sum2 / n), 'f', 2))
+          << Qt::endl;
     return 0;
 }
 

@@ -21,59 +21,108 @@ int runCalibrate(const QStringList& args)
 {
     const auto began = std::chrono::steady_clock::now();
     QCommandLineParser parser;
-    parser.setApplicationDescription(
-        QStringLiteral("Calibrates a hand-rotated magnetometer from its samples alone: only the "
-                       "field's magnitude is taken as constant."));
-    parser.addPositionalArgument("FILE.csv", "x,y,z columns (a header naming them, or three bare "
-                                             "numeric columns).");
+    parser.setApplicationDescription(QCoreApplication::translate(
+        "cli::calibrate", "Calibrates a hand-rotated magnetometer from its samples alone: only the "
+                          "field's magnitude is taken as constant."));
+    parser.addPositionalArgument(
+        "FILE.csv", QCoreApplication::translate(
+                        "cli::calibrate", "x,y,z columns (a header naming them, or three bare "
+                                          "numeric columns)."));
     parser.addOptions({
-        {"units", "nT, uT, gauss, counts:NT_PER_COUNT or auto (guess).", "UNITS", "auto"},
+        {"units",
+         QCoreApplication::translate("cli::calibrate",
+                                     "nT, uT, gauss, counts:NT_PER_COUNT or auto (guess)."),
+         QCoreApplication::translate("cli::calibrate", "UNITS"), "auto"},
         {"field",
-         "The field magnitude: NT, auto (unknown), wmm:LAT,LON,ALT_M,DATE, or column:NAME (a "
-         "reference magnetometer's magnitude in nT, per sample, from the CSV).",
-         "FIELD", "auto"},
-        {"model", "offset, scale, paper9, affine12 or auto (the ladder's choice).", "MODEL",
-         "auto"},
-        {"robust", "none, huber or cauchy.", "LOSS", "none"},
-        {"fix-offset", "Hold the offsets at these values (nT).", "X,Y,Z"},
-        {"exact-angle", "Fit the exact-angle projection (paper eq. 1) in paper9."},
+         QCoreApplication::translate(
+             "cli::calibrate",
+             "The field magnitude: NT, auto (unknown), wmm:LAT,LON,ALT_M,DATE, or column:NAME (a "
+             "reference magnetometer's magnitude in nT, per sample, from the CSV)."),
+         QCoreApplication::translate("cli::calibrate", "FIELD"), "auto"},
+        {"model",
+         QCoreApplication::translate(
+             "cli::calibrate", "offset, scale, paper9, affine12 or auto (the ladder's choice)."),
+         QCoreApplication::translate("cli::calibrate", "MODEL"), "auto"},
+        {"robust", QCoreApplication::translate("cli::calibrate", "none, huber or cauchy."),
+         QCoreApplication::translate("cli::calibrate", "LOSS"), "none"},
+        {"fix-offset",
+         QCoreApplication::translate("cli::calibrate", "Hold the offsets at these values (nT)."),
+         "X,Y,Z"},
+        {"exact-angle",
+         QCoreApplication::translate("cli::calibrate",
+                                     "Fit the exact-angle projection (paper eq. 1) in paper9.")},
         {"sensor-id",
-         "The sensor's identifier for the profile (without one, a saved profile is not added to "
-         "the history, which keeps calibrations by sensor).",
+         QCoreApplication::translate("cli::calibrate",
+                                     "The sensor's identifier for the profile (without one, a "
+                                     "saved profile is not added to "
+                                     "the history, which keeps calibrations by sensor)."),
          "ID"},
-        {"operator", "Who calibrated, for the profile and the certificate.", "NAME"},
+        {"operator",
+         QCoreApplication::translate("cli::calibrate",
+                                     "Who calibrated, for the profile and the certificate."),
+         QCoreApplication::translate("cli::calibrate", "NAME")},
         {"out",
-         "Write the calibration profile here (and add it to the history). It is never the "
-         "recording itself, and a calibration that fails a gate does not replace a passing "
-         "profile already there: it is refused with the reason (nothing is written) unless "
-         "--force is given.",
+         QCoreApplication::translate(
+             "cli::calibrate",
+             "Write the calibration profile here (and add it to the history). It is never the "
+             "recording itself, and a calibration that fails a gate does not replace a passing "
+             "profile already there: it is refused with the reason (nothing is written) unless "
+             "--force is given."),
          "PROFILE.json"},
-        {"force", "Let a failing calibration replace a passing profile at --out."},
+        {"force",
+         QCoreApplication::translate(
+             "cli::calibrate", "Let a failing calibration replace a passing profile at --out.")},
         {"history",
-         "The history database: a SQLite file or postgresql://… (default: the "
-         "user's data directory).",
-         "SPEC"},
-        {"no-history", "Do not add the saved profile to the history."},
-        {"json", "Print the profile object on stdout instead of the summary."},
-        {"min-coverage", "Gate: least share of sphere cells reached (0–1).", "SHARE", "0.7"},
-        {"max-rms", "Gate: largest residual rms (nT); default 2 % of the field.", "NT"},
-        {"field-range", "Gate: plausible field (nT).", "MIN,MAX", "22000,67000"},
-        {"sensor-range", "Gate: largest plausible offset (nT).", "NT", "800000"},
-        {"max-condition", "Gate: largest condition number of the matrix.", "X", "3"},
-        {"max-correlation", "Gate: largest parameter correlation.", "R", "0.98"},
-        {"min-samples", "Gate: least samples used.", "N", "100"},
+         QCoreApplication::translate(
+             "cli::calibrate",
+             "The history database: a SQLite file or postgresql://… (default: the "
+             "user's data directory)."),
+         QCoreApplication::translate("cli::calibrate", "SPEC")},
+        {"no-history", QCoreApplication::translate("cli::calibrate",
+                                                   "Do not add the saved profile to the history.")},
+        {"json",
+         QCoreApplication::translate("cli::calibrate",
+                                     "Print the profile object on stdout instead of the summary.")},
+        {"min-coverage",
+         QCoreApplication::translate("cli::calibrate",
+                                     "Gate: least share of sphere cells reached (0–1)."),
+         QCoreApplication::translate("cli::calibrate", "SHARE"), "0.7"},
+        {"max-rms",
+         QCoreApplication::translate("cli::calibrate",
+                                     "Gate: largest residual rms (nT); default 2 % of the field."),
+         "NT"},
+        {"field-range",
+         QCoreApplication::translate("cli::calibrate", "Gate: plausible field (nT)."), "MIN,MAX",
+         "22000,67000"},
+        {"sensor-range",
+         QCoreApplication::translate("cli::calibrate", "Gate: largest plausible offset (nT)."),
+         "NT", "800000"},
+        {"max-condition",
+         QCoreApplication::translate("cli::calibrate",
+                                     "Gate: largest condition number of the matrix."),
+         "X", "3"},
+        {"max-correlation",
+         QCoreApplication::translate("cli::calibrate", "Gate: largest parameter correlation."), "R",
+         "0.98"},
+        {"min-samples", QCoreApplication::translate("cli::calibrate", "Gate: least samples used."),
+         "N", "100"},
+
     });
     int code = 0;
     if (!parse(parser, args, &code))
         return code;
     const QStringList files = parser.positionalArguments();
     if (files.size() != 1)
-        return fail(QStringLiteral("calibrate needs exactly one FILE.csv"), kUsageError);
+        return fail(
+            QCoreApplication::translate("cli::calibrate", "calibrate needs exactly one FILE.csv"),
+            kUsageError);
     // What goes into generated files and terminals is text, never a control character.
     for (const char* flag : {"sensor-id", "operator"}) {
         if (safetext::hasControl(parser.value(QLatin1String(flag))))
-            return fail(QStringLiteral("--%1 holds a control character (a line end, an escape): "
-                                       "give plain text")
+            return fail(QCoreApplication::translate(
+                            "cli::calibrate",
+                            "--%1 holds a control character (a line end, an escape): "
+                            "give plain text")
                             .arg(QLatin1String(flag)),
                         kUsageError);
     }
@@ -84,8 +133,10 @@ int runCalibrate(const QStringList& args)
     if (modelName != "auto") {
         const auto m = scalarmodel::fromName(modelName);
         if (!m)
-            return fail(QStringLiteral("--model \"%1\": use offset, scale, paper9, affine12 or "
-                                       "auto")
+            return fail(QCoreApplication::translate(
+                            "cli::calibrate",
+                            "--model \"%1\": use offset, scale, paper9, affine12 or "
+                            "auto")
                             .arg(modelName),
                         kUsageError);
         options.autoModel = false;
@@ -97,13 +148,17 @@ int runCalibrate(const QStringList& args)
     else if (robust == "cauchy")
         options.fit.robust = RobustLoss::Cauchy;
     else if (robust != "none")
-        return fail(QStringLiteral("--robust \"%1\": use none, huber or cauchy").arg(robust),
+        return fail(QCoreApplication::translate("cli::calibrate",
+                                                "--robust \"%1\": use none, huber or cauchy")
+                        .arg(robust),
                     kUsageError);
     if (parser.isSet("fix-offset")) {
         const auto q =
             parseTriple(parser.value("fix-offset"), &error, CalibrationProfile::kMaxOffsetNt);
         if (!q)
-            return fail(QStringLiteral("--fix-offset: %1").arg(error), kUsageError);
+            return fail(
+                QCoreApplication::translate("cli::calibrate", "--fix-offset: %1").arg(error),
+                kUsageError);
         options.fit.heldOffset = *q;
     }
     if (parser.isSet("exact-angle"))
@@ -125,15 +180,18 @@ int runCalibrate(const QStringList& args)
     const auto range =
         parseNumbers(parser.value("field-range"), 2, &error, CalibrationProfile::kMaxFieldNt);
     if (!range)
-        return fail(QStringLiteral("--field-range: %1").arg(error), kUsageError);
+        return fail(QCoreApplication::translate("cli::calibrate", "--field-range: %1").arg(error),
+                    kUsageError);
     if (!((*range)[0] > 0.0 && (*range)[0] < (*range)[1]))
-        return fail(QStringLiteral("--field-range %1: give MIN,MAX with 0 < MIN < MAX (nT)")
+        return fail(QCoreApplication::translate(
+                        "cli::calibrate", "--field-range %1: give MIN,MAX with 0 < MIN < MAX (nT)")
                         .arg(parser.value("field-range")),
                     kUsageError);
     g.fieldMinNt = (*range)[0];
     g.fieldMaxNt = (*range)[1];
     if (!units::valid(parser.value("units"), &error))
-        return fail(QStringLiteral("--units: %1").arg(error), kUsageError);
+        return fail(QCoreApplication::translate("cli::calibrate", "--units: %1").arg(error),
+                    kUsageError);
     if (parser.isSet("out")) {
         if (const QString same = outputIsInput("out", parser.value("out"), files); !same.isEmpty())
             return fail(same, kUsageError);
@@ -142,17 +200,23 @@ int runCalibrate(const QStringList& args)
     const QString fieldSpec = parser.value("field");
     const bool fieldColumn = fieldSpec.startsWith(QLatin1String("column:"));
     if (fieldColumn && fieldSpec.mid(7).trimmed().isEmpty())
-        return fail(QStringLiteral("--field column: needs the column's name (column:NAME)"),
+        return fail(QCoreApplication::translate(
+                        "cli::calibrate", "--field column: needs the column's name (column:NAME)"),
                     kUsageError);
-    const auto field =
-        fieldColumn
-            ? std::optional<ReferenceField>(ReferenceField{
-                  std::nullopt,
-                  QStringLiteral("reference magnetometer, column %1").arg(fieldSpec.mid(7))})
-            : resolveReference(fieldSpec, &error);
+    // The source as the profile keeps it (English); the summary says it translated.
+    const QString columnSource = QStringLiteral("reference magnetometer, column %1"); // notr
+    const auto field = fieldColumn ? std::optional<ReferenceField>(ReferenceField{
+                                         std::nullopt, columnSource.arg(fieldSpec.mid(7))})
+                                   : resolveReference(fieldSpec, &error);
     if (!field)
-        return fail(QStringLiteral("--field: %1").arg(error), kUsageError);
+        return fail(QCoreApplication::translate("cli::calibrate", "--field: %1").arg(error),
+                    kUsageError);
     options.fit.fieldNt = field->nt;
+    const QString shownSource =
+        fieldColumn
+            ? QCoreApplication::translate("cli::calibrate", "reference magnetometer, column %1")
+                  .arg(fieldSpec.mid(7))
+            : field->source;
 
     const RecordingCalibration run = calibrateRecording(files[0], parser.value("units"), options,
                                                         fieldColumn ? fieldSpec.mid(7) : QString());
@@ -163,7 +227,9 @@ int runCalibrate(const QStringList& args)
     const CalibrationResult& judged = result;
     CalibrationProfile profile = CalibrationProfile::fromCalibration(
         judged, units, parser.value("sensor-id"),
-        result.fit.fieldKnown ? field->source : QStringLiteral("unknown (scale not absolute)"));
+        result.fit.fieldKnown
+            ? field->source
+            : QStringLiteral("unknown (scale not absolute)")); // notr: kept in the profile
     profile.operatorName = parser.value("operator");
     profile.recording = QFileInfo(files[0]).absoluteFilePath();
     const auto writing = std::chrono::steady_clock::now();
@@ -174,15 +240,18 @@ int runCalibrate(const QStringList& args)
         const auto there =
             QFileInfo::exists(target) ? CalibrationProfile::load(target, &ignored) : std::nullopt;
         if (there && there->passed()) {
-            out() << calibrationSummary(files[0], judged, units, field->source) << Qt::flush;
-            return fail(QStringLiteral("not written: %1 holds a passing calibration (sensor %2, "
-                                       "%3) and this one failed its gates; give another --out, "
-                                       "or --force to replace it")
-                            .arg(target,
-                                 there->sensorId.isEmpty() ? QStringLiteral("without an id")
-                                                           : there->sensorId,
-                                 there->created.toString(Qt::ISODate)),
-                        kGatesFailed);
+            out() << calibrationSummary(files[0], judged, units, shownSource) << Qt::flush;
+            return fail(
+                QCoreApplication::translate(
+                    "cli::calibrate", "not written: %1 holds a passing calibration (sensor %2, "
+                                      "%3) and this one failed its gates; give another --out, "
+                                      "or --force to replace it")
+                    .arg(target,
+                         there->sensorId.isEmpty()
+                             ? QCoreApplication::translate("cli::calibrate", "without an id")
+                             : there->sensorId,
+                         there->created.toString(Qt::ISODate)),
+                kGatesFailed);
         }
     }
     if (parser.isSet("out") && !profile.save(parser.value("out"), &error))
@@ -194,13 +263,21 @@ int runCalibrate(const QStringList& args)
         const auto id = history.open(parser.value("history"), &error) ? history.add(profile, &error)
                                                                       : std::nullopt;
         if (id)
-            historyNote = QStringLiteral("History: calibration %1 of %2 in %3\n")
-                              .arg(*id)
-                              .arg(profile.sensorId, history.description());
+            historyNote =
+                QCoreApplication::translate("cli::calibrate", "History: calibration %1 of %2 in %3")
+                    .arg(*id)
+                    .arg(profile.sensorId, history.description()) +
+                QLatin1Char('\n');
         else
-            err() << "magbench-cli: note: the profile is saved, but not in the history: " << error
-                  << (profile.sensorId.isEmpty() ? QStringLiteral(" (give --sensor-id)")
-                                                 : QString())
+            err() << "magbench-cli: "
+                  << (profile.sensorId.isEmpty()
+                          ? QCoreApplication::translate("cli::calibrate",
+                                                        "note: the profile is saved, but not in "
+                                                        "the history: %1 (give --sensor-id)")
+                          : QCoreApplication::translate("cli::calibrate",
+                                                        "note: the profile is saved, but not in "
+                                                        "the history: %1"))
+                         .arg(error)
                   << Qt::endl;
     }
     const double writeMs =
@@ -224,10 +301,13 @@ int runCalibrate(const QStringList& args)
         printed.insert("shake", shakeJson(shake, true));
         printJson(printed);
     } else {
-        out() << calibrationSummary(files[0], judged, units, field->source)
+        out() << calibrationSummary(files[0], judged, units, shownSource)
               << shakeText(shake, DisplayUnit::NanoTesla, true) << "\n";
         if (parser.isSet("out"))
-            out() << "Profile written to " << parser.value("out") << "\n" << historyNote;
+            out() << QCoreApplication::translate("cli::calibrate", "Profile written to %1")
+                         .arg(parser.value("out"))
+                  << "\n"
+                  << historyNote;
         out() << Qt::flush;
     }
     return judged.passed ? 0 : kGatesFailed;

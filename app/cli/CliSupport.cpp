@@ -29,7 +29,7 @@ QtMessageHandler g_qtMessages = nullptr;
 /// that line is not the technician's business. Everything else goes through.
 void quietStartup(QtMsgType type, const QMessageLogContext& context, const QString& message)
 {
-    if (message.startsWith(QLatin1String("QStandardPaths: XDG_RUNTIME_DIR not set")))
+    if (message.startsWith(QLatin1String("QStandardPaths: XDG_RUNTIME_DIR not set"))) // notr
         return;
     if (g_qtMessages)
         g_qtMessages(type, context, message);
@@ -127,11 +127,12 @@ std::optional<double> numberOption(const QCommandLineParser& parser, const QStri
     const QString text = parser.value(name);
     const double v = text.toDouble(&ok);
     if (!ok || !std::isfinite(v)) {
-        *error = QStringLiteral("--%1 \"%2\" is not a number").arg(name, text);
+        *error = QCoreApplication::translate("cli::support", "--%1 \"%2\" is not a number")
+                     .arg(name, text);
         return std::nullopt;
     }
     if (v < min || v > max) {
-        *error = QStringLiteral("--%1 %2 is out of range (%3 to %4)")
+        *error = QCoreApplication::translate("cli::support", "--%1 %2 is out of range (%3 to %4)")
                      .arg(name, text, QString::number(min, 'g', 12), QString::number(max, 'g', 12));
         return std::nullopt;
     }
@@ -149,16 +150,25 @@ std::optional<std::vector<double>> parseNumbers(const QString& text, int count, 
         good = good && std::isfinite(v[static_cast<std::size_t>(i)]);
     }
     if (!good) {
-        static const char* const names[] = {"", "a number", "two numbers A,B",
-                                            "three numbers X,Y,Z"};
-        *error = QStringLiteral("\"%1\" is not %2")
-                     .arg(text, count >= 1 && count <= 3 ? QLatin1String(names[count])
-                                                         : QStringLiteral("%1 numbers").arg(count));
+        if (count == 1)
+            *error =
+                QCoreApplication::translate("cli::support", "\"%1\" is not a number").arg(text);
+        else if (count == 2)
+            *error = QCoreApplication::translate("cli::support", "\"%1\" is not two numbers A,B")
+                         .arg(text);
+        else if (count == 3)
+            *error =
+                QCoreApplication::translate("cli::support", "\"%1\" is not three numbers X,Y,Z")
+                    .arg(text);
+        else
+            *error = QCoreApplication::translate("cli::support", "\"%1\" is not %2 numbers")
+                         .arg(text, QString::number(count));
         return std::nullopt;
     }
     for (const double x : v) {
         if (std::abs(x) > maxAbs) {
-            *error = QStringLiteral("\"%1\": %2 is out of range (at most %3 in size)")
+            *error = QCoreApplication::translate("cli::support",
+                                                 "\"%1\": %2 is out of range (at most %3 in size)")
                          .arg(text, QString::number(x, 'g', 12), QString::number(maxAbs, 'g', 12));
             return std::nullopt;
         }
@@ -187,8 +197,9 @@ QString outputIsInput(const QString& flag, const QString& output, const QStringL
         };
         if (::stat(QFile::encodeName(in).constData(), &i) == 0 && i.st_dev == o.st_dev &&
             i.st_ino == o.st_ino)
-            return QStringLiteral("--%1 %2 is the input %3: it would be replaced; give another "
-                                  "file")
+            return QCoreApplication::translate(
+                       "cli::support",
+                       "--%1 %2 is the input %3: it would be replaced; give another file")
                 .arg(flag, output, in);
     }
     return {};
@@ -202,14 +213,17 @@ std::optional<PaperParams> loadParams(const QString& spec, std::uint64_t seed, Q
         return PaperParams::random(seed);
     QFile f(spec);
     if (!f.open(QIODevice::ReadOnly)) {
-        *error = QStringLiteral("--params %1: cannot be read (%2); give \"paper\" or a JSON file")
-                     .arg(spec, f.errorString());
+        *error =
+            QCoreApplication::translate(
+                "cli::support", "--params %1: cannot be read (%2); give \"paper\" or a JSON file")
+                .arg(spec, f.errorString());
         return std::nullopt;
     }
     QJsonParseError pe;
     const QJsonDocument doc = QJsonDocument::fromJson(f.readAll(), &pe);
     if (!doc.isObject()) {
-        *error = QStringLiteral("--params %1: not a JSON object (%2)").arg(spec, pe.errorString());
+        *error = QCoreApplication::translate("cli::support", "--params %1: not a JSON object (%2)")
+                     .arg(spec, pe.errorString());
         return std::nullopt;
     }
     QString why;
@@ -224,6 +238,28 @@ void printJson(const QJsonObject& object)
     out() << QJsonDocument(object).toJson(QJsonDocument::Indented) << Qt::flush;
 }
 
+int displayWidth(const QString& text)
+{
+    int width = 0;
+    for (const QChar c : text) {
+        const char16_t u = c.unicode();
+        // East Asian wide and full-width characters take two columns of a terminal.
+        const bool wide = (u >= 0x1100 && u <= 0x115F) || (u >= 0x2E80 && u <= 0xA4CF) ||
+                          (u >= 0xAC00 && u <= 0xD7A3) || (u >= 0xF900 && u <= 0xFAFF) ||
+                          (u >= 0xFE30 && u <= 0xFE4F) || (u >= 0xFF00 && u <= 0xFF60) ||
+                          (u >= 0xFFE0 && u <= 0xFFE6);
+        if (!c.isLowSurrogate())
+            width += wide ? 2 : 1;
+    }
+    return width;
+}
+
+QString padded(const QString& text, int width, bool right)
+{
+    const QString fill(std::max(0, width - displayWidth(text)), QLatin1Char(' '));
+    return right ? fill + text : text + fill;
+}
+
 namespace {
 
 QString number(double v, int precision)
@@ -231,40 +267,49 @@ QString number(double v, int precision)
     return std::isfinite(v) ? QString::number(v, 'g', precision) : QStringLiteral("—");
 }
 
+/// A number as a QTextStream prints it by default (6 significant digits).
+QString streamed(double v)
+{
+    QString text;
+    QTextStream(&text) << v;
+    return text;
+}
+
 } // namespace
 
 QString formatParameters(const magbench::ParameterAssessment& a, const std::vector<double>* given,
                          const std::vector<double>* printed)
 {
-    QString text;
-    QTextStream s(&text);
-    s.setFieldAlignment(QTextStream::AlignLeft);
-    s << "  " << qSetFieldWidth(11) << "param";
+    QString s =
+        QStringLiteral("  ") + padded(QCoreApplication::translate("cli::support", "param"), 11);
     if (given)
-        s << qSetFieldWidth(12) << "given";
-    s << qSetFieldWidth(36) << "estimate ± σ";
+        s += padded(QCoreApplication::translate("cli::support", "given"), 12);
+    s += padded(QCoreApplication::translate("cli::support", "estimate ± σ"), 36);
     if (printed)
-        s << qSetFieldWidth(12) << "paper";
-    s << qSetFieldWidth(0) << "\n";
+        s += padded(QCoreApplication::translate("cli::support", "paper"), 12);
+    s += QLatin1Char('\n');
     for (int i = 0; i < a.size(); ++i) {
         QString estimate;
         if (a.held[i])
-            estimate = number(a.values[i], 10) + QStringLiteral("  (held)");
+            estimate = QCoreApplication::translate("cli::support", "%1  (held)")
+                           .arg(number(a.values[i], 10));
         else if (!a.determined[i])
-            estimate = QStringLiteral("undetermined");
+            estimate = QCoreApplication::translate("cli::support", "undetermined");
         else
             estimate = magbench::valueWithSigma(a.names[i], a.values[i], a.sigma[i]) +
-                       (a.isPoorlyDetermined(a.names[i]) ? QStringLiteral("  poorly determined")
-                                                         : QString());
-        s << "  " << qSetFieldWidth(11) << a.names[i];
+                       (a.isPoorlyDetermined(a.names[i])
+                            ? QStringLiteral("  ") +
+                                  QCoreApplication::translate("cli::support", "poorly determined")
+                            : QString());
+        s += QStringLiteral("  ") + padded(a.names[i], 11);
         if (given)
-            s << qSetFieldWidth(12) << number((*given)[i], 8);
-        s << qSetFieldWidth(36) << estimate;
+            s += padded(number((*given)[i], 8), 12);
+        s += padded(estimate, 36);
         if (printed)
-            s << qSetFieldWidth(12) << number((*printed)[i], 8);
-        s << qSetFieldWidth(0) << "\n";
+            s += padded(number((*printed)[i], 8), 12);
+        s += QLatin1Char('\n');
     }
-    return text;
+    return s;
 }
 
 QString formatCorrelation(const magbench::ParameterAssessment& a)
@@ -313,11 +358,13 @@ QString formatFit(const magbench::ReferenceFitReport& r, const PaperParams* give
         p.assign(v.begin(), v.end());
     }
     return formatParameters(r.stats, given ? &g : nullptr, printed ? &p : nullptr) +
-           QStringLiteral("  residual rms %1 nT over %2 samples, %3 iterations\n")
+           QStringLiteral("  ") +
+           QCoreApplication::translate("cli::support",
+                                       "residual rms %1 nT over %2 samples, %3 iterations")
                .arg(number(r.residualRms, 3))
                .arg(r.samples)
                .arg(r.iterations) +
-           formatVerdict(r.stats);
+           QLatin1Char('\n') + formatVerdict(r.stats);
 }
 
 namespace {
@@ -326,35 +373,45 @@ using namespace magbench;
 
 QString ladderTable(const CalibrationResult& r)
 {
-    QString text;
-    QTextStream s(&text);
-    s.setFieldAlignment(QTextStream::AlignLeft);
-    s << "Model ladder (same samples; held out: each of the orientation regions predicted by the "
-         "fit without it)\n";
-    s << "    " << qSetFieldWidth(10) << "model" << qSetFieldWidth(8) << "params"
-      << qSetFieldWidth(12) << "rms nT" << qSetFieldWidth(14) << "held-out nT" << qSetFieldWidth(14)
-      << "BIC" << qSetFieldWidth(12) << "determined" << qSetFieldWidth(0) << "plausible\n";
+    QString s =
+        QCoreApplication::translate(
+            "cli::support", "Model ladder (same samples; held out: each of the orientation regions "
+                            "predicted by the fit without it)") +
+        QLatin1Char('\n');
+    s += QStringLiteral("    ") + padded(QCoreApplication::translate("cli::support", "model"), 10) +
+         padded(QCoreApplication::translate("cli::support", "params"), 8) +
+         padded(QCoreApplication::translate("cli::support", "rms nT"), 12) +
+         padded(QCoreApplication::translate("cli::support", "held-out nT"), 14) +
+         padded(QCoreApplication::translate("cli::support", "BIC"), 14) +
+         padded(QCoreApplication::translate("cli::support", "determined"), 12) +
+         QCoreApplication::translate("cli::support", "plausible") + QLatin1Char('\n');
     for (const auto& row : r.ladder) {
-        s << (row.model == r.fit.model ? "  → " : "    ") << qSetFieldWidth(10)
-          << scalarmodel::name(row.model);
+        s += (row.model == r.fit.model ? QStringLiteral("  → ") : QStringLiteral("    ")) +
+             padded(scalarmodel::name(row.model), 10);
         if (!row.ok) {
-            s << qSetFieldWidth(0) << "failed: " << row.error << "\n";
+            s += QCoreApplication::translate("cli::support", "failed: %1").arg(row.error) +
+                 QLatin1Char('\n');
             continue;
         }
-        s << qSetFieldWidth(8) << row.parameters << qSetFieldWidth(12)
-          << QString::number(row.residualRms, 'f', 1) << qSetFieldWidth(14)
-          << (std::isfinite(row.heldOutRms) ? QString::number(row.heldOutRms, 'f', 1)
-                                            : QStringLiteral("—"))
-          << qSetFieldWidth(14) << QString::number(row.bic, 'f', 0) << qSetFieldWidth(12)
-          << (row.wellDetermined ? "yes"
-              : row.identifiable ? "barely"
-                                 : "NO")
-          << qSetFieldWidth(0)
-          << (row.plausible ? QStringLiteral("yes") : QStringLiteral("no: ") + row.implausible)
-          << "\n";
+        s += padded(QString::number(row.parameters), 8) +
+             padded(QString::number(row.residualRms, 'f', 1), 12) +
+             padded(std::isfinite(row.heldOutRms) ? QString::number(row.heldOutRms, 'f', 1)
+                                                  : QStringLiteral("—"),
+                    14) +
+             padded(QString::number(row.bic, 'f', 0), 14) +
+             padded(row.wellDetermined ? QCoreApplication::translate("cli::support", "yes")
+                    : row.identifiable ? QCoreApplication::translate("cli::support", "barely")
+                                       : QCoreApplication::translate("cli::support", "NO"),
+                    12) +
+             (row.plausible
+                  ? QCoreApplication::translate("cli::support", "yes")
+                  : QCoreApplication::translate("cli::support", "no: %1").arg(row.implausible)) +
+             QLatin1Char('\n');
     }
-    s << "  recommended: " << r.recommendation << "\n";
-    return text;
+    s += QStringLiteral("  ") +
+         QCoreApplication::translate("cli::support", "recommended: %1").arg(r.recommendation) +
+         QLatin1Char('\n');
+    return s;
 }
 
 } // namespace
@@ -365,46 +422,73 @@ QString calibrationSummary(const QString& file, const CalibrationResult& r, cons
     QString text;
     QTextStream s(&text);
     const auto& f = r.fit;
-    s << "Calibration of " << file << ": " << r.samplesTotal << " samples in " << units.name << " ("
-      << units.ntPerUnit << " nT each)\n";
+    s << QCoreApplication::translate("cli::support", "Calibration of %1: %2 samples in %3 (%4 nT "
+                                                     "each)")
+             .arg(file)
+             .arg(r.samplesTotal)
+             .arg(units.name, streamed(units.ntPerUnit))
+      << "\n";
     if (units.guessed)
         s << "  " << units.note << "\n";
     if (f.fieldKnown)
-        s << "Reference field: " << QString::number(f.fieldNt, 'f', 1) << " nT (" << fieldSource
-          << ")\n";
+        s << QCoreApplication::translate("cli::support", "Reference field: %1 nT (%2)")
+                 .arg(QString::number(f.fieldNt, 'f', 1), fieldSource)
+          << "\n";
     else
-        s << "Reference field: unknown, so the absolute scale is unknown: the correction keeps "
-             "the ellipsoid's volume and maps onto "
-          << QString::number(f.fieldNt, 'f', 1)
-          << " nT. Give --field NT or --field wmm:LAT,LON,ALT_M,DATE for an absolute scale.\n";
+        s << QCoreApplication::translate(
+                 "cli::support",
+                 "Reference field: unknown, so the absolute scale is unknown: the correction "
+                 "keeps the ellipsoid's volume and maps onto %1 nT. Give --field NT or --field "
+                 "wmm:LAT,LON,ALT_M,DATE for an absolute scale.")
+                 .arg(QString::number(f.fieldNt, 'f', 1))
+          << "\n";
     s << "\n" << ladderTable(r) << "\n";
-    s << "Parameters of " << scalarmodel::name(f.model) << " ± σ\n" << formatParameters(f.stats);
-    s << "  residual rms " << QString::number(f.residualRms, 'f', 2) << " nT ("
-      << QString::number(100.0 * f.residualRms / f.fieldNt, 'f', 3) << " % of the field) over "
-      << f.samples << " samples\n";
+    s << QCoreApplication::translate("cli::support", "Parameters of %1 ± σ")
+             .arg(scalarmodel::name(f.model))
+      << "\n"
+      << formatParameters(f.stats);
+    s << "  "
+      << QCoreApplication::translate("cli::support",
+                                     "residual rms %1 nT (%2 % of the field) over %3 samples")
+             .arg(QString::number(f.residualRms, 'f', 2),
+                  QString::number(100.0 * f.residualRms / f.fieldNt, 'f', 3))
+             .arg(f.samples)
+      << "\n";
     if (f.robustScale > 0.0)
-        s << "  robust loss: δ = " << QString::number(f.robustScale, 'f', 1) << " nT, "
-          << QString::number(100.0 * f.downWeightedShare, 'f', 1)
-          << " % of the samples down-weighted\n";
+        s << "  "
+          << QCoreApplication::translate("cli::support",
+                                         "robust loss: δ = %1 nT, %2 % of the samples "
+                                         "down-weighted")
+                 .arg(QString::number(f.robustScale, 'f', 1),
+                      QString::number(100.0 * f.downWeightedShare, 'f', 1))
+          << "\n";
     s << formatVerdict(f.stats);
-    s << "\nCorrelations\n" << formatCorrelation(f.stats);
+    s << "\n"
+      << QCoreApplication::translate("cli::support", "Correlations") << "\n"
+      << formatCorrelation(f.stats);
     const auto& a = f.correction.matrix();
     const auto& b = f.correction.offset();
-    s << "\nCorrection B = A·(raw_nT − b)\n";
+    s << "\n"
+      << QCoreApplication::translate("cli::support", "Correction B = A·(raw_nT − b)") << "\n";
     s << "  b = (" << b.x() << ", " << b.y() << ", " << b.z() << ") nT\n";
     for (int i = 0; i < 3; ++i)
         s << (i == 0 ? "  A = [" : "      [") << QString::number(a(i, 0), 'f', 7) << ", "
           << QString::number(a(i, 1), 'f', 7) << ", " << QString::number(a(i, 2), 'f', 7) << "]\n";
-    s << "\nQuality gates\n";
+    s << "\n" << QCoreApplication::translate("cli::support", "Quality gates") << "\n";
     QStringList failed;
     for (const Gate& g : r.gates) {
-        s << (g.pass ? "  [pass] " : "  [FAIL] ") << g.describe() << "\n";
+        s << "  "
+          << (g.pass ? QCoreApplication::translate("cli::support", "[pass]")
+                     : QCoreApplication::translate("cli::support", "[FAIL]"))
+          << " " << g.describe() << "\n";
         if (!g.pass)
             failed << g.label;
     }
-    s << "\nVerdict: "
-      << (r.passed ? QStringLiteral("PASS: every gate passes")
-                   : QStringLiteral("FAIL: ") + failed.join(", "))
+    s << "\n"
+      << (r.passed ? QCoreApplication::translate("cli::support", "Verdict: PASS: every gate passes")
+                   : QCoreApplication::translate("cli::support", "Verdict: FAIL: %1")
+                         .arg(failed.join(QCoreApplication::translate(
+                             "cli::support", ", ", "between the failing gates"))))
       << "\n";
     return text;
 }

@@ -59,6 +59,11 @@ QString outputIsInput(const QString& flag, const QString& output, const QStringL
 std::optional<magbench::PaperParams> loadParams(const QString& spec, std::uint64_t seed,
                                                 QString* error);
 
+/// The columns `text` takes on a terminal: two for each Chinese (East Asian wide) character.
+int displayWidth(const QString& text);
+/// `text` padded with spaces to `width` terminal columns (on the left when `right`), never cut.
+QString padded(const QString& text, int width, bool right = false);
+
 /// Prints a JSON object, indented, on stdout.
 void printJson(const QJsonObject& object);
 

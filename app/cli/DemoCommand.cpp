@@ -15,16 +15,26 @@ using namespace magbench;
 int runDemo(const QStringList& args)
 {
     QCommandLineParser parser;
-    parser.setApplicationDescription(QStringLiteral(
+    parser.setApplicationDescription(QCoreApplication::translate(
+        "cli::demo",
         "The main job without a window: the simulated magnetometer on a pty, a scripted operator "
         "who follows the guidance, the fit, the gates, a saved profile and a summary."));
     parser.addOptions({
-        {"protocol", "The simulated device's wire format.", "P", "motioncal"},
-        {"rate", "Samples per second.", "HZ", "200"},
-        {"speed", "How much faster than a hand the operator turns.", "X", "2"},
-        {"seconds", "Give up after this long.", "S", "120"},
-        {"seed", "Seed of the sensor's errors and noise.", "S", "7"},
-        {"out", "The profile to save.", "PROFILE.json", "demo-profile.json"},
+        {"protocol",
+         QCoreApplication::translate("cli::demo", "The simulated device's wire format."), "P",
+         "motioncal"},
+        {"rate", QCoreApplication::translate("cli::demo", "Samples per second."), "HZ", "200"},
+        {"speed",
+         QCoreApplication::translate("cli::demo",
+                                     "How much faster than a hand the operator turns."),
+         "X", "2"},
+        {"seconds", QCoreApplication::translate("cli::demo", "Give up after this long."), "S",
+         "120"},
+        {"seed", QCoreApplication::translate("cli::demo", "Seed of the sensor's errors and noise."),
+         "S", "7"},
+        {"out", QCoreApplication::translate("cli::demo", "The profile to save."), "PROFILE.json",
+         "demo-profile.json"},
+
     });
     int code = 0;
     if (!parse(parser, args, &code))
@@ -32,7 +42,8 @@ int runDemo(const QStringList& args)
     QString error;
     const auto protocol = protocol::fromName(parser.value("protocol"));
     if (!protocol)
-        return fail(QStringLiteral("--protocol \"%1\" is not a wire format MagBench knows")
+        return fail(QCoreApplication::translate(
+                        "cli::demo", "--protocol \"%1\" is not a wire format MagBench knows")
                         .arg(parser.value("protocol")),
                     kUsageError);
     const double rate = numberOption(parser, "rate", 200, &error, 10, 5000).value_or(1);
@@ -51,28 +62,38 @@ int runDemo(const QStringList& args)
     if (!bench.connectSimulated(c, &error))
         return fail(error);
     const QString path = bench.simulatedDevice()->path();
-    out() << "Simulated " << protocol::name(c.protocol) << " magnetometer on " << path
-          << " (errors drawn from seed " << seed << "; reference field 50000 nT)" << Qt::endl;
+    out() << QCoreApplication::translate("cli::demo", "Simulated %1 magnetometer on %2 (errors "
+                                                      "drawn from seed %3; reference field 50000 "
+                                                      "nT)")
+                 .arg(protocol::name(c.protocol), path, QString::number(seed))
+          << Qt::endl;
 
     const CollectionSession& collection = bench.collection();
     QObject::connect(&bench.session(), &DeviceSession::protocolChosen,
                      [](Protocol p, const QString& why) {
-                         out() << "Decoding " << protocol::name(p) << ": " << why << Qt::endl;
+                         out() << QCoreApplication::translate("cli::demo", "Decoding %1: %2")
+                                      .arg(protocol::name(p), why)
+                               << Qt::endl;
                      });
     QObject::connect(&bench, &BenchController::reconnecting,
                      [](const QString& m) { err() << "magbench-cli: " << m << Qt::endl; });
     QObject::connect(&bench, &BenchController::stepChanged, [&](int index) {
         const auto& step = CollectionSession::steps()[static_cast<std::size_t>(index)];
-        out() << "Step " << index + 1 << "/" << CollectionSession::steps().size() << ": "
-              << step.title << ". " << step.instruction << Qt::endl;
+        out() << QCoreApplication::translate("cli::demo", "Step %1/%2: %3. %4")
+                     .arg(QString::number(index + 1),
+                          QString::number(CollectionSession::steps().size()), step.title,
+                          step.instruction)
+              << Qt::endl;
     });
     QObject::connect(&bench, &BenchController::finished, [] { QCoreApplication::quit(); });
     QTimer progress;
     QObject::connect(&progress, &QTimer::timeout, [&] {
         const MotionReading m = collection.motion();
         const auto& samples = bench.session().samples();
-        out() << QStringLiteral("  %1 s: coverage %2 %, %3 accepted of %4, turning %5°/s, jitter "
-                                "%6 nT%7")
+        out() << "  "
+              << QCoreApplication::translate(
+                     "cli::demo", "%1 s: coverage %2 %, %3 accepted of %4, turning %5°/s, jitter "
+                                  "%6 nT%7")
                      .arg(samples.empty() ? 0.0 : samples.back().t, 5, 'f', 1)
                      .arg(100.0 * collection.coverage(), 0, 'f', 0)
                      .arg(collection.accepted())
@@ -88,17 +109,24 @@ int runDemo(const QStringList& args)
 
     const bool passed = collection.finished();
     if (!passed && !bench.finishNow())
-        return fail(
-            QStringLiteral("no calibration: %1 samples accepted").arg(collection.accepted()));
+        return fail(QCoreApplication::translate("cli::demo", "no calibration: %1 samples accepted")
+                        .arg(collection.accepted()));
     bench.disconnectDevice();
     if (!collection.fit()->ok)
-        return fail(QStringLiteral("no calibration: %1").arg(collection.fit()->error));
+        return fail(QCoreApplication::translate("cli::demo", "no calibration: %1")
+                        .arg(collection.fit()->error));
     const CalibrationResult& result = *collection.fit();
     out() << "\n"
-          << (passed ? "Every gate passes" : "Gave up; the gates as they stand") << " after "
-          << collection.accepted() << " accepted samples.\n\n";
+          << (passed ? QCoreApplication::translate("cli::demo",
+                                                   "Every gate passes after %1 accepted samples.")
+                     : QCoreApplication::translate("cli::demo", "Gave up; the gates as they stand "
+                                                                "after %1 accepted samples."))
+                 .arg(collection.accepted())
+          << "\n\n";
     InputUnits nt;
-    out() << calibrationSummary(path, result, nt, QStringLiteral("given"));
+    out() << calibrationSummary(
+        path, result, nt,
+        QCoreApplication::translate("cli::demo", "given", "the source of the reference field"));
     // The paper's shake error of the whole stream, raw and with this calibration.
     std::vector<Eigen::Vector3d> stream;
     for (const TimedSample& s : bench.session().samples())
@@ -106,16 +134,25 @@ int runDemo(const QStringList& args)
     out() << shakeText(shake::attitude(stream, result.fit.correction, 1.0), DisplayUnit::NanoTesla,
                        true)
           << "\n";
-    const CalibrationProfile profile =
-        CalibrationProfile::fromCalibration(result, nt, QStringLiteral("SIM-%1").arg(seed),
-                                            QStringLiteral("given (the simulator's field)"));
+    const CalibrationProfile profile = CalibrationProfile::fromCalibration(
+        result, nt, QStringLiteral("SIM-%1").arg(seed),
+        QStringLiteral("given (the simulator's field)")); // notr: kept in the profile
     if (!profile.save(parser.value("out"), &error))
         return fail(error);
     const PaperParams truth = c.sensor.params;
-    out() << "Profile written to " << parser.value("out")
-          << "\nThe simulated sensor's true errors: "
-          << "kx " << truth.kx << ", ky " << truth.ky << ", kz " << truth.kz << ", offsets ("
-          << truth.offset.x() << ", " << truth.offset.y() << ", " << truth.offset.z() << ") nT"
+    // The numbers as a QTextStream prints them (6 significant digits).
+    auto num = [](double v) {
+        QString t;
+        QTextStream(&t) << v;
+        return t;
+    };
+    out() << QCoreApplication::translate("cli::demo", "Profile written to %1")
+                 .arg(parser.value("out"))
+          << "\n"
+          << QCoreApplication::translate("cli::demo", "The simulated sensor's true errors: kx %1, "
+                                                      "ky %2, kz %3, offsets (%4, %5, %6) nT")
+                 .arg(num(truth.kx), num(truth.ky), num(truth.kz), num(truth.offset.x()),
+                      num(truth.offset.y()), num(truth.offset.z()))
           << Qt::endl;
     return result.passed ? 0 : kGatesFailed;
 }

@@ -15,42 +15,62 @@ using namespace magbench;
 int runExport(const QStringList& args)
 {
     QCommandLineParser parser;
-    parser.setApplicationDescription(
-        QStringLiteral("Writes a calibration profile in a firmware's own format."));
-    parser.addPositionalArgument("PROFILE.json", "The calibration profile.");
+    parser.setApplicationDescription(QCoreApplication::translate(
+        "cli::export", "Writes a calibration profile in a firmware's own format."));
+    parser.addPositionalArgument(
+        "PROFILE.json", QCoreApplication::translate("cli::export", "The calibration profile."));
     parser.addOptions({
         {"format",
-         "motioncal (68-byte packet), ardupilot (.param), px4 (.params), c-header or json.",
-         "FORMAT"},
-        {"out", "The file to write (never the profile itself).", "FILE"},
-        {"instance", "ArduPilot compass 1..3 (default 1), PX4 magnetometer 0..3 (default 0).", "N"},
-        {"device-id", "PX4: the sensor's device id, written as CAL_MAGn_ID.", "ID"},
+         QCoreApplication::translate(
+             "cli::export",
+             "motioncal (68-byte packet), ardupilot (.param), px4 (.params), c-header or json."),
+         QCoreApplication::translate("cli::export", "FORMAT")},
+        {"out",
+         QCoreApplication::translate("cli::export",
+                                     "The file to write (never the profile itself)."),
+         "FILE"},
+        {"instance",
+         QCoreApplication::translate(
+             "cli::export",
+             "ArduPilot compass 1..3 (default 1), PX4 magnetometer 0..3 (default 0)."),
+         "N"},
+        {"device-id",
+         QCoreApplication::translate("cli::export",
+                                     "PX4: the sensor's device id, written as CAL_MAGn_ID."),
+         "ID"},
+
     });
     int code = 0;
     if (!parse(parser, args, &code))
         return code;
     const QStringList pos = parser.positionalArguments();
     if (pos.size() != 1)
-        return fail(QStringLiteral("export needs one PROFILE.json"), kUsageError);
+        return fail(QCoreApplication::translate("cli::export", "export needs one PROFILE.json"),
+                    kUsageError);
     if (!parser.isSet("out"))
-        return fail(QStringLiteral("export needs --out FILE"), kUsageError);
+        return fail(QCoreApplication::translate("cli::export", "export needs --out FILE"),
+                    kUsageError);
     if (const QString same = outputIsInput("out", parser.value("out"), pos); !same.isEmpty())
         return fail(same, kUsageError);
     const auto format = formatFromName(parser.value("format"));
     if (!format)
-        return fail(QStringLiteral("--format must be one of %1").arg(formatNames().join(", ")),
+        return fail(QCoreApplication::translate("cli::export", "--format must be one of %1")
+                        .arg(formatNames().join(", ")),
                     kUsageError);
     ExportOptions options;
     bool ok = true;
     if (parser.isSet("instance")) {
         options.instance = parser.value("instance").toInt(&ok);
         if (!ok)
-            return fail(QStringLiteral("--instance must be a whole number"), kUsageError);
+            return fail(
+                QCoreApplication::translate("cli::export", "--instance must be a whole number"),
+                kUsageError);
     }
     if (parser.isSet("device-id")) {
         const qulonglong id = parser.value("device-id").toULongLong(&ok, 0);
         if (!ok || id > std::numeric_limits<std::uint32_t>::max())
-            return fail(QStringLiteral("--device-id must be an unsigned 32-bit number"),
+            return fail(QCoreApplication::translate(
+                            "cli::export", "--device-id must be an unsigned 32-bit number"),
                         kUsageError);
         options.px4DeviceId = static_cast<std::uint32_t>(id);
     }
@@ -71,7 +91,9 @@ int runExport(const QStringList& args)
         return fail(error);
     for (const QString& note : result.notes)
         out() << note << Qt::endl;
-    out() << "Written " << path << " (" << result.bytes.size() << " bytes)" << Qt::endl;
+    out() << QCoreApplication::translate("cli::export", "Written %1 (%2 bytes)")
+                 .arg(path, QString::number(result.bytes.size()))
+          << Qt::endl;
     return 0;
 }
 

@@ -10,28 +10,39 @@ using namespace magbench;
 int runFitReference(const QStringList& args)
 {
     QCommandLineParser parser;
-    parser.setApplicationDescription(
-        QStringLiteral("Fits the paper's 9-parameter model to a recording that holds the true "
-                       "field vectors (columns x,y,z,ref_x,ref_y,ref_z, nT)."));
-    parser.addPositionalArgument("FILE.csv", "The recording.");
+    parser.setApplicationDescription(QCoreApplication::translate(
+        "cli::fit-reference",
+        "Fits the paper's 9-parameter model to a recording that holds the true "
+        "field vectors (columns x,y,z,ref_x,ref_y,ref_z, nT)."));
+    parser.addPositionalArgument(
+        "FILE.csv", QCoreApplication::translate("cli::fit-reference", "The recording."));
     parser.addOptions({
-        {"fix-offset", "Hold the offsets at these values (nT).", "X,Y,Z"},
-        {"exact-angle", "Fit the exact-angle projection (paper eq. 1)."},
-        {"json", "Print one JSON object."},
+        {"fix-offset",
+         QCoreApplication::translate("cli::fit-reference",
+                                     "Hold the offsets at these values (nT)."),
+         "X,Y,Z"},
+        {"exact-angle", QCoreApplication::translate(
+                            "cli::fit-reference", "Fit the exact-angle projection (paper eq. 1).")},
+        {"json", QCoreApplication::translate("cli::fit-reference", "Print one JSON object.")},
+
     });
     int code = 0;
     if (!parse(parser, args, &code))
         return code;
     const QStringList files = parser.positionalArguments();
     if (files.size() != 1)
-        return fail(QStringLiteral("fit-reference needs exactly one FILE.csv"), kUsageError);
+        return fail(QCoreApplication::translate("cli::fit-reference",
+                                                "fit-reference needs exactly one FILE.csv"),
+                    kUsageError);
 
     ReferenceFitOptions options;
     QString error;
     if (parser.isSet("fix-offset")) {
         const auto q = parseTriple(parser.value("fix-offset"), &error);
         if (!q)
-            return fail(QStringLiteral("--fix-offset: %1").arg(error), kUsageError);
+            return fail(
+                QCoreApplication::translate("cli::fit-reference", "--fix-offset: %1").arg(error),
+                kUsageError);
         options.holdOffsets(*q);
     }
     if (parser.isSet("exact-angle"))
@@ -46,7 +57,10 @@ int runFitReference(const QStringList& args)
     if (parser.isSet("json"))
         printJson(report.toJson());
     else
-        out() << "Reference-vector fit of " << files[0] << "\n" << formatFit(report) << Qt::flush;
+        out() << QCoreApplication::translate("cli::fit-reference", "Reference-vector fit of %1")
+                     .arg(files[0])
+              << "\n"
+              << formatFit(report) << Qt::flush;
     return 0;
 }
 

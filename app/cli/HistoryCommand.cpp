@@ -33,7 +33,8 @@ QString timeText(const QDateTime& t)
 
 QString passedText(const std::optional<bool>& passed)
 {
-    return passed ? (*passed ? QStringLiteral("PASS") : QStringLiteral("FAIL"))
+    return passed ? (*passed ? QCoreApplication::translate("cli::history", "PASS")
+                             : QCoreApplication::translate("cli::history", "FAIL"))
                   : QStringLiteral("—");
 }
 
@@ -42,16 +43,16 @@ QString table(const QStringList& header, const QList<QStringList>& rows)
 {
     QList<int> width;
     for (const QString& h : header)
-        width << h.size();
+        width << displayWidth(h);
     for (const QStringList& row : rows)
         for (int c = 0; c < row.size() && c < width.size(); ++c)
-            width[c] = std::max(width[c], int(row[c].size()));
+            width[c] = std::max(width[c], displayWidth(row[c]));
     auto line = [&](const QStringList& cells) {
         QString s;
         for (int c = 0; c < cells.size(); ++c) {
             if (c > 0)
                 s += QStringLiteral("  ");
-            s += c == 0 ? cells[c].leftJustified(width[c]) : cells[c].rightJustified(width[c]);
+            s += padded(cells[c], width[c], c != 0);
         }
         return s.trimmed() + QLatin1Char('\n');
     };
@@ -66,8 +67,9 @@ std::optional<qint64> idArgument(const QString& value, QString* error)
     bool ok = false;
     const qint64 id = value.toLongLong(&ok);
     if (!ok || id <= 0) {
-        *error =
-            QStringLiteral("\"%1\" is not a calibration id (a positive whole number)").arg(value);
+        *error = QCoreApplication::translate(
+                     "cli::history", "\"%1\" is not a calibration id (a positive whole number)")
+                     .arg(value);
         return std::nullopt;
     }
     return id;
@@ -89,13 +91,19 @@ int sensors(const CalibrationHistory& h, bool json)
         return 0;
     }
     if (list->empty()) {
-        out() << "no calibrations in the " << h.description() << Qt::endl;
+        out() << QCoreApplication::translate("cli::history", "no calibrations in the %1")
+                     .arg(h.description())
+              << Qt::endl;
         return 0;
     }
     QList<QStringList> rows;
     for (const auto& s : *list)
         rows << QStringList{s.sensorId, QString::number(s.calibrations), timeText(s.last)};
-    out() << table({"sensor", "calibrations", "last"}, rows) << Qt::flush;
+    out() << table({QCoreApplication::translate("cli::history", "sensor"),
+                    QCoreApplication::translate("cli::history", "calibrations"),
+                    QCoreApplication::translate("cli::history", "last")},
+                   rows)
+          << Qt::flush;
     return 0;
 }
 
@@ -119,13 +127,20 @@ int list(const CalibrationHistory& h, const QString& sensorId, bool json)
         return 0;
     }
     if (entries->empty())
-        return fail(QStringLiteral("no calibrations of sensor \"%1\" in the %2")
+        return fail(QCoreApplication::translate("cli::history",
+                                                "no calibrations of sensor \"%1\" in the %2")
                         .arg(sensorId, h.description()));
     QList<QStringList> rows;
     for (const auto& e : *entries)
         rows << QStringList{QString::number(e.id), timeText(e.created),      e.model,
                             passedText(e.passed),  text(e.residualRmsNt, 4), e.operatorName};
-    out() << table({"id", "created", "model", "verdict", "residual_nT", "operator"}, rows)
+    out() << table({QCoreApplication::translate("cli::history", "id"),
+                    QCoreApplication::translate("cli::history", "created"),
+                    QCoreApplication::translate("cli::history", "model"),
+                    QCoreApplication::translate("cli::history", "verdict"),
+                    QCoreApplication::translate("cli::history", "residual_nT"),
+                    QCoreApplication::translate("cli::history", "operator")},
+                   rows)
           << Qt::flush;
     return 0;
 }
@@ -141,31 +156,50 @@ int show(const CalibrationHistory& h, qint64 id, bool json)
         return 0;
     }
     const QJsonObject q = p->quality;
-    out() << "calibration " << id << " of sensor " << p->sensorId << "\n"
-          << "  created    " << timeText(p->created) << "\n"
-          << "  operator   " << (p->operatorName.isEmpty() ? "—" : p->operatorName) << "\n"
-          << "  model      " << p->model << "\n"
-          << "  verdict    "
-          << passedText(q.value("passed").isBool() ? std::optional<bool>(q.value("passed").toBool())
-                                                   : std::nullopt)
+    // A label and its value, the values in one column.
+    auto field = [](const QString& label, const QString& value) {
+        return QStringLiteral("  ") + padded(label, 11) + value + QLatin1Char('\n');
+    };
+    out() << QCoreApplication::translate("cli::history", "calibration %1 of sensor %2")
+                 .arg(QString::number(id), p->sensorId)
           << "\n"
-          << "  residual   " << text(q.value("residual_rms_nT").toDouble(std::nan("")), 4)
-          << " nT rms\n"
-          << "  reference  " << text(p->referenceFieldNt, 8) << " nT (" << p->referenceSource
-          << ")\n"
-          << "  units      " << p->inputUnits << " (" << text(p->inputNtPerUnit) << " nT each)\n";
+          << field(QCoreApplication::translate("cli::history", "created"), timeText(p->created))
+          << field(QCoreApplication::translate("cli::history", "operator"),
+                   p->operatorName.isEmpty() ? QStringLiteral("—") : p->operatorName)
+          << field(QCoreApplication::translate("cli::history", "model"), p->model)
+          << field(QCoreApplication::translate("cli::history", "verdict"),
+                   passedText(q.value("passed").isBool()
+                                  ? std::optional<bool>(q.value("passed").toBool())
+                                  : std::nullopt))
+          << field(QCoreApplication::translate("cli::history", "residual"),
+                   QCoreApplication::translate("cli::history", "%1 nT rms")
+                       .arg(text(q.value("residual_rms_nT").toDouble(std::nan("")), 4)))
+          << field(
+                 QCoreApplication::translate("cli::history", "reference"),
+                 QStringLiteral("%1 nT (%2)").arg(text(p->referenceFieldNt, 8), p->referenceSource))
+          << field(QCoreApplication::translate("cli::history", "units"),
+                   QCoreApplication::translate("cli::history", "%1 (%2 nT each)")
+                       .arg(p->inputUnits, text(p->inputNtPerUnit)));
     if (!p->recording.isEmpty())
-        out() << "  recording  " << p->recording << "\n";
+        out() << field(QCoreApplication::translate("cli::history", "recording"), p->recording);
     QList<QStringList> rows;
     for (int i = 0; i < p->parameterNames.size(); ++i)
         rows << QStringList{p->parameterNames[i], text(p->parameters[i]), text(p->sigma[i], 3)};
-    out() << "\n" << table({"parameter", "value", "sigma"}, rows);
+    out() << "\n"
+          << table({QCoreApplication::translate("cli::history", "parameter"),
+                    QCoreApplication::translate("cli::history", "value"),
+                    QCoreApplication::translate("cli::history", "sigma")},
+                   rows);
     const auto& m = p->correction.matrix();
     const auto& b = p->correction.offset();
-    out() << "\ncorrection B = matrix * (raw_nT - offset_nT)\n";
+    out() << "\n"
+          << QCoreApplication::translate("cli::history",
+                                         "correction B = matrix * (raw_nT - offset_nT)")
+          << "\n";
     for (int r = 0; r < 3; ++r)
-        out() << "  [" << text(m(r, 0)) << ", " << text(m(r, 1)) << ", " << text(m(r, 2))
-              << "]   offset " << text(b[r], 8) << " nT\n";
+        out() << "  [" << text(m(r, 0)) << ", " << text(m(r, 1)) << ", " << text(m(r, 2)) << "]   "
+              << QCoreApplication::translate("cli::history", "offset %1 nT").arg(text(b[r], 8))
+              << "\n";
     out() << Qt::flush;
     return 0;
 }
@@ -190,8 +224,10 @@ int compare(const CalibrationHistory& h, qint64 a, qint64 b, bool json)
         return 0;
     }
     if (changes->empty())
-        return fail(
-            QStringLiteral("calibrations %1 and %2 have no parameter in common").arg(a).arg(b));
+        return fail(QCoreApplication::translate(
+                        "cli::history", "calibrations %1 and %2 have no parameter in common")
+                        .arg(a)
+                        .arg(b));
     QList<QStringList> rows;
     for (const auto& c : *changes)
         rows << QStringList{c.name,
@@ -203,8 +239,15 @@ int compare(const CalibrationHistory& h, qint64 a, qint64 b, bool json)
                             std::isfinite(c.changeSigmas)
                                 ? QString::number(c.changeSigmas, 'f', 2) + QStringLiteral(" σ")
                                 : QStringLiteral("—")};
-    out() << "calibration " << b << " against " << a << " (change in units of sqrt(σa² + σb²)):\n"
-          << table({"parameter", "a", "σa", "b", "σb", "b−a", "change"}, rows) << Qt::flush;
+    out() << QCoreApplication::translate(
+                 "cli::history", "calibration %1 against %2 (change in units of sqrt(σa² + σb²)):")
+                 .arg(b)
+                 .arg(a)
+          << "\n"
+          << table({QCoreApplication::translate("cli::history", "parameter"), "a", "σa", "b", "σb",
+                    "b−a", QCoreApplication::translate("cli::history", "change")},
+                   rows)
+          << Qt::flush;
     return 0;
 }
 
@@ -219,10 +262,13 @@ int drift(const CalibrationHistory& h, const QString& sensorId, const QString& n
         if (!names)
             return fail(error);
         if (names->isEmpty())
-            return fail(QStringLiteral("no calibrations of sensor \"%1\" in the %2")
+            return fail(QCoreApplication::translate("cli::history",
+                                                    "no calibrations of sensor \"%1\" in the %2")
                             .arg(sensorId, h.description()));
-        return fail(QStringLiteral("no calibration of sensor \"%1\" has a parameter \"%2\"; its "
-                                   "parameters: %3")
+        return fail(QCoreApplication::translate(
+                        "cli::history",
+                        "no calibration of sensor \"%1\" has a parameter \"%2\"; its "
+                        "parameters: %3")
                         .arg(sensorId, name, names->join(", ")));
     }
     if (json) {
@@ -240,8 +286,16 @@ int drift(const CalibrationHistory& h, const QString& sensorId, const QString& n
     for (const auto& p : *points)
         rows << QStringList{QString::number(p.id), timeText(p.created), text(p.value),
                             text(p.sigma, 3), text(p.value - first, 4)};
-    out() << name << " of " << sensorId << ", oldest first:\n"
-          << table({"id", "created", "value", "sigma", "since first"}, rows) << Qt::flush;
+    out() << QCoreApplication::translate("cli::history", "%1 of %2, oldest first:")
+                 .arg(name, sensorId)
+          << "\n"
+          << table({QCoreApplication::translate("cli::history", "id"),
+                    QCoreApplication::translate("cli::history", "created"),
+                    QCoreApplication::translate("cli::history", "value"),
+                    QCoreApplication::translate("cli::history", "sigma"),
+                    QCoreApplication::translate("cli::history", "since first")},
+                   rows)
+          << Qt::flush;
     return 0;
 }
 
@@ -250,7 +304,8 @@ int drift(const CalibrationHistory& h, const QString& sensorId, const QString& n
 int runHistory(const QStringList& args)
 {
     QCommandLineParser parser;
-    parser.setApplicationDescription(QStringLiteral(
+    parser.setApplicationDescription(QCoreApplication::translate(
+        "cli::history",
         "The calibration history database.\n"
         "  sensors                every sensor, with its number of calibrations and the last\n"
         "  list SENSOR            a sensor's calibrations, oldest first\n"
@@ -258,14 +313,17 @@ int runHistory(const QStringList& args)
         "  compare ID1 ID2        the change of every parameter from ID1 to ID2, in σ\n"
         "  drift SENSOR PARAM     one parameter of a sensor over time\n"
         "  add PROFILE.json       store a profile that calibrate --out wrote"));
-    parser.addPositionalArgument("ACTION", "sensors, list, show, compare, drift or add.");
+    parser.addPositionalArgument(
+        "ACTION",
+        QCoreApplication::translate("cli::history", "sensors, list, show, compare, drift or add."));
     parser.addOptions({
         {"db",
-         QStringLiteral("The database: an SQLite file (default %1) or "
-                        "postgresql://user[:password]@host:port/dbname[?host=/socket/dir&…].")
+         QCoreApplication::translate(
+             "cli::history", "The database: an SQLite file (default %1) or "
+                             "postgresql://user[:password]@host:port/dbname[?host=/socket/dir&…].")
              .arg(CalibrationHistory::defaultPath()),
-         "SPEC"},
-        {"json", "One JSON object on stdout."},
+         QCoreApplication::translate("cli::history", "SPEC")},
+        {"json", QCoreApplication::translate("cli::history", "One JSON object on stdout.")},
     });
     // "-1" would be taken for an option; as an id it gets the id's own message.
     for (const QString& a : args.mid(1)) {
@@ -282,8 +340,10 @@ int runHistory(const QStringList& args)
         return code;
     const QStringList pos = parser.positionalArguments();
     if (pos.isEmpty())
-        return fail(QStringLiteral("history needs an action: sensors, list, show, compare, drift "
-                                   "or add (see --help)"),
+        return fail(QCoreApplication::translate(
+                        "cli::history",
+                        "history needs an action: sensors, list, show, compare, drift "
+                        "or add (see --help)"),
                     kUsageError);
     const QString action = pos[0];
     const QStringList rest = pos.mid(1);
@@ -291,20 +351,24 @@ int runHistory(const QStringList& args)
                                           {"compare", 2}, {"drift", 2}, {"add", 1}};
     const auto it = arity.find(action);
     if (it == arity.end())
-        return fail(QStringLiteral("unknown history action \"%1\": sensors, list, show, compare, "
-                                   "drift or add")
+        return fail(QCoreApplication::translate(
+                        "cli::history",
+                        "unknown history action \"%1\": sensors, list, show, compare, "
+                        "drift or add")
                         .arg(action),
                     kUsageError);
     if (rest.size() != it->second) {
-        static const std::map<QString, QString> usage = {{"sensors", "history sensors"},
-                                                         {"list", "history list SENSOR"},
-                                                         {"show", "history show ID"},
-                                                         {"compare", "history compare ID1 ID2"},
-                                                         {"drift", "history drift SENSOR PARAM"},
-                                                         {"add", "history add PROFILE.json"}};
-        return fail(
-            QStringLiteral("usage: magbench-cli %1 [--db SPEC] [--json]").arg(usage.at(action)),
-            kUsageError);
+        static const std::map<QString, QString> usage = {
+            {"sensors", "history sensors"},          // notr
+            {"list", "history list SENSOR"},         // notr
+            {"show", "history show ID"},             // notr
+            {"compare", "history compare ID1 ID2"},  // notr
+            {"drift", "history drift SENSOR PARAM"}, // notr
+            {"add", "history add PROFILE.json"}};    // notr
+        return fail(QCoreApplication::translate("cli::history",
+                                                "usage: magbench-cli %1 [--db SPEC] [--json]")
+                        .arg(usage.at(action)),
+                    kUsageError);
     }
 
     QString error;
@@ -344,8 +408,10 @@ int runHistory(const QStringList& args)
     if (json)
         printJson({{"id", *id}, {"sensor_id", profile->sensorId}});
     else
-        out() << "added calibration " << *id << " of sensor " << profile->sensorId << " to the "
-              << history.description() << Qt::endl;
+        out() << QCoreApplication::translate("cli::history",
+                                             "added calibration %1 of sensor %2 to the %3")
+                     .arg(QString::number(*id), profile->sensorId, history.description())
+              << Qt::endl;
     return 0;
 }
 

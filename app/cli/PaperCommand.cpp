@@ -10,18 +10,17 @@ namespace {
 
 using namespace magbench;
 
-void row(QTextStream& s, const QString& what, const QString& ours, const QString& paper)
+void row(QString& s, const QString& what, const QString& ours, const QString& paper)
 {
-    s.setFieldAlignment(QTextStream::AlignLeft);
-    s << "  " << qSetFieldWidth(44) << what << qSetFieldWidth(26) << ours << qSetFieldWidth(0)
-      << paper << "\n";
+    s += QStringLiteral("  ") + padded(what, 44) + padded(ours, 26) + paper + QLatin1Char('\n');
 }
 
-/// The rows of one section of paperFigures(), under a heading.
-void section(QTextStream& s, const std::vector<PaperFigure>& rows, const QString& name)
+/// The rows of one section of paperFigures(), under its heading.
+void section(QString& s, const std::vector<PaperFigure>& rows, const QString& name)
 {
-    s << name << "\n";
-    row(s, "", "MagBench", "paper");
+    s += name + QLatin1Char('\n');
+    row(s, QString(), QStringLiteral("MagBench"),
+        QCoreApplication::translate("cli::paper", "paper", "the column of the paper's figures"));
     for (const auto& f : rows) {
         if (f.section == name)
             row(s, f.figure, f.ours, f.printed);
@@ -30,25 +29,40 @@ void section(QTextStream& s, const std::vector<PaperFigure>& rows, const QString
 
 QString humanReport(const PaperReproduction& r)
 {
-    QString text;
-    QTextStream s(&text);
+    QString s;
     const auto truth = PaperParams::paperTrue();
     const auto table1 = PaperParams::paperTable1();
-    s << "MagBench reproduction of the paper's section 2\n"
-         "(field 50 000 nT at 43° inclination, noise-free; sweep φ = 1° to 361°)\n\n";
+    s += QCoreApplication::translate("cli::paper",
+                                     "MagBench reproduction of the paper's section 2") +
+         QLatin1Char('\n') +
+         QCoreApplication::translate("cli::paper", "(field 50 000 nT at 43° inclination, "
+                                                   "noise-free; sweep φ = 1° to 361°)") +
+         QStringLiteral("\n\n");
     const auto rows = paperFigures(r);
-    section(s, rows, "Raw output");
-    s << "\nTable 1: reference-vector fit of the 1° sweep, offsets held at the zero-offset "
-         "device's values\n";
-    s << formatFit(r.fitKnownOffset, &truth, &table1);
-    s << "\nThe same fit with the offsets free\n";
-    s << formatFit(r.fitFreeOffset, &truth, &table1);
-
-    s << "\n";
-    section(s, rows, "Corrected with the paper's rounded Table-1 estimates");
-    s << "\n";
-    section(s, rows, "Corrected with MagBench's own estimates");
-    return text;
+    // The sections in their order (raw, corrected with the paper's estimates, with ours),
+    // whatever their names.
+    QStringList sections;
+    for (const auto& f : rows) {
+        if (!sections.contains(f.section))
+            sections << f.section;
+    }
+    if (!sections.isEmpty())
+        section(s, rows, sections[0]);
+    s += QLatin1Char('\n') +
+         QCoreApplication::translate("cli::paper", "Table 1: reference-vector fit of the 1° "
+                                                   "sweep, offsets held at the zero-offset "
+                                                   "device's values") +
+         QLatin1Char('\n');
+    s += formatFit(r.fitKnownOffset, &truth, &table1);
+    s += QLatin1Char('\n') +
+         QCoreApplication::translate("cli::paper", "The same fit with the offsets free") +
+         QLatin1Char('\n');
+    s += formatFit(r.fitFreeOffset, &truth, &table1);
+    for (int i = 1; i < sections.size(); ++i) {
+        s += QLatin1Char('\n');
+        section(s, rows, sections[i]);
+    }
+    return s;
 }
 
 } // namespace
@@ -57,18 +71,22 @@ int runPaper(const QStringList& args)
 {
     QCommandLineParser parser;
     parser.setApplicationDescription(
-        QStringLiteral("Reproduces section 2 of the paper: raw and corrected sweeps, shake error, "
-                       "the Table-1 fit and its identifiability."));
-    parser.addOption({QStringLiteral("json"), QStringLiteral("Print one JSON object.")});
+        QCoreApplication::translate("cli::paper", "Reproduces section 2 of the paper: raw and "
+                                                  "corrected sweeps, shake error, the Table-1 fit "
+                                                  "and its identifiability."));
+    parser.addOption({QStringLiteral("json"),
+                      QCoreApplication::translate("cli::paper", "Print one JSON object.")});
     int code = 0;
     if (!parse(parser, args, &code))
         return code;
     if (!parser.positionalArguments().isEmpty())
-        return fail(QStringLiteral("paper takes no file arguments"), kUsageError);
+        return fail(QCoreApplication::translate("cli::paper", "paper takes no file arguments"),
+                    kUsageError);
 
     const PaperReproduction r = reproducePaper();
     if (!r.fitKnownOffset.ok)
-        return fail(QStringLiteral("the Table-1 fit failed: %1").arg(r.fitKnownOffset.error));
+        return fail(QCoreApplication::translate("cli::paper", "the Table-1 fit failed: %1")
+                        .arg(r.fitKnownOffset.error));
     if (parser.isSet(QStringLiteral("json")))
         printJson(r.toJson());
     else

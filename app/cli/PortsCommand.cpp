@@ -8,7 +8,8 @@ namespace cli {
 int runPorts(const QStringList& args)
 {
     QCommandLineParser parser;
-    parser.setApplicationDescription(QStringLiteral(
+    parser.setApplicationDescription(QCoreApplication::translate(
+        "cli::ports",
         "Lists the serial ports the system knows. Any other path (a pty, a symlink) can be given "
         "to record --port as it is."));
     int code = 0;
@@ -16,8 +17,9 @@ int runPorts(const QStringList& args)
         return code;
     const auto ports = magbench::SerialLink::availablePorts();
     if (ports.isEmpty())
-        out() << "no serial ports found (a USB adapter not plugged in? a pty path can still be "
-                 "given by hand)"
+        out() << QCoreApplication::translate("cli::ports",
+                                             "no serial ports found (a USB adapter not plugged "
+                                             "in? a pty path can still be given by hand)")
               << Qt::endl;
     for (const auto& p : ports)
         out() << p.path << (p.description.isEmpty() ? QString() : "  " + p.description) << Qt::endl;

@@ -25,23 +25,39 @@ void quitOnSignal(int)
 int runRecord(const QStringList& args)
 {
     QCommandLineParser parser;
-    parser.setApplicationDescription(QStringLiteral(
+    parser.setApplicationDescription(QCoreApplication::translate(
+        "cli::record",
         "Records from a serial port: decoded samples to FILE.csv (t,x,y,z in nT, then the raw "
         "numbers) and every byte to FILE.csv.bytes, flushed as they arrive. Exit 0 with samples, "
         "1 when none were recorded (the reason is said), 2 usage."));
     parser.addOptions({
-        {"port", "The port: /dev/ttyUSB0, a pty, … (magbench-cli ports lists them)", "PATH"},
-        {"protocol", "auto, motioncal, uni, hmr2300-ascii, hmr2300-binary or csv.", "P", "auto"},
-        {"baud", "Baud rate, or auto (try the usual rates until the format is recognised).", "N",
-         "115200"},
-        {"seconds", "Stop after this long, up to 2 000 000 s (default: until Ctrl-C).", "S"},
-        {"out", "The recording to write.", "FILE.csv"},
+        {"port",
+         QCoreApplication::translate(
+             "cli::record", "The port: /dev/ttyUSB0, a pty, … (magbench-cli ports lists them)"),
+         QCoreApplication::translate("cli::record", "PATH")},
+        {"protocol",
+         QCoreApplication::translate("cli::record",
+                                     "auto, motioncal, uni, hmr2300-ascii, hmr2300-binary or csv."),
+         "P", "auto"},
+        {"baud",
+         QCoreApplication::translate(
+             "cli::record",
+             "Baud rate, or auto (try the usual rates until the format is recognised)."),
+         "N", "115200"},
+        {"seconds",
+         QCoreApplication::translate(
+             "cli::record", "Stop after this long, up to 2 000 000 s (default: until Ctrl-C)."),
+         "S"},
+        {"out", QCoreApplication::translate("cli::record", "The recording to write."), "FILE.csv"},
+
     });
     int code = 0;
     if (!parse(parser, args, &code))
         return code;
     if (!parser.isSet("port") || !parser.isSet("out"))
-        return fail(QStringLiteral("record needs --port PATH and --out FILE.csv"), kUsageError);
+        return fail(QCoreApplication::translate("cli::record",
+                                                "record needs --port PATH and --out FILE.csv"),
+                    kUsageError);
     SessionOptions o;
     o.serial.port = parser.value("port");
     QString error;
@@ -55,8 +71,9 @@ int runRecord(const QStringList& args)
     if (parser.value("protocol") != "auto") {
         o.protocol = protocol::fromName(parser.value("protocol"));
         if (!o.protocol)
-            return fail(QStringLiteral("--protocol \"%1\": use auto or one of motioncal, uni, "
-                                       "hmr2300-ascii, hmr2300-binary, csv")
+            return fail(QCoreApplication::translate(
+                            "cli::record", "--protocol \"%1\": use auto or one of motioncal, uni, "
+                                           "hmr2300-ascii, hmr2300-binary, csv")
                             .arg(parser.value("protocol")),
                         kUsageError);
     }
@@ -76,7 +93,9 @@ int runRecord(const QStringList& args)
             silenceSaid.start();
         QString line = m;
         if (s == LinkState::Failed && session.link().failure() == LinkFailure::NoSuchPort)
-            line += QStringLiteral(" (magbench-cli ports lists the ports there are)");
+            line = QCoreApplication::translate("cli::record",
+                                               "%1 (magbench-cli ports lists the ports there are)")
+                       .arg(m);
         err() << "magbench-cli: " << line << Qt::endl;
         if (s == LinkState::Failed) {
             failure = line;
@@ -84,7 +103,9 @@ int runRecord(const QStringList& args)
         }
     });
     QObject::connect(&session, &DeviceSession::formatFoundChanged, [](const QString& summary) {
-        err() << "magbench-cli: receiving " << summary << Qt::endl;
+        err() << "magbench-cli: "
+              << QCoreApplication::translate("cli::record", "receiving %1").arg(summary)
+              << Qt::endl;
     });
     QObject::connect(&session, &DeviceSession::probing,
                      [](const QString& m) { err() << "magbench-cli: " << m << Qt::endl; });
@@ -102,7 +123,10 @@ int runRecord(const QStringList& args)
         QCoreApplication::quit();
     });
     QObject::connect(&session, &DeviceSession::protocolChosen, [](Protocol p, const QString& why) {
-        err() << "magbench-cli: decoding " << protocol::name(p) << " (" << why << ")" << Qt::endl;
+        err() << "magbench-cli: "
+              << QCoreApplication::translate("cli::record", "decoding %1 (%2)")
+                     .arg(protocol::name(p), why)
+              << Qt::endl;
     });
     if (!session.start(o, &error))
         return fail(error);
@@ -116,33 +140,45 @@ int runRecord(const QStringList& args)
     const RejectCounts rejects = session.rejects();
     const auto samples = session.sampleCount();
     if (!session.recordingError().isEmpty()) {
-        out() << "received " << samples << " samples, but " << o.recordPath
-              << " could not be written: " << session.recordingError() << Qt::endl;
+        out() << QCoreApplication::translate("cli::record",
+                                             "received %1 samples, but %2 could not be written: %3")
+                     .arg(QString::number(samples), o.recordPath, session.recordingError())
+              << Qt::endl;
         return kDataError;
     }
-    out() << "recorded " << samples << " samples ("
-          << (session.protocol() ? protocol::name(*session.protocol())
-                                 : QStringLiteral("format not recognised"))
-          << ") from " << session.bytesReceived() << " bytes"
-          << (session.link().failure() == LinkFailure::None || samples > 0
-                  ? QStringLiteral(" to ") + o.recordPath
-                  : QString())
-          << "; " << rejects.summary() << Qt::endl;
+    const QString format =
+        session.protocol() ? protocol::name(*session.protocol())
+                           : QCoreApplication::translate("cli::record", "format not recognised");
+    if (session.link().failure() == LinkFailure::None || samples > 0)
+        out() << QCoreApplication::translate("cli::record",
+                                             "recorded %1 samples (%2) from %3 bytes to %4; %5")
+                     .arg(QString::number(samples), format,
+                          QString::number(session.bytesReceived()), o.recordPath, rejects.summary())
+              << Qt::endl;
+    else
+        out() << QCoreApplication::translate("cli::record",
+                                             "recorded %1 samples (%2) from %3 bytes; %4")
+                     .arg(QString::number(samples), format,
+                          QString::number(session.bytesReceived()), rejects.summary())
+              << Qt::endl;
     if (!failure.isEmpty())
         return kDataError;
     if (samples > 0)
         return 0;
     // Nothing recorded is a failure, with its reason.
     if (session.bytesReceived() == 0)
-        return fail(QStringLiteral("no sample: nothing arrived from %1. Is the device on and "
-                                   "sending? Check the cable and the baud rate (--baud).")
+        return fail(QCoreApplication::translate(
+                        "cli::record", "no sample: nothing arrived from %1. Is the device on and "
+                                       "sending? Check the cable and the baud rate (--baud).")
                         .arg(o.serial.port));
-    return fail(QStringLiteral("no sample: %1")
-                    .arg(!session.undecodableMessage().isEmpty()
-                             ? session.undecodableMessage()
-                             : QStringLiteral("%1 bytes arrived but none decoded. Check the baud "
-                                              "rate (--baud) and the format (--protocol).")
-                                   .arg(session.bytesReceived())));
+    return fail(
+        QCoreApplication::translate("cli::record", "no sample: %1")
+            .arg(!session.undecodableMessage().isEmpty()
+                     ? session.undecodableMessage()
+                     : QCoreApplication::translate(
+                           "cli::record", "%1 bytes arrived but none decoded. Check the baud "
+                                          "rate (--baud) and the format (--protocol).")
+                           .arg(session.bytesReceived())));
 }
 
 } // namespace cli

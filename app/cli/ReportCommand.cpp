@@ -2,6 +2,7 @@
 #include "Commands.h"
 
 #include "Certificate.h"
+#include "CertificatePages.h"
 #include "io/RecordingCsv.h"
 #include "profile/CalibrationProfile.h"
 
@@ -16,28 +17,47 @@ int runReport(const QStringList& args)
 {
     QCommandLineParser parser;
     parser.setApplicationDescription(
-        QStringLiteral("Writes the calibration certificate of a profile as an A4 PDF: the "
-                       "parameters ± σ, the gates and the verdict, and, with the recording, the "
-                       "total field, the shake error and the coverage map."));
-    parser.addPositionalArgument("PROFILE.json", "A calibration profile (magbench-cli calibrate "
-                                                 "--out).");
+        QCoreApplication::translate(
+            "cli::report",
+            "Writes the calibration certificate of a profile as an A4 PDF: the "
+            "parameters ± σ, the gates and the verdict, and, with the recording, the "
+            "total field, the shake error and the coverage map.") +
+        QLatin1Char('\n') +
+        QCoreApplication::translate("cli::report", "--lang en|zh_CN chooses the certificate's "
+                                                   "language (default: the system's)."));
+    parser.addPositionalArgument(
+        "PROFILE.json",
+        QCoreApplication::translate("cli::report", "A calibration profile (magbench-cli calibrate "
+                                                   "--out)."));
     parser.addOptions({
-        {"pdf", "Write the certificate here.", "FILE.pdf"},
+        {"pdf", QCoreApplication::translate("cli::report", "Write the certificate here."),
+         "FILE.pdf"},
         {"recording",
-         "The recording the profile came from (default: the profile's own, when that file "
-         "exists).",
+         QCoreApplication::translate(
+             "cli::report",
+             "The recording the profile came from (default: the profile's own, when that file "
+             "exists)."),
          "FILE.csv"},
-        {"png-dir", "Also write each page as an image (page-1.png, …) into this folder.", "DIR"},
-        {"dpi", "Resolution of the page images.", "DPI", "150"},
+        {"png-dir",
+         QCoreApplication::translate(
+             "cli::report", "Also write each page as an image (page-1.png, …) into this folder."),
+         "DIR"},
+        {"dpi", QCoreApplication::translate("cli::report", "Resolution of the page images."), "DPI",
+         "150"},
+
     });
     int code = 0;
     if (!parse(parser, args, &code))
         return code;
     const QStringList files = parser.positionalArguments();
     if (files.size() != 1)
-        return fail(QStringLiteral("report needs exactly one PROFILE.json"), kUsageError);
+        return fail(
+            QCoreApplication::translate("cli::report", "report needs exactly one PROFILE.json"),
+            kUsageError);
     if (!parser.isSet("pdf") && !parser.isSet("png-dir"))
-        return fail(QStringLiteral("report needs --pdf FILE.pdf (or --png-dir DIR)"), kUsageError);
+        return fail(QCoreApplication::translate("cli::report",
+                                                "report needs --pdf FILE.pdf (or --png-dir DIR)"),
+                    kUsageError);
     QString error;
     const auto dpi = numberOption(parser, "dpi", 150, &error, 24, 600);
     if (!dpi)
@@ -64,31 +84,53 @@ int runReport(const QStringList& args)
             input.rawNt.push_back(v * profile->inputNtPerUnit);
         const int total = profile->quality.value("samples_total").toInt(-1);
         if (total >= 0 && total != rec->size())
-            err() << "magbench-cli: note: " << recording << " has " << rec->size()
-                  << " samples, the profile was made from " << total << Qt::endl;
+            err() << "magbench-cli: "
+                  << QCoreApplication::translate(
+                         "cli::report", "note: %1 has %2 samples, the profile was made from %3")
+                         .arg(recording, QString::number(rec->size()), QString::number(total))
+                  << Qt::endl;
     } else {
-        err() << "magbench-cli: note: "
-              << (recording.isEmpty() ? QStringLiteral("the profile names no recording")
-                                      : QStringLiteral("recording %1 not found").arg(recording))
-              << "; the certificate says \"recording not available: plots omitted\"" << Qt::endl;
+        // The certificate's own words, in its language.
+        const QString note = certificate::noSamplesNote();
+        err() << "magbench-cli: "
+              << (recording.isEmpty()
+                      ? QCoreApplication::translate("cli::report",
+                                                    "note: the profile names no recording; the "
+                                                    "certificate says \"%1\"")
+                            .arg(note)
+                      : QCoreApplication::translate("cli::report",
+                                                    "note: recording %1 not found; the "
+                                                    "certificate says \"%2\"")
+                            .arg(recording, note))
+              << Qt::endl;
     }
 
     if (parser.isSet("pdf")) {
         if (!writeCertificatePdf(input, parser.value("pdf"), &error))
             return fail(error);
-        out() << "Certificate written to " << parser.value("pdf") << " (" << kCertificatePages
-              << " pages" << (input.hasSamples() ? "" : ", without plots") << ")\n";
+        out() << (input.hasSamples()
+                      ? QCoreApplication::translate("cli::report",
+                                                    "Certificate written to %1 (%2 pages)")
+                      : QCoreApplication::translate(
+                            "cli::report", "Certificate written to %1 (%2 pages, without plots)"))
+                     .arg(parser.value("pdf"), QString::number(kCertificatePages))
+              << "\n";
     }
     if (parser.isSet("png-dir")) {
         const QString dir = parser.value("png-dir");
         if (!QDir().mkpath(dir))
-            return fail(QStringLiteral("--png-dir %1: cannot be created").arg(dir));
+            return fail(
+                QCoreApplication::translate("cli::report", "--png-dir %1: cannot be created")
+                    .arg(dir));
         const auto pages = renderCertificatePages(input, static_cast<int>(*dpi));
         for (std::size_t i = 0; i < pages.size(); ++i) {
             const QString path = QDir(dir).filePath(QStringLiteral("page-%1.png").arg(i + 1));
             if (!pages[i].save(path, "PNG"))
-                return fail(QStringLiteral("%1: cannot be written").arg(path));
-            out() << "Page " << i + 1 << " written to " << path << "\n";
+                return fail(
+                    QCoreApplication::translate("cli::report", "%1: cannot be written").arg(path));
+            out() << QCoreApplication::translate("cli::report", "Page %1 written to %2")
+                         .arg(QString::number(i + 1), path)
+                  << "\n";
         }
     }
     out() << Qt::flush;

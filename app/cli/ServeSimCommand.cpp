@@ -40,39 +40,75 @@ std::optional<DeviceMotion> motionFromName(const QString& n)
 int runServeSim(const QStringList& args)
 {
     QCommandLineParser parser;
-    parser.setApplicationDescription(QStringLiteral(
+    parser.setApplicationDescription(QCoreApplication::translate(
+        "cli::serve-sim",
         "The simulated magnetometer: opens a pseudo-terminal, prints its path on the first line, "
         "and streams samples as the device's firmware would until stopped (Ctrl-C)."));
     parser.addOptions({
-        {"protocol", "motioncal, uni, hmr2300-ascii, hmr2300-binary or csv.", "P", "motioncal"},
-        {"rate", "Samples per second.", "HZ", "100"},
-        {"trajectory", "tumble (a hand), sphere, sweep, shake or yaw.", "T", "tumble"},
-        {"params", "Sensor errors: paper, random, or a JSON file.", "paper|random|FILE", "paper"},
-        {"noise", "Gaussian noise per axis (nT).", "NT", "20"},
-        {"seed", "Seed of the motion, errors and noise.", "S", "1"},
-        {"field", "Field magnitude (nT).", "NT", "50000"},
-        {"inclination", "Field inclination (degrees).", "DEG", "60"},
-        {"replay", "Stream this recording (x,y,z in nT) instead of simulating.", "FILE"},
-        {"seconds", "Stop after this long (default: until stopped).", "S"},
-        {"samples", "Stop after this many samples.", "N"},
-        {"garbage-every", "Fault: a burst of random bytes after every N-th sample.", "N"},
-        {"lose-calibrations", "Fault: the first N calibration packets are lost (no echo).", "N"},
-        {"baud", "The device's UART rate: a client at another rate reads garbage.", "BAUD"},
+        {"protocol",
+         QCoreApplication::translate("cli::serve-sim",
+                                     "motioncal, uni, hmr2300-ascii, hmr2300-binary or csv."),
+         "P", "motioncal"},
+        {"rate", QCoreApplication::translate("cli::serve-sim", "Samples per second."), "HZ", "100"},
+        {"trajectory",
+         QCoreApplication::translate("cli::serve-sim",
+                                     "tumble (a hand), sphere, sweep, shake or yaw."),
+         "T", "tumble"},
+        {"params",
+         QCoreApplication::translate("cli::serve-sim",
+                                     "Sensor errors: paper, random, or a JSON file."),
+         "paper|random|FILE", "paper"},
+        {"noise", QCoreApplication::translate("cli::serve-sim", "Gaussian noise per axis (nT)."),
+         "NT", "20"},
+        {"seed",
+         QCoreApplication::translate("cli::serve-sim", "Seed of the motion, errors and noise."),
+         "S", "1"},
+        {"field", QCoreApplication::translate("cli::serve-sim", "Field magnitude (nT)."), "NT",
+         "50000"},
+        {"inclination",
+         QCoreApplication::translate("cli::serve-sim", "Field inclination (degrees)."), "DEG",
+         "60"},
+        {"replay",
+         QCoreApplication::translate("cli::serve-sim",
+                                     "Stream this recording (x,y,z in nT) instead of simulating."),
+         "FILE"},
+        {"seconds",
+         QCoreApplication::translate("cli::serve-sim",
+                                     "Stop after this long (default: until stopped)."),
+         "S"},
+        {"samples", QCoreApplication::translate("cli::serve-sim", "Stop after this many samples."),
+         "N"},
+        {"garbage-every",
+         QCoreApplication::translate("cli::serve-sim",
+                                     "Fault: a burst of random bytes after every N-th sample."),
+         "N"},
+        {"lose-calibrations",
+         QCoreApplication::translate("cli::serve-sim",
+                                     "Fault: the first N calibration packets are lost (no echo)."),
+         "N"},
+        {"baud",
+         QCoreApplication::translate(
+             "cli::serve-sim", "The device's UART rate: a client at another rate reads garbage."),
+         "BAUD"},
+
     });
     int code = 0;
     if (!parse(parser, args, &code))
         return code;
     const auto protocol = protocol::fromName(parser.value("protocol"));
     if (!protocol)
-        return fail(QStringLiteral("--protocol \"%1\": use motioncal, uni, hmr2300-ascii, "
-                                   "hmr2300-binary or csv")
+        return fail(QCoreApplication::translate(
+                        "cli::serve-sim", "--protocol \"%1\": use motioncal, uni, hmr2300-ascii, "
+                                          "hmr2300-binary or csv")
                         .arg(parser.value("protocol")),
                     kUsageError);
     const auto motion = motionFromName(parser.value("trajectory"));
     if (!motion)
-        return fail(QStringLiteral("--trajectory \"%1\": use tumble, sphere, sweep, shake or yaw")
-                        .arg(parser.value("trajectory")),
-                    kUsageError);
+        return fail(
+            QCoreApplication::translate(
+                "cli::serve-sim", "--trajectory \"%1\": use tumble, sphere, sweep, shake or yaw")
+                .arg(parser.value("trajectory")),
+            kUsageError);
     QString error;
     VirtualDeviceConfig c;
     c.protocol = *protocol;
@@ -110,8 +146,13 @@ int runServeSim(const QStringList& args)
     if (!device.isOpen())
         return fail(device.errorString());
     out() << device.path() << Qt::endl;
-    err() << "simulated " << protocol::name(c.protocol) << " magnetometer on " << device.path()
-          << " at " << c.rateHz << " samples/s; Ctrl-C stops it" << Qt::endl;
+    QString rate;
+    QTextStream(&rate) << c.rateHz; // as a stream prints it
+    err() << QCoreApplication::translate("cli::serve-sim",
+                                         "simulated %1 magnetometer on %2 at %3 samples/s; Ctrl-C "
+                                         "stops it")
+                 .arg(protocol::name(c.protocol), device.path(), rate)
+          << Qt::endl;
 
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
@@ -129,7 +170,9 @@ int runServeSim(const QStringList& args)
     g_stop.store(true);
     if (timer.joinable())
         timer.join();
-    err() << "sent " << device.samplesSent() << " samples" << Qt::endl;
+    err() << QCoreApplication::translate("cli::serve-sim", "sent %1 samples")
+                 .arg(device.samplesSent())
+          << Qt::endl;
     return 0;
 }
 

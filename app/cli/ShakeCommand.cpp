@@ -41,24 +41,40 @@ QString shakeText(const ShakeFigure& f, DisplayUnit unit, bool inSample)
     };
     const QString step = QString::number(f.stepDeg);
     if (!f.valid())
-        return QStringLiteral("no shake error: no pairs of samples a %1° turn apart").arg(step);
-    QString s = QStringLiteral("shake error per %1° of turn: raw %2").arg(step, value(f.rawNt));
-    if (f.correctedNt) {
-        s += QStringLiteral(", corrected %1").arg(value(*f.correctedNt));
-        if (f.ratio)
-            s += QStringLiteral(" (%1× smaller)").arg(QString::number(*f.ratio, 'g', 3));
-    }
-    s += QStringLiteral("\n  typical (median): raw %1").arg(value(f.rawMedianNt));
+        return QCoreApplication::translate("cli::shake",
+                                           "no shake error: no pairs of samples a %1° turn apart")
+            .arg(step);
+    QString s;
+    if (!f.correctedNt)
+        s = QCoreApplication::translate("cli::shake", "shake error per %1° of turn: raw %2")
+                .arg(step, value(f.rawNt));
+    else if (!f.ratio)
+        s = QCoreApplication::translate("cli::shake",
+                                        "shake error per %1° of turn: raw %2, corrected %3")
+                .arg(step, value(f.rawNt), value(*f.correctedNt));
+    else
+        s = QCoreApplication::translate(
+                "cli::shake", "shake error per %1° of turn: raw %2, corrected %3 (%4× smaller)")
+                .arg(step, value(f.rawNt), value(*f.correctedNt),
+                     QString::number(*f.ratio, 'g', 3));
+    s += QStringLiteral("\n  ");
     if (f.correctedMedianNt)
-        s += QStringLiteral(", corrected %1").arg(value(*f.correctedMedianNt));
-    s += QStringLiteral("\n  %1 pairs of samples turned %2–%3° apart; |B| modelled to degree %4")
-             .arg(f.pairs)
-             .arg(QString::number(f.pairAngleMin, 'f', 2), QString::number(f.pairAngleMax, 'f', 2))
-             .arg(f.degree);
+        s += QCoreApplication::translate("cli::shake", "typical (median): raw %1, corrected %2")
+                 .arg(value(f.rawMedianNt), value(*f.correctedMedianNt));
+    else
+        s += QCoreApplication::translate("cli::shake", "typical (median): raw %1")
+                 .arg(value(f.rawMedianNt));
+    s += QStringLiteral("\n  ") +
+         QCoreApplication::translate(
+             "cli::shake", "%1 pairs of samples turned %2–%3° apart; |B| modelled to degree %4")
+             .arg(QString::number(f.pairs), QString::number(f.pairAngleMin, 'f', 2),
+                  QString::number(f.pairAngleMax, 'f', 2), QString::number(f.degree));
     if (f.correctedNt && inSample) {
-        s += QStringLiteral("\n  corrected on the samples the calibration was fitted to: "
-                            "optimistic; `magbench-cli shake OTHER.csv --profile P` on another "
-                            "recording gives an independent figure");
+        s += QStringLiteral("\n  ") +
+             QCoreApplication::translate(
+                 "cli::shake", "corrected on the samples the calibration was fitted to: "
+                               "optimistic; `magbench-cli shake OTHER.csv --profile P` on another "
+                               "recording gives an independent figure");
     }
     return s;
 }
@@ -66,39 +82,54 @@ QString shakeText(const ShakeFigure& f, DisplayUnit unit, bool inSample)
 int runShake(const QStringList& args)
 {
     QCommandLineParser parser;
-    parser.setApplicationDescription(QStringLiteral(
+    parser.setApplicationDescription(QCoreApplication::translate(
+        "cli::shake",
         "The paper's shake error of a recording: how much the total field changes when the "
         "sensor turns by a step, because of the sensor's own errors (raw, and corrected with a "
         "profile)."));
-    parser.addPositionalArgument("FILE.csv", "The raw recording (x,y,z in the device's units).");
+    parser.addPositionalArgument(
+        "FILE.csv", QCoreApplication::translate(
+                        "cli::shake", "The raw recording (x,y,z in the device's units)."));
     parser.addOptions({
-        {"profile", "Also the shake error after this calibration.", "PROFILE.json"},
-        {"step", "The attitude change (degrees, 0.1–30).", "DEG", "1"},
-        {"units", "The unit to print fields in: nT, uT (µT) or mG.", "U", "nT"},
+        {"profile",
+         QCoreApplication::translate("cli::shake", "Also the shake error after this calibration."),
+         "PROFILE.json"},
+        {"step",
+         QCoreApplication::translate("cli::shake", "The attitude change (degrees, 0.1–30)."), "DEG",
+         "1"},
+        {"units",
+         QCoreApplication::translate("cli::shake",
+                                     "The unit to print fields in: nT, uT (µT) or mG."),
+         "U", "nT"},
         {"input-units",
-         "The recording's raw units (nT, uT, gauss, counts:NT, auto); default the profile's, "
-         "else auto.",
-         "UNITS"},
-        {"json", "Print one JSON object (always nT)."},
+         QCoreApplication::translate(
+             "cli::shake",
+             "The recording's raw units (nT, uT, gauss, counts:NT, auto); default the profile's, "
+             "else auto."),
+         QCoreApplication::translate("cli::shake", "UNITS")},
+        {"json", QCoreApplication::translate("cli::shake", "Print one JSON object (always nT).")},
+
     });
     int code = 0;
     if (!parse(parser, args, &code))
         return code;
     const QStringList pos = parser.positionalArguments();
     if (pos.size() != 1)
-        return fail(QStringLiteral("shake needs one FILE.csv"), kUsageError);
+        return fail(QCoreApplication::translate("cli::shake", "shake needs one FILE.csv"),
+                    kUsageError);
     QString error;
     const auto step = numberOption(parser, "step", 1.0, &error, 0.1, 30.0);
     if (!step)
         return fail(error, kUsageError);
     const auto unit = display::parse(parser.value("units"));
     if (!unit) {
-        return fail(
-            QStringLiteral("--units \"%1\": use %2").arg(parser.value("units"), display::choices()),
-            kUsageError);
+        return fail(QCoreApplication::translate("cli::shake", "--units \"%1\": use %2")
+                        .arg(parser.value("units"), display::choices()),
+                    kUsageError);
     }
     if (parser.isSet("input-units") && !units::valid(parser.value("input-units"), &error))
-        return fail(QStringLiteral("--input-units: %1").arg(error), kUsageError);
+        return fail(QCoreApplication::translate("cli::shake", "--input-units: %1").arg(error),
+                    kUsageError);
     std::optional<CalibrationProfile> profile;
     if (parser.isSet("profile")) {
         profile = CalibrationProfile::load(parser.value("profile"), &error);

@@ -12,44 +12,79 @@ using namespace magbench;
 int runSimulate(const QStringList& args)
 {
     QCommandLineParser parser;
-    parser.setApplicationDescription(
-        QStringLiteral("Writes a simulated recording: header t,x,y,z,ref_x,ref_y,ref_z, the raw "
-                       "output and the true field in nT."));
+    parser.setApplicationDescription(QCoreApplication::translate(
+        "cli::simulate", "Writes a simulated recording: header t,x,y,z,ref_x,ref_y,ref_z, the raw "
+                         "output and the true field in nT."));
     parser.addOptions({
         {"trajectory",
-         "sweep, shake, sphere, yaw, tumble (a hand turning it) or partial (a hand that reaches "
-         "only --coverage of the sphere).",
-         "NAME", "sphere"},
-        {"samples", "Orientations for shake, sphere, yaw, tumble and partial.", "N", "1000"},
-        {"coverage", "The share of the sphere a partial trajectory reaches (0–1).", "SHARE",
-         "0.25"},
+         QCoreApplication::translate("cli::simulate", "sweep, shake, sphere, yaw, tumble (a hand "
+                                                      "turning it) or partial (a hand that reaches "
+                                                      "only --coverage of the sphere)."),
+         QCoreApplication::translate("cli::simulate", "NAME"), "sphere"},
+        {"samples",
+         QCoreApplication::translate("cli::simulate",
+                                     "Orientations for shake, sphere, yaw, tumble and partial."),
+         "N", "1000"},
+        {"coverage",
+         QCoreApplication::translate("cli::simulate",
+                                     "The share of the sphere a partial trajectory reaches (0–1)."),
+         QCoreApplication::translate("cli::simulate", "SHARE"), "0.25"},
         {"disturbance",
-         "A slow disturbance of the field: AR(1) per axis with this standard deviation (nT).", "NT",
-         "0"},
-        {"disturbance-tau", "Its correlation time (s).", "S", "10"},
-        {"drift", "The field's magnitude drifts by this much per second (nT/s).", "NT_PER_S", "0"},
-        {"step", "Sweep step in degrees (the sweep runs from 1° to 361°).", "DEG", "1"},
-        {"noise", "Gaussian noise per axis (nT, standard deviation).", "NT", "0"},
-        {"lsb", "Quantisation step of the output (nT); 0 for none.", "NT", "0"},
-        {"seed", "Seed of the random orientations and noise.", "S", "1"},
-        {"params", "paper, random, or a JSON file with alpha … qz_nT.", "paper|random|FILE",
-         "paper"},
-        {"field", "Field magnitude (nT).", "NT", "50000"},
-        {"inclination", "Field inclination (degrees).", "DEG", "43"},
-        {"declination", "Field declination (degrees).", "DEG", "0"},
-        {"rate", "Sample rate for the time column (Hz).", "HZ", "10"},
-        {"exact-angle", "Use the exact-angle projection (paper eq. 1)."},
-        {"out", "The CSV file to write.", "FILE"},
+         QCoreApplication::translate(
+             "cli::simulate",
+             "A slow disturbance of the field: AR(1) per axis with this standard deviation (nT)."),
+         "NT", "0"},
+        {"disturbance-tau",
+         QCoreApplication::translate("cli::simulate", "Its correlation time (s)."), "S", "10"},
+        {"drift",
+         QCoreApplication::translate(
+             "cli::simulate", "The field's magnitude drifts by this much per second (nT/s)."),
+         "NT_PER_S", "0"},
+        {"step",
+         QCoreApplication::translate("cli::simulate",
+                                     "Sweep step in degrees (the sweep runs from 1° to 361°)."),
+         "DEG", "1"},
+        {"noise",
+         QCoreApplication::translate("cli::simulate",
+                                     "Gaussian noise per axis (nT, standard deviation)."),
+         "NT", "0"},
+        {"lsb",
+         QCoreApplication::translate("cli::simulate",
+                                     "Quantisation step of the output (nT); 0 for none."),
+         "NT", "0"},
+        {"seed",
+         QCoreApplication::translate("cli::simulate", "Seed of the random orientations and noise."),
+         "S", "1"},
+        {"params",
+         QCoreApplication::translate("cli::simulate",
+                                     "paper, random, or a JSON file with alpha … qz_nT."),
+         "paper|random|FILE", "paper"},
+        {"field", QCoreApplication::translate("cli::simulate", "Field magnitude (nT)."), "NT",
+         "50000"},
+        {"inclination",
+         QCoreApplication::translate("cli::simulate", "Field inclination (degrees)."), "DEG", "43"},
+        {"declination",
+         QCoreApplication::translate("cli::simulate", "Field declination (degrees)."), "DEG", "0"},
+        {"rate",
+         QCoreApplication::translate("cli::simulate", "Sample rate for the time column (Hz)."),
+         "HZ", "10"},
+        {"exact-angle", QCoreApplication::translate(
+                            "cli::simulate", "Use the exact-angle projection (paper eq. 1).")},
+        {"out", QCoreApplication::translate("cli::simulate", "The CSV file to write."), "FILE"},
+
     });
     int code = 0;
     if (!parse(parser, args, &code))
         return code;
     if (!parser.isSet("out"))
-        return fail(QStringLiteral("simulate needs --out FILE.csv"), kUsageError);
+        return fail(QCoreApplication::translate("cli::simulate", "simulate needs --out FILE.csv"),
+                    kUsageError);
     const auto kind = trajectory::kindFromName(parser.value("trajectory"));
     if (!kind)
-        return fail(QStringLiteral("--trajectory \"%1\": use sweep, shake, sphere, yaw, tumble or "
-                                   "partial")
+        return fail(QCoreApplication::translate(
+                        "cli::simulate",
+                        "--trajectory \"%1\": use sweep, shake, sphere, yaw, tumble or "
+                        "partial")
                         .arg(parser.value("trajectory")),
                     kUsageError);
 
@@ -114,7 +149,10 @@ int runSimulate(const QStringList& args)
     const Recording rec = Simulator(config).run(t);
     if (!recordingcsv::write(parser.value("out"), rec, &error))
         return fail(error);
-    err() << "wrote " << rec.size() << " samples to " << parser.value("out") << Qt::endl;
+    err() << QCoreApplication::translate("cli::simulate", "wrote %1 samples to %2")
+                 .arg(rec.size())
+                 .arg(parser.value("out"))
+          << Qt::endl;
     return 0;
 }
 

@@ -21,25 +21,38 @@ constexpr int kRefused = 5;      ///< a FAIL calibration, not sent (--force send
 int runWrite(const QStringList& args)
 {
     QCommandLineParser parser;
-    parser.setApplicationDescription(QStringLiteral(
+    parser.setApplicationDescription(QCoreApplication::translate(
+        "cli::write",
         "Writes a profile into a device running NXPMotionSense or Adafruit Sensor_Calibration "
         "firmware: the 68-byte MotionCal packet, confirmed by the firmware's Cal1:/Cal2: echo. "
         "Exit 0 confirmed, 1 bad profile or port, 2 usage, 4 sent but not confirmed, 5 refused: "
         "the calibration failed its quality gates (--force writes it anyway)."));
-    parser.addPositionalArgument("PROFILE.json", "The calibration profile.");
+    parser.addPositionalArgument(
+        "PROFILE.json", QCoreApplication::translate("cli::write", "The calibration profile."));
     parser.addOptions({
-        {"port", "The device's port: /dev/ttyACM0, a pty, …", "PATH"},
-        {"baud", "Baud rate.", "N", "115200"},
-        {"attempts", "How often to send before giving up.", "N", "3"},
-        {"timeout-ms", "How long to wait for the echo of each attempt.", "MS", "2000"},
-        {"force", "Write a calibration whose quality gates failed."},
+        {"port",
+         QCoreApplication::translate("cli::write", "The device's port: /dev/ttyACM0, a pty, …"),
+         QCoreApplication::translate("cli::write", "PATH")},
+        {"baud", QCoreApplication::translate("cli::write", "Baud rate."), "N", "115200"},
+        {"attempts",
+         QCoreApplication::translate("cli::write", "How often to send before giving up."), "N",
+         "3"},
+        {"timeout-ms",
+         QCoreApplication::translate("cli::write",
+                                     "How long to wait for the echo of each attempt."),
+         "MS", "2000"},
+        {"force", QCoreApplication::translate("cli::write",
+                                              "Write a calibration whose quality gates failed.")},
+
     });
     int code = 0;
     if (!parse(parser, args, &code))
         return code;
     const QStringList files = parser.positionalArguments();
     if (files.size() != 1 || !parser.isSet("port"))
-        return fail(QStringLiteral("write needs PROFILE.json and --port PATH"), kUsageError);
+        return fail(
+            QCoreApplication::translate("cli::write", "write needs PROFILE.json and --port PATH"),
+            kUsageError);
     QString error;
     SessionOptions o;
     o.serial.port = parser.value("port");
@@ -57,16 +70,21 @@ int runWrite(const QStringList& args)
         return fail(error);
     // A calibration that failed its gates does not go into a device unless asked for by name.
     if (!profile->passed() && !parser.isSet("force"))
-        return fail(QStringLiteral("%1 (sensor %2) did not pass: %3. Nothing was sent; give "
-                                   "--force to write it anyway.")
+        return fail(QCoreApplication::translate(
+                        "cli::write", "%1 (sensor %2) did not pass: %3. Nothing was sent; give "
+                                      "--force to write it anyway.")
                         .arg(files[0],
-                             profile->sensorId.isEmpty() ? QStringLiteral("not named")
-                                                         : profile->sensorId,
+                             profile->sensorId.isEmpty()
+                                 ? QCoreApplication::translate("cli::write", "not named")
+                                 : profile->sensorId,
                              profile->failedGates().join("; ")),
                     kRefused);
     if (!profile->passed())
-        err() << "magbench-cli: writing a calibration that did not pass (--force): "
-              << profile->failedGates().join("; ") << Qt::endl;
+        err() << "magbench-cli: "
+              << QCoreApplication::translate(
+                     "cli::write", "writing a calibration that did not pass (--force): %1")
+                     .arg(profile->failedGates().join("; "))
+              << Qt::endl;
     const ExportResult packetBytes = exportProfile(*profile, ExportFormat::MotionCal);
     if (!packetBytes.ok)
         return fail(QStringLiteral("%1: %2").arg(files[0], packetBytes.error));
@@ -74,7 +92,7 @@ int runWrite(const QStringList& args)
     if (!packet)
         return fail(error);
     for (const QString& note : packetBytes.notes)
-        out() << "note: " << note << "\n";
+        out() << QCoreApplication::translate("cli::write", "note: %1").arg(note) << "\n";
 
     // The firmware streams Raw: lines and echoes Cal1:/Cal2:; both are MotionCal text.
     o.protocol = Protocol::MotionCal;

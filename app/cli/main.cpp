@@ -37,35 +37,68 @@ int main(int argc, char* argv[])
     bool langMissing = false;
     const QString asked = magbench::language::takeOption(args, &langMissing);
     const QString lang = magbench::language::normalise(asked);
-    if (langMissing || (!asked.isNull() && lang.isEmpty()))
-        return cli::fail(QStringLiteral("--lang needs one of: %1")
+    if (langMissing || (!asked.isNull() && lang.isEmpty())) {
+        // Said in the system's language, as there is no other to say it in.
+        magbench::language::install(magbench::language::choose({}, {}));
+        return cli::fail(QCoreApplication::translate("cli::main", "--lang needs one of: %1")
                              .arg(magbench::language::available().join(QStringLiteral(", "))),
                          cli::kUsageError);
+    }
     QString langError;
     if (!magbench::language::install(magbench::language::choose(lang, {}), &langError))
-        cli::err() << "magbench-cli: " << langError << "; English it is" << Qt::endl;
-    const QString usage = QStringLiteral(
-        "usage: magbench-cli COMMAND [options]\n"
-        "commands:\n"
-        "  paper          reproduce section 2 of the paper (--json for one JSON object)\n"
-        "  simulate       write a simulated recording (t,x,y,z,ref_x,ref_y,ref_z in nT)\n"
-        "  fit-reference  fit the paper's 9-parameter model to a recording with true field "
-        "vectors\n"
-        "  calibrate      calibrate a hand-rotated sensor from its recording alone (a profile)\n"
-        "  apply          apply a profile to a recording\n"
-        "  shake          the paper's shake error of a recording, raw and corrected\n"
-        "  demo           the whole bench job on the simulated magnetometer, headless\n"
-        "  serve-sim      the simulated magnetometer on a pty, speaking a real wire format\n"
-        "  record         record a serial port: samples and every byte\n"
-        "  ports          list the serial ports\n"
-        "  export         a profile for a firmware: motioncal, ardupilot, px4, c-header, json\n"
-        "  write          write a profile into a MotionCal-protocol device, confirmed by its "
-        "echo\n"
-        "  report         the calibration certificate of a profile as PDF (and page images)\n"
-        "  history        the calibration history database: sensors, list, show, compare, drift, "
-        "add\n"
-        "every command takes --lang en|zh_CN: the language of its text (default: the system's)\n"
-        "'magbench-cli COMMAND --help' shows a command's options.");
+        cli::err() << "magbench-cli: "
+                   << QCoreApplication::translate("cli::main", "%1; English it is").arg(langError)
+                   << Qt::endl;
+    // Built once the language is installed: it is said in that language.
+    struct Line
+    {
+        const char* command;
+        const char* text;
+    };
+    static const Line lines[] = {
+        {"paper",
+         QT_TRANSLATE_NOOP("cli::main",
+                           "reproduce section 2 of the paper (--json for one JSON object)")},
+        {"simulate", QT_TRANSLATE_NOOP("cli::main", "write a simulated recording "
+                                                    "(t,x,y,z,ref_x,ref_y,ref_z in nT)")},
+        {"fit-reference",
+         QT_TRANSLATE_NOOP("cli::main",
+                           "fit the paper's 9-parameter model to a recording with true field "
+                           "vectors")},
+        {"calibrate", QT_TRANSLATE_NOOP("cli::main", "calibrate a hand-rotated sensor from its "
+                                                     "recording alone (a profile)")},
+        {"apply", QT_TRANSLATE_NOOP("cli::main", "apply a profile to a recording")},
+        {"shake", QT_TRANSLATE_NOOP("cli::main",
+                                    "the paper's shake error of a recording, raw and corrected")},
+        {"demo", QT_TRANSLATE_NOOP("cli::main",
+                                   "the whole bench job on the simulated magnetometer, headless")},
+        {"serve-sim", QT_TRANSLATE_NOOP("cli::main", "the simulated magnetometer on a pty, "
+                                                     "speaking a real wire format")},
+        {"record", QT_TRANSLATE_NOOP("cli::main", "record a serial port: samples and every byte")},
+        {"ports", QT_TRANSLATE_NOOP("cli::main", "list the serial ports")},
+        {"export", QT_TRANSLATE_NOOP("cli::main", "a profile for a firmware: motioncal, "
+                                                  "ardupilot, px4, c-header, json")},
+        {"write", QT_TRANSLATE_NOOP("cli::main", "write a profile into a MotionCal-protocol "
+                                                 "device, confirmed by its echo")},
+        {"report", QT_TRANSLATE_NOOP("cli::main", "the calibration certificate of a profile as "
+                                                  "PDF (and page images)")},
+        {"history", QT_TRANSLATE_NOOP("cli::main", "the calibration history database: sensors, "
+                                                   "list, show, compare, drift, add")},
+    };
+    QString usage =
+        QCoreApplication::translate("cli::main", "usage: magbench-cli COMMAND [options]") +
+        QLatin1Char('\n') + QCoreApplication::translate("cli::main", "commands:") +
+        QLatin1Char('\n');
+    for (const Line& line : lines)
+        usage += QStringLiteral("  %1 %2\n")
+                     .arg(QLatin1String(line.command), -14)
+                     .arg(QCoreApplication::translate("cli::main", line.text));
+    usage += QCoreApplication::translate("cli::main", "every command takes --lang en|zh_CN: the "
+                                                      "language of its text (default: the "
+                                                      "system's)") +
+             QLatin1Char('\n') +
+             QCoreApplication::translate(
+                 "cli::main", "'magbench-cli COMMAND --help' shows a command's options.");
     if (args.size() < 2) {
         cli::err() << usage << Qt::endl;
         return cli::kUsageError;
@@ -80,7 +113,8 @@ int main(int argc, char* argv[])
     }
     const auto it = commands.find(args[1]);
     if (it == commands.end())
-        return cli::fail(QStringLiteral("unknown command \"%1\"\n%2").arg(args[1], usage),
+        return cli::fail(QCoreApplication::translate("cli::main", "unknown command \"%1\"\n%2")
+                             .arg(args[1], usage),
                          cli::kUsageError);
     // Each command sees "magbench-cli COMMAND" as its program name.
     QStringList rest = args.mid(2);

@@ -23,6 +23,12 @@ void nameApplication()
     QCoreApplication::setApplicationVersion(QStringLiteral(MAGBENCH_VERSION));
 }
 
+/// Prints "magbench: message" on stderr as one line.
+void say(const QString& message)
+{
+    std::fprintf(stderr, "magbench: %s\n", qUtf8Printable(message));
+}
+
 /// Installs the language of --lang, else the one chosen in View → Language, else the system's.
 /// False (after saying why) when --lang names none MagBench speaks.
 bool chooseLanguage(const QCoreApplication& app)
@@ -32,43 +38,69 @@ bool chooseLanguage(const QCoreApplication& app)
     const QString asked = magbench::language::takeOption(args, &missing);
     const QString lang = magbench::language::normalise(asked);
     if (missing || (!asked.isNull() && lang.isEmpty())) {
-        std::fprintf(stderr, "magbench: --lang needs one of: %s\n",
-                     qPrintable(magbench::language::available().join(QStringLiteral(", "))));
+        // Said in the system's language, as there is no other to say it in.
+        magbench::language::install(magbench::language::choose({}, {}));
+        say(QCoreApplication::translate("magbench::main", "--lang needs one of: %1")
+                .arg(magbench::language::available().join(QStringLiteral(", "))));
         return false;
     }
     const QString remembered =
         magbench::language::normalise(QSettings().value("view/language").toString());
     QString error;
     if (!magbench::language::install(magbench::language::choose(lang, remembered), &error))
-        std::fprintf(stderr, "magbench: %s; English it is\n", qPrintable(error));
+        say(QCoreApplication::translate("magbench::main", "%1; English it is").arg(error));
     return true;
 }
 
 void describe(QCommandLineParser& parser)
 {
-    parser.setApplicationDescription(
-        QStringLiteral("MagBench, the magnetometer calibration workstation."));
+    parser.setApplicationDescription(QCoreApplication::translate(
+        "magbench::main", "MagBench, the magnetometer calibration workstation."));
     parser.addHelpOption();
     parser.addVersionOption();
     parser.addOptions({
-        {"simulate", "Connect to the built-in simulated magnetometer."},
-        {"screenshot", "Save a picture of the window when --quit-after runs out.", "FILE.png"},
-        {"quit-after", "Quit after this many seconds.", "SECONDS"},
+        {"simulate", QCoreApplication::translate(
+                         "magbench::main", "Connect to the built-in simulated magnetometer.")},
+        {"screenshot",
+         QCoreApplication::translate("magbench::main",
+                                     "Save a picture of the window when --quit-after runs out."),
+         "FILE.png"},
+        {"quit-after",
+         QCoreApplication::translate("magbench::main", "Quit after this many seconds."),
+         QCoreApplication::translate("magbench::main", "SECONDS")},
         {"field",
-         "The reference field magnitude at the bench (nT) for this run; otherwise the bench "
-         "settings' reference (fitted from the data unless set).",
+         QCoreApplication::translate(
+             "magbench::main",
+             "The reference field magnitude at the bench (nT) for this run; otherwise the "
+             "bench settings' reference (fitted from the data unless set)."),
          "NT"},
-        {"size", "The window's size, e.g. 1024x640 (for screenshots and tests).", "WxH"},
-        {"tab", "Show this tab of the plots first (e.g. \"Fit result\").", "TITLE"},
-        {"recording", "Calibrate this recording (CSV) on start.", "FILE.csv"},
-        {"sensor-id", "The sensor id of this session (as typed in the connection panel).", "ID"},
-        {"lang", "The language of the window: en or zh_CN (default: as chosen in View → Language, "
-                 "else the system's).",
-         "LANGUAGE"},
+        {"size",
+         QCoreApplication::translate(
+             "magbench::main", "The window's size, e.g. 1024x640 (for screenshots and tests)."),
+         "WxH"},
+        {"tab",
+         QCoreApplication::translate("magbench::main",
+                                     "Show this tab of the plots first (e.g. \"Fit result\")."),
+         QCoreApplication::translate("magbench::main", "TITLE")},
+        {"recording",
+         QCoreApplication::translate("magbench::main", "Calibrate this recording (CSV) on start."),
+         "FILE.csv"},
+        {"sensor-id",
+         QCoreApplication::translate(
+             "magbench::main", "The sensor id of this session (as typed in the connection panel)."),
+         "ID"},
+        {"lang",
+         QCoreApplication::translate(
+             "magbench::main",
+             "The language of the window: en or zh_CN (default: as chosen in View → "
+             "Language, else the system's)."),
+         QCoreApplication::translate("magbench::main", "LANGUAGE")},
         {"dialog",
-         "Open this dialog a second before --quit-after runs out, and save it as the "
-         "--screenshot: guide, gates, shortcuts, about or export.",
-         "NAME"},
+         QCoreApplication::translate(
+             "magbench::main",
+             "Open this dialog a second before --quit-after runs out, and save it as the "
+             "--screenshot: guide, gates, shortcuts, about or export."),
+         QCoreApplication::translate("magbench::main", "NAME")},
     });
 }
 
@@ -111,7 +143,8 @@ int main(int argc, char* argv[])
         const auto m =
             QRegularExpression(QStringLiteral("^(\\d+)[x×](\\d+)$")).match(parser.value("size"));
         if (!m.hasMatch()) {
-            std::fprintf(stderr, "magbench: --size needs WIDTHxHEIGHT, e.g. 1024x640\n");
+            say(QCoreApplication::translate("magbench::main",
+                                            "--size needs WIDTHxHEIGHT, e.g. 1024x640"));
             return 2;
         }
         size = QSize(m.captured(1).toInt(), m.captured(2).toInt());
@@ -126,14 +159,14 @@ int main(int argc, char* argv[])
         bench.reference.valueNt = f;
         QString error;
         if (!ok || !(f > 0.0) || !window.setBenchSettings(bench, false, &error)) {
-            std::fprintf(stderr, "magbench: --field needs a positive number of nT\n");
+            say(QCoreApplication::translate("magbench::main",
+                                            "--field needs a positive number of nT"));
             return 2;
         }
     }
     if (parser.isSet("tab") && !window.showTab(parser.value("tab"))) {
-        std::fprintf(stderr, "magbench: no tab \"%s\"; the tabs are: %s\n",
-                     qPrintable(parser.value("tab")),
-                     qPrintable(window.tabTitles().join(QStringLiteral(", "))));
+        say(QCoreApplication::translate("magbench::main", "no tab \"%1\"; the tabs are: %2")
+                .arg(parser.value("tab"), window.tabTitles().join(QStringLiteral(", "))));
         return 2;
     }
     if (parser.isSet("size") || !QSettings().contains("window/geometry"))
@@ -148,8 +181,8 @@ int main(int argc, char* argv[])
     const QString dialog = parser.value("dialog");
     const QStringList dialogs{"guide", "gates", "shortcuts", "about", "export"};
     if (parser.isSet("dialog") && !dialogs.contains(dialog)) {
-        std::fprintf(stderr, "magbench: no dialog \"%s\"; the dialogs are: %s\n",
-                     qPrintable(dialog), qPrintable(dialogs.join(QStringLiteral(", "))));
+        say(QCoreApplication::translate("magbench::main", "no dialog \"%1\"; the dialogs are: %2")
+                .arg(dialog, dialogs.join(QStringLiteral(", "))));
         return 2;
     }
     if (parser.isSet("quit-after")) {
@@ -180,8 +213,8 @@ int main(int argc, char* argv[])
                 }
             }
             if (parser.isSet("screenshot") && !shown->grab().save(parser.value("screenshot")))
-                std::fprintf(stderr, "magbench: cannot write %s\n",
-                             qPrintable(parser.value("screenshot")));
+                say(QCoreApplication::translate("magbench::main", "cannot write %1")
+                        .arg(parser.value("screenshot")));
             QApplication::quit();
         });
     }
