@@ -74,7 +74,7 @@ class TestCliI18n : public QObject
                      // identifiers: qx_nT, alpha_deg, paper9, hmr2300-ascii, ref_x, zh_CN
                      R"(\b[\w-]*[_0-9][\w-]*\b)",
                      // units
-                     R"(\b(nT|uT|µT|mG|Hz|ms|ppm|dpi|rms|gauss|counts)\b)",
+                     R"(\b(nT|uT|µT|mG|Hz|ms|ppm|dpi|rad|deg|rms|gauss|counts)\b)",
                      // the programs, their commands and history's actions
                      R"(\b(magbench-cli|magbench|MagBench|paper|simulate|fit-reference|calibrate|)"
                      R"(apply|shake|demo|serve-sim|record|ports|export|write|report|history|)"
@@ -84,7 +84,7 @@ class TestCliI18n : public QObject
                      R"(cauchy|offset|scale|sweep|sphere|yaw|tumble|partial|random|en|wmm|)"
                      R"(column|guide|gates|shortcuts|about|postgresql|SQLite|Qt|sqrt)\b)",
                      // the parameters' names
-                     R"(\b(alpha|beta|gamma|kx|ky|kz|qx|qy|qz)\b)",
+                     R"(\b(alpha|beta|gamma|kx|ky|kz|qx|qy|qz|field)\b)",
                  })
                 list << QRegularExpression(QString::fromUtf8(pattern));
             return list;
@@ -106,17 +106,21 @@ class TestCliI18n : public QObject
         return lines;
     }
 
+    /// The lines, each on a line of its own (a failure's message is cut short), and their count.
     static QByteArray report(const QStringList& lines)
     {
-        return (QStringLiteral("%1 line(s) without Chinese:\n").arg(lines.size()) +
-                lines.join(QLatin1Char('\n')))
+        for (const QString& line : lines)
+            qWarning("without Chinese: %s", qUtf8Printable(line));
+        return QStringLiteral("%1 line(s) hold English but no Chinese (listed above)")
+            .arg(lines.size())
             .toUtf8();
     }
 
     static QStringList commands()
     {
-        return {"paper",  "simulate", "fit-reference", "calibrate", "apply",  "shake",  "demo",
-                "serve-sim", "record", "ports", "export", "write", "report", "history"};
+        return {"paper",  "simulate", "fit-reference", "calibrate", "apply",
+                "shake",  "demo",     "serve-sim",     "record",    "ports",
+                "export", "write",    "report",        "history"};
     }
 
     /// The profile object of `calibrate --json` without what differs from run to run.
@@ -297,7 +301,8 @@ private Q_SLOTS:
         QVERIFY2(hasChinese(QString::fromUtf8(chinese.out)), chinese.out.constData());
         QCOMPARE(chinese.out, cli({"--lang", "zh_CN", "calibrate", "--help"}).out);
 
-        const Run asked = cli({"--lang", "en", "calibrate", "--help"}, QStringLiteral("zh_CN.UTF-8"));
+        const Run asked =
+            cli({"--lang", "en", "calibrate", "--help"}, QStringLiteral("zh_CN.UTF-8"));
         QCOMPARE(asked.code, 0);
         QCOMPARE(asked.out, english.out);
 

@@ -13,7 +13,7 @@ using namespace magbench;
 
 int runApply(const QStringList& args)
 {
-    QCommandLineParser parser;
+    Parser parser;
     parser.setApplicationDescription(QCoreApplication::translate(
         "cli::apply", "Corrects a recording with a calibration profile: writes t,x,y,z in nT."));
     parser.addPositionalArgument(

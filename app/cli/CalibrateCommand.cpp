@@ -20,7 +20,7 @@ using namespace magbench;
 int runCalibrate(const QStringList& args)
 {
     const auto began = std::chrono::steady_clock::now();
-    QCommandLineParser parser;
+    Parser parser;
     parser.setApplicationDescription(QCoreApplication::translate(
         "cli::calibrate", "Calibrates a hand-rotated magnetometer from its samples alone: only the "
                           "field's magnitude is taken as constant."));

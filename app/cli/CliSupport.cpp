@@ -3,6 +3,7 @@
 #include "calibration/Calibration.h"
 #include "field/WorldMagneticModel.h"
 #include "fit/ParameterText.h"
+#include "io/Language.h"
 #include "io/SafeText.h"
 #include "io/Units.h"
 
@@ -103,7 +104,39 @@ int fail(const QString& message, int code)
     return code;
 }
 
-bool parse(QCommandLineParser& parser, const QStringList& args, int* exitCode)
+bool Parser::addOption(const QCommandLineOption& option)
+{
+    m_options << option;
+    return QCommandLineParser::addOption(option);
+}
+
+bool Parser::addOptions(const QList<QCommandLineOption>& options)
+{
+    m_options << options;
+    return QCommandLineParser::addOptions(options);
+}
+
+void Parser::addPositionalArgument(const QString& name, const QString& description,
+                                   const QString& syntax)
+{
+    m_arguments << helptext::Argument{name, description, syntax};
+    QCommandLineParser::addPositionalArgument(name, description, syntax);
+}
+
+QCommandLineOption Parser::addHelpOption()
+{
+    m_options << helptext::helpOptions();
+    return QCommandLineParser::addHelpOption();
+}
+
+QString Parser::helpText(const QString& program) const
+{
+    if (magbench::language::current() == QLatin1String("en"))
+        return QCommandLineParser::helpText();
+    return helptext::help(program, applicationDescription(), m_options, m_arguments);
+}
+
+bool parse(Parser& parser, const QStringList& args, int* exitCode)
 {
     parser.addHelpOption();
     if (!parser.parse(args)) {
@@ -111,7 +144,7 @@ bool parse(QCommandLineParser& parser, const QStringList& args, int* exitCode)
         return false;
     }
     if (parser.isSet(QStringLiteral("help"))) {
-        out() << parser.helpText() << Qt::flush;
+        out() << parser.helpText(args.value(0)) << Qt::flush;
         *exitCode = 0;
         return false;
     }
@@ -240,24 +273,12 @@ void printJson(const QJsonObject& object)
 
 int displayWidth(const QString& text)
 {
-    int width = 0;
-    for (const QChar c : text) {
-        const char16_t u = c.unicode();
-        // East Asian wide and full-width characters take two columns of a terminal.
-        const bool wide = (u >= 0x1100 && u <= 0x115F) || (u >= 0x2E80 && u <= 0xA4CF) ||
-                          (u >= 0xAC00 && u <= 0xD7A3) || (u >= 0xF900 && u <= 0xFAFF) ||
-                          (u >= 0xFE30 && u <= 0xFE4F) || (u >= 0xFF00 && u <= 0xFF60) ||
-                          (u >= 0xFFE0 && u <= 0xFFE6);
-        if (!c.isLowSurrogate())
-            width += wide ? 2 : 1;
-    }
-    return width;
+    return helptext::displayWidth(text);
 }
 
 QString padded(const QString& text, int width, bool right)
 {
-    const QString fill(std::max(0, width - displayWidth(text)), QLatin1Char(' '));
-    return right ? fill + text : text + fill;
+    return helptext::padded(text, width, right);
 }
 
 namespace {

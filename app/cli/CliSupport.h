@@ -1,5 +1,7 @@
 #pragma once
 
+#include "HelpText.h"
+
 #include "analysis/AttitudeShake.h"
 #include "fit/ReferenceFit.h"
 #include "io/DisplayUnits.h"
@@ -36,8 +38,26 @@ QTextStream& err();
 /// Prints "magbench-cli: message" on stderr as one line and returns the exit code.
 int fail(const QString& message, int code = kDataError);
 
+/// A command's options and arguments: QCommandLineParser, which also keeps what it is told, for
+/// a help laid out by the terminal's columns in Chinese (helptext::help); English is Qt's own.
+class Parser : public QCommandLineParser
+{
+public:
+    bool addOption(const QCommandLineOption& option);
+    bool addOptions(const QList<QCommandLineOption>& options);
+    void addPositionalArgument(const QString& name, const QString& description,
+                               const QString& syntax = QString());
+    QCommandLineOption addHelpOption();
+    /// The help of `program` ("magbench-cli COMMAND").
+    QString helpText(const QString& program) const;
+
+private:
+    QList<QCommandLineOption> m_options;
+    QList<helptext::Argument> m_arguments;
+};
+
 /// Parses the arguments; on a parse error prints it and sets *exitCode. Handles --help.
-bool parse(QCommandLineParser& parser, const QStringList& args, int* exitCode);
+bool parse(Parser& parser, const QStringList& args, int* exitCode);
 
 /// A number option; an error message when it is given but not a finite number, or out of range.
 std::optional<double> numberOption(const QCommandLineParser& parser, const QString& name,

@@ -14,7 +14,7 @@ using namespace magbench;
 
 int runDemo(const QStringList& args)
 {
-    QCommandLineParser parser;
+    Parser parser;
     parser.setApplicationDescription(QCoreApplication::translate(
         "cli::demo",
         "The main job without a window: the simulated magnetometer on a pty, a scripted operator "

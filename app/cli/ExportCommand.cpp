@@ -14,7 +14,7 @@ using namespace magbench;
 
 int runExport(const QStringList& args)
 {
-    QCommandLineParser parser;
+    Parser parser;
     parser.setApplicationDescription(QCoreApplication::translate(
         "cli::export", "Writes a calibration profile in a firmware's own format."));
     parser.addPositionalArgument(

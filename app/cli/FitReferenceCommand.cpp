@@ -9,7 +9,7 @@ using namespace magbench;
 
 int runFitReference(const QStringList& args)
 {
-    QCommandLineParser parser;
+    Parser parser;
     parser.setApplicationDescription(QCoreApplication::translate(
         "cli::fit-reference",
         "Fits the paper's 9-parameter model to a recording that holds the true "

@@ -303,7 +303,7 @@ int drift(const CalibrationHistory& h, const QString& sensorId, const QString& n
 
 int runHistory(const QStringList& args)
 {
-    QCommandLineParser parser;
+    Parser parser;
     parser.setApplicationDescription(QCoreApplication::translate(
         "cli::history",
         "The calibration history database.\n"

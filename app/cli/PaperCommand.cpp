@@ -69,7 +69,7 @@ QString humanReport(const PaperReproduction& r)
 
 int runPaper(const QStringList& args)
 {
-    QCommandLineParser parser;
+    Parser parser;
     parser.setApplicationDescription(
         QCoreApplication::translate("cli::paper", "Reproduces section 2 of the paper: raw and "
                                                   "corrected sweeps, shake error, the Table-1 fit "

@@ -7,7 +7,7 @@ namespace cli {
 
 int runPorts(const QStringList& args)
 {
-    QCommandLineParser parser;
+    Parser parser;
     parser.setApplicationDescription(QCoreApplication::translate(
         "cli::ports",
         "Lists the serial ports the system knows. Any other path (a pty, a symlink) can be given "

@@ -24,7 +24,7 @@ void quitOnSignal(int)
 
 int runRecord(const QStringList& args)
 {
-    QCommandLineParser parser;
+    Parser parser;
     parser.setApplicationDescription(QCoreApplication::translate(
         "cli::record",
         "Records from a serial port: decoded samples to FILE.csv (t,x,y,z in nT, then the raw "

@@ -15,7 +15,7 @@ using namespace magbench;
 
 int runReport(const QStringList& args)
 {
-    QCommandLineParser parser;
+    Parser parser;
     parser.setApplicationDescription(
         QCoreApplication::translate(
             "cli::report",

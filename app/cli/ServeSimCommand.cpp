@@ -39,7 +39,7 @@ std::optional<DeviceMotion> motionFromName(const QString& n)
 
 int runServeSim(const QStringList& args)
 {
-    QCommandLineParser parser;
+    Parser parser;
     parser.setApplicationDescription(QCoreApplication::translate(
         "cli::serve-sim",
         "The simulated magnetometer: opens a pseudo-terminal, prints its path on the first line, "

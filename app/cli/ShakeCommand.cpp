@@ -81,7 +81,7 @@ QString shakeText(const ShakeFigure& f, DisplayUnit unit, bool inSample)
 
 int runShake(const QStringList& args)
 {
-    QCommandLineParser parser;
+    Parser parser;
     parser.setApplicationDescription(QCoreApplication::translate(
         "cli::shake",
         "The paper's shake error of a recording: how much the total field changes when the "

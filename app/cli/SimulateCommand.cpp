@@ -11,7 +11,7 @@ using namespace magbench;
 
 int runSimulate(const QStringList& args)
 {
-    QCommandLineParser parser;
+    Parser parser;
     parser.setApplicationDescription(QCoreApplication::translate(
         "cli::simulate", "Writes a simulated recording: header t,x,y,z,ref_x,ref_y,ref_z, the raw "
                          "output and the true field in nT."));

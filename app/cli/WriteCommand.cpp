@@ -20,7 +20,7 @@ constexpr int kRefused = 5;      ///< a FAIL calibration, not sent (--force send
 
 int runWrite(const QStringList& args)
 {
-    QCommandLineParser parser;
+    Parser parser;
     parser.setApplicationDescription(QCoreApplication::translate(
         "cli::write",
         "Writes a profile into a device running NXPMotionSense or Adafruit Sensor_Calibration "

@@ -3,6 +3,8 @@
 #include "MainWindow.h"
 #include "io/Language.h"
 
+#include "../cli/HelpText.h"
+
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDialog>
@@ -52,13 +54,14 @@ bool chooseLanguage(const QCoreApplication& app)
     return true;
 }
 
-void describe(QCommandLineParser& parser)
+/// The options, as the parser is given them (the help option and the version option first).
+QList<QCommandLineOption> describe(QCommandLineParser& parser)
 {
     parser.setApplicationDescription(QCoreApplication::translate(
         "magbench::main", "MagBench, the magnetometer calibration workstation."));
     parser.addHelpOption();
     parser.addVersionOption();
-    parser.addOptions({
+    const QList<QCommandLineOption> options = {
         {"simulate", QCoreApplication::translate(
                          "magbench::main", "Connect to the built-in simulated magnetometer.")},
         {"screenshot",
@@ -101,7 +104,9 @@ void describe(QCommandLineParser& parser)
              "Open this dialog a second before --quit-after runs out, and save it as the "
              "--screenshot: guide, gates, shortcuts, about or export."),
          QCoreApplication::translate("magbench::main", "NAME")},
-    });
+    };
+    parser.addOptions(options);
+    return helptext::helpOptions() + QList{helptext::versionOption()} + options;
 }
 
 /// --help and --version are answered without a display: a QApplication would abort first.
@@ -126,7 +131,16 @@ int main(int argc, char* argv[])
         if (!chooseLanguage(app))
             return 2;
         QCommandLineParser parser;
-        describe(parser);
+        const QList<QCommandLineOption> options = describe(parser);
+        // In Chinese laid out by the terminal's columns; in English (and for --help-all,
+        // --version and a wrong option) Qt's own.
+        if (magbench::language::current() != QLatin1String("en") && parser.parse(app.arguments()) &&
+            parser.isSet(QStringLiteral("help"))) {
+            std::fputs(qUtf8Printable(helptext::help(QCoreApplication::arguments().constFirst(),
+                                                     parser.applicationDescription(), options, {})),
+                       stdout);
+            return 0;
+        }
         parser.process(app); // prints and exits
         return 0;
     }

@@ -1179,7 +1179,7 @@
     </message>
     <message>
         <source>%1  (held)</source>
-        <translation>%1  （固定）</translation>
+        <translation>%1（固定）</translation>
     </message>
     <message>
         <source>undetermined</source>
