@@ -575,6 +575,22 @@
         <source>added calibration %1 of sensor %2 to the %3</source>
         <translation>已将传感器 %2 的第 %1 号校准加入 %3</translation>
     </message>
+    <message>
+        <source>unknown (scale not absolute)</source>
+        <translation>未知（标度非绝对）</translation>
+    </message>
+    <message>
+        <source>given (the simulator&apos;s field)</source>
+        <translation>给定（模拟器的磁场）</translation>
+    </message>
+    <message>
+        <source>reference magnetometer, column %1</source>
+        <translation>参考磁强计，列 %1</translation>
+    </message>
+    <message>
+        <source>%1 nT (%2)</source>
+        <translation>%1 nT（%2）</translation>
+    </message>
 </context>
 <context>
     <name>cli::main</name>
