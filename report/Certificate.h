@@ -41,6 +41,11 @@ bool writeCertificatePdf(const CertificateInput& input, const QString& path, QSt
 /// marks inside the coverage map), by the same code that draws the pages.
 std::vector<QStringList> certificateText(const CertificateInput& input);
 
+/// Every text of the certificate that does not fit where it is drawn, as "page N: what: text":
+/// wider or taller than its box or column, shortened with "…" to fit, or drawn over another
+/// text. On pages drawn at dpi (24 … 1200), or at 0 as in the PDF. Empty when all fits.
+QStringList certificateMisfits(const CertificateInput& input, int dpi = 0);
+
 /// Where the plots of page 2 lie on a page rendered at dpi (pixels), for checks of the pages.
 struct CertificatePlotRegions
 {

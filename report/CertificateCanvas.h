@@ -6,7 +6,11 @@
 #include <QString>
 #include <QStringList>
 
+#include <utility>
+#include <vector>
+
 class QPainter;
+class QTextLayout;
 
 /// What the certificate's pages share: units, fonts, colours, and a record of the text drawn.
 namespace magbench::certificate {
@@ -37,7 +41,10 @@ const Colours& colours();
 class Canvas
 {
 public:
-    Canvas(QPainter& painter, double dpi, QStringList* text);
+    /// text: receives every string drawn. misfits: receives a line for every text that does not
+    /// fit where it is drawn (wider or taller than its box, shortened by elided(), or over
+    /// another text); nullptr: not checked.
+    Canvas(QPainter& painter, double dpi, QStringList* text, QStringList* misfits = nullptr);
 
     QPainter& painter() const { return m_painter; }
     double dpi() const { return m_dpi; }
@@ -53,11 +60,13 @@ public:
     QFont mono(double points) const;
     double lineHeight(const QFont& font) const;
     double textWidth(const QFont& font, const QString& text) const;
-    QString elided(const QFont& font, const QString& text, double width) const;
+    /// The text shortened with "…" to width, when it is wider (recorded as a misfit).
+    QString elided(const QFont& font, const QString& text, double width);
     /// The height of text wrapped at word boundaries to width.
     double wrappedHeight(const QFont& font, const QString& text, double width) const;
 
-    /// Draws text in a rectangle (Qt alignment flags) and records it.
+    /// Draws text in a rectangle (Qt alignment flags) and records it; a text larger than the
+    /// rectangle, or drawn over an earlier one, is recorded as a misfit.
     void text(const QRectF& rect, int flags, const QString& text, const QFont& font,
               const QColor& colour);
     void text(const QRectF& rect, int flags, const QString& text, const QFont& font);
@@ -65,9 +74,17 @@ public:
     void rule(double y, double x0, double x1, const QColor& colour, double widthMm = 0.25);
 
 private:
+    /// Lays text out in lines of width (flags: alignment, Qt::TextWordWrap) a line of the
+    /// font's apart on its baseline; returns the size of its text.
+    QSizeF layOut(QTextLayout& layout, const QFont& font, double width, int flags) const;
+    void misfit(const QString& what, const QString& text);
+
     QPainter& m_painter;
     double m_dpi;
     QStringList* m_text;
+    QStringList* m_misfits;
+    /// Where each text drawn so far lies on the page (device pixels), for the overlap check.
+    std::vector<std::pair<QRectF, QString>> m_drawn;
 };
 
 } // namespace magbench::certificate

@@ -7,6 +7,7 @@
 #include "analysis/ShakeAnalysis.h"
 #include "analysis/SphereCoverage.h"
 
+#include <QCoreApplication>
 #include <QPainter>
 
 #include <algorithm>
@@ -78,39 +79,44 @@ void drawStats(Canvas& c, const QRectF& r, const ShakeStats& raw, const ShakeSta
     const double xRatio = r.right() - c.mm(1.5);
     double y = r.top();
     c.painter().fillRect(QRectF(r.left(), y, r.width(), row), col.band);
-    c.text(QRectF(x0, y, c.mm(60), row), Qt::AlignLeft | Qt::AlignVCenter, "Figure", head);
-    c.text(QRectF(xRaw - c.mm(30), y, c.mm(30), row), Qt::AlignRight | Qt::AlignVCenter, "raw",
-           head, col.raw);
-    c.text(QRectF(xCor - c.mm(30), y, c.mm(30), row), Qt::AlignRight | Qt::AlignVCenter,
-           "corrected", head, col.corrected);
+    // The columns of figures, right-aligned at xRaw, xCor and xRatio, 25 mm wide: the labels
+    // have the rest.
+    const double figureWidth = c.mm(25);
+    const double labelWidth = xRaw - figureWidth - c.mm(1) - x0;
+    c.text(QRectF(x0, y, labelWidth, row), Qt::AlignLeft | Qt::AlignVCenter,
+           QCoreApplication::translate("certificate", "Figure"), head);
+    c.text(QRectF(xRaw - figureWidth, y, figureWidth, row), Qt::AlignRight | Qt::AlignVCenter,
+           QCoreApplication::translate("certificate", "raw"), head, col.raw);
+    c.text(QRectF(xCor - figureWidth, y, figureWidth, row), Qt::AlignRight | Qt::AlignVCenter,
+           QCoreApplication::translate("certificate", "corrected"), head, col.corrected);
     c.text(QRectF(xRatio - c.mm(30), y, c.mm(30), row), Qt::AlignRight | Qt::AlignVCenter,
-           "raw ÷ corrected", head);
+           QCoreApplication::translate("certificate", "raw ÷ corrected"), head);
     y += row;
     struct Line
     {
         QString label;
         double raw, corrected;
+        bool pairs = false; ///< the number of pairs in the raw column
     };
     const double none = std::nan("");
     const Line lines[] = {
-        {QStringLiteral("spread of |B| (max − min)"), raw.fieldMax - raw.fieldMin,
-         corrected.fieldMax - corrected.fieldMin},
-        {QStringLiteral("shake error per 1° of turn, largest"), shake.valid() ? shake.rawNt : none,
-         shake.correctedNt.value_or(none)},
-        {QStringLiteral("shake error per 1° of turn, typical (median)"),
+        {QCoreApplication::translate("certificate", "spread of |B| (max − min)"),
+         raw.fieldMax - raw.fieldMin, corrected.fieldMax - corrected.fieldMin},
+        {QCoreApplication::translate("certificate", "shake error per 1° of turn, largest"),
+         shake.valid() ? shake.rawNt : none, shake.correctedNt.value_or(none)},
+        {QCoreApplication::translate("certificate", "shake error per 1° of turn, typical (median)"),
          shake.valid() ? shake.rawMedianNt : none, shake.correctedMedianNt.value_or(none)},
-        {QStringLiteral("pairs of samples turned %1–%2°")
+        {QCoreApplication::translate("certificate", "pairs of samples turned %1–%2°")
              .arg(shake.pairAngleMin, 0, 'f', 2)
              .arg(shake.pairAngleMax, 0, 'f', 2),
-         none, none},
+         none, none, true},
     };
     for (const Line& l : lines) {
-        c.text(QRectF(x0, y, c.mm(90), row), Qt::AlignLeft | Qt::AlignVCenter, l.label, body);
-        const bool count = !std::isfinite(l.raw) && !std::isfinite(l.corrected) &&
-                           l.label.startsWith(QStringLiteral("pairs"));
-        c.text(QRectF(xRaw - c.mm(35), y, c.mm(35), row), Qt::AlignRight | Qt::AlignVCenter,
+        c.text(QRectF(x0, y, labelWidth, row), Qt::AlignLeft | Qt::AlignVCenter, l.label, body);
+        const bool count = l.pairs;
+        c.text(QRectF(xRaw - figureWidth, y, figureWidth, row), Qt::AlignRight | Qt::AlignVCenter,
                count ? QString::number(shake.pairs) : nt(l.raw), body);
-        c.text(QRectF(xCor - c.mm(35), y, c.mm(35), row), Qt::AlignRight | Qt::AlignVCenter,
+        c.text(QRectF(xCor - figureWidth, y, figureWidth, row), Qt::AlignRight | Qt::AlignVCenter,
                nt(l.corrected), body);
         const QString ratio = l.corrected > 0.0 && std::isfinite(l.raw / l.corrected)
                                   ? QStringLiteral("%1").arg(l.raw / l.corrected, 0, 'f', 1)
@@ -161,12 +167,17 @@ void drawCoverage(Canvas& c, const QRectF& mapRect, const QRectF& legendRect,
         static_cast<int>(std::count_if(counts.begin(), counts.end(), [](int n) { return n > 0; }));
     c.text(QRectF(legendRect.left(), y, legendRect.width(), c.lineHeight(strong)),
            Qt::AlignLeft | Qt::AlignVCenter,
-           QStringLiteral("%1 of %2 cells").arg(reached).arg(SphereCoverage::kCells), strong);
+           QCoreApplication::translate("certificate", "%1 of %2 cells")
+               .arg(reached)
+               .arg(SphereCoverage::kCells),
+           strong);
     y += c.lineHeight(strong) + c.mm(2);
     const std::pair<QColor, QString> keys[] = {
-        {style.filled, QStringLiteral("%1 or more samples").arg(style.thinBelow)},
-        {style.thin, QStringLiteral("1 to %1 samples").arg(style.thinBelow - 1)},
-        {style.empty, QStringLiteral("no sample")},
+        {style.filled,
+         QCoreApplication::translate("certificate", "%1 or more samples").arg(style.thinBelow)},
+        {style.thin,
+         QCoreApplication::translate("certificate", "1 to %1 samples").arg(style.thinBelow - 1)},
+        {style.empty, QCoreApplication::translate("certificate", "no sample")},
     };
     for (const auto& [colour, label] : keys) {
         const QRectF swatch(legendRect.left(), y + c.mm(0.6), c.mm(4), lh - c.mm(1.8));
@@ -178,8 +189,9 @@ void drawCoverage(Canvas& c, const QRectF& mapRect, const QRectF& legendRect,
     const QFont small = c.font(7.0, false, true);
     c.text(QRectF(legendRect.left(), y + c.mm(1), legendRect.width(), legendRect.bottom() - y),
            Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap,
-           QStringLiteral("Equal-area cells of the corrected field direction in the sensor frame; "
-                          "+z at the top."),
+           QCoreApplication::translate("certificate",
+                                       "Equal-area cells of the corrected field direction in the "
+                                       "sensor frame; +z at the top."),
            small, col.muted);
 }
 
@@ -199,9 +211,11 @@ void drawNoSamples(Canvas& c, const QRectF& r)
            big, col.ink);
     c.text(QRectF(r.left() + c.mm(6), r.center().y() + c.mm(1), r.width() - c.mm(12), bh * 2),
            Qt::AlignHCenter | Qt::AlignTop | Qt::TextWordWrap,
-           QStringLiteral("This certificate was made from the profile alone. With the recording "
-                          "it came from (magbench-cli report --recording FILE.csv) it shows the "
-                          "total field, the shake error and the coverage map."),
+           QCoreApplication::translate(
+               "certificate",
+               "This certificate was made from the profile alone. With the recording it came from "
+               "(magbench-cli report --recording FILE.csv) it shows the total field, the shake "
+               "error and the coverage map."),
            body, col.muted);
 }
 
@@ -224,12 +238,13 @@ void drawMeasurementsPage(Canvas& c, const CertificateInput& input)
     const Colours& col = colours();
     const PlotLayoutMm l = plotLayoutMm();
     if (!input.hasSamples()) {
-        sectionHeading(c, 40, QStringLiteral("5  Measurements"));
+        sectionHeading(c, 40, QCoreApplication::translate("certificate", "5  Measurements"));
         drawNoSamples(c, px(c, QRectF(l.field.x(), l.field.y() + 4, l.field.width(), 36)));
         return;
     }
 
-    sectionHeading(c, 40, QStringLiteral("5  Total field |B|, raw and corrected"));
+    sectionHeading(
+        c, 40, QCoreApplication::translate("certificate", "5  Total field |B|, raw and corrected"));
     const auto& raw = input.rawNt;
     const std::size_t n = raw.size();
     std::vector<Eigen::Vector3d> corrected(n);
@@ -250,15 +265,17 @@ void drawMeasurementsPage(Canvas& c, const CertificateInput& input)
     for (std::size_t i = 0; i < n; ++i)
         xs[i] = useTime ? input.t[i] : static_cast<double>(i);
     const double x0 = xs.front(), x1 = n > 1 ? xs.back() : xs.front() + 1.0;
-    const QString xLabel = useTime ? QStringLiteral("time (s)") : QStringLiteral("sample");
+    const QString xLabel = useTime ? QCoreApplication::translate("certificate", "time (s)")
+                                   : QCoreApplication::translate("certificate", "sample",
+                                                                 "the x axis: the sample index");
 
     const QRectF fieldRect = px(c, l.field);
     const int columns = columnsOf(c, fieldRect);
-    const QString caption = QStringLiteral("%1 samples%2")
-                                .arg(n)
-                                .arg(n > 2 * static_cast<std::size_t>(columns)
-                                         ? QStringLiteral(" · min/max per plot column")
-                                         : QString());
+    const QString caption =
+        n > 2 * static_cast<std::size_t>(columns)
+            ? QCoreApplication::translate("certificate", "%1 samples · min/max per plot column")
+                  .arg(n)
+            : QCoreApplication::translate("certificate", "%1 samples").arg(n);
     // Above: raw and corrected on one axis. Below: what is left of the corrected field's
     // deviation, at a scale where it shows even beside a large hard iron.
     const QRectF upper(fieldRect.left(), fieldRect.top(), fieldRect.width(),
@@ -273,12 +290,14 @@ void drawMeasurementsPage(Canvas& c, const CertificateInput& input)
     field.caption = caption;
     field.reference = input.profile.referenceFieldNt;
     field.referenceLabel =
-        QStringLiteral("reference %1 nT").arg(input.profile.referenceFieldNt, 0, 'f', 0);
+        QCoreApplication::translate("certificate", "reference %1 nT", "a plot's legend")
+            .arg(input.profile.referenceFieldNt, 0, 'f', 0);
+    const QString rawName = QCoreApplication::translate("certificate", "raw");
+    const QString correctedName = QCoreApplication::translate("certificate", "corrected");
     drawLinePlot(
         c, upper,
-        {{decimateMinMax(xs, rawStats.totalField, x0, x1, columns), col.raw, QStringLiteral("raw")},
-         {decimateMinMax(xs, corStats.totalField, x0, x1, columns), col.corrected,
-          QStringLiteral("corrected")}},
+        {{decimateMinMax(xs, rawStats.totalField, x0, x1, columns), col.raw, rawName},
+         {decimateMinMax(xs, corStats.totalField, x0, x1, columns), col.corrected, correctedName}},
         field);
     const double ref = input.profile.referenceFieldNt;
     std::vector<double> deviation(n);
@@ -290,19 +309,20 @@ void drawMeasurementsPage(Canvas& c, const CertificateInput& input)
     PlotSpec dev;
     dev.minLeftMm = kPlotGutterMm;
     dev.xLabel = xLabel;
-    dev.yLabel = QStringLiteral("error (nT)");
+    dev.yLabel = QCoreApplication::translate("certificate", "error (nT)");
     dev.x0 = x0;
     dev.x1 = x1;
     dev.reference = 0.0;
-    dev.referenceLabel = QStringLiteral("reference");
-    dev.caption = QStringLiteral("corrected |B| − reference: rms %1 nT")
+    dev.referenceLabel = QCoreApplication::translate("certificate", "reference", "a plot's legend");
+    dev.caption = QCoreApplication::translate("certificate", "corrected |B| − reference: rms %1 nT")
                       .arg(std::sqrt(sumSquares / static_cast<double>(n)), 0, 'f', 1);
     drawLinePlot(c, lower,
-                 {{decimateMinMax(xs, deviation, x0, x1, columns), col.corrected,
-                   QStringLiteral("corrected")}},
+                 {{decimateMinMax(xs, deviation, x0, x1, columns), col.corrected, correctedName}},
                  dev);
 
-    sectionHeading(c, 124, QStringLiteral("6  Shake error per 1° of turn, raw and corrected"));
+    sectionHeading(c, 124,
+                   QCoreApplication::translate("certificate",
+                                               "6  Shake error per 1° of turn, raw and corrected"));
     std::vector<ShakePoint> points;
     const ShakeFigure figure = shake::attitude(raw, input.profile.correction, 1.0, &points);
     std::vector<double> sx, rawShake, corShake;
@@ -316,27 +336,34 @@ void drawMeasurementsPage(Canvas& c, const CertificateInput& input)
     PlotSpec shakeSpec;
     shakeSpec.minLeftMm = kPlotGutterMm;
     shakeSpec.xLabel = xLabel;
-    shakeSpec.yLabel = QStringLiteral("per 1° (nT)");
+    shakeSpec.yLabel = QCoreApplication::translate("certificate", "per 1° (nT)");
     shakeSpec.x0 = x0;
     shakeSpec.x1 = x1;
     shakeSpec.yFromZero = true;
     // The largest shake per column: raw as a tinted area, corrected as a line over it.
+    const QString ratio =
+        figure.ratio ? QString::number(*figure.ratio, 'g', 3) : QStringLiteral("—");
     shakeSpec.caption =
-        figure.valid()
-            ? QStringLiteral("largest per column · raw ÷ corrected %1%2")
-                  .arg(figure.ratio ? QString::number(*figure.ratio, 'g', 3) : QStringLiteral("—"),
-                       input.ownSamples ? QStringLiteral(", in-sample") : QString())
-            : QStringLiteral("no shake error: no pairs of samples a 1° turn apart");
+        !figure.valid() ? QCoreApplication::translate(
+                              "certificate", "no shake error: no pairs of samples a 1° turn apart")
+        : input.ownSamples
+            ? QCoreApplication::translate("certificate",
+                                          "largest per column · raw ÷ corrected %1, in-sample")
+                  .arg(ratio)
+            : QCoreApplication::translate("certificate", "largest per column · raw ÷ corrected %1")
+                  .arg(ratio);
     PlotSeries rawSeries{
         upperEnvelope(decimateMinMax(sx, rawShake, x0, x1, columns), x0, x1, columns), col.raw,
-        QStringLiteral("raw"), true};
+        rawName, true};
     PlotSeries corSeries{
         upperEnvelope(decimateMinMax(sx, corShake, x0, x1, columns), x0, x1, columns),
-        col.corrected, QStringLiteral("corrected")};
+        col.corrected, correctedName};
     drawLinePlot(c, shakeRect, {rawSeries, corSeries}, shakeSpec);
     drawStats(c, px(c, l.stats), rawStats, corStats, figure);
 
-    sectionHeading(c, 213, QStringLiteral("7  Coverage of the corrected field directions"));
+    sectionHeading(c, 213,
+                   QCoreApplication::translate("certificate",
+                                               "7  Coverage of the corrected field directions"));
     drawCoverage(c, px(c, l.coverage), px(c, l.legend), corrected);
 }
 

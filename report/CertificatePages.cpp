@@ -2,6 +2,7 @@
 
 #include "fit/ParameterText.h"
 
+#include <QCoreApplication>
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QPainter>
@@ -21,8 +22,8 @@ constexpr double kWidthMm = kPageWidthMm - 2 * kMarginMm;
 
 QString dateText(const QDateTime& t)
 {
-    return t.isValid() ? t.toUTC().toString(QStringLiteral("yyyy-MM-dd HH:mm 'UTC'"))
-                       : QStringLiteral("not recorded");
+    return t.isValid() ? t.toUTC().toString(QStringLiteral("yyyy-MM-dd HH:mm 'UTC'")) // notr
+                       : QCoreApplication::translate("certificate", "not recorded");
 }
 
 QString orNot(const QString& s, const QString& none)
@@ -59,14 +60,17 @@ QString gateRequirement(const QJsonObject& g)
 QString modelDescription(const QString& model)
 {
     if (model == "offset")
-        return QStringLiteral("offset — three hard-iron offsets");
+        return QCoreApplication::translate("certificate", "offset — three hard-iron offsets");
     if (model == "scale")
-        return QStringLiteral("scale — three scale factors and three offsets");
+        return QCoreApplication::translate("certificate",
+                                           "scale — three scale factors and three offsets");
     if (model == "paper9")
-        return QStringLiteral("paper9 — three axis angles, three scale factors, three offsets");
+        return QCoreApplication::translate(
+            "certificate", "paper9 — three axis angles, three scale factors, three offsets");
     if (model == "affine12")
-        return QStringLiteral("affine12 — symmetric soft-iron matrix and three offsets");
-    return orNot(model, QStringLiteral("not recorded"));
+        return QCoreApplication::translate(
+            "certificate", "affine12 — symmetric soft-iron matrix and three offsets");
+    return orNot(model, QCoreApplication::translate("certificate", "not recorded"));
 }
 
 int parameterRank(const QString& name)
@@ -80,6 +84,12 @@ int parameterRank(const QString& name)
     if (name.startsWith('q'))
         return 3;
     return name.startsWith("field") ? 4 : 5;
+}
+
+/// Between the names of a list: ", " in English.
+QString listSeparator()
+{
+    return QCoreApplication::translate("certificate", ", ", "between the names of a list");
 }
 
 struct Verdict
@@ -98,16 +108,20 @@ Verdict overallVerdict(const QJsonObject& quality)
             failed << v.toObject().value("label").toString();
     }
     if (!quality.contains("passed") && gates.isEmpty())
-        return {QStringLiteral("NOT JUDGED"),
-                QStringLiteral("the profile records no quality gates"), col.muted, col.band};
+        return {QCoreApplication::translate("certificate", "NOT JUDGED", "the overall verdict"),
+                QCoreApplication::translate("certificate", "the profile records no quality gates"),
+                col.muted, col.band};
     const bool passed =
         quality.contains("passed") ? quality.value("passed").toBool() : failed.isEmpty();
     if (passed)
-        return {QStringLiteral("PASS"), QStringLiteral("every quality gate passes"), col.pass,
+        return {QCoreApplication::translate("certificate", "PASS", "the overall verdict"),
+                QCoreApplication::translate("certificate", "every quality gate passes"), col.pass,
                 col.passTint};
-    return {QStringLiteral("FAIL"),
-            failed.isEmpty() ? QStringLiteral("the calibration did not pass")
-                             : QStringLiteral("failed: ") + failed.join(", "),
+    return {QCoreApplication::translate("certificate", "FAIL", "the overall verdict"),
+            failed.isEmpty()
+                ? QCoreApplication::translate("certificate", "the calibration did not pass")
+                : QCoreApplication::translate("certificate", "failed: %1", "the gates that fail")
+                      .arg(failed.join(listSeparator())),
             col.fail, col.failTint};
 }
 
@@ -129,24 +143,27 @@ double drawHeader(Canvas& c, const CalibrationProfile& p)
     const QFont title = c.font(20.0, true);
     const QFont sub = c.font(9.0);
     const double th = c.lineHeight(title);
+    const QString name = QCoreApplication::translate("certificate", "Calibration certificate");
     c.text(QRectF(area.left(), area.top(), area.width() * 0.65, th),
-           Qt::AlignLeft | Qt::AlignVCenter, QStringLiteral("Calibration certificate"), title);
+           Qt::AlignLeft | Qt::AlignVCenter, name, title);
     c.text(QRectF(area.left(), area.top() + th, area.width() * 0.65, c.lineHeight(sub)),
            Qt::AlignLeft | Qt::AlignVCenter,
-           QStringLiteral("Triaxial magnetometer · bench calibration with MagBench"), sub,
-           col.muted);
+           QCoreApplication::translate("certificate",
+                                       "Triaxial magnetometer · bench calibration with MagBench"),
+           sub, col.muted);
     const QFont id = c.font(11.0, true);
-    const double right =
-        area.width() - c.textWidth(title, QStringLiteral("Calibration certificate")) - c.mm(8);
+    const double right = area.width() - c.textWidth(title, name) - c.mm(8);
     // The sensor and the date on the right, as a label over the id, so a long id still fits.
     const QFont small = c.font(7.5);
     const double x = area.right() - right;
     double top = area.top();
     c.text(QRectF(x, top, right, c.lineHeight(small)), Qt::AlignRight | Qt::AlignVCenter,
-           QStringLiteral("Sensor"), small, col.muted);
+           QCoreApplication::translate("certificate", "Sensor"), small, col.muted);
     top += c.lineHeight(small);
     c.text(QRectF(x, top, right, c.lineHeight(id)), Qt::AlignRight | Qt::AlignVCenter,
-           c.elided(id, orNot(p.sensorId, "unnamed"), right), id);
+           c.elided(id, orNot(p.sensorId, QCoreApplication::translate("certificate", "unnamed")),
+                    right),
+           id);
     top += c.lineHeight(id);
     c.text(QRectF(x, top, right, c.lineHeight(sub)), Qt::AlignRight | Qt::AlignVCenter,
            dateText(p.created), sub, col.muted);
@@ -163,13 +180,21 @@ void drawFooter(Canvas& c, const CalibrationProfile& p, int page)
     const double y = area.bottom() - c.lineHeight(f);
     c.rule(y - c.mm(1.5), area.left(), area.right(), col.rule, 0.25);
     const QString left =
-        QStringLiteral("%1 · profile created %2 · certificate drawn by magbench %3")
-            .arg(orNot(p.software, "software not recorded"), dateText(p.created),
-                 QStringLiteral(MAGBENCH_VERSION));
-    c.text(QRectF(area.left(), y, area.width() * 0.8, c.lineHeight(f)),
-           Qt::AlignLeft | Qt::AlignVCenter, c.elided(f, left, area.width() * 0.8), f, col.muted);
-    c.text(QRectF(area.left(), y, area.width(), c.lineHeight(f)), Qt::AlignRight | Qt::AlignVCenter,
-           QStringLiteral("page %1 of %2").arg(page + 1).arg(kCertificatePages), f, col.muted);
+        QCoreApplication::translate("certificate",
+                                    "%1 · profile created %2 · certificate drawn by magbench %3")
+            .arg(orNot(p.software,
+                       QCoreApplication::translate("certificate", "software not recorded")),
+                 dateText(p.created), QStringLiteral(MAGBENCH_VERSION));
+    const QString pages = QCoreApplication::translate("certificate", "page %1 of %2")
+                              .arg(page + 1)
+                              .arg(kCertificatePages);
+    // The page number at the right, the rest in what room it leaves.
+    const double pagesWidth = c.textWidth(f, pages);
+    const double leftWidth = area.width() - pagesWidth - c.mm(6);
+    c.text(QRectF(area.left(), y, leftWidth, c.lineHeight(f)), Qt::AlignLeft | Qt::AlignVCenter,
+           c.elided(f, left, leftWidth), f, col.muted);
+    c.text(QRectF(area.right() - pagesWidth, y, pagesWidth, c.lineHeight(f)),
+           Qt::AlignRight | Qt::AlignVCenter, pages, f, col.muted);
 }
 
 double drawVerdictBox(Canvas& c, double y, const CalibrationProfile& p)
@@ -195,19 +220,19 @@ double drawVerdictBox(Canvas& c, double y, const CalibrationProfile& p)
     const double lh = c.lineHeight(label), rh = c.lineHeight(reason);
     const double top = box.center().y() - (lh + rh + lh) / 2;
     c.text(QRectF(x, top, w, lh), Qt::AlignLeft | Qt::AlignVCenter,
-           QStringLiteral("Overall verdict"), label, colours().muted);
+           QCoreApplication::translate("certificate", "Overall verdict"), label, colours().muted);
     c.text(QRectF(x, top + lh, w, rh), Qt::AlignLeft | Qt::AlignVCenter,
            c.elided(reason, v.reason, w), reason, v.colour);
     const QJsonObject& q = p.quality;
     QStringList facts;
     if (q.contains("residual_rms_nT"))
-        facts << QStringLiteral("residual rms %1 nT")
+        facts << QCoreApplication::translate("certificate", "residual rms %1 nT")
                      .arg(q.value("residual_rms_nT").toDouble(), 0, 'f', 2);
     if (q.contains("coverage"))
-        facts << QStringLiteral("coverage %1 %")
+        facts << QCoreApplication::translate("certificate", "coverage %1 %")
                      .arg(100.0 * q.value("coverage").toDouble(), 0, 'f', 0);
     if (q.contains("samples_used"))
-        facts << QStringLiteral("%1 of %2 samples used")
+        facts << QCoreApplication::translate("certificate", "%1 of %2 samples used")
                      .arg(q.value("samples_used").toInt())
                      .arg(q.value("samples_total").toInt());
     c.text(QRectF(x, top + lh + rh, w, lh), Qt::AlignLeft | Qt::AlignVCenter,
@@ -217,31 +242,36 @@ double drawVerdictBox(Canvas& c, double y, const CalibrationProfile& p)
 
 double drawIdentification(Canvas& c, double y, const CalibrationProfile& p)
 {
-    y = heading(c, y, QStringLiteral("1  Identification"));
+    y = heading(c, y, QCoreApplication::translate("certificate", "1  Identification"));
     const QRectF area = c.content();
     const QFont key = c.font(9.0), value = c.font(9.0);
     const QFont strong = c.font(9.0, true);
     const double keyWidth = c.mm(42), row = c.mm(5.0);
+    const QString notRecorded = QCoreApplication::translate("certificate", "not recorded");
     const double valueWidth = area.width() - keyWidth;
     QString reference = p.referenceFieldNt > 0.0
                             ? QStringLiteral("%1 nT").arg(p.referenceFieldNt, 0, 'f', 1)
-                            : QStringLiteral("not recorded");
+                            : notRecorded;
     if (!p.referenceSource.isEmpty())
         reference += QStringLiteral(" — ") + p.referenceSource;
-    const QString units = p.inputUnits == "nT" ? QStringLiteral("nT")
-                                               : QStringLiteral("%1 (1 unit = %2 nT)")
-                                                     .arg(p.inputUnits)
-                                                     .arg(p.inputNtPerUnit, 0, 'g', 8);
-    const QString recording =
-        p.recording.isEmpty() ? QStringLiteral("not kept") : QFileInfo(p.recording).fileName();
+    const QString units = p.inputUnits == "nT"
+                              ? QStringLiteral("nT")
+                              : QCoreApplication::translate("certificate", "%1 (1 unit = %2 nT)")
+                                    .arg(p.inputUnits)
+                                    .arg(p.inputNtPerUnit, 0, 'g', 8);
+    const QString recording = p.recording.isEmpty()
+                                  ? QCoreApplication::translate("certificate", "not kept")
+                                  : QFileInfo(p.recording).fileName();
     const std::vector<std::pair<QString, QString>> rows = {
-        {QStringLiteral("Sensor"), orNot(p.sensorId, QStringLiteral("unnamed"))},
-        {QStringLiteral("Calibrated"), dateText(p.created)},
-        {QStringLiteral("Operator"), orNot(p.operatorName, QStringLiteral("not recorded"))},
-        {QStringLiteral("Reference field"), reference},
-        {QStringLiteral("Error model"), modelDescription(p.model)},
-        {QStringLiteral("Raw units"), units},
-        {QStringLiteral("Recording"), recording},
+        {QCoreApplication::translate("certificate", "Sensor"),
+         orNot(p.sensorId, QCoreApplication::translate("certificate", "unnamed"))},
+        {QCoreApplication::translate("certificate", "Calibrated"), dateText(p.created)},
+        {QCoreApplication::translate("certificate", "Operator"),
+         orNot(p.operatorName, notRecorded)},
+        {QCoreApplication::translate("certificate", "Reference field"), reference},
+        {QCoreApplication::translate("certificate", "Error model"), modelDescription(p.model)},
+        {QCoreApplication::translate("certificate", "Raw units"), units},
+        {QCoreApplication::translate("certificate", "Recording"), recording},
     };
     // Long values (a WMM reference, a sensor id) wrap onto further lines rather than vanish.
     const double pad = (row - c.lineHeight(value)) / 2;
@@ -249,8 +279,8 @@ double drawIdentification(Canvas& c, double y, const CalibrationProfile& p)
         const auto& [k, v] = rows[i];
         const QFont& f = i == 0 ? strong : value;
         const double h = std::max(row, c.wrappedHeight(f, v, valueWidth) + 2 * pad);
-        c.text(QRectF(area.left() + c.mm(1), y + pad, keyWidth, h), Qt::AlignLeft | Qt::AlignTop, k,
-               key, colours().muted);
+        c.text(QRectF(area.left() + c.mm(1), y + pad, keyWidth - c.mm(2), h - pad),
+               Qt::AlignLeft | Qt::AlignTop, k, key, colours().muted);
         c.text(QRectF(area.left() + keyWidth, y + pad, valueWidth, h - pad),
                Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap, v, f);
         y += h;
@@ -261,7 +291,7 @@ double drawIdentification(Canvas& c, double y, const CalibrationProfile& p)
 double drawParameters(Canvas& c, double y, const CalibrationProfile& p)
 {
     const Colours& col = colours();
-    y = heading(c, y, QStringLiteral("2  Estimated parameters (± 1σ)"));
+    y = heading(c, y, QCoreApplication::translate("certificate", "2  Estimated parameters (± 1σ)"));
     const QRectF area = c.content();
     const QFont head = c.font(8.0, true), body = c.font(8.5);
     const QFont mono = c.mono(8.5);
@@ -271,12 +301,15 @@ double drawParameters(Canvas& c, double y, const CalibrationProfile& p)
     const double x3 = area.right() - c.mm(1.5), x2 = x3 - c.mm(30);
     const double valueRight = x2 - c.mm(4);
     c.painter().fillRect(QRectF(area.left(), y, area.width(), row), col.band);
-    c.text(QRectF(x0, y, x1 - x0, row), Qt::AlignLeft | Qt::AlignVCenter, "Parameter", head);
-    c.text(QRectF(x1, y, c.mm(70), row), Qt::AlignLeft | Qt::AlignVCenter, "Meaning", head);
+    const double meaningWidth = valueRight - c.mm(45) - x1;
+    c.text(QRectF(x0, y, x1 - x0, row), Qt::AlignLeft | Qt::AlignVCenter,
+           QCoreApplication::translate("certificate", "Parameter"), head);
+    c.text(QRectF(x1, y, meaningWidth, row), Qt::AlignLeft | Qt::AlignVCenter,
+           QCoreApplication::translate("certificate", "Meaning"), head);
     c.text(QRectF(valueRight - c.mm(45), y, c.mm(45), row), Qt::AlignRight | Qt::AlignVCenter,
-           "Value", head);
-    c.text(QRectF(x2, y, x3 - x2, row), Qt::AlignRight | Qt::AlignVCenter, "Uncertainty (1σ)",
-           head);
+           QCoreApplication::translate("certificate", "Value"), head);
+    c.text(QRectF(x2, y, x3 - x2, row), Qt::AlignRight | Qt::AlignVCenter,
+           QCoreApplication::translate("certificate", "Uncertainty (1σ)"), head);
     y += row;
 
     std::vector<int> order(static_cast<std::size_t>(p.parameterNames.size()));
@@ -293,22 +326,29 @@ double drawParameters(Canvas& c, double y, const CalibrationProfile& p)
                                  : std::nan("");
         ParameterFigures f;
         QColor valueColour = col.ink;
+        // Without a figure for σ (undetermined, held), no "±".
+        bool bare = false;
         if (!std::isfinite(value)) {
-            f = {QStringLiteral("undetermined"), QStringLiteral("—")};
+            f = {QCoreApplication::translate("certificate", "undetermined", "a parameter"),
+                 QStringLiteral("—")};
             valueColour = col.fail;
+            bare = true;
         } else {
             f = parameterFigures(name, value, sigma);
-            if (sigma == 0.0)
-                f.sigma = QStringLiteral("held");
+            bare = f.sigma == QStringLiteral("—");
+            if (sigma == 0.0) {
+                f.sigma = QCoreApplication::translate("certificate", "held",
+                                                      "a parameter held fixed: no σ");
+                bare = true;
+            }
         }
         if (k % 2 == 1)
             c.painter().fillRect(QRectF(area.left(), y, area.width(), row), QColor(248, 249, 251));
         c.text(QRectF(x0, y, x1 - x0, row), Qt::AlignLeft | Qt::AlignVCenter, name, mono);
-        c.text(QRectF(x1, y, valueRight - c.mm(45) - x1, row), Qt::AlignLeft | Qt::AlignVCenter,
+        c.text(QRectF(x1, y, meaningWidth, row), Qt::AlignLeft | Qt::AlignVCenter,
                parameterMeaning(name), body, col.muted);
         c.text(QRectF(valueRight - c.mm(45), y, c.mm(45), row), Qt::AlignRight | Qt::AlignVCenter,
                f.value, mono, valueColour);
-        const bool bare = f.sigma == QStringLiteral("held") || f.sigma == QStringLiteral("—");
         // A parameter the orientations covered cannot pin down is marked at its σ.
         bool poor = false;
         for (const QJsonValue& v : p.quality.value("poorly_determined").toArray())
@@ -321,7 +361,8 @@ double drawParameters(Canvas& c, double y, const CalibrationProfile& p)
     }
     if (order.empty()) {
         c.text(QRectF(x0, y, area.width(), row), Qt::AlignLeft | Qt::AlignVCenter,
-               QStringLiteral("no parameters recorded in the profile"), body, col.muted);
+               QCoreApplication::translate("certificate", "no parameters recorded in the profile"),
+               body, col.muted);
         y += row;
     }
     c.rule(y, area.left(), area.right(), col.rule, 0.25);
@@ -331,7 +372,8 @@ double drawParameters(Canvas& c, double y, const CalibrationProfile& p)
     if (!p.quality.contains("identifiable")) {
         const QFont f = c.font(9.0, true);
         c.text(QRectF(area.left() + c.mm(1), y, area.width(), c.lineHeight(f)),
-               Qt::AlignLeft | Qt::AlignVCenter, QStringLiteral("identifiability not recorded"), f,
+               Qt::AlignLeft | Qt::AlignVCenter,
+               QCoreApplication::translate("certificate", "identifiability not recorded"), f,
                col.muted);
         return y + c.lineHeight(f) + c.mm(4.5);
     }
@@ -354,13 +396,15 @@ double drawParameters(Canvas& c, double y, const CalibrationProfile& p)
 
 double drawCorrection(Canvas& c, double y, const CalibrationProfile& p)
 {
-    y = heading(c, y, QStringLiteral("3  Correction"));
+    y = heading(c, y, QCoreApplication::translate("certificate", "3  Correction"));
     const QRectF area = c.content();
     const QFont body = c.font(9.0);
     const QFont mono = c.mono(8.5);
     const double lh = c.lineHeight(body);
     c.text(QRectF(area.left() + c.mm(1), y, area.width(), lh), Qt::AlignLeft | Qt::AlignVCenter,
-           QStringLiteral("B = A · (raw − b), with raw and B in nT; A and b as applied:"), body);
+           QCoreApplication::translate(
+               "certificate", "B = A · (raw − b), with raw and B in nT; A and b as applied:"),
+           body);
     y += lh + c.mm(1.5);
     const auto& a = p.correction.matrix();
     const auto& b = p.correction.offset();
@@ -400,7 +444,7 @@ double drawCorrection(Canvas& c, double y, const CalibrationProfile& p)
 double drawGates(Canvas& c, double y, const CalibrationProfile& p)
 {
     const Colours& col = colours();
-    y = heading(c, y, QStringLiteral("4  Quality gates"));
+    y = heading(c, y, QCoreApplication::translate("certificate", "4  Quality gates"));
     const QRectF area = c.content();
     const QFont head = c.font(8.0, true), body = c.font(8.5), result = c.font(8.5, true);
     const double row = c.mm(4.6);
@@ -408,13 +452,14 @@ double drawGates(Canvas& c, double y, const CalibrationProfile& p)
     const double xValue = area.left() + c.mm(88), xNeed = area.left() + c.mm(132);
     const double xResult = area.right() - c.mm(1.5);
     c.painter().fillRect(QRectF(area.left(), y, area.width(), row), col.band);
-    c.text(QRectF(x0, y, c.mm(60), row), Qt::AlignLeft | Qt::AlignVCenter, "Gate", head);
-    c.text(QRectF(xValue - c.mm(40), y, c.mm(40), row), Qt::AlignRight | Qt::AlignVCenter, "Value",
-           head);
+    c.text(QRectF(x0, y, xValue - c.mm(40) - x0, row), Qt::AlignLeft | Qt::AlignVCenter,
+           QCoreApplication::translate("certificate", "Gate"), head);
+    c.text(QRectF(xValue - c.mm(40), y, c.mm(40), row), Qt::AlignRight | Qt::AlignVCenter,
+           QCoreApplication::translate("certificate", "Value"), head);
     c.text(QRectF(xNeed - c.mm(40), y, c.mm(40), row), Qt::AlignRight | Qt::AlignVCenter,
-           "Requirement", head);
+           QCoreApplication::translate("certificate", "Requirement"), head);
     c.text(QRectF(xResult - c.mm(25), y, c.mm(25), row), Qt::AlignRight | Qt::AlignVCenter,
-           "Result", head);
+           QCoreApplication::translate("certificate", "Result"), head);
     y += row;
     const QJsonArray gates = p.quality.value("gates").toArray();
     QStringList hints;
@@ -432,15 +477,19 @@ double drawGates(Canvas& c, double y, const CalibrationProfile& p)
         c.text(QRectF(xNeed - c.mm(40), y, c.mm(40), row), Qt::AlignRight | Qt::AlignVCenter,
                gateRequirement(g), body, col.muted);
         c.text(QRectF(xResult - c.mm(25), y, c.mm(25), row), Qt::AlignRight | Qt::AlignVCenter,
-               pass ? QStringLiteral("PASS") : QStringLiteral("FAIL"), result,
-               pass ? col.pass : col.fail);
+               pass ? QCoreApplication::translate("certificate", "PASS", "a gate")
+                    : QCoreApplication::translate("certificate", "FAIL", "a gate"),
+               result, pass ? col.pass : col.fail);
         if (!pass && g.contains("hint"))
-            hints << label + QStringLiteral(": ") + g.value("hint").toString();
+            hints << QCoreApplication::translate("certificate", "→ %1: %2",
+                                                 "a gate that fails: what to do")
+                         .arg(label, g.value("hint").toString());
         y += row;
     }
     if (gates.isEmpty()) {
         c.text(QRectF(x0, y, area.width(), row), Qt::AlignLeft | Qt::AlignVCenter,
-               QStringLiteral("no gates recorded in the profile"), body, col.muted);
+               QCoreApplication::translate("certificate", "no gates recorded in the profile"), body,
+               col.muted);
         y += row;
     }
     c.rule(y, area.left(), area.right(), col.rule, 0.25);
@@ -452,15 +501,16 @@ double drawGates(Canvas& c, double y, const CalibrationProfile& p)
     for (qsizetype k = 0; k < hints.size(); ++k) {
         const bool room = y + 2 * (lh + c.mm(0.3)) <= last || k + 1 == hints.size();
         if (!room || y + lh > last) {
+            const int more = static_cast<int>(hints.size() - k);
             c.text(QRectF(x0, y, area.width() - c.mm(3), lh), Qt::AlignLeft | Qt::AlignVCenter,
-                   QStringLiteral("→ and %1 more: see the gates above").arg(hints.size() - k),
+                   QCoreApplication::translate("certificate", "→ and %n more: see the gates above",
+                                               nullptr, more),
                    small, col.fail);
             y += lh + c.mm(0.3);
             break;
         }
         c.text(QRectF(x0, y, area.width() - c.mm(3), lh), Qt::AlignLeft | Qt::AlignVCenter,
-               c.elided(small, QStringLiteral("→ ") + hints[k], area.width() - c.mm(3)), small,
-               col.fail);
+               c.elided(small, hints[k], area.width() - c.mm(3)), small, col.fail);
         y += lh + c.mm(0.3);
     }
     return y + c.mm(4);
@@ -479,7 +529,7 @@ void drawSummaryPage(Canvas& c, const CalibrationProfile& p, double y)
 
 QString noSamplesNote()
 {
-    return QStringLiteral("recording not available: plots omitted");
+    return QCoreApplication::translate("certificate", "recording not available: plots omitted");
 }
 
 void drawPage(Canvas& c, const CertificateInput& input, int page)
