@@ -94,7 +94,8 @@ const QHash<char32_t, char32_t>& ideographOfRadical()
 {
     static const QHash<char32_t, char32_t> map = [] {
         QHash<char32_t, char32_t> m;
-        const QRawFont font = QRawFont::fromFont(QFont(QStringLiteral("Noto Sans CJK SC")));
+        const QRawFont font =
+            QRawFont::fromFont(QFont(QString::fromLatin1(certificate::kChineseFamily)));
         if (font.isValid()) {
             QString ideographs;
             for (char32_t u = 0x4E00; u <= 0x9FFF; ++u)

@@ -59,7 +59,7 @@ QFont Canvas::font(double points, bool bold, bool italic) const
     // letters and figures stay DejaVu's in every language (Noto's Latin would set a Chinese
     // certificate's figures apart from the English one's, and its digit alternates would not
     // read back from the PDF).
-    QFont f = sized({QStringLiteral("DejaVu Sans"), QStringLiteral("Noto Sans CJK SC")},
+    QFont f = sized({QString::fromLatin1(kSansFamily), QString::fromLatin1(kChineseFamily)},
                     QFont::SansSerif, points, m_dpi);
     f.setBold(bold);
     f.setItalic(italic);
@@ -68,7 +68,7 @@ QFont Canvas::font(double points, bool bold, bool italic) const
 
 QFont Canvas::mono(double points) const
 {
-    return sized({QStringLiteral("DejaVu Sans Mono"), QStringLiteral("Noto Sans Mono CJK SC")},
+    return sized({QString::fromLatin1(kMonoFamily), QString::fromLatin1(kChineseMonoFamily)},
                  QFont::Monospace, points, m_dpi);
 }
 

@@ -19,6 +19,13 @@ constexpr double kPageWidthMm = 210.0;
 constexpr double kPageHeightMm = 297.0;
 constexpr double kMarginMm = 18.0;
 
+/// The certificate's fonts: DejaVu for letters, figures and signs, Noto Sans CJK SC
+/// (fonts-noto-cjk) behind it for Chinese.
+inline constexpr char kSansFamily[] = "DejaVu Sans";                  // notr
+inline constexpr char kMonoFamily[] = "DejaVu Sans Mono";             // notr
+inline constexpr char kChineseFamily[] = "Noto Sans CJK SC";          // notr
+inline constexpr char kChineseMonoFamily[] = "Noto Sans Mono CJK SC"; // notr
+
 /// The print colours of the certificate.
 struct Colours
 {
