@@ -15,6 +15,9 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(MAGBENCH_BUILD_TESTS "Build the Qt Test suites" ON)
 option(MAGBENCH_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(MAGBENCH_FUZZ "Build the libFuzzer targets (clang only)" OFF)
+# tst_package builds the Debian package and runs the programs installed from it: a Release build's
+# test (./run.sh's sanitized and fuzz build turns it off).
+option(MAGBENCH_PACKAGE_TEST "Test the Debian package (tst_package)" ON)
 if(MAGBENCH_FUZZ)
     # The library too, so that the fuzzer sees the decoders' coverage.
     add_compile_options(-fsanitize=fuzzer-no-link,address,undefined)
@@ -51,6 +54,8 @@ add_subdirectory(core)
 add_subdirectory(report)
 add_subdirectory(ui)
 add_subdirectory(app)
+# Install rules and the Debian package (CPack): packaging/README.md.
+add_subdirectory(packaging)
 
 if(MAGBENCH_BUILD_TESTS)
     enable_testing()

@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # MagBench's one script: installs what is missing, builds, and runs the tests, the demo or the
-# benchmarks.   ./run.sh test | demo | bench | build | sanitize | fuzz [SECONDS]
+# benchmarks, or makes the Debian package.
+#   ./run.sh test | demo | bench | build | package | sanitize | fuzz [SECONDS]
 #   test      the suite, then the same suite built with AddressSanitizer and UBSan, then each
 #             fuzzer for 30 s (MAGBENCH_FUZZ_SECONDS) on its seed corpus: what CI runs
+#   package   build/magbench_VERSION_ARCH.deb, checked by lintian, desktop-file-validate and
+#             appstreamcli (packaging/README.md)
 #   sanitize  only the sanitized suite;  fuzz [SECONDS]  only the fuzzers, each for SECONDS
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -58,6 +61,30 @@ build() {
     cmake --build "$BUILD_DIR" --parallel
 }
 
+# The Debian package from the Release build: only the two programs and the packaging files are
+# built for it; then the three checkers, whose complaints fail the run (lintian's errors; its
+# warnings are printed, and the accepted ones are listed in packaging/README.md).
+package() {
+    ensure_packages
+    cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release -DMAGBENCH_BUILD_TESTS=ON >/dev/null
+    cmake --build "$BUILD_DIR" --parallel --target magbench magbench-cli magbench_packaging_files
+    rm -f "$BUILD_DIR"/magbench_*.deb
+    cpack --config "$BUILD_DIR/CPackConfig.cmake" -B "$BUILD_DIR" >/dev/null
+    local deb root
+    deb=$(ls "$BUILD_DIR"/magbench_*.deb)
+    say "$deb"
+    say "lintian"
+    lintian --fail-on error "$deb"
+    root=$(mktemp -d -t magbench-pkg.XXXXXX)
+    dpkg-deb -x "$deb" "$root"
+    say "desktop-file-validate"
+    desktop-file-validate "$root"/usr/share/applications/*.desktop
+    say "appstreamcli validate --no-net"
+    appstreamcli validate --no-net "$root"/usr/share/metainfo/*.metainfo.xml
+    rm -rf "$root"
+    say "install it: sudo apt install ./$deb"
+}
+
 # The whole suite with AddressSanitizer and UndefinedBehaviorSanitizer (clang, so that
 # float-cast-overflow is checked too), every report fatal, in its own build folder; the fuzz
 # harnesses are built there as well (the library's coverage instrumentation costs the tests
@@ -69,6 +96,7 @@ sanitized_build() {
         -DCMAKE_CXX_FLAGS="-O1 -g1 -fno-omit-frame-pointer -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all" \
         -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined,float-cast-overflow" \
         -DMAGBENCH_BUILD_TESTS=ON -DMAGBENCH_BUILD_BENCHMARKS=OFF -DMAGBENCH_FUZZ=ON \
+        -DMAGBENCH_PACKAGE_TEST=OFF \
         -DMAGBENCH_TIMEOUT_SCALE=4 >/dev/null
     cmake --build "$SAN_DIR" --parallel
 }
@@ -148,8 +176,11 @@ bench)
 build)
     build
     ;;
+package)
+    package
+    ;;
 *)
-    echo "usage: ./run.sh test|demo|bench|build|sanitize|fuzz [SECONDS]" >&2
+    echo "usage: ./run.sh test|demo|bench|build|package|sanitize|fuzz [SECONDS]" >&2
     exit 2
     ;;
 esac

@@ -1,4 +1,4 @@
-find_package(Qt6 REQUIRED COMPONENTS Test)
+find_package(Qt6 REQUIRED COMPONENTS Gui Test)
 # A sanitized build runs several times slower: its timeouts are scaled (./run.sh sets 4).
 set(MAGBENCH_TIMEOUT_SCALE 1 CACHE STRING "Factor on every test's timeout")
 function(magbench_timeout seconds out)
@@ -101,6 +101,23 @@ endforeach()
 # The 3-D view's suite runs the program too (--tab, --dialog).
 target_compile_definitions(tst_gui_cloud PRIVATE MAGBENCH_GUI="$<TARGET_FILE:magbench>")
 add_dependencies(tst_gui_cloud magbench)
+
+# The Debian package: made by CPack into a temporary folder, unpacked, its programs run from there
+# with no MAGBENCH_* variable and the working directory elsewhere, then lintian,
+# desktop-file-validate and appstreamcli (packaging/README.md). A Release build's test: not in a
+# sanitized or fuzz build. It reads build/bin (CPack's install step copies from it, into its own
+# staging folder) and writes nothing in the build tree, so it runs beside the others; it takes
+# about a minute, most of it lintian's.
+if(MAGBENCH_PACKAGE_TEST AND NOT MAGBENCH_FUZZ AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+    add_executable(tst_package tst_package.cpp TestSupport.h)
+    target_link_libraries(tst_package PRIVATE magbench_core Qt6::Gui Qt6::Test)
+    target_compile_definitions(tst_package PRIVATE
+        MAGBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MAGBENCH_BINARY_DIR="${CMAKE_BINARY_DIR}")
+    add_dependencies(tst_package magbench magbench-cli magbench_packaging_files)
+    add_test(NAME tst_package COMMAND tst_package)
+    magbench_timeout(900 T_900)
+    set_tests_properties(tst_package PROPERTIES TIMEOUT ${T_900})
+endif()
 
 if(MAGBENCH_FUZZ)
     add_subdirectory(fuzz)

@@ -46,14 +46,17 @@ struct Run
     QByteArray out, err;
 };
 
-/// Runs a program to its end, in `env` when one is given; killed (and marked crashed) after
-/// timeoutMs.
+/// Runs a program to its end, in `env` when one is given and in `workingDir` when one is given;
+/// killed (and marked crashed) after timeoutMs.
 inline Run run(const QString& program, const QStringList& args,
-               const QProcessEnvironment& env = {}, int timeoutMs = 120000)
+               const QProcessEnvironment& env = {}, int timeoutMs = 120000,
+               const QString& workingDir = {})
 {
     QProcess p;
     if (!env.isEmpty())
         p.setProcessEnvironment(env);
+    if (!workingDir.isEmpty())
+        p.setWorkingDirectory(workingDir);
     p.start(program, args);
     Run r;
     if (!p.waitForFinished(timeoutMs)) {

@@ -6,6 +6,7 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDialog>
+#include <QIcon>
 #include <QRegularExpression>
 #include <QSettings>
 #include <QTimer>
@@ -100,6 +101,9 @@ int main(int argc, char* argv[])
     }
     QApplication app(argc, argv);
     nameApplication();
+    // The installed desktop entry and icon (packaging/): Wayland's app id, the task bar's icon.
+    QGuiApplication::setDesktopFileName(QStringLiteral("org.magbench.MagBench"));
+    QApplication::setWindowIcon(QIcon::fromTheme(QStringLiteral("org.magbench.MagBench")));
     if (!chooseLanguage(app))
         return 2;
     QCommandLineParser parser;
