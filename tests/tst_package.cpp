@@ -326,9 +326,17 @@ private Q_SLOTS:
         QVERIFY2(r.code == 0, qPrintable(describe(r)));
         // No error, warning or info; a pedantic note is only counted, never printed, here.
         const QString all = text(r.out + r.err);
-        QVERIFY2(!QRegularExpression(QStringLiteral("(^|\\n)[EWI]: ")).match(all).hasMatch(),
+        QVERIFY2(!QRegularExpression(QStringLiteral("(^|\\n) *[EWI]: ")).match(all).hasMatch(),
                  qPrintable(all));
         QVERIFY2(all.contains(QLatin1String("Validation was successful")), qPrintable(all));
+
+        // The installed tree as a software centre reads it: metainfo, desktop entry and icon.
+        const Run tree = checker(QStringLiteral("appstreamcli"),
+                                 {"validate-tree", "--no-net", "--explain", m_root});
+        QVERIFY2(tree.code == 0, qPrintable(describe(tree)));
+        const QString treeAll = text(tree.out + tree.err);
+        QVERIFY2(!QRegularExpression(QStringLiteral("(^|\\n) *[EWI]: ")).match(treeAll).hasMatch(),
+                 qPrintable(treeAll));
     }
 };
 
