@@ -1,4 +1,4 @@
-find_package(Qt6 REQUIRED COMPONENTS Test)
+find_package(Qt6 REQUIRED COMPONENTS Gui Test)
 # A sanitized build runs several times slower: its timeouts are scaled (./run.sh sets 4).
 set(MAGBENCH_TIMEOUT_SCALE 1 CACHE STRING "Factor on every test's timeout")
 function(magbench_timeout seconds out)
@@ -60,6 +60,10 @@ magbench_test(tst_bad_input)
 add_dependencies(tst_bad_input magbench-cli)
 magbench_test(tst_cli_export)
 add_dependencies(tst_cli_export magbench-cli)
+# Both command lines in Simplified Chinese (--lang zh_CN, LANG), and --json unchanged by it.
+magbench_test(tst_cli_i18n)
+add_dependencies(tst_cli_i18n magbench-cli magbench)
+target_compile_definitions(tst_cli_i18n PRIVATE MAGBENCH_GUI="$<TARGET_FILE:magbench>")
 
 # The calibration history on SQLite and on a real PostgreSQL server, which the pg fixture starts
 # before tst_history and stops after it (tests/pg/pg-fixture.sh; the spec lands in pg/spec).
@@ -79,6 +83,8 @@ add_dependencies(tst_cli_history magbench-cli)
 # The calibration certificate: pages, PDF and text; then through magbench-cli.
 magbench_test(tst_report)
 target_link_libraries(tst_report PRIVATE magbench_report)
+magbench_test(tst_report_i18n)
+target_link_libraries(tst_report_i18n PRIVATE magbench_report)
 magbench_test(tst_cli_report)
 add_dependencies(tst_cli_report magbench-cli)
 
@@ -110,6 +116,23 @@ add_dependencies(tst_gui_i18n magbench)
 # The translations: complete, current, and no prose literal left unmarked.
 magbench_test(tst_translations)
 target_compile_definitions(tst_translations PRIVATE MAGBENCH_LUPDATE="$<TARGET_FILE:Qt6::lupdate>")
+
+# The Debian package: made by CPack into a temporary folder, unpacked, its programs run from there
+# with no MAGBENCH_* variable and the working directory elsewhere, then lintian,
+# desktop-file-validate and appstreamcli (packaging/README.md). A Release build's test: not in a
+# sanitized or fuzz build. It reads build/bin (CPack's install step copies from it, into its own
+# staging folder) and writes nothing in the build tree, so it runs beside the others; it takes
+# about a minute, most of it lintian's.
+if(MAGBENCH_PACKAGE_TEST AND NOT MAGBENCH_FUZZ AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+    add_executable(tst_package tst_package.cpp TestSupport.h)
+    target_link_libraries(tst_package PRIVATE magbench_core Qt6::Gui Qt6::Test)
+    target_compile_definitions(tst_package PRIVATE
+        MAGBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MAGBENCH_BINARY_DIR="${CMAKE_BINARY_DIR}")
+    add_dependencies(tst_package magbench magbench-cli magbench_packaging_files)
+    add_test(NAME tst_package COMMAND tst_package)
+    magbench_timeout(900 T_900)
+    set_tests_properties(tst_package PROPERTIES TIMEOUT ${T_900})
+endif()
 
 # Every suite speaks English unless it asks for another language, whatever the machine's locale.
 get_property(magbench_all_tests DIRECTORY PROPERTY TESTS)
