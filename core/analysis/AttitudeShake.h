@@ -73,7 +73,7 @@ struct ShakePoint
 
 namespace shake {
 
-/// The definition in one sentence, for the certificate, the CLI's JSON and the docs.
+/// The definition in one sentence, for the CLI's JSON and the docs: in English (JSON).
 QString definition(double stepDeg);
 
 /// Sample i's pair: the earlier sample the sensor had turned `stepDeg` from (the closest to it,

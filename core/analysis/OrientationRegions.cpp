@@ -59,13 +59,19 @@ std::vector<int> ofSamples(const std::vector<Eigen::Vector3d>& samples,
     return regions;
 }
 
-QString describe(int region)
+language::Text describeText(int region)
 {
     const Eigen::Vector3d c = centre(region);
-    return QStringLiteral("the field directions around (%1, %2, %3)")
+    return language::Text::of("regions", QT_TRANSLATE_NOOP("regions", "the field directions "
+                                                                      "around (%1, %2, %3)"))
         .arg(c.x() + 0.0, 0, 'f', 2)
         .arg(c.y() + 0.0, 0, 'f', 2)
         .arg(c.z() + 0.0, 0, 'f', 2);
+}
+
+QString describe(int region)
+{
+    return describeText(region).shown;
 }
 
 } // namespace magbench::orientationregion

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "io/Language.h"
+
 #include <Eigen/Core>
 
 #include <QString>
@@ -23,8 +25,10 @@ Eigen::Vector3d centre(int region);
 /// sample at the centre itself.
 std::vector<int> ofSamples(const std::vector<Eigen::Vector3d>& samples,
                            const Eigen::Vector3d& centre);
-/// "the field directions around (+0.53, +0.85, +0.00)", for messages.
+/// "the field directions around (+0.53, +0.85, +0.00)", for messages (in the language shown).
 QString describe(int region);
+/// The same in the language shown and in English.
+language::Text describeText(int region);
 
 } // namespace orientationregion
 } // namespace magbench

@@ -6,25 +6,38 @@
 #include <Eigen/LU>
 #include <Eigen/SVD>
 
+#include "io/Language.h"
+
+#include <QCoreApplication>
 #include <QJsonObject>
 
 #include <cmath>
+#include <map>
+#include <mutex>
 
 namespace magbench {
 namespace {
 
-Gate atLeast(QString name, QString label, double value, double threshold, QString unit,
-             QString hint)
+using language::Text;
+
+Text said(const char* source)
 {
-    Gate g{std::move(name), std::move(label),   value,          threshold, 0.0, Gate::Kind::AtLeast,
-           std::move(unit), value >= threshold, std::move(hint)};
+    return Text::of("gates", source);
+}
+
+Gate atLeast(QString name, Text label, double value, double threshold, QString unit, Text hint)
+{
+    Gate g{std::move(name),   label.shown, value,         threshold,
+           0.0,               Gate::Kind::AtLeast,         std::move(unit),
+           value >= threshold, hint.shown, label.english, hint.english};
     return g;
 }
 
-Gate atMost(QString name, QString label, double value, double threshold, QString unit, QString hint)
+Gate atMost(QString name, Text label, double value, double threshold, QString unit, Text hint)
 {
-    Gate g{std::move(name), std::move(label),   value,          threshold, 0.0, Gate::Kind::AtMost,
-           std::move(unit), value <= threshold, std::move(hint)};
+    Gate g{std::move(name),   label.shown, value,         threshold,
+           0.0,               Gate::Kind::AtMost,          std::move(unit),
+           value <= threshold, hint.shown, label.english, hint.english};
     return g;
 }
 
@@ -36,52 +49,125 @@ QString figure(double v, const QString& unit)
     return unit.isEmpty() ? n : n + ' ' + unit;
 }
 
-/// The technician's name of a gate of the catalogue.
-QString labelOf(const char* name)
+struct GateSource
 {
-    const GateInfo* info = gateInfo(QLatin1String(name));
-    return info ? info->label : QString::fromLatin1(name);
+    const char* name;
+    const char* label;
+    const char* meaning;
+    const char* remedy;
+};
+
+const GateSource kGates[] = {
+    {"coverage", QT_TRANSLATE_NOOP("gates", "orientation coverage"),
+     QT_TRANSLATE_NOOP("gates",
+                       "The share of the 100 equal-area cells of field directions that hold a "
+                       "sample: a fit sees the sensor's errors only in the directions it was "
+                       "turned into."),
+     QT_TRANSLATE_NOOP("gates",
+                       "Turn the sensor into the directions still empty on the map (follow the "
+                       "ring).")},
+    {"residual_rms", QT_TRANSLATE_NOOP("gates", "residual rms"),
+     QT_TRANSLATE_NOOP("gates",
+                       "How far the corrected |B| scatters about the fitted field: noise, "
+                       "vibration and magnetic disturbances the model cannot explain."),
+     QT_TRANSLATE_NOOP("gates",
+                       "Move away from iron, steel benches, motors and electronics; hold the "
+                       "sensor steadier; or try the robust loss.")},
+    {"field", QT_TRANSLATE_NOOP("gates", "field magnitude"),
+     QT_TRANSLATE_NOOP("gates",
+                       "The fitted field strength must be one the Earth has (22–67 µT unless the "
+                       "bench says otherwise)."),
+     QT_TRANSLATE_NOOP("gates",
+                       "Check the reference field in the bench settings and the input units of "
+                       "the sensor.")},
+    {"offset", QT_TRANSLATE_NOOP("gates", "largest offset"),
+     QT_TRANSLATE_NOOP("gates",
+                       "The hard-iron offset must lie within the sensor's range, or the samples "
+                       "saturate."),
+     QT_TRANSLATE_NOOP("gates",
+                       "Take magnets and magnetised tools away from the sensor, or check the "
+                       "units.")},
+    {"conditioning", QT_TRANSLATE_NOOP("gates", "matrix condition"),
+     QT_TRANSLATE_NOOP("gates",
+                       "The soft-iron correction must be a mild, positive definite matrix: a "
+                       "large ratio of its largest to its smallest stretch means the fit is unsure "
+                       "or the sensor is near magnetised parts."),
+     QT_TRANSLATE_NOOP("gates",
+                       "Cover more directions; look for a magnetised part near the sensor.")},
+    {"correlation", QT_TRANSLATE_NOOP("gates", "largest parameter correlation"),
+     QT_TRANSLATE_NOOP("gates",
+                       "No two fitted parameters may trade off against each other: a correlation "
+                       "near 1 means the samples cannot tell them apart."),
+     QT_TRANSLATE_NOOP("gates",
+                       "Turn the sensor through more directions, in all three steps.")},
+    {"stability", QT_TRANSLATE_NOOP("gates", "stable across orientations"),
+     QT_TRANSLATE_NOOP("gates",
+                       "Every parameter stays within 3σ when one orientation region is left out "
+                       "of the fit."),
+     QT_TRANSLATE_NOOP("gates",
+                       "Turn the sensor into the directions still missing, so that no region "
+                       "carries the fit alone.")},
+    {"samples", QT_TRANSLATE_NOOP("gates", "samples used"),
+     QT_TRANSLATE_NOOP("gates",
+                       "Enough samples, each in a new direction, carry the fit (those the robust "
+                       "loss down-weights do not count)."),
+     QT_TRANSLATE_NOOP("gates", "Keep turning: a sample is kept only when its direction is new.")},
+};
+
+// What to do when a gate fails: every hint evaluateGates() can give, so that one a profile kept
+// in English is shown translated.
+const char* const kTurnMissing =
+    QT_TRANSLATE_NOOP("gates", "turn the sensor into the directions still missing");
+const char* const kMoveAway = QT_TRANSLATE_NOOP(
+    "gates", "move the sensor away from iron and electronics, hold it steadier, or try the "
+             "robust loss");
+const char* const kCheckReference = QT_TRANSLATE_NOOP("gates", "check the reference field");
+const char* const kCheckUnits = QT_TRANSLATE_NOOP("gates", "check the units (--units)");
+const char* const kOffsetRange = QT_TRANSLATE_NOOP(
+    "gates", "the offset exceeds the sensor's range: a magnet nearby, or wrong units");
+const char* const kExtreme =
+    QT_TRANSLATE_NOOP("gates", "the soft-iron correction is extreme: check the coverage, or a "
+                               "magnetised part near the sensor");
+const char* const kNotPositive =
+    QT_TRANSLATE_NOOP("gates", "the correction matrix is not positive definite (determinant "
+                               "%1): the fit collapsed");
+const char* const kTradeOff =
+    QT_TRANSLATE_NOOP("gates", "parameters trade off: turn through more directions");
+const char* const kUndetermined = QT_TRANSLATE_NOOP("gates", "undetermined: %1");
+const char* const kPoorly = QT_TRANSLATE_NOOP(
+    "gates", "poorly determined: %1 — turn the sensor into the directions still missing");
+const char* const kFewRegions =
+    QT_TRANSLATE_NOOP("gates", "the samples lie in fewer than two orientation regions: nothing "
+                               "to check the parameters against");
+const char* const kMoreSamples =
+    QT_TRANSLATE_NOOP("gates", "record more samples while turning (%1 of %2 recorded)");
+
+/// The technician's name of a gate of the catalogue, in both languages.
+Text labelOf(const char* name)
+{
+    for (const GateSource& g : kGates) {
+        if (qstrcmp(g.name, name) == 0)
+            return said(g.label);
+    }
+    return Text::same(QString::fromLatin1(name));
 }
 
 } // namespace
 
 const std::vector<GateInfo>& gateCatalogue()
 {
-    static const std::vector<GateInfo> gates = {
-        {"coverage", "orientation coverage",
-         "The share of the 100 equal-area cells of field directions that hold a sample: a fit "
-         "sees the sensor's errors only in the directions it was turned into.",
-         "Turn the sensor into the directions still empty on the map (follow the ring)."},
-        {"residual_rms", "residual rms",
-         "How far the corrected |B| scatters about the fitted field: noise, vibration and "
-         "magnetic disturbances the model cannot explain.",
-         "Move away from iron, steel benches, motors and electronics; hold the sensor steadier; "
-         "or try the robust loss."},
-        {"field", "field magnitude",
-         "The fitted field strength must be one the Earth has (22–67 µT unless the bench says "
-         "otherwise).",
-         "Check the reference field in the bench settings and the input units of the sensor."},
-        {"offset", "largest offset",
-         "The hard-iron offset must lie within the sensor's range, or the samples saturate.",
-         "Take magnets and magnetised tools away from the sensor, or check the units."},
-        {"conditioning", "matrix condition",
-         "The soft-iron correction must be a mild, positive definite matrix: a large ratio of "
-         "its largest to its smallest stretch means the fit is unsure or the sensor is near "
-         "magnetised parts.",
-         "Cover more directions; look for a magnetised part near the sensor."},
-        {"correlation", "largest parameter correlation",
-         "No two fitted parameters may trade off against each other: a correlation near 1 "
-         "means the samples cannot tell them apart.",
-         "Turn the sensor through more directions, in all three steps."},
-        {"stability", "stable across orientations",
-         "Every parameter stays within 3σ when one orientation region is left out of the fit.",
-         "Turn the sensor into the directions still missing, so that no region carries the "
-         "fit alone."},
-        {"samples", "samples used",
-         "Enough samples, each in a new direction, carry the fit (those the robust loss "
-         "down-weights do not count).",
-         "Keep turning: a sample is kept only when its direction is new."},
-    };
+    // One list per language installed (kept: a GateInfo* stays valid), made on first use.
+    static std::mutex mutex;
+    static std::map<QString, std::vector<GateInfo>> byLanguage;
+    const std::lock_guard<std::mutex> lock(mutex);
+    std::vector<GateInfo>& gates = byLanguage[language::current()];
+    if (gates.empty()) {
+        for (const GateSource& g : kGates)
+            gates.push_back({QString::fromLatin1(g.name), QCoreApplication::translate("gates", g.label),
+                             QCoreApplication::translate("gates", g.meaning),
+                             QCoreApplication::translate("gates", g.remedy),
+                             QString::fromUtf8(g.label)});
+    }
     return gates;
 }
 
@@ -113,11 +199,14 @@ QString Gate::brief() const
         rule = QStringLiteral("≤ ") + figure(threshold, unit);
         break;
     case Kind::Within:
-        rule = QStringLiteral("within ") + figure(threshold, unit) + QStringLiteral(" … ") +
-               figure(threshold2, unit);
+        //: a range of a gate: "within 22000 nT … 67000 nT"
+        rule = QCoreApplication::translate("gates", "within %1 … %2")
+                   .arg(figure(threshold, unit), figure(threshold2, unit));
         break;
     }
-    return QStringLiteral("%1: %2 (needs %3)").arg(label, figure(value, unit), rule);
+    //: "orientation coverage: 56.0 % (needs ≥ 70.0 %)"
+    return QCoreApplication::translate("gates", "%1: %2 (needs %3)")
+        .arg(label, figure(value, unit), rule);
 }
 
 std::vector<Gate> evaluateGates(const ScalarFitReport& fit, double coverage, int samplesTotal,
@@ -125,25 +214,27 @@ std::vector<Gate> evaluateGates(const ScalarFitReport& fit, double coverage, int
 {
     std::vector<Gate> gates;
     gates.push_back(atLeast("coverage", labelOf("coverage"), coverage, t.minCoverage, "%",
-                            "turn the sensor into the directions still missing"));
+                            said(kTurnMissing)));
     gates.push_back(atMost("residual_rms", labelOf("residual_rms"), fit.residualRms,
                            t.maxResidualNt.value_or(t.maxResidualRelative * fit.fieldNt), "nT",
-                           "move the sensor away from iron and electronics, hold it steadier, or "
-                           "try the robust loss"));
+                           said(kMoveAway)));
+    const Text fieldLabel = labelOf("field");
+    const Text fieldHint = said(fit.fieldKnown ? kCheckReference : kCheckUnits);
     Gate field{"field",
-               labelOf("field"),
+               fieldLabel.shown,
                fit.fieldNt,
                t.fieldMinNt,
                t.fieldMaxNt,
                Gate::Kind::Within,
                "nT",
                fit.fieldNt >= t.fieldMinNt && fit.fieldNt <= t.fieldMaxNt,
-               fit.fieldKnown ? "check the reference field" : "check the units (--units)"};
+               fieldHint.shown,
+               fieldLabel.english,
+               fieldHint.english};
     gates.push_back(field);
     const double offset = fit.correction.offset().cwiseAbs().maxCoeff();
     gates.push_back(atMost("offset", labelOf("offset"), offset, t.sensorRangeNt, "nT",
-                           "the offset exceeds the sensor's range: a magnet nearby, or wrong "
-                           "units"));
+                           said(kOffsetRange)));
 
     // Positive definite and well conditioned: the singular values of the correction matrix.
     Eigen::JacobiSVD<Eigen::Matrix3d> svd(fit.correction.matrix());
@@ -152,22 +243,22 @@ std::vector<Gate> evaluateGates(const ScalarFitReport& fit, double coverage, int
                                    : std::numeric_limits<double>::infinity();
     const double det = fit.correction.matrix().determinant();
     Gate conditioning = atMost("conditioning", labelOf("conditioning"), cond, t.maxCondition, "",
-                               "the soft-iron correction is extreme: check the coverage, or a "
-                               "magnetised part near the sensor");
+                               said(kExtreme));
+    auto setHint = [](Gate* g, const Text& hint) {
+        g->hint = hint.shown;
+        g->hintEnglish = hint.english;
+    };
     if (!(det > 0.0)) {
         conditioning.pass = false;
-        conditioning.hint = QStringLiteral("the correction matrix is not positive definite "
-                                           "(determinant %1): the fit collapsed")
-                                .arg(det, 0, 'g', 3);
+        setHint(&conditioning, said(kNotPositive).arg(det, 0, 'g', 3));
     }
     gates.push_back(conditioning);
     Gate determined =
         atMost("correlation", labelOf("correlation"), fit.stats.maxAbsCorrelation, t.maxCorrelation,
-               "", "parameters trade off: turn through more directions");
+               "", said(kTradeOff));
     if (!fit.stats.identifiability.identifiable) {
         determined.pass = false;
-        determined.hint =
-            QStringLiteral("undetermined: %1").arg(fit.stats.undeterminedNames.join(", "));
+        setHint(&determined, said(kUndetermined).arg(fit.stats.undeterminedNames.join(", ")));
     }
     gates.push_back(determined);
     // The parameters the covered orientations pin down: none moves by more than it may when
@@ -175,19 +266,15 @@ std::vector<Gate> evaluateGates(const ScalarFitReport& fit, double coverage, int
     const ParameterAssessment& a = fit.stats;
     Gate stable = atMost("stability", labelOf("stability"), a.largestRegionShiftSigmas,
                          ParameterAssessment::kStableSigmas, "σ",
-                         QStringLiteral("poorly determined: %1 — turn the sensor into the "
-                                        "directions still missing")
-                             .arg(a.poorlyDeterminedNames().join(", ")));
+                         said(kPoorly).arg(a.poorlyDeterminedNames().join(", ")));
     if (a.validationRegions < 2) {
         stable.pass = false;
-        stable.hint = QStringLiteral("the samples lie in fewer than two orientation regions: "
-                                     "nothing to check the parameters against");
+        setHint(&stable, said(kFewRegions));
     }
     gates.push_back(stable);
     const double used = fit.samples * (1.0 - fit.downWeightedShare);
     Gate samples = atLeast("samples", labelOf("samples"), used, t.minSamples, "",
-                           "record more samples while turning");
-    samples.hint += QStringLiteral(" (%1 of %2 recorded)").arg(used, 0, 'f', 0).arg(samplesTotal);
+                           said(kMoreSamples).arg(used, 0, 'f', 0).arg(samplesTotal));
     gates.push_back(samples);
     return gates;
 }
@@ -205,15 +292,16 @@ QJsonArray gatesToJson(const std::vector<Gate>& gates)
 {
     QJsonArray a;
     for (const Gate& g : gates) {
-        QJsonObject o{{"name", g.name},           {"label", g.label}, {"value", g.value},
-                      {"threshold", g.threshold}, {"pass", g.pass},   {"unit", g.unit}};
+        const QString label = g.labelEnglish.isEmpty() ? g.label : g.labelEnglish;
+        QJsonObject o{{"name", g.name},           {"label", label}, {"value", g.value},
+                      {"threshold", g.threshold}, {"pass", g.pass}, {"unit", g.unit}};
         if (g.kind == Gate::Kind::Within)
             o.insert("threshold_max", g.threshold2);
         o.insert("rule", g.kind == Gate::Kind::AtLeast  ? ">="
                          : g.kind == Gate::Kind::AtMost ? "<="
                                                         : "within");
         if (!g.pass)
-            o.insert("hint", g.hint);
+            o.insert("hint", g.hintEnglish.isEmpty() ? g.hint : g.hintEnglish);
         a.append(o);
     }
     return a;
@@ -228,7 +316,9 @@ std::vector<Gate> gatesFromJson(const QJsonArray& array)
         const QJsonObject o = v.toObject();
         Gate g;
         g.name = o.value("name").toString();
-        g.label = o.value("label").toString(g.name);
+        g.labelEnglish = o.value("label").toString(g.name);
+        const GateInfo* info = gateInfo(g.name);
+        g.label = info && info->labelEnglish == g.labelEnglish ? info->label : g.labelEnglish;
         g.value = o.value("value").toDouble();
         g.threshold = o.value("threshold").toDouble();
         g.threshold2 = o.value("threshold_max").toDouble();
@@ -238,7 +328,11 @@ std::vector<Gate> gatesFromJson(const QJsonArray& array)
                                                    : Gate::Kind::AtLeast;
         g.unit = o.value("unit").toString();
         g.pass = o.value("pass").toBool();
-        g.hint = o.value("hint").toString();
+        g.hintEnglish = o.value("hint").toString();
+        g.hint = language::shownFromEnglish(
+            "gates", g.hintEnglish,
+            {kTurnMissing, kMoveAway, kCheckReference, kCheckUnits, kOffsetRange, kExtreme,
+             kNotPositive, kTradeOff, kUndetermined, kPoorly, kFewRegions, kMoreSamples});
         gates.push_back(g);
     }
     return gates;

@@ -14,14 +14,16 @@ struct ScalarFitReport;
 struct Gate
 {
     QString name;  ///< machine name, e.g. "coverage"
-    QString label; ///< what a technician reads, e.g. "orientation coverage"
+    QString label; ///< what a technician reads, e.g. "orientation coverage" (language shown)
     double value = 0.0;
     double threshold = 0.0;
     double threshold2 = 0.0; ///< upper end for a range
     enum class Kind { AtLeast, AtMost, Within } kind = Kind::AtLeast;
     QString unit; ///< "%", "nT", ""…
     bool pass = false;
-    QString hint; ///< what to do when it fails
+    QString hint; ///< what to do when it fails (in the language shown)
+    /// label and hint in English, as a profile keeps them (gatesToJson); empty: as shown.
+    QString labelEnglish, hintEnglish;
 
     /// "orientation coverage: 56.0 % (needs ≥ 70.0 %) — turn the sensor into …"
     QString describe() const;
@@ -30,16 +32,17 @@ struct Gate
 };
 
 /// What a gate is, for the guide and the tooltips: its machine and technician's names (those
-/// evaluateGates() gives it), what it checks and what to do when it fails.
+/// evaluateGates() gives it), what it checks and what to do when it fails, in the language shown.
 struct GateInfo
 {
-    QString name;    ///< as Gate::name
-    QString label;   ///< as Gate::label
-    QString meaning; ///< what it checks, in a sentence
-    QString remedy;  ///< what to do when it fails
+    QString name;         ///< as Gate::name
+    QString label;        ///< as Gate::label
+    QString meaning;      ///< what it checks, in a sentence
+    QString remedy;       ///< what to do when it fails
+    QString labelEnglish; ///< as Gate::labelEnglish
 };
 
-/// Every gate evaluateGates() gives, in its order.
+/// Every gate evaluateGates() gives, in its order, in the language installed.
 const std::vector<GateInfo>& gateCatalogue();
 /// The entry of this gate name; nullptr for a name that is not a gate.
 const GateInfo* gateInfo(const QString& name);
@@ -62,8 +65,10 @@ std::vector<Gate> evaluateGates(const ScalarFitReport& fit, double coverage, int
                                 const GateThresholds& thresholds);
 
 bool allPass(const std::vector<Gate>& gates);
+/// The gates for a profile, their texts in English.
 QJsonArray gatesToJson(const std::vector<Gate>& gates);
-/// The gates as gatesToJson() wrote them (a profile's); entries that are not objects are skipped.
+/// The gates as gatesToJson() wrote them (a profile's), their label and hint in the language
+/// shown when MagBench wrote them; entries that are not objects are skipped.
 std::vector<Gate> gatesFromJson(const QJsonArray& array);
 
 } // namespace magbench

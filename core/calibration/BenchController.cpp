@@ -1,5 +1,7 @@
 #include "BenchController.h"
 
+#include "field/ReferenceField.h"
+
 #include <QTimer>
 
 namespace magbench {
@@ -144,7 +146,8 @@ bool BenchController::connectSimulated(const VirtualDeviceConfig& config, QStrin
     // reference stays as the operator set it.
     CollectionOptions simulated = m_options;
     simulated.calibration.fit.fieldNt = config.sensor.field.magnitude;
-    simulated.calibration.referenceSource = tr("the simulated magnetometer's own field");
+    // In English, as the profile keeps it (shownReferenceSource() when shown).
+    simulated.calibration.referenceSource = simulatedReferenceSource();
     beginSession(Source::Simulated, simulated);
     m_wantConnected = m_session.start(o, error);
     return m_wantConnected;

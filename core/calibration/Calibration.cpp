@@ -1,6 +1,9 @@
 #include "Calibration.h"
 
 #include "fit/EllipsoidFit.h"
+#include "io/Language.h"
+
+#include <QCoreApplication>
 
 #include <QJsonArray>
 
@@ -15,12 +18,20 @@
 namespace magbench {
 namespace {
 
+using language::Text;
+
+Text said(const char* source)
+{
+    return Text::of("calibration", source);
+}
+
 LadderRow rowOf(const ScalarFitReport& f)
 {
     LadderRow row;
     row.model = f.model;
     row.ok = f.ok;
     row.error = f.error;
+    row.errorEnglish = f.errorEnglish;
     if (!f.ok)
         return row;
     const double n = static_cast<double>(f.samples);
@@ -31,6 +42,7 @@ LadderRow rowOf(const ScalarFitReport& f)
     row.bic = n * std::log(rss / n) + row.parameters * std::log(n);
     row.heldOutRms = f.heldOutRms;
     row.heldOutNote = f.heldOutNote;
+    row.heldOutNoteEnglish = f.heldOutNoteEnglish;
     row.identifiable = f.stats.identifiability.identifiable;
     row.wellDetermined = f.stats.wellDetermined;
     return row;
@@ -50,15 +62,18 @@ constexpr const char* kPlausibility[] = {"field", "offset", "conditioning"};
 
 void judgePlausibility(LadderRow* row, const std::vector<Gate>& gates)
 {
-    QStringList failed;
+    QStringList failed, english;
     for (const Gate& g : gates) {
         for (const char* name : kPlausibility) {
-            if (g.name == QLatin1String(name) && !g.pass)
+            if (g.name == QLatin1String(name) && !g.pass) {
                 failed << g.label;
+                english << (g.labelEnglish.isEmpty() ? g.label : g.labelEnglish);
+            }
         }
     }
     row->plausible = failed.isEmpty();
     row->implausible = failed.join(", ");
+    row->implausibleEnglish = english.join(", ");
 }
 
 /// The model that best predicts the orientations it was not fitted to (each orientation region
@@ -68,7 +83,7 @@ void judgePlausibility(LadderRow* row, const std::vector<Gate>& gates)
 /// collapse onto a huge, flat ellipsoid, typical of poor coverage) is never recommended while
 /// another is plausible. When no model can be checked by orientation (all samples in one region)
 /// the simplest determined model is kept, and the reason says so.
-std::pair<ScalarModel, QString> recommend(const std::vector<LadderRow>& ladder)
+std::pair<ScalarModel, Text> recommend(const std::vector<LadderRow>& ladder)
 {
     bool onlyWeak = true;
     for (const auto& r : ladder) {
@@ -104,45 +119,63 @@ std::pair<ScalarModel, QString> recommend(const std::vector<LadderRow>& ladder)
         }
     }
     if (!best)
-        return {ScalarModel::Paper9, QStringLiteral("no model is determined by these data; "
-                                                    "showing paper9")};
-    QString reason = byOrientation
-                         ? QStringLiteral("%1: predicts the orientations left out best (%2 nT)")
-                               .arg(scalarmodel::name(best->model))
-                               .arg(best->heldOutRms, 0, 'g', 4)
-                         : QStringLiteral("%1: the simplest model the data determine, as no "
-                                          "model can be checked by orientation (%2)")
-                               .arg(scalarmodel::name(best->model), best->heldOutNote);
+        return {ScalarModel::Paper9, said(QT_TRANSLATE_NOOP("calibration",
+                                                            "no model is determined by these "
+                                                            "data; showing paper9"))};
+    auto note = [](const LadderRow& r) {
+        return Text{r.heldOutNote,
+                    r.heldOutNoteEnglish.isEmpty() ? r.heldOutNote : r.heldOutNoteEnglish};
+    };
+    Text reason =
+        byOrientation
+            ? said(QT_TRANSLATE_NOOP("calibration",
+                                     "%1: predicts the orientations left out best (%2 nT)"))
+                  .arg(scalarmodel::name(best->model))
+                  .arg(best->heldOutRms, 0, 'g', 4)
+            : said(QT_TRANSLATE_NOOP("calibration",
+                                     "%1: the simplest model the data determine, as no model can "
+                                     "be checked by orientation (%2)"))
+                  .arg(Text::same(scalarmodel::name(best->model)))
+                  .arg(note(*best));
     for (const auto& r : ladder) {
         if (&r == best || !r.ok)
             continue;
         if (r.model == ScalarModel::Affine12 && best->model == ScalarModel::Paper9 &&
             (!byOrientation ? std::abs(r.bic - best->bic) <= 2.0
                             : r.heldOutRms >= best->heldOutRms / 1.05))
-            reason += QStringLiteral("; affine12 fits the same, as a scalar fit cannot see the "
-                                     "rotation between them, so the physical model is kept");
+            reason += said(QT_TRANSLATE_NOOP("calibration",
+                                             "; affine12 fits the same, as a scalar fit cannot "
+                                             "see the rotation between them, so the physical "
+                                             "model is kept"));
         else if (!r.plausible)
-            reason += QStringLiteral("; %1 is implausible (%2)")
-                          .arg(scalarmodel::name(r.model), r.implausible);
+            reason += said(QT_TRANSLATE_NOOP("calibration", "; %1 is implausible (%2)"))
+                          .arg(Text::same(scalarmodel::name(r.model)))
+                          .arg(Text{r.implausible, r.implausibleEnglish.isEmpty()
+                                                       ? r.implausible
+                                                       : r.implausibleEnglish});
         else if (byOrientation && !std::isfinite(r.heldOutRms))
-            reason += QStringLiteral("; %1 cannot be checked (%2)")
-                          .arg(scalarmodel::name(r.model), r.heldOutNote);
+            reason += said(QT_TRANSLATE_NOOP("calibration", "; %1 cannot be checked (%2)"))
+                          .arg(Text::same(scalarmodel::name(r.model)))
+                          .arg(note(r));
         else if (byOrientation && r.model > best->model)
-            reason += QStringLiteral("; %1 predicts no better (%2 nT)")
+            reason += said(QT_TRANSLATE_NOOP("calibration", "; %1 predicts no better (%2 nT)"))
                           .arg(scalarmodel::name(r.model))
                           .arg(r.heldOutRms, 0, 'g', 4);
         else if (byOrientation)
-            reason += QStringLiteral("; %1 leaves %2 nT on the orientations left out")
+            reason += said(QT_TRANSLATE_NOOP("calibration",
+                                             "; %1 leaves %2 nT on the orientations left out"))
                           .arg(scalarmodel::name(r.model))
                           .arg(r.heldOutRms, 0, 'g', 4);
         else if (r.model > best->model)
-            reason += QStringLiteral("; %1 fits closer (%2 nT rms) but nothing shows it predicts "
-                                     "the orientations not covered")
+            reason += said(QT_TRANSLATE_NOOP("calibration",
+                                             "; %1 fits closer (%2 nT rms) but nothing shows it "
+                                             "predicts the orientations not covered"))
                           .arg(scalarmodel::name(r.model))
                           .arg(r.residualRms, 0, 'g', 4);
     }
     if (onlyWeak)
-        reason += QStringLiteral("; no model gives a plausible solution from these data");
+        reason += said(QT_TRANSLATE_NOOP("calibration",
+                                         "; no model gives a plausible solution from these data"));
     return {best->model, reason};
 }
 
@@ -159,8 +192,9 @@ CalibrationResult calibrate(const std::vector<Eigen::Vector3d>& rawNt, const Cal
     CalibrationResult result;
     result.samplesTotal = static_cast<int>(rawNt.size());
     if (rawNt.size() < 20) {
-        result.error = QStringLiteral("%1 samples is too few to calibrate (at least 20, and a few "
-                                      "hundred over the whole sphere for a good result)")
+        result.error = QCoreApplication::translate(
+                           "calibration", "%1 samples is too few to calibrate (at least 20, and "
+                                          "a few hundred over the whole sphere for a good result)")
                            .arg(rawNt.size());
         return result;
     }
@@ -170,7 +204,7 @@ CalibrationResult calibrate(const std::vector<Eigen::Vector3d>& rawNt, const Cal
     for (const auto& y : rawNt)
         finite = finite && y.allFinite();
     const std::optional<Ellipsoid> start = finite ? fitEllipsoid(rawNt) : std::nullopt;
-    result.timings.push_back({QStringLiteral("start"), msSince(t0)});
+    result.timings.push_back({QStringLiteral("start"), msSince(t0)}); // JSON keys: not translated
 
     // The ladder chooses the model on at most kLadderSamples of the samples (every k-th, so
     // every orientation stays), each model in a thread of its own; the chosen one is then fitted
@@ -232,11 +266,12 @@ CalibrationResult calibrate(const std::vector<Eigen::Vector3d>& rawNt, const Cal
     std::vector<ScalarFitReport> fits;
     double validation = 0.0;
     const QString of =
-        every > 1 ? QStringLiteral(" (ladder, %1 samples)").arg(ladderY.size()) : QString();
+        every > 1 ? QStringLiteral(" (ladder, %1 samples)").arg(ladderY.size()) : QString(); // notr
     for (ScalarModel m : scalarmodel::all()) {
         if (o.progress)
             o.progress(1 + static_cast<int>(m), CalibrationOptions::kProgressSteps,
-                       QStringLiteral("fitting the %1 model").arg(scalarmodel::name(m)));
+                       QCoreApplication::translate("calibration", "fitting the %1 model")
+                           .arg(scalarmodel::name(m)));
         Timed t = running[static_cast<std::size_t>(m)].get();
         validation += t.report.validationMs;
         result.timings.push_back({QStringLiteral("fit %1%2").arg(scalarmodel::name(m), of),
@@ -247,11 +282,14 @@ CalibrationResult calibrate(const std::vector<Eigen::Vector3d>& rawNt, const Cal
     if (o.fit.cancel && o.fit.cancel()) {
         if (full)
             full->wait();
-        result.error = QStringLiteral("cancelled");
+        result.error = QCoreApplication::translate("calibration", "cancelled");
         return result;
     }
     t0 = Clock::now();
-    std::tie(result.recommended, result.recommendation) = recommend(result.ladder);
+    Text reason;
+    std::tie(result.recommended, reason) = recommend(result.ladder);
+    result.recommendation = reason.shown;
+    result.recommendationEnglish = reason.english;
     const ScalarModel chosen = o.autoModel ? result.recommended : o.fit.model;
     double gatesMs = msSince(t0);
     // The chosen model fitted to all samples, to the end of its iterations: started beside the
@@ -264,7 +302,7 @@ CalibrationResult calibrate(const std::vector<Eigen::Vector3d>& rawNt, const Cal
         if (!full || t.report.model != chosen)
             t = launch(rawNt, chosen, o.fit.fieldSeriesNt, o.fit.maxIterations).get();
         validation += t.report.validationMs;
-        result.timings.push_back({QStringLiteral("fit %1 (all %2 samples)")
+        result.timings.push_back({QStringLiteral("fit %1 (all %2 samples)") // notr
                                       .arg(scalarmodel::name(chosen))
                                       .arg(rawNt.size()),
                                   t.ms - t.report.validationMs});
@@ -275,7 +313,7 @@ CalibrationResult calibrate(const std::vector<Eigen::Vector3d>& rawNt, const Cal
     result.timings.push_back({QStringLiteral("validation"), validation});
     t0 = Clock::now();
     if (!result.fit.ok) {
-        result.error = QStringLiteral("the %1 fit failed: %2")
+        result.error = QCoreApplication::translate("calibration", "the %1 fit failed: %2")
                            .arg(scalarmodel::name(chosen), result.fit.error);
         return result;
     }
@@ -294,7 +332,7 @@ QJsonObject CalibrationResult::ladderJson() const
     for (const auto& r : ladder) {
         QJsonObject o{{"model", scalarmodel::name(r.model)}, {"ok", r.ok}};
         if (!r.ok) {
-            o.insert("error", r.error);
+            o.insert("error", r.errorEnglish.isEmpty() ? r.error : r.errorEnglish);
         } else {
             o.insert("parameters", r.parameters);
             o.insert("residual_rms_nT", r.residualRms);
@@ -302,19 +340,20 @@ QJsonObject CalibrationResult::ladderJson() const
             o.insert("bic", r.bic);
             o.insert("held_out_rms_nT", number(r.heldOutRms));
             if (!r.heldOutNote.isEmpty())
-                o.insert("held_out_note", r.heldOutNote);
+                o.insert("held_out_note", r.heldOutNoteEnglish.isEmpty() ? r.heldOutNote
+                                                                         : r.heldOutNoteEnglish);
             o.insert("identifiable", r.identifiable);
             o.insert("well_determined", r.wellDetermined);
             o.insert("coverage", r.coverage);
             o.insert("plausible", r.plausible);
             if (!r.plausible)
-                o.insert("implausible", r.implausible);
+                o.insert("implausible", r.implausibleEnglish);
         }
         rows.append(o);
     }
     return {{"models", rows},
             {"recommended", scalarmodel::name(recommended)},
-            {"reason", recommendation}};
+            {"reason", recommendationEnglish.isEmpty() ? recommendation : recommendationEnglish}};
 }
 
 } // namespace magbench

@@ -39,6 +39,7 @@ struct LadderRow
     ScalarModel model = ScalarModel::Offset;
     bool ok = false;
     QString error;
+    QString errorEnglish; ///< the same in English, for the profile (as heldOutNoteEnglish, …)
     int parameters = 0;          ///< fitted parameters
     double residualRms = 0.0;    ///< nT
     double aic = 0.0, bic = 0.0; ///< information criteria (Gaussian likelihood)
@@ -46,11 +47,13 @@ struct LadderRow
     /// +∞ when that cannot be done, and heldOutNote says why.
     double heldOutRms = 0.0;
     QString heldOutNote;
+    QString heldOutNoteEnglish;
     bool identifiable = false;
     bool wellDetermined = false;
     double coverage = 0.0;  ///< of this model's corrected directions
     bool plausible = false; ///< its field, offset, matrix and correlations pass their gates
     QString implausible;    ///< which of those gates fail, when one does
+    QString implausibleEnglish;
 };
 
 /// The whole answer of a calibration: the ladder, the chosen fit, coverage and gates, a verdict.
@@ -61,7 +64,8 @@ struct CalibrationResult
 
     std::vector<LadderRow> ladder;
     ScalarModel recommended = ScalarModel::Paper9;
-    QString recommendation; ///< the reason, in a sentence
+    QString recommendation; ///< the reason, in a sentence (in the language shown)
+    QString recommendationEnglish; ///< the same in English, for the profile
     ScalarFitReport fit;    ///< of the chosen model (the recommended one unless one was asked for)
 
     SphereCoverage cells; ///< corrected field directions in the sensor frame
@@ -78,6 +82,7 @@ struct CalibrationResult
     };
     std::vector<Timing> timings;
 
+    /// The ladder for a profile, its texts in English.
     QJsonObject ladderJson() const;
 };
 

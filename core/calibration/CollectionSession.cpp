@@ -1,9 +1,15 @@
 #include "CollectionSession.h"
 
+#include "io/Language.h"
+
 #include <Eigen/SVD>
+
+#include <QCoreApplication>
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <mutex>
 #include <numbers>
 
 namespace magbench {
@@ -23,16 +29,41 @@ std::uint64_t CollectionSession::cubeKey(long long i, long long j, long long k) 
 
 const std::vector<GuidanceStep>& CollectionSession::steps()
 {
-    static const std::vector<GuidanceStep> s = {
-        {"Turn about the vertical",
-         "Hold the sensor level and turn it slowly once around, like a compass on a table.", 0.20},
-        {"Tip nose up and down", "Now tip it slowly nose up, then nose down, at a few headings.",
-         0.40},
-        {"Roll left and right", "Roll it slowly onto its left side, then onto its right side.",
-         0.60},
-        {"Tumble into the gaps",
-         "Turn it freely into the directions still empty on the map, toward the red ring.", 1.0},
+    struct Source
+    {
+        const char* title;
+        const char* instruction;
+        double untilCoverage;
     };
+    static const Source sources[] = {
+        {QT_TRANSLATE_NOOP("collection", "Turn about the vertical"),
+         QT_TRANSLATE_NOOP("collection", "Hold the sensor level and turn it slowly once around, "
+                                         "like a compass on a table."),
+         0.20},
+        {QT_TRANSLATE_NOOP("collection", "Tip nose up and down"),
+         QT_TRANSLATE_NOOP("collection",
+                           "Now tip it slowly nose up, then nose down, at a few headings."),
+         0.40},
+        {QT_TRANSLATE_NOOP("collection", "Roll left and right"),
+         QT_TRANSLATE_NOOP("collection",
+                           "Roll it slowly onto its left side, then onto its right side."),
+         0.60},
+        {QT_TRANSLATE_NOOP("collection", "Tumble into the gaps"),
+         QT_TRANSLATE_NOOP("collection", "Turn it freely into the directions still empty on the "
+                                         "map, toward the red ring."),
+         1.0},
+    };
+    // One list per language installed, kept (references into it stay valid).
+    static std::mutex mutex;
+    static std::map<QString, std::vector<GuidanceStep>> byLanguage;
+    const std::lock_guard<std::mutex> lock(mutex);
+    std::vector<GuidanceStep>& s = byLanguage[language::current()];
+    if (s.empty()) {
+        for (const Source& step : sources)
+            s.push_back({QCoreApplication::translate("collection", step.title),
+                         QCoreApplication::translate("collection", step.instruction),
+                         step.untilCoverage, QString::fromUtf8(step.instruction)});
+    }
     return s;
 }
 
@@ -81,17 +112,20 @@ bool CollectionSession::addSample(double t, const Eigen::Vector3d& nt)
     m_motion.tooFast = m_motion.rateDegPerS > limit && !finished();
     if (m_motion.tooFast)
         m_motion.hint = step().slowly()
-                            ? QStringLiteral("slow down: %1°/s is too fast for this step (turn "
-                                             "slowly, under %2°/s)")
+                            ? QCoreApplication::translate("collection",
+                                                          "slow down: %1°/s is too fast for this "
+                                                          "step (turn slowly, under %2°/s)")
                                   .arg(m_motion.rateDegPerS, 0, 'f', 0)
                                   .arg(limit, 0, 'f', 0)
-                            : QStringLiteral("slow down: %1°/s is too fast for clean samples")
+                            : QCoreApplication::translate(
+                                  "collection", "slow down: %1°/s is too fast for clean samples")
                                   .arg(m_motion.rateDegPerS, 0, 'f', 0);
     else if (m_fit && m_motion.jitterNt > m_options.shakyNt) // raw |B| varies by design
-        m_motion.hint = QStringLiteral("hold it steadier: the field jumps %1 nT between samples")
+        m_motion.hint = QCoreApplication::translate(
+                            "collection", "hold it steadier: the field jumps %1 nT between samples")
                             .arg(m_motion.jitterNt, 0, 'f', 0);
     else if (m_stillFor > 2.0 && !finished())
-        m_motion.hint = QStringLiteral("keep turning");
+        m_motion.hint = QCoreApplication::translate("collection", "keep turning");
     else
         m_motion.hint.clear();
 

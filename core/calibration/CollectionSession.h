@@ -16,12 +16,17 @@ namespace magbench {
 /// One step of the guided rotation: what to do, and the coverage that ends it.
 struct GuidanceStep
 {
-    QString title;
-    QString instruction;
+    QString title;              ///< in the language shown
+    QString instruction;        ///< in the language shown
     double untilCoverage = 0.0; ///< the step is done at this share of the sphere's cells
+    QString instructionEnglish; ///< the instruction as written in the source
     /// The instruction asks for a slow move: the motion meter warns above
     /// CollectionOptions::slowlyDegPerS (the text and the warning cannot disagree).
-    bool slowly() const { return instruction.contains(QLatin1String("slowly")); }
+    bool slowly() const
+    {
+        return (instructionEnglish.isEmpty() ? instruction : instructionEnglish)
+            .contains(QLatin1String("slowly"));
+    }
 };
 
 /// How the operator is moving, with a hint when it hurts the calibration.
@@ -60,7 +65,7 @@ class CollectionSession
 public:
     explicit CollectionSession(const CollectionOptions& options = {});
 
-    /// The steps, in order.
+    /// The steps, in order, in the language installed.
     static const std::vector<GuidanceStep>& steps();
 
     /// One sample (nT) at time t (s). Returns true when it was accepted for the fit.

@@ -3,6 +3,8 @@
 #include "io/Limits.h"
 #include "io/RecordingCsv.h"
 
+#include <QCoreApplication>
+
 #include <chrono>
 
 namespace magbench {
@@ -18,8 +20,10 @@ QString implausibleMagnitude(const QString& path, const RecordingCalibration& ru
     const double median = *middle;
     if (median >= limits::kMinMedianNt && median <= limits::kMaxMedianNt)
         return {};
-    return QStringLiteral("%1: in %2 the median magnitude is %3 nT, which no magnetometer on a "
-                          "bench measures (%4 to %5 nT): the units are wrong; give --units")
+    return QCoreApplication::translate("calibration",
+                                       "%1: in %2 the median magnitude is %3 nT, which no "
+                                       "magnetometer on a bench measures (%4 to %5 nT): the units "
+                                       "are wrong; give --units")
         .arg(path, run.units.name)
         .arg(median, 0, 'g', 3)
         .arg(limits::kMinMedianNt)
@@ -36,7 +40,7 @@ RecordingCalibration calibrateRecording(const QString& path, const QString& unit
         if (options.progress)
             options.progress(step, CalibrationOptions::kProgressSteps, what);
     };
-    report(0, QStringLiteral("reading %1").arg(path));
+    report(0, QCoreApplication::translate("calibration", "reading %1").arg(path));
     const auto began = std::chrono::steady_clock::now();
     QString why;
     if (!units::valid(unitsSpec, &why)) {
@@ -44,11 +48,13 @@ RecordingCalibration calibrateRecording(const QString& path, const QString& unit
         return out;
     }
     std::vector<double> series;
+    bool missingColumn = false;
     auto rec = recordingcsv::read(path, recordingcsv::Reference::Optional, &out.error, fieldColumn,
-                                  &series);
+                                  &series, &missingColumn);
     if (!rec) {
-        if (!fieldColumn.isEmpty() && out.error.contains(QLatin1String("has no column")))
-            out.error = QStringLiteral("the reference field: %1").arg(out.error);
+        if (!fieldColumn.isEmpty() && missingColumn)
+            out.error = QCoreApplication::translate("calibration", "the reference field: %1")
+                            .arg(out.error);
         return out;
     }
     out.recording = std::move(*rec);
@@ -56,7 +62,7 @@ RecordingCalibration calibrateRecording(const QString& path, const QString& unit
         options.fit.fieldSeriesNt = std::move(series);
     const auto units = units::parse(unitsSpec, out.recording.output, &why);
     if (!units) {
-        out.error = QStringLiteral("%1: %2").arg(path, why);
+        out.error = QStringLiteral("%1: %2").arg(path, why); // notr
         return out;
     }
     out.units = *units;
@@ -70,7 +76,7 @@ RecordingCalibration calibrateRecording(const QString& path, const QString& unit
     out.result = calibrate(out.rawNt, options);
     out.result.timings.insert(out.result.timings.begin(), {QStringLiteral("read"), readMs});
     if (options.fit.cancel && options.fit.cancel()) {
-        out.error = QStringLiteral("%1: cancelled").arg(path);
+        out.error = QCoreApplication::translate("calibration", "%1: cancelled").arg(path);
         return out;
     }
     if (!out.result.ok) {

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstring>
 
+#include <QCoreApplication>
+
 namespace magbench {
 
 bool echoConfirms(const CalibrationPacket& sent, const DeviceEvent& cal1, const DeviceEvent& cal2,
@@ -25,7 +27,7 @@ bool echoConfirms(const CalibrationPacket& sent, const DeviceEvent& cal1, const 
         return false;
     };
     if (cal1.values.size() != 10 || cal2.values.size() != 9)
-        return setWhy(QStringLiteral("the echo has %1 and %2 numbers, not 10 and 9")
+        return setWhy(QCoreApplication::translate("device", "the echo has %1 and %2 numbers, not 10 and 9")
                           .arg(cal1.values.size())
                           .arg(cal2.values.size()));
     double largest = 0.0;
@@ -40,7 +42,7 @@ bool echoConfirms(const CalibrationPacket& sent, const DeviceEvent& cal1, const 
             largest = std::max(largest, std::isfinite(d) ? d : INFINITY);
             if (!(d <= tolerance + 1e-7 * std::abs(expected[i])) && ok) {
                 ok = false;
-                first = QStringLiteral("%1 number %2 is %3, %4 was sent")
+                first = QCoreApplication::translate("device", "%1 number %2 is %3, %4 was sent")
                             .arg(QLatin1String(line))
                             .arg(i + 1)
                             .arg(got[static_cast<std::size_t>(i)])

@@ -104,7 +104,7 @@ bool DeviceSession::start(const SessionOptions& options, QString* error)
         m_options.text.ntPerUnit = 1.0; // the guess scales the text's numbers
     resetDecoding();
     if (options.protocol) {
-        m_detection = QStringLiteral("given");
+        m_detection = tr("given");
         Q_EMIT protocolChosen(*options.protocol, m_detection);
     }
     m_startNs = std::chrono::duration_cast<std::chrono::nanoseconds>(
@@ -228,7 +228,7 @@ void DeviceSession::onBytes(const QByteArray& bytes, qint64 receivedNs)
         if (m_undetected.size() < kGiveUpAfterBytes)
             return;
     }
-    m_detection = QStringLiteral("%1 (confidence %2)").arg(d.reason).arg(d.confidence, 0, 'f', 2);
+    m_detection = tr("%1 (confidence %2)").arg(d.reason).arg(d.confidence, 0, 'f', 2);
     m_weakGuess = d.confidence < 0.5;
     m_decoder = makeDecoder(d.protocol, m_options.text);
     Q_EMIT protocolChosen(d.protocol, m_detection);
@@ -282,7 +282,7 @@ void DeviceSession::decode(QByteArrayView bytes, qint64 receivedNs)
         QByteArray held = std::exchange(m_firstLines, {});
         if (end2 >= 0 && fieldCount(QByteArrayView(held).first(end1)) <
                              fieldCount(QByteArrayView(held).sliced(start2, end2 - start2))) {
-            m_sessionRejects.add(QStringLiteral("partial first line"), end1);
+            m_sessionRejects.add(QStringLiteral(QT_TRANSLATE_NOOP("rejects", "partial first line")), end1);
             held.remove(0, end1);
         }
         decode(held, receivedNs);

@@ -78,7 +78,7 @@ QByteArray Hmr2300Commands::query(int deviceId)
 QByteArray Hmr2300Commands::setupLine(bool binaryMode, bool continuousMode, int deviceId, int rate)
 {
     return QByteArray(binaryMode ? "BINARY" : "ASCII") + (continuousMode ? ", CONT" : ", POLLED") +
-           ", S/R ON, ZERO OFF, AVG OFF, R ON, ID=" +
+           ", S/R ON, ZERO OFF, AVG OFF, R ON, ID=" + // notr
            QByteArray::number(deviceId).rightJustified(2, '0') + ", " + QByteArray::number(rate) +
            " sps\r";
 }

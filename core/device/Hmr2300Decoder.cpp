@@ -22,7 +22,7 @@ constexpr double kNtPerCount = 1000.0 / 150.0;
 
 // How the replies of the datasheet (p.7) begin; the setup line begins "ASCII," or "BINARY,".
 constexpr std::array<const char*, 16> kReplyPrefixes = {
-    "OK",  "ASCII", "BINARY", "RE-ENTER", "WE_OFF", "WE OFF", "S/R", "SET",
+    "OK",  "ASCII", "BINARY", "RE-ENTER", "WE_OFF", "WE OFF", "S/R", "SET",  // notr
     "RST", "ZERO",  "AVG",    "BAUD",     "ID=",    "SER#",   "S/W", "H/W"};
 
 char upper(char c)
@@ -85,17 +85,17 @@ bool Hmr2300Decoder::parseAsciiReading(QByteArrayView line, Eigen::Vector3d& cou
         return false;
     };
     if (line.size() != kReadingLength)
-        return fail("wrong line length");
+        return fail(QT_TRANSLATE_NOOP("rejects", "wrong line length"));
     const char* d = line.data();
     for (const int gap : {7, 8, 16, 17, 25, 26}) {
         if (d[gap] != ' ')
-            return fail("bad field");
+            return fail(QT_TRANSLATE_NOOP("rejects", "bad field"));
     }
     for (int axis = 0; axis < 3; ++axis) {
         int v = 0;
         const int r = parseField(d + 9 * axis, v);
         if (r != 0)
-            return fail(r == 2 ? "out of range" : "bad field");
+            return fail(r == 2 ? QT_TRANSLATE_NOOP("rejects", "out of range") : QT_TRANSLATE_NOOP("rejects", "bad field"));
         counts[axis] = v;
     }
     return true;
@@ -137,15 +137,15 @@ void Hmr2300Decoder::decodeLine(QByteArrayView line, std::vector<DecodedSample>&
     if (line.size() > kReadingLength &&
         parseAsciiReading(line.last(kReadingLength), s.raw, nullptr)) {
         const QByteArrayView noise = line.first(line.size() - kReadingLength);
-        m_rejects.add(LineSplitter::isPrintable(noise) ? QStringLiteral("wrong line length")
-                                                       : QStringLiteral("not text"),
+        m_rejects.add(LineSplitter::isPrintable(noise) ? QStringLiteral(QT_TRANSLATE_NOOP("rejects", "wrong line length"))
+                                                       : QStringLiteral(QT_TRANSLATE_NOOP("rejects", "not text")),
                       noise.size());
         s.nt = s.raw * kNtPerCount;
         samples.push_back(s);
         return;
     }
     if (!LineSplitter::isPrintable(line)) {
-        m_rejects.add(QStringLiteral("not text"), line.size());
+        m_rejects.add(QStringLiteral(QT_TRANSLATE_NOOP("rejects", "not text")), line.size());
         return;
     }
     const bool hasLetter = std::any_of(line.begin(), line.end(), [](char c) {
@@ -268,7 +268,7 @@ qsizetype Hmr2300Decoder::decodeFrames(QByteArrayView data, std::vector<DecodedS
                 if (const int shift = watchPhase(d + p); shift > 0) {
                     // Locked on a fake phase (noise whose length was not a multiple of 7 ended
                     // right before a steady 0x0D high byte): move to the real one.
-                    m_rejects.add(QStringLiteral("bad frame"), shift);
+                    m_rejects.add(QStringLiteral(QT_TRANSLATE_NOOP("rejects", "bad frame")), shift);
                     p += shift;
                     continue;
                 }
@@ -326,7 +326,7 @@ qsizetype Hmr2300Decoder::decodeFrames(QByteArrayView data, std::vector<DecodedS
         }
         // One byte at a time, so that a reply starting anywhere in the noise is still seen.
         if (!m_inGarbage) {
-            m_rejects.add(QStringLiteral("bad frame"), 0);
+            m_rejects.add(QStringLiteral(QT_TRANSLATE_NOOP("rejects", "bad frame")), 0);
             m_inGarbage = true;
         }
         ++m_rejects.bytes;

@@ -43,7 +43,7 @@ public:
             if (r == Result::End)
                 break;
             if (r == Result::TooLong)
-                rejects.add(QStringLiteral("line too long"), takeSkippedBytes());
+                rejects.add(QStringLiteral(QT_TRANSLATE_NOOP("rejects", "line too long")), takeSkippedBytes());
             else
                 onLine(line);
         }

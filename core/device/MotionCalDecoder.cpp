@@ -66,11 +66,11 @@ void MotionCalDecoder::decodeLine(QByteArrayView line, std::vector<DecodedSample
     if (start < 0) {
         // Messages such as "Wrote calibration" are harmless; noise is not.
         if (!LineSplitter::isPrintable(line))
-            m_rejects.add(QStringLiteral("not text"), line.size());
+            m_rejects.add(QStringLiteral(QT_TRANSLATE_NOOP("rejects", "not text")), line.size());
         return;
     }
     if (start > 0 && !LineSplitter::isPrintable(line.first(start)))
-        m_rejects.add(QStringLiteral("not text"), start);
+        m_rejects.add(QStringLiteral(QT_TRANSLATE_NOOP("rejects", "not text")), start);
     const QByteArrayView word = line.sliced(start);
     const QByteArrayView payload = word.sliced(word.indexOf(':') + 1);
 
@@ -133,21 +133,21 @@ const char* MotionCalDecoder::parseRaw(QByteArrayView payload, int (&values)[9])
             ++p;
         }
         if (p == digits)
-            return (p == e || *p == ',' || *p == '-') ? "not a number" : "bad character";
+            return (p == e || *p == ',' || *p == '-') ? QT_TRANSLATE_NOOP("rejects", "not a number") : QT_TRANSLATE_NOOP("rejects", "bad character");
         if (negative)
             v = -v;
         if (v < -32768 || v > 32767)
-            return "out of range";
+            return QT_TRANSLATE_NOOP("rejects", "out of range");
         values[n++] = static_cast<int>(v);
         if (p == e)
             break;
         if (*p != ',')
-            return *p == '-' ? "not a number" : "bad character";
+            return *p == '-' ? QT_TRANSLATE_NOOP("rejects", "not a number") : QT_TRANSLATE_NOOP("rejects", "bad character");
         ++p;
         if (n == 9)
-            return "wrong value count";
+            return QT_TRANSLATE_NOOP("rejects", "wrong value count");
     }
-    return n == 9 ? nullptr : "wrong value count";
+    return n == 9 ? nullptr : QT_TRANSLATE_NOOP("rejects", "wrong value count");
 }
 
 QString MotionCalDecoder::parseFloats(QByteArrayView payload, int count,
@@ -163,7 +163,7 @@ QString MotionCalDecoder::parseFloats(QByteArrayView payload, int count,
         while (!field.isEmpty() && (field.back() == ' ' || field.back() == '\t'))
             field.chop(1);
         if (static_cast<int>(values.size()) == count)
-            return QStringLiteral("wrong value count");
+            return QStringLiteral(QT_TRANSLATE_NOOP("rejects", "wrong value count"));
         double v = 0.0;
         const auto status = TextDecoder::parseNumber(field, v);
         if (status != TextDecoder::NumberStatus::Ok)
@@ -174,7 +174,7 @@ QString MotionCalDecoder::parseFloats(QByteArrayView payload, int count,
         from = comma + 1;
     }
     return static_cast<int>(values.size()) == count ? QString()
-                                                    : QStringLiteral("wrong value count");
+                                                    : QStringLiteral(QT_TRANSLATE_NOOP("rejects", "wrong value count"));
 }
 
 } // namespace magbench

@@ -6,6 +6,8 @@
 #include "device/MotionCalDecoder.h"
 #include "device/TextDecoder.h"
 
+#include <QCoreApplication>
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -36,15 +38,15 @@ QString displayName(Protocol p)
 {
     switch (p) {
     case Protocol::Csv:
-        return QStringLiteral("CSV / Arduino plotter");
+        return QCoreApplication::translate("protocols", "CSV / Arduino plotter");
     case Protocol::MotionCal:
-        return QStringLiteral("MotionCal Raw: (Teensy, Adafruit)");
+        return QCoreApplication::translate("protocols", "MotionCal Raw: (Teensy, Adafruit)");
     case Protocol::Uni:
-        return QStringLiteral("NXP Uni:");
+        return QCoreApplication::translate("protocols", "NXP Uni:");
     case Protocol::Hmr2300Ascii:
-        return QStringLiteral("HMR2300 ASCII");
+        return QCoreApplication::translate("protocols", "HMR2300 ASCII");
     case Protocol::Hmr2300Binary:
-        return QStringLiteral("HMR2300 binary");
+        return QCoreApplication::translate("protocols", "HMR2300 binary");
     }
     return name(p);
 }
@@ -84,14 +86,20 @@ long long RejectCounts::total() const
 QString RejectCounts::summary() const
 {
     if (byReason.empty())
-        return QStringLiteral("nothing rejected");
+        return QCoreApplication::translate("rejects", "nothing rejected");
     std::vector<std::pair<QString, long long>> parts(byReason.begin(), byReason.end());
     std::stable_sort(parts.begin(), parts.end(),
                      [](const auto& a, const auto& b) { return a.second > b.second; });
     QStringList items;
+    // The reasons are kept in English (QT_TRANSLATE_NOOP("rejects", …) where they are given).
     for (const auto& [reason, count] : parts)
-        items << QStringLiteral("%1 %2").arg(count).arg(reason);
-    return QStringLiteral("%1 rejected: %2").arg(total()).arg(items.join(QStringLiteral(", ")));
+        //: a count and why: "10 not a number"
+        items << QCoreApplication::translate("rejects", "%1 %2")
+                     .arg(count)
+                     .arg(QCoreApplication::translate("rejects", reason.toUtf8().constData()));
+    return QCoreApplication::translate("rejects", "%1 rejected: %2")
+        .arg(total())
+        .arg(items.join(QStringLiteral(", ")));
 }
 
 std::unique_ptr<Decoder> makeDecoder(Protocol protocol, const TextFormat& text)
@@ -257,8 +265,10 @@ struct Candidate
 Detection detectProtocol(QByteArrayView bytes)
 {
     Detection none;
-    none.reason = bytes.isEmpty() ? QStringLiteral("no bytes yet")
-                                  : QStringLiteral("no known format in %1 bytes").arg(bytes.size());
+    none.reason = bytes.isEmpty()
+                      ? QCoreApplication::translate("detection", "no bytes yet")
+                      : QCoreApplication::translate("detection", "no known format in %1 bytes")
+                            .arg(bytes.size());
     if (bytes.isEmpty())
         return none;
 
@@ -293,30 +303,35 @@ Detection detectProtocol(QByteArrayView bytes)
         const bool useUni = uni.samples > 0 && 2 * uni.samples >= raw.samples;
         const std::size_t mine = useUni ? uni.samples : raw.samples;
         const std::size_t other = useUni ? raw.samples : uni.samples;
-        QString why = QStringLiteral("%1 of %2 lines are %3 lines")
+        QString why = QCoreApplication::translate("detection", "%1 of %2 lines are %3 lines")
                           .arg(mine)
                           .arg(lines)
                           .arg(useUni ? QStringLiteral("Uni:") : QStringLiteral("Raw:"));
         if (other > 0)
-            why += QStringLiteral(", %1 more are %2 lines")
+            why += QCoreApplication::translate("detection", ", %1 more are %2 lines")
                        .arg(other)
                        .arg(useUni ? QStringLiteral("Raw:") : QStringLiteral("Uni:"));
         if (raw.events > 0)
-            why += QStringLiteral(", %1 are Cal1:/Cal2: lines").arg(raw.events);
+            why += QCoreApplication::translate("detection", ", %1 are Cal1:/Cal2: lines")
+                       .arg(raw.events);
         specific.push_back({useUni ? Protocol::Uni : Protocol::MotionCal,
                             ofLines(raw.samples + uni.samples + raw.events), why});
     }
     const Trial ascii = tryDecoder(Protocol::Hmr2300Ascii, bytes);
     specific.push_back(
         {Protocol::Hmr2300Ascii, ofLines(ascii.samples),
-         QStringLiteral("%1 of %2 lines are HMR2300 readings").arg(ascii.samples).arg(lines)});
+         QCoreApplication::translate("detection", "%1 of %2 lines are HMR2300 readings")
+             .arg(ascii.samples)
+             .arg(lines)});
     // Text that happens to have a CR every seventh byte is still text.
     if (printable < 0.9) {
         const Trial binary = tryDecoder(Protocol::Hmr2300Binary, bytes);
         const double covered = std::min(1.0, 7.0 * static_cast<double>(binary.samples) /
                                                  static_cast<double>(bytes.size()));
         specific.push_back({Protocol::Hmr2300Binary, covered * weight(binary.samples),
-                            QStringLiteral("%1 HMR2300 binary frames cover %2% of %3 bytes")
+                            QCoreApplication::translate("detection",
+                                                        "%1 HMR2300 binary frames cover %2% of "
+                                                        "%3 bytes")
                                 .arg(binary.samples)
                                 .arg(qRound(covered * 100.0))
                                 .arg(bytes.size())});
@@ -330,7 +345,9 @@ Detection detectProtocol(QByteArrayView bytes)
         const Trial csv = tryDecoder(Protocol::Csv, bytes);
         const Candidate text{
             Protocol::Csv, 0.9 * ofLines(csv.samples),
-            QStringLiteral("%1 of %2 lines hold three numbers").arg(csv.samples).arg(lines)};
+            QCoreApplication::translate("detection", "%1 of %2 lines hold three numbers")
+                .arg(csv.samples)
+                .arg(lines)};
         if (text.score > chosen.score)
             chosen = text;
     }

@@ -1,5 +1,6 @@
 #include "Recorder.h"
 
+#include <QCoreApplication>
 #include <QFileInfo>
 
 #include <charconv>
@@ -27,15 +28,15 @@ bool Recorder::canCreate(const QString& csvPath, QString* error)
     const QFileInfo dir(file.absolutePath());
     QString why;
     if (file.isDir())
-        why = QStringLiteral("it is a folder");
+        why = QCoreApplication::translate("files", "it is a folder");
     else if (!dir.isDir())
-        why = QStringLiteral("the folder %1 does not exist").arg(dir.filePath());
+        why = QCoreApplication::translate("files", "the folder %1 does not exist").arg(dir.filePath());
     else if (file.exists() ? !file.isWritable() : !dir.isWritable())
-        why = QStringLiteral("permission denied");
+        why = QCoreApplication::translate("files", "permission denied");
     if (why.isEmpty())
         return true;
     if (error)
-        *error = QStringLiteral("%1: cannot be written (%2)").arg(csvPath, why);
+        *error = QCoreApplication::translate("files", "%1: cannot be written (%2)").arg(csvPath, why);
     return false;
 }
 
@@ -48,7 +49,7 @@ bool Recorder::open(const QString& csvPath, QString* error)
         !m_bytes.open(QIODevice::WriteOnly | QIODevice::Truncate)) {
         if (error)
             *error =
-                QStringLiteral("%1: cannot be written (%2)")
+                QCoreApplication::translate("files", "%1: cannot be written (%2)")
                     .arg(csvPath, m_csv.isOpen() ? m_bytes.errorString() : m_csv.errorString());
         m_csv.close();
         m_bytes.close();
@@ -71,7 +72,7 @@ void Recorder::failed(const QFile& file)
 {
     if (!m_error.isEmpty())
         return;
-    m_error = QStringLiteral("%1: writing failed (%2); nothing more is written to it")
+    m_error = QCoreApplication::translate("files", "%1: writing failed (%2); nothing more is written to it")
                   .arg(file.fileName(), file.errorString());
 }
 

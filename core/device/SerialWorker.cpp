@@ -1,5 +1,6 @@
 #include "SerialWorker.h"
 
+#include <QCoreApplication>
 #include <QFileInfo>
 #include <QSerialPort>
 #include <QTimer>
@@ -27,21 +28,21 @@ Failure openFailure(const QString& port, QSerialPort::SerialPortError e, const Q
     switch (e) {
     case QSerialPort::DeviceNotFoundError:
         return {LinkFailure::NoSuchPort,
-                QStringLiteral("%1: no such port. Is the device plugged in?").arg(port)};
+                QCoreApplication::translate("serial", "%1: no such port. Is the device plugged in?").arg(port)};
     case QSerialPort::PermissionError:
         if (QFileInfo::exists(port))
             return {LinkFailure::Permission,
-                    QStringLiteral("%1: permission denied. Join the serial-port group and log in "
+                    QCoreApplication::translate("serial", "%1: permission denied. Join the serial-port group and log in "
                                    "again: sudo usermod -aG dialout $USER (or the port is in use "
                                    "by another program)")
                         .arg(port)};
-        return {LinkFailure::NoSuchPort, QStringLiteral("%1: no such port").arg(port)};
+        return {LinkFailure::NoSuchPort, QCoreApplication::translate("serial", "%1: no such port").arg(port)};
     case QSerialPort::OpenError:
-        return {LinkFailure::Busy, QStringLiteral("%1: already open").arg(port)};
+        return {LinkFailure::Busy, QCoreApplication::translate("serial", "%1: already open").arg(port)};
     default:
         if (!QFileInfo::exists(port))
-            return {LinkFailure::NoSuchPort, QStringLiteral("%1: no such port").arg(port)};
-        return {LinkFailure::Other, QStringLiteral("%1: cannot be opened (%2)").arg(port, detail)};
+            return {LinkFailure::NoSuchPort, QCoreApplication::translate("serial", "%1: no such port").arg(port)};
+        return {LinkFailure::Other, QCoreApplication::translate("serial", "%1: cannot be opened (%2)").arg(port, detail)};
     }
 }
 
@@ -73,7 +74,7 @@ void SerialWorker::open(const SerialSettings& settings)
     if (!m_port->setBaudRate(settings.baud) || !m_port->setDataBits(settings.dataBits) ||
         !m_port->setParity(settings.parity) || !m_port->setStopBits(settings.stopBits) ||
         !m_port->setFlowControl(settings.flowControl)) {
-        const QString why = QStringLiteral("%1: the port refuses these settings (%2)")
+        const QString why = QCoreApplication::translate("serial", "%1: the port refuses these settings (%2)")
                                 .arg(settings.port, m_port->errorString());
         m_port.reset();
         setState(LinkState::Failed, why, LinkFailure::Settings);
@@ -95,7 +96,7 @@ void SerialWorker::open(const SerialSettings& settings)
     m_watchdog->start(settings.noDataTimeoutMs);
     m_lastBytes.start();
     setState(LinkState::Open,
-             QStringLiteral("%1 open at %2 baud").arg(settings.port).arg(settings.baud));
+             QCoreApplication::translate("serial", "%1 open at %2 baud").arg(settings.port).arg(settings.baud));
     // Bytes that arrived before the connection was made.
     if (m_port->bytesAvailable() > 0)
         onReadyRead();
@@ -110,7 +111,7 @@ void SerialWorker::close()
         m_port->close();
         m_port.reset();
         m_pending->store(0);
-        setState(LinkState::Closed, QStringLiteral("%1 closed").arg(m_settings.port));
+        setState(LinkState::Closed, QCoreApplication::translate("serial", "%1 closed").arg(m_settings.port));
     }
 }
 
@@ -134,7 +135,7 @@ void SerialWorker::onReadyRead()
     m_watchdog->start(m_settings.noDataTimeoutMs);
     m_lastBytes.start();
     if (m_state == LinkState::NoData)
-        setState(LinkState::Open, QStringLiteral("%1: data again").arg(m_settings.port));
+        setState(LinkState::Open, QCoreApplication::translate("serial", "%1: data again").arg(m_settings.port));
     Q_EMIT bytesReceived(bytes, nowNs());
 }
 
@@ -146,7 +147,7 @@ void SerialWorker::onSilence()
     // to go on.
     setState(
         LinkState::NoData,
-        QStringLiteral("%1: no data for %2 s. Check that the device is sending, the cable "
+        QCoreApplication::translate("serial", "%1: no data for %2 s. Check that the device is sending, the cable "
                        "and the baud rate.")
             .arg(m_settings.port)
             .arg(m_lastBytes.elapsed() / 1000.0, 0, 'f', m_lastBytes.elapsed() < 10000 ? 1 : 0));
@@ -166,7 +167,7 @@ void SerialWorker::onError(int code)
     const bool vanished = e == QSerialPort::ResourceError || !QFileInfo::exists(m_settings.port);
     const LinkFailure kind = vanished ? LinkFailure::Vanished : LinkFailure::Other;
     const QString why = vanished
-                            ? QStringLiteral("%1 vanished: the cable was pulled or the device "
+                            ? QCoreApplication::translate("serial", "%1 vanished: the cable was pulled or the device "
                                              "reset. Everything received so far is kept.")
                                   .arg(m_settings.port)
                             : QStringLiteral("%1: %2").arg(m_settings.port, m_port->errorString());

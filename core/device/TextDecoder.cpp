@@ -70,11 +70,11 @@ QString TextDecoder::reason(NumberStatus status)
 {
     switch (status) {
     case NumberStatus::NotFinite:
-        return QStringLiteral("not finite");
+        return QStringLiteral(QT_TRANSLATE_NOOP("rejects", "not finite"));
     case NumberStatus::OutOfRange:
-        return QStringLiteral("out of range");
+        return QStringLiteral(QT_TRANSLATE_NOOP("rejects", "out of range"));
     default:
-        return QStringLiteral("not a number");
+        return QStringLiteral(QT_TRANSLATE_NOOP("rejects", "not a number"));
     }
 }
 
@@ -153,7 +153,7 @@ TextDecoder::Pick TextDecoder::pick(const std::array<int, 3>& columns, DecodedSa
 
 void TextDecoder::reject(Pick why, qsizetype lineBytes)
 {
-    m_rejects.add(why == Pick::TooFew ? QStringLiteral("wrong value count")
+    m_rejects.add(why == Pick::TooFew ? QStringLiteral(QT_TRANSLATE_NOOP("rejects", "wrong value count"))
                                       : reason(static_cast<NumberStatus>(why)),
                   lineBytes);
 }
@@ -168,7 +168,7 @@ void TextDecoder::decodeLine(QByteArrayView line, std::vector<DecodedSample>& sa
     if (line.isEmpty() || line.front() == '#')
         return;
     if (!LineSplitter::isPrintable(line)) {
-        m_rejects.add(QStringLiteral("not text"), lineBytes);
+        m_rejects.add(QStringLiteral(QT_TRANSLATE_NOOP("rejects", "not text")), lineBytes);
         return;
     }
     split(line);

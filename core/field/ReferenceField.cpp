@@ -1,6 +1,7 @@
 #include "ReferenceField.h"
 
 #include "WorldMagneticModel.h"
+#include "io/Language.h"
 #include "io/Limits.h"
 
 #include <QCoreApplication>
@@ -8,6 +9,28 @@
 #include <cmath>
 
 namespace magbench {
+namespace {
+
+// The sources a profile may keep, in English.
+const char* const kUnknown = QT_TRANSLATE_NOOP("reference", "unknown");
+const char* const kGiven = QT_TRANSLATE_NOOP("reference", "given");
+const char* const kNotAbsolute = QT_TRANSLATE_NOOP("reference", "unknown (scale not absolute)");
+const char* const kSimulated =
+    QT_TRANSLATE_NOOP("reference", "the simulated magnetometer's own field");
+const char* const kWmm = QT_TRANSLATE_NOOP("reference", "WMM2025 at %1: F %2 nT, I %3°, D %4°");
+
+} // namespace
+
+QString shownReferenceSource(const QString& english)
+{
+    return language::shownFromEnglish("reference", english,
+                                      {kUnknown, kGiven, kNotAbsolute, kSimulated, kWmm});
+}
+
+QString simulatedReferenceSource()
+{
+    return QString::fromUtf8(kSimulated);
+}
 
 QString wmmDirectory()
 {
@@ -20,7 +43,7 @@ QString wmmDirectory()
 std::optional<ReferenceField> resolveReference(const QString& spec, QString* error)
 {
     if (spec == QLatin1String("auto"))
-        return ReferenceField{std::nullopt, QStringLiteral("unknown")};
+        return ReferenceField{std::nullopt, QString::fromUtf8(kUnknown)};
     if (spec.startsWith(QLatin1String("wmm:"))) {
         const auto query = WorldMagneticModel::parseQuery(spec.mid(4), error);
         if (!query)
@@ -29,7 +52,7 @@ std::optional<ReferenceField> resolveReference(const QString& spec, QString* err
         const auto f = wmm.field(*query, error);
         if (!f)
             return std::nullopt;
-        return ReferenceField{f->total, QStringLiteral("WMM2025 at %1: F %2 nT, I %3°, D %4°")
+        return ReferenceField{f->total, QString::fromUtf8(kWmm)
                                             .arg(spec.mid(4))
                                             .arg(f->total, 0, 'f', 1)
                                             .arg(f->inclination, 0, 'f', 2)
@@ -38,17 +61,19 @@ std::optional<ReferenceField> resolveReference(const QString& spec, QString* err
     bool ok = false;
     const double nt = spec.toDouble(&ok);
     if (ok && std::isfinite(nt) && nt > 0.0 && nt <= limits::kMaxFieldNt)
-        return ReferenceField{nt, QStringLiteral("given")};
+        return ReferenceField{nt, QString::fromUtf8(kGiven)};
     if (ok && std::isfinite(nt) && nt > 0.0) {
         if (error)
-            *error = QStringLiteral("%1 nT is no magnetometer's field (at most %2 nT, 100 gauss)")
+            *error = QCoreApplication::translate(
+                         "reference", "%1 nT is no magnetometer's field (at most %2 nT, 100 gauss)")
                          .arg(spec)
                          .arg(limits::kMaxFieldNt, 0, 'g', 3);
         return std::nullopt;
     }
     if (error)
-        *error =
-            QStringLiteral("\"%1\": give a field in nT, auto, or wmm:LAT,LON,ALT_M,DATE").arg(spec);
+        *error = QCoreApplication::translate(
+                     "reference", "\"%1\": give a field in nT, auto, or wmm:LAT,LON,ALT_M,DATE")
+                     .arg(spec);
     return std::nullopt;
 }
 

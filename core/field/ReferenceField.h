@@ -13,8 +13,17 @@ namespace magbench {
 struct ReferenceField
 {
     std::optional<double> nt;
-    QString source; ///< "given by the operator", "WMM2025 at …", "unknown", …
+    /// "given", "WMM2025 at …: F … nT, I …°, D …°", "unknown": in English, as a profile keeps
+    /// it; shownReferenceSource() for a person.
+    QString source;
 };
+
+/// A reference's source as a profile keeps it (ReferenceField::source, "unknown (scale not
+/// absolute)", "the simulated magnetometer's own field"), in the language shown.
+QString shownReferenceSource(const QString& english);
+
+/// "the simulated magnetometer's own field", in English: the source of the simulator's field.
+QString simulatedReferenceSource();
 
 /// "NT" (a number of nT), "auto" (unknown) or "wmm:LAT,LON,ALT_M,DATE" (WMM2025); a message that
 /// names the problem otherwise. The WMM is read from wmmDirectory().

@@ -1,5 +1,7 @@
 #include "EllipsoidFit.h"
 
+#include <QCoreApplication>
+
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
@@ -21,15 +23,18 @@ double Ellipsoid::meanRadius(const std::vector<Eigen::Vector3d>& samples) const
     return samples.empty() ? 0.0 : sum / static_cast<double>(samples.size());
 }
 
-std::optional<Ellipsoid> fitEllipsoid(const std::vector<Eigen::Vector3d>& samples, QString* error)
+std::optional<Ellipsoid> fitEllipsoid(const std::vector<Eigen::Vector3d>& samples, QString* error,
+                                      QString* errorEnglish)
 {
-    auto fail = [&](const QString& why) -> std::optional<Ellipsoid> {
+    auto fail = [&](const char* why) -> std::optional<Ellipsoid> {
         if (error)
-            *error = why;
+            *error = QCoreApplication::translate("fit", why);
+        if (errorEnglish)
+            *errorEnglish = QString::fromUtf8(why);
         return std::nullopt;
     };
     if (samples.size() < 10)
-        return fail(QStringLiteral("an ellipsoid needs at least 10 samples"));
+        return fail(QT_TRANSLATE_NOOP("fit", "an ellipsoid needs at least 10 samples"));
 
     // Centre and scale first so that the 10×10 scatter matrix is well conditioned.
     Eigen::Vector3d mean = Eigen::Vector3d::Zero();
@@ -41,7 +46,7 @@ std::optional<Ellipsoid> fitEllipsoid(const std::vector<Eigen::Vector3d>& sample
         scale += (y - mean).squaredNorm();
     scale = std::sqrt(scale / static_cast<double>(samples.size()));
     if (!(scale > 0.0) || !std::isfinite(scale))
-        return fail(QStringLiteral("the samples do not move: no ellipsoid to fit"));
+        return fail(QT_TRANSLATE_NOOP("fit", "the samples do not move: no ellipsoid to fit"));
 
     // Scatter matrix of the design rows [x², y², z², 2yz, 2xz, 2xy, 2x, 2y, 2z, 1].
     Eigen::Matrix<double, 10, 10> s = Eigen::Matrix<double, 10, 10>::Zero();
@@ -58,7 +63,7 @@ std::optional<Ellipsoid> fitEllipsoid(const std::vector<Eigen::Vector3d>& sample
     const Eigen::Matrix<double, 4, 4> s22 = s.bottomRightCorner<4, 4>();
     const Eigen::FullPivLU<Eigen::Matrix<double, 4, 4>> s22lu(s22);
     if (!s22lu.isInvertible())
-        return fail(QStringLiteral("the samples are degenerate (all in one plane or line)"));
+        return fail(QT_TRANSLATE_NOOP("fit", "the samples are degenerate (all in one plane or line)"));
     const Eigen::Matrix<double, 4, 6> s22is21 = s22lu.solve(s12.transpose());
 
     // Li & Griffiths' constraint kJ − I² = 1 with k = 4, which only an ellipsoid satisfies:
@@ -89,7 +94,7 @@ std::optional<Ellipsoid> fitEllipsoid(const std::vector<Eigen::Vector3d>& sample
         }
     }
     if (best < 0)
-        return fail(QStringLiteral("the samples do not describe an ellipsoid"));
+        return fail(QT_TRANSLATE_NOOP("fit", "the samples do not describe an ellipsoid"));
     Eigen::Matrix<double, 6, 1> v1 = es.eigenvectors().col(best).real();
     const Eigen::Matrix<double, 4, 1> v2 = -s22is21 * v1;
 
@@ -101,13 +106,13 @@ std::optional<Ellipsoid> fitEllipsoid(const std::vector<Eigen::Vector3d>& sample
     const double d = v2(3);
     const Eigen::FullPivLU<Eigen::Matrix3d> mlu(m);
     if (!mlu.isInvertible())
-        return fail(QStringLiteral("the samples do not describe an ellipsoid"));
+        return fail(QT_TRANSLATE_NOOP("fit", "the samples do not describe an ellipsoid"));
     const Eigen::Vector3d centerScaled = -mlu.solve(u);
     const double k = centerScaled.dot(m * centerScaled) - d;
     Eigen::Matrix3d shape = m / k;
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> check(shape);
     if (!(k != 0.0) || !(check.eigenvalues().minCoeff() > 0.0))
-        return fail(QStringLiteral("the samples do not describe an ellipsoid"));
+        return fail(QT_TRANSLATE_NOOP("fit", "the samples do not describe an ellipsoid"));
 
     Ellipsoid el;
     el.center = mean + scale * centerScaled;

@@ -1,5 +1,7 @@
 #include "LmSolve.h"
 
+#include <QCoreApplication>
+
 #include <ceres/ceres.h>
 #include <glog/logging.h>
 
@@ -62,7 +64,7 @@ void quietCeresLog()
 }
 
 bool solveLm(ceres::Problem& problem, int maxIterations, const std::function<bool()>& cancel,
-             ceres::Solver::Summary* summary, QString* error)
+             ceres::Solver::Summary* summary, language::Text* error)
 {
     quietCeresLog();
     ceres::Solver::Options so;
@@ -82,11 +84,12 @@ bool solveLm(ceres::Problem& problem, int maxIterations, const std::function<boo
     so.callbacks.push_back(&stall);
     ceres::Solve(so, &problem, summary);
     if (summary->termination_type == ceres::USER_FAILURE) {
-        *error = QStringLiteral("cancelled");
+        *error = language::Text::of("fit", QT_TRANSLATE_NOOP("fit", "cancelled"));
         return false;
     }
     if (!summary->IsSolutionUsable()) {
-        *error = QStringLiteral("the fit did not converge: %1")
+        // Ceres' own message stays as Ceres wrote it.
+        *error = language::Text::of("fit", QT_TRANSLATE_NOOP("fit", "the fit did not converge: %1"))
                      .arg(QString::fromStdString(summary->message));
         return false;
     }

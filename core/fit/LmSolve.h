@@ -1,6 +1,6 @@
 #pragma once
 
-#include <QString>
+#include "io/Language.h"
 
 #include <functional>
 
@@ -16,8 +16,8 @@ void quietCeresLog();
 
 /// Levenberg–Marquardt as every MagBench fit runs it: dense normal equations, tight tolerances,
 /// one thread, and a cancel hook polled between iterations. On failure returns false with a
-/// message for the operator ("cancelled", or why the solver gave up).
+/// message for the operator ("cancelled", or why the solver gave up), shown and in English.
 bool solveLm(ceres::Problem& problem, int maxIterations, const std::function<bool()>& cancel,
-             ceres::Solver::Summary* summary, QString* error);
+             ceres::Solver::Summary* summary, language::Text* error);
 
 } // namespace magbench

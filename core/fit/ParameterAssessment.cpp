@@ -7,6 +7,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <QCoreApplication>
 #include <QJsonArray>
 
 #include <algorithm>
@@ -103,30 +104,48 @@ std::optional<Eigen::Vector3d> singleTurnAxis(const std::vector<Eigen::Vector3d>
     return axis + Eigen::Vector3d::Zero(); // no negative zeros in the message
 }
 
-QString adviceFor(const std::vector<QStringList>& groups, const std::vector<Eigen::Vector3d>& dirs,
-                  const QString& verdict)
+using language::Text;
+
+Text said(const char* source)
 {
-    QStringList pairs;
+    return Text::of("fit", source);
+}
+
+/// `barely`: the parameters are told apart, but hardly (strongly correlated); else not at all.
+Text adviceFor(const std::vector<QStringList>& groups, const std::vector<Eigen::Vector3d>& dirs,
+               bool barely)
+{
+    std::vector<Text> pairs;
     bool offsets = false;
+    //: joins the names of parameters that trade off: "kx and qx_nT"
+    const Text andWord = said(QT_TRANSLATE_NOOP("fit", " and "));
     for (const auto& g : groups) {
-        pairs << g.join(QStringLiteral(" and "));
+        pairs.push_back({g.join(andWord.shown), g.join(andWord.english)});
         for (const auto& name : g)
             offsets = offsets || name.startsWith(QLatin1Char('q'));
     }
-    QString text = QStringLiteral("The data %1 %2.").arg(verdict, pairs.join("; "));
+    Text text = (barely ? said(QT_TRANSLATE_NOOP("fit", "The data can barely tell apart %1."))
+                        : said(QT_TRANSLATE_NOOP("fit", "The data cannot tell apart %1.")))
+                    .arg(language::join(pairs, QStringLiteral("; ")));
     if (const auto axis = singleTurnAxis(dirs)) {
-        text += QStringLiteral(" The field kept one fixed angle to the sensor axis (%1, %2, %3): "
-                               "the sensor was turned about that axis only.")
+        text += said(QT_TRANSLATE_NOOP("fit", " The field kept one fixed angle to the sensor axis "
+                                              "(%1, %2, %3): the sensor was turned about that "
+                                              "axis only."))
                     .arg(axis->x() + 0.0, 0, 'f', 3)
                     .arg(axis->y() + 0.0, 0, 'f', 3)
                     .arg(axis->z() + 0.0, 0, 'f', 3);
     }
-    text += QStringLiteral(" Rotate the sensor about a second axis as well (tip it nose up and "
-                           "down, or roll it) so that the field moves along every sensor axis");
-    if (offsets)
-        text += QStringLiteral(", or hold the offsets at values measured separately "
-                               "(magbench-cli: --fix-offset X,Y,Z)");
-    return text + QLatin1Char('.');
+    text += offsets ? said(QT_TRANSLATE_NOOP("fit", " Rotate the sensor about a second axis as "
+                                                    "well (tip it nose up and down, or roll it) "
+                                                    "so that the field moves along every sensor "
+                                                    "axis, or hold the offsets at values measured "
+                                                    "separately (magbench-cli: --fix-offset "
+                                                    "X,Y,Z)."))
+                    : said(QT_TRANSLATE_NOOP("fit", " Rotate the sensor about a second axis as "
+                                                    "well (tip it nose up and down, or roll it) "
+                                                    "so that the field moves along every sensor "
+                                                    "axis."));
+    return text;
 }
 
 } // namespace
@@ -311,13 +330,14 @@ ParameterAssessment assessParameters(AssessmentInput in)
     });
     a.wellDetermined = a.identifiability.identifiable && a.stronglyCorrelated.empty() &&
                        a.poorlyDetermined.empty();
+    Text advice;
     if (!a.identifiability.identifiable)
-        a.advice = adviceFor(a.confoundedGroups, in.directions, "cannot tell apart");
+        advice = adviceFor(a.confoundedGroups, in.directions, false);
     else if (!a.stronglyCorrelated.empty())
-        a.advice = adviceFor(a.stronglyCorrelated, in.directions, "can barely tell apart");
+        advice = adviceFor(a.stronglyCorrelated, in.directions, true);
     if (!a.poorlyDetermined.empty()) {
-        if (!a.advice.isEmpty())
-            a.advice += QLatin1Char(' ');
+        if (!advice.isEmpty())
+            advice += Text::same(QStringLiteral(" "));
         // The worst move, with its region, says where the samples are missing.
         const ParameterAssessment::Unstable* worst = &a.poorlyDetermined.front();
         double least = std::numeric_limits<double>::infinity();
@@ -326,22 +346,29 @@ ParameterAssessment assessParameters(AssessmentInput in)
                 worst = &u;
             least = std::min(least, u.sigmas);
         }
-        const QString region =
-            worst->region >= 0 ? orientationregion::describe(worst->region) : QString();
-        a.advice +=
+        const Text region =
+            worst->region >= 0 ? orientationregion::describeText(worst->region) : Text();
+        advice +=
             std::isfinite(worst->sigmas)
-                ? QStringLiteral("The orientations covered cannot pin down %1: leaving out one "
-                                 "region of them moves each by %2 σ or more (%3 by %4 σ without "
-                                 "%5). Turn the sensor into the directions still missing.")
+                ? said(QT_TRANSLATE_NOOP("fit",
+                                         "The orientations covered cannot pin down %1: leaving "
+                                         "out one region of them moves each by %2 σ or more (%3 "
+                                         "by %4 σ without %5). Turn the sensor into the "
+                                         "directions still missing."))
                       .arg(a.poorlyDeterminedNames().join(", "))
                       .arg(least, 0, 'f', 0)
                       .arg(worst->name)
                       .arg(worst->sigmas, 0, 'f', 0)
                       .arg(region)
-                : QStringLiteral("The orientations covered cannot pin down %1: only %2 fix %3. "
-                                 "Turn the sensor into the directions still missing.")
-                      .arg(a.poorlyDeterminedNames().join(", "), region, worst->name);
+                : said(QT_TRANSLATE_NOOP("fit", "The orientations covered cannot pin down %1: "
+                                                "only %2 fix %3. Turn the sensor into the "
+                                                "directions still missing."))
+                      .arg(a.poorlyDeterminedNames().join(", "))
+                      .arg(region)
+                      .arg(worst->name);
     }
+    a.advice = advice.shown;
+    a.adviceEnglish = advice.english;
     return a;
 }
 
@@ -353,15 +380,18 @@ QStringList ParameterAssessment::poorlyDeterminedNames() const
     return out;
 }
 
-QStringList ParameterAssessment::poorlyDeterminedText() const
+QStringList ParameterAssessment::poorlyDeterminedText(bool english) const
 {
     QStringList out;
     for (const Unstable& u : poorlyDetermined) {
-        const QString where = u.region >= 0 ? orientationregion::describe(u.region) : QString();
+        const Text region = u.region >= 0 ? orientationregion::describeText(u.region) : Text();
+        const QString where = english ? region.english : region.shown;
         if (!std::isfinite(u.shift))
-            out << QStringLiteral("%1 (only %2 fix it)").arg(u.name, where);
+            out << language::text("fit", QT_TRANSLATE_NOOP("fit", "%1 (only %2 fix it)"), english)
+                       .arg(u.name, where);
         else
-            out << QStringLiteral("%1 (moves by %2, %3 σ, without %4)")
+            out << language::text("fit", QT_TRANSLATE_NOOP("fit", "%1 (moves by %2, %3 σ, without %4)"),
+                                  english)
                        .arg(u.name)
                        .arg(u.shift, 0, 'g', 3)
                        .arg(u.sigmas, 0, 'f', 0)
@@ -386,7 +416,7 @@ QJsonObject ParameterAssessment::toJson() const
     }
     o.insert("sigma", sig);
     o.insert("sigma_white_noise", white);
-    o.insert("sigma_method", sigmaMethod());
+    o.insert("sigma_method", sigmaMethod(true));
     QJsonArray poor;
     for (const Unstable& u : poorlyDetermined)
         poor.append(QJsonObject{{"name", u.name},
@@ -412,7 +442,7 @@ QJsonObject ParameterAssessment::toJson() const
     o.insert("confounded", groups);
     o.insert("strongly_correlated", weak);
     if (!advice.isEmpty())
-        o.insert("advice", advice);
+        o.insert("advice", adviceEnglish.isEmpty() ? advice : adviceEnglish);
     QJsonArray sv;
     for (double v : identifiability.singularValues)
         sv.append(v);
@@ -422,14 +452,19 @@ QJsonObject ParameterAssessment::toJson() const
     return o;
 }
 
-QString ParameterAssessment::sigmaMethod() const
+QString ParameterAssessment::sigmaMethod(bool english) const
 {
     return sigmaBlocks > 0
-               ? QStringLiteral("larger of white-noise and delete-a-block jackknife over %1 "
-                                "stretches of consecutive samples; unstable parameters at least "
-                                "their largest change without an orientation region")
+               ? language::text("fit",
+                                QT_TRANSLATE_NOOP("fit", "larger of white-noise and delete-a-block "
+                                                         "jackknife over %1 stretches of "
+                                                         "consecutive samples; unstable "
+                                                         "parameters at least their largest "
+                                                         "change without an orientation region"),
+                                english)
                      .arg(sigmaBlocks)
-               : QStringLiteral("white noise (independent residuals)");
+               : language::text("fit", QT_TRANSLATE_NOOP("fit", "white noise (independent residuals)"),
+                                english);
 }
 
 QJsonObject ParameterAssessment::correlationJson() const

@@ -59,23 +59,25 @@ struct ParameterAssessment
     std::vector<QStringList> stronglyCorrelated; ///< pairs barely told apart (large σ)
     bool wellDetermined = false;                 ///< identifiable and no pair strongly correlated
     QString advice; ///< what would make the data determine everything well, when they do not
+    QString adviceEnglish; ///< the same in English, for files
 
     int size() const { return static_cast<int>(names.size()); }
     /// Index of a parameter's name, or -1.
     int indexOf(const QString& name) const { return static_cast<int>(names.indexOf(name)); }
 
     /// Each poorly determined parameter and why: "kz (moves by 0.11, 370 σ, without the field
-    /// directions around (…))".
-    QStringList poorlyDeterminedText() const;
+    /// directions around (…))"; in English when `english` (for files), else in the language shown.
+    QStringList poorlyDeterminedText(bool english = false) const;
     QStringList poorlyDeterminedNames() const;
     bool isPoorlyDetermined(const QString& name) const
     {
         return std::any_of(poorlyDetermined.begin(), poorlyDetermined.end(),
                            [&](const Unstable& u) { return u.name == name; });
     }
-    /// How σ was found, in a sentence.
-    QString sigmaMethod() const;
+    /// How σ was found, in a sentence; in English when `english`.
+    QString sigmaMethod(bool english = false) const;
     /// Values by name, "sigma" by name, and the verdict: held, identifiable, rank, undetermined, …
+    /// (its texts in English)
     QJsonObject toJson() const;
     /// {"names": […], "matrix": [[…]…]}, null where a parameter is undetermined.
     QJsonObject correlationJson() const;

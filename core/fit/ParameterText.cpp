@@ -2,6 +2,7 @@
 
 #include "ParameterAssessment.h"
 
+#include <QCoreApplication>
 #include <QHash>
 #include <QJsonArray>
 
@@ -95,21 +96,23 @@ QString parameterSymbol(const QString& name)
 
 QString parameterMeaning(const QString& name)
 {
-    static const QHash<QString, QString> known = {
-        {"alpha_rad", "axis angle α: y axis towards z"},
-        {"beta_rad", "axis angle β: x axis out of plane xoz"},
-        {"gamma_rad", "axis angle γ: x axis out of plane xoy"},
-        {"field_nT", "field magnitude"},
+    static const QHash<QString, const char*> known = {
+        {"alpha_rad", QT_TRANSLATE_NOOP("parameters", "axis angle α: y axis towards z")},
+        {"beta_rad", QT_TRANSLATE_NOOP("parameters", "axis angle β: x axis out of plane xoz")},
+        {"gamma_rad", QT_TRANSLATE_NOOP("parameters", "axis angle γ: x axis out of plane xoy")},
+        {"field_nT", QT_TRANSLATE_NOOP("parameters", "field magnitude")},
     };
     if (known.contains(name))
-        return known.value(name);
+        return QCoreApplication::translate("parameters", known.value(name));
     const QString axis = name.size() >= 2 ? name.mid(1, 1) : QString();
     if (name.startsWith('k'))
-        return QStringLiteral("scale factor, %1 axis").arg(axis);
+        return QCoreApplication::translate("parameters", "scale factor, %1 axis").arg(axis);
     if (name.startsWith('q') && name.endsWith("_nT"))
-        return QStringLiteral("offset (hard iron), %1 axis").arg(axis);
+        return QCoreApplication::translate("parameters", "offset (hard iron), %1 axis").arg(axis);
     if (name.size() == 3 && name.startsWith('m'))
-        return QStringLiteral("correction matrix, row %1 column %2").arg(name[1]).arg(name[2]);
+        return QCoreApplication::translate("parameters", "correction matrix, row %1 column %2")
+            .arg(name[1])
+            .arg(name[2]);
     return QString();
 }
 
@@ -143,38 +146,46 @@ VerdictFacts VerdictFacts::fromQuality(const QJsonObject& q)
 
 QStringList verdictLines(const VerdictFacts& f)
 {
-    const QString rank =
-        f.rank >= 0 ? QStringLiteral("rank %1 of %2").arg(f.rank).arg(f.freeCount) : QString();
-    const QString sep = rank.isEmpty() ? QString() : QStringLiteral(", ");
+    const bool ranked = f.rank >= 0;
+    // With the rank, "%1 of %2" come first; the other numbers follow.
+    const auto withRank = [&](const QString& text) {
+        return ranked ? text.arg(f.rank).arg(f.freeCount) : text;
+    };
     QStringList lines;
     if (f.wellDetermined) {
-        lines << QStringLiteral("identifiable: yes (%1%2largest correlation %3)")
-                     .arg(rank, sep, number(f.maxAbsCorrelation, 4));
+        lines << withRank(ranked ? QCoreApplication::translate("parameters", "identifiable: yes (rank %1 of %2, largest correlation %3)")
+                                 : QCoreApplication::translate("parameters", "identifiable: yes (largest correlation %1)"))
+                     .arg(number(f.maxAbsCorrelation, 4));
         return lines;
     }
     if (f.identifiable && !f.poorlyDetermined.isEmpty())
-        lines << QStringLiteral("identifiable: yes (%1%2largest correlation %3), but the "
-                                "orientations covered cannot pin down %4")
-                     .arg(rank, sep, number(f.maxAbsCorrelation, 4),
+        lines << withRank(ranked ? QCoreApplication::translate("parameters", "identifiable: yes (rank %1 of %2, largest correlation %3), "
+                                      "but the orientations covered cannot pin down %4")
+                                 : QCoreApplication::translate("parameters", "identifiable: yes (largest correlation %1), but the "
+                                      "orientations covered cannot pin down %2"))
+                     .arg(number(f.maxAbsCorrelation, 4),
                           f.poorlyDetermined.size() <= 3
                               ? f.poorlyDetermined.join(QStringLiteral(", "))
-                              : QStringLiteral("%1 parameters (marked in the table)")
+                              : QCoreApplication::translate("parameters", "%1 parameters (marked in the table)")
                                     .arg(f.poorlyDetermined.size()));
     else if (f.identifiable)
-        lines << QStringLiteral("identifiable: barely (%1%2largest correlation %3; mind the large "
-                                "σ)")
-                     .arg(rank, sep, QString::number(f.maxAbsCorrelation, 'f', 6));
-    else {
-        const QString why =
-            rank + (f.undeterminedBySigma ? sep + QStringLiteral("but with σ too large to mean "
-                                                                 "anything")
-                                          : QString());
-        lines << QStringLiteral("identifiable: NO%1; undetermined: %2")
-                     .arg(why.isEmpty() ? QString() : QStringLiteral(" (") + why + ")",
-                          f.undetermined.join(", "));
-    }
+        lines << withRank(ranked ? QCoreApplication::translate("parameters", "identifiable: barely (rank %1 of %2, largest correlation "
+                                      "%3; mind the large σ)")
+                                 : QCoreApplication::translate("parameters", "identifiable: barely (largest correlation %1; mind the "
+                                      "large σ)"))
+                     .arg(QString::number(f.maxAbsCorrelation, 'f', 6));
+    else if (f.undeterminedBySigma)
+        lines << withRank(ranked ? QCoreApplication::translate("parameters", "identifiable: NO (rank %1 of %2, but with σ too large to "
+                                      "mean anything); undetermined: %3")
+                                 : QCoreApplication::translate("parameters", "identifiable: NO (but with σ too large to mean anything); "
+                                      "undetermined: %1"))
+                     .arg(f.undetermined.join(", "));
+    else
+        lines << withRank(ranked ? QCoreApplication::translate("parameters", "identifiable: NO (rank %1 of %2); undetermined: %3")
+                                 : QCoreApplication::translate("parameters", "identifiable: NO; undetermined: %1"))
+                     .arg(f.undetermined.join(", "));
     if (!f.advice.isEmpty())
-        lines << QStringLiteral("advice: ") + f.advice;
+        lines << QCoreApplication::translate("parameters", "advice: %1").arg(f.advice);
     return lines;
 }
 

@@ -112,22 +112,27 @@ std::array<double, N> linearStart(const std::vector<Eigen::Vector3d>& y,
     return p;
 }
 
-QString checkInput(const std::vector<Eigen::Vector3d>& outputs,
-                   const std::vector<Eigen::Vector3d>& references, int freeCount)
+language::Text checkInput(const std::vector<Eigen::Vector3d>& outputs,
+                          const std::vector<Eigen::Vector3d>& references, int freeCount)
 {
+    using language::Text;
     if (outputs.size() != references.size())
-        return QStringLiteral("%1 outputs but %2 reference vectors: they must pair up")
+        return Text::of("fit", QT_TRANSLATE_NOOP("fit", "%1 outputs but %2 reference vectors: "
+                                                        "they must pair up"))
             .arg(outputs.size())
             .arg(references.size());
     if (freeCount == 0)
-        return QStringLiteral("every parameter is held: there is nothing to fit");
+        return Text::of("fit", QT_TRANSLATE_NOOP("fit", "every parameter is held: there is "
+                                                        "nothing to fit"));
     if (static_cast<int>(outputs.size()) < freeCount)
-        return QStringLiteral("%1 samples is fewer than the %2 parameters to fit")
+        return Text::of("fit", QT_TRANSLATE_NOOP("fit", "%1 samples is fewer than the %2 "
+                                                        "parameters to fit"))
             .arg(outputs.size())
             .arg(freeCount);
     for (std::size_t i = 0; i < outputs.size(); ++i) {
         if (!outputs[i].allFinite() || !references[i].allFinite())
-            return QStringLiteral("sample %1 is not a finite number").arg(i + 1);
+            return Text::of("fit", QT_TRANSLATE_NOOP("fit", "sample %1 is not a finite number"))
+                .arg(i + 1);
     }
     return {};
 }
@@ -155,9 +160,12 @@ ReferenceFitReport fitReference(const std::vector<Eigen::Vector3d>& outputs,
             freeIndex.push_back(i);
     }
     const int nFree = static_cast<int>(freeIndex.size());
-    report.error = checkInput(outputs, references, nFree);
-    if (!report.error.isEmpty())
+    language::Text failure = checkInput(outputs, references, nFree);
+    if (!failure.isEmpty()) {
+        report.error = failure.shown;
+        report.errorEnglish = failure.english;
         return report;
+    }
 
     std::array<double, N> x = linearStart(outputs, references, options.held);
     for (int i = 0; i < N; ++i) {
@@ -182,8 +190,11 @@ ReferenceFitReport fitReference(const std::vector<Eigen::Vector3d>& outputs,
     }
 
     ceres::Solver::Summary summary;
-    if (!solveLm(problem, options.maxIterations, options.cancel, &summary, &report.error))
+    if (!solveLm(problem, options.maxIterations, options.cancel, &summary, &failure)) {
+        report.error = failure.shown;
+        report.errorEnglish = failure.english;
         return report;
+    }
     report.iterations = static_cast<int>(summary.iterations.size());
     const int dof = 3 * report.samples;
     report.residualRms = std::sqrt(2.0 * summary.final_cost / dof);
@@ -222,7 +233,7 @@ ReferenceFitReport fitReference(const std::vector<Eigen::Vector3d>& outputs,
 QJsonObject ReferenceFitReport::toJson() const
 {
     if (!ok)
-        return {{"ok", false}, {"error", error}};
+        return {{"ok", false}, {"error", errorEnglish.isEmpty() ? error : errorEnglish}};
     QJsonObject o = stats.toJson();
     o.insert("ok", true);
     o.insert("residual_rms_nT", residualRms);

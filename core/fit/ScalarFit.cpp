@@ -6,6 +6,8 @@
 #include "analysis/OrientationRegions.h"
 #include "io/Limits.h"
 
+#include <QCoreApplication>
+
 #include <ceres/ceres.h>
 
 #include <Eigen/Cholesky>
@@ -154,7 +156,7 @@ template <class Model>
 bool solveOnce(const std::vector<Eigen::Vector3d>& y, const std::vector<double>& share,
                const ScalarFitOptions& o, ceres::LossFunction* loss, bool fieldFree,
                std::vector<double>& p, double& field, int* iterations, bool* converged,
-               QString* error)
+               language::Text* error)
 {
     ceres::Problem::Options po;
     po.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
@@ -221,12 +223,14 @@ ScalarFitReport fitModel(const std::vector<Eigen::Vector3d>& y, const ScalarFitO
     report.model = which;
     report.samples = static_cast<int>(y.size());
 
-    QString why;
-    const auto ellipsoid = o.start ? o.start : fitEllipsoid(y, &why);
+    language::Text why;
+    const auto ellipsoid = o.start ? o.start : fitEllipsoid(y, &why.shown, &why.english);
     if (!ellipsoid) {
-        report.error = QStringLiteral("no starting point: %1").arg(why);
+        report.setError(language::Text::of("fit", QT_TRANSLATE_NOOP("fit", "no starting point: %1"))
+                            .arg(why));
         return report;
     }
+    language::Text failure;
     // A reference magnetometer's series gives each sample its own F: its mean, times a share.
     std::vector<double> share;
     std::optional<double> known = o.fieldNt;
@@ -251,8 +255,10 @@ ScalarFitReport fitModel(const std::vector<Eigen::Vector3d>& y, const ScalarFitO
     std::vector<double> p = Model::start(ellipsoid->center, u, ellipsoid->sphereMap(field));
 
     if (!solveOnce<Model>(y, share, o, nullptr, fieldFree, p, field, &report.iterations,
-                          &report.converged, &report.error))
+                          &report.converged, &failure)) {
+        report.setError(failure);
         return report;
+    }
 
     auto residualsOf = [&](const std::vector<double>& params, double f) {
         std::vector<double> r(y.size());
@@ -279,8 +285,10 @@ ScalarFitReport fitModel(const std::vector<Eigen::Vector3d>& y, const ScalarFitO
         else
             loss = std::make_unique<ceres::CauchyLoss>(report.robustScale);
         if (!solveOnce<Model>(y, share, o, loss.get(), fieldFree, p, field, &report.iterations,
-                              &report.converged, &report.error))
+                              &report.converged, &failure)) {
+            report.setError(failure);
             return report;
+        }
     }
     report.residuals = residualsOf(p, field);
     report.fieldNt = field;
@@ -378,9 +386,14 @@ ScalarFitReport fitModel(const std::vector<Eigen::Vector3d>& y, const ScalarFitO
         for (const GroupRefit& fold : in.regionRefits) {
             if (!fold.determined) {
                 sum2 = std::numeric_limits<double>::infinity();
-                report.heldOutNote =
-                    QStringLiteral("without %1 the other samples cannot fix the %2 model")
-                        .arg(orientationregion::describe(fold.group), scalarmodel::name(which));
+                const language::Text note =
+                    language::Text::of("fit",
+                                       QT_TRANSLATE_NOOP("fit", "without %1 the other samples "
+                                                                "cannot fix the %2 model"))
+                        .arg(orientationregion::describeText(fold.group))
+                        .arg(scalarmodel::name(which));
+                report.heldOutNote = note.shown;
+                report.heldOutNoteEnglish = note.english;
                 break;
             }
             // The parameters of the fit without the region, and its prediction of the region.
@@ -406,8 +419,11 @@ ScalarFitReport fitModel(const std::vector<Eigen::Vector3d>& y, const ScalarFitO
         }
         report.heldOutRms = count > 0 ? std::sqrt(sum2 / static_cast<double>(count)) : sum2;
     } else {
-        report.heldOutNote = QStringLiteral("the samples lie in fewer than two orientation "
-                                            "regions, so no region can be left out");
+        const language::Text note = language::Text::of(
+            "fit", QT_TRANSLATE_NOOP("fit", "the samples lie in fewer than two orientation "
+                                            "regions, so no region can be left out"));
+        report.heldOutNote = note.shown;
+        report.heldOutNoteEnglish = note.english;
     }
     if (blocked) {
         in.blockVariance = jackknifeVariance(stretches.get());
@@ -422,29 +438,34 @@ ScalarFitReport fitModel(const std::vector<Eigen::Vector3d>& y, const ScalarFitO
     report.correction = AffineModel(Model::matrix(p.data(), o.projection), offset);
     report.ok = report.correction.matrix().allFinite() && offset.allFinite();
     if (!report.ok)
-        report.error = QStringLiteral("the fit diverged (the model is not finite)");
+        report.setError(language::Text::of(
+            "fit", QT_TRANSLATE_NOOP("fit", "the fit diverged (the model is not finite)")));
     return report;
 }
 
-QString checkInput(const std::vector<Eigen::Vector3d>& y, const ScalarFitOptions& o)
+language::Text checkInput(const std::vector<Eigen::Vector3d>& y, const ScalarFitOptions& o)
 {
+    using language::Text;
     for (std::size_t i = 0; i < y.size(); ++i) {
         if (!y[i].allFinite())
-            return QStringLiteral("sample %1 is not a finite number").arg(i + 1);
+            return Text::of("fit", QT_TRANSLATE_NOOP("fit", "sample %1 is not a finite number"))
+                .arg(i + 1);
     }
     if (o.fieldNt && !(*o.fieldNt > 0.0 && *o.fieldNt <= limits::kMaxFieldNt))
-        return QStringLiteral("the reference field must be a positive number of nT, at most %1 "
-                              "(100 gauss)")
+        return Text::of("fit", QT_TRANSLATE_NOOP("fit", "the reference field must be a positive "
+                                                        "number of nT, at most %1 (100 gauss)"))
             .arg(limits::kMaxFieldNt, 0, 'g', 3);
     if (!o.fieldSeriesNt.empty()) {
         if (o.fieldSeriesNt.size() != y.size())
-            return QStringLiteral("%1 reference magnitudes for %2 samples: they must pair up")
+            return Text::of("fit", QT_TRANSLATE_NOOP("fit", "%1 reference magnitudes for %2 "
+                                                            "samples: they must pair up"))
                 .arg(o.fieldSeriesNt.size())
                 .arg(y.size());
         for (std::size_t i = 0; i < o.fieldSeriesNt.size(); ++i) {
             if (!(o.fieldSeriesNt[i] > 0.0 && o.fieldSeriesNt[i] <= limits::kMaxFieldNt))
-                return QStringLiteral("reference magnitude %1 (%2) is not a positive number of "
-                                      "nT up to %3")
+                return Text::of("fit",
+                                QT_TRANSLATE_NOOP("fit", "reference magnitude %1 (%2) is not a "
+                                                         "positive number of nT up to %3"))
                     .arg(i + 1)
                     .arg(o.fieldSeriesNt[i], 0, 'g', 6)
                     .arg(limits::kMaxFieldNt, 0, 'g', 3);
@@ -452,7 +473,8 @@ QString checkInput(const std::vector<Eigen::Vector3d>& y, const ScalarFitOptions
     }
     if (o.heldOffset &&
         !(o.heldOffset->allFinite() && o.heldOffset->cwiseAbs().maxCoeff() <= limits::kMaxOffsetNt))
-        return QStringLiteral("the held offsets must be finite, each at most %1 nT")
+        return Text::of("fit", QT_TRANSLATE_NOOP("fit", "the held offsets must be finite, each at "
+                                                        "most %1 nT"))
             .arg(limits::kMaxOffsetNt, 0, 'g', 3);
     return {};
 }
@@ -502,7 +524,7 @@ ScalarFitReport fitScalar(const std::vector<Eigen::Vector3d>& rawNt, const Scala
     ScalarFitReport failed;
     failed.model = o.model;
     failed.samples = static_cast<int>(rawNt.size());
-    failed.error = checkInput(rawNt, o);
+    failed.setError(checkInput(rawNt, o));
     if (!failed.error.isEmpty())
         return failed;
     switch (o.model) {
@@ -521,7 +543,9 @@ ScalarFitReport fitScalar(const std::vector<Eigen::Vector3d>& rawNt, const Scala
 QJsonObject ScalarFitReport::toJson() const
 {
     if (!ok)
-        return {{"ok", false}, {"model", scalarmodel::name(model)}, {"error", error}};
+        return {{"ok", false},
+                {"model", scalarmodel::name(model)},
+                {"error", errorEnglish.isEmpty() ? error : errorEnglish}};
     QJsonObject o = stats.toJson();
     o.insert("ok", true);
     o.insert("model", scalarmodel::name(model));

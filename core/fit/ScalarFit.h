@@ -2,6 +2,7 @@
 
 #include "EllipsoidFit.h"
 #include "ParameterAssessment.h"
+#include "io/Language.h"
 #include "model/AffineModel.h"
 #include "model/PaperModel.h"
 
@@ -61,7 +62,8 @@ struct ScalarFitOptions
 struct ScalarFitReport
 {
     bool ok = false;
-    QString error;
+    QString error;        ///< in the language shown
+    QString errorEnglish; ///< the same in English, for files (toJson, a profile's ladder)
 
     ScalarModel model = ScalarModel::Paper9;
     AffineModel correction;    ///< B = A·(Y − b), nT in and out
@@ -83,11 +85,18 @@ struct ScalarFitReport
     double heldOutRms = std::numeric_limits<double>::quiet_NaN();
     int heldOutRegions = 0;  ///< regions left out in turn
     QString heldOutNote;     ///< why the held-out residual is not finite, when it is not
+    QString heldOutNoteEnglish; ///< the same in English
     double validationMs = 0; ///< the time the validation and the resampled σ took
 
     /// The model's own parameters (without field_nT) in stats order, for a profile.
     std::vector<double> modelParameters() const;
+    /// Its texts in English.
     QJsonObject toJson() const;
+    void setError(const language::Text& e)
+    {
+        error = e.shown;
+        errorEnglish = e.english;
+    }
 };
 
 /// Fits |correction(Y)| = F over all samples with Ceres (Levenberg–Marquardt), starting from the

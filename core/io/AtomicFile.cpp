@@ -1,5 +1,6 @@
 #include "AtomicFile.h"
 
+#include <QCoreApplication>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
@@ -44,9 +45,15 @@ bool writeAll(int fd, const QByteArray& bytes, QString* why)
         if (n <= 0) {
             *why = n < 0
                        ? systemError(errno)
-                       : QStringLiteral("the disk took %1 of %2 bytes").arg(done).arg(bytes.size());
+                       : QCoreApplication::translate("files", "the disk took %1 of %2 bytes")
+                             .arg(done)
+                             .arg(bytes.size());
             if (n < 0 && done > 0)
-                *why += QStringLiteral(" after %1 of %2 bytes").arg(done).arg(bytes.size());
+                //: the system's reason, then how far the writing came
+                *why = QCoreApplication::translate("files", "%1 after %2 of %3 bytes")
+                           .arg(*why)
+                           .arg(done)
+                           .arg(bytes.size());
             return false;
         }
         done += n;
@@ -83,7 +90,8 @@ bool writeFileAtomically(const QString& path, const QByteArray& bytes, QString* 
 {
     auto fail = [&](const QString& why) {
         if (error)
-            *error = QStringLiteral("%1: cannot be written (%2)").arg(path, why);
+            *error = QCoreApplication::translate("files", "%1: cannot be written (%2)")
+                         .arg(path, why);
         return false;
     };
     const QString target = finalName(path);
@@ -100,7 +108,7 @@ bool writeFileAtomically(const QString& path, const QByteArray& bytes, QString* 
     };
     const bool had = ::stat(final.constData(), &existing) == 0;
     if (had && S_ISDIR(existing.st_mode))
-        return fail(QStringLiteral("it is a folder"));
+        return fail(QCoreApplication::translate("files", "it is a folder"));
     if (had && !S_ISREG(existing.st_mode)) {
         // A device or a pipe (/dev/null, /dev/full, a FIFO) is written to, never replaced.
         const int fd = ::open(final.constData(), O_WRONLY | O_NONBLOCK | O_CLOEXEC);
@@ -133,7 +141,8 @@ bool writeFileAtomically(const QString& path, const QByteArray& bytes, QString* 
     }
     if (!ok) {
         ::unlink(tmp.constData());
-        return fail(why + QStringLiteral("; any previous file is unchanged"));
+        return fail(QCoreApplication::translate("files", "%1; any previous file is unchanged")
+                        .arg(why));
     }
     return true;
 }

@@ -3,6 +3,7 @@
 #include "AxisNames.h"
 #include "SafeText.h"
 
+#include <QCoreApplication>
 #include <QFile>
 #include <QFileInfo>
 #include <QStringDecoder>
@@ -135,7 +136,7 @@ void splitFields(QByteArrayView line, std::vector<QByteArrayView>& fields)
 /// The message for a line without an end in sight.
 QString tooLong(const QString& source, int line)
 {
-    return QStringLiteral("%1, line %2: longer than %3 MiB without a line end: this is not a "
+    return QCoreApplication::translate("csv", "%1, line %2: longer than %3 MiB without a line end: this is not a "
                           "recording")
         .arg(source)
         .arg(line)
@@ -176,13 +177,13 @@ QString parseLines(QByteArrayView text, qsizetype from, qsizetype to, int firstL
             }
             table.values.push_back(v);
         }
-        const QString where = QStringLiteral("%1, line %2").arg(source).arg(ln);
+        const QString where = QCoreApplication::translate("csv", "%1, line %2").arg(source).arg(ln);
         if (bad >= 0 && first && why == Number::NotANumber) {
             // A first line that is not numbers is the header, when it is text.
             table.values.resize(rowStart);
             if (const qsizetype c = firstControl(line); c >= 0) {
                 *lastLine = ln;
-                return QStringLiteral("%1: not text (the byte \\x%2 at column %3): this is not a "
+                return QCoreApplication::translate("csv", "%1: not text (the byte \\x%2 at column %3): this is not a "
                                       "recording")
                     .arg(where)
                     .arg(static_cast<unsigned char>(line[c]), 2, 16, QLatin1Char('0'))
@@ -199,11 +200,11 @@ QString parseLines(QByteArrayView text, qsizetype from, qsizetype to, int firstL
             *lastLine = ln;
             const QString field = excerpt(fields[static_cast<std::size_t>(bad)]);
             return why == Number::NotFinite
-                       ? QStringLiteral("%1, column %2: %3 is not a usable value")
+                       ? QCoreApplication::translate("csv", "%1, column %2: %3 is not a usable value")
                              .arg(where)
                              .arg(bad + 1)
                              .arg(field)
-                       : QStringLiteral("%1, column %2: \"%3\" is not a number")
+                       : QCoreApplication::translate("csv", "%1, column %2: \"%3\" is not a number")
                              .arg(where)
                              .arg(bad + 1)
                              .arg(field);
@@ -213,7 +214,7 @@ QString parseLines(QByteArrayView text, qsizetype from, qsizetype to, int firstL
             table.width = count;
         if (count != table.width) {
             *lastLine = ln;
-            return QStringLiteral("%1: %2 values where %3 columns are expected")
+            return QCoreApplication::translate("csv", "%1: %2 values where %3 columns are expected")
                 .arg(where)
                 .arg(count)
                 .arg(table.width);
@@ -255,7 +256,7 @@ void Reader::outOfMemory()
     m_table = CsvTable{};
     m_buf = QByteArray();
     m_problem =
-        QStringLiteral("%1: too large to hold in memory (after line %2)").arg(m_source).arg(m_line);
+        QCoreApplication::translate("csv", "%1: too large to hold in memory (after line %2)").arg(m_source).arg(m_line);
 }
 
 bool Reader::feed(QByteArrayView bytes)
@@ -293,8 +294,8 @@ std::optional<CsvTable> Reader::finish(QString* error)
     }
     if (m_problem.isEmpty() && m_table.rowCount() == 0)
         m_problem = m_table.header.isEmpty()
-                        ? QStringLiteral("%1: no data rows").arg(m_source)
-                        : QStringLiteral("%1: no data rows (only the header %2)")
+                        ? QCoreApplication::translate("csv", "%1: no data rows").arg(m_source)
+                        : QCoreApplication::translate("csv", "%1: no data rows (only the header %2)")
                               .arg(m_source, m_table.header.join(','));
     if (!m_problem.isEmpty()) {
         setError(error, m_problem);
@@ -368,7 +369,7 @@ void Reader::take(QByteArrayView input, bool final)
     if (m_buf.size() > kMaxLineBytes) {
         m_problem = tooLong(m_source, m_line + 1);
     } else if (nul) {
-        m_problem = QStringLiteral("%1, line %2: a NUL byte: this is not a text file (binary "
+        m_problem = QCoreApplication::translate("csv", "%1, line %2: a NUL byte: this is not a text file (binary "
                                    "data, a disk image?)")
                         .arg(m_source)
                         .arg(m_line + 1 + countLineEnds(m_buf));
@@ -448,16 +449,16 @@ std::optional<CsvTable> read(const QString& path, QString* error)
 {
     const QFileInfo info(path);
     if (info.isDir()) {
-        setError(error, QStringLiteral("%1 is a folder, not a recording").arg(path));
+        setError(error, QCoreApplication::translate("csv", "%1 is a folder, not a recording").arg(path));
         return std::nullopt;
     }
     if (!info.exists()) {
-        setError(error, QStringLiteral("%1: no such file").arg(path));
+        setError(error, QCoreApplication::translate("csv", "%1: no such file").arg(path));
         return std::nullopt;
     }
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly)) {
-        setError(error, QStringLiteral("%1: cannot be read (%2)").arg(path, file.errorString()));
+        setError(error, QCoreApplication::translate("csv", "%1: cannot be read (%2)").arg(path, file.errorString()));
         return std::nullopt;
     }
     Reader reader(path);
@@ -465,7 +466,7 @@ std::optional<CsvTable> read(const QString& path, QString* error)
     for (;;) {
         const qint64 n = file.read(chunk.data(), chunk.size());
         if (n < 0) {
-            setError(error, QStringLiteral("%1: reading failed after line %2 (%3)")
+            setError(error, QCoreApplication::translate("csv", "%1: reading failed after line %2 (%3)")
                                 .arg(path)
                                 .arg(reader.rows())
                                 .arg(file.errorString()));

@@ -4,8 +4,10 @@
 #include <QDir>
 #include <QLibraryInfo>
 #include <QLocale>
+#include <QRegularExpression>
 #include <QTranslator>
 
+#include <algorithm>
 #include <memory>
 #include <vector>
 
@@ -79,7 +81,8 @@ bool install(const QString& language, QString* error)
                                  .entryList({QStringLiteral("magbench_*_") + language + ".qm"});
     if (ours.isEmpty()) {
         if (error)
-            *error = QStringLiteral("no MagBench translation for \"%1\" in this program")
+            *error = QCoreApplication::translate(
+                "language", "no MagBench translation for \"%1\" in this program")
                          .arg(language);
         return false;
     }
@@ -87,7 +90,8 @@ bool install(const QString& language, QString* error)
         auto t = std::make_unique<QTranslator>();
         if (!t->load(QStringLiteral(":/i18n/") + file)) {
             if (error)
-                *error = QStringLiteral("the translation %1 does not load").arg(file);
+                *error = QCoreApplication::translate("language", "the translation %1 does not load")
+                             .arg(file);
             return false;
         }
         QCoreApplication::installTranslator(t.get());
@@ -108,6 +112,66 @@ bool install(const QString& language, QString* error)
 QString current()
 {
     return installed();
+}
+
+Text Text::of(const char* context, const char* source)
+{
+    return {QCoreApplication::translate(context, source), QString::fromUtf8(source)};
+}
+
+Text join(const std::vector<Text>& texts, const QString& separator)
+{
+    QStringList shown, english;
+    for (const Text& t : texts) {
+        shown << t.shown;
+        english << t.english;
+    }
+    return {shown.join(separator), english.join(separator)};
+}
+
+QString text(const char* context, const char* source, bool english)
+{
+    return english ? QString::fromUtf8(source) : QCoreApplication::translate(context, source);
+}
+
+QString shownFromEnglish(const char* context, const QString& english,
+                         std::initializer_list<const char*> sources)
+{
+    static const QRegularExpression placeholder(QStringLiteral("%(\\d+)"));
+    for (const char* source : sources) {
+        const QString s = QString::fromUtf8(source);
+        // The source as a pattern: its text literally, each %N any text.
+        QString pattern = QStringLiteral("^");
+        std::vector<int> numbers;
+        qsizetype at = 0;
+        for (auto it = placeholder.globalMatch(s); it.hasNext();) {
+            const auto m = it.next();
+            pattern += QRegularExpression::escape(s.mid(at, m.capturedStart() - at)) +
+                       QStringLiteral("(.*?)");
+            numbers.push_back(m.captured(1).toInt());
+            at = m.capturedEnd();
+        }
+        pattern += QRegularExpression::escape(s.mid(at)) + QLatin1Char('$');
+        const auto m = QRegularExpression(pattern, QRegularExpression::DotMatchesEverythingOption)
+                           .match(english);
+        if (!m.hasMatch())
+            continue;
+        // The translation with each %N replaced once, left to right (a value holding "%1" stays).
+        const QString translated = QCoreApplication::translate(context, source);
+        QString out;
+        at = 0;
+        for (auto it = placeholder.globalMatch(translated); it.hasNext();) {
+            const auto p = it.next();
+            out += translated.mid(at, p.capturedStart() - at);
+            const int n = p.captured(1).toInt();
+            const auto k = std::find(numbers.begin(), numbers.end(), n);
+            out += k == numbers.end() ? p.captured()
+                                      : m.captured(static_cast<int>(k - numbers.begin()) + 1);
+            at = p.capturedEnd();
+        }
+        return out + translated.mid(at);
+    }
+    return english;
 }
 
 QString takeOption(QStringList& args, bool* missing)

@@ -5,6 +5,8 @@
 #include "CsvTable.h"
 #include "Limits.h"
 
+#include <QCoreApplication>
+
 #include <cmath>
 #include <new>
 
@@ -46,8 +48,10 @@ QString outOfRange(const QString& path, const CsvTable& t, const std::vector<int
         for (const int c : columns) {
             const double v = t.at(r, c);
             if (std::abs(v) > limits::kMaxRawValue)
-                return QStringLiteral("%1, line %2, column %3: %4 is outside any magnetometer's "
-                                      "range (no sensor gives a magnitude above %5 in any unit)")
+                return QCoreApplication::translate(
+                           "recordings", "%1, line %2, column %3: %4 is outside any "
+                                         "magnetometer's range (no sensor gives a magnitude above "
+                                         "%5 in any unit)")
                     .arg(path)
                     .arg(t.lineOfRow[r])
                     .arg(c + 1)
@@ -61,31 +65,36 @@ QString outOfRange(const QString& path, const CsvTable& t, const std::vector<int
 } // namespace
 
 std::optional<Recording> read(const QString& path, Reference reference, QString* error,
-                              const QString& extraColumn, std::vector<double>* extra)
+                              const QString& extraColumn, std::vector<double>* extra,
+                              bool* missingExtra)
 {
     try {
         const auto table = csv::read(path, error);
         if (!table)
             return std::nullopt;
-        return fromTable(*table, path, reference, error, extraColumn, extra);
+        return fromTable(*table, path, reference, error, extraColumn, extra, missingExtra);
     } catch (const std::bad_alloc&) {
-        setError(error, QStringLiteral("%1: too large to hold in memory").arg(path));
+        setError(error, QCoreApplication::translate("recordings", "%1: too large to hold in memory")
+                            .arg(path));
         return std::nullopt;
     }
 }
 
 std::optional<Recording> fromTable(const CsvTable& table, const QString& path, Reference reference,
                                    QString* error, const QString& extraColumn,
-                                   std::vector<double>* extra)
+                                   std::vector<double>* extra, bool* missingExtra)
 {
+    if (missingExtra)
+        *missingExtra = false;
     std::array<int, 3> xyz{0, 1, 2};
     std::optional<std::array<int, 3>> ref;
     int tcol = -1;
     if (!table.header.isEmpty()) {
         const auto named = axisColumns(table);
         if (!named) {
-            setError(error, QStringLiteral("%1: the header (%2) has no x, y, z columns (names "
-                                           "taken: %3)")
+            setError(error, QCoreApplication::translate("recordings",
+                                                        "%1: the header (%2) has no x, y, z "
+                                                        "columns (names taken: %3)")
                                 .arg(path, table.header.join(','),
                                      QString::fromUtf8(axisnames::kAccepted)));
             return std::nullopt;
@@ -98,21 +107,29 @@ std::optional<Recording> fromTable(const CsvTable& table, const QString& path, R
     } else if (table.columns() < 3) {
         setError(
             error,
-            QStringLiteral("%1: %2 columns; x, y, z need three").arg(path).arg(table.columns()));
+            QCoreApplication::translate("recordings", "%1: %2 columns; x, y, z need three")
+                .arg(path)
+                .arg(table.columns()));
         return std::nullopt;
     }
     if (reference == Reference::Required && !ref) {
-        setError(error, QStringLiteral("%1: no reference columns ref_x, ref_y, ref_z (the true "
-                                       "field is needed for a reference-vector fit)")
+        setError(error, QCoreApplication::translate("recordings",
+                                                    "%1: no reference columns ref_x, ref_y, ref_z "
+                                                    "(the true field is needed for a "
+                                                    "reference-vector fit)")
                             .arg(path));
         return std::nullopt;
     }
     const int extraCol = extraColumn.isEmpty() ? -1 : table.column(extraColumn);
     if (!extraColumn.isEmpty() && extraCol < 0) {
-        setError(error, QStringLiteral("%1 has no column \"%2\" (columns: %3)")
+        setError(error, QCoreApplication::translate("recordings",
+                                                    "%1 has no column \"%2\" (columns: %3)")
                             .arg(path, extraColumn,
-                                 table.header.isEmpty() ? QStringLiteral("none named")
-                                                        : table.header.join(", ")));
+                                 table.header.isEmpty()
+                                     ? QCoreApplication::translate("recordings", "none named")
+                                     : table.header.join(", ")));
+        if (missingExtra)
+            *missingExtra = true;
         return std::nullopt;
     }
     std::vector<int> checked(xyz.begin(), xyz.end());

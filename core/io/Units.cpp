@@ -2,6 +2,8 @@
 
 #include "Limits.h"
 
+#include <QCoreApplication>
+
 #include <algorithm>
 #include <cmath>
 
@@ -35,15 +37,18 @@ std::optional<InputUnits> named(const QString& spec, QString* error)
     if (s.compare("gauss", Qt::CaseInsensitive) == 0 || s == "G")
         return InputUnits{"gauss", 100000.0, false, {}};
     QString why =
-        QStringLiteral("units \"%1\": use nT, uT, gauss, counts:NT_PER_COUNT or auto").arg(spec);
+        QCoreApplication::translate("units",
+                                    "units \"%1\": use nT, uT, gauss, counts:NT_PER_COUNT or auto")
+            .arg(spec);
     if (s.startsWith("counts:")) {
         bool ok = false;
         const double perCount = s.mid(7).toDouble(&ok);
         if (ok && perCount >= limits::kMinNtPerUnit && perCount <= limits::kMaxNtPerUnit)
             return InputUnits{s, perCount, false, {}};
         if (ok && std::isfinite(perCount))
-            why = QStringLiteral("units \"%1\": a count of %2 nT is no magnetometer's (give "
-                                 "%3 to %4 nT per count)")
+            why = QCoreApplication::translate("units",
+                                              "units \"%1\": a count of %2 nT is no "
+                                              "magnetometer's (give %3 to %4 nT per count)")
                       .arg(spec, s.mid(7))
                       .arg(limits::kMinNtPerUnit)
                       .arg(limits::kMaxNtPerUnit, 0, 'g', 3);
@@ -94,7 +99,7 @@ std::optional<InputUnits> guess(const std::vector<Eigen::Vector3d>& raw, QString
     const std::optional<double> middle = medianMagnitude(raw);
     if (!middle) {
         if (error)
-            *error = QStringLiteral("no samples to guess the units from");
+            *error = QCoreApplication::translate("units", "no samples to guess the units from");
         return std::nullopt;
     }
     const double median = *middle;
@@ -109,12 +114,13 @@ std::optional<InputUnits> guess(const std::vector<Eigen::Vector3d>& raw, QString
         u = {"gauss", 100000.0, true, {}};
     else {
         if (error)
-            *error = QStringLiteral("cannot guess the units (median magnitude %1): give --units")
+            *error = QCoreApplication::translate(
+                         "units", "cannot guess the units (median magnitude %1): give --units")
                          .arg(median, 0, 'g', 3);
         return std::nullopt;
     }
-    u.note = QStringLiteral("units guessed as %1 from the median raw magnitude %2; give --units "
-                            "if that is wrong")
+    u.note = QCoreApplication::translate("units", "units guessed as %1 from the median raw "
+                                                  "magnitude %2; give --units if that is wrong")
                  .arg(u.name)
                  .arg(median, 0, 'g', 4);
     return u;

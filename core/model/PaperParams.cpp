@@ -4,6 +4,8 @@
 #include <numbers>
 #include <random>
 
+#include <QCoreApplication>
+
 namespace magbench {
 
 std::array<double, PaperParams::Count> PaperParams::toArray() const
@@ -86,7 +88,7 @@ std::optional<PaperParams> PaperParams::fromJson(const QJsonObject& object, QStr
         const QJsonValue v = object.value(names()[i]);
         if (!v.isDouble() || !std::isfinite(v.toDouble())) {
             if (error)
-                *error = QStringLiteral("parameter \"%1\" is missing or not a finite number")
+                *error = QCoreApplication::translate("paper", "parameter \"%1\" is missing or not a finite number")
                              .arg(names()[i]);
             return std::nullopt;
         }
@@ -95,7 +97,7 @@ std::optional<PaperParams> PaperParams::fromJson(const QJsonObject& object, QStr
     PaperParams p = fromArray(values.data());
     if (p.kx <= 0.0 || p.ky <= 0.0 || p.kz <= 0.0) {
         if (error)
-            *error = QStringLiteral("sensitivities kx, ky, kz must be positive");
+            *error = QCoreApplication::translate("paper", "sensitivities kx, ky, kz must be positive");
         return std::nullopt;
     }
     return p;

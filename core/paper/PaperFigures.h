@@ -12,7 +12,10 @@ namespace magbench {
 /// printed it, both as text.
 struct PaperFigure
 {
-    QString section; ///< "Raw output", "Corrected with the paper's rounded Table-1 estimates", …
+    /// "Raw output", "Corrected with the paper's rounded Table-1 estimates", "Corrected with
+    /// MagBench's own estimates": in the language shown, QCoreApplication::translate("paper", …)
+    /// of those.
+    QString section;
     QString figure;
     QString ours;
     QString printed;
