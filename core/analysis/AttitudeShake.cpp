@@ -134,14 +134,20 @@ namespace shake {
 
 QString definition(double stepDeg)
 {
-    return QStringLiteral(
-               "the largest change of the total field |B| between two samples between which the " // notr
-               "sensor turned by %1° (the turn measured from the field's direction, about the " // notr
-               "axis that direction moves around); |B| at each attitude taken from a smooth " // notr
-               "model of |B| over the sphere of field directions (spherical harmonics up to " // notr
-               "degree 6, least squares over the recording), so that noise, quantisation and " // notr
-               "changes of the field in time are averaged out; with a calibration the turns " // notr
-               "are measured in its corrected frame and the changes scaled to exactly %1°") // notr
+    return QStringLiteral("the largest change of the total field |B| between two samples between "
+                          "which the " // notr
+                          "sensor turned by %1° (the turn measured from the field's direction, "
+                          "about the " // notr
+                          "axis that direction moves around); |B| at each attitude taken from a "
+                          "smooth " // notr
+                          "model of |B| over the sphere of field directions (spherical harmonics "
+                          "up to " // notr
+                          "degree 6, least squares over the recording), so that noise, "
+                          "quantisation and " // notr
+                          "changes of the field in time are averaged out; with a calibration the "
+                          "turns " // notr
+                          "are measured in its corrected frame and the changes scaled to exactly "
+                          "%1°") // notr
         .arg(stepDeg);
 }
 

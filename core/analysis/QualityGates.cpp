@@ -27,17 +27,33 @@ Text said(const char* source)
 
 Gate atLeast(QString name, Text label, double value, double threshold, QString unit, Text hint)
 {
-    Gate g{std::move(name),   label.shown, value,         threshold,
-           0.0,               Gate::Kind::AtLeast,         std::move(unit),
-           value >= threshold, hint.shown, label.english, hint.english};
+    Gate g{std::move(name),
+           label.shown,
+           value,
+           threshold,
+           0.0,
+           Gate::Kind::AtLeast,
+           std::move(unit),
+           value >= threshold,
+           hint.shown,
+           label.english,
+           hint.english};
     return g;
 }
 
 Gate atMost(QString name, Text label, double value, double threshold, QString unit, Text hint)
 {
-    Gate g{std::move(name),   label.shown, value,         threshold,
-           0.0,               Gate::Kind::AtMost,          std::move(unit),
-           value <= threshold, hint.shown, label.english, hint.english};
+    Gate g{std::move(name),
+           label.shown,
+           value,
+           threshold,
+           0.0,
+           Gate::Kind::AtMost,
+           std::move(unit),
+           value <= threshold,
+           hint.shown,
+           label.english,
+           hint.english};
     return g;
 }
 
@@ -67,9 +83,8 @@ const GateSource kGates[] = {
                        "Turn the sensor into the directions still empty on the map (follow the "
                        "ring).")},
     {"residual_rms", QT_TRANSLATE_NOOP("gates", "residual rms"),
-     QT_TRANSLATE_NOOP("gates",
-                       "How far the corrected |B| scatters about the fitted field: noise, "
-                       "vibration and magnetic disturbances the model cannot explain."),
+     QT_TRANSLATE_NOOP("gates", "How far the corrected |B| scatters about the fitted field: noise, "
+                                "vibration and magnetic disturbances the model cannot explain."),
      QT_TRANSLATE_NOOP("gates",
                        "Move away from iron, steel benches, motors and electronics; hold the "
                        "sensor steadier; or try the robust loss.")},
@@ -98,8 +113,7 @@ const GateSource kGates[] = {
      QT_TRANSLATE_NOOP("gates",
                        "No two fitted parameters may trade off against each other: a correlation "
                        "near 1 means the samples cannot tell them apart."),
-     QT_TRANSLATE_NOOP("gates",
-                       "Turn the sensor through more directions, in all three steps.")},
+     QT_TRANSLATE_NOOP("gates", "Turn the sensor through more directions, in all three steps.")},
     {"stability", QT_TRANSLATE_NOOP("gates", "stable across orientations"),
      QT_TRANSLATE_NOOP("gates",
                        "Every parameter stays within 3σ when one orientation region is left out "
@@ -163,10 +177,10 @@ const std::vector<GateInfo>& gateCatalogue()
     std::vector<GateInfo>& gates = byLanguage[language::current()];
     if (gates.empty()) {
         for (const GateSource& g : kGates)
-            gates.push_back({QString::fromLatin1(g.name), QCoreApplication::translate("gates", g.label),
-                             QCoreApplication::translate("gates", g.meaning),
-                             QCoreApplication::translate("gates", g.remedy),
-                             QString::fromUtf8(g.label)});
+            gates.push_back(
+                {QString::fromLatin1(g.name), QCoreApplication::translate("gates", g.label),
+                 QCoreApplication::translate("gates", g.meaning),
+                 QCoreApplication::translate("gates", g.remedy), QString::fromUtf8(g.label)});
     }
     return gates;
 }
@@ -213,8 +227,8 @@ std::vector<Gate> evaluateGates(const ScalarFitReport& fit, double coverage, int
                                 const GateThresholds& t)
 {
     std::vector<Gate> gates;
-    gates.push_back(atLeast("coverage", labelOf("coverage"), coverage, t.minCoverage, "%",
-                            said(kTurnMissing)));
+    gates.push_back(
+        atLeast("coverage", labelOf("coverage"), coverage, t.minCoverage, "%", said(kTurnMissing)));
     gates.push_back(atMost("residual_rms", labelOf("residual_rms"), fit.residualRms,
                            t.maxResidualNt.value_or(t.maxResidualRelative * fit.fieldNt), "nT",
                            said(kMoveAway)));
@@ -233,8 +247,8 @@ std::vector<Gate> evaluateGates(const ScalarFitReport& fit, double coverage, int
                fieldHint.english};
     gates.push_back(field);
     const double offset = fit.correction.offset().cwiseAbs().maxCoeff();
-    gates.push_back(atMost("offset", labelOf("offset"), offset, t.sensorRangeNt, "nT",
-                           said(kOffsetRange)));
+    gates.push_back(
+        atMost("offset", labelOf("offset"), offset, t.sensorRangeNt, "nT", said(kOffsetRange)));
 
     // Positive definite and well conditioned: the singular values of the correction matrix.
     Eigen::JacobiSVD<Eigen::Matrix3d> svd(fit.correction.matrix());
@@ -242,8 +256,8 @@ std::vector<Gate> evaluateGates(const ScalarFitReport& fit, double coverage, int
     const double cond = smin > 0.0 ? svd.singularValues().maxCoeff() / smin
                                    : std::numeric_limits<double>::infinity();
     const double det = fit.correction.matrix().determinant();
-    Gate conditioning = atMost("conditioning", labelOf("conditioning"), cond, t.maxCondition, "",
-                               said(kExtreme));
+    Gate conditioning =
+        atMost("conditioning", labelOf("conditioning"), cond, t.maxCondition, "", said(kExtreme));
     auto setHint = [](Gate* g, const Text& hint) {
         g->hint = hint.shown;
         g->hintEnglish = hint.english;
@@ -253,9 +267,8 @@ std::vector<Gate> evaluateGates(const ScalarFitReport& fit, double coverage, int
         setHint(&conditioning, said(kNotPositive).arg(det, 0, 'g', 3));
     }
     gates.push_back(conditioning);
-    Gate determined =
-        atMost("correlation", labelOf("correlation"), fit.stats.maxAbsCorrelation, t.maxCorrelation,
-               "", said(kTradeOff));
+    Gate determined = atMost("correlation", labelOf("correlation"), fit.stats.maxAbsCorrelation,
+                             t.maxCorrelation, "", said(kTradeOff));
     if (!fit.stats.identifiability.identifiable) {
         determined.pass = false;
         setHint(&determined, said(kUndetermined).arg(fit.stats.undeterminedNames.join(", ")));
@@ -329,10 +342,10 @@ std::vector<Gate> gatesFromJson(const QJsonArray& array)
         g.unit = o.value("unit").toString();
         g.pass = o.value("pass").toBool();
         g.hintEnglish = o.value("hint").toString();
-        g.hint = language::shownFromEnglish(
-            "gates", g.hintEnglish,
-            {kTurnMissing, kMoveAway, kCheckReference, kCheckUnits, kOffsetRange, kExtreme,
-             kNotPositive, kTradeOff, kUndetermined, kPoorly, kFewRegions, kMoreSamples});
+        g.hint = language::shownFromEnglish("gates", g.hintEnglish,
+                                            {kTurnMissing, kMoveAway, kCheckReference, kCheckUnits,
+                                             kOffsetRange, kExtreme, kNotPositive, kTradeOff,
+                                             kUndetermined, kPoorly, kFewRegions, kMoreSamples});
         gates.push_back(g);
     }
     return gates;

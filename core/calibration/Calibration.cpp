@@ -119,9 +119,9 @@ std::pair<ScalarModel, Text> recommend(const std::vector<LadderRow>& ladder)
         }
     }
     if (!best)
-        return {ScalarModel::Paper9, said(QT_TRANSLATE_NOOP("calibration",
-                                                            "no model is determined by these "
-                                                            "data; showing paper9"))};
+        return {ScalarModel::Paper9,
+                said(QT_TRANSLATE_NOOP("calibration", "no model is determined by these "
+                                                      "data; showing paper9"))};
     auto note = [](const LadderRow& r) {
         return Text{r.heldOutNote,
                     r.heldOutNoteEnglish.isEmpty() ? r.heldOutNote : r.heldOutNoteEnglish};
@@ -340,8 +340,8 @@ QJsonObject CalibrationResult::ladderJson() const
             o.insert("bic", r.bic);
             o.insert("held_out_rms_nT", number(r.heldOutRms));
             if (!r.heldOutNote.isEmpty())
-                o.insert("held_out_note", r.heldOutNoteEnglish.isEmpty() ? r.heldOutNote
-                                                                         : r.heldOutNoteEnglish);
+                o.insert("held_out_note",
+                         r.heldOutNoteEnglish.isEmpty() ? r.heldOutNote : r.heldOutNoteEnglish);
             o.insert("identifiable", r.identifiable);
             o.insert("well_determined", r.wellDetermined);
             o.insert("coverage", r.coverage);

@@ -39,9 +39,9 @@ struct LadderRow
     ScalarModel model = ScalarModel::Offset;
     bool ok = false;
     QString error;
-    QString errorEnglish; ///< the same in English, for the profile (as heldOutNoteEnglish, …)
-    int parameters = 0;          ///< fitted parameters
-    double residualRms = 0.0;    ///< nT
+    QString errorEnglish;     ///< the same in English, for the profile (as heldOutNoteEnglish, …)
+    int parameters = 0;       ///< fitted parameters
+    double residualRms = 0.0; ///< nT
     double aic = 0.0, bic = 0.0; ///< information criteria (Gaussian likelihood)
     /// nT: each orientation region predicted by the fit without it (ScalarFitReport); NaN or
     /// +∞ when that cannot be done, and heldOutNote says why.
@@ -64,9 +64,9 @@ struct CalibrationResult
 
     std::vector<LadderRow> ladder;
     ScalarModel recommended = ScalarModel::Paper9;
-    QString recommendation; ///< the reason, in a sentence (in the language shown)
+    QString recommendation;        ///< the reason, in a sentence (in the language shown)
     QString recommendationEnglish; ///< the same in English, for the profile
-    ScalarFitReport fit;    ///< of the chosen model (the recommended one unless one was asked for)
+    ScalarFitReport fit; ///< of the chosen model (the recommended one unless one was asked for)
 
     SphereCoverage cells; ///< corrected field directions in the sensor frame
     double coverage = 0.0;

@@ -111,15 +111,15 @@ bool CollectionSession::addSample(double t, const Eigen::Vector3d& nt)
     const double limit = speedLimit();
     m_motion.tooFast = m_motion.rateDegPerS > limit && !finished();
     if (m_motion.tooFast)
-        m_motion.hint = step().slowly()
-                            ? QCoreApplication::translate("collection",
-                                                          "slow down: %1°/s is too fast for this "
-                                                          "step (turn slowly, under %2°/s)")
-                                  .arg(m_motion.rateDegPerS, 0, 'f', 0)
-                                  .arg(limit, 0, 'f', 0)
-                            : QCoreApplication::translate(
-                                  "collection", "slow down: %1°/s is too fast for clean samples")
-                                  .arg(m_motion.rateDegPerS, 0, 'f', 0);
+        m_motion.hint =
+            step().slowly()
+                ? QCoreApplication::translate("collection", "slow down: %1°/s is too fast for this "
+                                                            "step (turn slowly, under %2°/s)")
+                      .arg(m_motion.rateDegPerS, 0, 'f', 0)
+                      .arg(limit, 0, 'f', 0)
+                : QCoreApplication::translate("collection",
+                                              "slow down: %1°/s is too fast for clean samples")
+                      .arg(m_motion.rateDegPerS, 0, 'f', 0);
     else if (m_fit && m_motion.jitterNt > m_options.shakyNt) // raw |B| varies by design
         m_motion.hint = QCoreApplication::translate(
                             "collection", "hold it steadier: the field jumps %1 nT between samples")

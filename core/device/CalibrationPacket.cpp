@@ -104,10 +104,13 @@ std::optional<CalibrationPacket> CalibrationPacket::fromBytes(QByteArrayView byt
         return std::nullopt;
     };
     if (bytes.size() != size)
-        return fail(QCoreApplication::translate("device", "a calibration packet has 68 bytes, not %1").arg(bytes.size()));
+        return fail(
+            QCoreApplication::translate("device", "a calibration packet has 68 bytes, not %1")
+                .arg(bytes.size()));
     const auto* p = reinterpret_cast<const unsigned char*>(bytes.data());
     if (p[0] != kMagic0 || p[1] != kMagic1)
-        return fail(QCoreApplication::translate("device", "no calibration packet signature (0x75 0x54)"));
+        return fail(
+            QCoreApplication::translate("device", "no calibration packet signature (0x75 0x54)"));
     if (crcOf(p, size) != 0)
         return fail(QCoreApplication::translate("device", "calibration packet CRC mismatch"));
     float f[kFloats];

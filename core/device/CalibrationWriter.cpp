@@ -27,9 +27,10 @@ bool echoConfirms(const CalibrationPacket& sent, const DeviceEvent& cal1, const 
         return false;
     };
     if (cal1.values.size() != 10 || cal2.values.size() != 9)
-        return setWhy(QCoreApplication::translate("device", "the echo has %1 and %2 numbers, not 10 and 9")
-                          .arg(cal1.values.size())
-                          .arg(cal2.values.size()));
+        return setWhy(
+            QCoreApplication::translate("device", "the echo has %1 and %2 numbers, not 10 and 9")
+                .arg(cal1.values.size())
+                .arg(cal2.values.size()));
     double largest = 0.0;
     bool ok = true;
     QString first;

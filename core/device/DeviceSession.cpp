@@ -282,7 +282,8 @@ void DeviceSession::decode(QByteArrayView bytes, qint64 receivedNs)
         QByteArray held = std::exchange(m_firstLines, {});
         if (end2 >= 0 && fieldCount(QByteArrayView(held).first(end1)) <
                              fieldCount(QByteArrayView(held).sliced(start2, end2 - start2))) {
-            m_sessionRejects.add(QStringLiteral(QT_TRANSLATE_NOOP("rejects", "partial first line")), end1);
+            m_sessionRejects.add(QStringLiteral(QT_TRANSLATE_NOOP("rejects", "partial first line")),
+                                 end1);
             held.remove(0, end1);
         }
         decode(held, receivedNs);

@@ -22,7 +22,7 @@ constexpr double kNtPerCount = 1000.0 / 150.0;
 
 // How the replies of the datasheet (p.7) begin; the setup line begins "ASCII," or "BINARY,".
 constexpr std::array<const char*, 16> kReplyPrefixes = {
-    "OK",  "ASCII", "BINARY", "RE-ENTER", "WE_OFF", "WE OFF", "S/R", "SET",  // notr
+    "OK",  "ASCII", "BINARY", "RE-ENTER", "WE_OFF", "WE OFF", "S/R", "SET", // notr
     "RST", "ZERO",  "AVG",    "BAUD",     "ID=",    "SER#",   "S/W", "H/W"};
 
 char upper(char c)
@@ -95,7 +95,8 @@ bool Hmr2300Decoder::parseAsciiReading(QByteArrayView line, Eigen::Vector3d& cou
         int v = 0;
         const int r = parseField(d + 9 * axis, v);
         if (r != 0)
-            return fail(r == 2 ? QT_TRANSLATE_NOOP("rejects", "out of range") : QT_TRANSLATE_NOOP("rejects", "bad field"));
+            return fail(r == 2 ? QT_TRANSLATE_NOOP("rejects", "out of range")
+                               : QT_TRANSLATE_NOOP("rejects", "bad field"));
         counts[axis] = v;
     }
     return true;
@@ -137,8 +138,9 @@ void Hmr2300Decoder::decodeLine(QByteArrayView line, std::vector<DecodedSample>&
     if (line.size() > kReadingLength &&
         parseAsciiReading(line.last(kReadingLength), s.raw, nullptr)) {
         const QByteArrayView noise = line.first(line.size() - kReadingLength);
-        m_rejects.add(LineSplitter::isPrintable(noise) ? QStringLiteral(QT_TRANSLATE_NOOP("rejects", "wrong line length"))
-                                                       : QStringLiteral(QT_TRANSLATE_NOOP("rejects", "not text")),
+        m_rejects.add(LineSplitter::isPrintable(noise)
+                          ? QStringLiteral(QT_TRANSLATE_NOOP("rejects", "wrong line length"))
+                          : QStringLiteral(QT_TRANSLATE_NOOP("rejects", "not text")),
                       noise.size());
         s.nt = s.raw * kNtPerCount;
         samples.push_back(s);

@@ -43,7 +43,8 @@ public:
             if (r == Result::End)
                 break;
             if (r == Result::TooLong)
-                rejects.add(QStringLiteral(QT_TRANSLATE_NOOP("rejects", "line too long")), takeSkippedBytes());
+                rejects.add(QStringLiteral(QT_TRANSLATE_NOOP("rejects", "line too long")),
+                            takeSkippedBytes());
             else
                 onLine(line);
         }

@@ -133,7 +133,9 @@ const char* MotionCalDecoder::parseRaw(QByteArrayView payload, int (&values)[9])
             ++p;
         }
         if (p == digits)
-            return (p == e || *p == ',' || *p == '-') ? QT_TRANSLATE_NOOP("rejects", "not a number") : QT_TRANSLATE_NOOP("rejects", "bad character");
+            return (p == e || *p == ',' || *p == '-')
+                       ? QT_TRANSLATE_NOOP("rejects", "not a number")
+                       : QT_TRANSLATE_NOOP("rejects", "bad character");
         if (negative)
             v = -v;
         if (v < -32768 || v > 32767)
@@ -142,7 +144,8 @@ const char* MotionCalDecoder::parseRaw(QByteArrayView payload, int (&values)[9])
         if (p == e)
             break;
         if (*p != ',')
-            return *p == '-' ? QT_TRANSLATE_NOOP("rejects", "not a number") : QT_TRANSLATE_NOOP("rejects", "bad character");
+            return *p == '-' ? QT_TRANSLATE_NOOP("rejects", "not a number")
+                             : QT_TRANSLATE_NOOP("rejects", "bad character");
         ++p;
         if (n == 9)
             return QT_TRANSLATE_NOOP("rejects", "wrong value count");
@@ -173,8 +176,9 @@ QString MotionCalDecoder::parseFloats(QByteArrayView payload, int count,
             break;
         from = comma + 1;
     }
-    return static_cast<int>(values.size()) == count ? QString()
-                                                    : QStringLiteral(QT_TRANSLATE_NOOP("rejects", "wrong value count"));
+    return static_cast<int>(values.size()) == count
+               ? QString()
+               : QStringLiteral(QT_TRANSLATE_NOOP("rejects", "wrong value count"));
 }
 
 } // namespace magbench

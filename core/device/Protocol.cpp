@@ -328,13 +328,13 @@ Detection detectProtocol(QByteArrayView bytes)
         const Trial binary = tryDecoder(Protocol::Hmr2300Binary, bytes);
         const double covered = std::min(1.0, 7.0 * static_cast<double>(binary.samples) /
                                                  static_cast<double>(bytes.size()));
-        specific.push_back({Protocol::Hmr2300Binary, covered * weight(binary.samples),
-                            QCoreApplication::translate("detection",
-                                                        "%1 HMR2300 binary frames cover %2% of "
-                                                        "%3 bytes")
-                                .arg(binary.samples)
-                                .arg(qRound(covered * 100.0))
-                                .arg(bytes.size())});
+        specific.push_back(
+            {Protocol::Hmr2300Binary, covered * weight(binary.samples),
+             QCoreApplication::translate("detection", "%1 HMR2300 binary frames cover %2% of "
+                                                      "%3 bytes")
+                 .arg(binary.samples)
+                 .arg(qRound(covered * 100.0))
+                 .arg(bytes.size())});
     }
     const auto best =
         std::max_element(specific.begin(), specific.end(),

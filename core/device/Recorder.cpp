@@ -30,13 +30,15 @@ bool Recorder::canCreate(const QString& csvPath, QString* error)
     if (file.isDir())
         why = QCoreApplication::translate("files", "it is a folder");
     else if (!dir.isDir())
-        why = QCoreApplication::translate("files", "the folder %1 does not exist").arg(dir.filePath());
+        why = QCoreApplication::translate("files", "the folder %1 does not exist")
+                  .arg(dir.filePath());
     else if (file.exists() ? !file.isWritable() : !dir.isWritable())
         why = QCoreApplication::translate("files", "permission denied");
     if (why.isEmpty())
         return true;
     if (error)
-        *error = QCoreApplication::translate("files", "%1: cannot be written (%2)").arg(csvPath, why);
+        *error =
+            QCoreApplication::translate("files", "%1: cannot be written (%2)").arg(csvPath, why);
     return false;
 }
 
@@ -72,7 +74,8 @@ void Recorder::failed(const QFile& file)
 {
     if (!m_error.isEmpty())
         return;
-    m_error = QCoreApplication::translate("files", "%1: writing failed (%2); nothing more is written to it")
+    m_error = QCoreApplication::translate("files",
+                                          "%1: writing failed (%2); nothing more is written to it")
                   .arg(file.fileName(), file.errorString());
 }
 

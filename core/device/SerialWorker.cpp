@@ -28,21 +28,28 @@ Failure openFailure(const QString& port, QSerialPort::SerialPortError e, const Q
     switch (e) {
     case QSerialPort::DeviceNotFoundError:
         return {LinkFailure::NoSuchPort,
-                QCoreApplication::translate("serial", "%1: no such port. Is the device plugged in?").arg(port)};
+                QCoreApplication::translate("serial", "%1: no such port. Is the device plugged in?")
+                    .arg(port)};
     case QSerialPort::PermissionError:
         if (QFileInfo::exists(port))
             return {LinkFailure::Permission,
-                    QCoreApplication::translate("serial", "%1: permission denied. Join the serial-port group and log in "
-                                   "again: sudo usermod -aG dialout $USER (or the port is in use "
-                                   "by another program)")
+                    QCoreApplication::translate(
+                        "serial", "%1: permission denied. Join the serial-port group and log in "
+                                  "again: sudo usermod -aG dialout $USER (or the port is in use "
+                                  "by another program)")
                         .arg(port)};
-        return {LinkFailure::NoSuchPort, QCoreApplication::translate("serial", "%1: no such port").arg(port)};
+        return {LinkFailure::NoSuchPort,
+                QCoreApplication::translate("serial", "%1: no such port").arg(port)};
     case QSerialPort::OpenError:
-        return {LinkFailure::Busy, QCoreApplication::translate("serial", "%1: already open").arg(port)};
+        return {LinkFailure::Busy,
+                QCoreApplication::translate("serial", "%1: already open").arg(port)};
     default:
         if (!QFileInfo::exists(port))
-            return {LinkFailure::NoSuchPort, QCoreApplication::translate("serial", "%1: no such port").arg(port)};
-        return {LinkFailure::Other, QCoreApplication::translate("serial", "%1: cannot be opened (%2)").arg(port, detail)};
+            return {LinkFailure::NoSuchPort,
+                    QCoreApplication::translate("serial", "%1: no such port").arg(port)};
+        return {
+            LinkFailure::Other,
+            QCoreApplication::translate("serial", "%1: cannot be opened (%2)").arg(port, detail)};
     }
 }
 
@@ -74,8 +81,9 @@ void SerialWorker::open(const SerialSettings& settings)
     if (!m_port->setBaudRate(settings.baud) || !m_port->setDataBits(settings.dataBits) ||
         !m_port->setParity(settings.parity) || !m_port->setStopBits(settings.stopBits) ||
         !m_port->setFlowControl(settings.flowControl)) {
-        const QString why = QCoreApplication::translate("serial", "%1: the port refuses these settings (%2)")
-                                .arg(settings.port, m_port->errorString());
+        const QString why =
+            QCoreApplication::translate("serial", "%1: the port refuses these settings (%2)")
+                .arg(settings.port, m_port->errorString());
         m_port.reset();
         setState(LinkState::Failed, why, LinkFailure::Settings);
         return;
@@ -95,8 +103,9 @@ void SerialWorker::open(const SerialSettings& settings)
     }
     m_watchdog->start(settings.noDataTimeoutMs);
     m_lastBytes.start();
-    setState(LinkState::Open,
-             QCoreApplication::translate("serial", "%1 open at %2 baud").arg(settings.port).arg(settings.baud));
+    setState(LinkState::Open, QCoreApplication::translate("serial", "%1 open at %2 baud")
+                                  .arg(settings.port)
+                                  .arg(settings.baud));
     // Bytes that arrived before the connection was made.
     if (m_port->bytesAvailable() > 0)
         onReadyRead();
@@ -111,7 +120,8 @@ void SerialWorker::close()
         m_port->close();
         m_port.reset();
         m_pending->store(0);
-        setState(LinkState::Closed, QCoreApplication::translate("serial", "%1 closed").arg(m_settings.port));
+        setState(LinkState::Closed,
+                 QCoreApplication::translate("serial", "%1 closed").arg(m_settings.port));
     }
 }
 
@@ -135,7 +145,8 @@ void SerialWorker::onReadyRead()
     m_watchdog->start(m_settings.noDataTimeoutMs);
     m_lastBytes.start();
     if (m_state == LinkState::NoData)
-        setState(LinkState::Open, QCoreApplication::translate("serial", "%1: data again").arg(m_settings.port));
+        setState(LinkState::Open,
+                 QCoreApplication::translate("serial", "%1: data again").arg(m_settings.port));
     Q_EMIT bytesReceived(bytes, nowNs());
 }
 
@@ -147,8 +158,9 @@ void SerialWorker::onSilence()
     // to go on.
     setState(
         LinkState::NoData,
-        QCoreApplication::translate("serial", "%1: no data for %2 s. Check that the device is sending, the cable "
-                       "and the baud rate.")
+        QCoreApplication::translate(
+            "serial", "%1: no data for %2 s. Check that the device is sending, the cable "
+                      "and the baud rate.")
             .arg(m_settings.port)
             .arg(m_lastBytes.elapsed() / 1000.0, 0, 'f', m_lastBytes.elapsed() < 10000 ? 1 : 0));
     m_watchdog->start(1000);
@@ -166,11 +178,12 @@ void SerialWorker::onError(int code)
     // whose path is gone. Both are the same thing to the technician.
     const bool vanished = e == QSerialPort::ResourceError || !QFileInfo::exists(m_settings.port);
     const LinkFailure kind = vanished ? LinkFailure::Vanished : LinkFailure::Other;
-    const QString why = vanished
-                            ? QCoreApplication::translate("serial", "%1 vanished: the cable was pulled or the device "
-                                             "reset. Everything received so far is kept.")
-                                  .arg(m_settings.port)
-                            : QStringLiteral("%1: %2").arg(m_settings.port, m_port->errorString());
+    const QString why =
+        vanished ? QCoreApplication::translate("serial",
+                                               "%1 vanished: the cable was pulled or the device "
+                                               "reset. Everything received so far is kept.")
+                       .arg(m_settings.port)
+                 : QStringLiteral("%1: %2").arg(m_settings.port, m_port->errorString());
     m_watchdog->stop();
     m_port->disconnect(this);
     m_port->close();

@@ -153,8 +153,9 @@ TextDecoder::Pick TextDecoder::pick(const std::array<int, 3>& columns, DecodedSa
 
 void TextDecoder::reject(Pick why, qsizetype lineBytes)
 {
-    m_rejects.add(why == Pick::TooFew ? QStringLiteral(QT_TRANSLATE_NOOP("rejects", "wrong value count"))
-                                      : reason(static_cast<NumberStatus>(why)),
+    m_rejects.add(why == Pick::TooFew
+                      ? QStringLiteral(QT_TRANSLATE_NOOP("rejects", "wrong value count"))
+                      : reason(static_cast<NumberStatus>(why)),
                   lineBytes);
 }
 

@@ -63,7 +63,8 @@ std::optional<SymmetricEquivalent> checkProfile(const CalibrationProfile& p, QSt
     // Within the bounds a profile is read with, every number an exporter writes is finite.
     const QString impossible = p.implausible();
     if (!impossible.isEmpty()) {
-        fail(error, QCoreApplication::translate("export", "the profile cannot be exported: %1").arg(impossible));
+        fail(error, QCoreApplication::translate("export", "the profile cannot be exported: %1")
+                        .arg(impossible));
         return std::nullopt;
     }
     return symmetricEquivalent(p.correction, error);
@@ -72,21 +73,25 @@ std::optional<SymmetricEquivalent> checkProfile(const CalibrationProfile& p, QSt
 QString frameNote(const SymmetricEquivalent& s, const CalibrationProfile& p)
 {
     if (s.wasSymmetric)
-        return QCoreApplication::translate("export", "The profile's matrix is symmetric, so the firmware's corrected "
-                              "field is in the profile's own frame.");
+        return QCoreApplication::translate(
+            "export", "The profile's matrix is symmetric, so the firmware's corrected "
+                      "field is in the profile's own frame.");
     const Eigen::Matrix3d& r = s.rotation;
     const QString turn =
         r.determinant() < 0.0
-            ? QCoreApplication::translate("export", "a rotation and reflection (the profile's matrix has a negative "
-                             "determinant)")
+            ? QCoreApplication::translate(
+                  "export", "a rotation and reflection (the profile's matrix has a negative "
+                            "determinant)")
             : QStringLiteral("%1°").arg(std::acos(std::clamp((r.trace() - 1.0) / 2.0, -1.0, 1.0)) *
                                             180.0 / kPi,
                                         0, 'f', 4);
-    return QCoreApplication::translate("export", "The firmware holds only a symmetric matrix, so MagBench wrote the "
-                          "symmetric equivalent S = sqrt(AᵀA) of the profile's %1 matrix A = R·S: "
-                          "|B| is unchanged, but the output frame is the symmetric one, turned by "
-                          "%2 from the profile's frame (B_firmware = Rᵀ·B_profile).")
-        .arg(p.model.isEmpty() ? QCoreApplication::translate("export", "non-symmetric") : p.model, turn);
+    return QCoreApplication::translate(
+               "export", "The firmware holds only a symmetric matrix, so MagBench wrote the "
+                         "symmetric equivalent S = sqrt(AᵀA) of the profile's %1 matrix A = R·S: "
+                         "|B| is unchanged, but the output frame is the symmetric one, turned by "
+                         "%2 from the profile's frame (B_firmware = Rᵀ·B_profile).")
+        .arg(p.model.isEmpty() ? QCoreApplication::translate("export", "non-symmetric") : p.model,
+             turn);
 }
 
 /// The field the firmware is told to expect, in nT; 50 µT when the profile has none.
@@ -94,7 +99,8 @@ double expectedFieldNt(const CalibrationProfile& p, QStringList& notes)
 {
     if (p.referenceFieldNt > 0.0)
         return p.referenceFieldNt;
-    notes << QCoreApplication::translate("export", "The profile has no reference field; 50 µT was written.");
+    notes << QCoreApplication::translate("export",
+                                         "The profile has no reference field; 50 µT was written.");
     return 50000.0;
 }
 
@@ -107,9 +113,10 @@ ExportResult motionCal(const CalibrationProfile& p, const SymmetricEquivalent& s
     r.bytes = CalibrationPacket::fromCalibration(s.model.offset() / kNtPerUt, s.model.matrix(),
                                                  fieldNt / kNtPerUt)
                   .toBytes();
-    r.notes << QCoreApplication::translate("export", "MotionCal packet: hard iron V in µT (subtracted), invW unitless, "
-                              "field B = %1 µT; the firmware's raw input is µT (NXPMotionSense: "
-                              "counts × 0.1).")
+    r.notes << QCoreApplication::translate(
+                   "export", "MotionCal packet: hard iron V in µT (subtracted), invW unitless, "
+                             "field B = %1 µT; the firmware's raw input is µT (NXPMotionSense: "
+                             "counts × 0.1).")
                    .arg(fieldText(fieldNt / kNtPerUt, 3));
     return r;
 }
@@ -128,9 +135,10 @@ ExportResult arduPilot(const CalibrationProfile& p, const SymmetricEquivalent& s
     double k = std::cbrt(sm.determinant());
     double scaleParam = k;
     if (k < kArduScaleMin || k > kArduScaleMax) {
-        r.notes << QCoreApplication::translate("export", "The common scale %1 is outside %2…%3, where every ArduPilot "
-                                  "version applies COMPASS_SCALE, so it is folded into the matrix "
-                                  "and COMPASS_SCALE is 0 (no scaling).")
+        r.notes << QCoreApplication::translate(
+                       "export", "The common scale %1 is outside %2…%3, where every ArduPilot "
+                                 "version applies COMPASS_SCALE, so it is folded into the matrix "
+                                 "and COMPASS_SCALE is 0 (no scaling).")
                        .arg(k, 0, 'f', 5)
                        .arg(kArduScaleMin)
                        .arg(kArduScaleMax);
@@ -147,30 +155,35 @@ ExportResult arduPilot(const CalibrationProfile& p, const SymmetricEquivalent& s
         params.insert(QStringLiteral("COMPASS_DIA%1_%2").arg(n, kAxes[i]), m(i, i));
         params.insert(QStringLiteral("COMPASS_ODI%1_%2").arg(n, kAxes[i]), odi[i]);
         if (std::abs(ofs[i]) > kArduOffsMax)
-            r.notes << QCoreApplication::translate("export", "COMPASS_OFS%1_%2 = %3 mGauss is beyond COMPASS_OFFS_MAX "
-                                      "(default 1800): the pre-arm check refuses it unless "
-                                      "COMPASS_OFFS_MAX is raised.")
+            r.notes << QCoreApplication::translate(
+                           "export", "COMPASS_OFS%1_%2 = %3 mGauss is beyond COMPASS_OFFS_MAX "
+                                     "(default 1800): the pre-arm check refuses it unless "
+                                     "COMPASS_OFFS_MAX is raised.")
                            .arg(n, kAxes[i], fieldText(ofs[i], 1));
         unusual = unusual || !(m(i, i) > 0.2 && m(i, i) < 5.0) || std::abs(odi[i]) >= 1.0;
     }
     if (unusual)
-        r.notes << QCoreApplication::translate("export", "COMPASS_DIA%1/ODI%1 are outside what ArduPilot's own calibrator "
-                                  "accepts (0.2 < DIA < 5, |ODI| < 1); the firmware applies them, "
-                                  "but check the profile.")
+        r.notes << QCoreApplication::translate(
+                       "export", "COMPASS_DIA%1/ODI%1 are outside what ArduPilot's own calibrator "
+                                 "accepts (0.2 < DIA < 5, |ODI| < 1); the firmware applies them, "
+                                 "but check the profile.")
                        .arg(n);
     params.insert(QStringLiteral("COMPASS_SCALE%1").arg(n), scaleParam);
     const double fieldMg = expectedFieldNt(p, r.notes) / kNtPerMgauss;
     if (fieldMg < 185.0 || fieldMg > 875.0)
-        r.notes << QCoreApplication::translate("export", "The field of %1 mGauss is outside ArduPilot's arming window "
-                                  "185…875 mGauss.")
+        r.notes << QCoreApplication::translate(
+                       "export", "The field of %1 mGauss is outside ArduPilot's arming window "
+                                 "185…875 mGauss.")
                        .arg(fieldText(fieldMg, 1));
-    r.notes << QCoreApplication::translate("export", "ArduPilot: offsets in mGauss, added before the matrix; they apply "
-                              "after the board rotation (COMPASS_ORIENT, AHRS_ORIENTATION), so "
-                              "the recording's axes must be those of the rotated field.");
+    r.notes << QCoreApplication::translate(
+        "export", "ArduPilot: offsets in mGauss, added before the matrix; they apply "
+                  "after the board rotation (COMPASS_ORIENT, AHRS_ORIENTATION), so "
+                  "the recording's axes must be those of the rotated field.");
 
-    r.bytes = "# MagBench calibration for ArduPilot compass " + QByteArray::number(instance) + // notr
+    r.bytes = "# MagBench calibration for ArduPilot compass " +
+              QByteArray::number(instance) +                                    // notr
               ", sensor " + safetext::lineComment(p.sensorId).toUtf8() + ", " + // notr
-              p.created.toString(Qt::ISODate).toUtf8() + "\n"; // notr
+              p.created.toString(Qt::ISODate).toUtf8() + "\n";                  // notr
     for (auto it = params.cbegin(); it != params.cend(); ++it)
         r.bytes += it.key().toLatin1() + ',' + num(it.value()) + '\n';
     return r;
@@ -178,8 +191,9 @@ ExportResult arduPilot(const CalibrationProfile& p, const SymmetricEquivalent& s
 
 QString px4SmallChange(const char* what, double change)
 {
-    return QCoreApplication::translate("export", "PX4 ignores a change of %1 smaller than %2 (vector norm): on a vehicle "
-                          "holding the defaults these values (%3 from them) do not take effect.")
+    return QCoreApplication::translate(
+               "export", "PX4 ignores a change of %1 smaller than %2 (vector norm): on a vehicle "
+                         "holding the defaults these values (%3 from them) do not take effect.")
         .arg(QCoreApplication::translate("export", what))
         .arg(kPx4MinChange)
         .arg(change, 0, 'g', 3);
@@ -196,14 +210,15 @@ ExportResult px4(const CalibrationProfile& p, const SymmetricEquivalent& s,
     const Eigen::Vector3d scale = sm.diagonal();
     const Eigen::Vector3d odiag(sm(0, 1), sm(0, 2), sm(1, 2));
     const QString prefix = QStringLiteral("CAL_MAG%1_").arg(instance);
-    r.bytes = "# Onboard parameters for Vehicle 1\n" // notr
-              "#\n" // notr
+    r.bytes = "# Onboard parameters for Vehicle 1\n"     // notr
+              "#\n"                                      // notr
               "# MagBench calibration for PX4 CAL_MAG" + // notr
-              QByteArray::number(instance) + ", sensor " + // notr
+              QByteArray::number(instance) +
+              ", sensor " +                                       // notr
               safetext::lineComment(p.sensorId).toUtf8() + ", " + // notr
               p.created.toString(Qt::ISODate).toUtf8() +
-              "\n" // notr
-              "#\n" // notr
+              "\n"                                           // notr
+              "#\n"                                          // notr
               "# Vehicle-Id Component-Id Name Value Type\n"; // notr
     auto line = [&](const QString& name, const QByteArray& value, int type) {
         r.bytes += "1\t1\t" + (prefix + name).toLatin1() + '\t' + value + '\t' + // notr
@@ -226,12 +241,14 @@ ExportResult px4(const CalibrationProfile& p, const SymmetricEquivalent& s,
         if (changes[v] > 0.0 && changes[v] <= kPx4MinChange)
             r.notes << px4SmallChange(what[v], changes[v]);
     if (!options.px4DeviceId)
-        r.notes << QCoreApplication::translate("export", "No CAL_MAG%1_ID written: PX4 binds a calibration to the "
-                                  "sensor whose device id CAL_MAG%1_ID already holds.")
+        r.notes << QCoreApplication::translate(
+                       "export", "No CAL_MAG%1_ID written: PX4 binds a calibration to the "
+                                 "sensor whose device id CAL_MAG%1_ID already holds.")
                        .arg(instance);
-    r.notes << QCoreApplication::translate("export", "PX4: offsets in gauss, subtracted before the matrix, in the "
-                              "sensor_mag frame before CAL_MAG%1_ROT; QGroundControl loads the "
-                              "file only into vehicle (MAV_SYS_ID) 1.")
+    r.notes << QCoreApplication::translate(
+                   "export", "PX4: offsets in gauss, subtracted before the matrix, in the "
+                             "sensor_mag frame before CAL_MAG%1_ROT; QGroundControl loads the "
+                             "file only into vehicle (MAV_SYS_ID) 1.")
                    .arg(instance);
     return r;
 }
@@ -254,55 +271,62 @@ ExportResult cHeader(const CalibrationProfile& p)
     };
 
     QByteArray h;
-    h += "/* MagBench calibration, generated by " + safetext::cComment(p.software).toUtf8() + "\n"; // notr
+    h += "/* MagBench calibration, generated by " + safetext::cComment(p.software).toUtf8() +
+         "\n";                                                           // notr
     h += " * sensor: " + safetext::cComment(p.sensorId).toUtf8() + "\n"; // notr
-    h += " * created: " + p.created.toString(Qt::ISODate).toUtf8() + // notr
-         ", model: " + safetext::cComment(p.model).toUtf8() + "\n"; // notr
-    h += " * reference field: " + num(p.referenceFieldNt) + " nT (" + // notr
-         safetext::cComment(p.referenceSource).toUtf8() + ")\n"; // notr
-    h += " *\n * out = MAGBENCH_MATRIX * (raw - MAGBENCH_OFFSET), raw and out both in " + units + // notr
+    h += " * created: " + p.created.toString(Qt::ISODate).toUtf8() +     // notr
+         ", model: " + safetext::cComment(p.model).toUtf8() + "\n";      // notr
+    h += " * reference field: " + num(p.referenceFieldNt) + " nT (" +    // notr
+         safetext::cComment(p.referenceSource).toUtf8() + ")\n";         // notr
+    h += " *\n * out = MAGBENCH_MATRIX * (raw - MAGBENCH_OFFSET), raw and out both in " +
+         units +                                                                    // notr
          " (the device's own units; 1 " + units + " = MAGBENCH_NT_PER_UNIT nT).\n"; // notr
-    h += " * The matrix is the profile's full 3x3 matrix, row-major: out is in the profile's " // notr
-         "frame.\n"; // notr
-    h += " *\n * Test vector computed by MagBench: raw (" + num(raw[0]) + ", " + num(raw[1]) + // notr
-         ", " + num(raw[2]) + ") -> out (" + num(out[0]) + ", " + num(out[1]) + ", " + num(out[2]) + // notr
-         ")\n */\n"; // notr
+    h +=
+        " * The matrix is the profile's full 3x3 matrix, row-major: out is in the profile's " // notr
+        "frame.\n"; // notr
+    h += " *\n * Test vector computed by MagBench: raw (" + num(raw[0]) + ", " +
+         num(raw[1]) + // notr
+         ", " + num(raw[2]) + ") -> out (" + num(out[0]) + ", " + num(out[1]) + ", " +
+         num(out[2]) +                                                         // notr
+         ")\n */\n";                                                           // notr
     h += "#ifndef MAGBENCH_CALIBRATION_H\n#define MAGBENCH_CALIBRATION_H\n\n"; // notr
-    h += "#define MAGBENCH_NT_PER_UNIT " + cFloat(k) + "\n\n"; // notr
-    h += "static const float MAGBENCH_OFFSET[3] = " + vec(offset) + ";\n"; // notr
-    h += "static const float MAGBENCH_MATRIX[3][3] = {\n"; // notr
+    h += "#define MAGBENCH_NT_PER_UNIT " + cFloat(k) + "\n\n";                 // notr
+    h += "static const float MAGBENCH_OFFSET[3] = " + vec(offset) + ";\n";     // notr
+    h += "static const float MAGBENCH_MATRIX[3][3] = {\n";                     // notr
     for (int i = 0; i < 3; ++i)
-        h += "    " + vec(a.row(i).transpose()) + (i < 2 ? ",\n" : "\n"); // notr
-    h += "};\n\n"; // notr
-    h += "static const float MAGBENCH_TEST_RAW[3] = " + vec(raw) + ";\n"; // notr
+        h += "    " + vec(a.row(i).transpose()) + (i < 2 ? ",\n" : "\n");   // notr
+    h += "};\n\n";                                                          // notr
+    h += "static const float MAGBENCH_TEST_RAW[3] = " + vec(raw) + ";\n";   // notr
     h += "static const float MAGBENCH_TEST_OUT[3] = " + vec(out) + ";\n\n"; // notr
-    h += "/* The corrected field of one raw sample. */\n" // notr
-         "static inline void magbench_apply(const float raw[3], float out[3])\n" // notr
-         "{\n" // notr
-         "    const float d[3] = {raw[0] - MAGBENCH_OFFSET[0], raw[1] - MAGBENCH_OFFSET[1],\n" // notr
-         "                        raw[2] - MAGBENCH_OFFSET[2]};\n" // notr
-         "    int i;\n" // notr
-         "    for (i = 0; i < 3; ++i)\n" // notr
-         "        out[i] = MAGBENCH_MATRIX[i][0] * d[0] + MAGBENCH_MATRIX[i][1] * d[1] +\n" // notr
-         "                 MAGBENCH_MATRIX[i][2] * d[2];\n" // notr
-         "}\n\n" // notr
-         "/* 1 when magbench_apply reproduces the test vector to 1e-4 of its size, else 0. */\n" // notr
-         "static inline int magbench_self_test(void)\n" // notr
-         "{\n" // notr
-         "    float out[3], err = 0.0f, size = 0.0f;\n" // notr
-         "    int i;\n" // notr
-         "    magbench_apply(MAGBENCH_TEST_RAW, out);\n" // notr
-         "    for (i = 0; i < 3; ++i) {\n" // notr
-         "        const float e = out[i] - MAGBENCH_TEST_OUT[i];\n" // notr
-         "        err += e * e;\n" // notr
-         "        size += MAGBENCH_TEST_OUT[i] * MAGBENCH_TEST_OUT[i];\n" // notr
-         "    }\n" // notr
-         "    return err <= 1e-8f * size;\n" // notr
-         "}\n\n" // notr
-         "#endif /* MAGBENCH_CALIBRATION_H */\n";
+    h +=
+        "/* The corrected field of one raw sample. */\n"                        // notr
+        "static inline void magbench_apply(const float raw[3], float out[3])\n" // notr
+        "{\n"                                                                   // notr
+        "    const float d[3] = {raw[0] - MAGBENCH_OFFSET[0], raw[1] - MAGBENCH_OFFSET[1],\n" // notr
+        "                        raw[2] - MAGBENCH_OFFSET[2]};\n"                          // notr
+        "    int i;\n"                                                                     // notr
+        "    for (i = 0; i < 3; ++i)\n"                                                    // notr
+        "        out[i] = MAGBENCH_MATRIX[i][0] * d[0] + MAGBENCH_MATRIX[i][1] * d[1] +\n" // notr
+        "                 MAGBENCH_MATRIX[i][2] * d[2];\n"                                 // notr
+        "}\n\n"                                                                            // notr
+        "/* 1 when magbench_apply reproduces the test vector to 1e-4 of its size, else 0. */\n" // notr
+        "static inline int magbench_self_test(void)\n"                   // notr
+        "{\n"                                                            // notr
+        "    float out[3], err = 0.0f, size = 0.0f;\n"                   // notr
+        "    int i;\n"                                                   // notr
+        "    magbench_apply(MAGBENCH_TEST_RAW, out);\n"                  // notr
+        "    for (i = 0; i < 3; ++i) {\n"                                // notr
+        "        const float e = out[i] - MAGBENCH_TEST_OUT[i];\n"       // notr
+        "        err += e * e;\n"                                        // notr
+        "        size += MAGBENCH_TEST_OUT[i] * MAGBENCH_TEST_OUT[i];\n" // notr
+        "    }\n"                                                        // notr
+        "    return err <= 1e-8f * size;\n"                              // notr
+        "}\n\n"                                                          // notr
+        "#endif /* MAGBENCH_CALIBRATION_H */\n";
     r.bytes = h;
-    r.notes << QCoreApplication::translate("export", "C header: the profile's full matrix, output in the profile's frame "
-                              "and its raw units (%1; × %2 for nT).")
+    r.notes << QCoreApplication::translate(
+                   "export", "C header: the profile's full matrix, output in the profile's frame "
+                             "and its raw units (%1; × %2 for nT).")
                    .arg(p.inputUnits, QString::fromLatin1(num(k)));
     return r;
 }
@@ -313,15 +337,17 @@ std::optional<SymmetricEquivalent> symmetricEquivalent(const AffineModel& model,
 {
     const Eigen::Matrix3d& a = model.matrix();
     if (!a.allFinite() || !model.offset().allFinite()) {
-        fail(error, QCoreApplication::translate("export", "the profile's matrix or offset holds a non-finite number"));
+        fail(error, QCoreApplication::translate(
+                        "export", "the profile's matrix or offset holds a non-finite number"));
         return std::nullopt;
     }
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(a.transpose() * a);
     const Eigen::Vector3d ev = eig.eigenvalues(); // ascending, the squared singular values of A
     // A condition number beyond 1e6 is no calibration; rounding in AᵀA (~1e-16) stays far below.
     if (eig.info() != Eigen::Success || !(ev[2] > 0.0) || !(ev[0] > ev[2] * 1e-12)) {
-        fail(error, QCoreApplication::translate("export", "the profile's matrix is singular: it has no symmetric "
-                                   "positive-definite equivalent"));
+        fail(error, QCoreApplication::translate(
+                        "export", "the profile's matrix is singular: it has no symmetric "
+                                  "positive-definite equivalent"));
         return std::nullopt;
     }
     const Eigen::Matrix3d sym = (a + a.transpose()) / 2.0;
@@ -377,9 +403,12 @@ QString optionsError(ExportFormat format, const ExportOptions& options)
         return {};
     const int n = *options.instance;
     if (format == ExportFormat::ArduPilot && (n < 1 || n > 3))
-        return QCoreApplication::translate("export", "ArduPilot compass instance %1 is not 1, 2 or 3").arg(n);
+        return QCoreApplication::translate("export",
+                                           "ArduPilot compass instance %1 is not 1, 2 or 3")
+            .arg(n);
     if (format == ExportFormat::Px4 && (n < 0 || n > 3))
-        return QCoreApplication::translate("export", "PX4 magnetometer instance %1 is not 0…3").arg(n);
+        return QCoreApplication::translate("export", "PX4 magnetometer instance %1 is not 0…3")
+            .arg(n);
     return {};
 }
 

@@ -36,8 +36,8 @@ std::optional<double> parseNumber(const QString& text, const char* what, QString
     bool ok = false;
     const double v = text.toDouble(&ok);
     if (!ok || !std::isfinite(v)) {
-        setError(error,
-                 QCoreApplication::translate("wmm", "%1 \"%2\" is not a finite number").arg(QCoreApplication::translate("wmm", what), text));
+        setError(error, QCoreApplication::translate("wmm", "%1 \"%2\" is not a finite number")
+                            .arg(QCoreApplication::translate("wmm", what), text));
         return std::nullopt;
     }
     return v;
@@ -59,11 +59,14 @@ QString checkCoefficientLayout(const QString& path)
     while (pos < size) {
         qint32 nm[2] = {0, 0};
         if (!file.seek(pos) || file.read(reinterpret_cast<char*>(nm), sizeof nm) != sizeof nm)
-            return QCoreApplication::translate("wmm", "%1: truncated coefficient header at byte %2").arg(path).arg(pos);
+            return QCoreApplication::translate("wmm", "%1: truncated coefficient header at byte %2")
+                .arg(path)
+                .arg(pos);
         const qint64 n = qFromLittleEndian(nm[0]);
         const qint64 m = qFromLittleEndian(nm[1]);
         if (!(n >= m && m >= -1 && n <= maxDegree && (n == -1) == (m == -1)))
-            return QCoreApplication::translate("wmm", "%1: corrupt degree and order %2, %3 at byte %4")
+            return QCoreApplication::translate("wmm",
+                                               "%1: corrupt degree and order %2, %3 at byte %4")
                 .arg(path)
                 .arg(n)
                 .arg(m)
@@ -72,7 +75,8 @@ QString checkCoefficientLayout(const QString& path)
         const qint64 sines = cosines - (n + 1);
         const qint64 bytes = qint64(sizeof nm) + 8 * (cosines + std::max<qint64>(sines, 0));
         if (pos + bytes > size)
-            return QCoreApplication::translate("wmm", "%1: truncated, a degree-%2 set at byte %3 needs %4 bytes")
+            return QCoreApplication::translate(
+                       "wmm", "%1: truncated, a degree-%2 set at byte %3 needs %4 bytes")
                 .arg(path)
                 .arg(n)
                 .arg(pos)
@@ -90,17 +94,20 @@ WorldMagneticModel::WorldMagneticModel(const QString& directory, const QString& 
     // An empty path would make GeographicLib fall back to its own environment-dependent default
     // directory, and a data set that silently comes from elsewhere is worse than an error.
     if (directory.isEmpty()) {
-        m_error = QCoreApplication::translate("wmm", "World Magnetic Model: no data directory given");
+        m_error =
+            QCoreApplication::translate("wmm", "World Magnetic Model: no data directory given");
         return;
     }
     if (!QFileInfo(directory).isDir()) {
-        m_error = QCoreApplication::translate("wmm", "World Magnetic Model: %1: no such directory").arg(directory);
+        m_error = QCoreApplication::translate("wmm", "World Magnetic Model: %1: no such directory")
+                      .arg(directory);
         return;
     }
     const QString layoutError =
         checkCoefficientLayout(QDir(directory).filePath(name + QStringLiteral(".wmm.cof")));
     if (!layoutError.isEmpty()) {
-        m_error = QCoreApplication::translate("wmm", "World Magnetic Model: cannot load %1: %2").arg(name, layoutError);
+        m_error = QCoreApplication::translate("wmm", "World Magnetic Model: cannot load %1: %2")
+                      .arg(name, layoutError);
         return;
     }
     try {
@@ -118,8 +125,9 @@ WorldMagneticModel::WorldMagneticModel(const QString& directory, const QString& 
     if (!(std::isfinite(m_model->MinTime()) && std::isfinite(m_model->MaxTime()) &&
           std::isfinite(m_model->MinHeight()) && std::isfinite(m_model->MaxHeight()))) {
         m_model.reset();
-        m_error = QCoreApplication::translate("wmm", "World Magnetic Model: %1/%2.wmm lacks MinTime, MaxTime, "
-                                 "MinHeight or MaxHeight")
+        m_error = QCoreApplication::translate(
+                      "wmm", "World Magnetic Model: %1/%2.wmm lacks MinTime, MaxTime, "
+                             "MinHeight or MaxHeight")
                       .arg(directory, name);
     }
 }
@@ -166,35 +174,38 @@ std::optional<WorldMagneticModel::Field> WorldMagneticModel::field(double latitu
     {
         const char* name;
         double value;
-    } inputs[] = {
-        {QT_TRANSLATE_NOOP("wmm", "latitude"), latitude},
-        {QT_TRANSLATE_NOOP("wmm", "longitude"), longitude},
-        {QT_TRANSLATE_NOOP("wmm", "altitude"), altitude},
-        {QT_TRANSLATE_NOOP("wmm", "date"), year}};
+    } inputs[] = {{QT_TRANSLATE_NOOP("wmm", "latitude"), latitude},
+                  {QT_TRANSLATE_NOOP("wmm", "longitude"), longitude},
+                  {QT_TRANSLATE_NOOP("wmm", "altitude"), altitude},
+                  {QT_TRANSLATE_NOOP("wmm", "date"), year}};
     for (const auto& in : inputs) {
         if (!std::isfinite(in.value)) {
-            setError(error, QCoreApplication::translate("wmm", "%1 %2 is not a finite number")
-                                .arg(QCoreApplication::translate("wmm", in.name), number(in.value)));
+            setError(error,
+                     QCoreApplication::translate("wmm", "%1 %2 is not a finite number")
+                         .arg(QCoreApplication::translate("wmm", in.name), number(in.value)));
             return std::nullopt;
         }
     }
     if (std::abs(latitude) > 90.0) {
         setError(error,
-                 QCoreApplication::translate("wmm", "latitude %1 is outside -90 to 90 degrees").arg(number(latitude)));
+                 QCoreApplication::translate("wmm", "latitude %1 is outside -90 to 90 degrees")
+                     .arg(number(latitude)));
         return std::nullopt;
     }
     // The model is a forecast fitted to data up to its epoch; outside its five years it drifts
     // by far more than its stated error, so a calibration must not use it there.
     if (year < m_model->MinTime() || year > m_model->MaxTime()) {
-        setError(error, QCoreApplication::translate("wmm", "date %1 is outside the validity of the World Magnetic "
-                                       "Model, %2 to %3")
+        setError(error, QCoreApplication::translate(
+                            "wmm", "date %1 is outside the validity of the World Magnetic "
+                                   "Model, %2 to %3")
                             .arg(number(year), QString::number(m_model->MinTime(), 'f', 1),
                                  QString::number(m_model->MaxTime(), 'f', 1)));
         return std::nullopt;
     }
     if (altitude < m_model->MinHeight() || altitude > m_model->MaxHeight()) {
-        setError(error, QCoreApplication::translate("wmm", "altitude %1 m is outside the World Magnetic Model's range, "
-                                       "%2 m to %3 m above the WGS84 ellipsoid")
+        setError(error, QCoreApplication::translate(
+                            "wmm", "altitude %1 m is outside the World Magnetic Model's range, "
+                                   "%2 m to %3 m above the WGS84 ellipsoid")
                             .arg(number(altitude), number(m_model->MinHeight()),
                                  number(m_model->MaxHeight())));
         return std::nullopt;
@@ -211,12 +222,13 @@ std::optional<WorldMagneticModel::Field> WorldMagneticModel::field(double latitu
         f.east = bEast;
         f.down = -bUp;
     } catch (const std::exception& e) {
-        setError(error,
-                 QCoreApplication::translate("wmm", "World Magnetic Model: %1").arg(QString::fromLocal8Bit(e.what())));
+        setError(error, QCoreApplication::translate("wmm", "World Magnetic Model: %1")
+                            .arg(QString::fromLocal8Bit(e.what())));
         return std::nullopt;
     }
     if (!(std::isfinite(f.total) && std::isfinite(f.declination) && std::isfinite(f.inclination))) {
-        setError(error, QCoreApplication::translate("wmm", "World Magnetic Model: no finite field at %1, %2, %3 m")
+        setError(error, QCoreApplication::translate(
+                            "wmm", "World Magnetic Model: no finite field at %1, %2, %3 m")
                             .arg(number(latitude), number(longitude), number(altitude)));
         return std::nullopt;
     }
@@ -256,8 +268,9 @@ std::optional<WorldMagneticModel::Query> WorldMagneticModel::parseQuery(const QS
 {
     const QStringList parts = spec.split(QLatin1Char(','));
     if (parts.size() != 4) {
-        setError(error, QCoreApplication::translate("wmm", "\"%1\" is not LAT,LON,ALT_M,DATE (4 comma-separated "
-                                       "values, DATE as YYYY-MM-DD or a decimal year)")
+        setError(error, QCoreApplication::translate(
+                            "wmm", "\"%1\" is not LAT,LON,ALT_M,DATE (4 comma-separated "
+                                   "values, DATE as YYYY-MM-DD or a decimal year)")
                             .arg(spec));
         return std::nullopt;
     }
@@ -280,7 +293,9 @@ std::optional<WorldMagneticModel::Query> WorldMagneticModel::parseQuery(const QS
     if (iso.match(date).hasMatch()) {
         const QDate d = QDate::fromString(date, Qt::ISODate);
         if (!d.isValid()) {
-            setError(error, QCoreApplication::translate("wmm", "date \"%1\" is not a calendar date").arg(date));
+            setError(
+                error,
+                QCoreApplication::translate("wmm", "date \"%1\" is not a calendar date").arg(date));
             return std::nullopt;
         }
         q.year = decimalYear(d);
@@ -289,8 +304,9 @@ std::optional<WorldMagneticModel::Query> WorldMagneticModel::parseQuery(const QS
     bool ok = false;
     q.year = date.toDouble(&ok);
     if (!ok || !std::isfinite(q.year)) {
-        setError(error,
-                 QCoreApplication::translate("wmm", "date \"%1\" is neither YYYY-MM-DD nor a decimal year").arg(date));
+        setError(error, QCoreApplication::translate(
+                            "wmm", "date \"%1\" is neither YYYY-MM-DD nor a decimal year")
+                            .arg(date));
         return std::nullopt;
     }
     return q;

@@ -63,7 +63,8 @@ std::optional<Ellipsoid> fitEllipsoid(const std::vector<Eigen::Vector3d>& sample
     const Eigen::Matrix<double, 4, 4> s22 = s.bottomRightCorner<4, 4>();
     const Eigen::FullPivLU<Eigen::Matrix<double, 4, 4>> s22lu(s22);
     if (!s22lu.isInvertible())
-        return fail(QT_TRANSLATE_NOOP("fit", "the samples are degenerate (all in one plane or line)"));
+        return fail(
+            QT_TRANSLATE_NOOP("fit", "the samples are degenerate (all in one plane or line)"));
     const Eigen::Matrix<double, 4, 6> s22is21 = s22lu.solve(s12.transpose());
 
     // Li & Griffiths' constraint kJ − I² = 1 with k = 4, which only an ellipsoid satisfies:

@@ -24,7 +24,6 @@ struct Ellipsoid
 /// The Li–Griffiths ellipsoid-specific least-squares fit (2004), the algebraic start of the
 /// scalar calibration. Nothing when the samples do not describe an ellipsoid (too few, coplanar).
 std::optional<Ellipsoid> fitEllipsoid(const std::vector<Eigen::Vector3d>& samples,
-                                      QString* error = nullptr,
-                                      QString* errorEnglish = nullptr);
+                                      QString* error = nullptr, QString* errorEnglish = nullptr);
 
 } // namespace magbench

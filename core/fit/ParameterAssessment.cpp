@@ -390,7 +390,8 @@ QStringList ParameterAssessment::poorlyDeterminedText(bool english) const
             out << language::text("fit", QT_TRANSLATE_NOOP("fit", "%1 (only %2 fix it)"), english)
                        .arg(u.name, where);
         else
-            out << language::text("fit", QT_TRANSLATE_NOOP("fit", "%1 (moves by %2, %3 σ, without %4)"),
+            out << language::text("fit",
+                                  QT_TRANSLATE_NOOP("fit", "%1 (moves by %2, %3 σ, without %4)"),
                                   english)
                        .arg(u.name)
                        .arg(u.shift, 0, 'g', 3)
@@ -463,7 +464,8 @@ QString ParameterAssessment::sigmaMethod(bool english) const
                                                          "change without an orientation region"),
                                 english)
                      .arg(sigmaBlocks)
-               : language::text("fit", QT_TRANSLATE_NOOP("fit", "white noise (independent residuals)"),
+               : language::text("fit",
+                                QT_TRANSLATE_NOOP("fit", "white noise (independent residuals)"),
                                 english);
 }
 

@@ -58,7 +58,7 @@ struct ParameterAssessment
     std::vector<QStringList> confoundedGroups;   ///< parameters that trade off exactly
     std::vector<QStringList> stronglyCorrelated; ///< pairs barely told apart (large σ)
     bool wellDetermined = false;                 ///< identifiable and no pair strongly correlated
-    QString advice; ///< what would make the data determine everything well, when they do not
+    QString advice;        ///< what would make the data determine everything well, when they do not
     QString adviceEnglish; ///< the same in English, for files
 
     int size() const { return static_cast<int>(names.size()); }

@@ -153,36 +153,55 @@ QStringList verdictLines(const VerdictFacts& f)
     };
     QStringList lines;
     if (f.wellDetermined) {
-        lines << withRank(ranked ? QCoreApplication::translate("parameters", "identifiable: yes (rank %1 of %2, largest correlation %3)")
-                                 : QCoreApplication::translate("parameters", "identifiable: yes (largest correlation %1)"))
+        lines << withRank(ranked ? QCoreApplication::translate(
+                                       "parameters",
+                                       "identifiable: yes (rank %1 of %2, largest correlation %3)")
+                                 : QCoreApplication::translate(
+                                       "parameters", "identifiable: yes (largest correlation %1)"))
                      .arg(number(f.maxAbsCorrelation, 4));
         return lines;
     }
     if (f.identifiable && !f.poorlyDetermined.isEmpty())
-        lines << withRank(ranked ? QCoreApplication::translate("parameters", "identifiable: yes (rank %1 of %2, largest correlation %3), "
-                                      "but the orientations covered cannot pin down %4")
-                                 : QCoreApplication::translate("parameters", "identifiable: yes (largest correlation %1), but the "
-                                      "orientations covered cannot pin down %2"))
+        lines << withRank(ranked ? QCoreApplication::translate(
+                                       "parameters",
+                                       "identifiable: yes (rank %1 of %2, largest correlation %3), "
+                                       "but the orientations covered cannot pin down %4")
+                                 : QCoreApplication::translate(
+                                       "parameters",
+                                       "identifiable: yes (largest correlation %1), but the "
+                                       "orientations covered cannot pin down %2"))
                      .arg(number(f.maxAbsCorrelation, 4),
                           f.poorlyDetermined.size() <= 3
                               ? f.poorlyDetermined.join(QStringLiteral(", "))
-                              : QCoreApplication::translate("parameters", "%1 parameters (marked in the table)")
+                              : QCoreApplication::translate("parameters",
+                                                            "%1 parameters (marked in the table)")
                                     .arg(f.poorlyDetermined.size()));
     else if (f.identifiable)
-        lines << withRank(ranked ? QCoreApplication::translate("parameters", "identifiable: barely (rank %1 of %2, largest correlation "
-                                      "%3; mind the large σ)")
-                                 : QCoreApplication::translate("parameters", "identifiable: barely (largest correlation %1; mind the "
-                                      "large σ)"))
+        lines << withRank(ranked ? QCoreApplication::translate(
+                                       "parameters",
+                                       "identifiable: barely (rank %1 of %2, largest correlation "
+                                       "%3; mind the large σ)")
+                                 : QCoreApplication::translate(
+                                       "parameters",
+                                       "identifiable: barely (largest correlation %1; mind the "
+                                       "large σ)"))
                      .arg(QString::number(f.maxAbsCorrelation, 'f', 6));
     else if (f.undeterminedBySigma)
-        lines << withRank(ranked ? QCoreApplication::translate("parameters", "identifiable: NO (rank %1 of %2, but with σ too large to "
-                                      "mean anything); undetermined: %3")
-                                 : QCoreApplication::translate("parameters", "identifiable: NO (but with σ too large to mean anything); "
-                                      "undetermined: %1"))
+        lines << withRank(ranked ? QCoreApplication::translate(
+                                       "parameters",
+                                       "identifiable: NO (rank %1 of %2, but with σ too large to "
+                                       "mean anything); undetermined: %3")
+                                 : QCoreApplication::translate(
+                                       "parameters",
+                                       "identifiable: NO (but with σ too large to mean anything); "
+                                       "undetermined: %1"))
                      .arg(f.undetermined.join(", "));
     else
-        lines << withRank(ranked ? QCoreApplication::translate("parameters", "identifiable: NO (rank %1 of %2); undetermined: %3")
-                                 : QCoreApplication::translate("parameters", "identifiable: NO; undetermined: %1"))
+        lines << withRank(ranked ? QCoreApplication::translate(
+                                       "parameters",
+                                       "identifiable: NO (rank %1 of %2); undetermined: %3")
+                                 : QCoreApplication::translate(
+                                       "parameters", "identifiable: NO; undetermined: %1"))
                      .arg(f.undetermined.join(", "));
     if (!f.advice.isEmpty())
         lines << QCoreApplication::translate("parameters", "advice: %1").arg(f.advice);

@@ -33,7 +33,7 @@ struct ReferenceFitOptions
 struct ReferenceFitReport
 {
     bool ok = false;
-    QString error; ///< why the fit could not run, for the operator (in the language shown)
+    QString error;        ///< why the fit could not run, for the operator (in the language shown)
     QString errorEnglish; ///< the same in English (toJson)
 
     PaperParams params;        ///< estimates (undetermined ones are NaN)

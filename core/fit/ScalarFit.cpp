@@ -226,8 +226,8 @@ ScalarFitReport fitModel(const std::vector<Eigen::Vector3d>& y, const ScalarFitO
     language::Text why;
     const auto ellipsoid = o.start ? o.start : fitEllipsoid(y, &why.shown, &why.english);
     if (!ellipsoid) {
-        report.setError(language::Text::of("fit", QT_TRANSLATE_NOOP("fit", "no starting point: %1"))
-                            .arg(why));
+        report.setError(
+            language::Text::of("fit", QT_TRANSLATE_NOOP("fit", "no starting point: %1")).arg(why));
         return report;
     }
     language::Text failure;

@@ -83,10 +83,10 @@ struct ScalarFitReport
     /// (orientationregion), predicted by the fit without that region (nT). NaN when fewer than
     /// two regions hold samples; +∞ when the other regions cannot fix the model without one.
     double heldOutRms = std::numeric_limits<double>::quiet_NaN();
-    int heldOutRegions = 0;  ///< regions left out in turn
-    QString heldOutNote;     ///< why the held-out residual is not finite, when it is not
+    int heldOutRegions = 0;     ///< regions left out in turn
+    QString heldOutNote;        ///< why the held-out residual is not finite, when it is not
     QString heldOutNoteEnglish; ///< the same in English
-    double validationMs = 0; ///< the time the validation and the resampled σ took
+    double validationMs = 0;    ///< the time the validation and the resampled σ took
 
     /// The model's own parameters (without field_nT) in stats order, for a profile.
     std::vector<double> modelParameters() const;

@@ -110,29 +110,34 @@ bool CalibrationHistory::open(const QString& spec, QString* error)
 std::optional<qint64> CalibrationHistory::add(const CalibrationProfile& p, QString* error)
 {
     if (!isOpen())
-        return failed<qint64>(error, QCoreApplication::translate("history", "no calibration history is open"));
+        return failed<qint64>(
+            error, QCoreApplication::translate("history", "no calibration history is open"));
     if (p.sensorId.trimmed().isEmpty())
-        return failed<qint64>(error, QCoreApplication::translate("history", "the profile has no sensor id; the history "
+        return failed<qint64>(error, QCoreApplication::translate(
+                                         "history", "the profile has no sensor id; the history "
                                                     "files calibrations by sensor"));
     if (!p.created.isValid())
-        return failed<qint64>(error, QCoreApplication::translate("history", "the profile has no valid creation time "
+        return failed<qint64>(error, QCoreApplication::translate(
+                                         "history", "the profile has no valid creation time "
                                                     "(\"created\"); the history orders by it"));
     const auto n = static_cast<std::size_t>(p.parameterNames.size());
     if (p.parameters.size() != n || p.sigma.size() != n)
-        return failed<qint64>(error, QCoreApplication::translate("history", "the profile has %1 parameter names but %2 "
+        return failed<qint64>(error, QCoreApplication::translate(
+                                         "history", "the profile has %1 parameter names but %2 "
                                                     "values and %3 uncertainties")
                                          .arg(n)
                                          .arg(p.parameters.size())
                                          .arg(p.sigma.size()));
     if (QSet<QString>(p.parameterNames.begin(), p.parameterNames.end()).size() !=
         p.parameterNames.size())
-        return failed<qint64>(error, QCoreApplication::translate("history", "the profile names a parameter twice"));
+        return failed<qint64>(
+            error, QCoreApplication::translate("history", "the profile names a parameter twice"));
 
     QSqlDatabase db = QSqlDatabase::database(m_connection, false);
     if (!db.transaction())
         return failed<qint64>(
-            error,
-            QCoreApplication::translate("history", "cannot store the calibration: %1").arg(describe(db.lastError())));
+            error, QCoreApplication::translate("history", "cannot store the calibration: %1")
+                       .arg(describe(db.lastError())));
     auto rollback = [&](const QString& message) {
         db.rollback();
         return failed<qint64>(error, message);
@@ -143,8 +148,9 @@ std::optional<qint64> CalibrationHistory::add(const CalibrationProfile& p, QStri
     QString why;
     const QString what = QCoreApplication::translate("history", "cannot store the calibration");
     if (!run(q,
-             QStringLiteral("INSERT INTO calibrations (sensor_id, created, operator_name, model, " // notr
-                            "passed, residual_rms_nt, profile) VALUES (?, ?, ?, ?, ?, ?, ?)"), // notr
+             QStringLiteral(
+                 "INSERT INTO calibrations (sensor_id, created, operator_name, model, " // notr
+                 "passed, residual_rms_nt, profile) VALUES (?, ?, ?, ?, ?, ?, ?)"),     // notr
              {p.sensorId, timeText(p.created), notNull(p.operatorName), notNull(p.model),
               passed.isBool() ? QVariant(passed.toBool() ? 1 : 0)
                               : QVariant(QMetaType::fromType<int>()),
@@ -155,11 +161,13 @@ std::optional<qint64> CalibrationHistory::add(const CalibrationProfile& p, QStri
     bool ok = false;
     const qint64 id = q.lastInsertId().toLongLong(&ok);
     if (!ok)
-        return rollback(QCoreApplication::translate("history", "%1: the database gave no id for it").arg(what));
+        return rollback(
+            QCoreApplication::translate("history", "%1: the database gave no id for it").arg(what));
 
     QSqlQuery pq(db);
-    if (!pq.prepare(QStringLiteral("INSERT INTO parameters (calibration_id, ordinal, name, value, " // notr
-                                   "sigma) VALUES (?, ?, ?, ?, ?)"))) // notr
+    if (!pq.prepare(
+            QStringLiteral("INSERT INTO parameters (calibration_id, ordinal, name, value, " // notr
+                           "sigma) VALUES (?, ?, ?, ?, ?)")))                               // notr
         return rollback(QStringLiteral("%1: %2").arg(what, describe(pq.lastError())));
     for (std::size_t i = 0; i < n; ++i) {
         pq.bindValue(0, id);
@@ -181,12 +189,13 @@ std::optional<std::vector<HistorySensor>> CalibrationHistory::sensors(QString* e
 {
     using Result = std::vector<HistorySensor>;
     if (!isOpen())
-        return failed<Result>(error, QCoreApplication::translate("history", "no calibration history is open"));
+        return failed<Result>(
+            error, QCoreApplication::translate("history", "no calibration history is open"));
     QSqlQuery q(QSqlDatabase::database(m_connection, false));
     QString why;
     if (!run(q,
              QStringLiteral("SELECT sensor_id, COUNT(*), MAX(created) FROM calibrations " // notr
-                            "GROUP BY sensor_id ORDER BY sensor_id"), // notr
+                            "GROUP BY sensor_id ORDER BY sensor_id"),                     // notr
              {}, QCoreApplication::translate("history", "cannot list the sensors"), &why))
         return failed<Result>(error, why);
     Result result;
@@ -200,13 +209,18 @@ std::optional<std::vector<HistoryEntry>> CalibrationHistory::list(const QString&
 {
     using Result = std::vector<HistoryEntry>;
     if (!isOpen())
-        return failed<Result>(error, QCoreApplication::translate("history", "no calibration history is open"));
+        return failed<Result>(
+            error, QCoreApplication::translate("history", "no calibration history is open"));
     QSqlQuery q(QSqlDatabase::database(m_connection, false));
     QString why;
     if (!run(q,
-             QStringLiteral("SELECT id, created, operator_name, model, passed, residual_rms_nt " // notr
-                            "FROM calibrations WHERE sensor_id = ? ORDER BY created, id"), // notr
-             {sensorId}, QCoreApplication::translate("history", "cannot list the calibrations of %1").arg(sensorId), &why))
+             QStringLiteral(
+                 "SELECT id, created, operator_name, model, passed, residual_rms_nt " // notr
+                 "FROM calibrations WHERE sensor_id = ? ORDER BY created, id"),       // notr
+             {sensorId},
+             QCoreApplication::translate("history", "cannot list the calibrations of %1")
+                 .arg(sensorId),
+             &why))
         return failed<Result>(error, why);
     Result result;
     while (q.next()) {
@@ -228,25 +242,29 @@ std::optional<CalibrationProfile> CalibrationHistory::profile(qint64 id, QString
 {
     using Result = CalibrationProfile;
     if (!isOpen())
-        return failed<Result>(error, QCoreApplication::translate("history", "no calibration history is open"));
+        return failed<Result>(
+            error, QCoreApplication::translate("history", "no calibration history is open"));
     const QSqlDatabase db = QSqlDatabase::database(m_connection, false);
     QSqlQuery q(db);
     QString why;
-    const QString what = QCoreApplication::translate("history", "cannot read calibration %1").arg(id);
-    if (!run(q, QStringLiteral("SELECT created, profile FROM calibrations WHERE id = ?"), {id}, // notr
+    const QString what =
+        QCoreApplication::translate("history", "cannot read calibration %1").arg(id);
+    if (!run(q, QStringLiteral("SELECT created, profile FROM calibrations WHERE id = ?"),
+             {id}, // notr
              what, &why))
         return failed<Result>(error, why);
     if (!q.next())
         return failed<Result>(
-            error,
-            QCoreApplication::translate("history", "there is no calibration %1 in the %2").arg(id).arg(m_description));
+            error, QCoreApplication::translate("history", "there is no calibration %1 in the %2")
+                       .arg(id)
+                       .arg(m_description));
     const QDateTime created = timeOf(q.value(0));
     QJsonParseError pe;
     const QJsonDocument doc = QJsonDocument::fromJson(q.value(1).toString().toUtf8(), &pe);
     if (!doc.isObject())
         return failed<Result>(
-            error,
-            QCoreApplication::translate("history", "%1: its stored profile is not JSON (%2)").arg(what, pe.errorString()));
+            error, QCoreApplication::translate("history", "%1: its stored profile is not JSON (%2)")
+                       .arg(what, pe.errorString()));
     auto p = CalibrationProfile::fromJson(doc.object(), &why);
     if (!p)
         return failed<Result>(error, QStringLiteral("%1: %2").arg(what, why));
@@ -256,8 +274,9 @@ std::optional<CalibrationProfile> CalibrationHistory::profile(qint64 id, QString
     // The table keeps the parameters' order (a JSON object sorts its keys) and the NaNs.
     QSqlQuery pq(db);
     if (!run(pq,
-             QStringLiteral("SELECT name, value, sigma FROM parameters WHERE calibration_id = ? " // notr
-                            "ORDER BY ordinal"), // notr
+             QStringLiteral(
+                 "SELECT name, value, sigma FROM parameters WHERE calibration_id = ? " // notr
+                 "ORDER BY ordinal"),                                                  // notr
              {id}, what, &why))
         return failed<Result>(error, why);
     QStringList names;
@@ -280,7 +299,8 @@ std::optional<std::vector<ParameterChange>> CalibrationHistory::compare(qint64 i
 {
     using Result = std::vector<ParameterChange>;
     if (!isOpen())
-        return failed<Result>(error, QCoreApplication::translate("history", "no calibration history is open"));
+        return failed<Result>(
+            error, QCoreApplication::translate("history", "no calibration history is open"));
     const QSqlDatabase db = QSqlDatabase::database(m_connection, false);
     QString why;
     for (const qint64 id : {idA, idB}) {
@@ -289,17 +309,20 @@ std::optional<std::vector<ParameterChange>> CalibrationHistory::compare(qint64 i
                  QCoreApplication::translate("history", "cannot compare"), &why))
             return failed<Result>(error, why);
         if (!q.next() || q.value(0).toInt() == 0)
-            return failed<Result>(
-                error,
-                QCoreApplication::translate("history", "there is no calibration %1 in the %2").arg(id).arg(m_description));
+            return failed<Result>(error, QCoreApplication::translate(
+                                             "history", "there is no calibration %1 in the %2")
+                                             .arg(id)
+                                             .arg(m_description));
     }
     QSqlQuery q(db);
     if (!run(q,
-             QStringLiteral("SELECT a.name, a.value, a.sigma, b.value, b.sigma " // notr
+             QStringLiteral("SELECT a.name, a.value, a.sigma, b.value, b.sigma "      // notr
                             "FROM parameters a JOIN parameters b ON b.name = a.name " // notr
-                            "WHERE a.calibration_id = ? AND b.calibration_id = ? " // notr
-                            "ORDER BY a.ordinal"), // notr
-             {idA, idB}, QCoreApplication::translate("history", "cannot compare %1 and %2").arg(idA).arg(idB), &why))
+                            "WHERE a.calibration_id = ? AND b.calibration_id = ? "    // notr
+                            "ORDER BY a.ordinal"),                                    // notr
+             {idA, idB},
+             QCoreApplication::translate("history", "cannot compare %1 and %2").arg(idA).arg(idB),
+             &why))
         return failed<Result>(error, why);
     Result result;
     while (q.next()) {
@@ -323,16 +346,19 @@ std::optional<std::vector<DriftPoint>> CalibrationHistory::drift(const QString& 
 {
     using Result = std::vector<DriftPoint>;
     if (!isOpen())
-        return failed<Result>(error, QCoreApplication::translate("history", "no calibration history is open"));
+        return failed<Result>(
+            error, QCoreApplication::translate("history", "no calibration history is open"));
     QSqlQuery q(QSqlDatabase::database(m_connection, false));
     QString why;
-    if (!run(q,
-             QStringLiteral("SELECT c.id, c.created, p.value, p.sigma FROM calibrations c " // notr
-                            "JOIN parameters p ON p.calibration_id = c.id " // notr
-                            "WHERE c.sensor_id = ? AND p.name = ? ORDER BY c.created, c.id"), // notr
-             {sensorId, parameterName},
-             QCoreApplication::translate("history", "cannot read the drift of %1 of %2").arg(parameterName, sensorId),
-             &why))
+    if (!run(
+            q,
+            QStringLiteral("SELECT c.id, c.created, p.value, p.sigma FROM calibrations c "   // notr
+                           "JOIN parameters p ON p.calibration_id = c.id "                   // notr
+                           "WHERE c.sensor_id = ? AND p.name = ? ORDER BY c.created, c.id"), // notr
+            {sensorId, parameterName},
+            QCoreApplication::translate("history", "cannot read the drift of %1 of %2")
+                .arg(parameterName, sensorId),
+            &why))
         return failed<Result>(error, why);
     Result result;
     while (q.next())
@@ -345,14 +371,18 @@ std::optional<QStringList> CalibrationHistory::parameterNames(const QString& sen
                                                               QString* error) const
 {
     if (!isOpen())
-        return failed<QStringList>(error, QCoreApplication::translate("history", "no calibration history is open"));
+        return failed<QStringList>(
+            error, QCoreApplication::translate("history", "no calibration history is open"));
     QSqlQuery q(QSqlDatabase::database(m_connection, false));
     QString why;
     if (!run(q,
-             QStringLiteral("SELECT DISTINCT p.name FROM parameters p " // notr
+             QStringLiteral("SELECT DISTINCT p.name FROM parameters p "       // notr
                             "JOIN calibrations c ON c.id = p.calibration_id " // notr
-                            "WHERE c.sensor_id = ? ORDER BY p.name"), // notr
-             {sensorId}, QCoreApplication::translate("history", "cannot list the parameters of %1").arg(sensorId), &why))
+                            "WHERE c.sensor_id = ? ORDER BY p.name"),         // notr
+             {sensorId},
+             QCoreApplication::translate("history", "cannot list the parameters of %1")
+                 .arg(sensorId),
+             &why))
         return failed<QStringList>(error, why);
     QStringList names;
     while (q.next())

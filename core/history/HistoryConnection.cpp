@@ -31,7 +31,8 @@ bool setError(QString* error, const QString& message)
 
 QString driverMissing(const QString& driver, const QString& package, const QString& detail = {})
 {
-    return QCoreApplication::translate("history", "the Qt %1 driver (%2) is not available%3: install the Debian package "
+    return QCoreApplication::translate(
+               "history", "the Qt %1 driver (%2) is not available%3: install the Debian package "
                           "%4")
         .arg(driver == "QSQLITE" ? QStringLiteral("SQLite") : QStringLiteral("PostgreSQL"), driver,
              detail.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(detail), package);
@@ -60,8 +61,10 @@ bool addDriver(const QString& name, const QString& driver, const QString& packag
     }
     remove(name);
     // The plugin is there but did not load: usually its client library is missing.
-    return setError(error, driverMissing(driver, package,
-                                         QCoreApplication::translate("history", "its plugin did not load: %1").arg(why)));
+    return setError(
+        error, driverMissing(
+                   driver, package,
+                   QCoreApplication::translate("history", "its plugin did not load: %1").arg(why)));
 }
 
 /// Opens the added connection; on failure removes it and names the database.
@@ -75,25 +78,28 @@ bool openAdded(const QString& name, bool connect, const QString& description, QS
         why = describe(db.lastError());
     }
     remove(name);
-    return setError(error,
-                    (connect ? QCoreApplication::translate("history", "cannot connect to the %1: %2")
-                             : QCoreApplication::translate("history", "cannot open the %1: %2"))
-                        .arg(description, why));
+    return setError(
+        error, (connect ? QCoreApplication::translate("history", "cannot connect to the %1: %2")
+                        : QCoreApplication::translate("history", "cannot open the %1: %2"))
+                   .arg(description, why));
 }
 
 std::optional<Opened> openPostgres(const QString& name, const QString& spec, QString* error)
 {
-    const QString expected = QCoreApplication::translate("history", "expected postgresql://user@host:port/dbname");
+    const QString expected =
+        QCoreApplication::translate("history", "expected postgresql://user@host:port/dbname");
     const QUrl url(spec, QUrl::StrictMode);
     if (!url.isValid())
-        return failed<Opened>(error, QCoreApplication::translate("history", "\"%1\" is not a valid PostgreSQL URL (%2); %3")
+        return failed<Opened>(error, QCoreApplication::translate(
+                                         "history", "\"%1\" is not a valid PostgreSQL URL (%2); %3")
                                          .arg(spec, url.errorString(), expected));
     QString dbName = url.path();
     if (dbName.startsWith(QLatin1Char('/')))
         dbName.remove(0, 1);
     if (dbName.isEmpty() || dbName.contains(QLatin1Char('/')))
-        return failed<Opened>(error, QCoreApplication::translate("history", "\"%1\" names no database; %2")
-                                         .arg(url.toDisplayString(QUrl::RemovePassword), expected));
+        return failed<Opened>(error,
+                              QCoreApplication::translate("history", "\"%1\" names no database; %2")
+                                  .arg(url.toDisplayString(QUrl::RemovePassword), expected));
     QString host = url.host();
     QStringList options;
     bool timeout = false;
@@ -103,7 +109,8 @@ std::optional<Opened> openPostgres(const QString& name, const QString& spec, QSt
         if (value.contains(QLatin1Char(';')) || !keyword.match(key).hasMatch())
             return failed<Opened>(
                 error,
-                QCoreApplication::translate("history", "PostgreSQL option \"%1=%2\" cannot be used").arg(key, value));
+                QCoreApplication::translate("history", "PostgreSQL option \"%1=%2\" cannot be used")
+                    .arg(key, value));
         if (key == QLatin1String("host")) { // a unix socket directory, as libpq's URLs have it
             host = value;
             continue;
@@ -117,9 +124,8 @@ std::optional<Opened> openPostgres(const QString& name, const QString& spec, QSt
 
     Opened opened;
     opened.postgres = true;
-    const QString where = host.isEmpty()
-                              ? QCoreApplication::translate("history", "the local socket")
-                              : host;
+    const QString where =
+        host.isEmpty() ? QCoreApplication::translate("history", "the local socket") : host;
     const QString port = url.port() > 0 ? QStringLiteral(":%1").arg(url.port()) : QString();
     opened.description =
         url.userName().isEmpty()
@@ -156,30 +162,37 @@ std::optional<Opened> openSqlite(const QString& name, const QString& path, bool 
     const QString dirShown = QDir::toNativeSeparators(dir.absolutePath());
     if (isDefault && !dir.exists() && !QDir().mkpath(dir.absolutePath()))
         return failed<Opened>(
-            error, QCoreApplication::translate("history", "cannot create the directory %1 for the calibration history")
+            error, QCoreApplication::translate(
+                       "history", "cannot create the directory %1 for the calibration history")
                        .arg(dirShown));
     if (QFileInfo(dir.absolutePath()).isFile())
         return failed<Opened>(
-            error, QCoreApplication::translate("history", "%1: %2 is a file, not a directory").arg(shown, dirShown));
+            error, QCoreApplication::translate("history", "%1: %2 is a file, not a directory")
+                       .arg(shown, dirShown));
     if (!dir.exists())
         return failed<Opened>(
-            error, QCoreApplication::translate("history", "%1: the directory %2 does not exist").arg(shown, dirShown));
+            error, QCoreApplication::translate("history", "%1: the directory %2 does not exist")
+                       .arg(shown, dirShown));
     if (fi.isDir())
-        return failed<Opened>(
-            error, QCoreApplication::translate("history", "%1 is a directory, not a history database").arg(shown));
+        return failed<Opened>(error, QCoreApplication::translate(
+                                         "history", "%1 is a directory, not a history database")
+                                         .arg(shown));
     if (!fi.exists() && !QFileInfo(dir.absolutePath()).isWritable())
-        return failed<Opened>(error,
-                              QCoreApplication::translate("history", "cannot create %1: the directory %2 is not writable")
-                                  .arg(shown, dirShown));
+        return failed<Opened>(
+            error, QCoreApplication::translate("history",
+                                               "cannot create %1: the directory %2 is not writable")
+                       .arg(shown, dirShown));
     if (fi.exists() && fi.size() > 0) {
         // Refuse foreign files before SQLite is handed them (it would only fail later).
         QFile f(path);
         if (!f.open(QIODevice::ReadOnly))
-            return failed<Opened>(
-                error, QCoreApplication::translate("history", "%1 cannot be read (%2)").arg(shown, f.errorString()));
+            return failed<Opened>(error,
+                                  QCoreApplication::translate("history", "%1 cannot be read (%2)")
+                                      .arg(shown, f.errorString()));
         if (f.read(16) != QByteArray("SQLite format 3\0", 16)) // notr
             return failed<Opened>(
-                error, QCoreApplication::translate("history", "%1 is not a calibration history (not an SQLite database)")
+                error, QCoreApplication::translate(
+                           "history", "%1 is not a calibration history (not an SQLite database)")
                            .arg(shown));
     }
 
@@ -204,8 +217,9 @@ std::optional<Opened> openSqlite(const QString& name, const QString& path, bool 
 bool runDdl(QSqlQuery& q, const QString& sql, QString* error)
 {
     if (!q.exec(sql))
-        return setError(
-            error, QCoreApplication::translate("history", "cannot create the tables: %1").arg(describe(q.lastError())));
+        return setError(error,
+                        QCoreApplication::translate("history", "cannot create the tables: %1")
+                            .arg(describe(q.lastError())));
     return true;
 }
 
@@ -219,58 +233,61 @@ bool createSchema(QSqlDatabase db, bool postgres, QString* error)
     };
     QSqlQuery q(db);
     QString why;
-    if (!runDdl(
-            q,
-            QStringLiteral("CREATE TABLE IF NOT EXISTS schema_version (version INTEGER NOT NULL)"), // notr
-            &why))
+    if (!runDdl(q,
+                QStringLiteral(
+                    "CREATE TABLE IF NOT EXISTS schema_version (version INTEGER NOT NULL)"), // notr
+                &why))
         return rollback(why);
     if (!run(q, QStringLiteral("SELECT MAX(version) FROM schema_version"), {}, // notr
              QCoreApplication::translate("history", "cannot read the schema version"), &why))
         return rollback(why);
     const QVariant version = q.next() ? q.value(0) : QVariant();
     if (!version.isNull() && version.toInt() > kSchemaVersion)
-        return rollback(QCoreApplication::translate("history", "it was written by a newer MagBench (schema version %1; "
+        return rollback(QCoreApplication::translate(
+                            "history", "it was written by a newer MagBench (schema version %1; "
                                        "this one reads up to %2)")
                             .arg(version.toInt())
                             .arg(kSchemaVersion));
 
     // The one thing SQLite and PostgreSQL spell differently: a generated key.
-    const QString id = postgres
-                           ? QStringLiteral("BIGINT GENERATED BY DEFAULT AS IDENTITY PRIMARY KEY") // notr
-                           : QStringLiteral("INTEGER PRIMARY KEY"); // notr
+    const QString id =
+        postgres ? QStringLiteral("BIGINT GENERATED BY DEFAULT AS IDENTITY PRIMARY KEY") // notr
+                 : QStringLiteral("INTEGER PRIMARY KEY");                                // notr
     const QStringList ddl = {
         QStringLiteral("CREATE TABLE IF NOT EXISTS calibrations (" // notr
-                       "id %1, " // notr
-                       "sensor_id TEXT NOT NULL, " // notr
-                       "created TEXT NOT NULL, " // notr
-                       "operator_name TEXT NOT NULL, " // notr
-                       "model TEXT NOT NULL, " // notr
-                       "passed INTEGER, " // notr
-                       "residual_rms_nt DOUBLE PRECISION, " // notr
-                       "profile TEXT NOT NULL)") // notr
+                       "id %1, "                                   // notr
+                       "sensor_id TEXT NOT NULL, "                 // notr
+                       "created TEXT NOT NULL, "                   // notr
+                       "operator_name TEXT NOT NULL, "             // notr
+                       "model TEXT NOT NULL, "                     // notr
+                       "passed INTEGER, "                          // notr
+                       "residual_rms_nt DOUBLE PRECISION, "        // notr
+                       "profile TEXT NOT NULL)")                   // notr
             .arg(id),
-        QStringLiteral("CREATE TABLE IF NOT EXISTS parameters (" // notr
+        QStringLiteral("CREATE TABLE IF NOT EXISTS parameters ("                      // notr
                        "calibration_id BIGINT NOT NULL REFERENCES calibrations (id) " // notr
-                       "ON DELETE CASCADE, " // notr
-                       "ordinal INTEGER NOT NULL, " // notr
-                       "name TEXT NOT NULL, " // notr
-                       "value DOUBLE PRECISION, " // notr
-                       "sigma DOUBLE PRECISION, " // notr
-                       "PRIMARY KEY (calibration_id, name))"), // notr
-        QStringLiteral("CREATE INDEX IF NOT EXISTS calibrations_by_sensor " // notr
-                       "ON calibrations (sensor_id, created)"), // notr
-        QStringLiteral("CREATE INDEX IF NOT EXISTS parameters_by_name ON parameters (name)"), // notr
+                       "ON DELETE CASCADE, "                                          // notr
+                       "ordinal INTEGER NOT NULL, "                                   // notr
+                       "name TEXT NOT NULL, "                                         // notr
+                       "value DOUBLE PRECISION, "                                     // notr
+                       "sigma DOUBLE PRECISION, "                                     // notr
+                       "PRIMARY KEY (calibration_id, name))"),                        // notr
+        QStringLiteral("CREATE INDEX IF NOT EXISTS calibrations_by_sensor "           // notr
+                       "ON calibrations (sensor_id, created)"),                       // notr
+        QStringLiteral(
+            "CREATE INDEX IF NOT EXISTS parameters_by_name ON parameters (name)"), // notr
     };
     for (const QString& sql : ddl)
         if (!runDdl(q, sql, &why))
             return rollback(why);
     if (version.isNull() &&
-        !run(q, QStringLiteral("INSERT INTO schema_version (version) VALUES (?)"), {kSchemaVersion}, // notr
+        !run(q, QStringLiteral("INSERT INTO schema_version (version) VALUES (?)"),
+             {kSchemaVersion}, // notr
              QCoreApplication::translate("history", "cannot write the schema version"), &why))
         return rollback(why);
     if (!db.commit())
-        return rollback(
-            QCoreApplication::translate("history", "cannot create the tables: %1").arg(describe(db.lastError())));
+        return rollback(QCoreApplication::translate("history", "cannot create the tables: %1")
+                            .arg(describe(db.lastError())));
     return true;
 }
 
@@ -285,7 +302,8 @@ std::optional<Opened> open(const QString& name, const QString& spec, const QStri
         s.startsWith(QLatin1String("postgresql://")) || s.startsWith(QLatin1String("postgres://"));
     if (!postgres && QRegularExpression(QStringLiteral("^\\w+\\s*=")).match(s).hasMatch())
         return failed<Opened>(
-            error, QCoreApplication::translate("history", 
+            error, QCoreApplication::translate(
+                       "history",
                        "\"%1\": PostgreSQL is given as a URL, postgresql://user@host:port/dbname")
                        .arg(s));
     auto opened = postgres ? openPostgres(name, s, error)
@@ -318,14 +336,18 @@ QString describe(const QSqlError& e)
     // SQLITE_BUSY / SQLITE_LOCKED, or their text.
     if (e.nativeErrorCode() == "5" || e.nativeErrorCode() == "6" ||
         text.contains(QLatin1String("locked"), Qt::CaseInsensitive))
-        return QCoreApplication::translate("history", "the database is locked by another program (%1); try again when "
+        return QCoreApplication::translate(
+                   "history", "the database is locked by another program (%1); try again when "
                               "it has finished")
             .arg(text);
     if (text.contains(QLatin1String("readonly"), Qt::CaseInsensitive) ||
         text.contains(QLatin1String("read-only"), Qt::CaseInsensitive))
-        return QCoreApplication::translate("history", "the database cannot be written (%1)").arg(text);
+        return QCoreApplication::translate("history", "the database cannot be written (%1)")
+            .arg(text);
     if (text.contains(QLatin1String("not a database"), Qt::CaseInsensitive))
-        return QCoreApplication::translate("history", "the file is not a MagBench history database (%1)").arg(text);
+        return QCoreApplication::translate("history",
+                                           "the file is not a MagBench history database (%1)")
+            .arg(text);
     return text.isEmpty() ? QCoreApplication::translate("history", "unknown database error") : text;
 }
 

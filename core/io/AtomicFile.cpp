@@ -43,11 +43,10 @@ bool writeAll(int fd, const QByteArray& bytes, QString* why)
         if (n < 0 && errno == EINTR)
             continue;
         if (n <= 0) {
-            *why = n < 0
-                       ? systemError(errno)
-                       : QCoreApplication::translate("files", "the disk took %1 of %2 bytes")
-                             .arg(done)
-                             .arg(bytes.size());
+            *why = n < 0 ? systemError(errno)
+                         : QCoreApplication::translate("files", "the disk took %1 of %2 bytes")
+                               .arg(done)
+                               .arg(bytes.size());
             if (n < 0 && done > 0)
                 //: the system's reason, then how far the writing came
                 *why = QCoreApplication::translate("files", "%1 after %2 of %3 bytes")
@@ -90,8 +89,8 @@ bool writeFileAtomically(const QString& path, const QByteArray& bytes, QString* 
 {
     auto fail = [&](const QString& why) {
         if (error)
-            *error = QCoreApplication::translate("files", "%1: cannot be written (%2)")
-                         .arg(path, why);
+            *error =
+                QCoreApplication::translate("files", "%1: cannot be written (%2)").arg(path, why);
         return false;
     };
     const QString target = finalName(path);
@@ -141,8 +140,8 @@ bool writeFileAtomically(const QString& path, const QByteArray& bytes, QString* 
     }
     if (!ok) {
         ::unlink(tmp.constData());
-        return fail(QCoreApplication::translate("files", "%1; any previous file is unchanged")
-                        .arg(why));
+        return fail(
+            QCoreApplication::translate("files", "%1; any previous file is unchanged").arg(why));
     }
     return true;
 }

@@ -136,8 +136,9 @@ void splitFields(QByteArrayView line, std::vector<QByteArrayView>& fields)
 /// The message for a line without an end in sight.
 QString tooLong(const QString& source, int line)
 {
-    return QCoreApplication::translate("csv", "%1, line %2: longer than %3 MiB without a line end: this is not a "
-                          "recording")
+    return QCoreApplication::translate(
+               "csv", "%1, line %2: longer than %3 MiB without a line end: this is not a "
+                      "recording")
         .arg(source)
         .arg(line)
         .arg(kMaxLineBytes >> 20);
@@ -183,8 +184,9 @@ QString parseLines(QByteArrayView text, qsizetype from, qsizetype to, int firstL
             table.values.resize(rowStart);
             if (const qsizetype c = firstControl(line); c >= 0) {
                 *lastLine = ln;
-                return QCoreApplication::translate("csv", "%1: not text (the byte \\x%2 at column %3): this is not a "
-                                      "recording")
+                return QCoreApplication::translate(
+                           "csv", "%1: not text (the byte \\x%2 at column %3): this is not a "
+                                  "recording")
                     .arg(where)
                     .arg(static_cast<unsigned char>(line[c]), 2, 16, QLatin1Char('0'))
                     .arg(c + 1);
@@ -200,7 +202,8 @@ QString parseLines(QByteArrayView text, qsizetype from, qsizetype to, int firstL
             *lastLine = ln;
             const QString field = excerpt(fields[static_cast<std::size_t>(bad)]);
             return why == Number::NotFinite
-                       ? QCoreApplication::translate("csv", "%1, column %2: %3 is not a usable value")
+                       ? QCoreApplication::translate("csv",
+                                                     "%1, column %2: %3 is not a usable value")
                              .arg(where)
                              .arg(bad + 1)
                              .arg(field)
@@ -256,7 +259,9 @@ void Reader::outOfMemory()
     m_table = CsvTable{};
     m_buf = QByteArray();
     m_problem =
-        QCoreApplication::translate("csv", "%1: too large to hold in memory (after line %2)").arg(m_source).arg(m_line);
+        QCoreApplication::translate("csv", "%1: too large to hold in memory (after line %2)")
+            .arg(m_source)
+            .arg(m_line);
 }
 
 bool Reader::feed(QByteArrayView bytes)
@@ -293,10 +298,11 @@ std::optional<CsvTable> Reader::finish(QString* error)
         outOfMemory();
     }
     if (m_problem.isEmpty() && m_table.rowCount() == 0)
-        m_problem = m_table.header.isEmpty()
-                        ? QCoreApplication::translate("csv", "%1: no data rows").arg(m_source)
-                        : QCoreApplication::translate("csv", "%1: no data rows (only the header %2)")
-                              .arg(m_source, m_table.header.join(','));
+        m_problem =
+            m_table.header.isEmpty()
+                ? QCoreApplication::translate("csv", "%1: no data rows").arg(m_source)
+                : QCoreApplication::translate("csv", "%1: no data rows (only the header %2)")
+                      .arg(m_source, m_table.header.join(','));
     if (!m_problem.isEmpty()) {
         setError(error, m_problem);
         return std::nullopt;
@@ -369,8 +375,9 @@ void Reader::take(QByteArrayView input, bool final)
     if (m_buf.size() > kMaxLineBytes) {
         m_problem = tooLong(m_source, m_line + 1);
     } else if (nul) {
-        m_problem = QCoreApplication::translate("csv", "%1, line %2: a NUL byte: this is not a text file (binary "
-                                   "data, a disk image?)")
+        m_problem = QCoreApplication::translate(
+                        "csv", "%1, line %2: a NUL byte: this is not a text file (binary "
+                               "data, a disk image?)")
                         .arg(m_source)
                         .arg(m_line + 1 + countLineEnds(m_buf));
     }
@@ -449,7 +456,8 @@ std::optional<CsvTable> read(const QString& path, QString* error)
 {
     const QFileInfo info(path);
     if (info.isDir()) {
-        setError(error, QCoreApplication::translate("csv", "%1 is a folder, not a recording").arg(path));
+        setError(error,
+                 QCoreApplication::translate("csv", "%1 is a folder, not a recording").arg(path));
         return std::nullopt;
     }
     if (!info.exists()) {
@@ -458,7 +466,8 @@ std::optional<CsvTable> read(const QString& path, QString* error)
     }
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly)) {
-        setError(error, QCoreApplication::translate("csv", "%1: cannot be read (%2)").arg(path, file.errorString()));
+        setError(error, QCoreApplication::translate("csv", "%1: cannot be read (%2)")
+                            .arg(path, file.errorString()));
         return std::nullopt;
     }
     Reader reader(path);
@@ -466,10 +475,11 @@ std::optional<CsvTable> read(const QString& path, QString* error)
     for (;;) {
         const qint64 n = file.read(chunk.data(), chunk.size());
         if (n < 0) {
-            setError(error, QCoreApplication::translate("csv", "%1: reading failed after line %2 (%3)")
-                                .arg(path)
-                                .arg(reader.rows())
-                                .arg(file.errorString()));
+            setError(error,
+                     QCoreApplication::translate("csv", "%1: reading failed after line %2 (%3)")
+                         .arg(path)
+                         .arg(reader.rows())
+                         .arg(file.errorString()));
             return std::nullopt;
         }
         if (n == 0 || !reader.feed(QByteArrayView(chunk.constData(), n)))

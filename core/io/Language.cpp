@@ -82,7 +82,7 @@ bool install(const QString& language, QString* error)
     if (ours.isEmpty()) {
         if (error)
             *error = QCoreApplication::translate(
-                "language", "no MagBench translation for \"%1\" in this program")
+                         "language", "no MagBench translation for \"%1\" in this program")
                          .arg(language);
         return false;
     }

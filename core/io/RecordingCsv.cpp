@@ -74,8 +74,9 @@ std::optional<Recording> read(const QString& path, Reference reference, QString*
             return std::nullopt;
         return fromTable(*table, path, reference, error, extraColumn, extra, missingExtra);
     } catch (const std::bad_alloc&) {
-        setError(error, QCoreApplication::translate("recordings", "%1: too large to hold in memory")
-                            .arg(path));
+        setError(
+            error,
+            QCoreApplication::translate("recordings", "%1: too large to hold in memory").arg(path));
         return std::nullopt;
     }
 }
@@ -92,11 +93,11 @@ std::optional<Recording> fromTable(const CsvTable& table, const QString& path, R
     if (!table.header.isEmpty()) {
         const auto named = axisColumns(table);
         if (!named) {
-            setError(error, QCoreApplication::translate("recordings",
-                                                        "%1: the header (%2) has no x, y, z "
-                                                        "columns (names taken: %3)")
-                                .arg(path, table.header.join(','),
-                                     QString::fromUtf8(axisnames::kAccepted)));
+            setError(
+                error,
+                QCoreApplication::translate("recordings", "%1: the header (%2) has no x, y, z "
+                                                          "columns (names taken: %3)")
+                    .arg(path, table.header.join(','), QString::fromUtf8(axisnames::kAccepted)));
             return std::nullopt;
         }
         xyz = *named;
@@ -105,11 +106,10 @@ std::optional<Recording> fromTable(const CsvTable& table, const QString& path, R
         if (tcol < 0)
             tcol = table.column("time");
     } else if (table.columns() < 3) {
-        setError(
-            error,
-            QCoreApplication::translate("recordings", "%1: %2 columns; x, y, z need three")
-                .arg(path)
-                .arg(table.columns()));
+        setError(error,
+                 QCoreApplication::translate("recordings", "%1: %2 columns; x, y, z need three")
+                     .arg(path)
+                     .arg(table.columns()));
         return std::nullopt;
     }
     if (reference == Reference::Required && !ref) {
@@ -122,12 +122,12 @@ std::optional<Recording> fromTable(const CsvTable& table, const QString& path, R
     }
     const int extraCol = extraColumn.isEmpty() ? -1 : table.column(extraColumn);
     if (!extraColumn.isEmpty() && extraCol < 0) {
-        setError(error, QCoreApplication::translate("recordings",
-                                                    "%1 has no column \"%2\" (columns: %3)")
-                            .arg(path, extraColumn,
-                                 table.header.isEmpty()
-                                     ? QCoreApplication::translate("recordings", "none named")
-                                     : table.header.join(", ")));
+        setError(error,
+                 QCoreApplication::translate("recordings", "%1 has no column \"%2\" (columns: %3)")
+                     .arg(path, extraColumn,
+                          table.header.isEmpty()
+                              ? QCoreApplication::translate("recordings", "none named")
+                              : table.header.join(", ")));
         if (missingExtra)
             *missingExtra = true;
         return std::nullopt;

@@ -36,22 +36,21 @@ std::optional<InputUnits> named(const QString& spec, QString* error)
         return InputUnits{"uT", 1000.0, false, {}};
     if (s.compare("gauss", Qt::CaseInsensitive) == 0 || s == "G")
         return InputUnits{"gauss", 100000.0, false, {}};
-    QString why =
-        QCoreApplication::translate("units",
-                                    "units \"%1\": use nT, uT, gauss, counts:NT_PER_COUNT or auto")
-            .arg(spec);
+    QString why = QCoreApplication::translate(
+                      "units", "units \"%1\": use nT, uT, gauss, counts:NT_PER_COUNT or auto")
+                      .arg(spec);
     if (s.startsWith("counts:")) {
         bool ok = false;
         const double perCount = s.mid(7).toDouble(&ok);
         if (ok && perCount >= limits::kMinNtPerUnit && perCount <= limits::kMaxNtPerUnit)
             return InputUnits{s, perCount, false, {}};
         if (ok && std::isfinite(perCount))
-            why = QCoreApplication::translate("units",
-                                              "units \"%1\": a count of %2 nT is no "
-                                              "magnetometer's (give %3 to %4 nT per count)")
-                      .arg(spec, s.mid(7))
-                      .arg(limits::kMinNtPerUnit)
-                      .arg(limits::kMaxNtPerUnit, 0, 'g', 3);
+            why =
+                QCoreApplication::translate("units", "units \"%1\": a count of %2 nT is no "
+                                                     "magnetometer's (give %3 to %4 nT per count)")
+                    .arg(spec, s.mid(7))
+                    .arg(limits::kMinNtPerUnit)
+                    .arg(limits::kMaxNtPerUnit, 0, 'g', 3);
     }
     if (error)
         *error = why;

@@ -88,7 +88,8 @@ std::optional<PaperParams> PaperParams::fromJson(const QJsonObject& object, QStr
         const QJsonValue v = object.value(names()[i]);
         if (!v.isDouble() || !std::isfinite(v.toDouble())) {
             if (error)
-                *error = QCoreApplication::translate("paper", "parameter \"%1\" is missing or not a finite number")
+                *error = QCoreApplication::translate(
+                             "paper", "parameter \"%1\" is missing or not a finite number")
                              .arg(names()[i]);
             return std::nullopt;
         }
@@ -97,7 +98,8 @@ std::optional<PaperParams> PaperParams::fromJson(const QJsonObject& object, QStr
     PaperParams p = fromArray(values.data());
     if (p.kx <= 0.0 || p.ky <= 0.0 || p.kz <= 0.0) {
         if (error)
-            *error = QCoreApplication::translate("paper", "sensitivities kx, ky, kz must be positive");
+            *error =
+                QCoreApplication::translate("paper", "sensitivities kx, ky, kz must be positive");
         return std::nullopt;
     }
     return p;

@@ -29,18 +29,26 @@ void corrected(std::vector<PaperFigure>& rows, const QString& section, const Cor
 {
     for (int step : PaperReproduction::kSteps) {
         const auto& f = c.sweep.at(step);
-        rows.push_back({section, QCoreApplication::translate("paper", "total-field error, %1° sweep (nT)").arg(step),
-                        signedRange(f.errMin, f.errMax, 3),
-                        QCoreApplication::translate("paper", "within %1").arg(PaperPrinted::kCorrectedErrorBound)});
+        rows.push_back(
+            {section,
+             QCoreApplication::translate("paper", "total-field error, %1° sweep (nT)").arg(step),
+             signedRange(f.errMin, f.errMax, 3),
+             QCoreApplication::translate("paper", "within %1")
+                 .arg(PaperPrinted::kCorrectedErrorBound)});
     }
     for (int step : PaperReproduction::kSteps) {
-        rows.push_back({section, QCoreApplication::translate("paper", "largest shake error, %1° step (nT)").arg(step),
-                        QString::number(c.sweep.at(step).shakeMax, 'g', 3),
-                        QCoreApplication::translate("paper", "within %1").arg(PaperPrinted::correctedShakeBound(step))});
+        rows.push_back(
+            {section,
+             QCoreApplication::translate("paper", "largest shake error, %1° step (nT)").arg(step),
+             QString::number(c.sweep.at(step).shakeMax, 'g', 3),
+             QCoreApplication::translate("paper", "within %1")
+                 .arg(PaperPrinted::correctedShakeBound(step))});
     }
-    rows.push_back({section, QCoreApplication::translate("paper", "total-field error, dynamic shake (nT)"),
+    rows.push_back({section,
+                    QCoreApplication::translate("paper", "total-field error, dynamic shake (nT)"),
                     signedRange(c.dynamic.errMin, c.dynamic.errMax, 3),
-                    QCoreApplication::translate("paper", "within %1").arg(PaperPrinted::kCorrectedErrorBound)});
+                    QCoreApplication::translate("paper", "within %1")
+                        .arg(PaperPrinted::kCorrectedErrorBound)});
 }
 
 } // namespace
@@ -50,20 +58,27 @@ std::vector<PaperFigure> paperFigures(const PaperReproduction& r)
     std::vector<PaperFigure> rows;
     const QString raw = QCoreApplication::translate("paper", "Raw output");
     const auto& s1 = r.rawSweep.at(1);
-    rows.push_back({raw, QCoreApplication::translate("paper", "total field, 1° sweep (nT)"), range(s1.min, s1.max, 1),
+    rows.push_back({raw, QCoreApplication::translate("paper", "total field, 1° sweep (nT)"),
+                    range(s1.min, s1.max, 1),
                     QCoreApplication::translate("paper", "%1 (read off a plot)")
                         .arg(range(PaperPrinted::kRawSweepMin, PaperPrinted::kRawSweepMax, 0))});
     for (int step : PaperReproduction::kSteps) {
-        rows.push_back({raw, QCoreApplication::translate("paper", "largest shake error, %1° step (nT)").arg(step),
-                        QString::number(r.rawSweep.at(step).shakeMax, 'f', 2),
-                        QString::number(PaperPrinted::rawShake(step))});
+        rows.push_back(
+            {raw,
+             QCoreApplication::translate("paper", "largest shake error, %1° step (nT)").arg(step),
+             QString::number(r.rawSweep.at(step).shakeMax, 'f', 2),
+             QString::number(PaperPrinted::rawShake(step))});
     }
-    rows.push_back({raw, QCoreApplication::translate("paper", "total field, dynamic shake 1°–2° (nT)"),
+    rows.push_back({raw,
+                    QCoreApplication::translate("paper", "total field, dynamic shake 1°–2° (nT)"),
                     range(r.rawDynamic.min, r.rawDynamic.max, 1),
                     range(PaperPrinted::kRawDynamicMin, PaperPrinted::kRawDynamicMax, 0)});
-    corrected(rows, QCoreApplication::translate("paper", "Corrected with the paper's rounded Table-1 estimates"),
+    corrected(rows,
+              QCoreApplication::translate("paper",
+                                          "Corrected with the paper's rounded Table-1 estimates"),
               r.correctedPaper);
-    corrected(rows, QCoreApplication::translate("paper", "Corrected with MagBench's own estimates"), r.correctedOwn);
+    corrected(rows, QCoreApplication::translate("paper", "Corrected with MagBench's own estimates"),
+              r.correctedOwn);
     return rows;
 }
 

@@ -158,24 +158,27 @@ std::optional<CalibrationProfile> CalibrationProfile::fromJson(const QJsonObject
         return std::optional<CalibrationProfile>();
     };
     if (o.value("format").toString() != "magbench-profile")
-        return refuse(
-            QCoreApplication::translate("profile", "not a MagBench profile (no \"format\": \"magbench-profile\")"));
+        return refuse(QCoreApplication::translate(
+            "profile", "not a MagBench profile (no \"format\": \"magbench-profile\")"));
     const QJsonValue v = o.value("version");
     if (!v.isDouble() || v.toDouble() != std::floor(v.toDouble()))
         return refuse(QCoreApplication::translate("profile", "\"version\" must be a whole number"));
     if (std::abs(v.toDouble()) > 1e6) // not a version any MagBench will ever write
-        return refuse(QCoreApplication::translate("profile", "profile version %1 is not supported (this MagBench reads "
+        return refuse(QCoreApplication::translate(
+                          "profile", "profile version %1 is not supported (this MagBench reads "
                                      "versions 1 to %2)")
                           .arg(v.toDouble(), 0, 'g', 6)
                           .arg(kVersion));
     const int version = v.toInt();
     if (version > kVersion)
-        return refuse(QCoreApplication::translate("profile", "profile version %1 is newer than this MagBench reads (up to "
+        return refuse(QCoreApplication::translate(
+                          "profile", "profile version %1 is newer than this MagBench reads (up to "
                                      "version %2): update MagBench to open it")
                           .arg(version)
                           .arg(kVersion));
     if (version < 1)
-        return refuse(QCoreApplication::translate("profile", "profile version %1 is not supported (this MagBench reads "
+        return refuse(QCoreApplication::translate(
+                          "profile", "profile version %1 is not supported (this MagBench reads "
                                      "versions 1 to %2)")
                           .arg(version)
                           .arg(kVersion));
@@ -184,14 +187,16 @@ std::optional<CalibrationProfile> CalibrationProfile::fromJson(const QJsonObject
     const QJsonObject c = o.value("correction").toObject();
     Eigen::Vector3d offset;
     if (!readVector(c.value("offset_nT"), &offset))
-        return refuse(QCoreApplication::translate("profile", "correction.offset_nT must be three finite numbers"));
+        return refuse(QCoreApplication::translate(
+            "profile", "correction.offset_nT must be three finite numbers"));
 
     const QJsonArray rows = c.value("matrix").toArray();
     Eigen::Matrix3d m;
     for (int r = 0; r < 3; ++r) {
         Eigen::Vector3d row;
         if (rows.size() != 3 || !readVector(rows[r], &row))
-            return refuse(QCoreApplication::translate("profile", "correction.matrix must be 3 rows of 3 finite numbers"));
+            return refuse(QCoreApplication::translate(
+                "profile", "correction.matrix must be 3 rows of 3 finite numbers"));
         m.row(r) = row.transpose();
     }
     // A correction scales and shears a little; it never mirrors an axis or squashes one flat.
@@ -200,14 +205,16 @@ std::optional<CalibrationProfile> CalibrationProfile::fromJson(const QJsonObject
     if (!(std::abs(m.determinant()) > 0.0))
         return refuse(QCoreApplication::translate("profile", "correction.matrix is singular"));
     if (!(smallest > 0.0))
-        return refuse(QCoreApplication::translate("profile", "correction.matrix is not positive definite (its symmetric "
+        return refuse(QCoreApplication::translate(
+                          "profile", "correction.matrix is not positive definite (its symmetric "
                                      "part has the eigenvalue %1): a correction never mirrors an "
                                      "axis")
                           .arg(smallest));
     p.correction = AffineModel(m, offset);
     const QJsonValue unitsValue = o.value("input_units");
     if (!unitsValue.isUndefined() && !unitsValue.isObject())
-        return refuse(QCoreApplication::translate("profile", "input_units must be an object {\"name\", \"nT_per_unit\"}"));
+        return refuse(QCoreApplication::translate(
+            "profile", "input_units must be an object {\"name\", \"nT_per_unit\"}"));
     const QJsonObject units = unitsValue.toObject();
     if (!units.value("name").isUndefined() && !units.value("name").isString())
         return refuse(QCoreApplication::translate("profile", "input_units.name must be text"));
@@ -228,15 +235,18 @@ std::optional<CalibrationProfile> CalibrationProfile::fromJson(const QJsonObject
         return refuse(QCoreApplication::translate("profile", "sensor.id holds control characters"));
     p.created = QDateTime::fromString(o.value("created").toString(), Qt::ISODate);
     if (!p.created.isValid())
-        return refuse(QCoreApplication::translate("profile", "\"created\" must be an ISO 8601 date and time, not \"%1\"")
+        return refuse(QCoreApplication::translate(
+                          "profile", "\"created\" must be an ISO 8601 date and time, not \"%1\"")
                           .arg(o.value("created").toVariant().toString()));
     p.model = o.value("model").toString();
     if (!QStringList{"offset", "scale", "paper9", "affine12"}.contains(p.model))
-        return refuse(QCoreApplication::translate("profile", "\"model\" \"%1\" is none of offset, scale, paper9, affine12")
+        return refuse(QCoreApplication::translate(
+                          "profile", "\"model\" \"%1\" is none of offset, scale, paper9, affine12")
                           .arg(p.model));
     const QJsonValue field = o.value("reference_field_nT");
     if (!field.isDouble())
-        return refuse(QCoreApplication::translate("profile", "reference_field_nT must be a number"));
+        return refuse(
+            QCoreApplication::translate("profile", "reference_field_nT must be a number"));
     p.referenceFieldNt = field.toDouble();
     p.referenceSource = o.value("reference_source").toString();
     p.software = o.value("software").toString();
@@ -244,14 +254,17 @@ std::optional<CalibrationProfile> CalibrationProfile::fromJson(const QJsonObject
     for (const char* key : {"operator", "recording", "reference_source", "software", "model"}) {
         const QJsonValue text = o.value(QLatin1String(key));
         if (!text.isUndefined() && !text.isString())
-            return refuse(QCoreApplication::translate("profile", "\"%1\" must be text").arg(QLatin1String(key)));
+            return refuse(QCoreApplication::translate("profile", "\"%1\" must be text")
+                              .arg(QLatin1String(key)));
     }
     p.operatorName = o.value("operator").toString();
     if (safetext::hasControl(p.operatorName))
-        return refuse(QCoreApplication::translate("profile", "\"operator\" holds control characters"));
+        return refuse(
+            QCoreApplication::translate("profile", "\"operator\" holds control characters"));
     p.recording = o.value("recording").toString();
     if (!o.value("parameters").isObject())
-        return refuse(QCoreApplication::translate("profile", "\"parameters\" must be an object of numbers"));
+        return refuse(
+            QCoreApplication::translate("profile", "\"parameters\" must be an object of numbers"));
     const QJsonObject params = o.value("parameters").toObject();
     const QJsonObject sig = o.value("uncertainty").toObject();
     // JSON objects keep no order: the model's own order is kept beside them (not in version 1).
@@ -270,7 +283,8 @@ std::optional<CalibrationProfile> CalibrationProfile::fromJson(const QJsonObject
         const bool valueOk = it.value().isDouble() || it.value().isNull();
         const bool sigmaOk = s.isDouble() || s.isNull() || s.isUndefined();
         if (!valueOk || !sigmaOk || (s.isDouble() && s.toDouble() < 0.0))
-            return refuse(QCoreApplication::translate("profile", "parameter \"%1\": its value and σ must be numbers (σ "
+            return refuse(QCoreApplication::translate(
+                              "profile", "parameter \"%1\": its value and σ must be numbers (σ "
                                          "not negative), or null where undetermined")
                               .arg(it.key()));
         p.parameterNames << it.key();
@@ -289,7 +303,8 @@ QString CalibrationProfile::implausible() const
 {
     const Eigen::Vector3d offset = correction.offset();
     if (!offset.allFinite() || offset.cwiseAbs().maxCoeff() > kMaxOffsetNt)
-        return QCoreApplication::translate("profile", "correction.offset_nT %1 nT is beyond any magnetometer's range (at "
+        return QCoreApplication::translate(
+                   "profile", "correction.offset_nT %1 nT is beyond any magnetometer's range (at "
                               "most %2 nT)")
             .arg(offset.cwiseAbs().maxCoeff(), 0, 'g', 4)
             .arg(kMaxOffsetNt, 0, 'g', 3);
@@ -300,22 +315,26 @@ QString CalibrationProfile::implausible() const
         return QCoreApplication::translate("profile", "correction.matrix is not finite");
     const Eigen::Vector3d sv = Eigen::JacobiSVD<Eigen::Matrix3d>(m).singularValues();
     if (sv.maxCoeff() > kMaxScale || sv.minCoeff() < kMinScale)
-        return QCoreApplication::translate("profile", "correction.matrix scales by %1 … %2, outside %3 … %4: no sensor "
+        return QCoreApplication::translate(
+                   "profile", "correction.matrix scales by %1 … %2, outside %3 … %4: no sensor "
                               "needs that")
             .arg(sv.minCoeff(), 0, 'g', 3)
             .arg(sv.maxCoeff(), 0, 'g', 3)
             .arg(kMinScale)
             .arg(kMaxScale);
     if (!(inputNtPerUnit >= kMinNtPerUnit && inputNtPerUnit <= kMaxNtPerUnit))
-        return QCoreApplication::translate("profile", "input_units.nT_per_unit must be a number from %1 to %2")
+        return QCoreApplication::translate("profile",
+                                           "input_units.nT_per_unit must be a number from %1 to %2")
             .arg(kMinNtPerUnit)
             .arg(kMaxNtPerUnit, 0, 'g', 3);
     if (!(referenceFieldNt > 0.0 && referenceFieldNt <= kMaxFieldNt))
-        return QCoreApplication::translate("profile", "reference_field_nT must be a positive number up to %1 nT")
+        return QCoreApplication::translate(
+                   "profile", "reference_field_nT must be a positive number up to %1 nT")
             .arg(kMaxFieldNt, 0, 'g', 3);
     for (std::size_t i = 0; i < parameters.size(); ++i) {
         if (std::isfinite(parameters[i]) && std::abs(parameters[i]) > kMaxOffsetNt)
-            return QCoreApplication::translate("profile", "parameter \"%1\" is %2, beyond any magnetometer's range")
+            return QCoreApplication::translate(
+                       "profile", "parameter \"%1\" is %2, beyond any magnetometer's range")
                 .arg(parameterNames.value(static_cast<qsizetype>(i)))
                 .arg(parameters[i], 0, 'g', 4);
     }
@@ -326,7 +345,8 @@ std::optional<CalibrationProfile> CalibrationProfile::load(const QString& path, 
 {
     QFile f(path);
     if (!f.open(QIODevice::ReadOnly)) {
-        setError(error, QCoreApplication::translate("profile", "%1: cannot be read (%2)").arg(path, f.errorString()));
+        setError(error, QCoreApplication::translate("profile", "%1: cannot be read (%2)")
+                            .arg(path, f.errorString()));
         return std::nullopt;
     }
     QJsonParseError pe;
@@ -338,8 +358,9 @@ std::optional<CalibrationProfile> CalibrationProfile::load(const QString& path, 
         return std::nullopt;
     }
     if (!doc.isObject()) {
-        setError(error,
-                 QCoreApplication::translate("profile", "%1: JSON, but not an object: not a MagBench profile").arg(path));
+        setError(error, QCoreApplication::translate(
+                            "profile", "%1: JSON, but not an object: not a MagBench profile")
+                            .arg(path));
         return std::nullopt;
     }
     QString why;

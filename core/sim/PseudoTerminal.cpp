@@ -49,20 +49,23 @@ PseudoTerminal::PseudoTerminal()
 {
     m_master = posix_openpt(O_RDWR | O_NOCTTY | O_NONBLOCK);
     if (m_master < 0 || grantpt(m_master) != 0 || unlockpt(m_master) != 0) {
-        m_error = QCoreApplication::translate("sim", "cannot create a pseudo-terminal: %1").arg(strerror(errno));
+        m_error = QCoreApplication::translate("sim", "cannot create a pseudo-terminal: %1")
+                      .arg(strerror(errno));
         close();
         return;
     }
     char name[128] = {};
     if (ptsname_r(m_master, name, sizeof name) != 0) {
-        m_error = QCoreApplication::translate("sim", "cannot name the pseudo-terminal: %1").arg(strerror(errno));
+        m_error = QCoreApplication::translate("sim", "cannot name the pseudo-terminal: %1")
+                      .arg(strerror(errno));
         close();
         return;
     }
     m_slavePath = QString::fromLocal8Bit(name);
     m_slave = ::open(name, O_RDWR | O_NOCTTY | O_NONBLOCK);
     if (m_slave < 0) {
-        m_error = QCoreApplication::translate("sim", "cannot open %1: %2").arg(m_slavePath, strerror(errno));
+        m_error = QCoreApplication::translate("sim", "cannot open %1: %2")
+                      .arg(m_slavePath, strerror(errno));
         close();
         return;
     }
