@@ -249,9 +249,9 @@ std::optional<CalibrationProfile> CalibrationHistory::profile(qint64 id, QString
     QString why;
     const QString what =
         QCoreApplication::translate("history", "cannot read calibration %1").arg(id);
-    if (!run(q, QStringLiteral("SELECT created, profile FROM calibrations WHERE id = ?"),
-             {id}, // notr
-             what, &why))
+    const QString select =
+        QStringLiteral("SELECT created, profile FROM calibrations WHERE id = ?"); // notr
+    if (!run(q, select, {id}, what, &why))
         return failed<Result>(error, why);
     if (!q.next())
         return failed<Result>(

@@ -280,9 +280,10 @@ bool createSchema(QSqlDatabase db, bool postgres, QString* error)
     for (const QString& sql : ddl)
         if (!runDdl(q, sql, &why))
             return rollback(why);
+    const QString insert =
+        QStringLiteral("INSERT INTO schema_version (version) VALUES (?)"); // notr
     if (version.isNull() &&
-        !run(q, QStringLiteral("INSERT INTO schema_version (version) VALUES (?)"),
-             {kSchemaVersion}, // notr
+        !run(q, insert, {kSchemaVersion},
              QCoreApplication::translate("history", "cannot write the schema version"), &why))
         return rollback(why);
     if (!db.commit())

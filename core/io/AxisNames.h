@@ -20,9 +20,10 @@ std::optional<std::array<int, 3>> columns(const std::vector<QByteArrayView>& nam
 /// A name without the double quotes around it and the blanks inside them.
 QByteArrayView unquoted(QByteArrayView name);
 
-/// What the rule accepts, for messages.
-constexpr const char* kAccepted = "x,y,z, mx,my,mz, magx,…, bx,…, b1x,…, fieldx,… (optionally "
-                                  "with a unit: x_nT, mx [uT])";
+/// What the rule accepts, for messages (QCoreApplication::translate("recordings", kAccepted)).
+constexpr const char* kAccepted = QT_TRANSLATE_NOOP(
+    "recordings", "x,y,z, mx,my,mz, magx,…, bx,…, b1x,…, fieldx,… (optionally with a unit: x_nT, "
+                  "mx [uT])");
 
 } // namespace axisnames
 } // namespace magbench

@@ -68,6 +68,8 @@ std::optional<Recording> read(const QString& path, Reference reference, QString*
                               const QString& extraColumn, std::vector<double>* extra,
                               bool* missingExtra)
 {
+    if (missingExtra)
+        *missingExtra = false;
     try {
         const auto table = csv::read(path, error);
         if (!table)
@@ -93,11 +95,11 @@ std::optional<Recording> fromTable(const CsvTable& table, const QString& path, R
     if (!table.header.isEmpty()) {
         const auto named = axisColumns(table);
         if (!named) {
-            setError(
-                error,
-                QCoreApplication::translate("recordings", "%1: the header (%2) has no x, y, z "
-                                                          "columns (names taken: %3)")
-                    .arg(path, table.header.join(','), QString::fromUtf8(axisnames::kAccepted)));
+            setError(error,
+                     QCoreApplication::translate("recordings", "%1: the header (%2) has no x, y, z "
+                                                               "columns (names taken: %3)")
+                         .arg(path, table.header.join(','),
+                              QCoreApplication::translate("recordings", axisnames::kAccepted)));
             return std::nullopt;
         }
         xyz = *named;

@@ -1273,6 +1273,10 @@
         <source>none named</source>
         <translation>没有命名的列</translation>
     </message>
+    <message>
+        <source>x,y,z, mx,my,mz, magx,…, bx,…, b1x,…, fieldx,… (optionally with a unit: x_nT, mx [uT])</source>
+        <translation>x,y,z, mx,my,mz, magx,…, bx,…, b1x,…, fieldx,…（可带单位：x_nT, mx [uT]）</translation>
+    </message>
 </context>
 <context>
     <name>reference</name>
