@@ -648,7 +648,7 @@
     <message>
         <source>within %1 … %2</source>
         <extracomment>a range of a gate: &quot;within 22000 nT … 67000 nT&quot;</extracomment>
-        <translation>在 %1 … %2 之内</translation>
+        <translation>%1 … %2 之间</translation>
     </message>
     <message>
         <source>%1: %2 (needs %3)</source>
