@@ -404,7 +404,7 @@
     <message>
         <source> and </source>
         <extracomment>joins the names of parameters that trade off: &quot;kx and qx_nT&quot;</extracomment>
-        <translation>和</translation>
+        <translation>、</translation>
     </message>
     <message>
         <source>The data can barely tell apart %1.</source>
@@ -416,31 +416,31 @@
     </message>
     <message>
         <source> The field kept one fixed angle to the sensor axis (%1, %2, %3): the sensor was turned about that axis only.</source>
-        <translation> 磁场与传感器轴 (%1, %2, %3) 保持固定夹角：传感器只绕该轴转动过。</translation>
+        <translation>磁场与传感器轴 (%1, %2, %3) 保持固定夹角：传感器只绕该轴转动过。</translation>
     </message>
     <message>
         <source> Rotate the sensor about a second axis as well (tip it nose up and down, or roll it) so that the field moves along every sensor axis, or hold the offsets at values measured separately (magbench-cli: --fix-offset X,Y,Z).</source>
-        <translation> 请再绕第二个轴转动传感器（俯仰或横滚），使磁场沿传感器的每个轴变化，或将零偏固定为单独测得的值（magbench-cli：--fix-offset X,Y,Z）。</translation>
+        <translation>请再绕第二个轴转动传感器（俯仰或横滚），使磁场沿传感器的每个轴变化，或将零偏固定为单独测得的值（magbench-cli：--fix-offset X,Y,Z）。</translation>
     </message>
     <message>
         <source> Rotate the sensor about a second axis as well (tip it nose up and down, or roll it) so that the field moves along every sensor axis.</source>
-        <translation> 请再绕第二个轴转动传感器（俯仰或横滚），使磁场沿传感器的每个轴变化。</translation>
+        <translation>请再绕第二个轴转动传感器（俯仰或横滚），使磁场沿传感器的每个轴变化。</translation>
     </message>
     <message>
         <source>The orientations covered cannot pin down %1: leaving out one region of them moves each by %2 σ or more (%3 by %4 σ without %5). Turn the sensor into the directions still missing.</source>
-        <translation>已覆盖的姿态无法确定 %1：留出其中一个区域会使它们各自变化 %2 σ 或更多（去掉%5时 %3 变化 %4 σ）。请将传感器转向仍缺失的方向。</translation>
+        <translation>已覆盖的姿态无法确定 %1：留出其中一个区域会使它们各自变化 %2 σ 或更多（去掉 %5 时 %3 变化 %4 σ）。请将传感器转向仍缺失的方向。</translation>
     </message>
     <message>
         <source>The orientations covered cannot pin down %1: only %2 fix %3. Turn the sensor into the directions still missing.</source>
-        <translation>已覆盖的姿态无法确定 %1：只有%2能确定 %3。请将传感器转向仍缺失的方向。</translation>
+        <translation>已覆盖的姿态无法确定 %1：只有 %2 能确定 %3。请将传感器转向仍缺失的方向。</translation>
     </message>
     <message>
         <source>%1 (only %2 fix it)</source>
-        <translation>%1（只有%2能确定它）</translation>
+        <translation>%1（只有 %2 能确定它）</translation>
     </message>
     <message>
         <source>%1 (moves by %2, %3 σ, without %4)</source>
-        <translation>%1（去掉%4时变化 %2，%3 σ）</translation>
+        <translation>%1（去掉 %4 时变化 %2，%3 σ）</translation>
     </message>
     <message>
         <source>larger of white-noise and delete-a-block jackknife over %1 stretches of consecutive samples; unstable parameters at least their largest change without an orientation region</source>
@@ -472,7 +472,7 @@
     </message>
     <message>
         <source>without %1 the other samples cannot fix the %2 model</source>
-        <translation>去掉%1后，其余样本无法确定 %2 模型</translation>
+        <translation>去掉 %1 后，其余样本无法确定 %2 模型</translation>
     </message>
     <message>
         <source>the samples lie in fewer than two orientation regions, so no region can be left out</source>
