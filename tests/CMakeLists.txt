@@ -1,4 +1,4 @@
-find_package(Qt6 REQUIRED COMPONENTS Test)
+find_package(Qt6 REQUIRED COMPONENTS Gui Test)
 # A sanitized build runs several times slower: its timeouts are scaled (./run.sh sets 4).
 set(MAGBENCH_TIMEOUT_SCALE 1 CACHE STRING "Factor on every test's timeout")
 function(magbench_timeout seconds out)
@@ -60,6 +60,10 @@ magbench_test(tst_bad_input)
 add_dependencies(tst_bad_input magbench-cli)
 magbench_test(tst_cli_export)
 add_dependencies(tst_cli_export magbench-cli)
+# Both command lines in Simplified Chinese (--lang zh_CN, LANG), and --json unchanged by it.
+magbench_test(tst_cli_i18n)
+add_dependencies(tst_cli_i18n magbench-cli magbench)
+target_compile_definitions(tst_cli_i18n PRIVATE MAGBENCH_GUI="$<TARGET_FILE:magbench>")
 
 # The calibration history on SQLite and on a real PostgreSQL server, which the pg fixture starts
 # before tst_history and stops after it (tests/pg/pg-fixture.sh; the spec lands in pg/spec).
@@ -79,6 +83,8 @@ add_dependencies(tst_cli_history magbench-cli)
 # The calibration certificate: pages, PDF and text; then through magbench-cli.
 magbench_test(tst_report)
 target_link_libraries(tst_report PRIVATE magbench_report)
+magbench_test(tst_report_i18n)
+target_link_libraries(tst_report_i18n PRIVATE magbench_report)
 magbench_test(tst_cli_report)
 add_dependencies(tst_cli_report magbench-cli)
 
@@ -90,7 +96,7 @@ add_test(NAME tst_gui COMMAND tst_gui)
 set_tests_properties(tst_gui PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT ${T_300})
 # The window as a bench must be (guards, sessions, reference, verdict), and its link's words.
 foreach(suite tst_gui_outputs tst_gui_session tst_gui_link tst_gui_help tst_gui_results
-        tst_gui_cloud tst_gui_plots)
+        tst_gui_cloud tst_gui_plots tst_gui_i18n)
     add_executable(${suite} ${suite}.cpp GuiTestSupport.h)
     target_link_libraries(${suite} PRIVATE magbench_ui magbench_report Qt6::Test)
     target_compile_definitions(${suite} PRIVATE MAGBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -101,10 +107,32 @@ endforeach()
 # The 3-D view's suite runs the program too (--tab, --dialog).
 target_compile_definitions(tst_gui_cloud PRIVATE MAGBENCH_GUI="$<TARGET_FILE:magbench>")
 add_dependencies(tst_gui_cloud magbench)
+# The window in Chinese reads its charts' titles and legends, and runs the program (--lang).
+find_package(Qt6 REQUIRED COMPONENTS Charts)
+target_link_libraries(tst_gui_i18n PRIVATE Qt6::Charts)
+target_compile_definitions(tst_gui_i18n PRIVATE MAGBENCH_GUI="$<TARGET_FILE:magbench>")
+add_dependencies(tst_gui_i18n magbench)
 
 # The translations: complete, current, and no prose literal left unmarked.
 magbench_test(tst_translations)
 target_compile_definitions(tst_translations PRIVATE MAGBENCH_LUPDATE="$<TARGET_FILE:Qt6::lupdate>")
+
+# The Debian package: made by CPack into a temporary folder, unpacked, its programs run from there
+# with no MAGBENCH_* variable and the working directory elsewhere, then lintian,
+# desktop-file-validate and appstreamcli (packaging/README.md). A Release build's test: not in a
+# sanitized or fuzz build. It reads build/bin (CPack's install step copies from it, into its own
+# staging folder) and writes nothing in the build tree, so it runs beside the others; it takes
+# about a minute, most of it lintian's.
+if(MAGBENCH_PACKAGE_TEST AND NOT MAGBENCH_FUZZ AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+    add_executable(tst_package tst_package.cpp TestSupport.h)
+    target_link_libraries(tst_package PRIVATE magbench_core Qt6::Gui Qt6::Test)
+    target_compile_definitions(tst_package PRIVATE
+        MAGBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MAGBENCH_BINARY_DIR="${CMAKE_BINARY_DIR}")
+    add_dependencies(tst_package magbench magbench-cli magbench_packaging_files)
+    add_test(NAME tst_package COMMAND tst_package)
+    magbench_timeout(900 T_900)
+    set_tests_properties(tst_package PROPERTIES TIMEOUT ${T_900})
+endif()
 
 # Every suite speaks English unless it asks for another language, whatever the machine's locale.
 get_property(magbench_all_tests DIRECTORY PROPERTY TESTS)
