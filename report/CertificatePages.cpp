@@ -1,5 +1,7 @@
 #include "CertificatePages.h"
 
+#include "analysis/QualityGates.h"
+#include "field/ReferenceField.h"
 #include "fit/ParameterText.h"
 
 #include <QCoreApplication>
@@ -98,6 +100,12 @@ struct Verdict
     QColor colour, tint;
 };
 
+/// A gate as the profile keeps it (label and hint in English), its texts in the language shown.
+Gate shownGate(const QJsonObject& g)
+{
+    return gatesFromJson(QJsonArray{g}).front();
+}
+
 Verdict overallVerdict(const QJsonObject& quality)
 {
     const Colours& col = colours();
@@ -105,7 +113,7 @@ Verdict overallVerdict(const QJsonObject& quality)
     QStringList failed;
     for (const QJsonValue& v : gates) {
         if (!v.toObject().value("pass").toBool())
-            failed << v.toObject().value("label").toString();
+            failed << shownGate(v.toObject()).label;
     }
     if (!quality.contains("passed") && gates.isEmpty())
         return {QCoreApplication::translate("certificate", "NOT JUDGED", "the overall verdict"),
@@ -253,7 +261,7 @@ double drawIdentification(Canvas& c, double y, const CalibrationProfile& p)
                             ? QStringLiteral("%1 nT").arg(p.referenceFieldNt, 0, 'f', 1)
                             : notRecorded;
     if (!p.referenceSource.isEmpty())
-        reference += QStringLiteral(" — ") + p.referenceSource;
+        reference += QStringLiteral(" — ") + shownReferenceSource(p.referenceSource);
     const QString units = p.inputUnits == "nT"
                               ? QStringLiteral("nT")
                               : QCoreApplication::translate("certificate", "%1 (1 unit = %2 nT)")
@@ -466,7 +474,8 @@ double drawGates(Canvas& c, double y, const CalibrationProfile& p)
     for (const QJsonValue& v : gates) {
         const QJsonObject g = v.toObject();
         const bool pass = g.value("pass").toBool();
-        const QString label = g.value("label").toString(g.value("name").toString());
+        const Gate shown = shownGate(g);
+        const QString label = shown.label;
         if (!pass)
             c.painter().fillRect(QRectF(area.left(), y, area.width(), row), col.failTint);
         c.text(QRectF(x0, y, xValue - c.mm(40) - x0, row), Qt::AlignLeft | Qt::AlignVCenter, label,
@@ -483,7 +492,7 @@ double drawGates(Canvas& c, double y, const CalibrationProfile& p)
         if (!pass && g.contains("hint"))
             hints << QCoreApplication::translate("certificate", "→ %1: %2",
                                                  "a gate that fails: what to do")
-                         .arg(label, g.value("hint").toString());
+                         .arg(label, shown.hint);
         y += row;
     }
     if (gates.isEmpty()) {

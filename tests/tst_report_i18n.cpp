@@ -110,7 +110,13 @@ class TestReportI18n : public QObject
                 QStringLiteral("Uncertainty"),
                 QStringLiteral("Requirement"),
                 QStringLiteral("PASS"),
-                QStringLiteral("FAIL")};
+                QStringLiteral("FAIL"),
+                // Texts core makes and the profile keeps in English: shown translated.
+                QStringLiteral("orientation coverage"), // notr
+                QStringLiteral("residual rms"),         // notr
+                QStringLiteral("samples used"),         // notr
+                QStringLiteral("offset (hard iron)"),   // notr
+                QStringLiteral("identifiable")};
     }
 
     static QStringList chineseHeadings()

@@ -85,9 +85,8 @@ QList<Message> readTs(const QString& path, QString* error)
         }
     }
     if (xml.hasError())
-        *error = QStringLiteral("%1: %2 at line %3")
-                     .arg(path, xml.errorString())
-                     .arg(xml.lineNumber());
+        *error =
+            QStringLiteral("%1: %2 at line %3").arg(path, xml.errorString()).arg(xml.lineNumber());
     return out;
 }
 
@@ -128,14 +127,9 @@ bool isIdentChar(QChar c)
 /// inside the parentheses of a translation call. Lines holding `// notr` are returned in *notr.
 QList<Literal> literals(const QString& src, QSet<int>* notr)
 {
-    static const QSet<QString> calls{"tr",
-                                     "translate",
-                                     "QT_TR_NOOP",
-                                     "QT_TRANSLATE_NOOP",
-                                     "QT_TR_N_NOOP",
-                                     "QT_TRANSLATE_N_NOOP",
-                                     "QT_TRANSLATE_NOOP3",
-                                     "qtTrId"};
+    static const QSet<QString> calls{
+        "tr",           "translate",           "QT_TR_NOOP",         "QT_TRANSLATE_NOOP",
+        "QT_TR_N_NOOP", "QT_TRANSLATE_N_NOOP", "QT_TRANSLATE_NOOP3", "qtTrId"};
     QList<Literal> out;
     QList<bool> parens; // for each open '(': is it a translation call's?
     int line = 1;
@@ -275,6 +269,7 @@ class TestTranslations : public QObject
 private Q_SLOTS:
     void everyMessageIsTranslated_data();
     void everyMessageIsTranslated();
+    void oneTranslationPerText();
     void catalogueIsWhatLupdateFinds_data();
     void catalogueIsWhatLupdateFinds();
     void noProseLiteralIsUnmarked_data();
@@ -315,7 +310,8 @@ void TestTranslations::everyMessageIsTranslated()
             } else if (placeholders(t) != placeholders(m.source) &&
                        !(m.numerus && placeholders(t + "%n") == placeholders(m.source))) {
                 problems << QStringLiteral("placeholders %1 against %2  ")
-                                .arg(placeholders(t).join(','), placeholders(m.source).join(',')) +
+                                    .arg(placeholders(t).join(','),
+                                         placeholders(m.source).join(',')) +
                                 where;
                 ok = false;
             } else if (hasAccelerator(m.source) && !hasAccelerator(t)) {
@@ -327,10 +323,36 @@ void TestTranslations::everyMessageIsTranslated()
     }
     qInfo("%s: %lld messages, %d finished", qPrintable(QFileInfo(path).fileName()),
           static_cast<long long>(messages.size()), finished);
-    QVERIFY2(problems.isEmpty(), qPrintable(QStringLiteral("%1 of %2 messages:\n  ")
-                                                .arg(problems.size())
-                                                .arg(messages.size()) +
-                                            problems.join(QStringLiteral("\n  "))));
+    QVERIFY2(
+        problems.isEmpty(),
+        qPrintable(
+            QStringLiteral("%1 of %2 messages:\n  ").arg(problems.size()).arg(messages.size()) +
+            problems.join(QStringLiteral("\n  "))));
+}
+
+void TestTranslations::oneTranslationPerText()
+{
+    // One term per concept: a text of two words or more (with the same disambiguation) reads the
+    // same in every catalogue. A single word may rightly differ with its place (a column title
+    // against a trace's name).
+    QHash<QString, QSet<QString>> seen;
+    for (const Part& p : parts()) {
+        QString error;
+        for (const Message& m : readTs(tsPath(p.name), &error)) {
+            if (isProse(m.source) || m.source.trimmed().contains(QLatin1Char(' ')))
+                seen[m.source + QStringLiteral("  [") + m.comment + ']']
+                    << m.translations.join('|');
+        }
+        QVERIFY2(error.isEmpty(), qPrintable(error));
+    }
+    QStringList differing;
+    for (auto it = seen.cbegin(); it != seen.cend(); ++it) {
+        if (it.value().size() > 1)
+            differing << it.key() + QStringLiteral(" → ") +
+                             QStringList(it.value().values()).join(" / ");
+    }
+    QVERIFY2(differing.isEmpty(), qPrintable(QStringLiteral("translated differently:\n  ") +
+                                             differing.join(QStringLiteral("\n  "))));
 }
 
 void TestTranslations::catalogueIsWhatLupdateFinds_data()
@@ -357,8 +379,8 @@ void TestTranslations::catalogueIsWhatLupdateFinds()
     args << dirs << "-ts" << fresh;
     lupdate.start(QStringLiteral(MAGBENCH_LUPDATE), args);
     QVERIFY2(lupdate.waitForFinished(120000), "lupdate did not finish");
-    const QString said = QString::fromUtf8(lupdate.readAllStandardOutput() +
-                                           lupdate.readAllStandardError());
+    const QString said =
+        QString::fromUtf8(lupdate.readAllStandardOutput() + lupdate.readAllStandardError());
     QCOMPARE(lupdate.exitCode(), 0);
     // "Found N source text(s) (M new and K already existing)": lupdate's own count.
     const auto found = QRegularExpression(QStringLiteral("Found (\\d+) source text")).match(said);
@@ -379,8 +401,8 @@ void TestTranslations::catalogueIsWhatLupdateFinds()
     }
     for (const Message& m : before) {
         if (!nowKeys.contains(m.key()))
-            problems << QStringLiteral("no longer in the sources  %1: \"%2\"")
-                            .arg(m.context, m.source);
+            problems
+                << QStringLiteral("no longer in the sources  %1: \"%2\"").arg(m.context, m.source);
     }
     qInfo("%s: lupdate finds %s source texts; the .ts holds %lld", qPrintable(part),
           qPrintable(found.captured(1)), static_cast<long long>(before.size()));

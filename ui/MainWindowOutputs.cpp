@@ -8,6 +8,7 @@
 #include "ConnectionPanel.h"
 #include "ExportDialog.h"
 #include "HistoryPanel.h"
+#include "field/ReferenceField.h"
 #include "io/AtomicFile.h"
 #include "profile/CalibrationProfile.h"
 
@@ -369,7 +370,7 @@ std::optional<CalibrationProfile> MainWindow::currentProfile(QString* error) con
         *fit, m_file ? m_file->run->units : InputUnits{}, m_connection->sensorId(),
         fit->fit.fieldKnown && reference
             ? reference->second
-            : QStringLiteral("unknown (scale not absolute)")); // notr: stored
+            : notAbsoluteReferenceSource()); // kept in the profile, in English
     p.operatorName = m_connection->operatorName();
     if (m_file)
         p.recording = m_file->path;

@@ -204,19 +204,14 @@ int runCalibrate(const QStringList& args)
                         "cli::calibrate", "--field column: needs the column's name (column:NAME)"),
                     kUsageError);
     // The source as the profile keeps it (English); the summary says it translated.
-    const QString columnSource = QStringLiteral("reference magnetometer, column %1"); // notr
     const auto field = fieldColumn ? std::optional<ReferenceField>(ReferenceField{
-                                         std::nullopt, columnSource.arg(fieldSpec.mid(7))})
+                                         std::nullopt, columnReferenceSource(fieldSpec.mid(7))})
                                    : resolveReference(fieldSpec, &error);
     if (!field)
         return fail(QCoreApplication::translate("cli::calibrate", "--field: %1").arg(error),
                     kUsageError);
     options.fit.fieldNt = field->nt;
-    const QString shownSource =
-        fieldColumn
-            ? QCoreApplication::translate("cli::calibrate", "reference magnetometer, column %1")
-                  .arg(fieldSpec.mid(7))
-            : field->source;
+    const QString shownSource = shownReferenceSource(field->source);
 
     const RecordingCalibration run = calibrateRecording(files[0], parser.value("units"), options,
                                                         fieldColumn ? fieldSpec.mid(7) : QString());
@@ -227,9 +222,8 @@ int runCalibrate(const QStringList& args)
     const CalibrationResult& judged = result;
     CalibrationProfile profile = CalibrationProfile::fromCalibration(
         judged, units, parser.value("sensor-id"),
-        result.fit.fieldKnown
-            ? field->source
-            : QStringLiteral("unknown (scale not absolute)")); // notr: kept in the profile
+        result.fit.fieldKnown ? field->source
+                              : notAbsoluteReferenceSource()); // kept in the profile, in English
     profile.operatorName = parser.value("operator");
     profile.recording = QFileInfo(files[0]).absoluteFilePath();
     const auto writing = std::chrono::steady_clock::now();

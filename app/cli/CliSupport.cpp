@@ -410,7 +410,9 @@ QString ladderTable(const CalibrationResult& r)
         s += (row.model == r.fit.model ? QStringLiteral("  → ") : QStringLiteral("    ")) +
              padded(scalarmodel::name(row.model), 10);
         if (!row.ok) {
-            s += QCoreApplication::translate("cli::support", "failed: %1").arg(row.error) +
+            s += QCoreApplication::translate("cli::support", "failed: %1",
+                                             "a fit that could not run")
+                     .arg(row.error) +
                  QLatin1Char('\n');
             continue;
         }

@@ -2,6 +2,7 @@
 #include "Commands.h"
 
 #include "calibration/BenchController.h"
+#include "field/ReferenceField.h"
 #include "io/Units.h"
 #include "profile/CalibrationProfile.h"
 
@@ -136,7 +137,7 @@ int runDemo(const QStringList& args)
           << "\n";
     const CalibrationProfile profile = CalibrationProfile::fromCalibration(
         result, nt, QStringLiteral("SIM-%1").arg(seed),
-        QStringLiteral("given (the simulator's field)")); // notr: kept in the profile
+        simulatorGivenReferenceSource()); // kept in the profile, in English
     if (!profile.save(parser.value("out"), &error))
         return fail(error);
     const PaperParams truth = c.sensor.params;

@@ -1,6 +1,7 @@
 #include "CliSupport.h"
 #include "Commands.h"
 
+#include "field/ReferenceField.h"
 #include "history/CalibrationHistory.h"
 #include "profile/CalibrationProfile.h"
 
@@ -30,26 +31,6 @@ QString text(double v, int precision = 10)
 QString timeText(const QDateTime& t)
 {
     return t.toUTC().toString(Qt::ISODate);
-}
-
-/// A profile's reference source (English, as stored) in the language of the output, when it
-/// is one that magbench-cli itself writes; others as they are.
-QString shownSource(const QString& stored)
-{
-    static const char* const sources[] = {
-        QT_TRANSLATE_NOOP("cli::history", "unknown (scale not absolute)"),
-        QT_TRANSLATE_NOOP("cli::history", "given (the simulator's field)"),
-    };
-    for (const char* s : sources) {
-        if (stored == QLatin1String(s))
-            return QCoreApplication::translate("cli::history", s);
-    }
-    static const QRegularExpression column(
-        QStringLiteral("^reference magnetometer, column (.*)$")); // notr: as stored
-    if (const auto m = column.match(stored); m.hasMatch())
-        return QCoreApplication::translate("cli::history", "reference magnetometer, column %1")
-            .arg(m.captured(1));
-    return stored;
 }
 
 QString passedText(const std::optional<bool>& passed)
@@ -197,7 +178,7 @@ int show(const CalibrationHistory& h, qint64 id, bool json)
                        .arg(text(q.value("residual_rms_nT").toDouble(std::nan("")), 4)))
           << field(QCoreApplication::translate("cli::history", "reference"),
                    QCoreApplication::translate("cli::history", "%1 nT (%2)")
-                       .arg(text(p->referenceFieldNt, 8), shownSource(p->referenceSource)))
+                       .arg(text(p->referenceFieldNt, 8), shownReferenceSource(p->referenceSource)))
           << field(QCoreApplication::translate("cli::history", "units"),
                    QCoreApplication::translate("cli::history", "%1 (%2 nT each)")
                        .arg(p->inputUnits, text(p->inputNtPerUnit)));

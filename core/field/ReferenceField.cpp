@@ -18,18 +18,36 @@ const char* const kNotAbsolute = QT_TRANSLATE_NOOP("reference", "unknown (scale 
 const char* const kSimulated =
     QT_TRANSLATE_NOOP("reference", "the simulated magnetometer's own field");
 const char* const kWmm = QT_TRANSLATE_NOOP("reference", "WMM2025 at %1: F %2 nT, I %3°, D %4°");
+const char* const kSimulatorGiven = QT_TRANSLATE_NOOP("reference", "given (the simulator's field)");
+const char* const kColumn = QT_TRANSLATE_NOOP("reference", "reference magnetometer, column %1");
 
 } // namespace
 
 QString shownReferenceSource(const QString& english)
 {
-    return language::shownFromEnglish("reference", english,
-                                      {kUnknown, kGiven, kNotAbsolute, kSimulated, kWmm});
+    return language::shownFromEnglish(
+        "reference", english,
+        {kUnknown, kGiven, kNotAbsolute, kSimulated, kWmm, kSimulatorGiven, kColumn});
 }
 
 QString simulatedReferenceSource()
 {
     return QString::fromUtf8(kSimulated);
+}
+
+QString notAbsoluteReferenceSource()
+{
+    return QString::fromUtf8(kNotAbsolute);
+}
+
+QString simulatorGivenReferenceSource()
+{
+    return QString::fromUtf8(kSimulatorGiven);
+}
+
+QString columnReferenceSource(const QString& column)
+{
+    return QString::fromUtf8(kColumn).arg(column);
 }
 
 QString wmmDirectory()

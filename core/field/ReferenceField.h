@@ -24,6 +24,12 @@ QString shownReferenceSource(const QString& english);
 
 /// "the simulated magnetometer's own field", in English: the source of the simulator's field.
 QString simulatedReferenceSource();
+/// The other sources a profile keeps, in English: "unknown (scale not absolute)" (the field fitted
+/// from the data), "given (the simulator's field)" (magbench-cli demo) and "reference
+/// magnetometer, column NAME" (calibrate --field column:NAME).
+QString notAbsoluteReferenceSource();
+QString simulatorGivenReferenceSource();
+QString columnReferenceSource(const QString& column);
 
 /// "NT" (a number of nT), "auto" (unknown) or "wmm:LAT,LON,ALT_M,DATE" (WMM2025); a message that
 /// names the problem otherwise. The WMM is read from wmmDirectory().

@@ -199,10 +199,6 @@
         <translation>--field：%1</translation>
     </message>
     <message>
-        <source>reference magnetometer, column %1</source>
-        <translation>参考磁强计，列 %1</translation>
-    </message>
-    <message>
         <source>not written: %1 holds a passing calibration (sensor %2, %3) and this one failed its gates; give another --out, or --force to replace it</source>
         <translation>未写入：%1 中是一次通过的校准（传感器 %2，%3），而本次校准未通过质量门限；请另给一个 --out，或用 --force 替换它</translation>
     </message>
@@ -574,18 +570,6 @@
     <message>
         <source>added calibration %1 of sensor %2 to the %3</source>
         <translation>已将传感器 %2 的第 %1 号校准加入 %3</translation>
-    </message>
-    <message>
-        <source>unknown (scale not absolute)</source>
-        <translation>未知（标度非绝对）</translation>
-    </message>
-    <message>
-        <source>given (the simulator&apos;s field)</source>
-        <translation>给定（模拟器的磁场）</translation>
-    </message>
-    <message>
-        <source>reference magnetometer, column %1</source>
-        <translation>参考磁强计，列 %1</translation>
     </message>
     <message>
         <source>%1 nT (%2)</source>
@@ -1183,7 +1167,7 @@
     </message>
     <message>
         <source>given</source>
-        <translation>给定值</translation>
+        <translation>给定</translation>
     </message>
     <message>
         <source>estimate ± σ</source>
@@ -1240,10 +1224,6 @@
     <message>
         <source>plausible</source>
         <translation>合理</translation>
-    </message>
-    <message>
-        <source>failed: %1</source>
-        <translation>失败：%1</translation>
     </message>
     <message>
         <source>yes</source>
@@ -1321,6 +1301,11 @@
         <source>, </source>
         <comment>between the failing gates</comment>
         <translation>、</translation>
+    </message>
+    <message>
+        <source>failed: %1</source>
+        <comment>a fit that could not run</comment>
+        <translation>失败：%1</translation>
     </message>
 </context>
 <context>

@@ -952,7 +952,7 @@
     </message>
     <message>
         <source>given</source>
-        <translation>已指定</translation>
+        <translation>给定</translation>
     </message>
     <message>
         <source>%1 (confidence %2)</source>
@@ -1286,11 +1286,11 @@
     </message>
     <message>
         <source>given</source>
-        <translation>已给定</translation>
+        <translation>给定</translation>
     </message>
     <message>
         <source>unknown (scale not absolute)</source>
-        <translation>未知（比例非绝对）</translation>
+        <translation>未知（标度非绝对）</translation>
     </message>
     <message>
         <source>the simulated magnetometer&apos;s own field</source>
@@ -1307,6 +1307,14 @@
     <message>
         <source>&quot;%1&quot;: give a field in nT, auto, or wmm:LAT,LON,ALT_M,DATE</source>
         <translation>“%1”：请给出以 nT 为单位的磁场、auto 或 wmm:LAT,LON,ALT_M,DATE</translation>
+    </message>
+    <message>
+        <source>given (the simulator&apos;s field)</source>
+        <translation>给定（模拟器的磁场）</translation>
+    </message>
+    <message>
+        <source>reference magnetometer, column %1</source>
+        <translation>参考磁强计，列 %1</translation>
     </message>
 </context>
 <context>
