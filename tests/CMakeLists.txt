@@ -81,9 +81,9 @@ magbench_test(tst_cli_history)
 add_dependencies(tst_cli_history magbench-cli)
 
 # The calibration certificate: pages, PDF and text; then through magbench-cli.
-magbench_test(tst_report)
+magbench_test(tst_report ReportTestSupport.h)
 target_link_libraries(tst_report PRIVATE magbench_report)
-magbench_test(tst_report_i18n)
+magbench_test(tst_report_i18n ReportTestSupport.h)
 target_link_libraries(tst_report_i18n PRIVATE magbench_report)
 magbench_test(tst_cli_report)
 add_dependencies(tst_cli_report magbench-cli)

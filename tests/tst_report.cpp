@@ -1,4 +1,5 @@
 #include "Certificate.h"
+#include "ReportTestSupport.h"
 #include "calibration/Calibration.h"
 #include "fit/ParameterText.h"
 #include "io/RecordingCsv.h"
@@ -19,6 +20,7 @@
 #include <random>
 
 using namespace magbench;
+using reporttest::calibrated;
 
 /// The calibration certificate: its pages, its PDF and its text, from calibrations of real
 /// recordings (tests/data).
@@ -28,29 +30,6 @@ class TestReport : public QObject
 
     QTemporaryDir m_dir;
     CertificateInput m_pass, m_fail;
-
-    static CertificateInput calibrated(const QString& name, const QString& sensorId)
-    {
-        const QString path = QStringLiteral(MAGBENCH_SOURCE_DIR "/tests/data/") + name;
-        QString error;
-        const auto rec = recordingcsv::read(path, recordingcsv::Reference::Optional, &error);
-        if (!rec)
-            qFatal("%s", qPrintable(error));
-        const auto units = units::guess(rec->output, &error);
-        if (!units)
-            qFatal("%s", qPrintable(error));
-        CertificateInput input;
-        input.t = rec->time;
-        input.rawNt = units->toNt(rec->output);
-        const CalibrationResult r = calibrate(input.rawNt, CalibrationOptions{});
-        if (!r.ok)
-            qFatal("%s", qPrintable(r.error));
-        input.profile = CalibrationProfile::fromCalibration(
-            r, *units, sensorId, QStringLiteral("unknown (scale not absolute)"));
-        input.profile.operatorName = QStringLiteral("A. Technician");
-        input.profile.recording = path;
-        return input;
-    }
 
     /// Share of the pixels in a region that are not white.
     static double ink(const QImage& image, const QRectF& region)

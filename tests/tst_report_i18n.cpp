@@ -1,4 +1,5 @@
 #include "Certificate.h"
+#include "ReportTestSupport.h"
 #include "calibration/Calibration.h"
 #include "io/Language.h"
 #include "io/RecordingCsv.h"
@@ -17,6 +18,7 @@
 #include <algorithm>
 
 using namespace magbench;
+using reporttest::calibrated;
 
 /// The calibration certificate in English and in Simplified Chinese: every text fits where it
 /// is drawn in both, the Chinese one is Chinese (its headings, in the PDF's own text too), and
@@ -27,29 +29,6 @@ class TestReportI18n : public QObject
 
     QTemporaryDir m_dir;
     CertificateInput m_pass, m_fail;
-
-    static CertificateInput calibrated(const QString& name, const QString& sensorId)
-    {
-        const QString path = QStringLiteral(MAGBENCH_SOURCE_DIR "/tests/data/") + name;
-        QString error;
-        const auto rec = recordingcsv::read(path, recordingcsv::Reference::Optional, &error);
-        if (!rec)
-            qFatal("%s", qPrintable(error));
-        const auto units = units::guess(rec->output, &error);
-        if (!units)
-            qFatal("%s", qPrintable(error));
-        CertificateInput input;
-        input.t = rec->time;
-        input.rawNt = units->toNt(rec->output);
-        const CalibrationResult r = calibrate(input.rawNt, CalibrationOptions{});
-        if (!r.ok)
-            qFatal("%s", qPrintable(r.error));
-        input.profile = CalibrationProfile::fromCalibration(
-            r, *units, sensorId, QStringLiteral("unknown (scale not absolute)")); // notr
-        input.profile.operatorName = QStringLiteral("A. Technician");
-        input.profile.recording = path;
-        return input;
-    }
 
     static QString allText(const CertificateInput& input)
     {
@@ -107,10 +86,8 @@ class TestReportI18n : public QObject
                 QStringLiteral("Overall verdict"),                 // notr
                 QStringLiteral("every quality gate passes"),       // notr
                 QStringLiteral("page 1 of 2"),                     // notr
-                QStringLiteral("Uncertainty"),
-                QStringLiteral("Requirement"),
-                QStringLiteral("PASS"),
-                QStringLiteral("FAIL"),
+                QStringLiteral("Uncertainty"), QStringLiteral("Requirement"),
+                QStringLiteral("PASS"), QStringLiteral("FAIL"),
                 // Texts core makes and the profile keeps in English: shown translated.
                 QStringLiteral("orientation coverage"), // notr
                 QStringLiteral("residual rms"),         // notr
