@@ -37,4 +37,13 @@ inline magbench::CertificateInput calibrated(const QString& name, const QString&
     return input;
 }
 
+/// Every text the certificate draws, page after page, one per line.
+inline QString allText(const magbench::CertificateInput& input)
+{
+    QStringList all;
+    for (const QStringList& page : magbench::certificateText(input))
+        all << page;
+    return all.join(QLatin1Char('\n'));
+}
+
 } // namespace reporttest

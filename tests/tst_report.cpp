@@ -20,6 +20,7 @@
 #include <random>
 
 using namespace magbench;
+using reporttest::allText;
 using reporttest::calibrated;
 
 /// The calibration certificate: its pages, its PDF and its text, from calibrations of real
@@ -57,14 +58,6 @@ class TestReport : public QObject
             }
         }
         return n;
-    }
-
-    static QString allText(const CertificateInput& input)
-    {
-        QStringList all;
-        for (const QStringList& page : certificateText(input))
-            all << page;
-        return all.join(QLatin1Char('\n'));
     }
 
     static int pdfPages(const QByteArray& pdf)

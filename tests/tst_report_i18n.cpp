@@ -18,6 +18,7 @@
 #include <algorithm>
 
 using namespace magbench;
+using reporttest::allText;
 using reporttest::calibrated;
 
 /// The calibration certificate in English and in Simplified Chinese: every text fits where it
@@ -29,14 +30,6 @@ class TestReportI18n : public QObject
 
     QTemporaryDir m_dir;
     CertificateInput m_pass, m_fail;
-
-    static QString allText(const CertificateInput& input)
-    {
-        QStringList all;
-        for (const QStringList& page : certificateText(input))
-            all << page;
-        return all.join(QLatin1Char('\n'));
-    }
 
     /// Every number of a text, sorted: the same in both languages whatever the word order.
     static QStringList numbers(const QString& text)
@@ -106,6 +99,19 @@ class TestReportI18n : public QObject
                 QStringLiteral("不确定度"), QStringLiteral("通过")};
     }
 
+    /// Every certificate of the suite, and one of a profile alone, fits in `lang`.
+    void everyCertificateFits(const QString& lang)
+    {
+        QString error;
+        QVERIFY2(language::install(lang, &error), qPrintable(error));
+        CertificateInput bare;
+        bare.profile = m_pass.profile;
+        for (const CertificateInput* input : {&m_pass, &m_fail, &bare}) {
+            const QStringList m = misfits(*input);
+            QVERIFY2(m.isEmpty(), qPrintable(m.join(QLatin1Char('\n'))));
+        }
+    }
+
 private Q_SLOTS:
     void initTestCase()
     {
@@ -118,32 +124,9 @@ private Q_SLOTS:
 
     void cleanup() { language::install(QStringLiteral("en")); }
 
-    void englishFits()
-    {
-        QVERIFY(language::install(QStringLiteral("en")));
-        for (const CertificateInput* input : {&m_pass, &m_fail}) {
-            const QStringList m = misfits(*input);
-            QVERIFY2(m.isEmpty(), qPrintable(m.join(QLatin1Char('\n'))));
-        }
-        CertificateInput bare;
-        bare.profile = m_pass.profile;
-        const QStringList m = misfits(bare);
-        QVERIFY2(m.isEmpty(), qPrintable(m.join(QLatin1Char('\n'))));
-    }
+    void englishFits() { everyCertificateFits(QStringLiteral("en")); }
 
-    void chineseFits()
-    {
-        QString error;
-        QVERIFY2(language::install(QStringLiteral("zh_CN"), &error), qPrintable(error));
-        for (const CertificateInput* input : {&m_pass, &m_fail}) {
-            const QStringList m = misfits(*input);
-            QVERIFY2(m.isEmpty(), qPrintable(m.join(QLatin1Char('\n'))));
-        }
-        CertificateInput bare;
-        bare.profile = m_pass.profile;
-        const QStringList m = misfits(bare);
-        QVERIFY2(m.isEmpty(), qPrintable(m.join(QLatin1Char('\n'))));
-    }
+    void chineseFits() { everyCertificateFits(QStringLiteral("zh_CN")); }
 
     void misfitsAreFound()
     {

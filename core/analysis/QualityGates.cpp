@@ -25,36 +25,25 @@ Text said(const char* source)
     return Text::of("gates", source);
 }
 
+/// A one-sided gate: passes when `value` is at least (or at most) `threshold`.
+Gate oneSided(Gate::Kind kind, QString name, Text label, double value, double threshold,
+              QString unit, Text hint)
+{
+    const bool pass = kind == Gate::Kind::AtLeast ? value >= threshold : value <= threshold;
+    return Gate{std::move(name), label.shown, value,      threshold,     0.0,         kind,
+                std::move(unit), pass,        hint.shown, label.english, hint.english};
+}
+
 Gate atLeast(QString name, Text label, double value, double threshold, QString unit, Text hint)
 {
-    Gate g{std::move(name),
-           label.shown,
-           value,
-           threshold,
-           0.0,
-           Gate::Kind::AtLeast,
-           std::move(unit),
-           value >= threshold,
-           hint.shown,
-           label.english,
-           hint.english};
-    return g;
+    return oneSided(Gate::Kind::AtLeast, std::move(name), std::move(label), value, threshold,
+                    std::move(unit), std::move(hint));
 }
 
 Gate atMost(QString name, Text label, double value, double threshold, QString unit, Text hint)
 {
-    Gate g{std::move(name),
-           label.shown,
-           value,
-           threshold,
-           0.0,
-           Gate::Kind::AtMost,
-           std::move(unit),
-           value <= threshold,
-           hint.shown,
-           label.english,
-           hint.english};
-    return g;
+    return oneSided(Gate::Kind::AtMost, std::move(name), std::move(label), value, threshold,
+                    std::move(unit), std::move(hint));
 }
 
 QString figure(double v, const QString& unit)
