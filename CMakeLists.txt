@@ -55,6 +55,9 @@ add_subdirectory(report)
 add_subdirectory(ui)
 add_subdirectory(app)
 # Install rules and the Debian package (CPack): packaging/README.md.
+# `cmake --install` and CPack take what is built and build nothing: ./run.sh package builds the
+# programs first, and a package made beside a running test suite must not rebuild its binaries.
+set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY ON)
 add_subdirectory(packaging)
 
 if(MAGBENCH_BUILD_TESTS)

@@ -20,7 +20,8 @@ set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 set(CPACK_DEBIAN_COMPRESSION_TYPE xz)
 # The libraries the programs link, found by dpkg-shlibdeps; then what they load or read without
-# linking it: Qt's platform plugins (xcb, wayland, offscreen), its SQLite driver (the calibration
+# linking it: Qt's platform plugins (xcb, offscreen; Wayland's is qt6-wayland, recommended), its
+# SQLite driver (the calibration
 # history), its own Chinese translations, and the fonts the window and the certificate use
 # (DejaVu Sans for every sign, Noto CJK for Chinese).
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
@@ -28,6 +29,8 @@ set(CPACK_DEBIAN_PACKAGE_DEPENDS
     "qt6-qpa-plugins, libqt6sql6-sqlite, qt6-translations-l10n, fonts-dejavu-core, fonts-noto-cjk")
 # A PostgreSQL history (--db postgresql://...) needs Qt's driver for it.
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS "libqt6sql6-psql")
+# A Wayland desktop runs the window natively with Qt's Wayland plugin (else through XWayland).
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "qt6-wayland")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "calibration workstation for triaxial magnetometers")
 # The extended description, after the summary; a blank line becomes Debian's " ." paragraph break.
 set(CPACK_DEBIAN_PACKAGE_DESCRIPTION "MagBench calibrates triaxial magnetometers with the error model Y = C*P*B + Q

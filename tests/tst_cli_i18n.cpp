@@ -267,6 +267,46 @@ private Q_SLOTS:
         QCOMPARE(QString::fromUtf8(zh.out).count(comma), QString::fromUtf8(en.out).count(comma));
     }
 
+    void historyJsonIsEnglish()
+    {
+        // The database's description is shown translated, and written in English.
+        const QString db = m_dir.filePath(QStringLiteral("i18n-history.sqlite"));
+        const Run zh = cli({"--lang", "zh_CN", "history", "sensors", "--db", db, "--json"});
+        QCOMPARE(zh.code, 0);
+        const QJsonObject o = QJsonDocument::fromJson(zh.out).object();
+        QCOMPARE(o.value("database").toString(), QStringLiteral("SQLite database ") + db);
+        const Run text = cli({"--lang", "zh_CN", "history", "sensors", "--db", db});
+        QCOMPARE(text.code, 0);
+        QVERIFY2(!text.out.contains("SQLite database"), text.out.constData());
+    }
+
+    void everyFormOfLangPrintsTheCertificate_data()
+    {
+        QTest::addColumn<QStringList>("lang");
+        QTest::newRow("--lang zh_CN") << QStringList{"--lang", "zh_CN"};
+        QTest::newRow("--lang=zh_CN") << QStringList{"--lang=zh_CN"};
+        QTest::newRow("-lang zh_CN") << QStringList{"-lang", "zh_CN"};
+    }
+
+    void everyFormOfLangPrintsTheCertificate()
+    {
+        // The certificate needs a QGuiApplication, whichever way the language was asked for.
+        QFETCH(QStringList, lang);
+        const QString profile = m_dir.filePath(QStringLiteral("lang-profile.json"));
+        if (!QFileInfo::exists(profile)) {
+            const Run cal =
+                cli({"calibrate", realRecording("sunsided_set2_full_sphere_hmc5883l_gauss.csv"),
+                     "--no-history", "--out", profile});
+            QVERIFY2(cal.code == 0, cal.err.constData());
+        }
+        const QString pdf = m_dir.filePath(QStringLiteral("lang.pdf"));
+        QFile::remove(pdf);
+        const Run r = cli(lang + QStringList{"report", profile, "--pdf", pdf});
+        QVERIFY2(r.code == 0 && !r.crashed, r.err.constData());
+        QVERIFY(QFileInfo(pdf).size() > 0);
+        QVERIFY2(QString::fromUtf8(r.out).contains(QStringLiteral("校准证书")), r.out.constData());
+    }
+
     void anUnknownLanguageIsAUsageError_data()
     {
         QTest::addColumn<QString>("program");

@@ -63,23 +63,10 @@ std::optional<ReferenceField> BenchSettings::resolve(QString* error) const
 {
     auto r = resolveReference(reference.spec(), error);
     if (r && reference.kind == BenchReference::Kind::Value)
-        r->source = QString::fromUtf8( // stored in the profile: English, translated when shown
-            QT_TRANSLATE_NOOP("magbench::BenchSettings", "given by the operator (bench settings)"));
+        r->source = operatorGivenReferenceSource(); // English in the profile, translated when shown
     if (r && reference.kind == BenchReference::Kind::Fitted)
         r->source.clear();
     return r;
-}
-
-QString BenchSettings::shownSource(const QString& stored)
-{
-    // Ours, else the simulator's own field (core's), else as stored (the WMM's figures).
-    const QByteArray text = stored.toUtf8();
-    for (const char* context : {"magbench::BenchSettings", "magbench::BenchController"}) {
-        const QString shown = QCoreApplication::translate(context, text.constData());
-        if (shown != stored)
-            return shown;
-    }
-    return stored;
 }
 
 QString BenchSettings::describe() const

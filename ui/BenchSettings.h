@@ -30,8 +30,6 @@ struct BenchSettings
     /// The reference as a field and its source for the profile; empty with a message when the
     /// WMM cannot be evaluated there.
     std::optional<ReferenceField> resolve(QString* error) const;
-    /// A reference's source as the profile keeps it (English), in the window's language.
-    static QString shownSource(const QString& stored);
     /// One line for the window: "reference 48 793 nT (WMM2025 at …) · units auto".
     QString describe() const;
 };

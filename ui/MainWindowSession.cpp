@@ -328,10 +328,9 @@ void MainWindow::updateVerification(double t0, double t1)
     const LiveTraces& traces = m_file ? *m_verify->recording : m_live;
     const auto bench = shownReference();
     const double reference = bench ? bench->first : m_verify->profile.referenceFieldNt;
-    const QString against =
-        bench ? (bench->second.isEmpty() ? tr("the reference")
-                                         : BenchSettings::shownSource(bench->second))
-              : tr("the profile's own reference");
+    const QString against = bench ? (bench->second.isEmpty() ? tr("the reference")
+                                                             : shownReferenceSource(bench->second))
+                                  : tr("the profile's own reference");
     const GateThresholds& gates = m_controller.options().calibration.gates;
     const double limit = gates.maxResidualNt.value_or(gates.maxResidualRelative * reference);
     const QString who = tr("%1 (sensor %2)").arg(m_verify->label, m_verify->profile.sensorId);
@@ -529,7 +528,7 @@ void MainWindow::updateBenchLine()
     if (m_file) {
         const auto r = shownReference();
         line = r ? tr("This recording was fitted to %1 nT (%2).")
-                       .arg(nT(r->first), BenchSettings::shownSource(r->second))
+                       .arg(nT(r->first), shownReferenceSource(r->second))
                  : tr("This recording was fitted without a reference (absolute scale unknown).");
     } else if (m_controller.source() == BenchController::Source::Simulated) {
         const auto r = shownReference();

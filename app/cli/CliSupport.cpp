@@ -40,11 +40,12 @@ void quietStartup(QtMsgType type, const QMessageLogContext& context, const QStri
 
 std::unique_ptr<QCoreApplication> makeApplication(int& argc, char** argv)
 {
-    // The command is the first argument that is not --lang's.
-    int command = 1;
-    while (command + 1 < argc && qstrcmp(argv[command], "--lang") == 0)
-        command += 2;
-    if (command >= argc || qstrcmp(argv[command], "report") != 0)
+    // The command is the first argument once --lang and its value (in any form) are taken out.
+    QStringList args;
+    for (int i = 0; i < argc; ++i)
+        args << QString::fromLocal8Bit(argv[i]);
+    magbench::language::takeOption(args);
+    if (args.size() < 2 || args[1] != QLatin1String("report"))
         return std::make_unique<QCoreApplication>(argc, argv);
     // The certificate draws text, which needs a QGuiApplication; headless unless told otherwise.
     if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
@@ -288,14 +289,6 @@ QString number(double v, int precision)
     return std::isfinite(v) ? QString::number(v, 'g', precision) : QStringLiteral("—");
 }
 
-/// A number as a QTextStream prints it by default (6 significant digits).
-QString streamed(double v)
-{
-    QString text;
-    QTextStream(&text) << v;
-    return text;
-}
-
 } // namespace
 
 QString formatParameters(const magbench::ParameterAssessment& a, const std::vector<double>* given,
@@ -513,6 +506,13 @@ QString calibrationSummary(const QString& file, const CalibrationResult& r, cons
                          .arg(failed.join(QCoreApplication::translate(
                              "cli::support", ", ", "between the failing gates"))))
       << "\n";
+    return text;
+}
+
+QString streamed(double v)
+{
+    QString text;
+    QTextStream(&text) << v;
     return text;
 }
 

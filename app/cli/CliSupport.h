@@ -100,6 +100,8 @@ QString formatCorrelation(const magbench::ParameterAssessment& a);
 QJsonObject shakeJson(const magbench::ShakeFigure& figure, bool inSample);
 /// The shake figure in a line or two, fields in `unit`.
 QString shakeText(const magbench::ShakeFigure& figure, magbench::DisplayUnit unit, bool inSample);
+/// A number as a QTextStream prints it by default (6 significant digits).
+QString streamed(double v);
 /// The identifiability verdict and its advice, in a line or three.
 QString formatVerdict(const magbench::ParameterAssessment& a);
 

@@ -141,12 +141,7 @@ int runDemo(const QStringList& args)
     if (!profile.save(parser.value("out"), &error))
         return fail(error);
     const PaperParams truth = c.sensor.params;
-    // The numbers as a QTextStream prints them (6 significant digits).
-    auto num = [](double v) {
-        QString t;
-        QTextStream(&t) << v;
-        return t;
-    };
+    const auto num = streamed;
     out() << QCoreApplication::translate("cli::demo", "Profile written to %1")
                  .arg(parser.value("out"))
           << "\n"

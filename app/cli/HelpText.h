@@ -71,7 +71,7 @@ inline QStringList wrap(const QString& text, int width)
                     ++j;
             }
             while (j < n && (noBreakBefore.contains(paragraph.at(j)) ||
-                             noBreakAfter.contains(paragraph.at(j - 1))))
+                             (j > i && noBreakAfter.contains(paragraph.at(j - 1)))))
                 ++j;
             while (j < n && paragraph.at(j) == QLatin1Char(' '))
                 ++j;

@@ -7,7 +7,6 @@
 
 #include <QJsonArray>
 #include <QJsonDocument>
-#include <QRegularExpression>
 
 #include <cmath>
 #include <map>
@@ -89,7 +88,7 @@ int sensors(const CalibrationHistory& h, bool json)
             a.append(QJsonObject{{"sensor_id", s.sensorId},
                                  {"calibrations", s.calibrations},
                                  {"last", timeText(s.last)}});
-        printJson({{"database", h.description()}, {"sensors", a}});
+        printJson({{"database", h.descriptionEnglish()}, {"sensors", a}});
         return 0;
     }
     if (list->empty()) {

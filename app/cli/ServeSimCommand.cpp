@@ -146,8 +146,7 @@ int runServeSim(const QStringList& args)
     if (!device.isOpen())
         return fail(device.errorString());
     out() << device.path() << Qt::endl;
-    QString rate;
-    QTextStream(&rate) << c.rateHz; // as a stream prints it
+    const QString rate = streamed(c.rateHz);
     err() << QCoreApplication::translate("cli::serve-sim",
                                          "simulated %1 magnetometer on %2 at %3 samples/s; Ctrl-C "
                                          "stops it")

@@ -20,14 +20,16 @@ const char* const kSimulated =
 const char* const kWmm = QT_TRANSLATE_NOOP("reference", "WMM2025 at %1: F %2 nT, I %3°, D %4°");
 const char* const kSimulatorGiven = QT_TRANSLATE_NOOP("reference", "given (the simulator's field)");
 const char* const kColumn = QT_TRANSLATE_NOOP("reference", "reference magnetometer, column %1");
+const char* const kOperatorGiven =
+    QT_TRANSLATE_NOOP("reference", "given by the operator (bench settings)");
 
 } // namespace
 
 QString shownReferenceSource(const QString& english)
 {
-    return language::shownFromEnglish(
-        "reference", english,
-        {kUnknown, kGiven, kNotAbsolute, kSimulated, kWmm, kSimulatorGiven, kColumn});
+    return language::shownFromEnglish("reference", english,
+                                      {kUnknown, kGiven, kNotAbsolute, kSimulated, kWmm,
+                                       kSimulatorGiven, kColumn, kOperatorGiven});
 }
 
 QString simulatedReferenceSource()
@@ -43,6 +45,11 @@ QString notAbsoluteReferenceSource()
 QString simulatorGivenReferenceSource()
 {
     return QString::fromUtf8(kSimulatorGiven);
+}
+
+QString operatorGivenReferenceSource()
+{
+    return QString::fromUtf8(kOperatorGiven);
 }
 
 QString columnReferenceSource(const QString& column)

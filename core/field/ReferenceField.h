@@ -26,8 +26,10 @@ QString shownReferenceSource(const QString& english);
 QString simulatedReferenceSource();
 /// The other sources a profile keeps, in English: "unknown (scale not absolute)" (the field fitted
 /// from the data), "given (the simulator's field)" (magbench-cli demo) and "reference
-/// magnetometer, column NAME" (calibrate --field column:NAME).
+/// magnetometer, column NAME" (calibrate --field column:NAME), "given by the operator (bench
+/// settings)" (the window's bench reference).
 QString notAbsoluteReferenceSource();
+QString operatorGivenReferenceSource();
 QString simulatorGivenReferenceSource();
 QString columnReferenceSource(const QString& column);
 

@@ -95,6 +95,7 @@ void CalibrationHistory::close()
 {
     historyconnection::remove(m_connection);
     m_description.clear();
+    m_descriptionEnglish.clear();
 }
 
 bool CalibrationHistory::open(const QString& spec, QString* error)
@@ -104,6 +105,7 @@ bool CalibrationHistory::open(const QString& spec, QString* error)
     if (!opened)
         return false;
     m_description = opened->description;
+    m_descriptionEnglish = opened->descriptionEnglish;
     return true;
 }
 

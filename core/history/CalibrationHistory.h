@@ -74,6 +74,8 @@ public:
     void close();
     /// What was opened, readable and without a password.
     QString description() const { return m_description; }
+    /// The same in English, for files and --json.
+    QString descriptionEnglish() const { return m_descriptionEnglish; }
 
     /// Stores a profile and its parameters in one transaction; the new calibration's id.
     std::optional<qint64> add(const CalibrationProfile& profile, QString* error);
@@ -94,7 +96,7 @@ public:
 
 private:
     QString m_connection; ///< the QSqlDatabase connection name, unique per instance
-    QString m_description;
+    QString m_description, m_descriptionEnglish;
 };
 
 } // namespace magbench

@@ -1,5 +1,7 @@
 #include "HistoryConnection.h"
 
+#include "io/Language.h"
+
 #include <QCoreApplication>
 #include <QDir>
 #include <QFile>
@@ -124,15 +126,25 @@ std::optional<Opened> openPostgres(const QString& name, const QString& spec, QSt
 
     Opened opened;
     opened.postgres = true;
-    const QString where =
-        host.isEmpty() ? QCoreApplication::translate("history", "the local socket") : host;
+    const language::Text where =
+        host.isEmpty()
+            ? language::Text::of("history", QT_TRANSLATE_NOOP("history", "the local socket"))
+            : language::Text::same(host);
     const QString port = url.port() > 0 ? QStringLiteral(":%1").arg(url.port()) : QString();
-    opened.description =
+    const language::Text description =
         url.userName().isEmpty()
-            ? QCoreApplication::translate("history", "PostgreSQL database \"%1\" on %2%3")
-                  .arg(dbName, where, port)
-            : QCoreApplication::translate("history", "PostgreSQL database \"%1\" on %2%3 as %4")
-                  .arg(dbName, where, port, url.userName());
+            ? language::Text::of("history",
+                                 QT_TRANSLATE_NOOP("history", "PostgreSQL database \"%1\" on %2%3"))
+                  .arg(dbName)
+                  .arg(where)
+                  .arg(port)
+            : language::Text::of("history", QT_TRANSLATE_NOOP("history", "PostgreSQL database "
+                                                                         "\"%1\" on %2%3 as %4"))
+                  .arg(dbName)
+                  .arg(where)
+                  .arg(port, url.userName());
+    opened.description = description.shown;
+    opened.descriptionEnglish = description.english;
     if (!addDriver(name, QStringLiteral("QPSQL"), QStringLiteral("libqt6sql6-psql"), error))
         return std::nullopt;
     {
@@ -197,7 +209,11 @@ std::optional<Opened> openSqlite(const QString& name, const QString& path, bool 
     }
 
     Opened opened;
-    opened.description = QCoreApplication::translate("history", "SQLite database %1").arg(shown);
+    const language::Text description =
+        language::Text::of("history", QT_TRANSLATE_NOOP("history", "SQLite database %1"))
+            .arg(shown);
+    opened.description = description.shown;
+    opened.descriptionEnglish = description.english;
     if (!addDriver(name, QStringLiteral("QSQLITE"), QStringLiteral("libqt6sql6-sqlite"), error))
         return std::nullopt;
     {

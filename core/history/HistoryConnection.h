@@ -21,6 +21,7 @@ struct Opened
 {
     bool postgres = false;
     QString description; ///< "SQLite database …" / "PostgreSQL database … on …", no password
+    QString descriptionEnglish; ///< the same in English, for --json
 };
 
 /// Adds the Qt SQL connection `name`, opens the database of `spec` (empty: `defaultPath`) and

@@ -69,12 +69,21 @@ QString nativeName(const QString& language)
                                               : QStringLiteral("English");
 }
 
-bool install(const QString& language, QString* error)
+namespace {
+
+void uninstall()
 {
     for (const auto& t : translators())
         QCoreApplication::removeTranslator(t.get());
     translators().clear();
     installed() = QStringLiteral("en");
+}
+
+} // namespace
+
+bool install(const QString& language, QString* error)
+{
+    uninstall();
     if (language == QLatin1String("en"))
         return true;
     const QStringList ours = QDir(QStringLiteral(":/i18n"))
@@ -92,6 +101,7 @@ bool install(const QString& language, QString* error)
             if (error)
                 *error = QCoreApplication::translate("language", "the translation %1 does not load")
                              .arg(file);
+            uninstall(); // all of a language or none: English, not half of each
             return false;
         }
         QCoreApplication::installTranslator(t.get());

@@ -1316,6 +1316,10 @@
         <source>reference magnetometer, column %1</source>
         <translation>参考磁强计，列 %1</translation>
     </message>
+    <message>
+        <source>given by the operator (bench settings)</source>
+        <translation>由操作员给定（校准台设置）</translation>
+    </message>
 </context>
 <context>
     <name>regions</name>

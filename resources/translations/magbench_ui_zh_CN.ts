@@ -93,13 +93,6 @@
     </message>
 </context>
 <context>
-    <name>magbench::BenchSettings</name>
-    <message>
-        <source>given by the operator (bench settings)</source>
-        <translation>由操作员给定（校准台设置）</translation>
-    </message>
-</context>
-<context>
     <name>magbench::BenchSettingsDialog</name>
     <message>
         <source>Bench settings</source>
