@@ -172,6 +172,27 @@ private Q_SLOTS:
         }
     }
 
+    void aSurrogatePairCutBetweenPiecesIsOneCharacter()
+    {
+        // UTF-16 with a character beyond the BMP in the header (a fuzzer's finding: fed byte by
+        // byte, each half of the pair became a '?').
+        const QString header = QString::fromUtf8("t,x\xf0\x9f\xa7\xb2,y,z"); // notr
+        QByteArray bytes("\xff\xfe", 2);
+        const QString text = header + QStringLiteral("\n0,1,2,3\n");
+        bytes.append(reinterpret_cast<const char*>(text.utf16()), text.size() * 2);
+        QString error;
+        const auto whole = csv::parse(QByteArrayView(bytes), "test", &error);
+        QVERIFY2(whole, qPrintable(error));
+        QCOMPARE(whole->header, header.split(','));
+        csv::Reader reader("test");
+        for (qsizetype i = 0; i < bytes.size(); ++i)
+            QVERIFY(reader.feed(QByteArrayView(bytes).sliced(i, 1)));
+        const auto fed = reader.finish(&error);
+        QVERIFY2(fed, qPrintable(error));
+        QCOMPARE(fed->header, whole->header);
+        QCOMPARE(fed->values, whole->values);
+    }
+
     void notTextIsSaidAtOnce()
     {
         QString error;

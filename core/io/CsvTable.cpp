@@ -343,7 +343,15 @@ void Reader::take(QByteArrayView input, bool final)
     QByteArray converted;
     QByteArrayView text = input;
     if (m_utf16) {
-        converted = QString(m_utf16->decode(input)).toUtf8();
+        // A surrogate pair cut between two pieces is converted whole, as in one pass.
+        QString decoded = QString(m_utf16->decode(input));
+        if (!m_highSurrogate.isNull())
+            decoded.prepend(std::exchange(m_highSurrogate, QChar()));
+        if (!final && !decoded.isEmpty() && decoded.back().isHighSurrogate()) {
+            m_highSurrogate = decoded.back();
+            decoded.chop(1);
+        }
+        converted = decoded.toUtf8();
         text = converted;
     }
     // A NUL is not text: the lines before it are read (their errors come first, as in one pass),

@@ -77,9 +77,10 @@ private:
     QByteArray m_head; ///< the first bytes, until the encoding is known
     bool m_decided = false;
     std::unique_ptr<QStringDecoder> m_utf16; ///< set when the text is UTF-16
-    QByteArray m_buf;                        ///< bytes of the line not yet complete
-    qsizetype m_scanned = 0;                 ///< bytes of m_buf known to hold no line end
-    int m_line = 0;                          ///< lines before m_buf
+    QChar m_highSurrogate;   ///< UTF-16: a pair's first half that ended the last piece
+    QByteArray m_buf;        ///< bytes of the line not yet complete
+    qsizetype m_scanned = 0; ///< bytes of m_buf known to hold no line end
+    int m_line = 0;          ///< lines before m_buf
     QString m_problem;
 };
 
