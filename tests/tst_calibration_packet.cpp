@@ -122,7 +122,7 @@ private Q_SLOTS:
     void receiverTakesAnySplit()
     {
         const QByteArray packet = testVector().toBytes();
-        const QByteArray stream = "Raw:\x75" + packet + "\x75\x54junk" + packet;
+        const QByteArray stream = "Raw:\x75," + packet + "\x75\x54junk" + packet;
         for (qsizetype cut = 0; cut <= stream.size(); ++cut) {
             const auto got = receive(stream, {cut});
             QCOMPARE(got.size(), std::size_t(2));
@@ -133,6 +133,22 @@ private Q_SLOTS:
         for (qsizetype i = 1; i < stream.size(); ++i)
             everyByte.push_back(i);
         QCOMPARE(receive(stream, everyByte).size(), std::size_t(2));
+    }
+
+    void receiverKeepsTheFirmwaresSignatureRule()
+    {
+        // After 117 only 84 goes on; any other byte starts over and is dropped, a second 117
+        // too: "117, then a whole packet" loses the packet, in NXPMotionSense and the Adafruit
+        // sketches alike. The next packet is taken.
+        const QByteArray packet = testVector().toBytes();
+        for (const QByteArray& before :
+             {QByteArray("\x75"), QByteArray("Raw:\x75"), QByteArray("\x75\x75\x75")}) {
+            QCOMPARE(receive(before + packet, {}).size(), std::size_t(0));
+            QCOMPARE(receive(before + packet + packet, {}).size(), std::size_t(1));
+        }
+        // Two: the second starts over, the packet's own 117 begins anew.
+        QCOMPARE(receive("\x75\x75" + packet, {}).size(), std::size_t(1));
+        QCOMPARE(receive("\x75x" + packet, {}).size(), std::size_t(1));
     }
 
     void receiverResynchronises()

@@ -35,7 +35,168 @@ class TestCliDevice : public QObject
         return QString::fromUtf8(device.readLine()).trimmed();
     }
 
+    /// A calibration that passes, of a simulated sensor (its errors from `seed`).
+    QString passingProfile(const QString& name, const QString& seed)
+    {
+        const QString csv = m_dir.filePath(name + ".csv");
+        const QString json = m_dir.filePath(name + ".json");
+        if (QFile::exists(json))
+            return json;
+        if (cli({"simulate", "--trajectory", "tumble", "--samples", "3000", "--noise", "20",
+                 "--params", "random", "--seed", seed, "--out", csv})
+                    .code != 0 ||
+            cli({"calibrate", csv, "--sensor-id", name, "--out", json, "--no-history"}).code != 0)
+            return {};
+        return json;
+    }
+
+    /// A firmware model served for one trial: the stored packets it reported when stopped.
+    struct Served
+    {
+        QProcess process;
+        QString port;
+        int stored() // stops it
+        {
+            process.terminate();
+            process.waitForFinished(5000);
+            const QString said = QString::fromUtf8(process.readAllStandardError());
+            return said.section("calibration packets stored: ", 1).section('\n', 0, 0).toInt();
+        }
+    };
+    static void serveFirmware(Served& s, const QString& model, int loopMs, int phase)
+    {
+        s.port =
+            serve(s.process, {"--echo", model, "--loop-ms", QString::number(loopMs), "--echo-phase",
+                              QString::number(phase), "--rate", "50", "--seconds", "120"});
+    }
+
 private Q_SLOTS:
+    void writeIsConfirmedAtAnyPhaseOfTheEchoCycle_data()
+    {
+        QTest::addColumn<QString>("model");
+        QTest::addColumn<int>("phase");
+        QTest::addColumn<QString>("listen");
+        for (const char* model : {"nxp", "adafruit"}) {
+            for (int phase : {0, 25, 49, 50, 51, 75, 82, 99, 100})
+                QTest::addRow("%s, pass %d", model, phase) << model << phase << "0";
+            for (int phase : {0, 50, 82}) // listening first sets its own phase
+                QTest::addRow("%s, pass %d, listening", model, phase) << model << phase << "2500";
+        }
+    }
+
+    void writeIsConfirmedAtAnyPhaseOfTheEchoCycle()
+    {
+        // One byte per 5 ms loop pass, the echo cycle where the row puts it: confirmed on the
+        // one attempt allowed, stored once, with the default timeout.
+        QFETCH(QString, model);
+        QFETCH(int, phase);
+        QFETCH(QString, listen);
+        const QString profile = passingProfile("SIM-A", "5");
+        QVERIFY(!profile.isEmpty());
+        Served device;
+        serveFirmware(device, model, 5, phase);
+        QVERIFY(!device.port.isEmpty());
+        const Run r = cli(
+            {"write", profile, "--port", device.port, "--attempts", "1", "--listen-ms", listen});
+        QCOMPARE(device.stored(), 1);
+        QVERIFY2(r.code == 0 && r.out.contains("Confirmed: the device echoed the calibration") &&
+                     r.out.contains("attempt 1 of 1"),
+                 r.out.constData());
+        QCOMPARE(r.out.count("Writing the calibration"), 1);
+        // What it replaced is said when it was read first.
+        QCOMPARE(r.out.contains("It replaced: hard iron (0.000, 0.000, 0.000) µT, field 50.000 µT"),
+                 listen != "0");
+    }
+
+    void writeCoversTheAdafruitCycleAtA20MsPass()
+    {
+        // The slowest phase: the packet's last byte read just after Cal1:, so that a whole new
+        // echo takes another cycle (68 + 99 passes, 3.3 s). The default timeout covers it; the
+        // old 2 s per attempt did not.
+        const QString profile = passingProfile("SIM-A", "5");
+        QVERIFY(!profile.isEmpty());
+        Served device;
+        serveFirmware(device, "adafruit", 20, 82);
+        QVERIFY(!device.port.isEmpty());
+        const Run r =
+            cli({"write", profile, "--port", device.port, "--attempts", "1", "--listen-ms", "0"});
+        QCOMPARE(device.stored(), 1);
+        QVERIFY2(r.code == 0, r.out.constData());
+        const double seconds = QString::fromUtf8(r.out)
+                                   .section("calibration ", 2)
+                                   .section(" s after", 0, 0)
+                                   .toDouble();
+        QVERIFY2(seconds > 2.0 && seconds < 6.0, r.out.constData());
+        Served slow;
+        serveFirmware(slow, "adafruit", 20, 82);
+        const Run old = cli({"write", profile, "--port", slow.port, "--attempts", "1",
+                             "--listen-ms", "0", "--timeout-ms", "2000"});
+        QCOMPARE(slow.stored(), 1); // stored, but not confirmed in time
+        QCOMPARE(old.code, 4);
+    }
+
+    void writeTellsWhatWasHeldAndNeverRewritesTheSame()
+    {
+        // Default options against the Adafruit sketch at 20 ms: A, A again, then B.
+        const QString a = passingProfile("SIM-A", "5");
+        const QString b = passingProfile("SIM-B", "9");
+        QVERIFY(!a.isEmpty() && !b.isEmpty());
+        Served device;
+        serveFirmware(device, "adafruit", 20, 0);
+        QVERIFY(!device.port.isEmpty());
+        const Run first = cli({"write", a, "--port", device.port});
+        QVERIFY2(first.code == 0 && first.out.contains("It replaced: hard iron (0.000, 0.000"),
+                 first.out.constData());
+        const Run again = cli({"write", a, "--port", device.port});
+        QVERIFY2(again.code == 0 && again.out.contains("Already held: nothing changed") &&
+                     !again.out.contains("Writing the calibration"),
+                 again.out.constData());
+        const Run other = cli({"write", b, "--port", device.port});
+        QVERIFY2(other.code == 0 && other.out.contains("Confirmed"), other.out.constData());
+        // B replaced A, not the fresh device's zeros.
+        const QString replaced = QString::fromUtf8(other.out).section("It replaced: ", 1);
+        QVERIFY2(replaced.startsWith("hard iron (") &&
+                     !replaced.startsWith("hard iron (0.000, 0.000, 0.000)"),
+                 other.out.constData());
+        QCOMPARE(device.stored(), 2); // once per write that changed something
+    }
+
+    void aDeviceThatStoresButNeverEchoesIsNotConfirmed()
+    {
+        const QString profile = passingProfile("SIM-A", "5");
+        QVERIFY(!profile.isEmpty());
+        Served device;
+        serveFirmware(device, "silent", 5, 0);
+        QVERIFY(!device.port.isEmpty());
+        const Run r = cli({"write", profile, "--port", device.port, "--attempts", "2",
+                           "--timeout-ms", "1500", "--listen-ms", "500"});
+        QCOMPARE(device.stored(), 2); // it took both: sent again only after the timeout
+        QCOMPARE(r.code, 4);
+        QVERIFY2(r.out.contains("Not confirmed: the calibration was sent (sends: 2)") &&
+                     r.out.contains("Heard since the first send:") && r.out.contains("samples: ") &&
+                     r.out.contains("no Cal1:/Cal2: line"),
+                 r.out.constData());
+    }
+
+    void aSilentDeviceIsNotAClosedPort()
+    {
+        // Not a byte back: after 3 s the link says "no data", and the second send still goes.
+        const QString profile = passingProfile("SIM-A", "5");
+        QVERIFY(!profile.isEmpty());
+        PseudoTerminal pty;
+        const Run r = cli({"write", profile, "--port", pty.slavePath(), "--attempts", "2",
+                           "--timeout-ms", "3500", "--listen-ms", "0"});
+        QCOMPARE(r.code, 4);
+        QVERIFY2(r.out.contains("sends: 2") && r.out.contains("nothing at all (not a byte)") &&
+                     !r.out.contains("not open"),
+                 r.out.constData());
+        QByteArray heard;
+        for (QByteArray b; !(b = pty.read(100000)).isEmpty();)
+            heard += b;
+        QCOMPARE(heard.size(), 2 * 68);
+        QCOMPARE(heard.first(68), heard.sliced(68));
+    }
+
     void writeRefusesAFailUnlessForced()
     {
         const QString profile = m_dir.filePath("phone.json");
@@ -56,8 +217,8 @@ private Q_SLOTS:
         const QString port =
             serve(device, {"--protocol", "motioncal", "--rate", "50", "--seconds", "30"});
         QVERIFY(!port.isEmpty());
-        const Run forced =
-            cli({"write", profile, "--port", port, "--force", "--timeout-ms", "1500"});
+        const Run forced = cli({"write", profile, "--port", port, "--force", "--timeout-ms", "1500",
+                                "--listen-ms", "0"});
         device.terminate();
         device.waitForFinished(5000);
         QCOMPARE(forced.code, 0);

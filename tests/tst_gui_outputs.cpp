@@ -77,9 +77,15 @@ private Q_SLOTS:
         QTRY_VERIFY(b.window.writeAction()->isEnabled());
         QString asked;
         bool cancel = true;
+        QString told; // what the window says after a write (a box that is not a question)
         guitest::DialogAnswerer answer([&](QWidget* w) {
             auto* box = qobject_cast<QMessageBox*>(w);
             QVERIFY(box);
+            if (box->objectName() != "writeConfirmation") {
+                told = box->text();
+                box->accept();
+                return;
+            }
             asked = box->text();
             guitest::button(box, cancel ? "Cancel" : "write")->click();
         });
@@ -96,6 +102,10 @@ private Q_SLOTS:
         QVERIFY2(asked.contains("live session (sensor SN-0042)"), qPrintable(asked));
         QVERIFY2(asked.contains("Verdict: PASS, residual"), qPrintable(asked));
         QVERIFY2(!asked.contains("unusual"), qPrintable(asked));
+        // The simulated firmware echoes what it holds (NXPMotionSense's cycle): a fresh device.
+        QVERIFY2(asked.contains("The device holds now: hard iron (0.000, 0.000, 0.000) µT, field "
+                                "50.000 µT, soft-iron diagonal (1.0000, 1.0000, 1.0000)"),
+                 qPrintable(asked));
         QTest::qWait(300);
         QVERIFY(!b.window.lastWriteBack()); // cancelled: nothing went
         cancel = false;
@@ -104,6 +114,22 @@ private Q_SLOTS:
         QTRY_VERIFY_WITH_TIMEOUT(b.window.lastWriteBack().has_value(), 10000);
         QVERIFY2(b.window.lastWriteBack()->confirmed,
                  qPrintable(b.window.lastWriteBack()->message));
+        QCOMPARE(b.window.lastWriteBack()->attempts, 1);
+        QVERIFY2(b.window.lastWriteBack()->replaced.startsWith("hard iron (0.000, 0.000, 0.000)"),
+                 qPrintable(b.window.lastWriteBack()->message));
+        QCOMPARE(b.controller.simulatedDevice()->calibrationsStored(), 1);
+        QVERIFY(told.isEmpty()); // a confirmed write is said in the status bar
+        // The same again: the device echoes it already, so nothing goes, and the window says so.
+        b.window.writeAction()->trigger();
+        QTRY_VERIFY(answer.answered() >= 3); // the question, and (at once) what came of it
+        QVERIFY2(asked.contains("The device holds now: hard iron (") &&
+                     !asked.contains("hard iron (0.000, 0.000, 0.000)"),
+                 qPrintable(asked));
+        QTRY_COMPARE_WITH_TIMEOUT(answer.answered(), 4, 10000);
+        QVERIFY2(told.startsWith("Already held: nothing changed"), qPrintable(told));
+        QVERIFY(b.window.lastWriteBack()->alreadyHeld);
+        QCOMPARE(b.window.lastWriteBack()->attempts, 0);
+        QCOMPARE(b.controller.simulatedDevice()->calibrationsStored(), 1);
 
         // Another sensor's stored calibration: asked about by name, "Write anyway" to do it.
         QString error;
@@ -118,7 +144,7 @@ private Q_SLOTS:
         QVERIFY2(error.contains("SN-OTHER"), qPrintable(error));
         cancel = true;
         b.window.writeAction()->trigger();
-        QTRY_COMPARE(answer.answered(), 3);
+        QTRY_COMPARE(answer.answered(), 5);
         QVERIFY2(asked.contains("stored calibration of sensor SN-OTHER, but the connected sensor "
                                 "is SN-0042"),
                  qPrintable(asked));
@@ -128,7 +154,7 @@ private Q_SLOTS:
         calibrate(b.window, kHmc);
         QVERIFY(b.window.checkWrite().possible);
         b.window.writeAction()->trigger();
-        QTRY_COMPARE(answer.answered(), 4);
+        QTRY_COMPARE(answer.answered(), 6);
         QVERIFY2(asked.contains("calibration of a recording"), qPrintable(asked));
         QVERIFY(!b.window.writeToDevice(&error));
     }

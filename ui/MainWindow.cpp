@@ -179,6 +179,8 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
         statusBar()->showMessage(r.message);
         if (!r.confirmed)
             QMessageBox::warning(this, tr("Calibration not confirmed"), r.message);
+        else if (r.alreadyHeld)
+            QMessageBox::information(this, tr("Nothing changed"), r.message);
     });
 
     connect(m_connection, &ConnectionPanel::simulateRequested, this, [this] { startSimulated(); });

@@ -47,6 +47,7 @@ struct WriteCheck
     bool possible = false;
     QString whyNot; ///< when it is not possible, in a sentence
     QString port, device, connectionSensor, calibration, verdict;
+    QString held; ///< what the device's last echo says it holds; empty if it has not said
     QStringList unusual;
     /// The confirmation's text: the port, both sensor ids, the verdict and residual, and why it
     /// is unusual when it is.

@@ -56,6 +56,10 @@ QString WriteCheck::text() const
             .arg(connectionSensor.isEmpty() ? QObject::tr("no sensor id typed") : connectionSensor),
         QObject::tr("Calibration: %1").arg(calibration),
         QObject::tr("Verdict: %1").arg(verdict),
+        held.isEmpty() ? QObject::tr("The device holds now: not echoed yet (it is read before "
+                                     "writing; a device that holds this calibration already is "
+                                     "not written again).")
+                       : QObject::tr("The device holds now: %1. It is replaced.").arg(held),
     };
     if (!unusual.isEmpty()) {
         lines << QString() << QObject::tr("This is unusual:");
@@ -257,6 +261,7 @@ WriteCheck MainWindow::checkWrite() const
         break;
     }
     w.verdict = verdictOf(*p);
+    w.held = m_writer->heldNow();
     if (!p->passed())
         w.unusual << tr("Its verdict is FAIL: %1.").arg(p->failedGates(false).join(tr("; ")));
     return w;

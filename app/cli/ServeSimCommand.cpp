@@ -35,6 +35,19 @@ std::optional<DeviceMotion> motionFromName(const QString& n)
     return std::nullopt;
 }
 
+std::optional<EchoModel> echoFromName(const QString& n)
+{
+    if (n == "immediate")
+        return EchoModel::Immediate;
+    if (n == "nxp")
+        return EchoModel::Nxp;
+    if (n == "adafruit")
+        return EchoModel::Adafruit;
+    if (n == "silent")
+        return EchoModel::Silent;
+    return std::nullopt;
+}
+
 } // namespace
 
 int runServeSim(const QStringList& args)
@@ -90,6 +103,22 @@ int runServeSim(const QStringList& args)
          QCoreApplication::translate(
              "cli::serve-sim", "The device's UART rate: a client at another rate reads garbage."),
          "BAUD"},
+        {"echo",
+         QCoreApplication::translate(
+             "cli::serve-sim",
+             "How the MotionCal firmware takes a calibration and echoes it: immediate (at once, "
+             "nothing periodic), nxp (NXPMotionSense: one byte per loop pass, Cal1:/Cal2: in a "
+             "cycle of about 100 passes, restarted by a write), adafruit (the Adafruit "
+             "calibration sketch: the same, not restarted) or silent (stores, never echoes)."),
+         "MODEL", "immediate"},
+        {"loop-ms",
+         QCoreApplication::translate("cli::serve-sim",
+                                     "The firmware's loop pass with --echo nxp|adafruit|silent."),
+         "MS", "20"},
+        {"echo-phase",
+         QCoreApplication::translate("cli::serve-sim",
+                                     "Where in its echo cycle the firmware starts (pass 0–100)."),
+         "N", "0"},
 
     });
     int code = 0;
@@ -109,8 +138,30 @@ int runServeSim(const QStringList& args)
                 "cli::serve-sim", "--trajectory \"%1\": use tumble, sphere, sweep, shake or yaw")
                 .arg(parser.value("trajectory")),
             kUsageError);
+    const auto echo = echoFromName(parser.value("echo"));
+    if (!echo)
+        return fail(QCoreApplication::translate(
+                        "cli::serve-sim", "--echo \"%1\": use immediate, nxp, adafruit or silent")
+                        .arg(parser.value("echo")),
+                    kUsageError);
     QString error;
     VirtualDeviceConfig c;
+    c.firmware.model = *echo;
+    c.firmware.passMs =
+        static_cast<int>(numberOption(parser, "loop-ms", 20, &error, 1, 10000).value_or(1));
+    c.firmware.startPass =
+        static_cast<int>(numberOption(parser, "echo-phase", 0, &error, 0, 100).value_or(0));
+    c.onCalibrationStored = [](const CalibrationPacket& p, int count) {
+        err() << QCoreApplication::translate(
+                     "cli::serve-sim",
+                     "stored calibration packet %1: hard iron (%2, %3, %4) µT, field %5 µT")
+                     .arg(count)
+                     .arg(p.hardIron[0])
+                     .arg(p.hardIron[1])
+                     .arg(p.hardIron[2])
+                     .arg(p.field)
+              << Qt::endl;
+    };
     c.protocol = *protocol;
     c.motion = *motion;
     c.rateHz = numberOption(parser, "rate", 100, &error, 0.01, 100000).value_or(1);
@@ -169,8 +220,10 @@ int runServeSim(const QStringList& args)
     g_stop.store(true);
     if (timer.joinable())
         timer.join();
-    err() << QCoreApplication::translate("cli::serve-sim", "sent %1 samples")
+    err() << QCoreApplication::translate("cli::serve-sim",
+                                         "sent %1 samples; calibration packets stored: %2")
                  .arg(device.samplesSent())
+                 .arg(device.calibrationsStored())
           << Qt::endl;
     return 0;
 }

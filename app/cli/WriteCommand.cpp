@@ -25,7 +25,10 @@ int runWrite(const QStringList& args)
         "cli::write",
         "Writes a profile into a device running NXPMotionSense or Adafruit Sensor_Calibration "
         "firmware: the 68-byte MotionCal packet, confirmed by the firmware's Cal1:/Cal2: echo. "
-        "Exit 0 confirmed, 1 bad profile or port, 2 usage, 4 sent but not confirmed, 5 refused: "
+        "It reads what the device echoes first: a device that holds this calibration already is "
+        "not written again, and what it held otherwise is said. The packet is sent once and "
+        "sent again only when no matching echo came within --timeout-ms. Exit 0 confirmed (or "
+        "already held), 1 bad profile or port, 2 usage, 4 sent but not confirmed, 5 refused: "
         "the calibration failed its quality gates (--force writes it anyway)."));
     parser.addPositionalArgument(
         "PROFILE.json", QCoreApplication::translate("cli::write", "The calibration profile."));
@@ -38,9 +41,17 @@ int runWrite(const QStringList& args)
          QCoreApplication::translate("cli::write", "How often to send before giving up."), "N",
          "3"},
         {"timeout-ms",
+         QCoreApplication::translate(
+             "cli::write",
+             "How long to wait for a matching echo after each send. The default covers the "
+             "slowest known firmware: the Adafruit calibration sketch reads one byte per loop "
+             "pass and echoes in a cycle of its own, 3.4 s at a 20 ms pass (6 s: up to 35 ms)."),
+         "MS", QString::number(CalibrationWriter::kDefaultTimeoutMs)},
+        {"listen-ms",
          QCoreApplication::translate("cli::write",
-                                     "How long to wait for the echo of each attempt."),
-         "MS", "2000"},
+                                     "How long to listen for what the device holds before "
+                                     "sending (0: send at once, without asking)."),
+         "MS", QString::number(CalibrationWriter::kDefaultListenMs)},
         {"force", QCoreApplication::translate("cli::write",
                                               "Write a calibration whose quality gates failed.")},
 
@@ -60,8 +71,12 @@ int runWrite(const QStringList& args)
         static_cast<qint32>(numberOption(parser, "baud", 115200, &error, 50, 1e7).value_or(0));
     const int attempts =
         static_cast<int>(numberOption(parser, "attempts", 3, &error, 1, 100).value_or(0));
-    const int timeoutMs =
-        static_cast<int>(numberOption(parser, "timeout-ms", 2000, &error, 50, 600000).value_or(0));
+    const int timeoutMs = static_cast<int>(
+        numberOption(parser, "timeout-ms", CalibrationWriter::kDefaultTimeoutMs, &error, 50, 600000)
+            .value_or(0));
+    const int listenMs = static_cast<int>(
+        numberOption(parser, "listen-ms", CalibrationWriter::kDefaultListenMs, &error, 0, 600000)
+            .value_or(0));
     if (!error.isEmpty())
         return fail(error, kUsageError);
 
@@ -107,7 +122,7 @@ int runWrite(const QStringList& args)
             QCoreApplication::quit();
         } else if (s == LinkState::Open && !started) {
             started = true;
-            writer.write(*packet, attempts, timeoutMs);
+            writer.write(*packet, attempts, timeoutMs, listenMs);
         }
     });
     QObject::connect(&writer, &CalibrationWriter::progress,

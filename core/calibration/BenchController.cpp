@@ -60,6 +60,9 @@ VirtualDeviceConfig BenchController::simulatedBench(double rateHz, double speed,
     c.sensor.params = PaperParams::random(seed);
     c.sensor.noiseNt = 30.0;
     c.sensor.field = {50000.0, 60.0 * M_PI / 180.0, 0.0};
+    // Its firmware echoes as NXPMotionSense does, at a brisk loop: a Cal1:/Cal2: pair every
+    // half second, a written calibration echoed as soon as its 68 bytes are read (0.34 s).
+    c.firmware = {EchoModel::Nxp, 5, 0};
     return c;
 }
 

@@ -125,22 +125,33 @@ std::optional<CalibrationPacket> CalibrationPacket::fromBytes(QByteArrayView byt
     return c;
 }
 
-QByteArray CalibrationPacket::echoLines() const
+QByteArray CalibrationPacket::cal1Line() const
 {
     float cal1[10];
     std::memcpy(cal1, accelOffsets.data(), sizeof(float) * 3);
     std::memcpy(cal1 + 3, gyroOffsets.data(), sizeof(float) * 3);
     std::memcpy(cal1 + 6, hardIron.data(), sizeof(float) * 3);
     cal1[9] = field;
+    QByteArray out("Cal1:");
+    appendList(out, cal1, 10, 3);
+    out.append("\r\n");
+    return out;
+}
+
+QByteArray CalibrationPacket::cal2Line() const
+{
     // The firmware prints its soft-iron matrix row-major: f10 f13 f14 / f13 f11 f15 / f14 f15 f12.
     const float cal2[9] = {invW[0], invW[3], invW[4], invW[3], invW[1],
                            invW[5], invW[4], invW[5], invW[2]};
-    QByteArray out("Cal1:");
-    appendList(out, cal1, 10, 3);
-    out.append("\r\nCal2:");
+    QByteArray out("Cal2:");
     appendList(out, cal2, 9, 4);
     out.append("\r\n");
     return out;
+}
+
+QByteArray CalibrationPacket::echoLines() const
+{
+    return cal1Line() + cal2Line();
 }
 
 std::uint16_t CalibrationPacket::crc16(QByteArrayView bytes, std::uint16_t crc)
@@ -191,11 +202,10 @@ void CalibrationPacket::Receiver::feed(QByteArrayView bytes,
             continue;
         }
         if (m_count == 1) {
-            // NXPMotionSense keeps waiting for 84 here and drops other bytes; restarting is
-            // stricter only for a packet with junk between its two signature bytes.
+            // The firmwares' rule: 84 after 117, or start over without this byte.
             if (b == kMagic1)
                 m_buf[m_count++] = b;
-            else if (b != kMagic0)
+            else
                 m_count = 0;
             continue;
         }

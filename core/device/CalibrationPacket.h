@@ -44,6 +44,9 @@ public:
     /// The firmware's echo after storing: "Cal1:" with 3 decimals, "Cal2:" (invW row-major)
     /// with 4, each ending CR LF, as Arduino's Serial.print(x, digits) writes them.
     QByteArray echoLines() const;
+    /// The two lines of echoLines() one at a time (a firmware may print them passes apart).
+    QByteArray cal1Line() const;
+    QByteArray cal2Line() const;
 
     /// CRC-16/MODBUS (reflected polynomial 0xA001, init 0xFFFF); check("123456789") = 0x4B37.
     static std::uint16_t crc16(QByteArrayView bytes, std::uint16_t crc = 0xffff);
@@ -54,9 +57,11 @@ public:
     bool operator==(const CalibrationPacket&) const = default;
 
     /// The firmware's receiving side: bytes arrive one at a time or in any chunks; a packet
-    /// starts with 0x75 0x54 and is taken when all 68 bytes give CRC 0. After a bad CRC it
-    /// looks for 0x75 0x54 inside the bytes it holds (or a 0x75 as the last byte) and goes on
-    /// from there, as NXPMotionSense and the Adafruit sketches do.
+    /// starts with 0x75 0x54 and is taken when all 68 bytes give CRC 0. After a 0x75 any byte
+    /// but 0x54 starts it over, and is dropped (a second 0x75 too: "0x75, then a whole packet"
+    /// loses the packet). After a bad CRC it looks for 0x75 0x54 inside the bytes it holds (or a
+    /// 0x75 as the last byte) and goes on from there. All as NXPMotionSense and the Adafruit
+    /// sketches do.
     class Receiver
     {
     public:

@@ -3,150 +3,338 @@
 #include "DeviceSession.h"
 
 #include <cmath>
-#include <cstring>
 
 #include <QCoreApplication>
 
 namespace magbench {
+namespace {
+
+/// What a packet's Cal1: and Cal2: lines hold, in the order the firmware prints them.
+void expectedLines(const CalibrationPacket& sent, double cal1[10], double cal2[9])
+{
+    for (int i = 0; i < 3; ++i) {
+        cal1[i] = sent.accelOffsets[i];
+        cal1[3 + i] = sent.gyroOffsets[i];
+        cal1[6 + i] = sent.hardIron[i];
+    }
+    cal1[9] = sent.field;
+    const auto& w = sent.invW;
+    const double soft[9] = {w[0], w[3], w[4], w[3], w[1], w[5], w[4], w[5], w[2]};
+    std::copy(soft, soft + 9, cal2);
+}
+
+QString number(double v, int digits)
+{
+    return QString::number(v, 'f', digits);
+}
+
+} // namespace
+
+bool echoLineConfirms(const CalibrationPacket& sent, const DeviceEvent& line, double* worst,
+                      QString* why)
+{
+    double cal1[10], cal2[9];
+    expectedLines(sent, cal1, cal2);
+    const bool isCal1 = line.kind == DeviceEvent::Kind::Cal1;
+    const double* expected = isCal1 ? cal1 : cal2;
+    const int n = isCal1 ? 10 : 9;
+    const int digits = isCal1 ? 3 : 4;
+    const char* name = isCal1 ? "Cal1" : "Cal2"; // notr
+    if ((line.kind != DeviceEvent::Kind::Cal1 && line.kind != DeviceEvent::Kind::Cal2) ||
+        line.values.size() != static_cast<std::size_t>(n)) {
+        if (why)
+            *why = QCoreApplication::translate("device", "%1 has %2 numbers, not %3")
+                       .arg(QLatin1String(name))
+                       .arg(line.values.size())
+                       .arg(n);
+        return false;
+    }
+    // Half a unit of the last printed decimal, and a little for float printing.
+    const double tolerance = 0.5 * std::pow(10.0, -digits) * 1.001;
+    bool ok = true;
+    double largest = 0.0;
+    for (int i = 0; i < n; ++i) {
+        const double got = line.values[static_cast<std::size_t>(i)];
+        const double d = std::abs(got - expected[i]);
+        largest = std::max(largest, std::isfinite(d) ? d : INFINITY);
+        if (!(d <= tolerance + 1e-7 * std::abs(expected[i])) && ok) {
+            ok = false;
+            if (why)
+                *why = QCoreApplication::translate("device", "%1 number %2 is %3, %4 was sent")
+                           .arg(QLatin1String(name))
+                           .arg(i + 1)
+                           .arg(got)
+                           .arg(expected[i]);
+        }
+    }
+    if (worst)
+        *worst = std::max(*worst, largest);
+    return ok;
+}
 
 bool echoConfirms(const CalibrationPacket& sent, const DeviceEvent& cal1, const DeviceEvent& cal2,
                   double* worst, QString* why)
 {
-    double sentCal1[10];
-    for (int i = 0; i < 3; ++i) {
-        sentCal1[i] = sent.accelOffsets[i];
-        sentCal1[3 + i] = sent.gyroOffsets[i];
-        sentCal1[6 + i] = sent.hardIron[i];
-    }
-    sentCal1[9] = sent.field;
-    const auto& w = sent.invW;
-    const double sentCal2[9] = {w[0], w[3], w[4], w[3], w[1], w[5], w[4], w[5], w[2]};
-    auto setWhy = [why](const QString& s) {
+    if (cal1.kind != DeviceEvent::Kind::Cal1 || cal2.kind != DeviceEvent::Kind::Cal2 ||
+        cal1.values.size() != 10 || cal2.values.size() != 9) {
         if (why)
-            *why = s;
+            *why = QCoreApplication::translate("device",
+                                               "the echo has %1 and %2 numbers, not 10 and 9")
+                       .arg(cal1.values.size())
+                       .arg(cal2.values.size());
         return false;
-    };
-    if (cal1.values.size() != 10 || cal2.values.size() != 9)
-        return setWhy(
-            QCoreApplication::translate("device", "the echo has %1 and %2 numbers, not 10 and 9")
-                .arg(cal1.values.size())
-                .arg(cal2.values.size()));
+    }
     double largest = 0.0;
-    bool ok = true;
-    QString first;
-    // Half a unit of the last printed decimal, and a little for float printing.
-    auto check = [&](const double* expected, const std::vector<double>& got, int n, int digits,
-                     const char* line) {
-        const double tolerance = 0.5 * std::pow(10.0, -digits) * 1.001;
-        for (int i = 0; i < n; ++i) {
-            const double d = std::abs(got[static_cast<std::size_t>(i)] - expected[i]);
-            largest = std::max(largest, std::isfinite(d) ? d : INFINITY);
-            if (!(d <= tolerance + 1e-7 * std::abs(expected[i])) && ok) {
-                ok = false;
-                first = QCoreApplication::translate("device", "%1 number %2 is %3, %4 was sent")
-                            .arg(QLatin1String(line))
-                            .arg(i + 1)
-                            .arg(got[static_cast<std::size_t>(i)])
-                            .arg(expected[i]);
-            }
-        }
-    };
-    check(sentCal1, cal1.values, 10, 3, "Cal1");
-    check(sentCal2, cal2.values, 9, 4, "Cal2");
+    QString first, second;
+    const bool ok1 = echoLineConfirms(sent, cal1, &largest, &first);
+    const bool ok2 = echoLineConfirms(sent, cal2, &largest, &second);
     if (worst)
         *worst = largest;
-    return ok || setWhy(first);
+    if (why && !(ok1 && ok2))
+        *why = ok1 ? second : first;
+    return ok1 && ok2;
+}
+
+QString heldInWords(const DeviceEvent& cal1, const DeviceEvent& cal2)
+{
+    if (cal1.values.size() != 10 || cal2.values.size() != 9)
+        return {};
+    const auto& a = cal1.values;
+    const auto& b = cal2.values;
+    return QCoreApplication::translate(
+               "device", "hard iron (%1, %2, %3) µT, field %4 µT, soft-iron diagonal (%5, %6, %7)")
+        .arg(number(a[6], 3), number(a[7], 3), number(a[8], 3), number(a[9], 3), number(b[0], 4),
+             number(b[4], 4), number(b[8], 4));
 }
 
 CalibrationWriter::CalibrationWriter(DeviceSession& session, QObject* parent)
     : QObject(parent), m_session(session)
 {
+    m_clock.start();
     m_timer.setSingleShot(true);
     connect(&m_timer, &QTimer::timeout, this, &CalibrationWriter::onTimeout);
     connect(&m_session, &DeviceSession::eventReceived, this, &CalibrationWriter::onEvent);
+    connect(&m_session, &DeviceSession::stateChanged, this, &CalibrationWriter::onState);
 }
 
-void CalibrationWriter::write(const CalibrationPacket& packet, int attempts, int timeoutMs)
+bool CalibrationWriter::heardWithin(int ms) const
 {
-    if (m_running)
+    const qint64 now = m_clock.elapsed();
+    return m_generation == m_session.generation() && m_cal1.line && m_cal2.line &&
+           now - m_cal1.atMs <= ms && now - m_cal2.atMs <= ms;
+}
+
+QString CalibrationWriter::heldNow() const
+{
+    if (m_generation != m_session.generation() || !m_cal1.line || !m_cal2.line)
+        return {};
+    const qint64 ago = m_clock.elapsed() - std::min(m_cal1.atMs, m_cal2.atMs);
+    return tr("%1 (its echo %2 s ago)")
+        .arg(heldInWords(*m_cal1.line, *m_cal2.line))
+        .arg(QString::number(static_cast<double>(ago) / 1000.0, 'f', 1));
+}
+
+void CalibrationWriter::write(const CalibrationPacket& packet, int attempts, int timeoutMs,
+                              int listenMs)
+{
+    if (running())
         return;
     m_packet = packet;
     m_maxAttempts = std::max(1, attempts);
-    m_attempts = 0;
-    m_running = true;
+    m_timeoutMs = std::max(1, timeoutMs);
+    m_sent = 0;
     m_worst = 0.0;
-    m_lastProblem.clear();
-    m_timer.setInterval(timeoutMs);
-    attempt();
-}
-
-void CalibrationWriter::attempt()
-{
-    ++m_attempts;
-    m_cal1.reset();
-    Q_EMIT progress(
-        tr("Writing the calibration (attempt %1 of %2)…").arg(m_attempts).arg(m_maxAttempts));
-    if (m_session.link().state() != LinkState::Open) {
+    m_cal1Ok = m_cal2Ok = false;
+    m_cal1Count = m_cal2Count = 0;
+    m_cal1Problem.clear();
+    m_cal2Problem.clear();
+    m_before.reset();
+    m_result = {};
+    const LinkState state = m_session.link().state();
+    if (state != LinkState::Open && state != LinkState::NoData) {
+        m_phase = Phase::Waiting; // so that finish() reports
         finish(false, tr("The calibration could not be sent: the port is not open."));
         return;
     }
+    m_listenMs = std::max(0, listenMs);
+    m_phase = Phase::Listening;
+    if (m_listenMs == 0 || heardWithin(m_listenMs)) {
+        afterListening();
+        return;
+    }
+    Q_EMIT progress(tr("Reading what the device holds (up to %1 s)…")
+                        .arg(QString::number(m_listenMs / 1000.0, 'f', 1)));
+    m_timer.start(m_listenMs);
+}
+
+void CalibrationWriter::afterListening()
+{
+    m_timer.stop();
+    if (m_listenMs > 0 && heardWithin(m_listenMs)) {
+        m_before = std::make_pair(*m_cal1.line, *m_cal2.line);
+        double worst = 0.0;
+        if (echoConfirms(m_packet, m_before->first, m_before->second, &worst)) {
+            m_worst = worst;
+            m_result.alreadyHeld = true;
+            finish(true, tr("Already held: nothing changed. The device echoes this calibration "
+                            "already (largest difference %1, within its printed decimals), so "
+                            "nothing was sent and its memory was not rewritten.")
+                             .arg(worst, 0, 'g', 3));
+            return;
+        }
+        m_result.replaced = heldInWords(m_before->first, m_before->second);
+    }
+    send();
+}
+
+void CalibrationWriter::send()
+{
+    const LinkState state = m_session.link().state();
+    if (state != LinkState::Open && state != LinkState::NoData) {
+        finish(false,
+               m_sent == 0
+                   ? tr("The calibration could not be sent: the port is not open.")
+                   : tr("The port closed after the calibration was sent (sends: %1).").arg(m_sent));
+        return;
+    }
+    if (m_sent == 0) {
+        m_samplesAtSend = static_cast<long long>(m_session.sampleCount());
+        m_bytesAtSend = m_session.bytesReceived();
+    }
+    ++m_sent;
+    Q_EMIT progress(tr("Writing the calibration (attempt %1 of %2); waiting up to %3 s for the "
+                       "device's echo…")
+                        .arg(m_sent)
+                        .arg(m_maxAttempts)
+                        .arg(QString::number(m_timeoutMs / 1000.0, 'f', 1)));
     if (!m_session.link().write(m_packet.toBytes())) {
         finish(false, tr("The calibration could not be sent: the port does not take data."));
         return;
     }
-    m_timer.start();
+    m_phase = Phase::Waiting;
+    m_sentAtMs = m_clock.elapsed();
+    m_timer.start(m_timeoutMs);
 }
 
 void CalibrationWriter::onEvent(const DeviceEvent& event)
 {
-    if (!m_running)
+    const bool cal1 = event.kind == DeviceEvent::Kind::Cal1;
+    if (!cal1 && event.kind != DeviceEvent::Kind::Cal2)
         return;
-    if (event.kind == DeviceEvent::Kind::Cal1) {
-        m_cal1 = event;
+    if (m_generation != m_session.generation()) { // a new stream: what was heard is another's
+        m_generation = m_session.generation();
+        m_cal1 = {};
+        m_cal2 = {};
+    }
+    (cal1 ? m_cal1 : m_cal2) = Heard{event, m_clock.elapsed()};
+    if (m_phase == Phase::Listening) {
+        if (heardWithin(m_listenMs))
+            afterListening();
         return;
     }
-    if (event.kind != DeviceEvent::Kind::Cal2 || !m_cal1)
+    if (m_phase != Phase::Waiting)
         return;
-    double worst = 0.0;
+    // Each line is kept until the other comes; an old or other echo is waited past.
+    ++(cal1 ? m_cal1Count : m_cal2Count);
     QString why;
-    const bool ok = echoConfirms(m_packet, *m_cal1, event, &worst, &why);
-    m_worst = worst;
-    m_cal1.reset();
-    if (ok) {
-        m_timer.stop();
-        finish(true, tr("Confirmed: the device echoed the calibration (largest difference %1, "
-                        "within its printed decimals) on attempt %2.")
-                         .arg(worst, 0, 'g', 3)
-                         .arg(m_attempts));
-        return;
+    double worst = 0.0;
+    const bool ok = echoLineConfirms(m_packet, event, &worst, &why);
+    if (ok) // the difference of the lines that confirm, not of an old echo
+        m_worst = std::max(m_worst, worst);
+    (cal1 ? m_cal1Ok : m_cal2Ok) |= ok;
+    if (!ok) {
+        const bool old =
+            m_before && event.values == (cal1 ? m_before->first.values : m_before->second.values);
+        (cal1 ? m_cal1Problem : m_cal2Problem) = old ? tr("the old values") : why;
     }
-    m_lastProblem = tr("the echo differs: %1").arg(why);
-    m_timer.stop();
-    onTimeout(); // a wrong echo is tried again at once
+    if (!(m_cal1Ok && m_cal2Ok))
+        return;
+    m_result.secondsToEcho = static_cast<double>(m_clock.elapsed() - m_sentAtMs) / 1000.0;
+    QString message = tr("Confirmed: the device echoed the calibration %1 s after it was sent "
+                         "(attempt %2 of %3; largest difference %4, within its printed decimals).")
+                          .arg(QString::number(m_result.secondsToEcho, 'f', 1))
+                          .arg(m_sent)
+                          .arg(m_maxAttempts)
+                          .arg(m_worst, 0, 'g', 3);
+    if (!m_result.replaced.isEmpty())
+        message += QLatin1Char(' ') + tr("It replaced: %1.").arg(m_result.replaced);
+    else if (m_listenMs > 0)
+        message += QLatin1Char(' ') +
+                   tr("What it held before is not known: it echoed nothing in %1 s before "
+                      "the write.")
+                       .arg(QString::number(m_listenMs / 1000.0, 'f', 1));
+    finish(true, message);
+}
+
+void CalibrationWriter::onState(LinkState state, const QString& message)
+{
+    if (!running() || state == LinkState::Open || state == LinkState::NoData)
+        return;
+    finish(false, m_sent == 0 ? tr("Not written: the link was lost (%1).").arg(message)
+                              : tr("Not confirmed: the link was lost (%1) after the calibration "
+                                   "was sent (sends: %2); whether the device stored it is not "
+                                   "known.")
+                                    .arg(message)
+                                    .arg(m_sent));
+}
+
+QString CalibrationWriter::heardSinceSending() const
+{
+    const long long samples = static_cast<long long>(m_session.sampleCount()) - m_samplesAtSend;
+    const long long bytes = m_session.bytesReceived() - m_bytesAtSend;
+    if (bytes <= 0)
+        return tr("nothing at all (not a byte)");
+    QStringList parts;
+    parts << tr("samples: %1").arg(samples);
+    if (m_cal1Count + m_cal2Count == 0) {
+        parts << tr("no Cal1:/Cal2: line");
+    } else {
+        auto line = [](const char* name, int count, bool ok, const QString& problem) {
+            const QString n = QLatin1String(name);
+            if (ok)
+                return tr("%1 ×%2 (matching)").arg(n).arg(count);
+            if (!problem.isEmpty())
+                return tr("%1 ×%2 (last: %3)").arg(n).arg(count).arg(problem);
+            return tr("%1 ×%2").arg(n).arg(count);
+        };
+        parts << line("Cal1:", m_cal1Count, m_cal1Ok, m_cal1Problem)
+              << line("Cal2:", m_cal2Count, m_cal2Ok, m_cal2Problem);
+    }
+    return tr("%1 bytes — %2").arg(bytes).arg(parts.join(tr(", ")));
 }
 
 void CalibrationWriter::onTimeout()
 {
-    if (!m_running)
-        return;
-    if (m_lastProblem.isEmpty())
-        m_lastProblem = tr("no Cal1/Cal2 echo within %1 ms").arg(m_timer.interval());
-    if (m_attempts < m_maxAttempts) {
-        attempt();
+    if (m_phase == Phase::Listening) {
+        afterListening();
         return;
     }
-    finish(false, tr("Not confirmed after %1 attempts: %2. The device may not run "
-                     "NXPMotionSense/Adafruit calibration firmware, or the line is noisy.")
-                      .arg(m_attempts)
-                      .arg(m_lastProblem));
+    if (m_phase != Phase::Waiting)
+        return;
+    if (m_sent < m_maxAttempts) {
+        Q_EMIT progress(tr("No matching echo within %1 s: sending again.")
+                            .arg(QString::number(m_timeoutMs / 1000.0, 'f', 1)));
+        send();
+        return;
+    }
+    finish(false, tr("Not confirmed: the calibration was sent (sends: %1), and no matching "
+                     "Cal1:/Cal2: echo came within %2 s of the last. Heard since the first send: "
+                     "%3. The device may not run NXPMotionSense/Adafruit calibration firmware, or "
+                     "echo more slowly than that.")
+                      .arg(m_sent)
+                      .arg(QString::number(m_timeoutMs / 1000.0, 'f', 1))
+                      .arg(heardSinceSending()));
 }
 
 void CalibrationWriter::finish(bool confirmed, const QString& message)
 {
-    m_running = false;
-    WriteBackResult r;
+    if (!running())
+        return;
+    m_timer.stop();
+    m_phase = Phase::Idle;
+    WriteBackResult r = m_result;
     r.confirmed = confirmed;
-    r.attempts = m_attempts;
+    r.attempts = m_sent;
     r.worstDifference = m_worst;
     r.message = message;
     Q_EMIT finished(r);

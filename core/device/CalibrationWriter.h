@@ -2,7 +2,9 @@
 
 #include "CalibrationPacket.h"
 #include "Protocol.h"
+#include "SerialSettings.h"
 
+#include <QElapsedTimer>
 #include <QMetaType>
 #include <QObject>
 #include <QTimer>
@@ -17,48 +19,95 @@ class DeviceSession;
 struct WriteBackResult
 {
     bool confirmed = false;
-    int attempts = 0;
+    bool alreadyHeld = false;     ///< the device echoed this calibration already: nothing was sent
+    int attempts = 0;             ///< packets sent (0 when already held or not sendable)
     double worstDifference = 0.0; ///< largest |echoed − sent| over the numbers echoed
-    QString message;              ///< for the technician, one sentence
+    double secondsToEcho = 0.0;   ///< from the last send to the echo that confirmed it
+    QString replaced; ///< what the device held before, when it said so (a phrase); else empty
+    QString message;  ///< for the technician
 };
 
-/// Whether the firmware's Cal1:/Cal2: echo repeats a packet, to the decimals it prints (Cal1
-/// with 3, Cal2 with 4, rounded by Arduino's Print). *worst: the largest difference seen.
+/// Whether one echo line (Cal1: or Cal2:) repeats its part of a packet, to the decimals the
+/// firmware prints (Cal1 with 3, Cal2 with 4, rounded by Arduino's Print). *worst: the largest
+/// difference seen; *why: the first number that differs.
+bool echoLineConfirms(const CalibrationPacket& sent, const DeviceEvent& line,
+                      double* worst = nullptr, QString* why = nullptr);
+/// Both lines of an echo.
 bool echoConfirms(const CalibrationPacket& sent, const DeviceEvent& cal1, const DeviceEvent& cal2,
                   double* worst = nullptr, QString* why = nullptr);
+/// What an echo says the device holds, in words: its hard iron, field and soft-iron diagonal.
+QString heldInWords(const DeviceEvent& cal1, const DeviceEvent& cal2);
 
 /// Writes a calibration packet to a MotionCal-protocol device (NXPMotionSense, Adafruit
-/// Sensor_Calibration) through an open session, waits for the firmware's echo, checks it, and
-/// tries again when the echo is missing or wrong.
+/// Sensor_Calibration) through an open session, the way their firmware echoes:
+///
+/// 1. It listens first (up to `listenMs`, unless the session heard a whole echo that recently):
+///    a device that echoes this calibration already is not written again ("already held"), and
+///    what it held otherwise is said (`replaced`).
+/// 2. It sends the packet once, then waits up to `timeoutMs` for a Cal1: and a Cal2: that repeat
+///    it, each kept as it comes, in either order. An echo of the old values, or of other ones,
+///    is not a reason to send again: the firmware reads one byte per loop pass and echoes in a
+///    cycle of its own, so a stale line comes first.
+/// 3. Only when no matching echo came within the timeout is the packet sent again, at most
+///    `attempts` times in all.
 class CalibrationWriter : public QObject
 {
     Q_OBJECT
 
 public:
+    /// Covers the slowest known echo: the Adafruit sketch at a 20 ms loop pass reads the packet in
+    /// 1.4 s and may print a whole new echo 2 s later (3.4 s); 6 s covers a pass of up to 35 ms.
+    static constexpr int kDefaultTimeoutMs = 6000;
+    /// A whole echo cycle (about 100 passes: 2 s at 20 ms), and a little.
+    static constexpr int kDefaultListenMs = 2500;
+
     explicit CalibrationWriter(DeviceSession& session, QObject* parent = nullptr);
 
-    /// Starts; `finished` follows once, confirmed or not. Does nothing while one runs.
-    void write(const CalibrationPacket& packet, int attempts = 3, int timeoutMs = 2000);
-    bool running() const { return m_running; }
+    /// Starts; `finished` follows once. Does nothing while one runs.
+    void write(const CalibrationPacket& packet, int attempts = 3, int timeoutMs = kDefaultTimeoutMs,
+               int listenMs = kDefaultListenMs);
+    bool running() const { return m_phase != Phase::Idle; }
+    /// What the device's last whole echo in this session says it holds ("" if it has not said),
+    /// with how long ago.
+    QString heldNow() const;
 
 Q_SIGNALS:
     void progress(const QString& message);
     void finished(const magbench::WriteBackResult& result);
 
 private:
-    void attempt();
+    enum class Phase { Idle, Listening, Waiting };
+    struct Heard
+    {
+        std::optional<DeviceEvent> line;
+        qint64 atMs = 0;
+    };
+
     void onEvent(const DeviceEvent& event);
+    void onState(LinkState state, const QString& message);
     void onTimeout();
+    void afterListening();
+    void send();
     void finish(bool confirmed, const QString& message);
+    bool heardWithin(int ms) const;
+    QString heardSinceSending() const;
 
     DeviceSession& m_session;
     CalibrationPacket m_packet;
     QTimer m_timer;
-    std::optional<DeviceEvent> m_cal1;
-    int m_attempts = 0, m_maxAttempts = 3;
-    bool m_running = false;
+    QElapsedTimer m_clock;
+    Phase m_phase = Phase::Idle;
+    Heard m_cal1, m_cal2; ///< the last of each this session
+    int m_generation = -1;
+    int m_sent = 0, m_maxAttempts = 3, m_timeoutMs = kDefaultTimeoutMs, m_listenMs = 0;
+    qint64 m_sentAtMs = 0;
+    bool m_cal1Ok = false, m_cal2Ok = false; ///< a matching line came since the first send
+    int m_cal1Count = 0, m_cal2Count = 0;    ///< lines since the first send
+    QString m_cal1Problem, m_cal2Problem;    ///< why the last one did not match
+    long long m_samplesAtSend = 0, m_bytesAtSend = 0;
+    std::optional<std::pair<DeviceEvent, DeviceEvent>> m_before; ///< the echo before sending
     double m_worst = 0.0;
-    QString m_lastProblem;
+    WriteBackResult m_result;
 };
 
 } // namespace magbench

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "device/CalibrationPacket.h"
 #include "device/Protocol.h"
 
 #include <QByteArray>
@@ -19,6 +20,25 @@ struct StreamControl
     int lostCalibrationPackets = 0;          ///< packets still to be lost (a line fault)
 };
 
+/// How a simulated MotionCal firmware takes the calibration packet and echoes what it holds.
+/// The real ones (docs/export-formats.md, "Write-back timing") read one byte per pass of their
+/// loop() and print Cal1: at pass 50 and Cal2: at pass 100 of a cycle of about 100 passes.
+enum class EchoModel {
+    Immediate, ///< takes every byte at once, echoes a stored packet at once, nothing periodic
+    Nxp,       ///< PJRC NXPMotionSense CalibrateSensors: a stored packet is echoed (both lines)
+               ///< on the next pass, and the cycle starts over
+    Adafruit,  ///< the Adafruit AHRS/SensorLab calibration sketch: the cycle runs on
+    Silent,    ///< reads and stores as Adafruit does, and never echoes
+};
+
+/// The firmware's loop, for the models that have one.
+struct FirmwareLoop
+{
+    EchoModel model = EchoModel::Immediate;
+    int passMs = 20;   ///< one loop() pass: delay(10) plus the sensor reads and USB printing
+    int startPass = 0; ///< where in its 100-pass echo cycle the firmware starts
+};
+
 /// The firmware's side of the conversation: takes what the host sends, answers as the real
 /// firmware would.
 class DeviceResponder
@@ -27,9 +47,17 @@ public:
     virtual ~DeviceResponder() = default;
     /// Host bytes in (split anywhere), reply bytes out.
     virtual QByteArray onHostBytes(QByteArrayView bytes, StreamControl& control) = 0;
+    /// The firmware's loop pass, in ms; 0: it has none (everything happens in onHostBytes).
+    virtual int passMs() const { return 0; }
+    /// One pass of the firmware's loop: what it prints.
+    virtual QByteArray onPass(StreamControl&) { return {}; }
+    /// Calibration packets stored so far (each a rewrite of the device's memory).
+    virtual int calibrationsStored() const { return 0; }
+    /// The calibration the device holds (a fresh device: zero offsets, 50 µT, identity).
+    virtual CalibrationPacket held() const { return {}; }
 
     /// The responder of a protocol's firmware (one that ignores everything for plain CSV).
-    static std::unique_ptr<DeviceResponder> make(Protocol protocol);
+    static std::unique_ptr<DeviceResponder> make(Protocol protocol, const FirmwareLoop& loop = {});
 };
 
 } // namespace magbench

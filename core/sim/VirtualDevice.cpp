@@ -44,7 +44,8 @@ VirtualDevice::VirtualDevice(const VirtualDeviceConfig& config)
     : m_config(config), m_model(config.sensor.params, config.sensor.projection),
       m_tumble(config.sensor.seed, config.turnRateDegPerS),
       m_cycle(cycleOf(config.motion, config.sensor.seed)),
-      m_responder(DeviceResponder::make(config.protocol)), m_rng(config.sensor.seed ^ 0x5eed)
+      m_responder(DeviceResponder::make(config.protocol, config.firmware)),
+      m_rng(config.sensor.seed ^ 0x5eed)
 {
 }
 
@@ -111,6 +112,16 @@ QByteArray VirtualDevice::scrambled(const QByteArray& bytes)
     return out;
 }
 
+void VirtualDevice::noteStored()
+{
+    const int stored = m_responder->calibrationsStored();
+    if (stored == m_stored.load())
+        return;
+    m_stored.store(stored);
+    if (m_config.onCalibrationStored)
+        m_config.onCalibrationStored(m_responder->held(), stored);
+}
+
 void VirtualDevice::run(const std::atomic<bool>& stop)
 {
     StreamControl control;
@@ -118,20 +129,31 @@ void VirtualDevice::run(const std::atomic<bool>& stop)
     control.rateHz = m_config.rateHz;
     control.lostCalibrationPackets = m_config.lostCalibrationPackets;
     auto next = Clock::now();
+    // The firmware's loop passes (for the echo models that have them), beside the samples.
+    const auto pass = std::chrono::milliseconds(m_responder->passMs());
+    auto nextPass = next + pass;
     double t = 0.0;
     while (!stop.load() && m_pty.isOpen()) {
         const auto period = std::chrono::nanoseconds(
             static_cast<std::int64_t>(1e9 / std::max(0.001, control.rateHz)));
-        // Wait for the next sample's time, answering the host meanwhile.
+        // Wait for the next sample's time, answering the host and running the loop meanwhile.
         for (;;) {
+            const auto wake = pass.count() > 0 ? std::min(next, nextPass) : next;
             const auto left =
-                std::chrono::duration_cast<std::chrono::microseconds>(next - Clock::now());
+                std::chrono::duration_cast<std::chrono::microseconds>(wake - Clock::now());
             const QByteArray host = m_pty.read(std::max<long long>(0, left.count()));
-            if (!host.isEmpty()) {
-                const QByteArray reply = m_responder->onHostBytes(host, control);
-                if (!reply.isEmpty())
-                    m_pty.writeAll(reply);
+            QByteArray reply;
+            if (!host.isEmpty())
+                reply = m_responder->onHostBytes(host, control);
+            for (int n = 0; pass.count() > 0 && Clock::now() >= nextPass; ++n) {
+                reply += m_responder->onPass(control);
+                nextPass += pass;
+                if (n > 100) // after a stall: on from now, not a burst of passes
+                    nextPass = Clock::now() + pass;
             }
+            noteStored();
+            if (!reply.isEmpty())
+                m_pty.writeAll(reply);
             if (stop.load() || !m_pty.isOpen())
                 return;
             if (Clock::now() >= next)

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "DeviceResponder.h"
 #include "PseudoTerminal.h"
 #include "Simulator.h"
 #include "TumbleMotion.h"
@@ -7,14 +8,13 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <vector>
 
 namespace magbench {
-
-class DeviceResponder;
 
 /// How the simulated magnetometer moves.
 enum class DeviceMotion {
@@ -50,6 +50,10 @@ struct VirtualDeviceConfig
     double motionTimeScale = 1.0;
     /// How fast the operator turns (Tumble and Guided), degrees per simulated second.
     double turnRateDegPerS = 60.0;
+    /// MotionCal firmware: how the calibration packet is read and echoed.
+    FirmwareLoop firmware;
+    /// Called (on the device's thread) each time a calibration packet is stored.
+    std::function<void(const CalibrationPacket& stored, int count)> onCalibrationStored;
 };
 
 /// The built-in simulated magnetometer on a pseudo-terminal: streams the simulator's samples as
@@ -75,6 +79,8 @@ public:
     void setOperatorTarget(const Eigen::Vector3d& direction);
 
     long long samplesSent() const { return m_sent.load(); }
+    /// Calibration packets the firmware stored (each a rewrite of its memory).
+    int calibrationsStored() const { return m_stored.load(); }
     /// Bytes of every sample sent, in order (with keepSent).
     QByteArray sentSampleBytes() const;
     /// Steady-clock time (ns) each sample was written (with keepSent).
@@ -84,6 +90,7 @@ private:
     Eigen::Vector3d nextFieldNt(double t, double dt);
     Eigen::Matrix3d guidedStep(double dt);
     QByteArray scrambled(const QByteArray& bytes);
+    void noteStored();
 
     VirtualDeviceConfig m_config;
     PseudoTerminal m_pty;
@@ -94,6 +101,7 @@ private:
     std::unique_ptr<DeviceResponder> m_responder;
     std::mt19937_64 m_rng;
     std::atomic<long long> m_sent{0};
+    std::atomic<int> m_stored{0};
     mutable std::mutex m_sentMutex;
     QByteArray m_sentBytes;
     std::vector<std::int64_t> m_sendTimes;
