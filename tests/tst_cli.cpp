@@ -7,8 +7,8 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
-#include <QTemporaryDir>
 #include <QRegularExpression>
+#include <QTemporaryDir>
 #include <QTest>
 
 #include <cmath>
@@ -171,8 +171,8 @@ private Q_SLOTS:
                               m_dir.filePath("h.json"), "--history", db, "--no-history"});
         QVERIFY(!none.out.contains("History:"));
         // Without a sensor id it is saved, but never filed under a made-up name.
-        const Run anonymous = cli({"calibrate", data, "--out", m_dir.filePath("anon.json"),
-                                   "--history", db});
+        const Run anonymous =
+            cli({"calibrate", data, "--out", m_dir.filePath("anon.json"), "--history", db});
         QCOMPARE(anonymous.code, 0);
         QVERIFY(QFile::exists(m_dir.filePath("anon.json")));
         QVERIFY2(anonymous.err.contains("not in the history") &&
@@ -273,9 +273,9 @@ private Q_SLOTS:
         QTest::addColumn<QString>("says");
         QTest::newRow("echoed") << QStringList{} << 0 << "Confirmed";
         QTest::newRow("one packet lost, retried")
-            << QStringList{"--lose-calibrations", "1"} << 0 << "on attempt 2";
-        QTest::newRow("never echoed")
-            << QStringList{"--lose-calibrations", "9"} << 4 << "Not confirmed after 2 attempts";
+            << QStringList{"--lose-calibrations", "1"} << 0 << "(attempt 2 of 2;";
+        QTest::newRow("never echoed") << QStringList{"--lose-calibrations", "9"} << 4
+                                      << "Not confirmed: the calibration was sent (sends: 2)";
     }
 
     void writeBackOverAPtyIsConfirmed()

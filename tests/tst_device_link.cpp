@@ -189,6 +189,32 @@ private Q_SLOTS:
         QTRY_VERIFY_WITH_TIMEOUT(session.samples().size() > before + 5, 3000);
     }
 
+    void aFirmwareEchoingAllDayIsKeptBounded()
+    {
+        // NXPMotionSense on a fast board echoes many times a second: the session keeps the last
+        // events, not all of them.
+        PseudoTerminal device;
+        DeviceSession session;
+        SessionOptions o;
+        o.serial.port = device.slavePath();
+        o.protocol = Protocol::MotionCal;
+        QString error;
+        QVERIFY(session.start(o, &error));
+        QByteArray lines;
+        for (int i = 0; i < 3 * int(DeviceSession::kKeptEvents); ++i) {
+            CalibrationPacket p;
+            p.field = float(i);
+            lines += p.cal1Line();
+        }
+        QVERIFY(device.writeAll(lines));
+        QTRY_VERIFY_WITH_TIMEOUT(!session.events().empty() &&
+                                     session.events().back().values[9] ==
+                                         3.0 * DeviceSession::kKeptEvents - 1,
+                                 5000);
+        QVERIFY(session.events().size() <= DeviceSession::kKeptEvents);
+        QVERIFY(session.events().size() > DeviceSession::kKeptEvents / 2);
+    }
+
     void theEchoConfirmsToItsPrintedDecimals()
     {
         Eigen::Matrix3d invW;

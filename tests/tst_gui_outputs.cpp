@@ -159,6 +159,31 @@ private Q_SLOTS:
         QVERIFY(!b.window.writeToDevice(&error));
     }
 
+    void writeWaitsForTheAdafruitSketchsEcho()
+    {
+        // The window's Write to device against the Adafruit sketch at a 20 ms loop pass, its
+        // cycle where a whole new echo takes longest: confirmed on the first send, stored once.
+        Bench b;
+        auto c = BenchController::simulatedBench();
+        c.firmware = {EchoModel::Adafruit, 20, 82};
+        QString error;
+        QVERIFY2(b.controller.connectSimulated(c, &error), qPrintable(error));
+        QStringList said;
+        guitest::DialogAnswerer answer([&](QWidget* w) {
+            said << qobject_cast<QMessageBox*>(w)->text();
+            guitest::answer(w, "OK");
+        });
+        calibrate(b.window, kHmc); // a recording's calibration, the device still connected
+        QTRY_VERIFY_WITH_TIMEOUT(b.window.checkWrite().possible, 10000);
+        QVERIFY2(b.window.writeToDevice(&error, true), qPrintable(error));
+        QTRY_VERIFY_WITH_TIMEOUT(b.window.lastWriteBack().has_value(), 20000);
+        const WriteBackResult r = *b.window.lastWriteBack();
+        QVERIFY2(r.confirmed && r.attempts == 1, qPrintable(r.message));
+        QVERIFY2(r.replaced.startsWith("hard iron (0.000, 0.000, 0.000)"), qPrintable(r.message));
+        QCOMPARE(b.controller.simulatedDevice()->calibrationsStored(), 1);
+        QVERIFY2(said.isEmpty(), qPrintable(said.join('\n')));
+    }
+
     void aFailNeedsWriteAnyway()
     {
         Bench b;

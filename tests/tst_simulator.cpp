@@ -1,3 +1,4 @@
+#include "sim/DeviceResponder.h"
 #include "sim/Simulator.h"
 
 #include <QTest>
@@ -114,6 +115,82 @@ private Q_SLOTS:
         QVERIFY(a.output == b.output);
         QVERIFY(a.output != d.output);
         QCOMPARE(a.time[10], 1.0); // 10 Hz by default
+    }
+
+    void firmwareLoopsReadAndEchoAsTheRealOnesDo_data()
+    {
+        QTest::addColumn<int>("model");
+        QTest::addColumn<int>("phase");
+        for (int phase : {0, 30, 50, 51, 82, 99}) {
+            QTest::addRow("nxp, pass %d", phase) << int(EchoModel::Nxp) << phase;
+            QTest::addRow("adafruit, pass %d", phase) << int(EchoModel::Adafruit) << phase;
+            QTest::addRow("silent, pass %d", phase) << int(EchoModel::Silent) << phase;
+        }
+    }
+
+    void firmwareLoopsReadAndEchoAsTheRealOnesDo()
+    {
+        // Pass by pass, without a clock: one byte per pass, Cal1: at 50, Cal2: at 100.
+        QFETCH(int, model);
+        QFETCH(int, phase);
+        const auto m = static_cast<EchoModel>(model);
+        auto fw = DeviceResponder::make(Protocol::MotionCal, {m, 20, phase});
+        QCOMPARE(fw->passMs(), 20);
+        StreamControl control;
+        CalibrationPacket sent;
+        sent.hardIron = {12.5f, -3.25f, 40.0f};
+        sent.field = 47.0f;
+        sent.invW = {1.02f, 0.98f, 1.01f, 0.01f, -0.02f, 0.005f};
+        QVERIFY(fw->onHostBytes(sent.toBytes(), control).isEmpty()); // read in passes, not at once
+        QByteArray printed;
+        int storedAt = -1, newCal1At = -1, newCal2At = -1;
+        for (int pass = 1; pass <= 400; ++pass) {
+            const QByteArray out = fw->onPass(control);
+            printed += out;
+            if (storedAt < 0 && fw->calibrationsStored() == 1)
+                storedAt = pass;
+            if (newCal1At < 0 && out.contains(sent.cal1Line()))
+                newCal1At = pass;
+            if (newCal2At < 0 && out.contains(sent.cal2Line()))
+                newCal2At = pass;
+        }
+        QCOMPARE(storedAt, 68);
+        QCOMPARE(fw->calibrationsStored(), 1);
+        QCOMPARE(fw->held(), sent);
+        if (m == EchoModel::Silent) {
+            QVERIFY(printed.isEmpty());
+            return;
+        }
+        // About one pair per 100 passes: 4 Cal1: and 4 Cal2: in 400.
+        QVERIFY2(printed.count("Cal1:") >= 4 && printed.count("Cal1:") <= 6, printed.constData());
+        QVERIFY(printed.count("Cal2:") >= 4 && printed.count("Cal2:") <= 6);
+        // Before the packet is whole, the fresh device's values.
+        QVERIFY(printed.startsWith(CalibrationPacket{}.cal1Line()) ||
+                printed.startsWith(CalibrationPacket{}.cal2Line()));
+        if (m == EchoModel::Nxp) {
+            QCOMPARE(newCal1At, 68); // echoed in the pass that stored it, both lines
+            QCOMPARE(newCal2At, 68);
+        } else {
+            QVERIFY(newCal1At >= 68 && newCal2At >= 68 && newCal1At != newCal2At); // not restarted
+            QVERIFY2(std::max(newCal1At, newCal2At) <= 68 + 100,
+                     qPrintable(QString("%1 %2").arg(newCal1At).arg(newCal2At)));
+        }
+    }
+
+    void firmwareSignatureRuleLosesAPacketAfterA117()
+    {
+        auto fw = DeviceResponder::make(Protocol::MotionCal, {EchoModel::Adafruit, 20, 0});
+        StreamControl control;
+        const QByteArray packet = CalibrationPacket{}.toBytes();
+        fw->onHostBytes("\x75" + packet, control);
+        for (int pass = 0; pass < 200; ++pass)
+            fw->onPass(control);
+        QCOMPARE(fw->calibrationsStored(), 0);
+        auto immediate = DeviceResponder::make(Protocol::MotionCal);
+        QCOMPARE(immediate->passMs(), 0);
+        QVERIFY(immediate->onHostBytes("\x75" + packet, control).isEmpty());
+        QVERIFY(immediate->onHostBytes(packet, control).startsWith("Cal1:"));
+        QCOMPARE(immediate->calibrationsStored(), 1);
     }
 };
 

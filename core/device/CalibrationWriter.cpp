@@ -260,8 +260,8 @@ void CalibrationWriter::onEvent(const DeviceEvent& event)
         message += QLatin1Char(' ') + tr("It replaced: %1.").arg(m_result.replaced);
     else if (m_listenMs > 0)
         message += QLatin1Char(' ') +
-                   tr("What it held before is not known: it echoed nothing in %1 s before "
-                      "the write.")
+                   tr("What it held before is not known: it echoed no whole Cal1:/Cal2: pair "
+                      "in the %1 s before the write.")
                        .arg(QString::number(m_listenMs / 1000.0, 'f', 1));
     finish(true, message);
 }

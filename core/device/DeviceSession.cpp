@@ -295,6 +295,8 @@ void DeviceSession::decode(QByteArrayView bytes, qint64 receivedNs)
     m_decoder->feed(bytes, m_scratch, m_scratchEvents);
     emitSamples(receivedNs);
     for (const auto& e : m_scratchEvents) {
+        if (m_events.size() >= kKeptEvents) // the older half goes
+            m_events.erase(m_events.begin(), m_events.begin() + kKeptEvents / 2);
         m_events.push_back(e);
         Q_EMIT eventReceived(e);
     }

@@ -85,7 +85,10 @@ public:
     std::size_t firstKept() const { return m_dropped; }
     /// Counts the starts: samples() of a new start are a new stream (a reconnect is not one).
     int generation() const { return m_generation; }
+    /// The last events (command replies, Cal1:/Cal2: echoes) since start(): at most
+    /// kKeptEvents, since a firmware may echo many times a second all day.
     const std::vector<DeviceEvent>& events() const { return m_events; }
+    static constexpr std::size_t kKeptEvents = 512;
     RejectCounts rejects() const;
     long long bytesReceived() const { return m_bytes; }
     QString detectionReason() const { return m_detection; }

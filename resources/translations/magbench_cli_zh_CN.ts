@@ -941,8 +941,28 @@
         <translation>模拟 %1 磁强计位于 %2，每秒 %3 个样本；按 Ctrl-C 停止</translation>
     </message>
     <message>
-        <source>sent %1 samples</source>
-        <translation>已发送 %1 个样本</translation>
+        <source>How the MotionCal firmware takes a calibration and echoes it: immediate (at once, nothing periodic), nxp (NXPMotionSense: one byte per loop pass, Cal1:/Cal2: in a cycle of about 100 passes, restarted by a write), adafruit (the Adafruit calibration sketch: the same, not restarted) or silent (stores, never echoes).</source>
+        <translation>MotionCal 固件如何接收并回显校准：immediate（立即，无周期性回显）、nxp（NXPMotionSense：每次循环读取一个字节，Cal1:/Cal2: 以约 100 次循环为周期，写入后重新开始）、adafruit（Adafruit 校准程序：相同，但不重新开始）或 silent（保存，从不回显）。</translation>
+    </message>
+    <message>
+        <source>The firmware&apos;s loop pass with --echo nxp|adafruit|silent.</source>
+        <translation>使用 --echo nxp|adafruit|silent 时固件每次循环的时长。</translation>
+    </message>
+    <message>
+        <source>Where in its echo cycle the firmware starts (pass 0–100).</source>
+        <translation>固件从其回显周期的哪一处开始（第 0–100 次循环）。</translation>
+    </message>
+    <message>
+        <source>--echo &quot;%1&quot;: use immediate, nxp, adafruit or silent</source>
+        <translation>--echo &quot;%1&quot;：请使用 immediate、nxp、adafruit 或 silent</translation>
+    </message>
+    <message>
+        <source>stored calibration packet %1: hard iron (%2, %3, %4) µT, field %5 µT</source>
+        <translation>已保存校准数据包 %1：硬磁 (%2, %3, %4) µT，磁场 %5 µT</translation>
+    </message>
+    <message>
+        <source>sent %1 samples; calibration packets stored: %2</source>
+        <translation>已发送 %1 个样本；已保存的校准数据包：%2</translation>
     </message>
 </context>
 <context>
@@ -1311,10 +1331,6 @@
 <context>
     <name>cli::write</name>
     <message>
-        <source>Writes a profile into a device running NXPMotionSense or Adafruit Sensor_Calibration firmware: the 68-byte MotionCal packet, confirmed by the firmware&apos;s Cal1:/Cal2: echo. Exit 0 confirmed, 1 bad profile or port, 2 usage, 4 sent but not confirmed, 5 refused: the calibration failed its quality gates (--force writes it anyway).</source>
-        <translation>将校准配置文件写入运行 NXPMotionSense 或 Adafruit Sensor_Calibration 固件的设备：发送 68 字节的 MotionCal 数据包，并由固件的 Cal1:/Cal2: 回显确认。退出码：0 已确认，1 校准配置文件或串口有误，2 用法错误，4 已发送但未确认，5 已拒绝：该校准未通过质量门限（--force 仍会写入）。</translation>
-    </message>
-    <message>
         <source>The calibration profile.</source>
         <translation>校准配置文件。</translation>
     </message>
@@ -1333,10 +1349,6 @@
     <message>
         <source>How often to send before giving up.</source>
         <translation>放弃前发送的次数。</translation>
-    </message>
-    <message>
-        <source>How long to wait for the echo of each attempt.</source>
-        <translation>每次尝试等待回显的时长。</translation>
     </message>
     <message>
         <source>Write a calibration whose quality gates failed.</source>
@@ -1361,6 +1373,18 @@
     <message>
         <source>note: %1</source>
         <translation>注意：%1</translation>
+    </message>
+    <message>
+        <source>Writes a profile into a device running NXPMotionSense or Adafruit Sensor_Calibration firmware: the 68-byte MotionCal packet, confirmed by the firmware&apos;s Cal1:/Cal2: echo. It reads what the device echoes first: a device that holds this calibration already is not written again, and what it held otherwise is said. The packet is sent once and sent again only when no matching echo came within --timeout-ms. Exit 0 confirmed (or already held), 1 bad profile or port, 2 usage, 4 sent but not confirmed, 5 refused: the calibration failed its quality gates (--force writes it anyway).</source>
+        <translation>将校准配置文件写入运行 NXPMotionSense 或 Adafruit Sensor_Calibration 固件的设备：68 字节的 MotionCal 数据包，由固件的 Cal1:/Cal2: 回显确认。它先读取设备的回显：已保存此校准的设备不会被再次写入，否则会说明设备原来保存的校准。数据包只发送一次，只有在 --timeout-ms 内没有一致的回显时才重新发送。退出码 0 已确认（或已保存），1 配置文件或端口有误，2 用法错误，4 已发送但未确认，5 拒绝：校准未通过质量门限（--force 仍然写入）。</translation>
+    </message>
+    <message>
+        <source>How long to wait for a matching echo after each send. The default covers the slowest known firmware: the Adafruit calibration sketch reads one byte per loop pass and echoes in a cycle of its own, 3.4 s at a 20 ms pass (6 s: up to 35 ms).</source>
+        <translation>每次发送后等待一致回显的时长。默认值涵盖已知最慢的固件：Adafruit 校准程序每次循环读取一个字节，并按自己的周期回显，循环为 20 ms 时需 3.4 秒（6 秒：最长可到 35 ms 的循环）。</translation>
+    </message>
+    <message>
+        <source>How long to listen for what the device holds before sending (0: send at once, without asking).</source>
+        <translation>发送前监听设备当前保存校准的时长（0：立即发送，不先读取）。</translation>
     </message>
 </context>
 </TS>

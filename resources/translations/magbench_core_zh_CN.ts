@@ -243,6 +243,14 @@
         <source>%1 number %2 is %3, %4 was sent</source>
         <translation>%1 第 %2 个数字为 %3，发送的是 %4</translation>
     </message>
+    <message>
+        <source>%1 has %2 numbers, not %3</source>
+        <translation>%1 有 %2 个数字，而不是 %3 个</translation>
+    </message>
+    <message>
+        <source>hard iron (%1, %2, %3) µT, field %4 µT, soft-iron diagonal (%5, %6, %7)</source>
+        <translation>硬磁 (%1, %2, %3) µT，磁场 %4 µT，软磁对角线 (%5, %6, %7)</translation>
+    </message>
 </context>
 <context>
     <name>export</name>
@@ -872,10 +880,6 @@
 <context>
     <name>magbench::CalibrationWriter</name>
     <message>
-        <source>Writing the calibration (attempt %1 of %2)…</source>
-        <translation>正在写入校准（第 %1 次，共 %2 次）…</translation>
-    </message>
-    <message>
         <source>The calibration could not be sent: the port is not open.</source>
         <translation>无法发送校准：串口未打开。</translation>
     </message>
@@ -884,20 +888,88 @@
         <translation>无法发送校准：串口不接收数据。</translation>
     </message>
     <message>
-        <source>Confirmed: the device echoed the calibration (largest difference %1, within its printed decimals) on attempt %2.</source>
-        <translation>已确认：设备在第 %2 次尝试时回显了校准（最大差异 %1，在其打印的小数位之内）。</translation>
+        <source>%1 (its echo %2 s ago)</source>
+        <translation>%1（其回显在 %2 秒前）</translation>
     </message>
     <message>
-        <source>the echo differs: %1</source>
-        <translation>回显不一致：%1</translation>
+        <source>Reading what the device holds (up to %1 s)…</source>
+        <translation>正在读取设备当前保存的校准（最多 %1 秒）…</translation>
     </message>
     <message>
-        <source>no Cal1/Cal2 echo within %1 ms</source>
-        <translation>%1 ms 内没有 Cal1/Cal2 回显</translation>
+        <source>Already held: nothing changed. The device echoes this calibration already (largest difference %1, within its printed decimals), so nothing was sent and its memory was not rewritten.</source>
+        <translation>已保存：没有任何改动。设备已回显此校准（最大差值 %1，在其打印的小数位以内），因此未发送任何数据，其存储器也未被重写。</translation>
     </message>
     <message>
-        <source>Not confirmed after %1 attempts: %2. The device may not run NXPMotionSense/Adafruit calibration firmware, or the line is noisy.</source>
-        <translation>尝试 %1 次后仍未确认：%2。设备可能没有运行 NXPMotionSense/Adafruit 校准固件，或者线路有噪声。</translation>
+        <source>The port closed after the calibration was sent (sends: %1).</source>
+        <translation>校准发送后端口已关闭（发送次数：%1）。</translation>
+    </message>
+    <message>
+        <source>Writing the calibration (attempt %1 of %2); waiting up to %3 s for the device&apos;s echo…</source>
+        <translation>正在写入校准（第 %1 次尝试，共 %2 次）；最多等待 %3 秒设备的回显…</translation>
+    </message>
+    <message>
+        <source>the old values</source>
+        <translation>旧值</translation>
+    </message>
+    <message>
+        <source>Confirmed: the device echoed the calibration %1 s after it was sent (attempt %2 of %3; largest difference %4, within its printed decimals).</source>
+        <translation>已确认：设备在发送后 %1 秒回显了此校准（第 %2 次尝试，共 %3 次；最大差值 %4，在其打印的小数位以内）。</translation>
+    </message>
+    <message>
+        <source>It replaced: %1.</source>
+        <translation>它替换了：%1。</translation>
+    </message>
+    <message>
+        <source>Not written: the link was lost (%1).</source>
+        <translation>未写入：连接已断开（%1）。</translation>
+    </message>
+    <message>
+        <source>Not confirmed: the link was lost (%1) after the calibration was sent (sends: %2); whether the device stored it is not known.</source>
+        <translation>未确认：校准发送后连接断开（%1）（发送次数：%2）；设备是否已保存未知。</translation>
+    </message>
+    <message>
+        <source>nothing at all (not a byte)</source>
+        <translation>什么也没有（一个字节也没有）</translation>
+    </message>
+    <message>
+        <source>samples: %1</source>
+        <translation>样本：%1</translation>
+    </message>
+    <message>
+        <source>no Cal1:/Cal2: line</source>
+        <translation>没有 Cal1:/Cal2: 行</translation>
+    </message>
+    <message>
+        <source>%1 ×%2 (matching)</source>
+        <translation>%1 ×%2（一致）</translation>
+    </message>
+    <message>
+        <source>%1 ×%2 (last: %3)</source>
+        <translation>%1 ×%2（最后一次：%3）</translation>
+    </message>
+    <message>
+        <source>%1 ×%2</source>
+        <translation>%1 ×%2</translation>
+    </message>
+    <message>
+        <source>%1 bytes — %2</source>
+        <translation>%1 字节 — %2</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>，</translation>
+    </message>
+    <message>
+        <source>No matching echo within %1 s: sending again.</source>
+        <translation>%1 秒内没有一致的回显：重新发送。</translation>
+    </message>
+    <message>
+        <source>Not confirmed: the calibration was sent (sends: %1), and no matching Cal1:/Cal2: echo came within %2 s of the last. Heard since the first send: %3. The device may not run NXPMotionSense/Adafruit calibration firmware, or echo more slowly than that.</source>
+        <translation>未确认：校准已发送（发送次数：%1），但最后一次发送后 %2 秒内没有一致的 Cal1:/Cal2: 回显。自第一次发送以来收到：%3。设备可能没有运行 NXPMotionSense/Adafruit 校准固件，或其回显比这更慢。</translation>
+    </message>
+    <message>
+        <source>What it held before is not known: it echoed no whole Cal1:/Cal2: pair in the %1 s before the write.</source>
+        <translation>之前保存的校准未知：写入前 %1 秒内设备没有回显完整的 Cal1:/Cal2: 对。</translation>
     </message>
 </context>
 <context>

@@ -91,6 +91,14 @@
         <source>auto</source>
         <translation>自动</translation>
     </message>
+    <message>
+        <source>The device holds now: not echoed yet (it is read before writing; a device that holds this calibration already is not written again).</source>
+        <translation>设备当前保存的校准：尚未回显（写入前会先读取；已保存此校准的设备不会被再次写入）。</translation>
+    </message>
+    <message>
+        <source>The device holds now: %1. It is replaced.</source>
+        <translation>设备当前保存的校准：%1。它将被替换。</translation>
+    </message>
 </context>
 <context>
     <name>magbench::BenchSettingsDialog</name>
@@ -1790,6 +1798,10 @@ Saved, it goes into the history marked FAIL.</source>
     <message>
         <source>; </source>
         <translation>；</translation>
+    </message>
+    <message>
+        <source>Nothing changed</source>
+        <translation>没有任何改动</translation>
     </message>
 </context>
 <context>
