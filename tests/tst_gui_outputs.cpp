@@ -78,9 +78,11 @@ private Q_SLOTS:
         QString asked;
         bool cancel = true;
         QString told; // what the window says after a write (a box that is not a question)
+        int boxes = 0;
         guitest::DialogAnswerer answer([&](QWidget* w) {
             auto* box = qobject_cast<QMessageBox*>(w);
             QVERIFY(box);
+            shoot(*box, QString("write-box-%1.png").arg(++boxes));
             if (box->objectName() != "writeConfirmation") {
                 told = box->text();
                 box->accept();

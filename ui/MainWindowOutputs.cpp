@@ -56,6 +56,7 @@ QString WriteCheck::text() const
             .arg(connectionSensor.isEmpty() ? QObject::tr("no sensor id typed") : connectionSensor),
         QObject::tr("Calibration: %1").arg(calibration),
         QObject::tr("Verdict: %1").arg(verdict),
+        QString(),
         held.isEmpty() ? QObject::tr("The device holds now: not echoed yet (it is read before "
                                      "writing; a device that holds this calibration already is "
                                      "not written again).")

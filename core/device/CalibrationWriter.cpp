@@ -268,7 +268,12 @@ void CalibrationWriter::onEvent(const DeviceEvent& event)
 
 void CalibrationWriter::onState(LinkState state, const QString& message)
 {
-    if (!running() || state == LinkState::Open || state == LinkState::NoData)
+    if (state == LinkState::Open || state == LinkState::NoData)
+        return;
+    // Lost or closed: what comes after may be another device on the same port.
+    m_cal1 = {};
+    m_cal2 = {};
+    if (!running())
         return;
     finish(false, m_sent == 0 ? tr("Not written: the link was lost (%1).").arg(message)
                               : tr("Not confirmed: the link was lost (%1) after the calibration "

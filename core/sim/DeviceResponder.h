@@ -25,8 +25,8 @@ struct StreamControl
 /// loop() and print Cal1: at pass 50 and Cal2: at pass 100 of a cycle of about 100 passes.
 enum class EchoModel {
     Immediate, ///< takes every byte at once, echoes a stored packet at once, nothing periodic
-    Nxp,       ///< PJRC NXPMotionSense CalibrateSensors: a stored packet is echoed (both lines)
-               ///< on the next pass, and the cycle starts over
+    Nxp,       ///< PJRC NXPMotionSense CalibrateSensors: a stored packet is echoed at once (both
+               ///< lines, in the pass that stored it), and the cycle starts over
     Adafruit,  ///< the Adafruit AHRS/SensorLab calibration sketch: the cycle runs on
     Silent,    ///< reads and stores as Adafruit does, and never echoes
 };

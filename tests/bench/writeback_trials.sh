@@ -16,7 +16,7 @@ work=$(mktemp -d -t magbench-writeback.XXXXXX)
 trap 'pkill -P $$ 2>/dev/null || true; rm -rf "$work"' EXIT
 
 "$cli" simulate --trajectory tumble --samples 3000 --noise 20 --params random --seed 5 \
-    --out "$work/s.csv" > /dev/null
+    --out "$work/s.csv" > /dev/null 2>&1
 "$cli" calibrate "$work/s.csv" --sensor-id TRIAL --out "$work/p.json" --no-history > /dev/null
 
 echo "| firmware | options | confirmed / trials | packets stored / writes | echo after send (s) |"
@@ -29,19 +29,23 @@ for model in nxp adafruit; do
             "$cli" serve-sim --echo "$model" --loop-ms "$loop" --echo-phase "$phase" --rate 50 \
                 --seconds 60 > "$work/port" 2> "$work/sim.err" &
             sim=$!
-            for _ in $(seq 50); do [[ -s "$work/port" ]] && break; sleep 0.1; done
+            for _ in $(seq 100); do [[ -s "$work/port" ]] && break; sleep 0.1; done
+            sleep 0.2 # its signal handler in place before it can be stopped
             # shellcheck disable=SC2086
             if "$cli" write "$work/p.json" --port "$(head -1 "$work/port")" $options \
                 > "$work/out" 2>&1; then
                 confirmed=$((confirmed + 1))
                 times+=("$(sed -n 's/.*calibration \([0-9.]*\) s after.*/\1/p' "$work/out")")
+            else
+                echo "$model $options, phase $phase: $(tail -1 "$work/out")" >&2
             fi
             writes=$((writes + $(grep -c "Writing the calibration" "$work/out" || true)))
             kill "$sim"; wait "$sim" 2> /dev/null || true
-            stored=$((stored + $(sed -n 's/.*calibration packets stored: \([0-9]*\).*/\1/p' \
-                "$work/sim.err")))
+            n=$(sed -n 's/.*calibration packets stored: \([0-9]*\).*/\1/p' "$work/sim.err")
+            stored=$((stored + ${n:-0}))
         done
-        range=$(printf '%s\n' "${times[@]}" | sort -n | sed -n '1p;$p' | paste -sd '–')
+        range=$(printf '%s\n' "${times[@]}" | sort -n | sed -n '1p;$p' | paste -sd ' ' |
+            sed 's/ / – /')
         echo "| $model, ${loop} ms pass | ${options:-defaults} | $confirmed / $trials |" \
             "$stored / $writes | $range |"
     done

@@ -2,7 +2,10 @@
 // models run, the HMR2300 command receiver (*ddWE, *ddA, *ddR=nnn, ESC …) and the MotionCal
 // calibration-packet receiver (0x75 0x54, 16 floats, CRC-16). Fed whole, cut at three points the
 // fuzzer chooses, and byte by byte, each gives the same commands (kind, id, rate, replies) and the
-// same packets and CRC failures; every packet taken re-encodes to bytes whose CRC checks.
+// same packets and CRC failures; every packet taken re-encodes to bytes whose CRC checks. The
+// simulated firmware loops (NXP, Adafruit, silent; the phase the fuzzer picks), fed the same bytes
+// and run pass by pass, store exactly those packets, the last one held, and echo only what they
+// hold.
 //
 //   build-fuzz/bin/fuzz_receivers tests/fuzz/corpus/receivers -max_total_time=60
 
@@ -10,6 +13,7 @@
 
 #include "device/CalibrationPacket.h"
 #include "device/Hmr2300Commands.h"
+#include "sim/DeviceResponder.h"
 
 using namespace magbench;
 using fuzzsupport::require;
@@ -57,6 +61,31 @@ void requireSame(const Output& a, const Output& b, const char* how)
             how);
 }
 
+/// The firmware loop of `model` fed `bytes` (at most its buffer), run until it has read them.
+void requireTheLoopStores(EchoModel model, int phase, QByteArrayView bytes,
+                          const std::vector<QByteArray>& expected)
+{
+    auto fw = DeviceResponder::make(Protocol::MotionCal, {model, 10, phase});
+    StreamControl control;
+    const QByteArrayView fed = bytes.first(std::min<qsizetype>(bytes.size(), 4096));
+    require(fw->onHostBytes(fed, control).isEmpty(), "a loop that answered outside its passes");
+    std::vector<CalibrationPacket> taken;
+    CalibrationPacket::Receiver receiver;
+    receiver.feed(fed, taken);
+    QByteArray printed;
+    for (qsizetype pass = 0; pass < fed.size() + 101; ++pass)
+        printed += fw->onPass(control);
+    require(fw->calibrationsStored() == static_cast<int>(taken.size()),
+            "a loop that stored other packets than the receiver takes");
+    require(taken.empty() || fw->held() == taken.back(), "a loop holding another packet");
+    require(taken.size() <= expected.size(), "a loop that took more than the whole input holds");
+    if (model == EchoModel::Silent)
+        require(printed.isEmpty(), "a silent firmware that printed");
+    else
+        require(printed.endsWith(fw->held().cal1Line()) || printed.endsWith(fw->held().cal2Line()),
+                "a loop echoing what it does not hold");
+}
+
 } // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
@@ -71,6 +100,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         require(p.size() == CalibrationPacket::size, "a packet of the wrong size");
         require(CalibrationPacket::crc16(p) == 0, "a packet taken whose CRC does not check");
     }
+    requireTheLoopStores(static_cast<EchoModel>(1 + in.choice(0) % 3), in.choice(1) % 101,
+                         in.payload, a.packets);
     for (const auto& c : a.commands)
         require(c.deviceId >= -1 && c.deviceId <= 99, "a device id outside 0…99");
     return 0;
