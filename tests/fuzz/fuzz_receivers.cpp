@@ -77,7 +77,8 @@ void requireTheLoopStores(EchoModel model, int phase, QByteArrayView bytes,
         printed += fw->onPass(control);
     require(fw->calibrationsStored() == static_cast<int>(taken.size()),
             "a loop that stored other packets than the receiver takes");
-    require(taken.empty() || fw->held() == taken.back(), "a loop holding another packet");
+    require(taken.empty() || fw->held().toBytes() == taken.back().toBytes(), // NaN != NaN
+            "a loop holding another packet");
     require(taken.size() <= expected.size(), "a loop that took more than the whole input holds");
     if (model == EchoModel::Silent)
         require(printed.isEmpty(), "a silent firmware that printed");
