@@ -37,6 +37,22 @@ inline magbench::CertificateInput calibrated(const QString& name, const QString&
     return input;
 }
 
+/// The two calibrations the certificate suites draw: a PASS (the HMC5883L sphere) and a FAIL (the
+/// phone); either one of the other verdict ends the suite.
+struct PassAndFail
+{
+    magbench::CertificateInput pass =
+        calibrated("sunsided_set2_full_sphere_hmc5883l_gauss.csv", QStringLiteral("HMC-TEST-0042"));
+    magbench::CertificateInput fail =
+        calibrated("phone_simorxb_mag_uncal_uT.csv", QStringLiteral("PHONE-7"));
+    PassAndFail()
+    {
+        if (!pass.profile.quality.value("passed").toBool() ||
+            fail.profile.quality.value("passed").toBool())
+            qFatal("the certificate suites' PASS and FAIL calibrations are not what they were");
+    }
+};
+
 /// Every text the certificate draws, page after page, one per line.
 inline QString allText(const magbench::CertificateInput& input)
 {

@@ -122,6 +122,7 @@ private Q_SLOTS:
         QCOMPARE(b.controller.simulatedDevice()->calibrationsStored(), 1);
         QVERIFY(told.isEmpty()); // a confirmed write is said in the status bar
         // The same again: the device echoes it already, so nothing goes, and the window says so.
+        QTRY_VERIFY(b.window.writeAction()->isEnabled()); // enabled again once the write ended
         b.window.writeAction()->trigger();
         QTRY_VERIFY(answer.answered() >= 3); // the question, and (at once) what came of it
         QVERIFY2(asked.contains("The device holds now: hard iron (") &&

@@ -116,10 +116,9 @@ private Q_SLOTS:
     void initTestCase()
     {
         QVERIFY(m_dir.isValid());
-        m_pass = calibrated("sunsided_set2_full_sphere_hmc5883l_gauss.csv", "HMC-TEST-0042");
-        QVERIFY(m_pass.profile.quality.value("passed").toBool());
-        m_fail = calibrated("phone_simorxb_mag_uncal_uT.csv", "PHONE-7");
-        QVERIFY(!m_fail.profile.quality.value("passed").toBool());
+        const reporttest::PassAndFail both;
+        m_pass = both.pass;
+        m_fail = both.fail;
     }
 
     void cleanup() { language::install(QStringLiteral("en")); }

@@ -177,6 +177,7 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
     connect(m_writer, &CalibrationWriter::finished, this, [this](const WriteBackResult& r) {
         m_writeBack = r;
         statusBar()->showMessage(r.message);
+        updateActions(); // Write to device again, at once
         if (!r.confirmed)
             QMessageBox::warning(this, tr("Calibration not confirmed"), r.message);
         else if (r.alreadyHeld)

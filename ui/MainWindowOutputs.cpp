@@ -289,6 +289,7 @@ bool MainWindow::writeToDevice(QString* error, bool anyway)
     }
     m_writeBack.reset();
     m_writer->write(*packet);
+    updateActions(); // not again while this one runs
     return true;
 }
 

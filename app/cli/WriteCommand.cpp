@@ -45,7 +45,9 @@ int runWrite(const QStringList& args)
              "cli::write",
              "How long to wait for a matching echo after each send. The default covers the "
              "slowest known firmware: the Adafruit calibration sketch reads one byte per loop "
-             "pass and echoes in a cycle of its own, 3.4 s at a 20 ms pass (6 s: up to 35 ms)."),
+             "pass and echoes in a cycle of its own, so a whole new echo can take 167 passes: 3.4 "
+             "s at a "
+             "20 ms pass, 5 s at 30 ms."),
          "MS", QString::number(CalibrationWriter::kDefaultTimeoutMs)},
         {"listen-ms",
          QCoreApplication::translate("cli::write",

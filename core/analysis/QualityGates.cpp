@@ -12,8 +12,6 @@
 #include <QJsonObject>
 
 #include <cmath>
-#include <map>
-#include <mutex>
 
 namespace magbench {
 namespace {
@@ -159,19 +157,16 @@ Text labelOf(const char* name)
 
 const std::vector<GateInfo>& gateCatalogue()
 {
-    // One list per language installed (kept: a GateInfo* stays valid), made on first use.
-    static std::mutex mutex;
-    static std::map<QString, std::vector<GateInfo>> byLanguage;
-    const std::lock_guard<std::mutex> lock(mutex);
-    std::vector<GateInfo>& gates = byLanguage[language::current()];
-    if (gates.empty()) {
+    // A GateInfo* stays valid whatever language is shown later.
+    return language::perLanguage<std::vector<GateInfo>>([] {
+        std::vector<GateInfo> gates;
         for (const GateSource& g : kGates)
             gates.push_back(
                 {QString::fromLatin1(g.name), QCoreApplication::translate("gates", g.label),
                  QCoreApplication::translate("gates", g.meaning),
                  QCoreApplication::translate("gates", g.remedy), QString::fromUtf8(g.label)});
-    }
-    return gates;
+        return gates;
+    });
 }
 
 const GateInfo* gateInfo(const QString& name)

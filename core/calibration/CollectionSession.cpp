@@ -8,8 +8,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
-#include <mutex>
 #include <numbers>
 
 namespace magbench {
@@ -53,18 +51,14 @@ const std::vector<GuidanceStep>& CollectionSession::steps()
                                          "map, toward the red ring."),
          1.0},
     };
-    // One list per language installed, kept (references into it stay valid).
-    static std::mutex mutex;
-    static std::map<QString, std::vector<GuidanceStep>> byLanguage;
-    const std::lock_guard<std::mutex> lock(mutex);
-    std::vector<GuidanceStep>& s = byLanguage[language::current()];
-    if (s.empty()) {
+    return language::perLanguage<std::vector<GuidanceStep>>([] {
+        std::vector<GuidanceStep> s;
         for (const Source& step : sources)
             s.push_back({QCoreApplication::translate("collection", step.title),
                          QCoreApplication::translate("collection", step.instruction),
                          step.untilCoverage, QString::fromUtf8(step.instruction)});
-    }
-    return s;
+        return s;
+    });
 }
 
 double CollectionSession::speedLimit() const

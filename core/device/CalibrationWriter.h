@@ -56,7 +56,8 @@ class CalibrationWriter : public QObject
 
 public:
     /// Covers the slowest known echo: the Adafruit sketch at a 20 ms loop pass reads the packet in
-    /// 1.4 s and may print a whole new echo 2 s later (3.4 s); 6 s covers a pass of up to 35 ms.
+    /// 1.4 s and may print a whole new echo 2 s later (167 passes, 3.4 s); 6 s covers a pass of
+    /// up to 30 ms (5 s).
     static constexpr int kDefaultTimeoutMs = 6000;
     /// A whole echo cycle (about 100 passes: 2 s at 20 ms), and a little.
     static constexpr int kDefaultListenMs = 2500;

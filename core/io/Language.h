@@ -4,6 +4,8 @@
 #include <QStringList>
 
 #include <initializer_list>
+#include <map>
+#include <mutex>
 #include <vector>
 
 /// The language MagBench speaks: English (the source texts) or Simplified Chinese. The window, the
@@ -36,6 +38,21 @@ bool install(const QString& language, QString* error = nullptr);
 
 /// The language last installed ("en" before any).
 QString current();
+
+/// What `make` builds of translated texts (a catalogue of gates, the guided steps), made once per
+/// language on first use there and kept: references into it stay valid when the language changes.
+/// One store per call site (each lambda is a type of its own).
+template <typename T, typename Make> const T& perLanguage(Make make)
+{
+    static std::mutex mutex;
+    static std::map<QString, T> byLanguage;
+    const std::lock_guard<std::mutex> lock(mutex);
+    const QString shown = current();
+    auto it = byLanguage.find(shown);
+    if (it == byLanguage.end())
+        it = byLanguage.emplace(shown, make()).first;
+    return it->second;
+}
 
 /// A text in the language shown and in English, made together: the English is what files keep
 /// (profiles, the history database, `--json`), the other what a person reads. Made from a source

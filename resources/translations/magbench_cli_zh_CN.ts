@@ -1379,8 +1379,8 @@
         <translation>将校准配置文件写入运行 NXPMotionSense 或 Adafruit Sensor_Calibration 固件的设备：68 字节的 MotionCal 数据包，由固件的 Cal1:/Cal2: 回显确认。它先读取设备的回显：已保存此校准的设备不会被再次写入，否则会说明设备原来保存的校准。数据包只发送一次，只有在 --timeout-ms 内没有一致的回显时才重新发送。退出码 0 已确认（或已保存），1 配置文件或端口有误，2 用法错误，4 已发送但未确认，5 拒绝：校准未通过质量门限（--force 仍然写入）。</translation>
     </message>
     <message>
-        <source>How long to wait for a matching echo after each send. The default covers the slowest known firmware: the Adafruit calibration sketch reads one byte per loop pass and echoes in a cycle of its own, 3.4 s at a 20 ms pass (6 s: up to 35 ms).</source>
-        <translation>每次发送后等待一致回显的时长。默认值涵盖已知最慢的固件：Adafruit 校准程序每次循环读取一个字节，并按自己的周期回显，循环为 20 ms 时需 3.4 秒（6 秒：最长可到 35 ms 的循环）。</translation>
+        <source>How long to wait for a matching echo after each send. The default covers the slowest known firmware: the Adafruit calibration sketch reads one byte per loop pass and echoes in a cycle of its own, so a whole new echo can take 167 passes: 3.4 s at a 20 ms pass, 5 s at 30 ms.</source>
+        <translation>每次发送后等待一致回显的时长。默认值涵盖已知最慢的固件：Adafruit 校准程序每次循环读取一个字节，并按自己的周期回显，完整的新回显可能需要 167 次循环：循环为 20 ms 时需 3.4 秒，30 ms 时需 5 秒。</translation>
     </message>
     <message>
         <source>How long to listen for what the device holds before sending (0: send at once, without asking).</source>
