@@ -216,7 +216,7 @@ WriteCheck MainWindow::checkWrite() const
         w.whyNot = tr("There is no calibration on show to write.");
         return w;
     }
-    if (state != LinkState::Open && state != LinkState::NoData) {
+    if (!portOpen(state)) {
         w.whyNot = tr("No device is connected: connect the magnetometer the calibration is for.");
         return w;
     }

@@ -392,8 +392,7 @@ void MainWindow::updateVerdict()
         return;
     }
     const LinkState link = m_controller.session().link().state();
-    const bool linked =
-        link == LinkState::Open || link == LinkState::NoData || m_controller.reconnectingNow();
+    const bool linked = portOpen(link) || m_controller.reconnectingNow();
     if (m_controller.source() == BenchController::Source::None || !linked) {
         // Never "step 2, turn here" with nothing connected to turn.
         const QString why =
@@ -426,8 +425,7 @@ void MainWindow::updateLink()
 {
     const DeviceSession& session = m_controller.session();
     const LinkState state = m_controller.session().link().state();
-    const bool connected =
-        state == LinkState::Open || state == LinkState::NoData || m_controller.reconnectingNow();
+    const bool connected = portOpen(state) || m_controller.reconnectingNow();
     // The port the link opened last (a lost device may come back elsewhere). A pty has no baud
     // rate worth saying: the simulator is named by what it speaks.
     const auto protocol = session.protocol();

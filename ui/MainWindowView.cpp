@@ -59,7 +59,8 @@ void MainWindow::buildLanguageMenu(QMenu* view)
     // Each language named in itself, so that it can be found whatever the window speaks now.
     auto* languages = view->addMenu(tr("&Language"));
     languages->setObjectName(QStringLiteral("menuLanguage"));
-    languages->setToolTip(tr("The language of the window and the certificate, from the next start"));
+    languages->setToolTip(
+        tr("The language of the window and the certificate, from the next start"));
     languages->setToolTipsVisible(true);
     auto* group = new QActionGroup(this);
     group->setExclusive(true);
@@ -119,9 +120,8 @@ void MainWindow::updatePlotChrome()
         m_plotted.reset();
     // Before anything is connected the plots say what to do; once connected, what they wait for.
     const LinkState link = m_controller.session().link().state();
-    const bool linked =
-        m_controller.source() != BenchController::Source::None &&
-        (link == LinkState::Open || link == LinkState::NoData || m_controller.reconnectingNow());
+    const bool linked = m_controller.source() != BenchController::Source::None &&
+                        (portOpen(link) || m_controller.reconnectingNow());
     const QString connect = tr("Connect a magnetometer or start the simulated one "
                                "(Device → Simulated magnetometer, Ctrl+M).");
     const bool waiting = linked || m_file;

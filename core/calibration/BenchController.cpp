@@ -13,7 +13,7 @@ BenchController::BenchController(const CollectionOptions& options, QObject* pare
     connect(&m_session, &DeviceSession::samplesAdded, this, &BenchController::onSamples);
     connect(&m_session, &DeviceSession::stateChanged, this,
             [this](LinkState state, const QString& message) {
-                if (state == LinkState::Open || state == LinkState::NoData) {
+                if (portOpen(state)) {
                     m_opened = true;
                     m_waiting = false;
                     m_attempts = 0;

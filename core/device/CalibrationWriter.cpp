@@ -151,7 +151,7 @@ void CalibrationWriter::write(const CalibrationPacket& packet, int attempts, int
     m_before.reset();
     m_result = {};
     const LinkState state = m_session.link().state();
-    if (state != LinkState::Open && state != LinkState::NoData) {
+    if (!portOpen(state)) {
         m_phase = Phase::Waiting; // so that finish() reports
         finish(false, tr("The calibration could not be sent: the port is not open."));
         return;
@@ -190,7 +190,7 @@ void CalibrationWriter::afterListening()
 void CalibrationWriter::send()
 {
     const LinkState state = m_session.link().state();
-    if (state != LinkState::Open && state != LinkState::NoData) {
+    if (!portOpen(state)) {
         finish(false,
                m_sent == 0
                    ? tr("The calibration could not be sent: the port is not open.")
@@ -268,7 +268,7 @@ void CalibrationWriter::onEvent(const DeviceEvent& event)
 
 void CalibrationWriter::onState(LinkState state, const QString& message)
 {
-    if (state == LinkState::Open || state == LinkState::NoData)
+    if (portOpen(state))
         return;
     // Lost or closed: what comes after may be another device on the same port.
     m_cal1 = {};

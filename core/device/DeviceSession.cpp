@@ -347,7 +347,7 @@ void DeviceSession::emitSamples(qint64 receivedNs)
 void DeviceSession::checkHealth()
 {
     const LinkState state = m_link.state();
-    if (state != LinkState::Open && state != LinkState::NoData) {
+    if (!portOpen(state)) {
         m_ticks.clear();
         return;
     }

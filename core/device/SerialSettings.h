@@ -28,6 +28,12 @@ enum class LinkState {
     Failed, ///< could not open, or lost: the message says why
 };
 
+/// The port is open, whether data comes or not (NoData is a quiet device, not a closed port).
+inline bool portOpen(LinkState state)
+{
+    return state == LinkState::Open || state == LinkState::NoData;
+}
+
 /// Why a link failed, for callers that act on it: a port that never existed is not waited for,
 /// a vanished one is.
 enum class LinkFailure {

@@ -152,7 +152,7 @@ void SerialWorker::onReadyRead()
 
 void SerialWorker::onSilence()
 {
-    if (!m_port || (m_state != LinkState::Open && m_state != LinkState::NoData))
+    if (!m_port || !portOpen(m_state))
         return;
     // Said again every second, counting up, until bytes come: a silence that goes on is seen
     // to go on.
