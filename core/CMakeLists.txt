@@ -16,6 +16,7 @@ add_library(magbench_core STATIC
     calibration/ModelChoice.cpp calibration/ModelChoice.h
     calibration/Verification.cpp calibration/Verification.h
     calibration/RecordingCalibration.cpp calibration/RecordingCalibration.h
+    calibration/CalibrationSession.cpp calibration/CalibrationSession.h
     calibration/CollectionSession.cpp calibration/CollectionSession.h
     device/CalibrationPacket.cpp device/CalibrationPacket.h
     device/CalibrationWriter.cpp device/CalibrationWriter.h
@@ -43,6 +44,7 @@ add_library(magbench_core STATIC
     fit/ReferenceFit.cpp fit/ReferenceFit.h
     history/CalibrationHistory.cpp history/CalibrationHistory.h
     history/HistoryConnection.cpp history/HistoryConnection.h
+    history/SessionStore.cpp history/SessionStore.h
     fit/SampleWeights.cpp fit/SampleWeights.h
     fit/ScalarFit.cpp fit/ScalarFit.h
     fit/ScalarModels.h

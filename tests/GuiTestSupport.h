@@ -19,6 +19,15 @@
 /// Helpers shared by the window's test suites.
 namespace guitest {
 
+/// How the suites answer "Unsaved work" (the question before a session is put away) unless a
+/// test answers it itself: the button's object name ("discard", "save", "cancel"); empty: not
+/// answered here. Reset to "discard" by freshSettings().
+inline QString& unsavedAnswer()
+{
+    static QString answer = QStringLiteral("discard");
+    return answer;
+}
+
 /// Answers modal dialogs as they appear, as a technician would: each one that shows (but a
 /// progress dialog) is handed to `answer` (which clicks, types or closes), polling every 20 ms.
 class DialogAnswerer : public QObject
@@ -31,7 +40,8 @@ public:
             // Each dialog once (a new one at the same address is a new one); a progress dialog
             // is the window's own business, not a question.
             if (!w || !w->isVisible() || w->property("guitestAnswered").toBool() ||
-                qobject_cast<QProgressDialog*>(w))
+                qobject_cast<QProgressDialog*>(w) ||
+                (w->objectName() == QLatin1String("unsavedWork") && !unsavedAnswer().isEmpty()))
                 return;
             w->setProperty("guitestAnswered", true);
             ++m_answered;
@@ -96,13 +106,48 @@ inline QPalette darkPalette()
     return dark;
 }
 
-/// Each test as on a new bench: nothing remembered (the last port, format, reference…), and no
-/// sound unless a test asks for it.
+/// The questions answered by unsavedAnswer(), and how many.
+inline int& unsavedAsked()
+{
+    static int asked = 0;
+    return asked;
+}
+
+/// Answers the "Unsaved work" question with unsavedAnswer() and nothing else (every other
+/// dialog is the test's to answer), through its real buttons.
+inline void answerUnsavedQuestions()
+{
+    static QTimer* timer = nullptr;
+    if (timer)
+        return;
+    timer = new QTimer(qApp);
+    QObject::connect(timer, &QTimer::timeout, [] {
+        QWidget* w = QApplication::activeModalWidget();
+        if (!w || !w->isVisible() || w->objectName() != QLatin1String("unsavedWork") ||
+            w->property("guitestAnswered").toBool() || unsavedAnswer().isEmpty())
+            return;
+        for (QAbstractButton* b : w->findChildren<QAbstractButton*>()) {
+            if (b->objectName() == unsavedAnswer()) {
+                w->setProperty("guitestAnswered", true);
+                ++unsavedAsked();
+                b->click();
+                return;
+            }
+        }
+    });
+    timer->start(20);
+}
+
+/// Each test as on a new bench: nothing remembered (the last port, format, reference…), no
+/// sound unless a test asks for it, sessions kept in the test's data home, and unsaved work
+/// discarded when a test puts it away.
 inline void freshSettings()
 {
     QSettings s;
     s.clear();
     s.setValue("bench/sound", false);
+    unsavedAnswer() = QStringLiteral("discard");
+    answerUnsavedQuestions();
 }
 
 /// Saves a picture for the README when MAGBENCH_SHOT_DIR says where.

@@ -41,6 +41,7 @@ private Q_SLOTS:
     {
         QCoreApplication::setOrganizationName("MagBenchTest");
         qputenv("XDG_DATA_HOME", m_data.path().toUtf8());
+        guitest::answerUnsavedQuestions(); // unsaved work put away by a test is discarded
     }
 
     void simulatedBenchRunsToAPassingProfile()
@@ -493,7 +494,12 @@ private Q_SLOTS:
         SessionOptions o;
         o.serial.port = "/dev/magbench-none";
         QString error;
-        QVERIFY(controller.connectPort(o, &error));
+        // Refused before anything changes, with the reason; the window says it when its own
+        // Connect is refused (tst_session_work).
+        QVERIFY(!controller.connectPort(o, &error));
+        QVERIFY2(error.contains("/dev/magbench-none: no such port"), qPrintable(error));
+        QCOMPARE(controller.source(), BenchController::Source::None);
+        window.connectionPanel()->requestConnect(o.serial.port, 115200);
         QTRY_VERIFY_WITH_TIMEOUT(window.connectionPanel()->status().contains("no such port"), 5000);
     }
 };

@@ -120,17 +120,27 @@ private Q_SLOTS:
         QVERIFY2(b.window.lastWriteBack()->replaced.startsWith("hard iron (0.000, 0.000, 0.000)"),
                  qPrintable(b.window.lastWriteBack()->message));
         QCOMPARE(b.controller.simulatedDevice()->calibrationsStored(), 1);
-        QVERIFY(told.isEmpty()); // a confirmed write is said in the status bar
+        QVERIFY(told.isEmpty()); // a confirmed write is said in the banner, not in a box
+        // The banner says it whole, with what the device echoed it holds now, and that the
+        // calibration is not saved yet.
+        QTRY_VERIFY2(b.window.verdictBanner()->text().contains(
+                         "Written into the device and confirmed by its echo: it holds hard iron ("),
+                     qPrintable(b.window.verdictBanner()->text()));
+        QVERIFY(!b.window.verdictBanner()->text().contains("hard iron (0.000, 0.000, 0.000)"));
+        QVERIFY(b.window.verdictBanner()->text().contains("Save the profile next"));
+        QVERIFY(b.window.work().writtenUnsaved());
         // The same again: the device echoes it already, so nothing goes, and the window says so.
         QTRY_VERIFY(b.window.writeAction()->isEnabled()); // enabled again once the write ended
         b.window.writeAction()->trigger();
-        QTRY_VERIFY(answer.answered() >= 3); // the question, and (at once) what came of it
+        QTRY_COMPARE(answer.answered(), 3); // the question; what came of it is in the banner
         QVERIFY2(asked.contains("The device holds now: hard iron (") &&
                      !asked.contains("hard iron (0.000, 0.000, 0.000)"),
                  qPrintable(asked));
-        QTRY_COMPARE_WITH_TIMEOUT(answer.answered(), 4, 10000);
-        QVERIFY2(told.startsWith("Already held: nothing changed"), qPrintable(told));
-        QVERIFY(b.window.lastWriteBack()->alreadyHeld);
+        QTRY_VERIFY_WITH_TIMEOUT(b.window.lastWriteBack() && b.window.lastWriteBack()->alreadyHeld,
+                                 10000);
+        QVERIFY2(b.window.verdictBanner()->text().contains("Already held"),
+                 qPrintable(b.window.verdictBanner()->text()));
+        QCOMPARE(answer.answered(), 3);
         QCOMPARE(b.window.lastWriteBack()->attempts, 0);
         QCOMPARE(b.controller.simulatedDevice()->calibrationsStored(), 1);
 
@@ -147,7 +157,7 @@ private Q_SLOTS:
         QVERIFY2(error.contains("SN-OTHER"), qPrintable(error));
         cancel = true;
         b.window.writeAction()->trigger();
-        QTRY_COMPARE(answer.answered(), 5);
+        QTRY_COMPARE(answer.answered(), 4);
         QVERIFY2(asked.contains("stored calibration of sensor SN-OTHER, but the connected sensor "
                                 "is SN-0042"),
                  qPrintable(asked));
@@ -157,7 +167,7 @@ private Q_SLOTS:
         calibrate(b.window, kHmc);
         QVERIFY(b.window.checkWrite().possible);
         b.window.writeAction()->trigger();
-        QTRY_COMPARE(answer.answered(), 6);
+        QTRY_COMPARE(answer.answered(), 5);
         QVERIFY2(asked.contains("calibration of a recording"), qPrintable(asked));
         QVERIFY(!b.window.writeToDevice(&error));
     }

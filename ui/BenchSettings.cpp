@@ -11,10 +11,17 @@
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLineEdit>
+#include <QSpinBox>
 #include <QPushButton>
 #include <QRadioButton>
 #include <QSettings>
 #include <QVBoxLayout>
+
+#include <cmath>
+
+#include "analysis/QualityGates.h"
+#include "history/SessionStore.h"
 
 namespace magbench {
 namespace {
@@ -40,6 +47,8 @@ BenchSettings BenchSettings::load()
     b.reference.date = QDate::fromString(s.value("bench/date").toString(), Qt::ISODate);
     b.units = s.value("bench/units", b.units).toString();
     b.sound = s.value("bench/sound", true).toBool();
+    b.sessionsDir = s.value("bench/sessionsDir", SessionStore::defaultRoot()).toString();
+    b.sessionsLimitMb = s.value("bench/sessionsLimitMb", b.sessionsLimitMb).toInt();
     return b;
 }
 
@@ -57,10 +66,46 @@ void BenchSettings::save() const
                reference.date.isValid() ? reference.date.toString(Qt::ISODate) : QString());
     s.setValue("bench/units", units);
     s.setValue("bench/sound", sound);
+    s.setValue("bench/sessionsDir", sessionsDir);
+    s.setValue("bench/sessionsLimitMb", sessionsLimitMb);
 }
 
 std::optional<ReferenceField> BenchSettings::resolve(QString* error) const
 {
+    // What was typed is what is used, or refused with the range: never clamped.
+    const auto outside = [error](const QString& what, double v, double lo, double hi,
+                                 const QString& unit) {
+        *error = QObject::tr("%1 %2%3 is outside %4 … %5%3")
+                     .arg(what)
+                     .arg(v, 0, 'g', 10)
+                     .arg(unit)
+                     .arg(lo, 0, 'g', 10)
+                     .arg(hi, 0, 'g', 10);
+        return std::nullopt;
+    };
+    if (reference.kind == BenchReference::Kind::Wmm) {
+        if (!(std::abs(reference.latitude) <= 90.0))
+            return outside(QObject::tr("latitude"), reference.latitude, -90.0, 90.0, "°");
+        if (!(std::abs(reference.longitude) <= 180.0))
+            return outside(QObject::tr("longitude"), reference.longitude, -180.0, 180.0, "°");
+        if (!(reference.altitudeM >= -1000.0 && reference.altitudeM <= 850000.0))
+            return outside(QObject::tr("altitude"), reference.altitudeM, -1000.0, 850000.0,
+                           QObject::tr(" m"));
+    }
+    const GateThresholds gates;
+    if (reference.kind == BenchReference::Kind::Value &&
+        !(reference.valueNt >= gates.fieldMinNt && reference.valueNt <= gates.fieldMaxNt)) {
+        *error = QObject::tr("a known field of %1 nT is outside the field-magnitude gate's %2 … "
+                             "%3 nT: every calibration to it would fail")
+                     .arg(reference.valueNt, 0, 'f', 0)
+                     .arg(gates.fieldMinNt, 0, 'f', 0)
+                     .arg(gates.fieldMaxNt, 0, 'f', 0);
+        return std::nullopt;
+    }
+    if (sessionsLimitMb < 0) {
+        *error = QObject::tr("the sessions folder's limit must not be negative");
+        return std::nullopt;
+    }
     auto r = resolveReference(reference.spec(), error);
     if (r && reference.kind == BenchReference::Kind::Value)
         r->source = operatorGivenReferenceSource(); // English in the profile, translated when shown
@@ -97,7 +142,7 @@ BenchSettingsDialog::BenchSettingsDialog(const BenchSettings& b, QWidget* parent
       m_valueUnit(new QComboBox), m_lat(new QDoubleSpinBox), m_lon(new QDoubleSpinBox),
       m_alt(new QDoubleSpinBox), m_date(new QDateEdit), m_today(new QCheckBox),
       m_resolved(new QLabel), m_units(new QComboBox), m_perCount(new QDoubleSpinBox),
-      m_sound(new QCheckBox)
+      m_sound(new QCheckBox), m_sessionsDir(new QLineEdit), m_sessionsLimit(new QSpinBox)
 {
     setWindowTitle(tr("Bench settings"));
     auto* fitted = new QRadioButton(tr("Fitted from the data (the field is not known; the "
@@ -116,7 +161,8 @@ BenchSettingsDialog::BenchSettingsDialog(const BenchSettings& b, QWidget* parent
     m_valueUnit->addItems({tr("nT"), tr("µT")});
     m_valueUnit->setObjectName("referenceValueUnit");
     m_value->setDecimals(1);
-    m_value->setRange(1.0, 1e7);
+    // Wide ranges: a value typed is kept as typed and refused with its reason, not clamped.
+    m_value->setRange(-1e9, 1e9);
     m_value->setValue(b.reference.valueNt);
     connect(m_valueUnit, &QComboBox::currentIndexChanged, this, [this](int i) {
         // The same field in the other unit.
@@ -124,9 +170,9 @@ BenchSettingsDialog::BenchSettingsDialog(const BenchSettings& b, QWidget* parent
         m_value->setValue(i == 1 ? m_value->value() / 1000.0 : m_value->value() * 1000.0);
         update();
     });
-    m_lat->setRange(-90.0, 90.0);
-    m_lon->setRange(-180.0, 180.0);
-    m_alt->setRange(-1000.0, 850000.0);
+    m_lat->setRange(-100000.0, 100000.0);
+    m_lon->setRange(-100000.0, 100000.0);
+    m_alt->setRange(-1e9, 1e9);
     for (QDoubleSpinBox* d : {m_lat, m_lon})
         d->setDecimals(4);
     m_lat->setSuffix(tr(" °N"));
@@ -197,6 +243,22 @@ BenchSettingsDialog::BenchSettingsDialog(const BenchSettings& b, QWidget* parent
     m_sound->setChecked(b.sound);
     m_sound->setObjectName("sound");
 
+    auto* sessions = new QGroupBox(tr("Sessions kept (every live session's raw data)"));
+    auto* se = new QFormLayout(sessions);
+    m_sessionsDir->setText(b.sessionsDir);
+    m_sessionsDir->setObjectName("sessionsDir");
+    m_sessionsDir->setToolTip(tr("The folder each live session's samples and bytes are written "
+                                 "to as they arrive"));
+    m_sessionsLimit->setRange(0, 10000000);
+    m_sessionsLimit->setSuffix(tr(" MB"));
+    m_sessionsLimit->setSpecialValueText(tr("no limit"));
+    m_sessionsLimit->setValue(b.sessionsLimitMb);
+    m_sessionsLimit->setObjectName("sessionsLimit");
+    m_sessionsLimit->setToolTip(tr("Past this, the oldest saved sessions are removed; an unsaved "
+                                   "one never is"));
+    se->addRow(tr("Folder"), m_sessionsDir);
+    se->addRow(tr("At most"), m_sessionsLimit);
+
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
     connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
@@ -224,12 +286,14 @@ BenchSettingsDialog::BenchSettingsDialog(const BenchSettings& b, QWidget* parent
     auto* layout = new QVBoxLayout(this);
     layout->addWidget(reference);
     layout->addWidget(input);
+    layout->addWidget(sessions);
     layout->addWidget(m_sound);
     layout->addWidget(buttons);
 
     connect(m_kind, &QButtonGroup::idClicked, this, &BenchSettingsDialog::update);
     for (QDoubleSpinBox* d : {m_value, m_lat, m_lon, m_alt, m_perCount})
         connect(d, &QDoubleSpinBox::valueChanged, this, &BenchSettingsDialog::update);
+    connect(m_sessionsLimit, &QSpinBox::valueChanged, this, &BenchSettingsDialog::update);
     connect(m_date, &QDateEdit::dateChanged, this, &BenchSettingsDialog::update);
     connect(m_today, &QCheckBox::toggled, this, &BenchSettingsDialog::update);
     connect(m_units, &QComboBox::currentIndexChanged, this, &BenchSettingsDialog::update);
@@ -249,6 +313,8 @@ BenchSettings BenchSettingsDialog::settings() const
     b.units = u == 4 ? QStringLiteral("counts:%1").arg(m_perCount->value(), 0, 'g', 10)
                      : kUnits.value(u, QStringLiteral("auto"));
     b.sound = m_sound->isChecked();
+    b.sessionsDir = m_sessionsDir->text().trimmed();
+    b.sessionsLimitMb = m_sessionsLimit->value();
     return b;
 }
 
@@ -269,6 +335,21 @@ void BenchSettingsDialog::update()
     m_perCount->setVisible(m_units->currentIndex() == 4);
     QString why;
     const auto r = settings().resolve(&why);
+    // The field whose value is refused is marked, with the reason on it.
+    const BenchReference typed = settings().reference;
+    const auto mark = [&](QDoubleSpinBox* box, bool bad) {
+        box->setStyleSheet(bad ? QStringLiteral("QDoubleSpinBox { border: 2px solid #c0392b; }")
+                               : QString());
+        box->setProperty("refused", bad);
+        if (bad)
+            box->setToolTip(why);
+    };
+    mark(m_lat, wmm && !(std::abs(typed.latitude) <= 90.0));
+    mark(m_lon, wmm && !(std::abs(typed.longitude) <= 180.0));
+    mark(m_alt, wmm && !(typed.altitudeM >= -1000.0 && typed.altitudeM <= 850000.0));
+    const GateThresholds gates;
+    mark(m_value, kind == BenchReference::Kind::Value &&
+                      !(typed.valueNt >= gates.fieldMinNt && typed.valueNt <= gates.fieldMaxNt));
     if (!r)
         m_resolved->setText(tr("Cannot be used: %1").arg(why));
     else if (!r->nt)

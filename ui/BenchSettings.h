@@ -12,6 +12,8 @@ class QComboBox;
 class QDateEdit;
 class QDoubleSpinBox;
 class QLabel;
+class QLineEdit;
+class QSpinBox;
 
 namespace magbench {
 
@@ -24,11 +26,17 @@ struct BenchSettings
     /// "auto", "nT", "uT", "gauss" or "counts:NT_PER_COUNT" (units::parse).
     QString units = QStringLiteral("auto");
     bool sound = true;
+    /// Where every live session's raw data is kept (SessionStore), and the most it may hold
+    /// before the oldest saved sessions go (MB; 0: no limit).
+    QString sessionsDir;
+    int sessionsLimitMb = 2000;
 
     static BenchSettings load();
     void save() const;
     /// The reference as a field and its source for the profile; empty with a message when the
-    /// WMM cannot be evaluated there.
+    /// WMM cannot be evaluated there, or a value is out of its range (named, with the range:
+    /// nothing is clamped), or a known field lies outside the field-magnitude gate (every
+    /// calibration to it would fail).
     std::optional<ReferenceField> resolve(QString* error) const;
     /// One line for the window: "reference 48 793 nT (WMM2025 at …) · units auto".
     QString describe() const;
@@ -64,6 +72,8 @@ private:
     QComboBox* m_units;
     QDoubleSpinBox* m_perCount;
     QCheckBox* m_sound;
+    QLineEdit* m_sessionsDir;
+    QSpinBox* m_sessionsLimit;
 };
 
 } // namespace magbench

@@ -173,13 +173,17 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
     connect(m_writer, &CalibrationWriter::progress, this,
             [this](const QString& m) { statusBar()->showMessage(m); });
     connect(m_writer, &CalibrationWriter::finished, this, [this](const WriteBackResult& r) {
+        // The outcome goes in the banner, whole, with what the device echoed; only a write that
+        // was not confirmed interrupts with a dialog too.
         m_writeBack = r;
+        if (r.attempts > 0 || r.alreadyHeld)
+            m_controller.work().markWritten(m_controller.session().options().serial.port,
+                                            r.confirmed, r.message);
         statusBar()->showMessage(r.message);
         updateActions(); // Write to device again, at once
+        updateVerdict();
         if (!r.confirmed)
             QMessageBox::warning(this, tr("Calibration not confirmed"), r.message);
-        else if (r.alreadyHeld)
-            QMessageBox::information(this, tr("Nothing changed"), r.message);
     });
 
     connect(m_connection, &ConnectionPanel::simulateRequested, this, [this] { startSimulated(); });
@@ -237,6 +241,7 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
     QSettings settings;
     restoreGeometry(settings.value("window/geometry").toByteArray());
     m_controller.setOptions(benchOptions());
+    applySessionStore();
     updateBenchLine();
     clearSession();
     updatePlotChrome(); // the plots say what to do from the start
@@ -303,6 +308,8 @@ void MainWindow::buildActions()
                     &MainWindow::openProfileDialog);
     file->addAction(tr("&Calibrate a recording…"), QKeySequence(tr("Ctrl+L")), this,
                     &MainWindow::openRecordingDialog);
+    file->addAction(tr("Sessions…"), this, &MainWindow::sessionsDialog)
+        ->setObjectName("actionSessions");
     file->addAction(m_saveAction);
     file->addAction(m_exportAction);
     file->addAction(m_certificateAction);
@@ -361,12 +368,6 @@ void MainWindow::showAbout()
     dialog->open();
 }
 
-void MainWindow::closeEvent(QCloseEvent* event)
-{
-    QSettings().setValue("window/geometry", saveGeometry());
-    event->accept();
-}
-
 void MainWindow::setPlotSpan(double seconds)
 {
     const auto* it = std::find(std::begin(kSpans), std::end(kSpans), seconds);
@@ -402,9 +403,9 @@ void MainWindow::syncLiveTraces()
 void MainWindow::refresh()
 {
     m_busy->setVisible(m_controller.refitRunning() || m_job);
-    if (m_file) { // a calibrated recording is on show, all of it
+    if (shownRun()) { // a calibrated recording is on show, all of it
         const LiveTraces* traces =
-            m_verify && m_verify->recording ? m_verify->recording.get() : m_file->traces.get();
+            m_verify && m_verify->recording ? m_verify->recording.get() : work().recordingTraces().get();
         if (traces && !traces->empty()) {
             plot(*traces, traces->firstTime(), traces->lastTime(), plotReference());
             updateVerification(traces->firstTime(), traces->lastTime());

@@ -76,8 +76,13 @@ public:
     /// Starts the built-in simulated magnetometer (the operator follows the guidance).
     void startSimulated(double rateHz = 200.0);
     /// Reads and calibrates a recording off the GUI thread, with a progress dialog that can
-    /// cancel; the result replaces the live view until a device is connected or Restart.
-    void calibrateRecordingFile(const QString& path);
+    /// cancel; the result replaces the live view until a device is connected or Restart. The
+    /// bench's units unless `units` names them (a stored session's are nT).
+    void calibrateRecordingFile(const QString& path, const QString& units = {});
+    /// File → Sessions…: the sessions kept, newest first, each to open as a recording.
+    void sessionsDialog();
+    /// The session on show (the engine's): what it is of, its recording, what left it.
+    const CalibrationSession& work() const { return m_controller.work(); }
     /// Starts the collection afresh; a recording on show is put away.
     void restart();
     /// Finishes the collection on request, the gates as they stand; false (and says why in the
@@ -155,8 +160,12 @@ public:
     ResultPanel* resultPanel() const { return m_result; }
     HistoryPanel* historyPanel() const { return m_historyPanel; }
     LivePlot* shakePlot() const { return m_shake; }
-    /// The paper's shake error per 1° of turn of what the plots show (shake::attitude).
-    const ShakeFigure& shakeFigure() const { return m_shakeFigure; }
+    /// The paper's shake error per 1° of turn the legend gives: of the session's samples once
+    /// it is final (the certificate's figure), else of what the plots show (shake::attitude).
+    const ShakeFigure& shakeFigure() const
+    {
+        return m_sessionShake ? *m_sessionShake : m_shakeFigure;
+    }
     VerdictBanner* verdictBanner() const { return m_verdict; }
     VerdictBanner* verifyBanner() const { return m_verifyBanner; }
     QLabel* benchLine() const { return m_benchLine; }
@@ -222,6 +231,8 @@ private:
     void openProfileDialog();
     void updateVerification(double t0, double t1);
     void updateVerdict();
+    /// What became of the calibration on show: saved as what, and the device's echo of a write.
+    QString whatLeft() const;
     void updateLink();
     void updateActions();
     void updateBenchLine();
@@ -231,6 +242,17 @@ private:
     /// A field as the banners show it: whole nT from 1 000 nT on, else one decimal.
     static QString nT(double v);
     CollectionOptions benchOptions() const;
+
+    // MainWindowWork.cpp: the session on show put away only when the operator says so
+    /// Asks before `action` puts away a session that holds unsaved work: Save / Discard /
+    /// Cancel (a calibration written into a device, loudest). True when it may go.
+    bool mayPutAway(const QString& action);
+    /// The recording on show; nullptr for a live session.
+    const RecordingCalibration* shownRun() const { return work().recording(); }
+    /// The shake figure of the final session's samples, as its certificate computes it.
+    void updateSessionShake();
+    /// The sessions folder and its limit, from the bench settings, to the controller.
+    void applySessionStore();
 
     // MainWindowOutputs.cpp: what leaves the window
     void saveProfileAs();
@@ -297,16 +319,8 @@ private:
     int m_chimes = 0;
     /// The sensor id the session on show was saved under: the next session is another sensor's.
     QString m_savedSensor;
-
-    /// A calibrated recording on show, instead of the live session.
-    struct Recording
-    {
-        std::shared_ptr<const RecordingCalibration> run;
-        std::shared_ptr<const LiveTraces> traces;
-        QString path;
-        QString referenceSource; ///< of the bench reference it was fitted to
-    };
-    std::optional<Recording> m_file;
+    std::optional<ShakeFigure> m_sessionShake; ///< of the final session's samples
+    bool m_sessionShakeTried = false;
 
     /// A profile applied to what is on show, to verify a sensor.
     struct Verification

@@ -74,7 +74,7 @@ QString WriteCheck::text() const
 
 bool MainWindow::saveProfile(const QString& path, QString* error)
 {
-    const auto p = currentProfile(error);
+    auto p = currentProfile(error);
     if (!p)
         return false;
     if (p->sensorId.isEmpty()) {
@@ -83,11 +83,21 @@ bool MainWindow::saveProfile(const QString& path, QString* error)
                     "look like drift).");
         return false;
     }
+    const bool ofSession = origin() != Origin::Profile;
+    // The profile names the samples it was made from by their checksum.
+    QString why;
+    if (ofSession && !work().sealRecording(&*p, m_controller.recordedNow(), &why))
+        statusBar()->showMessage(tr("The recording is named without a checksum: %1").arg(why));
     if (!p->save(path, error))
         return false;
-    if (origin() != Origin::Profile)
+    if (ofSession) {
         m_savedSensor = p->sensorId;
-    QString why;
+        m_controller.work().markSaved(path, p->sensorId);
+        const auto& store = m_controller.sessionStore();
+        if (store && store->find(work().recordingPath()) &&
+            !store->markSaved(work().recordingPath(), path, p->sensorId, &why))
+            statusBar()->showMessage(why);
+    }
     const auto id = m_history.isOpen() ? m_history.add(*p, &why) : std::nullopt;
     if (id) {
         m_historyPanel->refresh(p->sensorId);
@@ -100,6 +110,7 @@ bool MainWindow::saveProfile(const QString& path, QString* error)
             tr("Saved %1, but not in the history: %2")
                 .arg(path, m_history.isOpen() ? why : tr("the history is not open")));
     }
+    updateVerdict();
     return true;
 }
 
@@ -109,12 +120,17 @@ bool MainWindow::writeCertificate(const QString& path, QString* error)
     if (!p)
         return false;
     CertificateInput input{*p, {}, {}};
-    if (origin() == Origin::Recording) {
-        input.rawNt = m_file->run->rawNt;
-        if (m_file->run->recording.time.size() == m_file->run->rawNt.size())
-            input.t = m_file->run->recording.time;
-    } else if (origin() == Origin::LiveSession) {
-        input.rawNt = m_controller.collection().acceptedSamples();
+    if (origin() != Origin::Profile) {
+        // The samples its figures are of: a recording's, or the live session's flight recording
+        // up to its finish — the ones the window's figures are of.
+        QString why;
+        if (auto samples = work().samples(m_controller.recordedNow(), &why)) {
+            input.rawNt = std::move(samples->output);
+            if (samples->time.size() == input.rawNt.size())
+                input.t = std::move(samples->time);
+        } else {
+            statusBar()->showMessage(tr("The certificate has no plots: %1").arg(why));
+        }
     } // a stored profile: its samples are not here
     return writeCertificatePdf(input, path, error);
 }
@@ -198,7 +214,11 @@ bool MainWindow::exportProfile(const QString& path, ExportFormat format, QString
     }
     if (notes)
         *notes = r.notes;
-    return writeFileAtomically(path, r.bytes, error);
+    if (!writeFileAtomically(path, r.bytes, error))
+        return false;
+    if (origin() != Origin::Profile)
+        m_controller.work().markExported(path);
+    return true;
 }
 
 WriteCheck MainWindow::checkWrite() const
@@ -243,10 +263,10 @@ WriteCheck MainWindow::checkWrite() const
         break;
     case Origin::Recording:
         w.calibration = tr("the recording %1 (sensor %2), model %3")
-                            .arg(QFileInfo(m_file->path).fileName(), sensor, p->model);
+                            .arg(QFileInfo(work().recordingPath()).fileName(), sensor, p->model);
         w.unusual << tr("It is the calibration of a recording (%1), not of the sensor connected "
                         "now: a recording is often of another sensor.")
-                         .arg(QFileInfo(m_file->path).fileName());
+                         .arg(QFileInfo(work().recordingPath()).fileName());
         break;
     case Origin::Profile:
         w.calibration = tr("the profile %1 (sensor %2, %3), model %4")
@@ -367,21 +387,9 @@ std::optional<CalibrationProfile> MainWindow::currentProfile(QString* error) con
 {
     if (m_verify)
         return m_verify->profile; // the profile on show, as it was stored
-    const CalibrationResult* fit = currentResult();
-    if (!fit) {
-        *error = tr("There is no calibration yet: collect until the gates appear.");
-        return std::nullopt;
-    }
     const auto reference = shownReference();
-    CalibrationProfile p = CalibrationProfile::fromCalibration(
-        *fit, m_file ? m_file->run->units : InputUnits{}, m_connection->sensorId(),
-        fit->fit.fieldKnown && reference
-            ? reference->second
-            : notAbsoluteReferenceSource()); // kept in the profile, in English
-    p.operatorName = m_connection->operatorName();
-    if (m_file)
-        p.recording = m_file->path;
-    return p;
+    return work().profile(m_connection->sensorId(), m_connection->operatorName(),
+                          reference ? reference->second : QString(), error);
 }
 
 void MainWindow::saveProfileAs()

@@ -30,7 +30,7 @@ namespace {
 
 /// The failing gates of a result with their values and thresholds, then what to do about the
 /// first: short enough for a banner.
-QString failures(const CalibrationResult& r)
+QString failures(const CalibrationResult& r, bool live)
 {
     if (!r.ok)
         return QObject::tr("the fit failed: %1").arg(r.error);
@@ -44,8 +44,11 @@ QString failures(const CalibrationResult& r)
             todo = g.hint;
     }
     QString text = QObject::tr("%1.").arg(failed.join(QObject::tr("; ")));
-    if (!todo.isEmpty())
+    // A recording cannot be turned any more: what to do is to record again.
+    if (!todo.isEmpty() && live)
         text += QObject::tr(" %1.").arg(todo.left(1).toUpper() + todo.mid(1));
+    else if (!todo.isEmpty())
+        text += QObject::tr(" Record the sensor again so that: %1.").arg(todo);
     // A part of the sphere: what the calibration can claim there, and that it claims nothing
     // outside it.
     if (!r.scope.isEmpty())
@@ -64,6 +67,8 @@ QString MainWindow::nT(double v)
 
 void MainWindow::startSimulated(double rateHz)
 {
+    if (!mayPutAway(tr("Starting the simulated magnetometer")))
+        return;
     QString error;
     if (!m_controller.connectSimulated(BenchController::simulatedBench(rateHz), &error))
         m_connection->setStatus(LinkState::Failed, error);
@@ -77,9 +82,21 @@ void MainWindow::connectTo(SessionOptions options)
     } else if (const auto u = units::parse(m_bench.units, {}, nullptr)) {
         options.text.ntPerUnit = u->ntPerUnit;
     }
+    // A port that is not there changes nothing: said, and the session stays on show.
     QString error;
-    if (!m_controller.connectPort(options, &error))
+    if (!SerialLink::precheck(options.serial.port, &error)) {
+        error += QLatin1Char(' ') + tr("Pick a port from the list (Refresh updates it), or type "
+                                       "its path. Nothing of the session on show changed.");
         m_connection->setStatus(LinkState::Failed, error);
+        statusBar()->showMessage(error);
+        return;
+    }
+    if (!mayPutAway(tr("Connecting to %1").arg(options.serial.port)))
+        return;
+    if (!m_controller.connectPort(options, &error)) {
+        m_connection->setStatus(LinkState::Failed, error);
+        statusBar()->showMessage(error);
+    }
 }
 
 void MainWindow::clearSession()
@@ -93,7 +110,8 @@ void MainWindow::clearSession()
                 .arg(m_savedSensor));
     }
     m_savedSensor.clear();
-    m_file.reset();
+    m_sessionShake.reset();
+    m_sessionShakeTried = false;
     if (m_verify)
         m_verify->recording.reset();
     m_plotted.reset();
@@ -112,7 +130,9 @@ void MainWindow::clearSession()
 
 void MainWindow::restart()
 {
-    const bool hadRecording = m_file.has_value();
+    if (!mayPutAway(tr("Restart")))
+        return;
+    const bool hadRecording = shownRun() != nullptr;
     m_controller.restartCollection(); // a new session: clearSession() follows
     statusBar()->showMessage(hadRecording ? tr("The recording is put away: back to the live view.")
                                           : tr("Restarted: a new collection from nothing."));
@@ -120,7 +140,7 @@ void MainWindow::restart()
 
 bool MainWindow::finishNow()
 {
-    if (m_file) {
+    if (shownRun()) {
         statusBar()->showMessage(tr("A recording is on show: connect a device to collect."));
         return false;
     }
@@ -147,9 +167,9 @@ void MainWindow::openRecordingDialog()
         calibrateRecordingFile(path);
 }
 
-void MainWindow::calibrateRecordingFile(const QString& path)
+void MainWindow::calibrateRecordingFile(const QString& path, const QString& unitsGiven)
 {
-    if (m_job)
+    if (m_job || !mayPutAway(tr("Opening a recording")))
         return; // one at a time; the dialog is modal anyway
     m_cancel = std::make_shared<std::atomic<bool>>(false);
     m_job = new QProgressDialog(tr("Reading %1…").arg(path), tr("Cancel"), 0,
@@ -163,7 +183,7 @@ void MainWindow::calibrateRecordingFile(const QString& path)
     // The bench's reference and units, never a simulated session's.
     CalibrationOptions options = benchOptions().calibration;
     const QString referenceSource = options.referenceSource;
-    const QString units = m_bench.units;
+    const QString units = unitsGiven.isEmpty() ? m_bench.units : unitsGiven;
     options.fit.cancel = [cancel = m_cancel] { return cancel->load(); };
     // Progress comes from the worker thread; the dialog is touched only here. setValue() on a
     // modal dialog runs the event loop, where the job may end and the dialog go: nothing of it
@@ -203,6 +223,10 @@ void MainWindow::recordingDone(std::shared_ptr<const RecordingCalibration> run,
     // The progress dialog goes before anything is said: no message under a dialog at 0 %.
     if (QProgressDialog* job = m_job) {
         m_job = nullptr;
+        // cancel() stops its timer too: hidden only, it showed itself again over the message
+        // ("reading … 0 %" over an error whose OK did nothing).
+        QObject::disconnect(job, &QProgressDialog::canceled, nullptr, nullptr);
+        job->cancel();
         job->hide();
         if (m_progressDepth == 0) // else the update on the stack puts it away
             job->deleteLater();
@@ -215,10 +239,8 @@ void MainWindow::recordingDone(std::shared_ptr<const RecordingCalibration> run,
         return;
     }
     // A new session on show: the recording's, with nothing of the live one.
-    m_controller.pauseCollection();
-    clearSession();
-    m_file = Recording{run, std::move(traces), QFileInfo(path).absoluteFilePath(),
-                       run->result.fit.fieldKnown ? referenceSource : QString()};
+    m_controller.showRecording(run, std::move(traces), path,
+                               run->result.fit.fieldKnown ? referenceSource : QString());
     if (m_verify)
         verifyProfile(m_verify->profile, m_verify->label); // now over the recording
     m_plotted.reset();
@@ -239,23 +261,44 @@ MainWindow::Origin MainWindow::origin() const
 {
     if (m_verify)
         return Origin::Profile;
-    if (m_file)
+    if (shownRun())
         return Origin::Recording;
     return currentResult() ? Origin::LiveSession : Origin::None;
+}
+
+QString MainWindow::whatLeft() const
+{
+    // What became of the calibration: saved (or not yet), and what the device said of a write.
+    const CalibrationSession& w = work();
+    QStringList said;
+    said << (w.unsaved() ? tr("Save the profile next (Ctrl+S).")
+                         : tr("Saved as %1 (sensor %2).")
+                               .arg(QFileInfo(w.savedPath()).fileName(), w.savedSensor()));
+    if (m_writeBack) {
+        const QString held = m_writer->heldNow();
+        said << (m_writeBack->alreadyHeld
+                     ? tr("Already held: the device echoed this calibration, nothing was sent.")
+                 : m_writeBack->confirmed
+                     ? tr("Written into the device and confirmed by its echo%1.")
+                           .arg(held.isEmpty() ? QString() : tr(": it holds %1").arg(held))
+                     : tr("Written into the device, NOT confirmed: %1").arg(m_writeBack->message));
+    }
+    return said.join(QLatin1Char(' '));
 }
 
 void MainWindow::updateVerdict()
 {
     using Kind = VerdictBanner::Kind;
-    if (m_file) {
-        const CalibrationResult& r = m_file->run->result;
+    if (shownRun()) {
+        const CalibrationResult& r = shownRun()->result;
         m_verdict->say(
             r.passed ? Kind::Pass : Kind::Fail,
             tr("A recording, calibrated — %1").arg(r.passed ? tr("PASS") : tr("FAIL")),
-            r.passed ? tr("%1, residual %2 nT over %3 samples")
+            r.passed ? tr("%1, residual %2 nT over %3 samples. %4")
                            .arg(rungText(r.fit.model, r.fit.weighting).shown, nT(r.fit.residualRms))
                            .arg(r.fit.samples)
-                     : failures(r));
+                           .arg(whatLeft())
+                     : failures(r, false));
         return;
     }
     const CollectionSession& c = m_controller.collection();
@@ -263,18 +306,28 @@ void MainWindow::updateVerdict()
         const auto& fit = c.fit();
         if (fit && fit->ok && fit->passed)
             m_verdict->say(Kind::Pass, tr("PASS"),
-                           tr("%1, residual %2 nT over %3 samples. Save the profile next.")
+                           tr("%1, residual %2 nT over %3 samples. %4")
                                .arg(rungText(fit->fit.model, fit->fit.weighting).shown,
                                     nT(fit->fit.residualRms))
-                               .arg(fit->fit.samples));
+                               .arg(fit->fit.samples)
+                               .arg(whatLeft()));
         else
             m_verdict->say(Kind::Fail, tr("FAIL"),
-                           (fit ? failures(*fit) : tr("Nothing was fitted.")) + QLatin1Char(' ') +
-                               tr("Restart (Ctrl+R) to collect again."));
+                           (fit ? failures(*fit, true) : tr("Nothing was fitted.")) +
+                               QLatin1Char(' ') + tr("Restart (Ctrl+R) to collect again."));
         return;
     }
     const LinkState link = m_controller.session().link().state();
-    const bool linked = portOpen(link) || m_controller.reconnectingNow();
+    if (m_controller.reconnectingNow() && !portOpen(link)) {
+        // Never "step 3, roll" to a device that is gone.
+        m_verdict->say(Kind::Neutral, tr("Device lost — waiting for it"),
+                       tr("%1 The %2 samples kept so far stay; the collection goes on when it "
+                          "is back, or press Finish now (Ctrl+Return) to fit them.")
+                           .arg(m_controller.session().link().message())
+                           .arg(c.accepted()));
+        return;
+    }
+    const bool linked = portOpen(link);
     if (m_controller.source() == BenchController::Source::None || !linked) {
         // Never "step 2, turn here" with nothing connected to turn.
         const QString why =
@@ -340,19 +393,19 @@ void MainWindow::updateActions()
                                               "%1; asks first (Ctrl+U).")
                                                .arg(w.port)
                                          : w.whyNot);
-    const bool collecting = !m_file && m_controller.source() != BenchController::Source::None &&
+    const bool collecting = !shownRun() && m_controller.source() != BenchController::Source::None &&
                             !m_controller.stopped();
     m_finishAction->setEnabled(collecting && m_controller.collection().accepted() >= 20);
     m_finishAction->setToolTip(collecting ? tr("Fit what is collected and stop, the gates as they "
                                                "stand (Ctrl+Return).")
                                           : tr("Nothing is being collected."));
-    m_restartAction->setEnabled(m_file || m_controller.source() != BenchController::Source::None);
+    m_restartAction->setEnabled(shownRun() || m_controller.source() != BenchController::Source::None);
 }
 
 void MainWindow::onPassed()
 {
     statusBar()->showMessage(tr("Every gate passes: save the profile (Ctrl+S)."));
-    if (m_bench.sound && !m_file) {
+    if (m_bench.sound && !shownRun()) {
         QApplication::beep();
         ++m_chimes;
     }
@@ -405,7 +458,7 @@ void MainWindow::benchSettingsDialog()
 void MainWindow::updateBenchLine()
 {
     QString line;
-    if (m_file) {
+    if (shownRun()) {
         const auto r = shownReference();
         line = r ? tr("This recording was fitted to %1 nT (%2).")
                        .arg(nT(r->first), shownReferenceSource(r->second))

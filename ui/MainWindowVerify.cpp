@@ -41,14 +41,14 @@ void MainWindow::openProfileDialog()
 void MainWindow::verifyProfile(const CalibrationProfile& profile, const QString& label)
 {
     m_verify = Verification{profile, label, nullptr, ++m_verifyGeneration};
-    if (m_file) {
+    if (shownRun()) {
         // The recording's samples with the profile's correction, built where the recording's
         // own traces were: a long recording takes a moment, and not the window's.
-        m_pool.start([this, run = m_file->run, correction = profile.correction,
+        m_pool.start([this, run = work().recordingRun(), correction = profile.correction,
                       generation = m_verifyGeneration] {
             auto traces = std::make_shared<const LiveTraces>(plotTraces(*run, correction));
             QMetaObject::invokeMethod(this, [this, traces, generation] {
-                if (m_verify && m_verify->generation == generation && m_file) {
+                if (m_verify && m_verify->generation == generation && shownRun()) {
                     m_verify->recording = traces;
                     m_plotted.reset();
                 }
@@ -73,16 +73,16 @@ void MainWindow::closeVerification()
     m_verificationRms = std::numeric_limits<double>::quiet_NaN();
     m_plotted.reset();
     statusBar()->showMessage(tr("Verification closed: the corrected traces show the %1 again.")
-                                 .arg(m_file ? tr("recording's fit") : tr("live fit")));
+                                 .arg(shownRun() ? tr("recording's fit") : tr("live fit")));
     refresh();
 }
 
 std::optional<std::pair<double, QString>> MainWindow::shownReference() const
 {
-    if (m_file) {
-        const ScalarFitReport& f = m_file->run->result.fit;
+    if (shownRun()) {
+        const ScalarFitReport& f = shownRun()->result.fit;
         if (f.fieldKnown)
-            return std::pair(f.fieldNt, m_file->referenceSource);
+            return std::pair(f.fieldNt, work().referenceSource());
         return std::nullopt;
     }
     const CalibrationOptions& o = m_controller.options().calibration;
@@ -96,7 +96,7 @@ void MainWindow::updateVerification(double t0, double t1)
     // The legend says which correction the corrected traces show.
     const QString corrected = m_verify
                                   ? tr("corrected (profile of %1)").arg(m_verify->profile.sensorId)
-                              : m_file ? tr("corrected (the recording's fit)")
+                              : shownRun() ? tr("corrected (the recording's fit)")
                                        : tr("corrected (live fit)");
     if (m_field->seriesName(m_correctedSeries) != corrected) {
         m_field->setSeriesName(m_correctedSeries, corrected);
@@ -106,14 +106,14 @@ void MainWindow::updateVerification(double t0, double t1)
     }
     if (!m_verify)
         return;
-    if (m_file && !m_verify->recording) {
+    if (shownRun() && !m_verify->recording) {
         m_verificationRms = std::numeric_limits<double>::quiet_NaN();
         m_verifyBanner->say(VerdictBanner::Kind::Verify, tr("Verifying"),
                             tr("%1 (sensor %2): applying it to the recording…")
                                 .arg(m_verify->label, m_verify->profile.sensorId));
         return;
     }
-    const LiveTraces& traces = m_file ? *m_verify->recording : m_live;
+    const LiveTraces& traces = shownRun() ? *m_verify->recording : m_live;
     const auto bench = shownReference();
     const double reference = bench ? bench->first : m_verify->profile.referenceFieldNt;
     const QString against = bench ? (bench->second.isEmpty() ? tr("the reference")

@@ -130,7 +130,7 @@ void MainWindow::updatePlotChrome()
                         (portOpen(link) || m_controller.reconnectingNow());
     const QString connect = tr("Connect a magnetometer or start the simulated one "
                                "(Device → Simulated magnetometer, Ctrl+M).");
-    const bool waiting = linked || m_file;
+    const bool waiting = linked || shownRun();
     for (LivePlot* p : {m_field, m_shake, m_xyz})
         p->setEmptyText(waiting ? tr("Connected: waiting for the first samples…") : connect);
     m_fieldResidual->setEmptyText(
@@ -140,14 +140,14 @@ void MainWindow::updatePlotChrome()
         waiting ? tr("The residuals of the fit show here after the first fit.") : connect);
 
     // A recording without a time column is plotted by sample number, and says so.
-    if (m_file && m_file->run.get() != m_xAxisFor) {
-        m_xAxisFor = m_file->run.get();
-        const std::vector<double>& t = m_file->run->recording.time;
+    if (shownRun() && shownRun() != m_xAxisFor) {
+        m_xAxisFor = shownRun();
+        const std::vector<double>& t = shownRun()->recording.time;
         bool indexOnly = true; // the reader numbers the samples when there is no time column
         for (std::size_t i = 0; indexOnly && i < t.size(); ++i)
             indexOnly = t[i] == static_cast<double>(i);
         m_xAxisTimed = !indexOnly && t.size() > 1;
-    } else if (!m_file) {
+    } else if (!shownRun()) {
         m_xAxisFor = nullptr;
         m_xAxisTimed = true;
     }
@@ -157,7 +157,7 @@ void MainWindow::updatePlotChrome()
     // The span acts on the live stream's plots over time, nowhere else (nor before a stream).
     QWidget* tab = m_tabs ? m_tabs->currentWidget() : nullptr;
     const bool timeTab = tab && (tab == m_xyz || tab->isAncestorOf(m_field));
-    m_span->setVisible(linked && !m_file && timeTab);
+    m_span->setVisible(linked && !shownRun() && timeTab);
 }
 
 void MainWindow::plot(const LiveTraces& traces, double t0, double t1, double reference)
@@ -213,13 +213,15 @@ void MainWindow::plotShake(const LiveTraces& traces, double t0, double t1, int c
     // A recording is shown whole, and once: its figure is that of all its samples, as its
     // certificate and `magbench-cli shake` give it.
     m_shakeFigure =
-        m_file ? traces.shake(t0, t1, 1.0, columns, &raw, &corrected,
+        shownRun() ? traces.shake(t0, t1, 1.0, columns, &raw, &corrected,
                               std::numeric_limits<std::size_t>::max(), shake::kModelSamples)
                : traces.shake(t0, t1, 1.0, columns, &raw, &corrected);
     m_shake->setPoints(m_rawShake, raw);
     m_shake->setPoints(m_correctedShake, corrected);
-    // The legend gives the figures: the largest of each, and how much smaller corrected is.
-    const ShakeFigure& f = m_shakeFigure;
+    // The legend gives the figures: the largest of each, and how much smaller corrected is; of
+    // the whole session once it is final (its certificate's), else of what is plotted.
+    updateSessionShake();
+    const ShakeFigure& f = shakeFigure();
     auto shown = [this](double nt) {
         const double v = display::fromNt(nt, m_unit);
         return QStringLiteral("%1 %2").arg(QString::number(v, 'g', v < 10.0 ? 2 : 3),
@@ -246,8 +248,8 @@ void MainWindow::updateCloud()
     if (!m_cloud->isVisible()) // a hidden tab costs nothing
         return;
     const CalibrationResult* fit = currentResult();
-    if (m_file) {
-        m_cloud->setSamples(m_file->run->rawNt);
+    if (shownRun()) {
+        m_cloud->setSamples(shownRun()->rawNt);
         m_cloud->setNextDirection(std::nullopt);
         m_cloud->setLiveSample(std::nullopt);
     } else {
@@ -295,15 +297,12 @@ double MainWindow::plotReference()
 
 const CalibrationResult* MainWindow::currentResult() const
 {
-    if (m_file)
-        return &m_file->run->result;
-    const auto& fit = m_controller.collection().fit();
-    return fit && fit->ok ? &*fit : nullptr;
+    return work().result();
 }
 
 void MainWindow::showFit()
 {
-    if (m_file) // the live fit waits until the recording is put away
+    if (shownRun()) // the live fit waits until the recording is put away
         return;
     const auto& live = m_controller.collection().fit();
     if (!live)

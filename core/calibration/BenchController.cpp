@@ -2,12 +2,13 @@
 
 #include "field/ReferenceField.h"
 
+#include <QDateTime>
 #include <QTimer>
 
 namespace magbench {
 
 BenchController::BenchController(const CollectionOptions& options, QObject* parent)
-    : QObject(parent), m_options(options), m_sessionOptions(options), m_collection(options)
+    : QObject(parent), m_options(options), m_sessionOptions(options)
 {
     m_pool.setMaxThreadCount(1);
     connect(&m_session, &DeviceSession::samplesAdded, this, &BenchController::onSamples);
@@ -43,7 +44,7 @@ BenchController::BenchController(const CollectionOptions& options, QObject* pare
     auto* eyes = new QTimer(this); // the simulated operator looks at the hint ten times a second
     connect(eyes, &QTimer::timeout, this, [this] {
         if (m_device) {
-            if (const auto next = m_collection.nextDirection())
+            if (const auto next = m_work.collection().nextDirection())
                 m_device->setOperatorTarget(*next);
         }
     });
@@ -78,16 +79,38 @@ void BenchController::setOptions(const CollectionOptions& options)
     m_options = options;
 }
 
-void BenchController::beginSession(Source source, const CollectionOptions& options)
+void BenchController::setSessionStore(const QString& root, qint64 limitBytes)
+{
+    if (root.isEmpty())
+        m_store.reset();
+    else
+        m_store.emplace(root);
+    m_storeLimit = limitBytes;
+}
+
+QString BenchController::newRecording(const QString& source, QString* error)
+{
+    if (!m_store)
+        return {};
+    const QString path = m_store->create(source, QDateTime::currentDateTime(), error);
+    // The folder over its limit loses its oldest saved sessions, never this one or an unsaved.
+    if (!path.isEmpty())
+        m_pruned = m_store->prune(m_storeLimit, path);
+    return path;
+}
+
+void BenchController::beginSession(Source source, const CollectionOptions& options,
+                                   const QString& port)
 {
     m_retry->stop();
     m_source = source;
     m_sessionOptions = options;
-    m_collection = CollectionSession(options);
+    m_work = CalibrationSession::live(source == Source::Simulated
+                                          ? CalibrationSession::Source::Simulated
+                                          : CalibrationSession::Source::Port,
+                                      port, options, m_session.recordingPath());
     m_taken = 0;
     m_lastStep = -1;
-    m_finished = false;
-    m_finishedOnRequest = false;
     m_paused = false;
     m_opened = false;
     m_waiting = false;
@@ -98,14 +121,25 @@ void BenchController::beginSession(Source source, const CollectionOptions& optio
 
 bool BenchController::connectPort(const SessionOptions& options, QString* error)
 {
+    // Nothing changes for a port that is not there: the session on show stays.
+    if (!SerialLink::precheck(options.serial.port, error))
+        return false;
+    SessionOptions o = options;
+    QString why;
+    if (o.recordPath.isEmpty())
+        o.recordPath = newRecording(options.serial.port, &why);
     m_session.stop();
     stopDevice();
     m_simulated.reset();
-    beginSession(Source::Port, m_options);
-    m_wantConnected = m_session.start(options, error);
-    if (!m_wantConnected)
+    m_wantConnected = m_session.start(o, error);
+    if (!m_wantConnected) {
         m_source = Source::None;
-    return m_wantConnected;
+        return false;
+    }
+    beginSession(Source::Port, m_options, options.serial.port);
+    if (!why.isEmpty())
+        Q_EMIT notRecorded(why);
+    return true;
 }
 
 void BenchController::reconnect()
@@ -131,19 +165,21 @@ void BenchController::reconnect()
 
 bool BenchController::connectSimulated(const VirtualDeviceConfig& config, QString* error)
 {
-    m_session.stop();
-    stopDevice();
-    m_device = std::make_unique<VirtualDevice>(config);
-    if (!m_device->isOpen()) {
+    auto device = std::make_unique<VirtualDevice>(config);
+    if (!device->isOpen()) {
         if (error)
-            *error = m_device->errorString();
-        m_device.reset();
+            *error = device->errorString();
         return false;
     }
+    m_session.stop();
+    stopDevice();
+    m_device = std::move(device);
     m_stopDevice.store(false);
     m_deviceThread = std::thread([this] { m_device->run(m_stopDevice); });
     SessionOptions o;
     o.serial.port = m_device->path();
+    QString why;
+    o.recordPath = newRecording(QStringLiteral("simulated"), &why);
     m_simulated = config;
     // The simulator's field is known exactly, and is this session's alone: the bench's own
     // reference stays as the operator set it.
@@ -151,9 +187,16 @@ bool BenchController::connectSimulated(const VirtualDeviceConfig& config, QStrin
     simulated.calibration.fit.fieldNt = config.sensor.field.magnitude;
     // In English, as the profile keeps it (shownReferenceSource() when shown).
     simulated.calibration.referenceSource = simulatedReferenceSource();
-    beginSession(Source::Simulated, simulated);
     m_wantConnected = m_session.start(o, error);
-    return m_wantConnected;
+    if (!m_wantConnected) {
+        stopDevice();
+        m_simulated.reset();
+        return false;
+    }
+    beginSession(Source::Simulated, simulated, o.serial.port);
+    if (!why.isEmpty())
+        Q_EMIT notRecorded(why);
+    return true;
 }
 
 void BenchController::disconnectDevice()
@@ -179,11 +222,11 @@ void BenchController::stopDevice()
 
 bool BenchController::finishNow()
 {
-    if (m_collection.accepted() < 20)
+    if (m_work.origin() != CalibrationSession::Origin::Live || m_work.collection().accepted() < 20)
         return false;
-    m_finished = true;
-    m_finishedOnRequest = true;
-    const bool ok = m_collection.refit().ok;
+    const bool ok = m_work.collection().refit().ok;
+    m_work.calibrationChanged();
+    m_work.finish(true, m_session.recordedSamples());
     Q_EMIT fitUpdated();
     return ok;
 }
@@ -195,30 +238,55 @@ void BenchController::restartCollection()
     CollectionOptions options = m_options;
     if (m_source == Source::Simulated)
         options.calibration = m_sessionOptions.calibration;
-    beginSession(m_source, options);
+    // A session of its own on disk, too: the last one's recording is closed complete.
+    QString why;
+    if (m_source != Source::None) {
+        const QString path = newRecording(m_source == Source::Simulated
+                                              ? QStringLiteral("simulated")
+                                              : m_session.options().serial.port,
+                                          &why);
+        QString error;
+        if (!m_session.rotateRecording(path, &error) && why.isEmpty())
+            why = error;
+    }
+    beginSession(m_source, options, m_work.port());
     m_opened = opened;
     m_waiting = waiting;
     if (waiting)
         m_retry->start(); // the lost port is still waited for
     m_taken = m_session.sampleCount();
+    if (!why.isEmpty())
+        Q_EMIT notRecorded(why);
+}
+
+void BenchController::showRecording(std::shared_ptr<const RecordingCalibration> run,
+                                    std::shared_ptr<const LiveTraces> traces, const QString& path,
+                                    const QString& referenceSource)
+{
+    m_paused = true;
+    m_work = CalibrationSession::ofRecording(std::move(run), std::move(traces), path,
+                                             referenceSource);
+    ++m_generation; // a refit of the live session under way is dropped
+    Q_EMIT sessionStarted();
 }
 
 void BenchController::onSamples()
 {
     const auto& samples = m_session.samples();
-    if (m_finished || m_paused) { // the job is done: the calibration stands until a restart
+    if (m_work.finished() || m_paused) { // the job is done: the calibration stands until a restart
         m_taken = m_session.sampleCount();
         return;
     }
     // Each sample as it comes (by its number since the start: the session keeps only the last).
     const std::size_t first = m_session.firstKept();
     for (m_taken = std::max(m_taken, first); m_taken < m_session.sampleCount(); ++m_taken)
-        m_collection.addSample(samples[m_taken - first].t, samples[m_taken - first].sample.nt);
-    if (m_collection.stepIndex() != m_lastStep) {
-        m_lastStep = m_collection.stepIndex();
+        m_work.collection().addSample(samples[m_taken - first].t,
+                                      samples[m_taken - first].sample.nt);
+    if (m_work.collection().stepIndex() != m_lastStep) {
+        m_lastStep = m_work.collection().stepIndex();
         Q_EMIT stepChanged(m_lastStep);
     }
-    if (m_collection.refitDue() && !m_refitRunning)
+    if (m_work.collection().refitDue() && !m_refitRunning)
         startRefit();
 }
 
@@ -227,7 +295,7 @@ void BenchController::startRefit()
     // The fit is a pure function of a copy of the samples; it runs off this thread and its
     // result comes back as a value.
     m_refitRunning = true;
-    auto samples = m_collection.acceptedSamples();
+    auto samples = m_work.collection().acceptedSamples();
     const CalibrationOptions options = m_sessionOptions.calibration;
     // The destructor waits for the pool, and Qt drops calls queued to a deleted object, so the
     // worker may name `this`.
@@ -235,14 +303,18 @@ void BenchController::startRefit()
         auto result = std::make_shared<const CalibrationResult>(calibrate(samples, options));
         QMetaObject::invokeMethod(this, [this, result, generation] {
             m_refitRunning = false;
-            if (generation != m_generation)
-                return; // the fit of a session that is gone: nothing of it may show
-            m_collection.setFit(*result);
+            // The fit of a session that is gone, or of one that stopped since (finished on
+            // request with more samples): nothing of it may show.
+            if (generation != m_generation || m_work.finished())
+                return;
+            m_work.collection().setFit(*result);
+            m_work.calibrationChanged();
+            const bool passed = m_work.collection().finished() && !m_work.finished();
+            if (passed)
+                m_work.finish(false, m_session.recordedSamples());
             Q_EMIT fitUpdated();
-            if (m_collection.finished() && !m_finished) {
-                m_finished = true;
+            if (passed)
                 Q_EMIT finished();
-            }
         });
     });
 }

@@ -139,6 +139,32 @@ void DeviceSession::reconnect(const QString& port)
     m_health.start();
 }
 
+bool DeviceSession::rotateRecording(const QString& csvPath, QString* error)
+{
+    m_recorder.flush();
+    checkRecorder();
+    m_recorder.close();
+    m_recordingFailed = false;
+    m_recordingFailure.clear();
+    if (csvPath.isEmpty() || !Recorder::canCreate(csvPath, error)) {
+        m_recordPending.clear();
+        return csvPath.isEmpty();
+    }
+    if (!portOpen(m_link.state())) {
+        m_recordPending = csvPath;
+        return true;
+    }
+    m_recordPending.clear();
+    if (!m_recorder.open(csvPath, error)) {
+        m_recordingFailed = true;
+        m_recordingFailure = *error;
+        Q_EMIT recordingFailed(*error);
+        return false;
+    }
+    m_flush.start();
+    return true;
+}
+
 void DeviceSession::stop()
 {
     m_health.stop();

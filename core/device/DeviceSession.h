@@ -56,6 +56,20 @@ public:
             return {};
         return m_recordingFailure.isEmpty() ? m_recorder.error() : m_recordingFailure;
     }
+    /// The flight recording's file (being written, or to be created when the port opens);
+    /// empty without one.
+    QString recordingPath() const
+    {
+        return m_recorder.isOpen() ? m_recorder.path() : m_recordPending;
+    }
+    /// Hands what the recording holds to the system now (before it is read back).
+    void flushRecording() { m_recorder.flush(); }
+    /// Samples written to the recording so far (its rows).
+    long long recordedSamples() const { return m_recorder.samples(); }
+    /// A new session on the same connection: the recording so far is closed complete, and the
+    /// samples from now on go to `csvPath` (created at once when the port is open, else when
+    /// it opens). False with a message, the old file closed, when it cannot be created.
+    bool rotateRecording(const QString& csvPath, QString* error);
     /// Bytes arriving without a sample for this long are said to be undecodable.
     static constexpr int kUndecodableMs = 2000;
 

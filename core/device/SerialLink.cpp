@@ -2,7 +2,13 @@
 
 #include "SerialWorker.h"
 
+#include <QCoreApplication>
+#include <QFileInfo>
 #include <QSerialPortInfo>
+
+#if defined(Q_OS_UNIX)
+#include <unistd.h>
+#endif
 
 namespace magbench {
 
@@ -31,6 +37,49 @@ SerialLink::~SerialLink()
         m_worker, [w = m_worker] { w->close(); }, Qt::BlockingQueuedConnection);
     m_thread.quit();
     m_thread.wait();
+}
+
+QString SerialLink::permissionDenied(const QString& port)
+{
+#if defined(Q_OS_UNIX)
+    if (::geteuid() == 0)
+        return QCoreApplication::translate("serial", "%1: permission denied although MagBench "
+                                                     "runs as root: another program holds the "
+                                                     "port, or it is locked")
+            .arg(port);
+#endif
+    return QCoreApplication::translate("serial",
+                                       "%1: permission denied. Join the serial-port group and log "
+                                       "in again: sudo usermod -aG dialout $USER (or the port is "
+                                       "in use by another program)")
+        .arg(port);
+}
+
+bool SerialLink::precheck(const QString& port, QString* error)
+{
+    if (port.trimmed().isEmpty()) {
+        *error = QCoreApplication::translate("serial", "No port given: pick one from the list.");
+        return false;
+    }
+#if defined(Q_OS_UNIX)
+    // As QSerialPort names it: a bare name is under /dev.
+    const QString path = port.startsWith(QLatin1Char('/')) ? port : QStringLiteral("/dev/") + port;
+    const QFileInfo info(path);
+    if (!info.exists()) {
+        *error = QCoreApplication::translate("serial", "%1: no such port. Is the device plugged in?")
+                     .arg(port);
+        return false;
+    }
+    if (info.isDir()) {
+        *error = QCoreApplication::translate("serial", "%1: a folder, not a port").arg(port);
+        return false;
+    }
+    if (::access(QFile::encodeName(path).constData(), R_OK | W_OK) != 0) {
+        *error = permissionDenied(port);
+        return false;
+    }
+#endif
+    return true;
 }
 
 void SerialLink::open(const SerialSettings& settings)

@@ -47,6 +47,14 @@ public:
     };
     static QList<PortInfo> availablePorts();
 
+    /// Whether `port` can be opened at all, asked without opening it (opening resets many
+    /// boards): false with the message open() would give when it names nothing (no such port)
+    /// or a device this user may not open. A port that passes may still fail to open (busy).
+    static bool precheck(const QString& port, QString* error);
+    /// "PORT: permission denied" with what to do about it: join the serial-port group, or, for
+    /// root (whom no group helps), look for the program that holds the port.
+    static QString permissionDenied(const QString& port);
+
 Q_SIGNALS:
     void stateChanged(magbench::LinkState state, const QString& message);
     void bytesReceived(const QByteArray& bytes, qint64 receivedNs);

@@ -1,5 +1,7 @@
 #include "SerialWorker.h"
 
+#include "SerialLink.h"
+
 #include <QCoreApplication>
 #include <QFileInfo>
 #include <QSerialPort>
@@ -32,12 +34,7 @@ Failure openFailure(const QString& port, QSerialPort::SerialPortError e, const Q
                     .arg(port)};
     case QSerialPort::PermissionError:
         if (QFileInfo::exists(port))
-            return {LinkFailure::Permission,
-                    QCoreApplication::translate(
-                        "serial", "%1: permission denied. Join the serial-port group and log in "
-                                  "again: sudo usermod -aG dialout $USER (or the port is in use "
-                                  "by another program)")
-                        .arg(port)};
+            return {LinkFailure::Permission, SerialLink::permissionDenied(port)};
         return {LinkFailure::NoSuchPort,
                 QCoreApplication::translate("serial", "%1: no such port").arg(port)};
     case QSerialPort::OpenError:

@@ -13,6 +13,7 @@
 #include <QCoreApplication>
 #include <QFile>
 #include <QJsonArray>
+#include <QRegularExpression>
 #include <QJsonDocument>
 
 #include <cmath>
@@ -152,6 +153,9 @@ QJsonObject CalibrationProfile::toJson() const
             {"sensor", QJsonObject{{"id", sensorId}}},
             {"operator", operatorName},
             {"recording", recording},
+            {"recording_sha256", recordingSha256},
+            {"recording_bytes", recordingBytes},
+            {"recording_samples", recordingSamples},
             {"created", created.toString(Qt::ISODate)},
             {"software", software},
             {"model", model},
@@ -288,6 +292,18 @@ std::optional<CalibrationProfile> CalibrationProfile::fromJson(const QJsonObject
         return refuse(
             QCoreApplication::translate("profile", "\"operator\" holds control characters"));
     p.recording = o.value("recording").toString();
+    // Older profiles name no checksum: it stays empty.
+    p.recordingSha256 = o.value("recording_sha256").toString();
+    if (!p.recordingSha256.isEmpty() &&
+        (p.recordingSha256.size() != 64 ||
+         !QRegularExpression(QStringLiteral("^[0-9a-f]{64}$")).match(p.recordingSha256).hasMatch()))
+        return refuse(QCoreApplication::translate("profile",
+                                                  "\"recording_sha256\" must be 64 hex digits"));
+    p.recordingBytes = static_cast<qint64>(o.value("recording_bytes").toDouble(0));
+    p.recordingSamples = static_cast<long long>(o.value("recording_samples").toDouble(0));
+    if (p.recordingBytes < 0 || p.recordingSamples < 0)
+        return refuse(QCoreApplication::translate(
+            "profile", "\"recording_bytes\" and \"recording_samples\" must not be negative"));
     if (!o.value("parameters").isObject())
         return refuse(
             QCoreApplication::translate("profile", "\"parameters\" must be an object of numbers"));

@@ -51,6 +51,12 @@ struct CalibrationProfile
     /// The recording the calibration came from (a path, absolute when known); empty when the
     /// samples were not kept.
     QString recording;
+    /// The recording's SHA-256 (hex) over its first recordingBytes bytes, which hold its first
+    /// recordingSamples samples: what the calibration was made from, checkable while the file
+    /// grows (a live session's flight recording). Empty / 0 when not known.
+    QString recordingSha256;
+    qint64 recordingBytes = 0;
+    long long recordingSamples = 0;
     /// The version this profile was read from when older than kVersion (migrated on reading,
     /// saved as kVersion); 0 when it was current.
     int migratedFrom = 0;

@@ -1,0 +1,230 @@
+#include "CalibrationSession.h"
+
+#include "field/ReferenceField.h"
+#include "history/SessionStore.h"
+#include "io/RecordingCsv.h"
+
+#include <QCoreApplication>
+#include <QFile>
+#include <QFileInfo>
+
+namespace magbench {
+namespace {
+
+QString tr(const char* text)
+{
+    return QCoreApplication::translate("session", text);
+}
+
+} // namespace
+
+CalibrationSession CalibrationSession::live(Source source, const QString& port,
+                                            const CollectionOptions& options,
+                                            const QString& recordingPath)
+{
+    CalibrationSession s;
+    s.m_origin = Origin::Live;
+    s.m_source = source;
+    s.m_port = port;
+    s.m_started = QDateTime::currentDateTime();
+    s.m_collection = CollectionSession(options);
+    s.m_recordingPath = recordingPath;
+    return s;
+}
+
+CalibrationSession CalibrationSession::ofRecording(std::shared_ptr<const RecordingCalibration> run,
+                                                   std::shared_ptr<const LiveTraces> traces,
+                                                   const QString& path,
+                                                   const QString& referenceSource)
+{
+    CalibrationSession s;
+    s.m_origin = Origin::Recording;
+    s.m_source = Source::File;
+    s.m_started = QDateTime::currentDateTime();
+    s.m_run = std::move(run);
+    s.m_traces = std::move(traces);
+    s.m_recordingPath = QFileInfo(path).absoluteFilePath();
+    s.m_referenceSource = referenceSource;
+    return s;
+}
+
+const CalibrationResult* CalibrationSession::result() const
+{
+    if (m_origin == Origin::Recording)
+        return m_run && m_run->ok ? &m_run->result : nullptr;
+    const auto& fit = m_collection.fit();
+    return fit && fit->ok ? &*fit : nullptr;
+}
+
+void CalibrationSession::finish(bool onRequest, long long recordedSamples)
+{
+    m_finished = true;
+    m_finishedOnRequest = onRequest;
+    if (recordedSamples > 0)
+        m_recordedAtFinish = recordedSamples;
+    ++m_revision;
+}
+
+double CalibrationSession::coverage() const
+{
+    if (const CalibrationResult* r = result())
+        return r->coverage;
+    return m_collection.coverage();
+}
+
+std::optional<Recording> CalibrationSession::samples(long long recordedNow, QString* error) const
+{
+    if (m_origin == Origin::Recording) {
+        Recording r;
+        r.output = m_run->rawNt;
+        if (m_run->recording.time.size() == m_run->rawNt.size())
+            r.time = m_run->recording.time;
+        return r;
+    }
+    if (m_origin != Origin::Live || m_recordingPath.isEmpty()) {
+        *error = tr("This session was not recorded: its samples are not kept.");
+        return std::nullopt;
+    }
+    auto r = recordingcsv::read(m_recordingPath, recordingcsv::Reference::Optional, error);
+    if (!r)
+        return std::nullopt;
+    // The rows of the calibration, not those the stream added after it stopped.
+    const long long rows = m_recordedAtFinish.value_or(recordedNow);
+    if (rows > 0 && rows < r->size()) {
+        r->output.resize(static_cast<std::size_t>(rows));
+        if (r->time.size() > static_cast<std::size_t>(rows))
+            r->time.resize(static_cast<std::size_t>(rows));
+        r->line.clear();
+    }
+    return r;
+}
+
+std::optional<CalibrationProfile> CalibrationSession::profile(const QString& sensorId,
+                                                              const QString& operatorName,
+                                                              const QString& referenceSource,
+                                                              QString* error) const
+{
+    const CalibrationResult* fit = result();
+    if (!fit) {
+        *error = tr("There is no calibration yet: collect until the gates appear.");
+        return std::nullopt;
+    }
+    CalibrationProfile p = CalibrationProfile::fromCalibration(
+        *fit, m_run ? m_run->units : InputUnits{}, sensorId,
+        fit->fit.fieldKnown && !referenceSource.isEmpty()
+            ? referenceSource
+            : notAbsoluteReferenceSource()); // kept in the profile, in English
+    p.operatorName = operatorName;
+    p.recording = m_recordingPath;
+    return p;
+}
+
+bool CalibrationSession::sealRecording(CalibrationProfile* profile, long long recordedNow,
+                                       QString* error) const
+{
+    if (m_recordingPath.isEmpty())
+        return true;
+    profile->recording = m_recordingPath;
+    if (m_origin == Origin::Recording) {
+        const QString sum = fileSha256(m_recordingPath, -1, error);
+        if (sum.isEmpty())
+            return false;
+        profile->recordingSha256 = sum;
+        profile->recordingBytes = QFileInfo(m_recordingPath).size();
+        profile->recordingSamples = static_cast<long long>(m_run->rawNt.size());
+        return true;
+    }
+    // A live recording may grow after this: the checksum covers its header and the rows the
+    // calibration is of.
+    const long long rows = m_recordedAtFinish.value_or(recordedNow);
+    QFile f(m_recordingPath);
+    if (!f.open(QIODevice::ReadOnly)) {
+        *error = tr("%1: cannot be read (%2)").arg(m_recordingPath, f.errorString());
+        return false;
+    }
+    qint64 bytes = 0;
+    long long lines = 0;
+    while (lines < rows + 1 && !f.atEnd()) { // the header, then the rows
+        const QByteArray line = f.readLine(1 << 16);
+        if (line.isEmpty())
+            break;
+        bytes += line.size();
+        ++lines;
+    }
+    if (lines < rows + 1) {
+        *error = tr("%1: holds %2 samples, not the %3 of the calibration")
+                     .arg(m_recordingPath)
+                     .arg(std::max(0LL, lines - 1))
+                     .arg(rows);
+        return false;
+    }
+    const QString sum = fileSha256(m_recordingPath, bytes, error);
+    if (sum.isEmpty())
+        return false;
+    profile->recordingSha256 = sum;
+    profile->recordingBytes = bytes;
+    profile->recordingSamples = rows;
+    return true;
+}
+
+void CalibrationSession::markSaved(const QString& profilePath, const QString& sensorId)
+{
+    m_savedRevision = m_revision;
+    m_savedPath = profilePath;
+    m_savedSensor = sensorId;
+}
+
+void CalibrationSession::markWritten(const QString& port, bool confirmed, const QString& message)
+{
+    m_writtenPort = port;
+    m_writtenConfirmed = confirmed;
+    m_writtenMessage = message;
+}
+
+bool CalibrationSession::unsaved() const
+{
+    const bool work = result() != nullptr ||
+                      (m_origin == Origin::Live && m_collection.accepted() > 0);
+    return work && m_savedRevision != m_revision;
+}
+
+bool CalibrationSession::writtenUnsaved() const
+{
+    return unsaved() && (m_writtenPort.has_value() || !m_exported.isEmpty());
+}
+
+QString CalibrationSession::unsavedText() const
+{
+    QStringList lines;
+    const CalibrationResult* r = result();
+    if (r)
+        lines << (m_origin == Origin::Recording
+                      ? tr("The calibration of the recording %1 (%2) is not saved.")
+                            .arg(QFileInfo(m_recordingPath).fileName(),
+                                 r->passed ? tr("PASS") : tr("FAIL"))
+                      : tr("The calibration of this session (%1, %2 samples kept) is not saved.")
+                            .arg(r->passed ? tr("PASS") : final() ? tr("FAIL") : tr("not finished"))
+                            .arg(m_collection.accepted()));
+    else
+        lines << tr("The collection of this session (%1 samples kept) has no calibration yet.")
+                     .arg(m_collection.accepted());
+    if (m_writtenPort)
+        lines << (m_writtenConfirmed
+                      ? tr("It was written into the device on %1, which confirmed it: the device "
+                           "now holds a calibration that no profile and no history has.")
+                            .arg(*m_writtenPort)
+                      : tr("It was sent to the device on %1 (not confirmed: %2); no profile and "
+                           "no history has it.")
+                            .arg(*m_writtenPort, m_writtenMessage));
+    if (!m_exported.isEmpty())
+        lines << tr("It was exported for a firmware (%1), but not saved as a profile.")
+                     .arg(m_exported.join(QStringLiteral(", ")));
+    if (m_origin == Origin::Live)
+        lines << (m_recordingPath.isEmpty()
+                      ? tr("Its raw data was not recorded: discarded, it is gone.")
+                      : tr("Its raw data stays in the session folder (File → Sessions…): %1")
+                            .arg(QFileInfo(m_recordingPath).absolutePath()));
+    return lines.join(QLatin1Char('\n'));
+}
+
+} // namespace magbench
