@@ -20,6 +20,6 @@ add_library(magbench_ui STATIC
     VerdictBanner.cpp VerdictBanner.h
 )
 target_include_directories(magbench_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(magbench_ui PUBLIC magbench_core Qt6::Widgets PRIVATE Qt6::Charts magbench_report)
+target_link_libraries(magbench_ui PUBLIC magbench_core magbench_report Qt6::Widgets PRIVATE Qt6::Charts)
 target_compile_options(magbench_ui PRIVATE -Wall -Wextra)
 magbench_translations(magbench_ui ui)

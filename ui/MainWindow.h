@@ -1,6 +1,7 @@
 #pragma once
 
 #include "BenchSettings.h"
+#include "Certificate.h"
 
 #include "analysis/LiveTraces.h"
 #include "calibration/BenchController.h"
@@ -122,6 +123,9 @@ public:
     bool saveProfile(const QString& path, QString* error);
     /// The calibration certificate of the calibration on show, with its samples, as PDF.
     bool writeCertificate(const QString& path, QString* error);
+    /// What that certificate is drawn from: the profile, and the samples of the session on
+    /// show (a live one's from its flight recording, as the window's figures).
+    std::optional<CertificateInput> certificateInput(QString* error);
     /// Exports the calibration on show for a firmware (options: the instance); the export's
     /// notes in *notes.
     bool exportProfile(const QString& path, ExportFormat format, QString* error,

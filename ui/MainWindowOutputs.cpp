@@ -114,11 +114,11 @@ bool MainWindow::saveProfile(const QString& path, QString* error)
     return true;
 }
 
-bool MainWindow::writeCertificate(const QString& path, QString* error)
+std::optional<CertificateInput> MainWindow::certificateInput(QString* error)
 {
     const auto p = currentProfile(error);
     if (!p)
-        return false;
+        return std::nullopt;
     CertificateInput input{*p, {}, {}};
     if (origin() != Origin::Profile) {
         // The samples its figures are of: a recording's, or the live session's flight recording
@@ -132,7 +132,13 @@ bool MainWindow::writeCertificate(const QString& path, QString* error)
             statusBar()->showMessage(tr("The certificate has no plots: %1").arg(why));
         }
     } // a stored profile: its samples are not here
-    return writeCertificatePdf(input, path, error);
+    return input;
+}
+
+bool MainWindow::writeCertificate(const QString& path, QString* error)
+{
+    const auto input = certificateInput(error);
+    return input && writeCertificatePdf(*input, path, error);
 }
 
 bool MainWindow::askAnyway(const QString& title, const QString& text, const QString& anyway)

@@ -7,6 +7,7 @@
 #include "profile/CalibrationProfile.h"
 
 #include <QCoreApplication>
+#include <QFileInfo>
 #include <QTimer>
 
 namespace cli {
@@ -35,6 +36,11 @@ int runDemo(const QStringList& args)
          "S", "7"},
         {"out", QCoreApplication::translate("cli::demo", "The profile to save."), "PROFILE.json",
          "demo-profile.json"},
+        {"sessions",
+         QCoreApplication::translate("cli::demo", "Keep the session's raw data (every byte and "
+                                                  "sample) in a folder of its own under DIR, as "
+                                                  "the window does; the profile names it."),
+         "DIR"},
 
     });
     int code = 0;
@@ -60,6 +66,8 @@ int runDemo(const QStringList& args)
     CollectionOptions co;
     co.calibration.fit.fieldNt = c.sensor.field.magnitude;
     BenchController bench(co);
+    if (parser.isSet("sessions"))
+        bench.setSessionStore(parser.value("sessions"), 0);
     if (!bench.connectSimulated(c, &error))
         return fail(error);
     const QString path = bench.simulatedDevice()->path();
@@ -96,7 +104,7 @@ int runDemo(const QStringList& args)
                      "cli::demo", "%1 s: coverage %2 %, %3 accepted of %4, turning %5°/s, jitter "
                                   "%6 nT%7")
                      .arg(samples.empty() ? 0.0 : samples.back().t, 5, 'f', 1)
-                     .arg(100.0 * collection.coverage(), 0, 'f', 0)
+                     .arg(100.0 * bench.work().coverage(), 0, 'f', 0)
                      .arg(collection.accepted())
                      .arg(collection.received())
                      .arg(m.rateDegPerS, 0, 'f', 0)
@@ -128,18 +136,37 @@ int runDemo(const QStringList& args)
     out() << calibrationSummary(
         path, result, nt,
         QCoreApplication::translate("cli::demo", "given", "the source of the reference field"));
-    // The paper's shake error of the whole stream, raw and with this calibration.
+    // The paper's shake error of the session's samples, raw and with this calibration: of its
+    // flight recording up to the finish when it was kept (as the window and the certificate
+    // give it), else of the stream in memory.
+    const long long recorded = bench.recordedNow();
     std::vector<Eigen::Vector3d> stream;
-    for (const TimedSample& s : bench.session().samples())
-        stream.push_back(s.sample.nt);
+    if (const auto kept = bench.work().samples(recorded, &error)) {
+        stream = kept->output;
+        out() << QCoreApplication::translate("cli::demo", "Session kept in %1")
+                     .arg(QFileInfo(bench.work().recordingPath()).absolutePath())
+              << "\n";
+    } else {
+        for (const TimedSample& s : bench.session().samples())
+            stream.push_back(s.sample.nt);
+    }
+    error.clear();
     out() << shakeText(shake::attitude(stream, result.fit.correction, 1.0), DisplayUnit::NanoTesla,
                        true)
           << "\n";
-    const CalibrationProfile profile = CalibrationProfile::fromCalibration(
-        result, nt, QStringLiteral("SIM-%1").arg(seed),
-        simulatorGivenReferenceSource()); // kept in the profile, in English
-    if (!profile.save(parser.value("out"), &error))
+    auto profile = bench.work().profile(QStringLiteral("SIM-%1").arg(seed), QString(),
+                                        simulatorGivenReferenceSource(), &error);
+    if (!profile)
         return fail(error);
+    if (!bench.work().sealRecording(&*profile, recorded, &error))
+        return fail(error);
+    if (!profile->save(parser.value("out"), &error))
+        return fail(error);
+    bench.work().markSaved(parser.value("out"), profile->sensorId);
+    if (const auto& store = bench.sessionStore(); store && store->find(bench.work().recordingPath()))
+        if (!store->markSaved(bench.work().recordingPath(), parser.value("out"),
+                              profile->sensorId, &error))
+            err() << "magbench-cli: " << error << Qt::endl;
     const PaperParams truth = c.sensor.params;
     const auto num = streamed;
     out() << QCoreApplication::translate("cli::demo", "Profile written to %1")
