@@ -28,8 +28,9 @@ CoveragePanel::CoveragePanel(QWidget* parent)
     m_motion->setMinimumHeight(2 * m_motion->fontMetrics().lineSpacing()); // room for a hint
     m_coverage->setRange(0, 100);
     m_coverage->setFormat(tr("coverage %p %"));
-    m_coverage->setToolTip(tr("The share of the 100 equal-area cells of field directions that "
-                              "hold a sample; the fit needs 70 % by default"));
+    m_coverage->setToolTip(tr("The coverage gate's figure: the share of the 100 equal-area "
+                              "cells of field directions that hold a sample, corrected by the "
+                              "latest fit; the fit needs 70 % by default"));
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 4, 0, 0);
     // The step is said in the window's banner; here it is kept for what reads it.
@@ -121,7 +122,7 @@ QStringList CoveragePanel::axisLabels() const
             QStringLiteral("0°"), QStringLiteral("−90°")};
 }
 
-void CoveragePanel::show(const CollectionSession& c, bool stopped)
+void CoveragePanel::show(const CollectionSession& c, double coverage, bool stopped)
 {
     const auto& steps = CollectionSession::steps();
     m_step->setText(
@@ -140,7 +141,7 @@ void CoveragePanel::show(const CollectionSession& c, bool stopped)
         m_instruction->setText(tr("The collection stopped with the gates as they stand. Restart "
                                   "(Ctrl+R) to collect again."));
     }
-    m_coverage->setValue(static_cast<int>(std::lround(100.0 * c.coverage())));
+    m_coverage->setValue(static_cast<int>(std::lround(100.0 * coverage)));
     const MotionReading m = c.motion();
     const bool over = c.finished() || stopped;
     // Once the collection is over no sample reaches the meter: it says so, rather than

@@ -23,9 +23,10 @@ class CoveragePanel : public QWidget
 public:
     explicit CoveragePanel(QWidget* parent = nullptr);
 
-    /// Shows the collection as it stands; `stopped`: it ended (finished on request, or every
-    /// gate passed), so there is no step and no next move.
-    void show(const CollectionSession& collection, bool stopped = false);
+    /// Shows the collection as it stands, its coverage the one figure the gate, the banner and
+    /// the certificate give (CalibrationSession::coverage()); `stopped`: it ended (finished on
+    /// request, or every gate passed), so there is no step and no next move.
+    void show(const CollectionSession& collection, double coverage, bool stopped = false);
     /// Shows the coverage of a calibrated recording: no steps, no next move.
     void showRecording(const SphereCoverage& cells, double coverage, int samples);
 

@@ -413,7 +413,7 @@ void MainWindow::refresh()
             updateVerification(0.0, 0.0);
         }
     } else {
-        m_coverage->show(m_controller.collection(), m_controller.stopped());
+        m_coverage->show(m_controller.collection(), work().coverage(), m_controller.stopped());
         syncLiveTraces();
         m_live.advance(); // a new fit is drawn a step at a time over a long session
         if (!m_live.empty()) {

@@ -119,7 +119,7 @@ void MainWindow::clearSession()
     m_result->clear();
     m_cloud->clear();
     m_residuals->setPoints(m_residualSeries, {});
-    m_coverage->show(m_controller.collection(), false);
+    m_coverage->show(m_controller.collection(), work().coverage(), false);
     m_writeBack.reset();
     m_verificationRms = std::numeric_limits<double>::quiet_NaN();
     updateBenchLine();
@@ -353,7 +353,7 @@ void MainWindow::updateVerdict()
     m_verdict->say(
         Kind::Neutral,
         tr("Step %1 of %2").arg(c.stepIndex() + 1).arg(CollectionSession::steps().size()),
-        tr("%1 · coverage %2 %").arg(c.step().title).arg(std::lround(100.0 * c.coverage())));
+        tr("%1 · coverage %2 %").arg(c.step().title).arg(std::lround(100.0 * work().coverage())));
 }
 
 void MainWindow::updateLink()
