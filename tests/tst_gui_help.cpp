@@ -298,7 +298,7 @@ private Q_SLOTS:
         QCOMPARE(s.motion().tooFast, saysSlowly);
         QCOMPARE(s.motion().hint.startsWith("slow down"), saysSlowly);
         CoveragePanel panel;
-        panel.show(s);
+        panel.show(s, s.coverage());
         QCOMPARE(panel.motionWarning(), saysSlowly);
         QCOMPARE(panel.motionText().contains("slow down"), saysSlowly);
         // Faster than any step allows: every step warns.
