@@ -71,6 +71,28 @@ class TestCliDevice : public QObject
     }
 
 private Q_SLOTS:
+    void serveSimWaitsForWhoeverOpensItsPort()
+    {
+        // Nothing opens its pty for longer than its buffer lasts (at 1 000 samples/s, a couple
+        // of seconds): it streams on into nothing, as a device does, and whoever opens the port
+        // later gets the live stream. It exited by itself after about 6 s.
+        QProcess device;
+        const QString port = serve(device, {"--rate", "1000"});
+        QVERIFY(!port.isEmpty());
+        QTest::qWait(8000);
+        QCOMPARE(device.state(), QProcess::Running);
+        QFile pty(port);
+        QVERIFY(pty.open(QIODevice::ReadOnly | QIODevice::Unbuffered));
+        QByteArray got;
+        for (int i = 0; i < 100 && got.count('\n') < 20; ++i) {
+            QTest::qWait(20);
+            got += pty.read(4096);
+        }
+        QVERIFY2(got.count("Raw:") >= 10, got.left(200).constData());
+        device.terminate();
+        QVERIFY(device.waitForFinished(5000));
+    }
+
     void writeIsConfirmedAtAnyPhaseOfTheEchoCycle_data()
     {
         QTest::addColumn<QString>("model");

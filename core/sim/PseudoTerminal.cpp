@@ -110,6 +110,12 @@ bool PseudoTerminal::writeAll(const QByteArray& bytes, int timeoutMs)
     return m_master >= 0;
 }
 
+void PseudoTerminal::discardUnread()
+{
+    if (m_master >= 0)
+        ::tcflush(m_master, TCIOFLUSH);
+}
+
 QByteArray PseudoTerminal::read(long long timeoutUs)
 {
     if (m_master < 0)

@@ -25,6 +25,9 @@ public:
     /// Writes all of `bytes` (waiting while the terminal buffer is full, up to timeoutMs).
     /// False when the terminal is gone or stays full.
     bool writeAll(const QByteArray& bytes, int timeoutMs = 1000);
+    /// Throws away what was written and not read (nobody has the port open): a reader that
+    /// opens it later gets the stream from then, not a full buffer of old bytes.
+    void discardUnread();
     /// Reads what is there, waiting up to timeoutUs microseconds for the first byte; empty when
     /// nothing came.
     QByteArray read(long long timeoutUs);

@@ -171,8 +171,14 @@ void VirtualDevice::run(const std::atomic<bool>& stop)
         const bool clockedRight =
             m_config.deviceBaud == 0 || m_pty.clientBaud() == m_config.deviceBaud;
         const std::int64_t writtenNs = nowNs(); // before: the reader may be faster than us
-        if (!m_pty.writeAll(clockedRight ? frame : scrambled(frame)))
-            return;
+        if (!m_pty.writeAll(clockedRight ? frame : scrambled(frame))) {
+            if (!m_pty.isOpen())
+                return;
+            // Nobody reads (no program has the port open yet, or it was closed): as a real
+            // device, it streams on into nothing, for whoever opens the port next.
+            m_pty.discardUnread();
+            continue;
+        }
         const long long sent = ++m_sent;
         if (m_config.keepSent) {
             std::lock_guard lock(m_sentMutex);
