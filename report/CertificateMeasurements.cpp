@@ -129,7 +129,7 @@ void drawStats(Canvas& c, const QRectF& r, const ShakeStats& raw, const ShakeSta
 }
 
 void drawCoverage(Canvas& c, const QRectF& mapRect, const QRectF& legendRect,
-                  const std::vector<Eigen::Vector3d>& corrected)
+                  const std::vector<Eigen::Vector3d>& corrected, const QJsonObject& quality)
 {
     const Colours& col = colours();
     std::vector<int> counts(SphereCoverage::kCells, 0);
@@ -165,13 +165,33 @@ void drawCoverage(Canvas& c, const QRectF& mapRect, const QRectF& legendRect,
     double y = legendRect.top();
     const int reached =
         static_cast<int>(std::count_if(counts.begin(), counts.end(), [](int n) { return n > 0; }));
+    // One coverage figure, the gate's (of the samples fitted), as the window and page 1 give
+    // it; the cells the map's samples reach beside it, said as such.
+    const bool gated = quality.contains("coverage");
     c.text(QRectF(legendRect.left(), y, legendRect.width(), c.lineHeight(strong)),
            Qt::AlignLeft | Qt::AlignVCenter,
-           QCoreApplication::translate("certificate", "%1 of %2 cells")
-               .arg(reached)
-               .arg(SphereCoverage::kCells),
+           gated ? QCoreApplication::translate("certificate", "coverage %1 %")
+                       .arg(100.0 * quality.value("coverage").toDouble(), 0, 'f', 0)
+                 : QCoreApplication::translate("certificate", "%1 of %2 cells")
+                       .arg(reached)
+                       .arg(SphereCoverage::kCells),
            strong);
-    y += c.lineHeight(strong) + c.mm(2);
+    y += c.lineHeight(strong) + c.mm(0.5);
+    if (gated) {
+        const QFont note = c.font(7.0, false, true);
+        const double h = 4 * c.lineHeight(note);
+        c.text(QRectF(legendRect.left(), y, legendRect.width(), h),
+               Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap,
+               QCoreApplication::translate("certificate", "the coverage gate's figure (the "
+                                                          "samples fitted); the %1 samples drawn "
+                                                          "reach %2 of %3 cells")
+                   .arg(corrected.size())
+                   .arg(reached)
+                   .arg(SphereCoverage::kCells),
+               note, colours().muted);
+        y += h;
+    }
+    y += c.mm(1.5);
     const std::pair<QColor, QString> keys[] = {
         {style.filled,
          QCoreApplication::translate("certificate", "%1 or more samples").arg(style.thinBelow)},
@@ -364,7 +384,7 @@ void drawMeasurementsPage(Canvas& c, const CertificateInput& input)
     sectionHeading(c, 213,
                    QCoreApplication::translate("certificate",
                                                "7  Coverage of the corrected field directions"));
-    drawCoverage(c, px(c, l.coverage), px(c, l.legend), corrected);
+    drawCoverage(c, px(c, l.coverage), px(c, l.legend), corrected, input.profile.quality);
 }
 
 } // namespace magbench::certificate

@@ -272,8 +272,17 @@ private Q_SLOTS:
         QCOMPARE(percentIn(all, "coverage"), gate);
         QVERIFY2(all.contains(QString("residual rms %1 nT").arg(fit->fit.residualRms, 0, 'f', 2)),
                  qPrintable(all));
+        // A paper9 calibration goes into a MotionCal device as its symmetric equivalent: the
+        // write's question says how far the frame turns and whether that matters.
+        if (fit->fit.model == ScalarModel::Paper9) {
+            const QString asked = b.window.checkWrite().text();
+            QVERIFY2(asked.contains("turned by") &&
+                         asked.contains("It does not matter for the field's magnitude") &&
+                         asked.contains("compass heading from this frame can differ by up to"),
+                     qPrintable(asked));
+        }
         shoot(b.window, "live-pass.png");
-        const auto shots = renderCertificatePages(*input, 60);
+        const auto shots = renderCertificatePages(*input, 100);
         if (!qEnvironmentVariable("MAGBENCH_SHOT_DIR").isEmpty())
             shots[1].save(qEnvironmentVariable("MAGBENCH_SHOT_DIR") + "/live-certificate-2.png");
     }

@@ -50,6 +50,7 @@ struct WriteCheck
     QString port, device, connectionSensor, calibration, verdict;
     QString held; ///< what the device's last echo says it holds; empty if it has not said
     QStringList unusual;
+    QStringList notes; ///< what the packet changes (a frame turned to a symmetric matrix)
     /// The confirmation's text: the port, both sensor ids, the verdict and residual, and why it
     /// is unusual when it is.
     QString text() const;

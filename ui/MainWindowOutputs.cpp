@@ -62,6 +62,8 @@ QString WriteCheck::text() const
                                      "not written again).")
                        : QObject::tr("The device holds now: %1. It is replaced.").arg(held),
     };
+    for (const QString& n : notes)
+        lines << QString() << n;
     if (!unusual.isEmpty()) {
         lines << QString() << QObject::tr("This is unusual:");
         for (const QString& u : unusual)
@@ -289,6 +291,7 @@ WriteCheck MainWindow::checkWrite() const
     }
     w.verdict = verdictOf(*p);
     w.held = m_writer->heldNow();
+    w.notes = magbench::exportProfile(*p, ExportFormat::MotionCal).notes;
     if (!p->passed())
         w.unusual << tr("Its verdict is FAIL: %1.").arg(p->failedGates(false).join(tr("; ")));
     return w;

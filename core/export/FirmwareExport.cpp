@@ -85,13 +85,29 @@ QString frameNote(const SymmetricEquivalent& s, const CalibrationProfile& p)
             : QStringLiteral("%1°").arg(std::acos(std::clamp((r.trace() - 1.0) / 2.0, -1.0, 1.0)) *
                                             180.0 / kPi,
                                         0, 'f', 4);
+    // Whether the turn matters, in words: never for |B|; for a heading, by up to the turn.
+    const double degrees =
+        std::acos(std::clamp((r.trace() - 1.0) / 2.0, -1.0, 1.0)) * 180.0 / kPi;
+    const QString matters =
+        r.determinant() < 0.0
+            ? QCoreApplication::translate("export", "Check the axes before using it for a heading.")
+        : degrees < 0.1
+            ? QCoreApplication::translate("export", "At under 0.1° this does not matter.")
+            : QCoreApplication::translate(
+                  "export", "It does not matter for the field's magnitude; it matters where the "
+                            "axes must line up with a board or a vehicle: a compass heading from "
+                            "this frame can differ by up to %1°, unless the firmware's board "
+                            "alignment takes it up.")
+                  .arg(degrees, 0, 'f', 1);
     return QCoreApplication::translate(
                "export", "The firmware holds only a symmetric matrix, so MagBench wrote the "
                          "symmetric equivalent S = sqrt(AᵀA) of the profile's %1 matrix A = R·S: "
                          "|B| is unchanged, but the output frame is the symmetric one, turned by "
                          "%2 from the profile's frame (B_firmware = Rᵀ·B_profile).")
-        .arg(p.model.isEmpty() ? QCoreApplication::translate("export", "non-symmetric") : p.model,
-             turn);
+               .arg(p.model.isEmpty() ? QCoreApplication::translate("export", "non-symmetric")
+                                      : p.model,
+                    turn) +
+           QLatin1Char(' ') + matters;
 }
 
 /// The field the firmware is told to expect, in nT; 50 µT when the profile has none.
