@@ -394,7 +394,7 @@ private Q_SLOTS:
         QTest::keyClicks(lat, "200");
         QTest::keyClick(lat, Qt::Key_Tab);
         QCOMPARE(lat->value(), 200.0); // kept as typed, not 20 or 90
-        QVERIFY2(d.referenceText().contains("latitude 200° is outside -90 … 90°"),
+        QVERIFY2(d.referenceText().contains("latitude 200° is outside -90 to 90°"),
                  qPrintable(d.referenceText()));
         QVERIFY(lat->property("refused").toBool());
         QVERIFY(!d.findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok)->isEnabled());
@@ -422,7 +422,7 @@ private Q_SLOTS:
         bad.reference.kind = BenchReference::Kind::Value;
         bad.reference.valueNt = 5000.0;
         QVERIFY(!b.window.setBenchSettings(bad, false, &error));
-        QVERIFY2(error.contains("outside the field-magnitude gate's 22000 … 67000 nT"),
+        QVERIFY2(error.contains("outside the field-magnitude gate's 22000 to 67000 nT"),
                  qPrintable(error));
     }
 };

@@ -12,10 +12,10 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
-#include <QSpinBox>
 #include <QPushButton>
 #include <QRadioButton>
 #include <QSettings>
+#include <QSpinBox>
 #include <QVBoxLayout>
 
 #include <cmath>
@@ -75,7 +75,7 @@ std::optional<ReferenceField> BenchSettings::resolve(QString* error) const
     // What was typed is what is used, or refused with the range: never clamped.
     const auto outside = [error](const QString& what, double v, double lo, double hi,
                                  const QString& unit) {
-        *error = QObject::tr("%1 %2%3 is outside %4 … %5%3")
+        *error = QObject::tr("%1 %2%3 is outside %4 to %5%3")
                      .arg(what)
                      .arg(v, 0, 'g', 10)
                      .arg(unit)
@@ -95,7 +95,7 @@ std::optional<ReferenceField> BenchSettings::resolve(QString* error) const
     const GateThresholds gates;
     if (reference.kind == BenchReference::Kind::Value &&
         !(reference.valueNt >= gates.fieldMinNt && reference.valueNt <= gates.fieldMaxNt)) {
-        *error = QObject::tr("a known field of %1 nT is outside the field-magnitude gate's %2 … "
+        *error = QObject::tr("a known field of %1 nT is outside the field-magnitude gate's %2 to "
                              "%3 nT: every calibration to it would fail")
                      .arg(reference.valueNt, 0, 'f', 0)
                      .arg(gates.fieldMinNt, 0, 'f', 0)
@@ -338,8 +338,8 @@ void BenchSettingsDialog::update()
     // The field whose value is refused is marked, with the reason on it.
     const BenchReference typed = settings().reference;
     const auto mark = [&](QDoubleSpinBox* box, bool bad) {
-        box->setStyleSheet(bad ? QStringLiteral("QDoubleSpinBox { border: 2px solid #c0392b; }")
-                               : QString());
+        const QString red = QStringLiteral("QDoubleSpinBox { border: 2px solid #c0392b; }"); // notr
+        box->setStyleSheet(bad ? red : QString());
         box->setProperty("refused", bad);
         if (bad)
             box->setToolTip(why);

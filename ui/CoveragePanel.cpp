@@ -132,6 +132,11 @@ void CoveragePanel::show(const CollectionSession& c, double coverage, bool stopp
     m_picture->setStep(c.finished() ? StepPicture::kDone
                        : stopped    ? StepPicture::kNone
                                     : c.stepIndex());
+    // Once the collection is over the banner says PASS or FAIL: the picture's room goes to the
+    // gates (all in view at 1024×640).
+    const bool guiding = !(c.finished() || stopped);
+    if (m_picture->isVisible() != guiding && isVisible())
+        m_picture->setVisible(guiding);
     if (c.finished()) {
         m_step->setText(tr("Done: every gate passes"));
         m_instruction->setText(tr("Save the profile (Ctrl+S), or restart the collection (Ctrl+R) "
@@ -191,6 +196,8 @@ void CoveragePanel::showRecording(const SphereCoverage& cells, double coverage, 
         m_motion->setStyleSheet(QString());
     }
     m_picture->setStep(StepPicture::kNone);
+    if (m_picture->isVisible() && isVisible())
+        m_picture->setVisible(false);
     for (int i = 0; i < SphereCoverage::kCells; ++i)
         m_counts[static_cast<std::size_t>(i)] = cells.count(i);
     m_next.reset();

@@ -248,6 +248,14 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
     statusBar()->showMessage(tr("Connect a magnetometer, or try the simulated one (Ctrl+M)."));
 }
 
+QSize MainWindow::defaultSize(const QSize& available)
+{
+    const QSize wanted(1280, 820), least(1024, 640);
+    // The window manager's frame and title bar are outside the size given.
+    const QSize room(available.width() - 16, available.height() - 40);
+    return wanted.boundedTo(room).expandedTo(least);
+}
+
 MainWindow::~MainWindow()
 {
     if (m_cancel)

@@ -73,6 +73,9 @@ public:
 
     explicit MainWindow(BenchController& controller, QWidget* parent = nullptr);
     ~MainWindow() override;
+    /// The size of a first run on a screen with this much room: 1280×820 where it fits, less
+    /// where it does not (the title bar and the panel's share kept), never under 1024×640.
+    static QSize defaultSize(const QSize& available);
 
     // --- sources: each starts a new session on show ---
     /// Starts the built-in simulated magnetometer (the operator follows the guidance).

@@ -12,6 +12,16 @@
 #include <QVBoxLayout>
 
 namespace magbench {
+namespace {
+
+/// A session's start as the table and the questions show it.
+QString when(const QDateTime& t, bool seconds = false)
+{
+    return t.toLocalTime().toString(seconds ? QStringLiteral("yyyy-MM-dd HH:mm:ss") // notr
+                                            : QStringLiteral("yyyy-MM-dd HH:mm"));  // notr
+}
+
+} // namespace
 
 SessionsDialog::SessionsDialog(const SessionStore& store, const QString& current, QWidget* parent)
     : QDialog(parent), m_store(store), m_current(QFileInfo(current).absoluteFilePath()),
@@ -72,7 +82,7 @@ void SessionsDialog::reload()
     for (int i = 0; i < static_cast<int>(m_sessions.size()); ++i) {
         const StoredSession& s = m_sessions[static_cast<std::size_t>(i)];
         const bool current = QFileInfo(s.csvPath).absoluteFilePath() == m_current;
-        QString started = s.started.toLocalTime().toString("yyyy-MM-dd HH:mm:ss");
+        QString started = when(s.started, true);
         if (current)
             started += tr(" (this session)");
         const QString saved = s.saved() ? tr("yes, sensor %1").arg(s.sensorId) : tr("not saved");
@@ -103,11 +113,10 @@ void SessionsDialog::removeSelected()
     QMessageBox box(s->saved() ? QMessageBox::Question : QMessageBox::Warning, tr("Remove session"),
                     s->saved() ? tr("Remove the session of %1? Its profile (sensor %2) stays; "
                                     "its raw data goes.")
-                                     .arg(s->started.toLocalTime().toString("yyyy-MM-dd HH:mm"),
-                                          s->sensorId)
+                                     .arg(when(s->started), s->sensorId)
                                : tr("Remove the session of %1? It was never saved: its raw data "
                                     "is all there is of it, and it goes for good.")
-                                     .arg(s->started.toLocalTime().toString("yyyy-MM-dd HH:mm")),
+                                     .arg(when(s->started)),
                     QMessageBox::NoButton, this);
     box.setObjectName("removeSessionQuestion");
     QPushButton* remove = box.addButton(tr("Remove"), QMessageBox::DestructiveRole);

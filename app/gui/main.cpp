@@ -11,6 +11,7 @@
 #include <QIcon>
 #include <QRegularExpression>
 #include <QSettings>
+#include <QScreen>
 #include <QTimer>
 
 #include <algorithm>
@@ -176,9 +177,14 @@ int main(int argc, char* argv[])
         bench.reference.kind = magbench::BenchReference::Kind::Value;
         bench.reference.valueNt = f;
         QString error;
-        if (!ok || !(f > 0.0) || !window.setBenchSettings(bench, false, &error)) {
+        if (!ok || !(f > 0.0)) {
             say(QCoreApplication::translate("magbench::main",
                                             "--field needs a positive number of nT"));
+            return 2;
+        }
+        if (!window.setBenchSettings(bench, false, &error)) {
+            say(QCoreApplication::translate("magbench::main", "--field %1: %2")
+                    .arg(parser.value("field"), error));
             return 2;
         }
     }
@@ -187,6 +193,10 @@ int main(int argc, char* argv[])
                 .arg(parser.value("tab"), window.tabTitles().join(QStringLiteral(", "))));
         return 2;
     }
+    // A first run fits the screen it opens on (1280×820 is taller than a 1366×768 screen).
+    if (!parser.isSet("size") && QGuiApplication::primaryScreen())
+        size = magbench::MainWindow::defaultSize(
+            QGuiApplication::primaryScreen()->availableGeometry().size());
     if (parser.isSet("size") || !QSettings().contains("window/geometry"))
         window.resize(size);
     window.show();
@@ -233,7 +243,13 @@ int main(int argc, char* argv[])
             if (parser.isSet("screenshot") && !shown->grab().save(parser.value("screenshot")))
                 say(QCoreApplication::translate("magbench::main", "cannot write %1")
                         .arg(parser.value("screenshot")));
-            QApplication::quit();
+            // The time asked for is up: no question (quit() would ask before unsaved work goes),
+            // but what is not saved is said, with where its raw data stays.
+            if (window.work().unsaved())
+                say(QCoreApplication::translate("magbench::main", "quitting with unsaved work: %1")
+                        .arg(window.work().unsavedText().replace(QLatin1Char('\n'),
+                                                                 QLatin1Char(' '))));
+            QApplication::exit(0);
         });
     }
     return QApplication::exec();

@@ -197,8 +197,8 @@ QString Gate::brief() const
         rule = QStringLiteral("≤ ") + figure(threshold, unit);
         break;
     case Kind::Within:
-        //: a range of a gate: "within 22000 nT … 67000 nT"
-        rule = QCoreApplication::translate("gates", "within %1 … %2")
+        //: a range of a gate: "22000 nT to 67000 nT" (no ellipsis: it read as text cut off)
+        rule = QCoreApplication::translate("gates", "%1 to %2")
                    .arg(figure(threshold, unit), figure(threshold2, unit));
         break;
     }

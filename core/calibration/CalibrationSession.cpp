@@ -9,15 +9,6 @@
 #include <QFileInfo>
 
 namespace magbench {
-namespace {
-
-QString tr(const char* text)
-{
-    return QCoreApplication::translate("session", text);
-}
-
-} // namespace
-
 CalibrationSession CalibrationSession::live(Source source, const QString& port,
                                             const CollectionOptions& options,
                                             const QString& recordingPath)
@@ -82,7 +73,8 @@ std::optional<Recording> CalibrationSession::samples(long long recordedNow, QStr
         return r;
     }
     if (m_origin != Origin::Live || m_recordingPath.isEmpty()) {
-        *error = tr("This session was not recorded: its samples are not kept.");
+        *error = QCoreApplication::translate(
+            "session", "This session was not recorded: its samples are not kept.");
         return std::nullopt;
     }
     auto r = recordingcsv::read(m_recordingPath, recordingcsv::Reference::Optional, error);
@@ -106,7 +98,8 @@ std::optional<CalibrationProfile> CalibrationSession::profile(const QString& sen
 {
     const CalibrationResult* fit = result();
     if (!fit) {
-        *error = tr("There is no calibration yet: collect until the gates appear.");
+        *error = QCoreApplication::translate(
+            "session", "There is no calibration yet: collect until the gates appear.");
         return std::nullopt;
     }
     CalibrationProfile p = CalibrationProfile::fromCalibration(
@@ -139,7 +132,8 @@ bool CalibrationSession::sealRecording(CalibrationProfile* profile, long long re
     const long long rows = m_recordedAtFinish.value_or(recordedNow);
     QFile f(m_recordingPath);
     if (!f.open(QIODevice::ReadOnly)) {
-        *error = tr("%1: cannot be read (%2)").arg(m_recordingPath, f.errorString());
+        *error = QCoreApplication::translate("session", "%1: cannot be read (%2)")
+                     .arg(m_recordingPath, f.errorString());
         return false;
     }
     qint64 bytes = 0;
@@ -152,7 +146,8 @@ bool CalibrationSession::sealRecording(CalibrationProfile* profile, long long re
         ++lines;
     }
     if (lines < rows + 1) {
-        *error = tr("%1: holds %2 samples, not the %3 of the calibration")
+        *error = QCoreApplication::translate("session",
+                                             "%1: holds %2 samples, not the %3 of the calibration")
                      .arg(m_recordingPath)
                      .arg(std::max(0LL, lines - 1))
                      .arg(rows);
@@ -183,8 +178,8 @@ void CalibrationSession::markWritten(const QString& port, bool confirmed, const 
 
 bool CalibrationSession::unsaved() const
 {
-    const bool work = result() != nullptr ||
-                      (m_origin == Origin::Live && m_collection.accepted() > 0);
+    const bool work =
+        result() != nullptr || (m_origin == Origin::Live && m_collection.accepted() > 0);
     return work && m_savedRevision != m_revision;
 }
 
@@ -199,30 +194,46 @@ QString CalibrationSession::unsavedText() const
     const CalibrationResult* r = result();
     if (r)
         lines << (m_origin == Origin::Recording
-                      ? tr("The calibration of the recording %1 (%2) is not saved.")
+                      ? QCoreApplication::translate(
+                            "session", "The calibration of the recording %1 (%2) is not saved.")
                             .arg(QFileInfo(m_recordingPath).fileName(),
-                                 r->passed ? tr("PASS") : tr("FAIL"))
-                      : tr("The calibration of this session (%1, %2 samples kept) is not saved.")
-                            .arg(r->passed ? tr("PASS") : final() ? tr("FAIL") : tr("not finished"))
+                                 r->passed ? QCoreApplication::translate("session", "PASS")
+                                           : QCoreApplication::translate("session", "FAIL"))
+                      : QCoreApplication::translate(
+                            "session",
+                            "The calibration of this session (%1, %2 samples kept) is not saved.")
+                            .arg(r->passed ? QCoreApplication::translate("session", "PASS")
+                                 : final() ? QCoreApplication::translate("session", "FAIL")
+                                           : QCoreApplication::translate("session", "not finished"))
                             .arg(m_collection.accepted()));
     else
-        lines << tr("The collection of this session (%1 samples kept) has no calibration yet.")
+        lines << QCoreApplication::translate(
+                     "session",
+                     "The collection of this session (%1 samples kept) has no calibration yet.")
                      .arg(m_collection.accepted());
     if (m_writtenPort)
         lines << (m_writtenConfirmed
-                      ? tr("It was written into the device on %1, which confirmed it: the device "
-                           "now holds a calibration that no profile and no history has.")
+                      ? QCoreApplication::translate(
+                            "session",
+                            "It was written into the device on %1, which confirmed it: the device "
+                            "now holds a calibration that no profile and no history has.")
                             .arg(*m_writtenPort)
-                      : tr("It was sent to the device on %1 (not confirmed: %2); no profile and "
-                           "no history has it.")
+                      : QCoreApplication::translate(
+                            "session",
+                            "It was sent to the device on %1 (not confirmed: %2); no profile and "
+                            "no history has it.")
                             .arg(*m_writtenPort, m_writtenMessage));
     if (!m_exported.isEmpty())
-        lines << tr("It was exported for a firmware (%1), but not saved as a profile.")
+        lines << QCoreApplication::translate(
+                     "session", "It was exported for a firmware (%1), but not saved as a profile.")
                      .arg(m_exported.join(QStringLiteral(", ")));
     if (m_origin == Origin::Live)
         lines << (m_recordingPath.isEmpty()
-                      ? tr("Its raw data was not recorded: discarded, it is gone.")
-                      : tr("Its raw data stays in the session folder (File → Sessions…): %1")
+                      ? QCoreApplication::translate(
+                            "session", "Its raw data was not recorded: discarded, it is gone.")
+                      : QCoreApplication::translate(
+                            "session",
+                            "Its raw data stays in the session folder (File → Sessions…): %1")
                             .arg(QFileInfo(m_recordingPath).absolutePath()));
     return lines.join(QLatin1Char('\n'));
 }

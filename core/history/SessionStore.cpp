@@ -17,11 +17,6 @@
 namespace magbench {
 namespace {
 
-QString tr(const char* text)
-{
-    return QCoreApplication::translate("sessions", text);
-}
-
 qint64 folderBytes(const QString& folder)
 {
     qint64 total = 0;
@@ -73,7 +68,8 @@ QString SessionStore::create(const QString& source, const QDateTime& started, QS
     const QString stamp = started.toUTC().toString("yyyy-MM-dd'T'HH-mm-ss-zzz'Z'");
     QDir root(m_root);
     if (!root.mkpath(QStringLiteral("."))) {
-        *error = tr("%1: the sessions folder cannot be made").arg(m_root);
+        *error = QCoreApplication::translate("sessions", "%1: the sessions folder cannot be made")
+                     .arg(m_root);
         return {};
     }
     // Two sessions in one millisecond (a test, a quick restart) get a suffix.
@@ -81,7 +77,9 @@ QString SessionStore::create(const QString& source, const QDateTime& started, QS
     for (int n = 2; root.exists(name); ++n)
         name = QStringLiteral("%1-%2").arg(stamp).arg(n);
     if (!root.mkdir(name)) {
-        *error = tr("%1: a session folder cannot be made there").arg(root.filePath(name));
+        *error =
+            QCoreApplication::translate("sessions", "%1: a session folder cannot be made there")
+                .arg(root.filePath(name));
         return {};
     }
     const QString folder = root.filePath(name);
@@ -90,8 +88,8 @@ QString SessionStore::create(const QString& source, const QDateTime& started, QS
                                {"started", started.toUTC().toString(Qt::ISODateWithMs)},
                                {"source", source},
                                {"saved_profiles", QJsonArray()}};
-    if (!writeFileAtomically(QDir(folder).filePath(kManifestName),
-                             QJsonDocument(manifest).toJson(), error)) {
+    if (!writeFileAtomically(QDir(folder).filePath(kManifestName), QJsonDocument(manifest).toJson(),
+                             error)) {
         root.rmdir(name);
         return {};
     }
@@ -133,7 +131,9 @@ bool SessionStore::markSaved(const QString& csvPath, const QString& profilePath,
     const QString folder = QFileInfo(csvPath).absolutePath();
     auto manifest = readManifest(folder);
     if (!manifest) {
-        *error = tr("%1: not a session of the store (no manifest)").arg(csvPath);
+        *error =
+            QCoreApplication::translate("sessions", "%1: not a session of the store (no manifest)")
+                .arg(csvPath);
         return false;
     }
     QJsonArray saved = manifest->value("saved_profiles").toArray();
@@ -177,11 +177,13 @@ bool SessionStore::remove(const StoredSession& session, QString* error) const
     // Only a folder of the store with a manifest: never anything else a path may name.
     if (QFileInfo(session.folder).absolutePath() != QFileInfo(m_root).absoluteFilePath() ||
         !readManifest(session.folder)) {
-        *error = tr("%1: not a session of the store").arg(session.folder);
+        *error = QCoreApplication::translate("sessions", "%1: not a session of the store")
+                     .arg(session.folder);
         return false;
     }
     if (!QDir(session.folder).removeRecursively()) {
-        *error = tr("%1: cannot be removed").arg(session.folder);
+        *error =
+            QCoreApplication::translate("sessions", "%1: cannot be removed").arg(session.folder);
         return false;
     }
     return true;
@@ -191,19 +193,23 @@ QString fileSha256(const QString& path, qint64 size, QString* error)
 {
     QFile f(path);
     if (!f.open(QIODevice::ReadOnly)) {
-        *error = tr("%1: cannot be read (%2)").arg(path, f.errorString());
+        *error = QCoreApplication::translate("sessions", "%1: cannot be read (%2)")
+                     .arg(path, f.errorString());
         return {};
     }
     QCryptographicHash hash(QCryptographicHash::Sha256);
     qint64 left = size < 0 ? f.size() : size;
     if (f.size() < left) {
-        *error = tr("%1: shorter than the %2 bytes it had").arg(path).arg(left);
+        *error = QCoreApplication::translate("sessions", "%1: shorter than the %2 bytes it had")
+                     .arg(path)
+                     .arg(left);
         return {};
     }
     while (left > 0) {
         const QByteArray piece = f.read(std::min<qint64>(left, 1 << 20));
         if (piece.isEmpty()) {
-            *error = tr("%1: cannot be read (%2)").arg(path, f.errorString());
+            *error = QCoreApplication::translate("sessions", "%1: cannot be read (%2)")
+                         .arg(path, f.errorString());
             return {};
         }
         hash.addData(piece);

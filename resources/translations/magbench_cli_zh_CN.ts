@@ -302,6 +302,14 @@
         <source>The simulated sensor&apos;s true errors: kx %1, ky %2, kz %3, offsets (%4, %5, %6) nT</source>
         <translation>模拟传感器的真实误差：kx %1，ky %2，kz %3，零偏 (%4, %5, %6) nT</translation>
     </message>
+    <message>
+        <source>Keep the session&apos;s raw data (every byte and sample) in a folder of its own under DIR, as the window does; the profile names it.</source>
+        <translation>把本次会话的原始数据（每个字节和每个样本）保存在 DIR 下它自己的文件夹中，与窗口的做法相同；校准配置文件会注明它。</translation>
+    </message>
+    <message>
+        <source>Session kept in %1</source>
+        <translation>会话已保存在 %1</translation>
+    </message>
 </context>
 <context>
     <name>cli::export</name>

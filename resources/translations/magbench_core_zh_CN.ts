@@ -402,6 +402,18 @@
         <source>PX4 magnetometer instance %1 is not 0…3</source>
         <translation>PX4 磁强计实例 %1 不在 0…3 之内</translation>
     </message>
+    <message>
+        <source>Check the axes before using it for a heading.</source>
+        <translation>用于计算航向之前请先检查各轴。</translation>
+    </message>
+    <message>
+        <source>At under 0.1° this does not matter.</source>
+        <translation>小于 0.1°，这无关紧要。</translation>
+    </message>
+    <message>
+        <source>It does not matter for the field&apos;s magnitude; it matters where the axes must line up with a board or a vehicle: a compass heading from this frame can differ by up to %1°, unless the firmware&apos;s board alignment takes it up.</source>
+        <translation>这对磁场大小没有影响；只在各轴必须与电路板或载具对齐时才有影响：由此坐标系得出的罗盘航向最多可相差 %1°，除非固件的板对齐设置补偿了它。</translation>
+    </message>
 </context>
 <context>
     <name>files</name>
@@ -726,14 +738,14 @@
         <translation>转动时多采集一些样本（已记录 %2 个，用了 %1 个）</translation>
     </message>
     <message>
-        <source>within %1 … %2</source>
-        <extracomment>a range of a gate: &quot;within 22000 nT … 67000 nT&quot;</extracomment>
-        <translation>%1 … %2 之间</translation>
-    </message>
-    <message>
         <source>%1: %2 (needs %3)</source>
         <extracomment>&quot;orientation coverage: 56.0 % (needs ≥ 70.0 %)&quot;</extracomment>
         <translation>%1: %2（要求 %3）</translation>
+    </message>
+    <message>
+        <source>%1 to %2</source>
+        <extracomment>a range of a gate: &quot;22000 nT to 67000 nT&quot; (no ellipsis: it read as text cut off)</extracomment>
+        <translation>%1 至 %2</translation>
     </message>
 </context>
 <context>
@@ -1367,6 +1379,14 @@
         <source>&quot;weighting&quot; must be &quot;equal&quot; or &quot;balanced&quot;</source>
         <translation>&quot;weighting&quot; 必须为 &quot;equal&quot; 或 &quot;balanced&quot;</translation>
     </message>
+    <message>
+        <source>&quot;recording_sha256&quot; must be 64 hex digits</source>
+        <translation>“recording_sha256”必须是 64 位十六进制数字</translation>
+    </message>
+    <message>
+        <source>&quot;recording_bytes&quot; and &quot;recording_samples&quot; must not be negative</source>
+        <translation>“recording_bytes”和“recording_samples”不能为负数</translation>
+    </message>
 </context>
 <context>
     <name>protocols</name>
@@ -1581,6 +1601,112 @@
     <message>
         <source>%1 vanished: the cable was pulled or the device reset. Everything received so far is kept.</source>
         <translation>%1 已消失：线缆被拔出或设备已复位。已接收的数据全部保留。</translation>
+    </message>
+    <message>
+        <source>%1: permission denied although MagBench runs as root: another program holds the port, or it is locked</source>
+        <translation>%1：权限被拒绝，尽管 MagBench 以 root 身份运行：另一个程序占用了该端口，或端口已被锁定</translation>
+    </message>
+    <message>
+        <source>No port given: pick one from the list.</source>
+        <translation>未指定端口：请从列表中选择一个。</translation>
+    </message>
+    <message>
+        <source>%1: a folder, not a port</source>
+        <translation>%1：这是文件夹，不是端口</translation>
+    </message>
+</context>
+<context>
+    <name>session</name>
+    <message>
+        <source>This session was not recorded: its samples are not kept.</source>
+        <translation>本次会话未被记录：其样本没有保存。</translation>
+    </message>
+    <message>
+        <source>There is no calibration yet: collect until the gates appear.</source>
+        <translation>还没有校准：请继续采集，直到出现质量门限。</translation>
+    </message>
+    <message>
+        <source>%1: cannot be read (%2)</source>
+        <translation>%1：无法读取（%2）</translation>
+    </message>
+    <message>
+        <source>%1: holds %2 samples, not the %3 of the calibration</source>
+        <translation>%1：包含 %2 个样本，而不是校准所用的 %3 个</translation>
+    </message>
+    <message>
+        <source>The calibration of the recording %1 (%2) is not saved.</source>
+        <translation>记录文件 %1 的校准（%2）尚未保存。</translation>
+    </message>
+    <message>
+        <source>PASS</source>
+        <translation>通过</translation>
+    </message>
+    <message>
+        <source>FAIL</source>
+        <translation>未通过</translation>
+    </message>
+    <message>
+        <source>The calibration of this session (%1, %2 samples kept) is not saved.</source>
+        <translation>本次会话的校准（%1，保留 %2 个样本）尚未保存。</translation>
+    </message>
+    <message>
+        <source>not finished</source>
+        <translation>未完成</translation>
+    </message>
+    <message>
+        <source>The collection of this session (%1 samples kept) has no calibration yet.</source>
+        <translation>本次会话的采集（保留 %1 个样本）还没有校准。</translation>
+    </message>
+    <message>
+        <source>It was written into the device on %1, which confirmed it: the device now holds a calibration that no profile and no history has.</source>
+        <translation>它已写入 %1 上的设备，设备已确认：设备现在保存着一个没有任何校准配置文件和历史记录的校准。</translation>
+    </message>
+    <message>
+        <source>It was sent to the device on %1 (not confirmed: %2); no profile and no history has it.</source>
+        <translation>它已发送到 %1 上的设备（未确认：%2）；没有任何校准配置文件和历史记录保存它。</translation>
+    </message>
+    <message>
+        <source>It was exported for a firmware (%1), but not saved as a profile.</source>
+        <translation>它已导出给固件（%1），但没有保存为校准配置文件。</translation>
+    </message>
+    <message>
+        <source>Its raw data was not recorded: discarded, it is gone.</source>
+        <translation>它的原始数据没有被记录：丢弃后将不复存在。</translation>
+    </message>
+    <message>
+        <source>Its raw data stays in the session folder (File → Sessions…): %1</source>
+        <translation>它的原始数据保留在会话文件夹中（文件 → 会话…）：%1</translation>
+    </message>
+</context>
+<context>
+    <name>sessions</name>
+    <message>
+        <source>%1: the sessions folder cannot be made</source>
+        <translation>%1：无法创建会话文件夹</translation>
+    </message>
+    <message>
+        <source>%1: a session folder cannot be made there</source>
+        <translation>%1：无法在那里创建会话文件夹</translation>
+    </message>
+    <message>
+        <source>%1: not a session of the store (no manifest)</source>
+        <translation>%1：不是会话库中的会话（没有清单文件）</translation>
+    </message>
+    <message>
+        <source>%1: not a session of the store</source>
+        <translation>%1：不是会话库中的会话</translation>
+    </message>
+    <message>
+        <source>%1: cannot be removed</source>
+        <translation>%1：无法删除</translation>
+    </message>
+    <message>
+        <source>%1: cannot be read (%2)</source>
+        <translation>%1：无法读取（%2）</translation>
+    </message>
+    <message>
+        <source>%1: shorter than the %2 bytes it had</source>
+        <translation>%1：比原有的 %2 字节短</translation>
     </message>
 </context>
 <context>

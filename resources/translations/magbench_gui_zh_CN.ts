@@ -91,5 +91,13 @@
         <source>cannot write %1</source>
         <translation>无法写入 %1</translation>
     </message>
+    <message>
+        <source>--field %1: %2</source>
+        <translation>--field %1：%2</translation>
+    </message>
+    <message>
+        <source>quitting with unsaved work: %1</source>
+        <translation>退出时有未保存的工作：%1</translation>
+    </message>
 </context>
 </TS>

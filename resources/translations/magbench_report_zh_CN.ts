@@ -378,5 +378,9 @@
         <source>Orientations</source>
         <translation>姿态</translation>
     </message>
+    <message>
+        <source>the coverage gate&apos;s figure (the samples fitted); the %1 samples drawn reach %2 of %3 cells</source>
+        <translation>覆盖率门限的数值（拟合所用样本）；图中的 %1 个样本覆盖 %3 个单元中的 %2 个</translation>
+    </message>
 </context>
 </TS>

@@ -99,6 +99,38 @@
         <source>The device holds now: %1. It is replaced.</source>
         <translation>设备当前保存的校准：%1。它将被替换。</translation>
     </message>
+    <message>
+        <source>%1 %2%3 is outside %4 to %5%3</source>
+        <translation>%1 %2%3 超出 %4 至 %5%3 的范围</translation>
+    </message>
+    <message>
+        <source>latitude</source>
+        <translation>纬度</translation>
+    </message>
+    <message>
+        <source>longitude</source>
+        <translation>经度</translation>
+    </message>
+    <message>
+        <source>altitude</source>
+        <translation>高度</translation>
+    </message>
+    <message>
+        <source> m</source>
+        <translation> 米</translation>
+    </message>
+    <message>
+        <source>a known field of %1 nT is outside the field-magnitude gate&apos;s %2 to %3 nT: every calibration to it would fail</source>
+        <translation>已知磁场 %1 nT 超出磁场大小门限的 %2 至 %3 nT：以它为参考的每次校准都会不通过</translation>
+    </message>
+    <message>
+        <source>the sessions folder&apos;s limit must not be negative</source>
+        <translation>会话文件夹的上限不能为负数</translation>
+    </message>
+    <message>
+        <source> Record the sensor again so that: %1.</source>
+        <translation> 请重新记录该传感器，使其：%1。</translation>
+    </message>
 </context>
 <context>
     <name>magbench::BenchSettingsDialog</name>
@@ -269,6 +301,34 @@
     <message>
         <source> — %1</source>
         <translation> — %1</translation>
+    </message>
+    <message>
+        <source>Sessions kept (every live session&apos;s raw data)</source>
+        <translation>保存的会话（每次实时会话的原始数据）</translation>
+    </message>
+    <message>
+        <source>The folder each live session&apos;s samples and bytes are written to as they arrive</source>
+        <translation>每次实时会话的样本和字节在到达时写入的文件夹</translation>
+    </message>
+    <message>
+        <source> MB</source>
+        <translation> MB</translation>
+    </message>
+    <message>
+        <source>no limit</source>
+        <translation>无上限</translation>
+    </message>
+    <message>
+        <source>Past this, the oldest saved sessions are removed; an unsaved one never is</source>
+        <translation>超过此值时，删除最早的已保存会话；未保存的会话永远不会被删除</translation>
+    </message>
+    <message>
+        <source>Folder</source>
+        <translation>文件夹</translation>
+    </message>
+    <message>
+        <source>At most</source>
+        <translation>最多</translation>
     </message>
 </context>
 <context>
@@ -482,10 +542,6 @@ Serial number: %4</source>
         <translation>覆盖率 %p %</translation>
     </message>
     <message>
-        <source>The share of the 100 equal-area cells of field directions that hold a sample; the fit needs 70 % by default</source>
-        <translation>磁场方向的 100 个等面积单元中含有样本的比例；拟合默认需要 70 %</translation>
-    </message>
-    <message>
         <source>The field directions seen so far, in the sensor&apos;s frame. Across: the heading about z (+x, +y, −x, −y); up and down: from +z (top) to −z (bottom). Each cell is the same share of the sphere.</source>
         <translation>到目前为止在传感器坐标系中出现过的磁场方向。横向：绕 z 轴的方位（+x、+y、−x、−y）；纵向：从 +z（顶部）到 −z（底部）。每个单元占球面的面积相同。</translation>
     </message>
@@ -560,6 +616,10 @@ Serial number: %4</source>
     <message>
         <source>turn here</source>
         <translation>转向这里</translation>
+    </message>
+    <message>
+        <source>The coverage gate&apos;s figure: the share of the 100 equal-area cells of field directions that hold a sample, corrected by the latest fit; the fit needs 70 % by default</source>
+        <translation>覆盖率门限的数值：100 个等面积磁场方向单元中含有样本的比例，按最新拟合校正；拟合默认需要 70 %</translation>
     </message>
 </context>
 <context>
@@ -1428,10 +1488,6 @@ A firmware file of it puts a failed calibration into a device.</source>
         <translation>位于 %1。</translation>
     </message>
     <message>
-        <source>There is no calibration yet: collect until the gates appear.</source>
-        <translation>尚无校准：请继续采集，直到出现质量门限。</translation>
-    </message>
-    <message>
         <source>Not saved</source>
         <translation>未保存</translation>
     </message>
@@ -1610,14 +1666,6 @@ Saved, it goes into the history marked FAIL.</source>
     <message>
         <source>A recording, calibrated — %1</source>
         <translation>记录，已校准 — %1</translation>
-    </message>
-    <message>
-        <source>%1, residual %2 nT over %3 samples</source>
-        <translation>%1，残差 %2 nT，共 %3 个样本</translation>
-    </message>
-    <message>
-        <source>%1, residual %2 nT over %3 samples. Save the profile next.</source>
-        <translation>%1，残差 %2 nT，共 %3 个样本。下一步请保存校准配置文件。</translation>
     </message>
     <message>
         <source>Nothing was fitted.</source>
@@ -1800,8 +1848,116 @@ Saved, it goes into the history marked FAIL.</source>
         <translation>；</translation>
     </message>
     <message>
-        <source>Nothing changed</source>
-        <translation>没有任何改动</translation>
+        <source>Sessions…</source>
+        <translation>会话…</translation>
+    </message>
+    <message>
+        <source>The recording is named without a checksum: %1</source>
+        <translation>记录文件已注明，但没有校验和：%1</translation>
+    </message>
+    <message>
+        <source>The certificate has no plots: %1</source>
+        <translation>证书没有图表：%1</translation>
+    </message>
+    <message>
+        <source>Starting the simulated magnetometer</source>
+        <translation>启动模拟磁力计</translation>
+    </message>
+    <message>
+        <source>Pick a port from the list (Refresh updates it), or type its path. Nothing of the session on show changed.</source>
+        <translation>请从列表中选择端口（“刷新”可更新列表），或输入其路径。当前显示的会话没有任何改变。</translation>
+    </message>
+    <message>
+        <source>Connecting to %1</source>
+        <translation>连接到 %1</translation>
+    </message>
+    <message>
+        <source>Restart</source>
+        <translation>重新开始</translation>
+    </message>
+    <message>
+        <source>Opening a recording</source>
+        <translation>打开记录文件</translation>
+    </message>
+    <message>
+        <source>Save the profile next (Ctrl+S).</source>
+        <translation>下一步请保存校准配置文件（Ctrl+S）。</translation>
+    </message>
+    <message>
+        <source>Saved as %1 (sensor %2).</source>
+        <translation>已保存为 %1（传感器 %2）。</translation>
+    </message>
+    <message>
+        <source>Already held: the device echoed this calibration, nothing was sent.</source>
+        <translation>已经保存：设备回显了此校准，未发送任何内容。</translation>
+    </message>
+    <message>
+        <source>Written into the device and confirmed by its echo%1.</source>
+        <translation>已写入设备并由其回显确认%1。</translation>
+    </message>
+    <message>
+        <source>: it holds %1</source>
+        <translation>：它现在保存 %1</translation>
+    </message>
+    <message>
+        <source>Written into the device, NOT confirmed: %1</source>
+        <translation>已写入设备，但未确认：%1</translation>
+    </message>
+    <message>
+        <source>%1, residual %2 nT over %3 samples. %4</source>
+        <translation>%1，%3 个样本的残差 %2 nT。%4</translation>
+    </message>
+    <message>
+        <source>Device lost — waiting for it</source>
+        <translation>设备已断开——正在等待</translation>
+    </message>
+    <message>
+        <source>%1 The %2 samples kept so far stay; the collection goes on when it is back, or press Finish now (Ctrl+Return) to fit them.</source>
+        <translation>%1 目前保留的 %2 个样本仍然保留；设备恢复后采集继续，或按“立即完成”（Ctrl+Return）拟合这些样本。</translation>
+    </message>
+    <message>
+        <source>Written into the device, not saved</source>
+        <translation>已写入设备，但未保存</translation>
+    </message>
+    <message>
+        <source>Unsaved work</source>
+        <translation>未保存的工作</translation>
+    </message>
+    <message>
+        <source>%1 puts this session away.</source>
+        <translation>%1将收起本次会话。</translation>
+    </message>
+    <message>
+        <source>Save…</source>
+        <translation>保存…</translation>
+    </message>
+    <message>
+        <source>Discard (the device keeps it)</source>
+        <translation>放弃（设备仍保留它）</translation>
+    </message>
+    <message>
+        <source>Discard</source>
+        <translation>放弃</translation>
+    </message>
+    <message>
+        <source>Go on</source>
+        <translation>继续</translation>
+    </message>
+    <message>
+        <source>%1: not done, the session stays on show.</source>
+        <translation>%1：未执行，会话仍在显示。</translation>
+    </message>
+    <message>
+        <source>Quitting</source>
+        <translation>退出</translation>
+    </message>
+    <message>
+        <source>Sessions</source>
+        <translation>会话</translation>
+    </message>
+    <message>
+        <source>No sessions folder is set (File → Bench settings).</source>
+        <translation>未设置会话文件夹（文件 → 校准台设置）。</translation>
     </message>
 </context>
 <context>
@@ -2114,6 +2270,73 @@ Saved, it goes into the history marked FAIL.</source>
     <message>
         <source>not converged</source>
         <translation>未收敛</translation>
+    </message>
+</context>
+<context>
+    <name>magbench::SessionsDialog</name>
+    <message>
+        <source>Open as recording</source>
+        <translation>作为记录文件打开</translation>
+    </message>
+    <message>
+        <source>Remove…</source>
+        <translation>删除…</translation>
+    </message>
+    <message>
+        <source>Sessions kept</source>
+        <translation>保存的会话</translation>
+    </message>
+    <message>
+        <source>Every live session&apos;s samples and bytes, as they arrived, in %1</source>
+        <translation>每次实时会话到达时的样本和字节，保存在 %1</translation>
+    </message>
+    <message>
+        <source>Started</source>
+        <translation>开始时间</translation>
+    </message>
+    <message>
+        <source>Source</source>
+        <translation>来源</translation>
+    </message>
+    <message>
+        <source>Size</source>
+        <translation>大小</translation>
+    </message>
+    <message>
+        <source>Saved</source>
+        <translation>已保存</translation>
+    </message>
+    <message>
+        <source> (this session)</source>
+        <translation>（本次会话）</translation>
+    </message>
+    <message>
+        <source>yes, sensor %1</source>
+        <translation>是，传感器 %1</translation>
+    </message>
+    <message>
+        <source>not saved</source>
+        <translation>未保存</translation>
+    </message>
+    <message>
+        <source>Remove session</source>
+        <translation>删除会话</translation>
+    </message>
+    <message>
+        <source>Remove the session of %1? Its profile (sensor %2) stays; its raw data goes.</source>
+        <translation>删除 %1 的会话？其校准配置文件（传感器 %2）保留；原始数据将被删除。</translation>
+    </message>
+    <message>
+        <source>Remove the session of %1? It was never saved: its raw data is all there is of it, and it goes for good.</source>
+        <translation>删除 %1 的会话？它从未保存：原始数据就是它的全部，删除后将永远消失。</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>删除</translation>
+    </message>
+    <message>
+        <source>Not removed</source>
+        <translation>未删除</translation>
     </message>
 </context>
 <context>
