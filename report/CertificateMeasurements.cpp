@@ -182,9 +182,9 @@ void drawCoverage(Canvas& c, const QRectF& mapRect, const QRectF& legendRect,
         const double h = 4 * c.lineHeight(note);
         c.text(QRectF(legendRect.left(), y, legendRect.width(), h),
                Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap,
-               QCoreApplication::translate("certificate", "the coverage gate's figure (the "
-                                                          "samples fitted); the %1 samples drawn "
-                                                          "reach %2 of %3 cells")
+               QCoreApplication::translate("certificate", "the gate's figure, of the samples "
+                                                          "fitted; the %1 drawn reach %2 of %3 "
+                                                          "cells")
                    .arg(corrected.size())
                    .arg(reached)
                    .arg(SphereCoverage::kCells),

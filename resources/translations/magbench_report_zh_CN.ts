@@ -379,8 +379,8 @@
         <translation>姿态</translation>
     </message>
     <message>
-        <source>the coverage gate&apos;s figure (the samples fitted); the %1 samples drawn reach %2 of %3 cells</source>
-        <translation>覆盖率门限的数值（拟合所用样本）；图中的 %1 个样本覆盖 %3 个单元中的 %2 个</translation>
+        <source>the gate&apos;s figure, of the samples fitted; the %1 drawn reach %2 of %3 cells</source>
+        <translation>门限的数值，按拟合所用样本计；图中 %1 个样本覆盖 %3 个单元中的 %2 个</translation>
     </message>
 </context>
 </TS>
