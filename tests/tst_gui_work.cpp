@@ -13,7 +13,9 @@
 #include "history/SessionStore.h"
 #include "profile/CalibrationProfile.h"
 
+#include <QDate>
 #include <QDialogButtonBox>
+#include <QFileDialog>
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QFileInfo>
@@ -125,8 +127,22 @@ private Q_SLOTS:
         QMessageBox::Icon icon = QMessageBox::NoIcon;
         QString defaultButton, click = "cancel";
         int asked = 0;
+        QString proposed, typed;
         DialogAnswerer answer([&](QWidget* w) {
             auto* box = qobject_cast<QMessageBox*>(w);
+            if (auto* files = qobject_cast<QFileDialog*>(w)) {
+                // The save that the question's Save… opens: its proposal read, a name typed.
+                QTimer::singleShot(300, files, [&, files] {
+                    proposed = QFileInfo(files->selectedFiles().value(0)).fileName();
+                    files->findChild<QLineEdit*>("fileNameEdit")->setText(typed);
+                    static_cast<QDialog*>(files)->accept();
+                });
+                return;
+            }
+            if (box && button(box, "anyway")) { // "Save a FAIL calibration?": yes
+                button(box, "anyway")->click();
+                return;
+            }
             if (!box || box->objectName() != "unsavedWork") {
                 if (auto* d = qobject_cast<QDialog*>(w))
                     d->reject();
@@ -173,19 +189,40 @@ private Q_SLOTS:
         QCOMPARE(asked, 4);
         QCOMPARE(b->window.work().result(), fit);
         // Saved: nothing is asked any more, and the banner says where it went.
-        QVERIFY2(b->window.saveProfile(m_dir.filePath("w1.json"), &error), qPrintable(error));
-        QTRY_VERIFY2(b->window.verdictBanner()->text().contains("Saved as w1.json (sensor SN-W1)"),
+        const QString date = QDate::currentDate().toString(Qt::ISODate);
+        const QString first = QString("SN-W1_%1.json").arg(date);
+        QSettings().setValue("files/lastDir", m_dir.path());
+        QVERIFY2(b->window.saveProfile(m_dir.filePath(first), &error), qPrintable(error));
+        QTRY_VERIFY2(b->window.verdictBanner()->text().contains(
+                         QString("Saved as %1 (sensor SN-W1)").arg(first)),
                      qPrintable(b->window.verdictBanner()->text()));
         QVERIFY(!b->window.verdictBanner()->text().contains("Save the profile next"));
         QVERIFY(!b->window.work().unsaved());
-        // Discard is the operator's word: then it goes.
         b->window.restart();
         QCOMPARE(asked, 4);
+        // Save… in the question saves it (a FAIL, said so), proposing the day's next name, and
+        // then the session goes as asked.
+        QTRY_VERIFY_WITH_TIMEOUT(b->controller.collection().accepted() > 40, 20000);
+        QVERIFY(b->window.finishNow());
+        // The saved sensor's id was cleared for the next sensor: the same one again, here.
+        QVERIFY(b->window.connectionPanel()->sensorId().isEmpty());
+        b->window.connectionPanel()->setSensorId("SN-W1");
+        click = "save";
+        typed = m_dir.filePath("w2.json");
+        const QString before = b->window.work().recordingPath();
+        b->window.restart();
+        QCOMPARE(asked, 5);
+        QCOMPARE(proposed, QString("SN-W1_%1_2.json").arg(date));
+        const auto second = CalibrationProfile::load(typed, &error);
+        QVERIFY2(second && !second->passed(), qPrintable(error));
+        QCOMPARE(second->recording, before);
+        QVERIFY(b->window.work().recordingPath() != before); // restarted after the save
+        // Discard is the operator's word: then it goes.
         QTRY_VERIFY_WITH_TIMEOUT(b->controller.collection().accepted() > 40, 20000);
         QVERIFY(b->window.finishNow());
         click = "discard";
         QVERIFY(b->window.close());
-        QCOMPARE(asked, 5);
+        QCOMPARE(asked, 6);
     }
 
     void everySessionIsKeptAndListed()

@@ -181,10 +181,14 @@ QString MainWindow::askSavePath(const QString& title, const QString& filter,
     const QString sensor = p ? p->sensorId : m_connection->sensorId();
     QSettings settings;
     const QString dir = settings.value("files/lastDir").toString();
-    QString proposed =
+    // A second calibration of the day is not proposed the first one's name: _2, _3, … (the
+    // dialog would ask before overwriting, but a proposal is what a busy bench accepts).
+    const QString stem =
         QStringLiteral("%1_%2").arg(fileSafe(sensor), QDate::currentDate().toString(Qt::ISODate));
-    if (!extension.isEmpty())
-        proposed += QLatin1Char('.') + extension;
+    const QString ext = extension.isEmpty() ? QString() : QLatin1Char('.') + extension;
+    QString proposed = stem + ext;
+    for (int n = 2; !dir.isEmpty() && QFileInfo::exists(QDir(dir).filePath(proposed)); ++n)
+        proposed = QStringLiteral("%1_%2%3").arg(stem).arg(n).arg(ext);
     QString path = QFileDialog::getSaveFileName(
         this, title, dir.isEmpty() ? proposed : QDir(dir).filePath(proposed), filter, chosenFilter);
     if (path.isEmpty())
