@@ -5,6 +5,7 @@
 #include "ConnectionPanel.h"
 #include "CoveragePanel.h"
 #include "GatesPanel.h"
+#include "HelpDialog.h"
 #include "LivePlot.h"
 #include "MainWindow.h"
 #include "SessionsDialog.h"
@@ -19,11 +20,13 @@
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QFileInfo>
+#include <QLabel>
 #include <QLineEdit>
 #include <QMessageBox>
 #include <QProgressDialog>
 #include <QPushButton>
 #include <QRadioButton>
+#include <QScrollArea>
 #include <QSettings>
 #include <QTableWidget>
 #include <QTemporaryDir>
@@ -416,6 +419,59 @@ private Q_SLOTS:
         QVERIFY(!b.window.verdictBanner()->text().contains("Step"));
         QVERIFY(b.window.verdictBanner()->text().contains("samples kept so far stay"));
         QVERIFY(!b.window.connectionPanel()->status().contains("usermod") || ::geteuid() != 0);
+    }
+
+    void aRestartStartsThePlotsAgain()
+    {
+        Bench b;
+        b.window.startSimulated();
+        const auto& samples = b.controller.session().samples();
+        QTRY_VERIFY_WITH_TIMEOUT(!samples.empty() && samples.back().t > 4.0, 20000);
+        QTRY_VERIFY(b.window.fieldPlot()->xMin() < 1.0);
+        const double at = samples.back().t;
+        b.window.restart(); // a collection without a calibration: asked, and discarded
+        QTRY_VERIFY_WITH_TIMEOUT(b.window.fieldPlot()->hasPoints(), 5000);
+        QTest::qWait(300);
+        QVERIFY2(b.window.fieldPlot()->xMin() >= at - 0.05,
+                 qPrintable(QString::number(b.window.fieldPlot()->xMin())));
+        // The guide's last step ends at the gates, not at a coverage PASS never needs.
+        HelpDialog guide(&b.window, HelpDialog::Guide);
+        QString all;
+        for (QLabel* l : guide.findChildren<QLabel*>())
+            all += l->text();
+        QVERIFY(!all.contains("ends at 100 % coverage"));
+        QVERIFY2(all.contains("It ends when every gate passes: the coverage gate needs 70 %"),
+                 qPrintable(all));
+    }
+
+    void theDefaultSizeFitsTheScreen()
+    {
+        // 1366×768 less a 40-pixel panel: the window and its title bar fit.
+        const QSize laptop = MainWindow::defaultSize(QSize(1366, 728));
+        QVERIFY(laptop.height() + 40 <= 728 && laptop.width() <= 1366);
+        QCOMPARE(MainWindow::defaultSize(QSize(1920, 1040)), QSize(1280, 820));
+        QCOMPARE(MainWindow::defaultSize(QSize(800, 600)), QSize(1024, 640)); // its minimum
+        // At 1024×640, after a PASS, every gate is in view without scrolling.
+        Bench b(QSize(1024, 640));
+        collectToPass(b);
+        if (QTest::currentTestFailed())
+            return;
+        QTest::qWait(200);
+        auto* table = b.window.gatesPanel()->findChild<QTableWidget*>();
+        QVERIFY(table && table->rowCount() >= 8);
+        auto* scroll = qobject_cast<QScrollArea*>(
+            b.window.gatesPanel()->parentWidget()->parentWidget()->parentWidget());
+        QVERIFY(scroll);
+        const QRect view = scroll->viewport()->rect();
+        for (int r = 0; r < table->rowCount(); ++r) {
+            const QRect cell = table->visualRect(table->model()->index(r, 1));
+            const QPoint bottom =
+                table->viewport()->mapTo(scroll->viewport(), cell.bottomLeft());
+            QVERIFY2(view.contains(bottom) && table->viewport()->rect().contains(cell),
+                     qPrintable(QString("gate %1 (%2) out of view").arg(r).arg(
+                         table->item(r, 1) ? table->item(r, 1)->text() : QString())));
+        }
+        shoot(b.window, "pass-1024x640.png");
     }
 
     void benchSettingsRefuseWhatIsOutOfRange()

@@ -118,10 +118,16 @@ QWidget* HelpDialog::guidePage()
         picture->setObjectName(QStringLiteral("guidePicture%1").arg(i + 1));
         const QString title = tr("Step %1 of %2: %3").arg(i + 1).arg(steps.size()).arg(s.title);
         m_stepTitles << title;
+        // The last step has no coverage of its own to reach: it ends when every gate passes
+        // (the coverage gate needs 70 % by default; PASS often comes at 75–85 %).
+        const bool last = i + 1 == static_cast<int>(steps.size());
+        const QString ends =
+            last ? tr("It ends when every gate passes: the coverage gate needs %1 %, and more "
+                      "coverage makes a better calibration.")
+                       .arg(std::lround(100.0 * GateThresholds{}.minCoverage))
+                 : tr("The step ends at %1 % coverage.").arg(std::lround(100.0 * s.untilCoverage));
         auto* text = wrapped(QStringLiteral("<b>%1</b><br>%2<br><i>%3</i>")
-                                 .arg(title.toHtmlEscaped(), s.instruction.toHtmlEscaped(),
-                                      tr("The step ends at %1 % coverage.")
-                                          .arg(std::lround(100.0 * s.untilCoverage))));
+                                 .arg(title.toHtmlEscaped(), s.instruction.toHtmlEscaped(), ends));
         grid->addWidget(picture, row, 0, Qt::AlignTop);
         grid->addWidget(text, row, 1);
     }

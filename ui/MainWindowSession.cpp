@@ -112,6 +112,11 @@ void MainWindow::clearSession()
     m_savedSensor.clear();
     m_sessionShake.reset();
     m_sessionShakeTried = false;
+    // The plots start again from the new session's first sample (a Restart on the same
+    // connection kept drawing the last 30 s of the one before).
+    m_live.clear();
+    m_liveGeneration = m_controller.session().generation();
+    m_liveTaken = m_controller.session().sampleCount();
     if (m_verify)
         m_verify->recording.reset();
     m_plotted.reset();
