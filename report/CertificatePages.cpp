@@ -357,7 +357,7 @@ double drawParameters(Canvas& c, double y, const CalibrationProfile& p)
             valueColour = col.fail;
             bare = true;
         } else {
-            f = parameterFigures(name, value, sigma);
+            f = parameterFigures(name, value, sigma, AngleText::Degrees); // as the window shows it
             bare = f.sigma == QStringLiteral("—");
             if (sigma == 0.0) {
                 f.sigma = QCoreApplication::translate("certificate", "held",

@@ -125,9 +125,26 @@ private Q_SLOTS:
         QVERIFY(QFile::exists(m_data.filePath("magbench/history.sqlite")));
         QCOMPARE(window.historyPanel()->calibrationRows(), 2);
         QVERIFY(window.historyPanel()->comparisonRows() >= 9);
-        QCOMPARE(window.historyPanel()->comparisonText(0, 0), QString("alpha_rad"));
+        // In a technician's words and units: the paper's symbol and what it is, angles in
+        // degrees with σ in arcseconds, a change with its unit.
+        const QString name = window.historyPanel()->comparisonText(0, 0);
+        QVERIFY2(name.startsWith("α — ") && !name.contains("alpha_rad"), qPrintable(name));
+        const QString older = window.historyPanel()->comparisonText(0, 1);
+        QVERIFY2(older.contains("°") && older.contains("″") && !older.contains("rad"),
+                 qPrintable(older));
+        QVERIFY(window.historyPanel()->comparisonText(0, 3).endsWith("°"));
+        for (int r = 0; r < window.historyPanel()->comparisonRows(); ++r) {
+            const QString row = window.historyPanel()->comparisonText(r, 0);
+            if (row.startsWith("Qx") || row.startsWith("qx"))
+                QVERIFY2(window.historyPanel()->comparisonText(r, 3).endsWith(" nT"),
+                         qPrintable(window.historyPanel()->comparisonText(r, 3)));
+        }
         window.historyPanel()->showDrift("kx");
         QCOMPARE(window.historyPanel()->driftPlot()->pointCount(0), 2);
+        QCOMPARE(window.historyPanel()->driftPlot()->yTitle(), QString("kx"));
+        window.historyPanel()->showDrift("alpha_rad");
+        QCOMPARE(window.historyPanel()->driftPlot()->yTitle(), QString("α (°)"));
+        QVERIFY(std::abs(window.historyPanel()->driftPoints().front().y()) < 90.0);
 
         // The certificate of what is on show, with the samples it came from.
         QVERIFY2(window.writeCertificate(dir.filePath("cert.pdf"), &error), qPrintable(error));

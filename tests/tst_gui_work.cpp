@@ -312,6 +312,8 @@ private Q_SLOTS:
         QCOMPARE(percentIn(all, "coverage"), gate);
         QVERIFY2(all.contains(QString("residual rms %1 nT").arg(fit->fit.residualRms, 0, 'f', 2)),
                  qPrintable(all));
+        // Angles as the window gives them: degrees with σ in arcseconds, never rad.
+        QVERIFY2(!all.contains(" rad") && all.contains("°"), qPrintable(all));
         // A paper9 calibration goes into a MotionCal device as its symmetric equivalent: the
         // write's question says how far the frame turns and whether that matters.
         if (fit->fit.model == ScalarModel::Paper9) {

@@ -31,11 +31,25 @@ QTableWidget* table(const QStringList& header)
     return t;
 }
 
+/// A stored value and its σ as a person reads them: angles in degrees with σ in arcseconds.
 QString figure(const QString& name, double value, double sigma)
 {
     if (!std::isfinite(value))
         return QObject::tr("undetermined");
-    return valueWithSigma(name, value, sigma);
+    const ParameterFigures f = parameterFigures(name, value, sigma, AngleText::Degrees);
+    return QStringLiteral("%1 ± %2").arg(f.value, f.sigma);
+}
+
+/// A change of a parameter in its shown unit ("0.0031°", "12.5 nT", "0.00042").
+QString changeText(const QString& name, double change)
+{
+    if (!std::isfinite(change))
+        return QStringLiteral("—");
+    const ParameterQuantity q = parameterQuantity(name);
+    const QString number = QString::number(change * q.scale, 'g', 4);
+    return q.unit.isEmpty() ? number
+           : q.unit == QStringLiteral("°") ? number + q.unit
+                                           : QStringLiteral("%1 %2").arg(number, q.unit);
 }
 
 } // namespace
@@ -45,11 +59,11 @@ HistoryPanel::HistoryPanel(CalibrationHistory& history, QWidget* parent)
       m_list(table({tr("id"), tr("date (UTC)"), tr("operator"), tr("model"), tr("verdict"),
                     tr("rms (nT)")})),
       m_compare(table({tr("parameter"), tr("older"), tr("newer"), tr("change"), tr("in σ")})),
-      m_parameter(new QComboBox), m_drift(new LivePlot(tr("Drift"), tr("value"), nullptr,
+      m_parameter(new QComboBox), m_drift(new LivePlot(tr("Drift"), QString(), nullptr,
                                                        tr("days since the first calibration"))),
       m_message(new QLabel)
 {
-    m_value = m_drift->addSeries(tr("value"), QColor(40, 120, 200));
+    m_value = m_drift->addSeries(tr("calibration"), QColor(40, 120, 200));
     m_drift->setMarkers(m_value, true); // each calibration a dot, the line between them
     m_upper = m_drift->addSeries(tr("+1σ"), QColor(128, 128, 128));
     m_lower = m_drift->addSeries(tr("−1σ"), QColor(128, 128, 128));
@@ -90,7 +104,8 @@ HistoryPanel::HistoryPanel(CalibrationHistory& history, QWidget* parent)
 
     connect(reload, &QPushButton::clicked, this, [this] { refresh(m_sensor->currentText()); });
     connect(m_sensor, &QComboBox::currentTextChanged, this, [this] { showSensor(); });
-    connect(m_parameter, &QComboBox::currentTextChanged, this, &HistoryPanel::showDrift);
+    connect(m_parameter, &QComboBox::currentIndexChanged, this,
+            [this] { showDrift(m_parameter->currentData().toString()); });
     connect(compare, &QPushButton::clicked, this, [this] {
         QList<int> rows;
         for (const QModelIndex& i : m_list->selectionModel()->selectedRows())
@@ -168,16 +183,19 @@ void HistoryPanel::showSensor()
             m_list->setItem(i, c, new QTableWidgetItem(cells[c]));
     }
     const auto names = m_history.parameterNames(sensor, &error);
-    const QString keep = m_parameter->currentText();
+    // Shown by symbol and meaning; the stored name is each item's data.
+    const QString keep = m_parameter->currentData().toString();
     {
         const QSignalBlocker block(m_parameter);
         m_parameter->clear();
-        if (names)
-            m_parameter->addItems(*names);
-        if (m_parameter->findText(keep) >= 0)
-            m_parameter->setCurrentText(keep);
+        if (names) {
+            for (const QString& n : *names)
+                m_parameter->addItem(parameterLabel(n), n);
+        }
+        if (m_parameter->findData(keep) >= 0)
+            m_parameter->setCurrentIndex(m_parameter->findData(keep));
     }
-    showDrift(m_parameter->currentText());
+    showDrift(m_parameter->currentData().toString());
     if (entries->size() >= 2)
         compareRows(static_cast<int>(entries->size()) - 2, static_cast<int>(entries->size()) - 1);
 }
@@ -198,8 +216,8 @@ void HistoryPanel::compareRows(int a, int b)
     for (int i = 0; i < static_cast<int>(changes->size()); ++i) {
         const ParameterChange& c = (*changes)[static_cast<std::size_t>(i)];
         const QStringList cells{
-            c.name, figure(c.name, c.a, c.sigmaA), figure(c.name, c.b, c.sigmaB),
-            std::isfinite(c.change) ? QString::number(c.change, 'g', 4) : QStringLiteral("—"),
+            parameterLabel(c.name), figure(c.name, c.a, c.sigmaA), figure(c.name, c.b, c.sigmaB),
+            changeText(c.name, c.change),
             std::isfinite(c.changeSigmas) ? QString::number(c.changeSigmas, 'f', 1)
                                           : QStringLiteral("—")};
         for (int col = 0; col < cells.size(); ++col) {
@@ -225,10 +243,14 @@ void HistoryPanel::showDrift(const QString& parameter)
     m_driftPoints.clear();
     if (parameter.isEmpty())
         return;
-    if (m_parameter->currentText() != parameter && m_parameter->findText(parameter) >= 0) {
+    if (m_parameter->currentData().toString() != parameter && m_parameter->findData(parameter) >= 0) {
         const QSignalBlocker block(m_parameter); // the chart and its combo say the same
-        m_parameter->setCurrentText(parameter);
+        m_parameter->setCurrentIndex(m_parameter->findData(parameter));
     }
+    // The axis says what it is and in what: "α (°)", "Qx (nT)", "kx".
+    const ParameterQuantity q = parameterQuantity(parameter);
+    const QString symbol = parameterSymbol(parameter);
+    m_drift->setYLabel(q.unit.isEmpty() ? symbol : tr("%1 (%2)").arg(symbol, q.unit));
     QString error;
     const auto points = m_history.drift(m_sensor->currentText(), parameter, &error);
     if (!points || points->empty()) {
@@ -249,10 +271,11 @@ void HistoryPanel::showDrift(const QString& parameter)
         if (!std::isfinite(p.value))
             continue;
         const double x = first.msecsTo(p.created) / unitMs;
-        value.emplace_back(x, p.value);
-        const double s = std::isfinite(p.sigma) ? p.sigma : 0.0;
-        upper.emplace_back(x, p.value + s);
-        lower.emplace_back(x, p.value - s);
+        const double v = p.value * q.scale;
+        value.emplace_back(x, v);
+        const double s = std::isfinite(p.sigma) ? p.sigma * q.scale : 0.0;
+        upper.emplace_back(x, v + s);
+        lower.emplace_back(x, v - s);
     }
     // Every calibration inside the axes, away from their edges: one alone in the middle.
     const double lo = value.empty() ? 0.0 : value.front().x();

@@ -379,6 +379,13 @@ void LivePlot::setXLabel(const QString& label)
     updateTitles();
 }
 
+void LivePlot::setYLabel(const QString& label)
+{
+    m->yUnit = false;
+    m->yLabel = label;
+    updateTitles();
+}
+
 QString LivePlot::xTitle() const
 {
     return m->x->titleText();

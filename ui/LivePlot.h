@@ -67,6 +67,8 @@ public:
     void setTitle(const QString& title);
     QString title() const;
     void setXLabel(const QString& label);
+    /// The y axis's title, as it is (not a field in the display unit).
+    void setYLabel(const QString& label);
     /// The axis titles as drawn.
     QString xTitle() const;
     QString yTitle() const;

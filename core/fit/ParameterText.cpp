@@ -37,6 +37,22 @@ bool isAngle(const QString& name)
 
 } // namespace
 
+ParameterQuantity parameterQuantity(const QString& name)
+{
+    if (isAngle(name))
+        return {180.0 / M_PI, QStringLiteral("°")};
+    if (name.endsWith(QLatin1String("_nT")))
+        return {1.0, QStringLiteral("nT")};
+    return {1.0, QString()};
+}
+
+QString parameterLabel(const QString& name)
+{
+    const QString symbol = parameterSymbol(name);
+    const QString meaning = parameterMeaning(name);
+    return meaning.isEmpty() ? symbol : QStringLiteral("%1 — %2").arg(symbol, meaning);
+}
+
 ParameterFigures parameterFigures(const QString& name, double value, double sigma)
 {
     return parameterFigures(name, value, sigma, AngleText::Radians);

@@ -36,6 +36,18 @@ QString parameterSymbol(const QString& name);
 /// axis", "offset (hard iron), x axis"; empty when unknown.
 QString parameterMeaning(const QString& name);
 
+/// How a parameter is shown as a number on an axis or in a change: the factor from its stored
+/// unit (angles, stored in rad, are shown in degrees) and the unit's symbol ("°", "nT", or
+/// empty for a ratio).
+struct ParameterQuantity
+{
+    double scale = 1.0;
+    QString unit;
+};
+ParameterQuantity parameterQuantity(const QString& name);
+/// "α — axis angle: y axis towards z": the symbol and what it is, for a list or a table.
+QString parameterLabel(const QString& name);
+
 /// What an identifiability verdict rests on, from a fit or from a saved profile.
 struct VerdictFacts
 {

@@ -858,6 +858,10 @@ Serial number: %4</source>
         <source>&lt;h3&gt;MagBench %1&lt;/h3&gt;&lt;p&gt;The magnetometer calibration workstation: guided collection, the paper&apos;s nine-parameter scalar fit with uncertainties, quality gates, certificates and firmware exports.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Built with&lt;/b&gt;&lt;/p&gt;&lt;ul&gt;&lt;li&gt;Qt %2 — GNU LGPL version 3 (The Qt Company and contributors)&lt;/li&gt;&lt;li&gt;Ceres Solver %3 — BSD 3-clause licence (Google)&lt;/li&gt;&lt;li&gt;Eigen %4 — Mozilla Public License 2.0 (MPL2)&lt;/li&gt;&lt;li&gt;GeographicLib — MIT licence (Charles Karney)&lt;/li&gt;&lt;li&gt;World Magnetic Model (WMM2025) — public domain, by NOAA NCEI and the British Geological Survey (BGS)&lt;/li&gt;&lt;/ul&gt;</source>
         <translation>&lt;h3&gt;MagBench %1&lt;/h3&gt;&lt;p&gt;磁强计校准工作站：引导采集、论文的九参数标量拟合（含不确定度）、质量门限、校准证书和固件导出。&lt;/p&gt;&lt;p&gt;&lt;b&gt;使用的组件&lt;/b&gt;&lt;/p&gt;&lt;ul&gt;&lt;li&gt;Qt %2 — GNU LGPL 第 3 版（The Qt Company 及贡献者）&lt;/li&gt;&lt;li&gt;Ceres Solver %3 — BSD 三条款许可证（Google）&lt;/li&gt;&lt;li&gt;Eigen %4 — Mozilla Public License 2.0 (MPL2)&lt;/li&gt;&lt;li&gt;GeographicLib — MIT 许可证（Charles Karney）&lt;/li&gt;&lt;li&gt;世界地磁模型（WMM2025）— 公有领域，由 NOAA NCEI 与英国地质调查局（BGS）发布&lt;/li&gt;&lt;/ul&gt;</translation>
     </message>
+    <message>
+        <source>It ends when every gate passes: the coverage gate needs %1 %, and more coverage makes a better calibration.</source>
+        <translation>全部质量门限通过时结束：覆盖率门限需要 %1 %，覆盖越多，校准越好。</translation>
+    </message>
 </context>
 <context>
     <name>magbench::HistoryPanel</name>
@@ -908,10 +912,6 @@ Serial number: %4</source>
     <message>
         <source>Drift</source>
         <translation>漂移</translation>
-    </message>
-    <message>
-        <source>value</source>
-        <translation>数值</translation>
     </message>
     <message>
         <source>days since the first calibration</source>
@@ -996,6 +996,14 @@ Serial number: %4</source>
     <message>
         <source>hours since the first calibration</source>
         <translation>距首次校准的小时数</translation>
+    </message>
+    <message>
+        <source>calibration</source>
+        <translation>校准</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
     </message>
 </context>
 <context>
