@@ -7,6 +7,9 @@
 #include "TestSupport.h"
 
 #include "BenchSettings.h"
+#include "ConnectionPanel.h"
+#include "LivePlot.h"
+#include "VerdictBanner.h"
 #include "ExportDialog.h"
 #include "HelpDialog.h"
 #include "MainWindow.h"
@@ -313,6 +316,15 @@ private Q_SLOTS:
         Reader r;
         r.readWindow(b.window);
         QVERIFY2(r.offenders.isEmpty(), qPrintable(report(r.offenders)));
+        // The model and the wire format said in Chinese beside their names, and the shake
+        // ratio as a plain number (it read "1/1.06e+03").
+        const QString banner = b.window.verdictBanner()->text();
+        QVERIFY2(banner.contains("（论文九参数模型）") || banner.contains("（偏置与各轴比例）") ||
+                     banner.contains("（十二参数仿射）") || banner.contains("（仅硬铁偏置）"),
+                 qPrintable(banner));
+        QVERIFY2(b.window.connectionPanel()->summary().contains("固件"),
+                 qPrintable(b.window.connectionPanel()->summary()));
+        QVERIFY(!b.window.shakePlot()->seriesName(1).contains("e+"));
     }
 
     void theDialogs()

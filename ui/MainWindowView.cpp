@@ -235,7 +235,9 @@ void MainWindow::plotShake(const LiveTraces& traces, double t0, double t1, int c
     if (f.correctedNt) {
         correctedName += tr(": up to %1").arg(shown(*f.correctedNt));
         if (f.ratio)
-            correctedName += tr(", %1× smaller").arg(QString::number(*f.ratio, 'g', 3));
+            correctedName += tr(", %1× smaller")
+                                 .arg(QString::number(*f.ratio, *f.ratio >= 100.0 ? 'f' : 'g',
+                                                      *f.ratio >= 100.0 ? 0 : 3));
     }
     if (m_shake->seriesName(m_correctedShake) != correctedName)
         m_shake->setSeriesName(m_correctedShake, correctedName);

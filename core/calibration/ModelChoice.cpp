@@ -50,10 +50,27 @@ bool validated(const LadderRow& r)
 
 } // namespace
 
+/// A model as a person reads it: its name (what --model takes) in English; in another
+/// language with what it is beside it (zh_CN: "论文九参数模型（paper9）").
+Text modelWords(ScalarModel model)
+{
+    switch (model) {
+    case ScalarModel::Offset:
+        return Text::of("model", QT_TRANSLATE_NOOP("model", "offset"));
+    case ScalarModel::Scale:
+        return Text::of("model", QT_TRANSLATE_NOOP("model", "scale"));
+    case ScalarModel::Paper9:
+        return Text::of("model", QT_TRANSLATE_NOOP("model", "paper9"));
+    case ScalarModel::Affine12:
+        return Text::of("model", QT_TRANSLATE_NOOP("model", "affine12"));
+    }
+    return Text::same(scalarmodel::name(model));
+}
+
 Text rungText(ScalarModel model, SampleWeighting weighting)
 {
     return said(QT_TRANSLATE_NOOP("calibration", "%1 with %2"))
-        .arg(Text::same(scalarmodel::name(model)))
+        .arg(modelWords(model))
         .arg(weightingWords(weighting));
 }
 

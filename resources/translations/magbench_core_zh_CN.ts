@@ -1116,6 +1116,25 @@
     </message>
 </context>
 <context>
+    <name>model</name>
+    <message>
+        <source>offset</source>
+        <translation>offset（仅硬铁偏置）</translation>
+    </message>
+    <message>
+        <source>scale</source>
+        <translation>scale（偏置与各轴比例）</translation>
+    </message>
+    <message>
+        <source>paper9</source>
+        <translation>paper9（论文九参数模型）</translation>
+    </message>
+    <message>
+        <source>affine12</source>
+        <translation>affine12（十二参数仿射）</translation>
+    </message>
+</context>
+<context>
     <name>paper</name>
     <message>
         <source>parameter &quot;%1&quot; is missing or not a finite number</source>
@@ -1396,7 +1415,7 @@
     </message>
     <message>
         <source>MotionCal Raw: (Teensy, Adafruit)</source>
-        <translation>MotionCal Raw:（Teensy、Adafruit）</translation>
+        <translation>MotionCal Raw: 格式（Teensy、Adafruit 固件）</translation>
     </message>
     <message>
         <source>NXP Uni:</source>
