@@ -12,6 +12,7 @@
 #include <QDir>
 #include <QImage>
 #include <QPalette>
+#include <QRegularExpression>
 #include <QTest>
 
 using namespace magbench;
@@ -106,6 +107,12 @@ private Q_SLOTS:
         const QImage both = picture(cloud);
         QCOMPARE(cloud->mode(), CloudView::Mode::Both);
         QCOMPARE(cloud->drawnPoints(), 2 * n);
+        // Each view has a scale: a round field (the phone's ~50 µT sphere: some µT).
+        for (const bool corrected : {false, true}) {
+            const QString scale = cloud->scaleText(corrected);
+            QVERIFY2(QRegularExpression("^(1|2|5|10|20|50) µT$").match(scale).hasMatch(),
+                     qPrintable(scale));
+        }
         const QColor base = cloud->palette().color(QPalette::Base);
         QVERIFY2(pixelsOtherThan(both, base) > 5000,
                  qPrintable(QString::number(pixelsOtherThan(both, base))));

@@ -457,6 +457,24 @@ void CloudView::drawPanel(QPainter& p, const QRectF& area, bool corrected)
         p.drawText(box, Qt::AlignLeft | Qt::AlignVCenter, said);
     }
 
+    // The scale: a bar of a round field at the depth of the middle (nearer is larger).
+    const double perNt = v.scale / v.radius;
+    if (perNt > 0.0 && std::isfinite(perNt)) {
+        const double want = 0.25 * draw.width() / perNt; // nT for a quarter of the width
+        const double decade = std::pow(10.0, std::floor(std::log10(want)));
+        const double nt = want >= 5 * decade ? 5 * decade : want >= 2 * decade ? 2 * decade : decade;
+        const double length = nt * perNt;
+        const QString said = nt >= 1000.0 ? tr("%1 µT").arg(nt / 1000.0) : tr("%1 nT").arg(nt);
+        const double y = draw.bottom() - 4;
+        const QPointF a(draw.left() + 6, y), b(draw.left() + 6 + length, y);
+        p.setPen(QPen(text, 1.5));
+        p.drawLine(a, b);
+        p.drawLine(a + QPointF(0, -4), a + QPointF(0, 4));
+        p.drawLine(b + QPointF(0, -4), b + QPointF(0, 4));
+        p.drawText(QPointF(a.x(), y - 6), said);
+        m_scaleText[corrected ? 1 : 0] = said;
+    }
+
     // The sample now.
     if (m_live && (!corrected || correction)) {
         const Eigen::Vector3d y = corrected ? correction->correct(*m_live) : *m_live;

@@ -57,6 +57,8 @@ public:
 
     /// The sample points the last paint drew (over both views when both are shown).
     int drawnPoints() const { return m_drawnPoints; }
+    /// The scale bar's label last drawn ("10 µT"), of the raw or the corrected view.
+    QString scaleText(bool corrected) const { return m_scaleText[corrected ? 1 : 0]; }
     /// Of them, those drawn as not kept by the fit.
     int drawnOutliers() const { return m_drawnOutliers; }
     /// The samples held, after thinning (each view draws this many).
@@ -77,6 +79,7 @@ protected:
 private:
     struct Panel;
     void drawPanel(QPainter& p, const QRectF& area, bool corrected);
+    QString m_scaleText[2]; ///< the scale bar's label last drawn, raw and corrected
 
     QComboBox* m_modeBox;
     QLabel* m_hint;

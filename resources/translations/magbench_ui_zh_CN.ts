@@ -409,6 +409,14 @@
         <source>turn here</source>
         <translation>转向这里</translation>
     </message>
+    <message>
+        <source>%1 µT</source>
+        <translation>%1 µT</translation>
+    </message>
+    <message>
+        <source>%1 nT</source>
+        <translation>%1 nT</translation>
+    </message>
 </context>
 <context>
     <name>magbench::ConnectionPanel</name>
