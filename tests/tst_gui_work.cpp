@@ -16,9 +16,9 @@
 
 #include <QDate>
 #include <QDialogButtonBox>
-#include <QFileDialog>
 #include <QDoubleSpinBox>
 #include <QFile>
+#include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
 #include <QLineEdit>
@@ -28,6 +28,7 @@
 #include <QRadioButton>
 #include <QScrollArea>
 #include <QSettings>
+#include <QStatusBar>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
@@ -274,6 +275,38 @@ private Q_SLOTS:
                 static_cast<std::size_t>(saved->recordingSamples));
     }
 
+    void theSessionsFolderSaysWhatItsLimitDid()
+    {
+        // A tiny limit: the saved session before goes at the next one's start, and an unsaved
+        // one that keeps the folder over it is said.
+        QSettings().setValue("bench/sessionsDir", m_dir.filePath("limited"));
+        QSettings().setValue("bench/sessionsLimitMb", 1);
+        Bench b;
+        const SessionStore store(m_dir.filePath("limited"));
+        QString error;
+        const QString old =
+            store.create("/dev/ttyUSB0", QDateTime::currentDateTime().addDays(-2), &error);
+        QFile big(old);
+        QVERIFY(big.open(QIODevice::WriteOnly));
+        big.write(QByteArray(1500000, 'x'));
+        big.close();
+        QVERIFY(store.markSaved(old, m_dir.filePath("old.json"), "SN-OLD", &error));
+        b.window.startSimulated();
+        QVERIFY(!QFile::exists(old)); // the oldest saved session went
+        QVERIFY2(b.window.statusBar()->currentMessage().contains("removed the 1 oldest saved"),
+                 qPrintable(b.window.statusBar()->currentMessage()));
+        const QString unsaved =
+            store.create("/dev/ttyUSB0", QDateTime::currentDateTime().addDays(-1), &error);
+        QFile big2(unsaved);
+        QVERIFY(big2.open(QIODevice::WriteOnly));
+        big2.write(QByteArray(1500000, 'x'));
+        big2.close();
+        b.window.restart(); // the simulated session before is unsaved too: 2 kept over the limit
+        QVERIFY(QFile::exists(unsaved)); // never removed without asking
+        QVERIFY2(b.window.statusBar()->currentMessage().contains("2 unsaved sessions"),
+                 qPrintable(b.window.statusBar()->currentMessage()));
+    }
+
     void aLiveCertificateGivesTheWindowsFigures()
     {
         Bench b;
@@ -297,7 +330,8 @@ private Q_SLOTS:
         QCOMPARE(largest.value(0), certificateNt(shown.rawNt));
         QCOMPARE(largest.value(1), certificateNt(*shown.correctedNt));
         QCOMPARE(largest.value(2), QString::number(*shown.ratio, 'f', 1));
-        const QStringList median = after(pages[1], "shake error per 1° of turn, typical (median)", 2);
+        const QStringList median =
+            after(pages[1], "shake error per 1° of turn, typical (median)", 2);
         QCOMPARE(median.value(0), certificateNt(shown.rawMedianNt));
         QCOMPARE(median.value(1), certificateNt(*shown.correctedMedianNt));
         QVERIFY(!pages[1].join(' ').contains("no shake error"));
@@ -467,11 +501,12 @@ private Q_SLOTS:
         const QRect view = scroll->viewport()->rect();
         for (int r = 0; r < table->rowCount(); ++r) {
             const QRect cell = table->visualRect(table->model()->index(r, 1));
-            const QPoint bottom =
-                table->viewport()->mapTo(scroll->viewport(), cell.bottomLeft());
-            QVERIFY2(view.contains(bottom) && table->viewport()->rect().contains(cell),
-                     qPrintable(QString("gate %1 (%2) out of view").arg(r).arg(
-                         table->item(r, 1) ? table->item(r, 1)->text() : QString())));
+            const QPoint bottom = table->viewport()->mapTo(scroll->viewport(), cell.bottomLeft());
+            QVERIFY2(
+                view.contains(bottom) && table->viewport()->rect().contains(cell),
+                qPrintable(QString("gate %1 (%2) out of view")
+                               .arg(r)
+                               .arg(table->item(r, 1) ? table->item(r, 1)->text() : QString())));
         }
         shoot(b.window, "pass-1024x640.png");
     }

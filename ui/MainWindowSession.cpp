@@ -110,6 +110,17 @@ void MainWindow::clearSession()
                 .arg(m_savedSensor));
     }
     m_savedSensor.clear();
+    // What the sessions folder's limit did as this session began: said, never silent.
+    const PruneResult& pruned = m_controller.lastPrune();
+    if (!pruned.removed.isEmpty() || pruned.unsavedOverLimit > 0)
+        statusBar()->showMessage(
+            pruned.unsavedOverLimit > 0
+                ? tr("The sessions folder holds %1 MB, over its limit, with %2 unsaved sessions "
+                     "it does not remove: see File → Sessions….")
+                      .arg(pruned.totalBytes / 1e6, 0, 'f', 1)
+                      .arg(pruned.unsavedOverLimit)
+                : tr("The sessions folder's limit removed the %1 oldest saved sessions.")
+                      .arg(pruned.removed.size()));
     m_sessionShake.reset();
     m_sessionShakeTried = false;
     // The plots start again from the new session's first sample (a Restart on the same
@@ -139,8 +150,11 @@ void MainWindow::restart()
         return;
     const bool hadRecording = shownRun() != nullptr;
     m_controller.restartCollection(); // a new session: clearSession() follows
-    statusBar()->showMessage(hadRecording ? tr("The recording is put away: back to the live view.")
-                                          : tr("Restarted: a new collection from nothing."));
+    const PruneResult& pruned = m_controller.lastPrune();
+    if (pruned.removed.isEmpty() && pruned.unsavedOverLimit == 0) // else that is said
+        statusBar()->showMessage(hadRecording
+                                     ? tr("The recording is put away: back to the live view.")
+                                     : tr("Restarted: a new collection from nothing."));
 }
 
 bool MainWindow::finishNow()
@@ -404,7 +418,8 @@ void MainWindow::updateActions()
     m_finishAction->setToolTip(collecting ? tr("Fit what is collected and stop, the gates as they "
                                                "stand (Ctrl+Return).")
                                           : tr("Nothing is being collected."));
-    m_restartAction->setEnabled(shownRun() || m_controller.source() != BenchController::Source::None);
+    m_restartAction->setEnabled(shownRun() ||
+                                m_controller.source() != BenchController::Source::None);
 }
 
 void MainWindow::onPassed()

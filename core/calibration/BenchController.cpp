@@ -90,6 +90,7 @@ void BenchController::setSessionStore(const QString& root, qint64 limitBytes)
 
 QString BenchController::newRecording(const QString& source, QString* error)
 {
+    m_pruned = {};
     if (!m_store)
         return {};
     const QString path = m_store->create(source, QDateTime::currentDateTime(), error);
@@ -264,6 +265,7 @@ void BenchController::showRecording(std::shared_ptr<const RecordingCalibration> 
                                     const QString& referenceSource)
 {
     m_paused = true;
+    m_pruned = {};
     m_work = CalibrationSession::ofRecording(std::move(run), std::move(traces), path,
                                              referenceSource);
     ++m_generation; // a refit of the live session under way is dropped

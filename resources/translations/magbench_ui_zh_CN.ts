@@ -1975,6 +1975,14 @@ Saved, it goes into the history marked FAIL.</source>
         <source>No sessions folder is set (File → Bench settings).</source>
         <translation>未设置会话文件夹（文件 → 校准台设置）。</translation>
     </message>
+    <message>
+        <source>The sessions folder holds %1 MB, over its limit, with %2 unsaved sessions it does not remove: see File → Sessions….</source>
+        <translation>会话文件夹占用 %1 MB，超过其上限，其中有 %2 个未保存的会话不会被删除：请查看“文件 → 会话…”。</translation>
+    </message>
+    <message>
+        <source>The sessions folder&apos;s limit removed the %1 oldest saved sessions.</source>
+        <translation>会话文件夹的上限删除了最早的 %1 个已保存会话。</translation>
+    </message>
 </context>
 <context>
     <name>magbench::PaperView</name>
