@@ -895,7 +895,7 @@ Serial number: %4</source>
     </message>
     <message>
         <source>rms (nT)</source>
-        <translation>RMS (nT)</translation>
+        <translation>均方根 (nT)</translation>
     </message>
     <message>
         <source>parameter</source>
