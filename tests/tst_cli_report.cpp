@@ -6,8 +6,11 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QTest>
+
+#include <cmath>
 
 /// magbench-cli report through its real executable: calibrate a real recording, then certify it.
 class TestCliReport : public QObject
@@ -79,6 +82,59 @@ private Q_SLOTS:
             const int width = byte(16) << 24 | byte(17) << 16 | byte(18) << 8 | byte(19);
             QCOMPARE(width, qRound(210 / 25.4 * 60));
         }
+    }
+
+    void aLiveSessionsReportIsOfItsOwnSamples()
+    {
+        // `demo --sessions` keeps the session and names it in the profile by checksum; `report`
+        // of that profile draws the samples up to the finish, whatever came after, and its shake
+        // figure is the one demo printed (one function, the same samples).
+        const QString sessions = m_dir.filePath("sessions");
+        const QString profile = m_dir.filePath("live.json");
+        const Run demo = cli({"demo", "--sessions", sessions, "--out", profile});
+        QVERIFY2(demo.code == 0, demo.err.constData());
+        const QString said = QString::fromUtf8(demo.out);
+        const QRegularExpression shake("shake error per 1° of turn: raw ([0-9.]+) nT, corrected "
+                                       "([0-9.]+) nT");
+        const auto m = shake.match(said);
+        QVERIFY2(m.hasMatch(), qPrintable(said));
+        const QJsonObject p = QJsonDocument::fromJson(readAll(profile)).object();
+        const QString csv = p.value("recording").toString();
+        QVERIFY2(csv.startsWith(sessions) && QFileInfo::exists(csv), qPrintable(csv));
+        QVERIFY(p.value("recording_samples").toInt() > 100);
+        // More rows after the finish: not the calibration's, not drawn.
+        {
+            QFile f(csv);
+            QVERIFY(f.open(QIODevice::Append));
+            for (int i = 0; i < 500; ++i)
+                f.write("99.0,90000,90000,90000,0,0,0\n");
+        }
+        Run r = cli({"report", profile, "--text"});
+        QVERIFY2(r.code == 0, r.err.constData());
+        QVERIFY2(!r.err.contains("changed since"), r.err.constData());
+        const QStringList lines = QString::fromUtf8(r.out).split('\n');
+        const qsizetype at = lines.indexOf("shake error per 1° of turn, largest");
+        QVERIFY2(at > 0, r.out.constData());
+        // The same figure, each printed to its own digits (demo 4, the certificate 3).
+        for (int k : {1, 2}) {
+            const QString cert = lines.value(at + k);
+            QVERIFY2(cert.endsWith(" nT"), qPrintable(cert));
+            const double a = cert.chopped(3).toDouble(), b = m.captured(k).toDouble();
+            QVERIFY2(std::abs(a - b) <= 0.006 * std::abs(b) + (b >= 100 ? 0.5 : 0.0),
+                     qPrintable(QString("%1 against %2").arg(cert).arg(b)));
+        }
+        QVERIFY2(lines.contains(QString("%1 samples · min/max per plot column")
+                                    .arg(p.value("recording_samples").toInt())),
+                 r.out.constData());
+        // A recording changed inside what the checksum covers is said.
+        {
+            QFile f(csv);
+            QVERIFY(f.open(QIODevice::ReadWrite));
+            f.seek(40);
+            f.write("7");
+        }
+        r = cli({"report", profile, "--text"});
+        QVERIFY2(r.err.contains("changed since the profile was saved"), r.err.constData());
     }
 
     void missingRecordingStillCertifies()

@@ -1,5 +1,6 @@
 #include "CliSupport.h"
 #include "Commands.h"
+#include "calibration/CalibrationSession.h"
 
 #include "Certificate.h"
 #include "CertificatePages.h"
@@ -44,6 +45,9 @@ int runReport(const QStringList& args)
          "DIR"},
         {"dpi", QCoreApplication::translate("cli::report", "Resolution of the page images."), "DPI",
          "150"},
+        {"text", QCoreApplication::translate(
+                     "cli::report", "Print the certificate's text, page by page, one drawn text "
+                                    "a line: what a script reads the figures from.")},
 
     });
     int code = 0;
@@ -54,9 +58,9 @@ int runReport(const QStringList& args)
         return fail(
             QCoreApplication::translate("cli::report", "report needs exactly one PROFILE.json"),
             kUsageError);
-    if (!parser.isSet("pdf") && !parser.isSet("png-dir"))
-        return fail(QCoreApplication::translate("cli::report",
-                                                "report needs --pdf FILE.pdf (or --png-dir DIR)"),
+    if (!parser.isSet("pdf") && !parser.isSet("png-dir") && !parser.isSet("text"))
+        return fail(QCoreApplication::translate(
+                        "cli::report", "report needs --pdf FILE.pdf (or --png-dir DIR, or --text)"),
                     kUsageError);
     QString error;
     const auto dpi = numberOption(parser, "dpi", 150, &error, 24, 600);
@@ -75,15 +79,22 @@ int runReport(const QStringList& args)
     input.ownSamples = QFileInfo(recording).canonicalFilePath() ==
                        QFileInfo(profile->recording).canonicalFilePath();
     if (!recording.isEmpty() && (asked || QFileInfo::exists(recording))) {
-        const auto rec = recordingcsv::read(recording, recordingcsv::Reference::Optional, &error);
+        // The profile's own as it was when saved (its rows, its checksum); another as it is.
+        QString note;
+        const auto rec =
+            asked && !input.ownSamples
+                ? recordingcsv::read(recording, recordingcsv::Reference::Optional, &error)
+                : readProfileRecording(*profile, &error, &note);
         if (!rec)
             return fail(error);
+        if (!note.isEmpty())
+            err() << "magbench-cli: " << note << Qt::endl;
         input.t = rec->time;
         input.rawNt.reserve(rec->output.size());
         for (const auto& v : rec->output)
             input.rawNt.push_back(v * profile->inputNtPerUnit);
         const int total = profile->quality.value("samples_total").toInt(-1);
-        if (total >= 0 && total != rec->size())
+        if (total >= 0 && total != rec->size() && profile->recordingSamples == 0)
             err() << "magbench-cli: "
                   << QCoreApplication::translate(
                          "cli::report", "note: %1 has %2 samples, the profile was made from %3")
@@ -131,6 +142,17 @@ int runReport(const QStringList& args)
             out() << QCoreApplication::translate("cli::report", "Page %1 written to %2")
                          .arg(QString::number(i + 1), path)
                   << "\n";
+        }
+    }
+    if (parser.isSet("text")) {
+        // Each drawn text on its own line; a line end inside one (none is drawn) as a space.
+        const auto pages = certificateText(input);
+        for (std::size_t i = 0; i < pages.size(); ++i) {
+            out() << QCoreApplication::translate("cli::report", "--- page %1 ---")
+                         .arg(QString::number(i + 1))
+                  << "\n";
+            for (QString line : pages[i])
+                out() << line.replace(QLatin1Char('\n'), QLatin1Char(' ')) << "\n";
         }
     }
     out() << Qt::flush;

@@ -86,6 +86,8 @@ std::optional<Recording> CalibrationSession::samples(long long recordedNow, QStr
         r->output.resize(static_cast<std::size_t>(rows));
         if (r->time.size() > static_cast<std::size_t>(rows))
             r->time.resize(static_cast<std::size_t>(rows));
+        if (r->reference.size() > static_cast<std::size_t>(rows))
+            r->reference.resize(static_cast<std::size_t>(rows));
         r->line.clear();
     }
     return r;
@@ -160,6 +162,37 @@ bool CalibrationSession::sealRecording(CalibrationProfile* profile, long long re
     profile->recordingBytes = bytes;
     profile->recordingSamples = rows;
     return true;
+}
+
+std::optional<Recording> readProfileRecording(const CalibrationProfile& profile, QString* error,
+                                              QString* note)
+{
+    auto r = recordingcsv::read(profile.recording, recordingcsv::Reference::Optional, error);
+    if (!r)
+        return std::nullopt;
+    if (!profile.recordingSha256.isEmpty()) {
+        QString why;
+        const QString sum = fileSha256(profile.recording, profile.recordingBytes, &why);
+        if (sum != profile.recordingSha256)
+            *note = sum.isEmpty()
+                        ? why
+                        : QCoreApplication::translate("session",
+                                                      "%1 changed since the profile was saved: "
+                                                      "its first %2 bytes do not have the "
+                                                      "checksum the profile names")
+                              .arg(profile.recording)
+                              .arg(profile.recordingBytes);
+    }
+    const long long rows = profile.recordingSamples;
+    if (rows > 0 && rows < r->size()) {
+        r->output.resize(static_cast<std::size_t>(rows));
+        if (r->time.size() > static_cast<std::size_t>(rows))
+            r->time.resize(static_cast<std::size_t>(rows));
+        if (r->reference.size() > static_cast<std::size_t>(rows))
+            r->reference.resize(static_cast<std::size_t>(rows));
+        r->line.clear();
+    }
+    return r;
 }
 
 void CalibrationSession::markSaved(const QString& profilePath, const QString& sensorId)

@@ -76,8 +76,7 @@ public:
     std::optional<Recording> samples(long long recordedNow, QString* error) const;
     /// The calibration on show as a profile for `sensorId`, naming its recording.
     std::optional<CalibrationProfile> profile(const QString& sensorId, const QString& operatorName,
-                                              const QString& referenceSource,
-                                              QString* error) const;
+                                              const QString& referenceSource, QString* error) const;
     /// Names the recording in `profile` by its checksum: the whole file of a recording, the
     /// rows of a live session's flight recording its calibration is of. False with a message
     /// when the file cannot be read (the profile then names the path only).
@@ -127,5 +126,13 @@ private:
     QString m_writtenMessage;
     QStringList m_exported;
 };
+
+/// A profile's own recording read back as it was when the profile was saved: the first
+/// recordingSamples rows when the profile says how many (a live session's recording grew after
+/// it), its checksum over recordingBytes checked — a file that changed since is said in *note,
+/// its samples still given. `magbench-cli report` of a live session's profile draws what the
+/// window's certificate drew.
+std::optional<Recording> readProfileRecording(const CalibrationProfile& profile, QString* error,
+                                              QString* note);
 
 } // namespace magbench

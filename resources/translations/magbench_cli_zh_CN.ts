@@ -838,10 +838,6 @@
         <translation>report 需要且仅需要一个 PROFILE.json</translation>
     </message>
     <message>
-        <source>report needs --pdf FILE.pdf (or --png-dir DIR)</source>
-        <translation>report 需要 --pdf FILE.pdf（或 --png-dir DIR）</translation>
-    </message>
-    <message>
         <source>note: %1 has %2 samples, the profile was made from %3</source>
         <translation>注意：%1 有 %2 个样本，而校准配置文件由 %3 个样本得出</translation>
     </message>
@@ -872,6 +868,18 @@
     <message>
         <source>Page %1 written to %2</source>
         <translation>第 %1 页已写入 %2</translation>
+    </message>
+    <message>
+        <source>Print the certificate&apos;s text, page by page, one drawn text a line: what a script reads the figures from.</source>
+        <translation>逐页打印证书的文字，每行一段绘制的文字：供脚本读取数值。</translation>
+    </message>
+    <message>
+        <source>report needs --pdf FILE.pdf (or --png-dir DIR, or --text)</source>
+        <translation>report 需要 --pdf FILE.pdf（或 --png-dir DIR，或 --text）</translation>
+    </message>
+    <message>
+        <source>--- page %1 ---</source>
+        <translation>--- 第 %1 页 ---</translation>
     </message>
 </context>
 <context>

@@ -1696,6 +1696,10 @@
         <source>Its raw data stays in the session folder (File → Sessions…): %1</source>
         <translation>它的原始数据保留在会话文件夹中（文件 → 会话…）：%1</translation>
     </message>
+    <message>
+        <source>%1 changed since the profile was saved: its first %2 bytes do not have the checksum the profile names</source>
+        <translation>%1 在校准配置文件保存后已被改动：其前 %2 字节的校验和与校准配置文件所记录的不符</translation>
+    </message>
 </context>
 <context>
     <name>sessions</name>
