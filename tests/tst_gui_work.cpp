@@ -11,6 +11,7 @@
 #include "SessionsDialog.h"
 #include "VerdictBanner.h"
 
+#include "device/SerialLink.h"
 #include "history/SessionStore.h"
 #include "profile/CalibrationProfile.h"
 
@@ -440,6 +441,28 @@ private Q_SLOTS:
         }
     }
 
+    void aRecordingsFailSaysToRecordAgain()
+    {
+        // A recording cannot be turned any more: its FAIL says to record again, not "Turn…".
+        Bench b;
+        calibrate(b.window, kPhone);
+        const QString banner = b.window.verdictBanner()->text();
+        QVERIFY2(banner.contains("FAIL") && banner.contains("Record the sensor again so that: "),
+                 qPrintable(banner));
+        QVERIFY2(!banner.contains(". Turn the sensor"), qPrintable(banner));
+    }
+
+    void permissionDeniedSpeaksToWhoRuns()
+    {
+        // For root no group helps: the message says what does (another program holds it).
+        const QString said = SerialLink::permissionDenied("/dev/ttyUSB0");
+        if (::geteuid() == 0)
+            QVERIFY2(!said.contains("usermod") && said.contains("another program"),
+                     qPrintable(said));
+        else
+            QVERIFY2(said.contains("usermod -aG dialout"), qPrintable(said));
+    }
+
     void aLostDeviceIsNoStepToFollow()
     {
         Bench b;
@@ -454,7 +477,6 @@ private Q_SLOTS:
             qPrintable(b.window.verdictBanner()->text()), 5000);
         QVERIFY(!b.window.verdictBanner()->text().contains("Step"));
         QVERIFY(b.window.verdictBanner()->text().contains("samples kept so far stay"));
-        QVERIFY(!b.window.connectionPanel()->status().contains("usermod") || ::geteuid() != 0);
     }
 
     void aRestartStartsThePlotsAgain()
