@@ -131,7 +131,16 @@ private Q_SLOTS:
         live.calibrationChanged(); // a refit after the save: that one is not saved
         QVERIFY(live.unsaved());
         QVERIFY(!live.writtenUnsaved());
-        live.markWritten("/dev/ttyUSB0", true, "Confirmed");
+        WriteBackResult nothing; // not sent (the link went first): nothing changed
+        nothing.message = "Not written";
+        live.markWritten("/dev/ttyUSB0", nothing);
+        QVERIFY(!live.writtenUnsaved());
+        QVERIFY(live.lastWrite() && !live.lastWrite()->confirmed);
+        WriteBackResult confirmed;
+        confirmed.confirmed = true;
+        confirmed.attempts = 1;
+        confirmed.message = "Confirmed";
+        live.markWritten("/dev/ttyUSB0", confirmed);
         QVERIFY(live.writtenUnsaved());
         QVERIFY2(live.unsavedText().contains("written into the device on /dev/ttyUSB0"),
                  qPrintable(live.unsavedText()));

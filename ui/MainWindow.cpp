@@ -175,10 +175,7 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
     connect(m_writer, &CalibrationWriter::finished, this, [this](const WriteBackResult& r) {
         // The outcome goes in the banner, whole, with what the device echoed; only a write that
         // was not confirmed interrupts with a dialog too.
-        m_writeBack = r;
-        if (r.attempts > 0 || r.alreadyHeld)
-            m_controller.work().markWritten(m_controller.session().options().serial.port,
-                                            r.confirmed, r.message);
+        m_controller.work().markWritten(m_controller.session().options().serial.port, r);
         statusBar()->showMessage(r.message);
         updateActions(); // Write to device again, at once
         updateVerdict();

@@ -139,7 +139,7 @@ public:
     /// by its echo). Refused with the reason when checkWrite() says it cannot, or when it is
     /// unusual and not `anyway`. The end comes in the status bar and lastWriteBack().
     bool writeToDevice(QString* error, bool anyway = false);
-    const std::optional<WriteBackResult>& lastWriteBack() const { return m_writeBack; }
+    const std::optional<WriteBackResult>& lastWriteBack() const { return work().lastWrite(); }
 
     // --- views ---
     /// Brings the plot tab with this title to the front; false when there is none.
@@ -304,7 +304,6 @@ private:
     int m_progressDepth = 0; ///< progress updates of m_job on the stack (setValue() runs events)
     std::shared_ptr<std::atomic<bool>> m_cancel;
     CalibrationWriter* m_writer;
-    std::optional<WriteBackResult> m_writeBack;
     CalibrationHistory m_history;
     HistoryPanel* m_historyPanel = nullptr;
     QThreadPool m_pool;

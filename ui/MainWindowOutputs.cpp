@@ -320,7 +320,7 @@ bool MainWindow::writeToDevice(QString* error, bool anyway)
             *error = r.error;
         return false;
     }
-    m_writeBack.reset();
+    m_controller.work().writeStarted();
     m_writer->write(*packet);
     updateActions(); // not again while this one runs
     return true;

@@ -136,7 +136,6 @@ void MainWindow::clearSession()
     m_cloud->clear();
     m_residuals->setPoints(m_residualSeries, {});
     m_coverage->show(m_controller.collection(), work().coverage(), false);
-    m_writeBack.reset();
     m_verificationRms = std::numeric_limits<double>::quiet_NaN();
     updateBenchLine();
     updateLink();
@@ -293,14 +292,14 @@ QString MainWindow::whatLeft() const
     said << (w.unsaved() ? tr("Save the profile next (Ctrl+S).")
                          : tr("Saved as %1 (sensor %2).")
                                .arg(QFileInfo(w.savedPath()).fileName(), w.savedSensor()));
-    if (m_writeBack) {
+    if (const auto& last = w.lastWrite()) {
         const QString held = m_writer->heldNow();
-        said << (m_writeBack->alreadyHeld
+        said << (last->alreadyHeld
                      ? tr("Already held: the device echoed this calibration, nothing was sent.")
-                 : m_writeBack->confirmed
+                 : last->confirmed
                      ? tr("Written into the device and confirmed by its echo%1.")
                            .arg(held.isEmpty() ? QString() : tr(": it holds %1").arg(held))
-                     : tr("Written into the device, NOT confirmed: %1").arg(m_writeBack->message));
+                     : tr("Written into the device, NOT confirmed: %1").arg(last->message));
     }
     return said.join(QLatin1Char(' '));
 }

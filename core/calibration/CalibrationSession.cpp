@@ -202,11 +202,14 @@ void CalibrationSession::markSaved(const QString& profilePath, const QString& se
     m_savedSensor = sensorId;
 }
 
-void CalibrationSession::markWritten(const QString& port, bool confirmed, const QString& message)
+void CalibrationSession::markWritten(const QString& port, const WriteBackResult& result)
 {
+    m_lastWrite = result;
+    if (result.attempts == 0 && !result.alreadyHeld)
+        return; // nothing went: it changes nothing the device holds
     m_writtenPort = port;
-    m_writtenConfirmed = confirmed;
-    m_writtenMessage = message;
+    m_writtenConfirmed = result.confirmed;
+    m_writtenMessage = result.message;
 }
 
 bool CalibrationSession::unsaved() const

@@ -2,6 +2,7 @@
 
 #include "CollectionSession.h"
 #include "RecordingCalibration.h"
+#include "device/CalibrationWriter.h"
 #include "profile/CalibrationProfile.h"
 
 #include <QDateTime>
@@ -86,8 +87,13 @@ public:
     /// A change of the calibration on show (a refit): what was saved is of an earlier one.
     void calibrationChanged() { ++m_revision; }
     void markSaved(const QString& profilePath, const QString& sensorId);
-    /// Written into a device on `port`; `confirmed` only when its echo said exactly that.
-    void markWritten(const QString& port, bool confirmed, const QString& message);
+    /// A write into the device began: the last one's outcome no longer stands.
+    void writeStarted() { m_lastWrite.reset(); }
+    /// A write into a device on `port` ended: confirmed only when its echo said exactly that
+    /// (`result.confirmed`); already held, nothing was sent. Kept as the session's last write.
+    void markWritten(const QString& port, const WriteBackResult& result);
+    /// The last write's outcome, while it stands; empty before one or while one runs.
+    const std::optional<WriteBackResult>& lastWrite() const { return m_lastWrite; }
     void markExported(const QString& path) { m_exported << path; }
     const QString& savedPath() const { return m_savedPath; }
     const QString& savedSensor() const { return m_savedSensor; }
@@ -124,6 +130,7 @@ private:
     std::optional<QString> m_writtenPort;
     bool m_writtenConfirmed = false;
     QString m_writtenMessage;
+    std::optional<WriteBackResult> m_lastWrite;
     QStringList m_exported;
 };
 
