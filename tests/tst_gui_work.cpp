@@ -11,6 +11,7 @@
 #include "SessionsDialog.h"
 #include "VerdictBanner.h"
 
+#include "analysis/AttitudeShake.h"
 #include "device/SerialLink.h"
 #include "history/SessionStore.h"
 #include "profile/CalibrationProfile.h"
@@ -114,6 +115,12 @@ private Q_SLOTS:
         // The same over a calibrated recording.
         calibrate(b.window, kHmc);
         const RecordingCalibration* run = b.window.work().recording();
+        // Its shake figure is the one `calibrate --json` and the certificate compute: the same
+        // function on the same samples, to the last digit.
+        const ShakeFigure exact = shake::attitude(run->rawNt, run->result.fit.correction, 1.0);
+        QTRY_COMPARE(b.window.shakeFigure().rawNt, exact.rawNt);
+        QCOMPARE(b.window.shakeFigure().correctedNt, exact.correctedNt);
+        QCOMPARE(b.window.shakeFigure().pairs, exact.pairs);
         b.window.connectionPanel()->requestConnect("/dev/ttyUSB-magbench-none", 115200);
         QTRY_VERIFY(b.window.connectionPanel()->status().contains("no such port"));
         QCOMPARE(b.window.origin(), MainWindow::Origin::Recording);

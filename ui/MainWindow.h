@@ -172,7 +172,7 @@ public:
     /// it is final (the certificate's figure), else of what the plots show (shake::attitude).
     const ShakeFigure& shakeFigure() const
     {
-        return m_sessionShake ? *m_sessionShake : m_shakeFigure;
+        return m_sessionShake && !m_verify ? *m_sessionShake : m_shakeFigure;
     }
     VerdictBanner* verdictBanner() const { return m_verdict; }
     VerdictBanner* verifyBanner() const { return m_verifyBanner; }

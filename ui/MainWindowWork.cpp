@@ -87,8 +87,9 @@ void MainWindow::sessionsDialog()
 
 void MainWindow::updateSessionShake()
 {
-    // Once, when a live session is final: its figure is of the samples its certificate draws.
-    if (m_sessionShakeTried || work().origin() != CalibrationSession::Origin::Live ||
+    // Once, when the session is final (a recording, a finished collection): its figure is of
+    // the samples its certificate and `calibrate --json` use, in double precision.
+    if (m_sessionShakeTried || work().origin() == CalibrationSession::Origin::None ||
         !work().final())
         return;
     m_sessionShakeTried = true;
