@@ -9,6 +9,24 @@
 #include <QFileInfo>
 
 namespace magbench {
+namespace {
+
+/// The first `rows` samples of a recording (all of them when it has fewer, or rows ≤ 0): the
+/// calibration's, not those a stream added after it stopped.
+void keepRows(Recording& r, long long rows)
+{
+    if (rows <= 0 || rows >= r.size())
+        return;
+    const auto n = static_cast<std::size_t>(rows);
+    r.output.resize(n);
+    if (r.time.size() > n)
+        r.time.resize(n);
+    if (r.reference.size() > n)
+        r.reference.resize(n);
+    r.line.clear();
+}
+
+} // namespace
 CalibrationSession CalibrationSession::live(Source source, const QString& port,
                                             const CollectionOptions& options,
                                             const QString& recordingPath)
@@ -82,14 +100,7 @@ std::optional<Recording> CalibrationSession::samples(long long recordedNow, QStr
         return std::nullopt;
     // The rows of the calibration, not those the stream added after it stopped.
     const long long rows = m_recordedAtFinish.value_or(recordedNow);
-    if (rows > 0 && rows < r->size()) {
-        r->output.resize(static_cast<std::size_t>(rows));
-        if (r->time.size() > static_cast<std::size_t>(rows))
-            r->time.resize(static_cast<std::size_t>(rows));
-        if (r->reference.size() > static_cast<std::size_t>(rows))
-            r->reference.resize(static_cast<std::size_t>(rows));
-        r->line.clear();
-    }
+    keepRows(*r, rows);
     return r;
 }
 
@@ -184,14 +195,7 @@ std::optional<Recording> readProfileRecording(const CalibrationProfile& profile,
                               .arg(profile.recordingBytes);
     }
     const long long rows = profile.recordingSamples;
-    if (rows > 0 && rows < r->size()) {
-        r->output.resize(static_cast<std::size_t>(rows));
-        if (r->time.size() > static_cast<std::size_t>(rows))
-            r->time.resize(static_cast<std::size_t>(rows));
-        if (r->reference.size() > static_cast<std::size_t>(rows))
-            r->reference.resize(static_cast<std::size_t>(rows));
-        r->line.clear();
-    }
+    keepRows(*r, rows);
     return r;
 }
 
