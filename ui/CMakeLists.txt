@@ -12,7 +12,7 @@ add_library(magbench_ui STATIC
     HelpDialog.cpp HelpDialog.h
     HistoryPanel.cpp HistoryPanel.h
     LivePlot.cpp LivePlot.h
-    MainWindow.cpp MainWindow.h MainWindowOutputs.cpp MainWindowSession.cpp MainWindowVerify.cpp MainWindowView.cpp MainWindowWork.cpp MainWindowActions.cpp
+    MainWindow.cpp MainWindow.h MainWindowOutputs.cpp MainWindowSession.cpp MainWindowVerify.cpp MainWindowView.cpp MainWindowWork.cpp MainWindowActions.cpp MainWindowBench.cpp
     SessionsDialog.cpp SessionsDialog.h
     PaperView.cpp PaperView.h
     MutedColour.h
