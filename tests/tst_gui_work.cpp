@@ -323,7 +323,7 @@ private Q_SLOTS:
         if (QTest::currentTestFailed())
             return;
         // The legend gives the session's figure once it is final (computed at the next refresh).
-        QTRY_VERIFY(b.window.shakeFigure().valid() &&
+        QTRY_VERIFY(b.window.sessionShakeShown() && b.window.shakeFigure().valid() &&
                     b.window.shakePlot()->seriesName(0).contains("raw: up to"));
         QTest::qWait(100);
         const ShakeFigure shown = b.window.shakeFigure();

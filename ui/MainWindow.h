@@ -168,11 +168,14 @@ public:
     ResultPanel* resultPanel() const { return m_result; }
     HistoryPanel* historyPanel() const { return m_historyPanel; }
     LivePlot* shakePlot() const { return m_shake; }
+    /// Whether shakeFigure() is already that of the final session's samples (it is computed
+    /// off the GUI thread once the session is final).
+    bool sessionShakeShown() const { return m_sessionShake && !m_verify; }
     /// The paper's shake error per 1° of turn the legend gives: of the session's samples once
     /// it is final (the certificate's figure), else of what the plots show (shake::attitude).
     const ShakeFigure& shakeFigure() const
     {
-        return m_sessionShake && !m_verify ? *m_sessionShake : m_shakeFigure;
+        return sessionShakeShown() ? *m_sessionShake : m_shakeFigure;
     }
     VerdictBanner* verdictBanner() const { return m_verdict; }
     VerdictBanner* verifyBanner() const { return m_verifyBanner; }
@@ -328,6 +331,7 @@ private:
     QString m_savedSensor;
     std::optional<ShakeFigure> m_sessionShake; ///< of the final session's samples
     bool m_sessionShakeTried = false;
+    int m_sessionGeneration = 0; ///< counts the sessions shown: a late figure of one is dropped
 
     /// A profile applied to what is on show, to verify a sensor.
     struct Verification

@@ -94,10 +94,7 @@ bool MainWindow::saveProfile(const QString& path, QString* error)
         return false;
     if (ofSession) {
         m_savedSensor = p->sensorId;
-        m_controller.work().markSaved(path, p->sensorId);
-        const auto& store = m_controller.sessionStore();
-        if (store && store->find(work().recordingPath()) &&
-            !store->markSaved(work().recordingPath(), path, p->sensorId, &why))
+        if (!m_controller.noteSaved(path, p->sensorId, &why))
             statusBar()->showMessage(why);
     }
     const auto id = m_history.isOpen() ? m_history.add(*p, &why) : std::nullopt;

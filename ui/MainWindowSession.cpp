@@ -123,6 +123,7 @@ void MainWindow::clearSession()
                       .arg(pruned.removed.size()));
     m_sessionShake.reset();
     m_sessionShakeTried = false;
+    ++m_sessionGeneration;
     // The plots start again from the new session's first sample (a Restart on the same
     // connection kept drawing the last 30 s of the one before).
     m_live.clear();

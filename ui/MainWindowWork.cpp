@@ -77,10 +77,10 @@ void MainWindow::sessionsDialog()
                                  tr("No sessions folder is set (File → Bench settings)."));
         return;
     }
-    SessionsDialog dialog(*store, work().origin() == CalibrationSession::Origin::Live
-                                      ? work().recordingPath()
-                                      : QString(),
-                          this);
+    SessionsDialog dialog(
+        *store,
+        work().origin() == CalibrationSession::Origin::Live ? work().recordingPath() : QString(),
+        this);
     if (dialog.exec() == QDialog::Accepted && !dialog.chosen().isEmpty())
         calibrateRecordingFile(dialog.chosen(), QStringLiteral("nT")); // as the recorder wrote it
 }
@@ -88,7 +88,9 @@ void MainWindow::sessionsDialog()
 void MainWindow::updateSessionShake()
 {
     // Once, when the session is final (a recording, a finished collection): its figure is of
-    // the samples its certificate and `calibrate --json` use, in double precision.
+    // the samples its certificate and `calibrate --json` use, in double precision. Read back
+    // and computed off the GUI thread (a long session's recording is large); a figure of a
+    // session that went meanwhile is dropped.
     if (m_sessionShakeTried || work().origin() == CalibrationSession::Origin::None ||
         !work().final())
         return;
@@ -96,13 +98,24 @@ void MainWindow::updateSessionShake()
     const CalibrationResult* fit = work().result();
     if (!fit)
         return;
-    QString error;
-    const auto samples = work().samples(m_controller.recordedNow(), &error);
-    if (!samples) {
-        statusBar()->showMessage(error); // the plotted span's figure stays
-        return;
-    }
-    m_sessionShake = shake::attitude(samples->output, fit->fit.correction, 1.0);
+    m_pool.start([this, source = work().sampleSource(m_controller.recordedNow()),
+                  correction = fit->fit.correction, session = m_sessionGeneration] {
+        QString error;
+        std::optional<ShakeFigure> figure;
+        if (const auto samples = readSessionSamples(source, &error))
+            figure = shake::attitude(samples->output, correction, 1.0);
+        QMetaObject::invokeMethod(this, [this, figure, error, session] {
+            if (session != m_sessionGeneration)
+                return;
+            if (!figure) {
+                statusBar()->showMessage(error); // the plotted span's figure stays
+                return;
+            }
+            m_sessionShake = figure;
+            m_plotted.reset(); // the legend says it at the next refresh
+            m_shakeAtMs = -1;
+        });
+    });
 }
 
 } // namespace magbench

@@ -162,11 +162,8 @@ int runDemo(const QStringList& args)
         return fail(error);
     if (!profile->save(parser.value("out"), &error))
         return fail(error);
-    bench.work().markSaved(parser.value("out"), profile->sensorId);
-    if (const auto& store = bench.sessionStore(); store && store->find(bench.work().recordingPath()))
-        if (!store->markSaved(bench.work().recordingPath(), parser.value("out"),
-                              profile->sensorId, &error))
-            err() << "magbench-cli: " << error << Qt::endl;
+    if (!bench.noteSaved(parser.value("out"), profile->sensorId, &error))
+        err() << "magbench-cli: " << error << Qt::endl;
     const PaperParams truth = c.sensor.params;
     const auto num = streamed;
     out() << QCoreApplication::translate("cli::demo", "Profile written to %1")

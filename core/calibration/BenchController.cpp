@@ -100,16 +100,30 @@ QString BenchController::newRecording(const QString& source, QString* error)
     return path;
 }
 
+void BenchController::dropRecording(const QString& csvPath)
+{
+    QString ignored; // an empty folder of our own: nothing to tell
+    if (const auto stored = m_store && !csvPath.isEmpty() ? m_store->find(csvPath) : std::nullopt)
+        m_store->remove(*stored, &ignored);
+}
+
+bool BenchController::noteSaved(const QString& profilePath, const QString& sensorId, QString* error)
+{
+    m_work.markSaved(profilePath, sensorId);
+    const QString csv = m_work.recordingPath();
+    return !m_store || !m_store->find(csv) || m_store->markSaved(csv, profilePath, sensorId, error);
+}
+
 void BenchController::beginSession(Source source, const CollectionOptions& options,
                                    const QString& port)
 {
     m_retry->stop();
     m_source = source;
     m_sessionOptions = options;
-    m_work = CalibrationSession::live(source == Source::Simulated
-                                          ? CalibrationSession::Source::Simulated
-                                          : CalibrationSession::Source::Port,
-                                      port, options, m_session.recordingPath());
+    m_work =
+        CalibrationSession::live(source == Source::Simulated ? CalibrationSession::Source::Simulated
+                                                             : CalibrationSession::Source::Port,
+                                 port, options, m_session.recordingPath());
     m_taken = 0;
     m_lastStep = -1;
     m_paused = false;
@@ -135,6 +149,8 @@ bool BenchController::connectPort(const SessionOptions& options, QString* error)
     m_wantConnected = m_session.start(o, error);
     if (!m_wantConnected) {
         m_source = Source::None;
+        if (o.recordPath != options.recordPath)
+            dropRecording(o.recordPath);
         return false;
     }
     beginSession(Source::Port, m_options, options.serial.port);
@@ -192,6 +208,7 @@ bool BenchController::connectSimulated(const VirtualDeviceConfig& config, QStrin
     if (!m_wantConnected) {
         stopDevice();
         m_simulated.reset();
+        dropRecording(o.recordPath);
         return false;
     }
     beginSession(Source::Simulated, simulated, o.serial.port);
@@ -242,10 +259,10 @@ void BenchController::restartCollection()
     // A session of its own on disk, too: the last one's recording is closed complete.
     QString why;
     if (m_source != Source::None) {
-        const QString path = newRecording(m_source == Source::Simulated
-                                              ? QStringLiteral("simulated")
-                                              : m_session.options().serial.port,
-                                          &why);
+        const QString path =
+            newRecording(m_source == Source::Simulated ? QStringLiteral("simulated")
+                                                       : m_session.options().serial.port,
+                         &why);
         QString error;
         if (!m_session.rotateRecording(path, &error) && why.isEmpty())
             why = error;
@@ -266,8 +283,8 @@ void BenchController::showRecording(std::shared_ptr<const RecordingCalibration> 
 {
     m_paused = true;
     m_pruned = {};
-    m_work = CalibrationSession::ofRecording(std::move(run), std::move(traces), path,
-                                             referenceSource);
+    m_work =
+        CalibrationSession::ofRecording(std::move(run), std::move(traces), path, referenceSource);
     ++m_generation; // a refit of the live session under way is dropped
     Q_EMIT sessionStarted();
 }

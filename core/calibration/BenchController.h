@@ -1,8 +1,8 @@
 #pragma once
 
 #include "CalibrationSession.h"
-#include "history/SessionStore.h"
 #include "device/DeviceSession.h"
+#include "history/SessionStore.h"
 #include "sim/VirtualDevice.h"
 
 #include <QObject>
@@ -48,6 +48,10 @@ public:
         m_session.flushRecording();
         return m_session.recordedSamples();
     }
+    /// The session on show was saved as `profilePath` under `sensorId`: the session knows it,
+    /// and so does its folder's manifest. False with a message when the manifest cannot be
+    /// written (the session counts as saved all the same: the profile is there).
+    bool noteSaved(const QString& profilePath, const QString& sensorId, QString* error);
     /// What the last pruning did (the store over its limit with unsaved sessions is said).
     const PruneResult& lastPrune() const { return m_pruned; }
     /// Connects to a port: a new session (collection, coverage, motion, fits, verdict). A port
@@ -114,6 +118,8 @@ private:
     /// A new folder of the store for a session of `source`; empty when there is no store, or
     /// with *error when it cannot be made.
     QString newRecording(const QString& source, QString* error);
+    /// The folder newRecording() made for a session that did not start: removed, nothing kept.
+    void dropRecording(const QString& csvPath);
 
     CollectionOptions m_options;        ///< the bench's, for new sessions
     CollectionOptions m_sessionOptions; ///< the session's (the simulator brings its own field)

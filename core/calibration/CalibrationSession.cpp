@@ -5,6 +5,7 @@
 #include "io/RecordingCsv.h"
 
 #include <QCoreApplication>
+#include <QCryptographicHash>
 #include <QFile>
 #include <QFileInfo>
 
@@ -81,26 +82,39 @@ double CalibrationSession::coverage() const
     return m_collection.coverage();
 }
 
+CalibrationSession::SampleSource CalibrationSession::sampleSource(long long recordedNow) const
+{
+    if (m_origin == Origin::Recording)
+        return {m_run, {}, 0};
+    if (m_origin != Origin::Live)
+        return {};
+    // The rows of the calibration, not those the stream added after it stopped.
+    return {nullptr, m_recordingPath, m_recordedAtFinish.value_or(recordedNow)};
+}
+
 std::optional<Recording> CalibrationSession::samples(long long recordedNow, QString* error) const
 {
-    if (m_origin == Origin::Recording) {
+    return readSessionSamples(sampleSource(recordedNow), error);
+}
+
+std::optional<Recording> readSessionSamples(const CalibrationSession::SampleSource& source,
+                                            QString* error)
+{
+    if (source.run) {
         Recording r;
-        r.output = m_run->rawNt;
-        if (m_run->recording.time.size() == m_run->rawNt.size())
-            r.time = m_run->recording.time;
+        r.output = source.run->rawNt;
+        if (source.run->recording.time.size() == source.run->rawNt.size())
+            r.time = source.run->recording.time;
         return r;
     }
-    if (m_origin != Origin::Live || m_recordingPath.isEmpty()) {
+    if (source.path.isEmpty()) {
         *error = QCoreApplication::translate(
             "session", "This session was not recorded: its samples are not kept.");
         return std::nullopt;
     }
-    auto r = recordingcsv::read(m_recordingPath, recordingcsv::Reference::Optional, error);
-    if (!r)
-        return std::nullopt;
-    // The rows of the calibration, not those the stream added after it stopped.
-    const long long rows = m_recordedAtFinish.value_or(recordedNow);
-    keepRows(*r, rows);
+    auto r = recordingcsv::read(source.path, recordingcsv::Reference::Optional, error);
+    if (r)
+        keepRows(*r, source.rows);
     return r;
 }
 
@@ -149,12 +163,15 @@ bool CalibrationSession::sealRecording(CalibrationProfile* profile, long long re
                      .arg(m_recordingPath, f.errorString());
         return false;
     }
+    // One pass: the header and the rows counted, and hashed as they are read.
+    QCryptographicHash hash(QCryptographicHash::Sha256);
     qint64 bytes = 0;
     long long lines = 0;
-    while (lines < rows + 1 && !f.atEnd()) { // the header, then the rows
+    while (lines < rows + 1 && !f.atEnd()) {
         const QByteArray line = f.readLine(1 << 16);
         if (line.isEmpty())
             break;
+        hash.addData(line);
         bytes += line.size();
         ++lines;
     }
@@ -166,10 +183,7 @@ bool CalibrationSession::sealRecording(CalibrationProfile* profile, long long re
                      .arg(rows);
         return false;
     }
-    const QString sum = fileSha256(m_recordingPath, bytes, error);
-    if (sum.isEmpty())
-        return false;
-    profile->recordingSha256 = sum;
+    profile->recordingSha256 = QString::fromLatin1(hash.result().toHex());
     profile->recordingBytes = bytes;
     profile->recordingSamples = rows;
     return true;
@@ -212,8 +226,7 @@ void CalibrationSession::markWritten(const QString& port, const WriteBackResult&
     if (result.attempts == 0 && !result.alreadyHeld)
         return; // nothing went: it changes nothing the device holds
     m_writtenPort = port;
-    m_writtenConfirmed = result.confirmed;
-    m_writtenMessage = result.message;
+    m_lastSent = result;
 }
 
 bool CalibrationSession::unsaved() const
@@ -225,7 +238,7 @@ bool CalibrationSession::unsaved() const
 
 bool CalibrationSession::writtenUnsaved() const
 {
-    return unsaved() && (m_writtenPort.has_value() || !m_exported.isEmpty());
+    return unsaved() && (m_lastSent.has_value() || !m_exported.isEmpty());
 }
 
 QString CalibrationSession::unsavedText() const
@@ -251,18 +264,18 @@ QString CalibrationSession::unsavedText() const
                      "session",
                      "The collection of this session (%1 samples kept) has no calibration yet.")
                      .arg(m_collection.accepted());
-    if (m_writtenPort)
-        lines << (m_writtenConfirmed
+    if (m_lastSent)
+        lines << (m_lastSent->confirmed
                       ? QCoreApplication::translate(
                             "session",
                             "It was written into the device on %1, which confirmed it: the device "
                             "now holds a calibration that no profile and no history has.")
-                            .arg(*m_writtenPort)
+                            .arg(m_writtenPort)
                       : QCoreApplication::translate(
                             "session",
                             "It was sent to the device on %1 (not confirmed: %2); no profile and "
                             "no history has it.")
-                            .arg(*m_writtenPort, m_writtenMessage));
+                            .arg(m_writtenPort, m_lastSent->message));
     if (!m_exported.isEmpty())
         lines << QCoreApplication::translate(
                      "session", "It was exported for a firmware (%1), but not saved as a profile.")

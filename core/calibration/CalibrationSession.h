@@ -69,11 +69,19 @@ public:
     /// before there is a fit.
     double coverage() const;
 
-    /// The samples its figures are of, with their times: a recording's, or the first
+    /// Where the samples its figures are of are: a recording's in memory, or the first
     /// recordedAtFinish() rows of the live session's flight recording (all `recordedNow` of them
-    /// while it collects; the caller flushes the recording first). The window's shake figure,
-    /// the certificate and `report` all take them from here. Empty with a message when the
-    /// flight recording is missing or cannot be read.
+    /// while it collects; the caller flushes the recording first). A value, to read off the
+    /// GUI thread with readSessionSamples().
+    struct SampleSource
+    {
+        std::shared_ptr<const RecordingCalibration> run;
+        QString path;       ///< the flight recording; empty for a recording or when not kept
+        long long rows = 0; ///< of it; 0: all
+    };
+    SampleSource sampleSource(long long recordedNow) const;
+    /// Those samples, with their times: readSessionSamples(sampleSource(recordedNow)). The
+    /// window's shake figure, the certificate and `report` all take them from here.
     std::optional<Recording> samples(long long recordedNow, QString* error) const;
     /// The calibration on show as a profile for `sensorId`, naming its recording.
     std::optional<CalibrationProfile> profile(const QString& sensorId, const QString& operatorName,
@@ -97,9 +105,6 @@ public:
     void markExported(const QString& path) { m_exported << path; }
     const QString& savedPath() const { return m_savedPath; }
     const QString& savedSensor() const { return m_savedSensor; }
-    bool written() const { return m_writtenPort.has_value(); }
-    bool writtenConfirmed() const { return m_writtenConfirmed; }
-    const QStringList& exported() const { return m_exported; }
 
     /// Holds a calibration, or samples of a collection, that were not saved since they last
     /// changed: putting it away loses work, so it is asked about first.
@@ -127,12 +132,16 @@ private:
     int m_revision = 0;
     std::optional<int> m_savedRevision;
     QString m_savedPath, m_savedSensor;
-    std::optional<QString> m_writtenPort;
-    bool m_writtenConfirmed = false;
-    QString m_writtenMessage;
+    QString m_writtenPort;                     ///< of the last write that sent something
+    std::optional<WriteBackResult> m_lastSent; ///< that write's outcome
     std::optional<WriteBackResult> m_lastWrite;
     QStringList m_exported;
 };
+
+/// The samples a session's figures are of (CalibrationSession::sampleSource()); empty with a
+/// message when the flight recording is not kept, missing or cannot be read.
+std::optional<Recording> readSessionSamples(const CalibrationSession::SampleSource& source,
+                                            QString* error);
 
 /// A profile's own recording read back as it was when the profile was saved: the first
 /// recordingSamples rows when the profile says how many (a live session's recording grew after
