@@ -264,6 +264,9 @@ private Q_SLOTS:
         o["recording_bytes"] = -5;
         QVERIFY(!CalibrationProfile::fromJson(o, &error));
         QVERIFY2(error.contains("recording_bytes"), qPrintable(error));
+        o["recording_bytes"] = 1.11111e40; // found by fuzz_profile: no integer holds it
+        QVERIFY(!CalibrationProfile::fromJson(o, &error));
+        QVERIFY2(error.contains("recording_bytes"), qPrintable(error));
     }
 };
 

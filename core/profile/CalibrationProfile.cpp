@@ -299,11 +299,14 @@ std::optional<CalibrationProfile> CalibrationProfile::fromJson(const QJsonObject
          !QRegularExpression(QStringLiteral("^[0-9a-f]{64}$")).match(p.recordingSha256).hasMatch()))
         return refuse(QCoreApplication::translate("profile",
                                                   "\"recording_sha256\" must be 64 hex digits"));
-    p.recordingBytes = static_cast<qint64>(o.value("recording_bytes").toDouble(0));
-    p.recordingSamples = static_cast<long long>(o.value("recording_samples").toDouble(0));
-    if (p.recordingBytes < 0 || p.recordingSamples < 0)
+    // Checked as numbers before they become integers (a cast of 1e40 is undefined).
+    const double bytes = o.value("recording_bytes").toDouble(0);
+    const double rows = o.value("recording_samples").toDouble(0);
+    if (!(bytes >= 0.0 && bytes <= 9e15) || !(rows >= 0.0 && rows <= 9e15))
         return refuse(QCoreApplication::translate(
             "profile", "\"recording_bytes\" and \"recording_samples\" must not be negative"));
+    p.recordingBytes = static_cast<qint64>(bytes);
+    p.recordingSamples = static_cast<long long>(rows);
     if (!o.value("parameters").isObject())
         return refuse(
             QCoreApplication::translate("profile", "\"parameters\" must be an object of numbers"));
