@@ -301,12 +301,12 @@ std::optional<CalibrationProfile> CalibrationProfile::fromJson(const QJsonObject
                                                   "\"recording_sha256\" must be 64 hex digits"));
     // Checked as numbers before they become integers (a cast of 1e40 is undefined).
     const double bytes = o.value("recording_bytes").toDouble(0);
-    const double rows = o.value("recording_samples").toDouble(0);
-    if (!(bytes >= 0.0 && bytes <= 9e15) || !(rows >= 0.0 && rows <= 9e15))
+    const double samples = o.value("recording_samples").toDouble(0);
+    if (!(bytes >= 0.0 && bytes <= 9e15) || !(samples >= 0.0 && samples <= 9e15))
         return refuse(QCoreApplication::translate(
             "profile", "\"recording_bytes\" and \"recording_samples\" must not be negative"));
     p.recordingBytes = static_cast<qint64>(bytes);
-    p.recordingSamples = static_cast<long long>(rows);
+    p.recordingSamples = static_cast<long long>(samples);
     if (!o.value("parameters").isObject())
         return refuse(
             QCoreApplication::translate("profile", "\"parameters\" must be an object of numbers"));
