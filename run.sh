@@ -157,7 +157,8 @@ demo)
     if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ] && [ -z "${CI:-}" ]; then
         exec "$BUILD_DIR/bin/magbench" --simulate
     fi
-    "$BUILD_DIR/bin/magbench-cli" demo --out "$BUILD_DIR/demo-profile.json"
+    # In the build folder, under the next free name: an earlier demo's profile is never replaced.
+    (cd "$BUILD_DIR" && bin/magbench-cli demo)
     exec "$BUILD_DIR/bin/magbench-cli" paper
     ;;
 bench)

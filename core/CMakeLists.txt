@@ -50,6 +50,7 @@ add_library(magbench_core STATIC
     fit/ScalarModels.h
     fit/ScalarSolver.h
     io/AtomicFile.cpp io/AtomicFile.h
+    io/OutputGuard.cpp io/OutputGuard.h
     io/AxisNames.cpp io/AxisNames.h
     io/CsvTable.cpp io/CsvTable.h
     io/DisplayUnits.cpp io/DisplayUnits.h

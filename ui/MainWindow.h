@@ -276,6 +276,8 @@ private:
     bool ensureSensorId(const QString& purpose);
     /// A save file dialog that proposes "SENSOR_DATE.ext" and adds the extension when none is
     /// typed; empty when cancelled.
+    /// The output guard (outputRefusal) with what the window reads: false and why, or true.
+    bool outputAllowed(const QString& path, bool replacesProfile, QString* error) const;
     QString askSavePath(const QString& title, const QString& filter, const QString& extension,
                         QString* chosenFilter = nullptr);
 

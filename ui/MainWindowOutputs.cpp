@@ -10,6 +10,7 @@
 #include "HistoryPanel.h"
 #include "field/ReferenceField.h"
 #include "io/AtomicFile.h"
+#include "io/OutputGuard.h"
 #include "profile/CalibrationProfile.h"
 
 #include <QDate>
@@ -74,8 +75,32 @@ QString WriteCheck::text() const
     return lines.join(QLatin1Char('\n'));
 }
 
+bool MainWindow::outputAllowed(const QString& path, bool replacesProfile, QString* error) const
+{
+    // The window's files go through the guard of every command: never over what is on show,
+    // its recording, a history database, or (but for a profile saved over one, which the save
+    // dialog asked about) a calibration profile.
+    OutputRequest r;
+    r.path = path;
+    r.inputs << work().recordingPath();
+    if (m_verify)
+        r.inputs << m_verify->profile.recording;
+    r.inputs.removeAll(QString());
+    r.databases << CalibrationHistory::defaultPath();
+    const QString spec = QSettings().value("history/spec").toString();
+    if (!spec.isEmpty() && !spec.contains(QLatin1String("://")))
+        r.databases << spec;
+    r.mayReplaceProfile = replacesProfile;
+    const QString why = outputRefusal(r);
+    if (!why.isEmpty() && error)
+        *error = tr("Not written: %1.").arg(why);
+    return why.isEmpty();
+}
+
 bool MainWindow::saveProfile(const QString& path, QString* error)
 {
+    if (!outputAllowed(path, true, error))
+        return false;
     auto p = currentProfile(error);
     if (!p)
         return false;
@@ -136,6 +161,8 @@ std::optional<CertificateInput> MainWindow::certificateInput(QString* error)
 
 bool MainWindow::writeCertificate(const QString& path, QString* error)
 {
+    if (!outputAllowed(path, false, error))
+        return false;
     const auto input = certificateInput(error);
     return input && writeCertificatePdf(*input, path, error);
 }
@@ -183,11 +210,9 @@ QString MainWindow::askSavePath(const QString& title, const QString& filter,
     const QString stem =
         QStringLiteral("%1_%2").arg(fileSafe(sensor), QDate::currentDate().toString(Qt::ISODate));
     const QString ext = extension.isEmpty() ? QString() : QLatin1Char('.') + extension;
-    QString proposed = stem + ext;
-    for (int n = 2; !dir.isEmpty() && QFileInfo::exists(QDir(dir).filePath(proposed)); ++n)
-        proposed = QStringLiteral("%1_%2%3").arg(stem).arg(n).arg(ext);
-    QString path = QFileDialog::getSaveFileName(
-        this, title, dir.isEmpty() ? proposed : QDir(dir).filePath(proposed), filter, chosenFilter);
+    const QString proposed =
+        dir.isEmpty() ? stem + ext : unusedPath(QDir(dir).filePath(stem + ext));
+    QString path = QFileDialog::getSaveFileName(this, title, proposed, filter, chosenFilter);
     if (path.isEmpty())
         return path;
     settings.setValue("files/lastDir", QFileInfo(path).absolutePath());
@@ -223,7 +248,7 @@ bool MainWindow::exportProfile(const QString& path, ExportFormat format, QString
     }
     if (notes)
         *notes = r.notes;
-    if (!writeFileAtomically(path, r.bytes, error))
+    if (!outputAllowed(path, false, error) || !writeFileAtomically(path, r.bytes, error))
         return false;
     if (origin() != Origin::Profile)
         m_controller.work().markExported(path);

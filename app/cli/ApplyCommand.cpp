@@ -30,6 +30,7 @@ int runApply(const QStringList& args)
          QCoreApplication::translate(
              "cli::apply", "The corrected CSV to write (never the profile or the recording)."),
          "OUT.csv"},
+        replaceProfileOption(),
 
     });
     int code = 0;
@@ -44,8 +45,8 @@ int runApply(const QStringList& args)
         return fail(QCoreApplication::translate("cli::apply", "apply needs --out OUT.csv"),
                     kUsageError);
 
-    if (const QString same = outputIsInput("out", parser.value("out"), pos); !same.isEmpty())
-        return fail(same, kUsageError);
+    if (const QString why = outputRefusal(parser, "out", pos); !why.isEmpty())
+        return fail(why, kUsageError);
     QString error;
     if (parser.isSet("units") && !units::valid(parser.value("units"), &error))
         return fail(QStringLiteral("--units: %1").arg(error), kUsageError);

@@ -193,8 +193,8 @@ int runCalibrate(const QStringList& args)
         return fail(QCoreApplication::translate("cli::calibrate", "--units: %1").arg(error),
                     kUsageError);
     if (parser.isSet("out")) {
-        if (const QString same = outputIsInput("out", parser.value("out"), files); !same.isEmpty())
-            return fail(same, kUsageError);
+        if (const QString why = outputRefusal(parser, "out", files); !why.isEmpty())
+            return fail(why, kUsageError);
     }
 
     const QString fieldSpec = parser.value("field");

@@ -4,7 +4,9 @@
 #include "calibration/ModelChoice.h"
 #include "field/WorldMagneticModel.h"
 #include "fit/ParameterText.h"
+#include "history/CalibrationHistory.h"
 #include "io/Language.h"
+#include "io/OutputGuard.h"
 #include "io/SafeText.h"
 #include "io/Units.h"
 
@@ -219,25 +221,27 @@ std::optional<Eigen::Vector3d> parseTriple(const QString& text, QString* error, 
     return Eigen::Vector3d((*v)[0], (*v)[1], (*v)[2]);
 }
 
-QString outputIsInput(const QString& flag, const QString& output, const QStringList& inputs)
+QString outputRefusal(const QCommandLineParser& parser, const QString& flag,
+                      const QStringList& inputs, const QString& path)
 {
-    struct stat o
-    {
-    };
-    if (::stat(QFile::encodeName(output).constData(), &o) != 0)
-        return {}; // nothing there yet: no input either
-    for (const QString& in : inputs) {
-        struct stat i
-        {
-        };
-        if (::stat(QFile::encodeName(in).constData(), &i) == 0 && i.st_dev == o.st_dev &&
-            i.st_ino == o.st_ino)
-            return QCoreApplication::translate(
-                       "cli::support",
-                       "--%1 %2 is the input %3: it would be replaced; give another file")
-                .arg(flag, output, in);
-    }
-    return {};
+    const QStringList given = parser.optionNames();
+    magbench::OutputRequest r;
+    r.path = path.isEmpty() ? parser.value(flag) : path;
+    r.flag = QStringLiteral("--") + flag;
+    r.inputs = inputs;
+    r.databases << magbench::CalibrationHistory::defaultPath();
+    if (given.contains(QLatin1String("history")) &&
+        !parser.value("history").contains(QLatin1String("://")))
+        r.databases << parser.value("history");
+    r.mayReplaceProfile = given.contains(QLatin1String("force"));
+    return magbench::outputRefusal(r);
+}
+
+QCommandLineOption replaceProfileOption()
+{
+    return {QStringLiteral("force"),
+            QCoreApplication::translate("cli::support",
+                                        "Replace an existing calibration profile at the output.")};
 }
 
 std::optional<PaperParams> loadParams(const QString& spec, std::uint64_t seed, QString* error)

@@ -70,9 +70,13 @@ std::optional<std::vector<double>> parseNumbers(const QString& text, int count, 
 std::optional<Eigen::Vector3d> parseTriple(const QString& text, QString* error,
                                            double maxAbs = 1e300);
 
-/// A message when the file `--flag` names is one of `inputs` (the same file by any path: a
-/// link, "..", another name of it), else empty: an output never replaces what is read.
-QString outputIsInput(const QString& flag, const QString& output, const QStringList& inputs);
+/// The output guard (magbench::outputRefusal) for the file `--flag` names, with what a command
+/// knows: the files it reads, the history databases (the default one and --history), --force.
+/// Empty when it may be written. `path`: a file the flag leads to (a page in --png-dir).
+QString outputRefusal(const QCommandLineParser& parser, const QString& flag,
+                      const QStringList& inputs, const QString& path = {});
+/// --force of the commands that write a file: an existing profile there may be replaced.
+QCommandLineOption replaceProfileOption();
 
 /// Sensor errors from "paper", "random" (realistic, from the seed) or a JSON file with alpha …
 /// qz_nT.

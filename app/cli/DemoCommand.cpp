@@ -3,6 +3,7 @@
 
 #include "calibration/BenchController.h"
 #include "field/ReferenceField.h"
+#include "io/OutputGuard.h"
 #include "io/Units.h"
 #include "profile/CalibrationProfile.h"
 
@@ -34,8 +35,12 @@ int runDemo(const QStringList& args)
          "120"},
         {"seed", QCoreApplication::translate("cli::demo", "Seed of the sensor's errors and noise."),
          "S", "7"},
-        {"out", QCoreApplication::translate("cli::demo", "The profile to save."), "PROFILE.json",
-         "demo-profile.json"},
+        {"out",
+         QCoreApplication::translate("cli::demo",
+                                     "The profile to save (default: demo-profile.json, or the "
+                                     "next free demo-profile_2.json … when it exists)."),
+         "PROFILE.json"},
+        replaceProfileOption(),
         {"sessions",
          QCoreApplication::translate("cli::demo", "Keep the session's raw data (every byte and "
                                                   "sample) in a folder of its own under DIR, as "
@@ -60,6 +65,13 @@ int runDemo(const QStringList& args)
         static_cast<std::uint64_t>(numberOption(parser, "seed", 7, &error, 0, 9e15).value_or(0));
     if (!error.isEmpty())
         return fail(error, kUsageError);
+    // The default name never replaces an earlier demo's profile; a name given is guarded.
+    const QString outPath =
+        parser.isSet("out") ? parser.value("out") : unusedPath(QStringLiteral("demo-profile.json"));
+    if (parser.isSet("out")) {
+        if (const QString why = outputRefusal(parser, "out", {}); !why.isEmpty())
+            return fail(why, kUsageError);
+    }
     VirtualDeviceConfig c = BenchController::simulatedBench(rate, speed, seed);
     c.protocol = *protocol;
 
@@ -160,14 +172,14 @@ int runDemo(const QStringList& args)
         return fail(error);
     if (!bench.work().sealRecording(&*profile, recorded, &error))
         return fail(error);
-    if (!profile->save(parser.value("out"), &error))
+    if (!profile->save(outPath, &error))
         return fail(error);
-    if (!bench.noteSaved(parser.value("out"), profile->sensorId, &error))
+    if (!bench.noteSaved(outPath, profile->sensorId, &error))
         err() << "magbench-cli: " << error << Qt::endl;
     const PaperParams truth = c.sensor.params;
     const auto num = streamed;
     out() << QCoreApplication::translate("cli::demo", "Profile written to %1")
-                 .arg(parser.value("out"))
+                 .arg(outPath)
           << "\n"
           << QCoreApplication::translate("cli::demo", "The simulated sensor's true errors: kx %1, "
                                                       "ky %2, kz %3, offsets (%4, %5, %6) nT")

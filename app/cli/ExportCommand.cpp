@@ -29,6 +29,7 @@ int runExport(const QStringList& args)
          QCoreApplication::translate("cli::export",
                                      "The file to write (never the profile itself)."),
          "FILE"},
+        replaceProfileOption(),
         {"instance",
          QCoreApplication::translate(
              "cli::export",
@@ -50,8 +51,8 @@ int runExport(const QStringList& args)
     if (!parser.isSet("out"))
         return fail(QCoreApplication::translate("cli::export", "export needs --out FILE"),
                     kUsageError);
-    if (const QString same = outputIsInput("out", parser.value("out"), pos); !same.isEmpty())
-        return fail(same, kUsageError);
+    if (const QString why = outputRefusal(parser, "out", pos); !why.isEmpty())
+        return fail(why, kUsageError);
     const auto format = formatFromName(parser.value("format"));
     if (!format)
         return fail(QCoreApplication::translate("cli::export", "--format must be one of %1")

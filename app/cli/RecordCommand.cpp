@@ -49,7 +49,7 @@ int runRecord(const QStringList& args)
              "cli::record", "Stop after this long, up to 2 000 000 s (default: until Ctrl-C)."),
          "S"},
         {"out", QCoreApplication::translate("cli::record", "The recording to write."), "FILE.csv"},
-
+        replaceProfileOption(),
     });
     int code = 0;
     if (!parse(parser, args, &code))
@@ -58,6 +58,8 @@ int runRecord(const QStringList& args)
         return fail(QCoreApplication::translate("cli::record",
                                                 "record needs --port PATH and --out FILE.csv"),
                     kUsageError);
+    if (const QString why = outputRefusal(parser, "out", {}); !why.isEmpty())
+        return fail(why, kUsageError);
     SessionOptions o;
     o.serial.port = parser.value("port");
     QString error;

@@ -33,6 +33,7 @@ int runReport(const QStringList& args)
     parser.addOptions({
         {"pdf", QCoreApplication::translate("cli::report", "Write the certificate here."),
          "FILE.pdf"},
+        replaceProfileOption(),
         {"recording",
          QCoreApplication::translate(
              "cli::report",
@@ -117,6 +118,9 @@ int runReport(const QStringList& args)
     }
 
     if (parser.isSet("pdf")) {
+        if (const QString why = outputRefusal(parser, "pdf", {files[0], recording});
+            !why.isEmpty())
+            return fail(why, kUsageError);
         if (!writeCertificatePdf(input, parser.value("pdf"), &error))
             return fail(error);
         out() << (input.hasSamples()
@@ -136,6 +140,9 @@ int runReport(const QStringList& args)
         const auto pages = renderCertificatePages(input, static_cast<int>(*dpi));
         for (std::size_t i = 0; i < pages.size(); ++i) {
             const QString path = QDir(dir).filePath(QStringLiteral("page-%1.png").arg(i + 1));
+            if (const QString why = outputRefusal(parser, "png-dir", {files[0], recording}, path);
+                !why.isEmpty())
+                return fail(why, kUsageError);
             if (!pages[i].save(path, "PNG"))
                 return fail(
                     QCoreApplication::translate("cli::report", "%1: cannot be written").arg(path));

@@ -48,6 +48,18 @@ std::optional<EchoModel> echoFromName(const QString& n)
     return std::nullopt;
 }
 
+std::optional<EchoFault> faultFromName(const QString& n)
+{
+    const std::pair<const char*, EchoFault> names[] = {
+        {"none", EchoFault::None},   {"reboot", EchoFault::Reboot}, {"stale", EchoFault::Stale},
+        {"split", EchoFault::Split}, {"late", EchoFault::Late},     {"partial", EchoFault::Partial}};
+    for (const auto& [name, fault] : names) {
+        if (n == QLatin1String(name))
+            return fault;
+    }
+    return std::nullopt;
+}
+
 } // namespace
 
 int runServeSim(const QStringList& args)
@@ -119,7 +131,21 @@ int runServeSim(const QStringList& args)
          QCoreApplication::translate("cli::serve-sim",
                                      "Where in its echo cycle the firmware starts (pass 0–100)."),
          "N", "0"},
-
+        {"fault",
+         QCoreApplication::translate(
+             "cli::serve-sim",
+             "A firmware that echoes what it likes, for testing write-back: none, reboot (echoes "
+             "the new Cal1:, then its old values: never stored), stale (new Cal1:, an old Cal1:, "
+             "new Cal2:), split (stores only the Cal1 half of odd packets, only the Cal2 half of "
+             "even ones), late (echoes --echo-delay-ms after storing) or partial (Cal1: only)."),
+         "F", "none"},
+        {"echo-delay-ms",
+         QCoreApplication::translate("cli::serve-sim", "How late the echo comes with --fault late."),
+         "MS", "7000"},
+        {"imu-offsets",
+         QCoreApplication::translate("cli::serve-sim",
+                                     "The device holds non-zero accelerometer and gyro offsets "
+                                     "from an earlier calibration.")},
     });
     int code = 0;
     if (!parse(parser, args, &code))
@@ -144,9 +170,20 @@ int runServeSim(const QStringList& args)
                         "cli::serve-sim", "--echo \"%1\": use immediate, nxp, adafruit or silent")
                         .arg(parser.value("echo")),
                     kUsageError);
+    const auto fault = faultFromName(parser.value("fault"));
+    if (!fault)
+        return fail(QCoreApplication::translate(
+                        "cli::serve-sim",
+                        "--fault \"%1\": use none, reboot, stale, split, late or partial")
+                        .arg(parser.value("fault")),
+                    kUsageError);
     QString error;
     VirtualDeviceConfig c;
     c.firmware.model = *echo;
+    c.firmware.fault = *fault;
+    c.firmware.imuOffsets = parser.isSet("imu-offsets");
+    c.firmware.echoDelayMs = static_cast<int>(
+        numberOption(parser, "echo-delay-ms", 7000, &error, 0, 600000).value_or(0));
     c.firmware.passMs =
         static_cast<int>(numberOption(parser, "loop-ms", 20, &error, 1, 10000).value_or(1));
     c.firmware.startPass =
@@ -154,12 +191,23 @@ int runServeSim(const QStringList& args)
     c.onCalibrationStored = [](const CalibrationPacket& p, int count) {
         err() << QCoreApplication::translate(
                      "cli::serve-sim",
-                     "stored calibration packet %1: hard iron (%2, %3, %4) µT, field %5 µT")
+                     "stored calibration packet %1: hard iron (%2, %3, %4) µT, field %5 µT; it "
+                     "holds soft-iron diagonal (%6, %7, %8), accelerometer offsets (%9, %10, "
+                     "%11), gyro offsets (%12, %13, %14)")
                      .arg(count)
                      .arg(p.hardIron[0])
                      .arg(p.hardIron[1])
                      .arg(p.hardIron[2])
                      .arg(p.field)
+                     .arg(p.invW[0])
+                     .arg(p.invW[1])
+                     .arg(p.invW[2])
+                     .arg(p.accelOffsets[0])
+                     .arg(p.accelOffsets[1])
+                     .arg(p.accelOffsets[2])
+                     .arg(p.gyroOffsets[0])
+                     .arg(p.gyroOffsets[1])
+                     .arg(p.gyroOffsets[2])
               << Qt::endl;
     };
     c.protocol = *protocol;

@@ -71,7 +71,7 @@ int runSimulate(const QStringList& args)
         {"exact-angle", QCoreApplication::translate(
                             "cli::simulate", "Use the exact-angle projection (paper eq. 1).")},
         {"out", QCoreApplication::translate("cli::simulate", "The CSV file to write."), "FILE"},
-
+        replaceProfileOption(),
     });
     int code = 0;
     if (!parse(parser, args, &code))
@@ -79,6 +79,14 @@ int runSimulate(const QStringList& args)
     if (!parser.isSet("out"))
         return fail(QCoreApplication::translate("cli::simulate", "simulate needs --out FILE.csv"),
                     kUsageError);
+    {
+        QStringList inputs;
+        if (parser.value("params") != QLatin1String("paper") &&
+            parser.value("params") != QLatin1String("random"))
+            inputs << parser.value("params");
+        if (const QString why = outputRefusal(parser, "out", inputs); !why.isEmpty())
+            return fail(why, kUsageError);
+    }
     const auto kind = trajectory::kindFromName(parser.value("trajectory"));
     if (!kind)
         return fail(QCoreApplication::translate(

@@ -26,10 +26,14 @@ int runWrite(const QStringList& args)
         "Writes a profile into a device running NXPMotionSense or Adafruit Sensor_Calibration "
         "firmware: the 68-byte MotionCal packet, confirmed by the firmware's Cal1:/Cal2: echo. "
         "It reads what the device echoes first: a device that holds this calibration already is "
-        "not written again, and what it held otherwise is said. The packet is sent once and "
-        "sent again only when no matching echo came within --timeout-ms. Exit 0 confirmed (or "
-        "already held), 1 bad profile or port, 2 usage, 4 sent but not confirmed, 5 refused: "
-        "the calibration failed its quality gates (--force writes it anyway)."));
+        "not written again, and what it held otherwise is said; the accelerometer and gyro "
+        "offsets it echoed are sent back unchanged (zero when it echoed none, and said so). The "
+        "packet is sent once and sent again only when no matching echo came within --timeout-ms. "
+        "Confirmed means the latest Cal1: and the latest Cal2: both repeat what was sent, and no "
+        "line within --settle-ms after says otherwise. Exit 0 confirmed (or already held), 1 bad "
+        "profile or a port that does not open, 2 usage, 4 sent (or perhaps sent) but not "
+        "confirmed, also when the port is lost after sending, 5 refused: the calibration failed "
+        "its quality gates (--force writes it anyway)."));
     parser.addPositionalArgument(
         "PROFILE.json", QCoreApplication::translate("cli::write", "The calibration profile."));
     parser.addOptions({
@@ -54,6 +58,12 @@ int runWrite(const QStringList& args)
                                      "How long to listen for what the device holds before "
                                      "sending (0: send at once, without asking)."),
          "MS", QString::number(CalibrationWriter::kDefaultListenMs)},
+        {"settle-ms",
+         QCoreApplication::translate("cli::write",
+                                     "After a matching echo, how long a later line may still "
+                                     "take it back (a reboot, a half stored); the next matching "
+                                     "Cal1:/Cal2: pair ends it sooner. 0: confirm at once."),
+         "MS", QString::number(CalibrationWriter::kDefaultSettleMs)},
         {"force", QCoreApplication::translate("cli::write",
                                               "Write a calibration whose quality gates failed.")},
 
@@ -78,6 +88,9 @@ int runWrite(const QStringList& args)
             .value_or(0));
     const int listenMs = static_cast<int>(
         numberOption(parser, "listen-ms", CalibrationWriter::kDefaultListenMs, &error, 0, 600000)
+            .value_or(0));
+    const int settleMs = static_cast<int>(
+        numberOption(parser, "settle-ms", CalibrationWriter::kDefaultSettleMs, &error, 0, 600000)
             .value_or(0));
     if (!error.isEmpty())
         return fail(error, kUsageError);
@@ -116,20 +129,23 @@ int runWrite(const QStringList& args)
     DeviceSession session;
     CalibrationWriter writer(session);
     int exitCode = kNotConfirmed;
-    bool started = false;
+    bool started = false, done = false;
     QObject::connect(&session, &DeviceSession::stateChanged, [&](LinkState s, const QString& m) {
+        if (done)
+            return; // the writer has said how it ended (a port lost after a send: 4)
         if (s == LinkState::Failed) {
             err() << "magbench-cli: " << m << Qt::endl;
             exitCode = kDataError;
             QCoreApplication::quit();
         } else if (s == LinkState::Open && !started) {
             started = true;
-            writer.write(*packet, attempts, timeoutMs, listenMs);
+            writer.write(*packet, attempts, timeoutMs, listenMs, settleMs);
         }
     });
     QObject::connect(&writer, &CalibrationWriter::progress,
                      [](const QString& m) { out() << m << Qt::endl; });
     QObject::connect(&writer, &CalibrationWriter::finished, [&](const WriteBackResult& r) {
+        done = true;
         out() << r.message << Qt::endl;
         exitCode = r.confirmed ? 0 : kNotConfirmed;
         QCoreApplication::quit();

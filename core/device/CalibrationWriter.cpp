@@ -107,6 +107,21 @@ QString heldInWords(const DeviceEvent& cal1, const DeviceEvent& cal2)
              number(b[4], 4), number(b[8], 4));
 }
 
+bool EchoVerdict::hear(const DeviceEvent& event)
+{
+    const bool isCal1 = event.kind == DeviceEvent::Kind::Cal1;
+    if (!isCal1 && event.kind != DeviceEvent::Kind::Cal2)
+        return false;
+    Line& line = isCal1 ? m_cal1 : m_cal2;
+    double worst = 0.0;
+    ++line.count;
+    line.problem.clear();
+    line.matches = echoLineConfirms(m_sent, event, &worst, &line.problem);
+    line.latest = event;
+    (isCal1 ? m_worst1 : m_worst2) = line.matches ? worst : 0.0;
+    return true;
+}
+
 CalibrationWriter::CalibrationWriter(DeviceSession& session, QObject* parent)
     : QObject(parent), m_session(session)
 {
@@ -135,19 +150,18 @@ QString CalibrationWriter::heldNow() const
 }
 
 void CalibrationWriter::write(const CalibrationPacket& packet, int attempts, int timeoutMs,
-                              int listenMs)
+                              int listenMs, int settleMs)
 {
     if (running())
         return;
     m_packet = packet;
     m_maxAttempts = std::max(1, attempts);
     m_timeoutMs = std::max(1, timeoutMs);
+    m_settleMs = std::max(0, settleMs);
     m_sent = 0;
     m_worst = 0.0;
-    m_cal1Ok = m_cal2Ok = false;
-    m_cal1Count = m_cal2Count = 0;
-    m_cal1Problem.clear();
-    m_cal2Problem.clear();
+    m_verdict = EchoVerdict(packet);
+    m_takenBack = 0;
     m_before.reset();
     m_result = {};
     const LinkState state = m_session.link().state();
@@ -172,6 +186,15 @@ void CalibrationWriter::afterListening()
     m_timer.stop();
     if (m_listenMs > 0 && heardWithin(m_listenMs)) {
         m_before = std::make_pair(*m_cal1.line, *m_cal2.line);
+        // Its accelerometer and gyro offsets stay what it holds: this writes the magnetometer.
+        if (m_before->first.values.size() == 10) {
+            for (int i = 0; i < 3; ++i) {
+                m_packet.accelOffsets[i] = static_cast<float>(m_before->first.values[i]);
+                m_packet.gyroOffsets[i] = static_cast<float>(m_before->first.values[3 + i]);
+            }
+            m_result.imuOffsetsKept = true;
+        }
+        m_verdict = EchoVerdict(m_packet);
         double worst = 0.0;
         if (echoConfirms(m_packet, m_before->first, m_before->second, &worst)) {
             m_worst = worst;
@@ -200,6 +223,7 @@ void CalibrationWriter::send()
     if (m_sent == 0) {
         m_samplesAtSend = static_cast<long long>(m_session.sampleCount());
         m_bytesAtSend = m_session.bytesReceived();
+        m_firstSentAtMs = m_clock.elapsed();
     }
     ++m_sent;
     Q_EMIT progress(tr("Writing the calibration (attempt %1 of %2); waiting up to %3 s for the "
@@ -232,30 +256,68 @@ void CalibrationWriter::onEvent(const DeviceEvent& event)
             afterListening();
         return;
     }
-    if (m_phase != Phase::Waiting)
+    if (m_phase != Phase::Waiting && m_phase != Phase::Settling)
         return;
-    // Each line is kept until the other comes; an old or other echo is waited past.
-    ++(cal1 ? m_cal1Count : m_cal2Count);
-    QString why;
-    double worst = 0.0;
-    const bool ok = echoLineConfirms(m_packet, event, &worst, &why);
-    if (ok) // the difference of the lines that confirm, not of an old echo
-        m_worst = std::max(m_worst, worst);
-    (cal1 ? m_cal1Ok : m_cal2Ok) |= ok;
-    if (!ok) {
-        const bool old =
-            m_before && event.values == (cal1 ? m_before->first.values : m_before->second.values);
-        (cal1 ? m_cal1Problem : m_cal2Problem) = old ? tr("the old values") : why;
+    m_verdict.hear(event);
+    if (!m_verdict.confirmed()) {
+        if (m_phase == Phase::Settling) { // taken back by a later line: wait on, afresh
+            ++m_takenBack;
+            m_phase = Phase::Waiting;
+            Q_EMIT progress(tr("A later line takes the match back (%1): waiting on.")
+                                .arg(cal1 ? m_verdict.cal1().problem : m_verdict.cal2().problem));
+            m_timer.start(m_timeoutMs);
+        }
+        return;
     }
-    if (!(m_cal1Ok && m_cal2Ok))
+    if (m_phase == Phase::Waiting) {
+        m_phase = Phase::Settling;
+        m_matchedAtMs = m_clock.elapsed();
+        m_cal1AtMatch = m_verdict.cal1().count;
+        m_cal2AtMatch = m_verdict.cal2().count;
+        if (m_settleMs == 0) {
+            confirm(false);
+            return;
+        }
+        m_timer.start(m_settleMs);
         return;
-    m_result.secondsToEcho = static_cast<double>(m_clock.elapsed() - m_sentAtMs) / 1000.0;
-    QString message = tr("Confirmed: the device echoed the calibration %1 s after it was sent "
-                         "(attempt %2 of %3; largest difference %4, within its printed decimals).")
-                          .arg(QString::number(m_result.secondsToEcho, 'f', 1))
-                          .arg(m_sent)
-                          .arg(m_maxAttempts)
-                          .arg(m_worst, 0, 'g', 3);
+    }
+    // Settling: a second whole pair that matches confirms at once.
+    if (m_verdict.cal1().count > m_cal1AtMatch && m_verdict.cal2().count > m_cal2AtMatch)
+        confirm(true);
+}
+
+void CalibrationWriter::confirm(bool twice)
+{
+    m_worst = m_verdict.worst();
+    m_result.secondsToEcho = static_cast<double>(m_matchedAtMs - m_firstSentAtMs) / 1000.0;
+    const QString seconds = QString::number(m_result.secondsToEcho, 'f', 1);
+    QString message =
+        m_sent == 1
+            ? tr("Confirmed: the device echoed the calibration %1 s after it was sent (attempt "
+                 "1 of %2; largest difference %3, within its printed decimals).")
+                  .arg(seconds)
+                  .arg(m_maxAttempts)
+                  .arg(m_worst, 0, 'g', 3)
+            : tr("Confirmed: the device echoed the calibration %1 s after it was first sent, %2 "
+                 "s after the last of %3 sends (attempt %3 of %4; largest difference %5, within "
+                 "its printed decimals). No echo came within %6 s of the earlier sends, so it may "
+                 "have stored the same packet up to %3 times.")
+                  .arg(seconds)
+                  .arg(QString::number(static_cast<double>(m_matchedAtMs - m_sentAtMs) / 1000.0,
+                                       'f', 1))
+                  .arg(m_sent)
+                  .arg(m_maxAttempts)
+                  .arg(m_worst, 0, 'g', 3)
+                  .arg(QString::number(m_timeoutMs / 1000.0, 'f', 1));
+    message += QLatin1Char(' ');
+    if (twice)
+        message += tr("Its next Cal1:/Cal2: echo said the same.");
+    else if (m_settleMs > 0)
+        message += tr("No line in the %1 s after said otherwise.")
+                       .arg(QString::number(m_settleMs / 1000.0, 'f', 1));
+    if (m_takenBack > 0)
+        message += QLatin1Char(' ') +
+                   tr("An earlier match was taken back by a later line %n time(s).", "", m_takenBack);
     if (!m_result.replaced.isEmpty())
         message += QLatin1Char(' ') + tr("It replaced: %1.").arg(m_result.replaced);
     else if (m_listenMs > 0)
@@ -263,7 +325,20 @@ void CalibrationWriter::onEvent(const DeviceEvent& event)
                    tr("What it held before is not known: it echoed no whole Cal1:/Cal2: pair "
                       "in the %1 s before the write.")
                        .arg(QString::number(m_listenMs / 1000.0, 'f', 1));
+    message += QLatin1Char(' ') + imuOffsetsText();
     finish(true, message);
+}
+
+QString CalibrationWriter::imuOffsetsText() const
+{
+    if (m_result.imuOffsetsKept)
+        return tr("Its accelerometer and gyro offsets were kept as it echoed them (%1, %2, %3 / "
+                  "%4, %5, %6).")
+            .arg(number(m_packet.accelOffsets[0], 3), number(m_packet.accelOffsets[1], 3),
+                 number(m_packet.accelOffsets[2], 3), number(m_packet.gyroOffsets[0], 3),
+                 number(m_packet.gyroOffsets[1], 3), number(m_packet.gyroOffsets[2], 3));
+    return tr("Its accelerometer and gyro offsets were set to zero: it echoed none before the "
+              "write (listen longer to keep them).");
 }
 
 void CalibrationWriter::onState(LinkState state, const QString& message)
@@ -291,19 +366,26 @@ QString CalibrationWriter::heardSinceSending() const
         return tr("nothing at all (not a byte)");
     QStringList parts;
     parts << tr("samples: %1").arg(samples);
-    if (m_cal1Count + m_cal2Count == 0) {
+    const EchoVerdict::Line& c1 = m_verdict.cal1();
+    const EchoVerdict::Line& c2 = m_verdict.cal2();
+    if (c1.count + c2.count == 0) {
         parts << tr("no Cal1:/Cal2: line");
     } else {
-        auto line = [](const char* name, int count, bool ok, const QString& problem) {
+        auto line = [this](const char* name, const EchoVerdict::Line& l, bool isCal1) {
             const QString n = QLatin1String(name);
-            if (ok)
-                return tr("%1 ×%2 (matching)").arg(n).arg(count);
-            if (!problem.isEmpty())
-                return tr("%1 ×%2 (last: %3)").arg(n).arg(count).arg(problem);
-            return tr("%1 ×%2").arg(n).arg(count);
+            if (l.count == 0)
+                return tr("%1 ×0").arg(n);
+            if (l.matches)
+                return tr("%1 ×%2 (the latest matching)").arg(n).arg(l.count);
+            const bool old = m_before && l.latest &&
+                             l.latest->values ==
+                                 (isCal1 ? m_before->first.values : m_before->second.values);
+            return tr("%1 ×%2 (the latest: %3)")
+                .arg(n)
+                .arg(l.count)
+                .arg(old ? tr("the old values") : l.problem);
         };
-        parts << line("Cal1:", m_cal1Count, m_cal1Ok, m_cal1Problem)
-              << line("Cal2:", m_cal2Count, m_cal2Ok, m_cal2Problem);
+        parts << line("Cal1:", c1, true) << line("Cal2:", c2, false); // notr
     }
     return tr("%1 bytes — %2").arg(bytes).arg(parts.join(tr(", ")));
 }
@@ -312,6 +394,10 @@ void CalibrationWriter::onTimeout()
 {
     if (m_phase == Phase::Listening) {
         afterListening();
+        return;
+    }
+    if (m_phase == Phase::Settling) {
+        confirm(false);
         return;
     }
     if (m_phase != Phase::Waiting)
@@ -323,12 +409,13 @@ void CalibrationWriter::onTimeout()
         return;
     }
     finish(false, tr("Not confirmed: the calibration was sent (sends: %1), and no matching "
-                     "Cal1:/Cal2: echo came within %2 s of the last. Heard since the first send: "
-                     "%3. The device may not run NXPMotionSense/Adafruit calibration firmware, or "
+                     "Cal1:/Cal2: echo came within %2 s of the last (the latest Cal1: and the latest "
+                     "Cal2: must both repeat it). Heard since the first send: %3. The device may not run NXPMotionSense/Adafruit calibration firmware, or "
                      "echo more slowly than that.")
                       .arg(m_sent)
                       .arg(QString::number(m_timeoutMs / 1000.0, 'f', 1))
-                      .arg(heardSinceSending()));
+                      .arg(heardSinceSending()) +
+               QLatin1Char(' ') + imuOffsetsText());
 }
 
 void CalibrationWriter::finish(bool confirmed, const QString& message)

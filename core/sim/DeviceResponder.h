@@ -31,12 +31,28 @@ enum class EchoModel {
     Silent,    ///< reads and stores as Adafruit does, and never echoes
 };
 
+/// A firmware that echoes what it likes: the faults a write-back must never call confirmed.
+enum class EchoFault {
+    None,
+    Reboot,  ///< echoes the new Cal1:, "reboots" (never stored) and echoes the old values on
+    Stale,   ///< echoes the new Cal1:, an old Cal1:, then the new Cal2: (it holds old Cal1 half)
+    Split,   ///< stores only the Cal1 half of the 1st, 3rd … packet, only the Cal2 half of the
+             ///< 2nd, 4th … (the other half back to what it held before the first)
+    Late,    ///< stores at once, echoes `echoDelayMs` later
+    Partial, ///< stores, and from then on prints Cal1: only
+};
+
 /// The firmware's loop, for the models that have one.
 struct FirmwareLoop
 {
     EchoModel model = EchoModel::Immediate;
     int passMs = 20;   ///< one loop() pass: delay(10) plus the sensor reads and USB printing
     int startPass = 0; ///< where in its 100-pass echo cycle the firmware starts
+    EchoFault fault = EchoFault::None;
+    int echoDelayMs = 7000; ///< EchoFault::Late
+    /// What a fresh device holds: zero offsets, 50 µT, identity; with `imuOffsets` the
+    /// accelerometer and gyro offsets a real unit's earlier calibration left (non-zero).
+    bool imuOffsets = false;
 };
 
 /// The firmware's side of the conversation: takes what the host sends, answers as the real
