@@ -12,7 +12,7 @@ cd "$(dirname "$0")"
 
 BUILD_DIR=${MAGBENCH_BUILD_DIR:-build}
 SAN_DIR=${MAGBENCH_SANITIZE_DIR:-build-sanitize}
-FUZZERS=(fuzz_decoders fuzz_receivers fuzz_csv fuzz_profile fuzz_sessions)
+FUZZERS=(fuzz_decoders fuzz_receivers fuzz_csv fuzz_profile fuzz_sessions fuzz_writeback)
 PACKAGES=(
     cmake ninja-build g++ pkg-config
     qt6-base-dev qt6-serialport-dev qt6-charts-dev libqt6opengl6-dev libgl-dev libceres-dev libeigen3-dev libgeographiclib-dev

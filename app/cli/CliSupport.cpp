@@ -230,9 +230,11 @@ QString outputRefusal(const QCommandLineParser& parser, const QString& flag,
     r.flag = QStringLiteral("--") + flag;
     r.inputs = inputs;
     r.databases << magbench::CalibrationHistory::defaultPath();
-    if (given.contains(QLatin1String("history")) &&
-        !parser.value("history").contains(QLatin1String("://")))
-        r.databases << parser.value("history");
+    for (const char* spec : {"history", "db"}) { // calibrate --history, history --db
+        const QString name = QLatin1String(spec);
+        if (given.contains(name) && !parser.value(name).contains(QLatin1String("://")))
+            r.databases << parser.value(name);
+    }
     r.mayReplaceProfile = given.contains(QLatin1String("force"));
     return magbench::outputRefusal(r);
 }

@@ -99,10 +99,14 @@ public:
                 const CalibrationPacket before = m_held;
                 if (!store(p, control))
                     continue;
-                if (m_loop.fault == EchoFault::Reboot || m_loop.fault == EchoFault::Stale)
-                    m_nextCal1 = p; // the next Cal1: says the new values, once
-                if (m_loop.fault == EchoFault::Stale)
+                if (m_loop.fault == EchoFault::Reboot) { // echoed whole once, then lost
+                    m_rebootTo = m_held;
+                    m_held = p;
+                }
+                if (m_loop.fault == EchoFault::Stale) {
+                    m_nextCal1 = p; // the next Cal1: says the new values, once, then the old
                     m_staleCal1 = before;
+                }
                 if (m_loop.fault == EchoFault::Late && m_passes >= m_quietUntil)
                     m_quietUntil = m_passes + delayPasses(); // from the first packet on
                 if (m_loop.model == EchoModel::Nxp)
@@ -128,6 +132,10 @@ public:
         if (m_count >= 100) {
             if (!m_partial)
                 out += m_held.cal2Line();
+            if (m_rebootTo) { // the reboot: what it held before comes back
+                m_held = *m_rebootTo;
+                m_rebootTo.reset();
+            }
             m_count = 0;
         }
         return out;
@@ -188,7 +196,7 @@ private:
     FirmwareLoop m_loop;
     CalibrationPacket::Receiver m_receiver;
     CalibrationPacket m_held, m_original;
-    std::optional<CalibrationPacket> m_nextCal1, m_staleCal1;
+    std::optional<CalibrationPacket> m_nextCal1, m_staleCal1, m_rebootTo;
     QByteArray m_input;
     int m_count = 0;
     int m_stored = 0;

@@ -34,7 +34,8 @@ enum class EchoModel {
 /// A firmware that echoes what it likes: the faults a write-back must never call confirmed.
 enum class EchoFault {
     None,
-    Reboot,  ///< echoes the new Cal1:, "reboots" (never stored) and echoes the old values on
+    Reboot,  ///< echoes the new Cal1: (with a loop: the new pair), "reboots" (never stored)
+             ///< and echoes the old values on
     Stale,   ///< echoes the new Cal1:, an old Cal1:, then the new Cal2: (it holds old Cal1 half)
     Split,   ///< stores only the Cal1 half of the 1st, 3rd … packet, only the Cal2 half of the
              ///< 2nd, 4th … (the other half back to what it held before the first)
