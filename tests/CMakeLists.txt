@@ -61,6 +61,9 @@ magbench_test(tst_export_safety ExportTestSupport.h)
 # Malformed recordings, profiles and flags through the real command line, as a table.
 magbench_test(tst_bad_input)
 add_dependencies(tst_bad_input magbench-cli)
+# The second hardening round (issue 23): a fake firmware, outputs aimed at inputs, hostile values.
+magbench_test(tst_hardening)
+add_dependencies(tst_hardening magbench-cli)
 magbench_test(tst_cli_export)
 add_dependencies(tst_cli_export magbench-cli)
 # Both command lines in Simplified Chinese (--lang zh_CN, LANG), and --json unchanged by it.
@@ -71,6 +74,8 @@ target_compile_definitions(tst_cli_i18n PRIVATE MAGBENCH_GUI="$<TARGET_FILE:magb
 # The calibration history on SQLite and on a real PostgreSQL server, which the pg fixture starts
 # before tst_history and stops after it (tests/pg/pg-fixture.sh; the spec lands in pg/spec).
 magbench_test(tst_history)
+# Eight magbench-cli processes save into a database none has opened yet (issue 23).
+add_dependencies(tst_history magbench-cli)
 set(MAGBENCH_PG_FIXTURE_DIR ${CMAKE_CURRENT_BINARY_DIR}/pg)
 add_test(NAME pg_start COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pg/pg-fixture.sh start
     ${MAGBENCH_PG_FIXTURE_DIR})
