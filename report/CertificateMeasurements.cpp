@@ -97,15 +97,17 @@ void drawStats(Canvas& c, const QRectF& r, const ShakeStats& raw, const ShakeSta
         QString label;
         double raw, corrected;
         bool pairs = false; ///< the number of pairs in the raw column
+        bool shakeLine = false; ///< a shake figure: no ratio from too few pairs
     };
     const double none = std::nan("");
     const Line lines[] = {
         {QCoreApplication::translate("certificate", "spread of |B| (max − min)"),
          raw.fieldMax - raw.fieldMin, corrected.fieldMax - corrected.fieldMin},
         {QCoreApplication::translate("certificate", "shake error per 1° of turn, largest"),
-         shake.valid() ? shake.rawNt : none, shake.correctedNt.value_or(none)},
+         shake.valid() ? shake.rawNt : none, shake.correctedNt.value_or(none), false, true},
         {QCoreApplication::translate("certificate", "shake error per 1° of turn, typical (median)"),
-         shake.valid() ? shake.rawMedianNt : none, shake.correctedMedianNt.value_or(none)},
+         shake.valid() ? shake.rawMedianNt : none, shake.correctedMedianNt.value_or(none), false,
+         true},
         {QCoreApplication::translate("certificate", "pairs of samples turned %1–%2°")
              .arg(shake.pairAngleMin, 0, 'f', 2)
              .arg(shake.pairAngleMax, 0, 'f', 2),
@@ -118,7 +120,8 @@ void drawStats(Canvas& c, const QRectF& r, const ShakeStats& raw, const ShakeSta
                count ? QString::number(shake.pairs) : nt(l.raw), body);
         c.text(QRectF(xCor - figureWidth, y, figureWidth, row), Qt::AlignRight | Qt::AlignVCenter,
                nt(l.corrected), body);
-        const QString ratio = l.corrected > 0.0 && std::isfinite(l.raw / l.corrected)
+        const QString ratio = l.corrected > 0.0 && std::isfinite(l.raw / l.corrected) &&
+                                      (!l.shakeLine || shake.enoughPairs())
                                   ? QStringLiteral("%1").arg(l.raw / l.corrected, 0, 'f', 1)
                                   : QStringLiteral("—");
         c.text(QRectF(xRatio - c.mm(30), y, c.mm(30), row), Qt::AlignRight | Qt::AlignVCenter,
@@ -362,7 +365,8 @@ void drawMeasurementsPage(Canvas& c, const CertificateInput& input)
     shakeSpec.yFromZero = true;
     // The largest shake per column: raw as a tinted area, corrected as a line over it.
     const QString ratio =
-        figure.ratio ? QString::number(*figure.ratio, 'g', 3) : QStringLiteral("—");
+        figure.ratio && figure.enoughPairs() ? QString::number(*figure.ratio, 'g', 3)
+                                             : QStringLiteral("—");
     shakeSpec.caption =
         !figure.valid() ? QCoreApplication::translate(
                               "certificate", "no shake error: no pairs of samples a 1° turn apart")

@@ -238,7 +238,7 @@ private Q_SLOTS:
             {"no correction", profileWith([](QJsonObject& o) { o.remove("correction"); }),
              "correction"},
             {"negative field", profileWith([](QJsonObject& o) { o["reference_field_nT"] = -5; }),
-             "reference_field_nT must be a positive number"},
+             "reference_field_nT must be a number from"},
             {"escape in id", profileWith([](QJsonObject& o) {
                  o["sensor"] = QJsonObject{{"id", "a\x1b[2Jb"}};
              }),
@@ -342,29 +342,29 @@ private Q_SLOTS:
 
     void aFailNeverReplacesAPass()
     {
-        // A calibration that fails a gate leaves a passing profile where it is, says so, and
-        // writes nothing; --force replaces it.
+        // No calibration replaces a profile unasked (issue 23: a passing one by a FAIL least of
+        // all): refused with the reason before anything runs; --force replaces it.
         const QString target = path("pass.json");
         QVERIFY(QFile::copy(path("good.json"), target));
         const QByteArray before = readAll(target);
         const QStringList failing = {"calibrate",    path("good.csv"), "--min-samples", "100000",
                                      "--no-history", "--out",          target};
         auto r = cli(failing);
-        QCOMPARE(r.code, 3);
-        QVERIFY2(r.err.contains("not written") && r.err.contains("holds a passing calibration") &&
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.err.contains("is an existing calibration profile") &&
                      r.err.contains("--force"),
                  r.err.constData());
-        QVERIFY(r.out.contains("FAIL")); // the summary still says why
         QCOMPARE(readAll(target), before);
         r = cli(failing + QStringList{"--force"});
         QCOMPARE(r.code, 3);
         QVERIFY(readAll(target) != before);
         QVERIFY(readAll(target).contains("\"passed\":false") ||
                 readAll(target).contains("\"passed\": false"));
-        // A failing profile may be replaced by another failing one without --force.
+        // A failing profile is not replaced unasked either.
+        const QByteArray failed = readAll(target);
         r = cli(failing);
-        QCOMPARE(r.code, 3);
-        QVERIFY2(!r.err.contains("not written"), r.err.constData());
+        QCOMPARE(r.code, 2);
+        QCOMPARE(readAll(target), failed);
     }
 
 private:

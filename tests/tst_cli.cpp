@@ -174,7 +174,7 @@ private Q_SLOTS:
             MAGBENCH_SOURCE_DIR "/tests/data/sunsided_set2_full_sphere_hmc5883l_gauss.csv";
         for (int n = 1; n <= 2; ++n) {
             const Run r = cli({"calibrate", data, "--sensor-id", "HIST-1", "--out",
-                               m_dir.filePath("h.json"), "--history", db});
+                               m_dir.filePath(QStringLiteral("h%1.json").arg(n)), "--history", db});
             QCOMPARE(r.code, 0);
             QVERIFY2(
                 r.out.contains(QStringLiteral("History: calibration %1 of HIST-1").arg(n).toUtf8()),
@@ -195,10 +195,10 @@ private Q_SLOTS:
         QVERIFY2(sensors.out.contains("HIST-1") && !sensors.out.contains("unnamed"),
                  sensors.out.constData());
         // A history that cannot be written: the profile is saved all the same, and it says so.
-        const Run bad = cli({"calibrate", data, "--out", m_dir.filePath("h2.json"), "--history",
+        const Run bad = cli({"calibrate", data, "--out", m_dir.filePath("h3.json"), "--history",
                              "/nonexistent/dir/h.sqlite"});
         QCOMPARE(bad.code, 0);
-        QVERIFY(QFile::exists(m_dir.filePath("h2.json")));
+        QVERIFY(QFile::exists(m_dir.filePath("h3.json")));
         QVERIFY2(bad.err.contains("not in the history"), bad.err.constData());
     }
 
@@ -296,7 +296,8 @@ private Q_SLOTS:
         QFETCH(QStringList, fault);
         QFETCH(int, code);
         QFETCH(QString, says);
-        const QString profile = m_dir.filePath("write.json");
+        const QString profile = m_dir.filePath(QStringLiteral("write-%1.json").arg(
+            QString::fromLatin1(QTest::currentDataTag()).replace(' ', '-').remove(',')));
         const Run cal =
             cli({"calibrate",
                  MAGBENCH_SOURCE_DIR "/tests/data/sunsided_set2_full_sphere_hmc5883l_gauss.csv",

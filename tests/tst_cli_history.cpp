@@ -2,14 +2,20 @@
 #include "history/CalibrationHistory.h"
 #include "profile/CalibrationProfile.h"
 
+#include <QCryptographicHash>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
+#include <QScopeGuard>
+#include <QSqlDatabase>
+#include <QSqlError>
+#include <QSqlQuery>
 #include <QTemporaryDir>
 #include <QTest>
 
 #include <cmath>
+#include <random>
 
 /// magbench-cli history through its real executable, on a temporary SQLite file.
 class TestCliHistory : public QObject
@@ -35,6 +41,52 @@ class TestCliHistory : public QObject
     }
 
     static QJsonObject json(const Run& r) { return QJsonDocument::fromJson(r.out).object(); }
+
+    /// A history of `rows` calibrations over the sensors "CORRUPT-A" and "CORRUPT-B", stored
+    /// through the core API from the first profile, each a day apart (distinct profiles).
+    void fill(const QString& db, int rows) const
+    {
+        QString error;
+        magbench::CalibrationHistory h;
+        QVERIFY2(h.open(db, &error), qPrintable(error));
+        auto p = magbench::CalibrationProfile::load(m_profiles.value(0), &error);
+        QVERIFY2(p, qPrintable(error));
+        const QDateTime start(QDate(2025, 1, 1), QTime(8, 0), Qt::UTC);
+        for (int i = 0; i < rows; ++i) {
+            p->sensorId = i % 2 ? "CORRUPT-B" : "CORRUPT-A";
+            p->created = start.addDays(i);
+            QVERIFY2(h.add(*p, &error), qPrintable(error));
+        }
+    }
+
+    /// PRAGMA quick_check of a file through a connection of its own: "ok", or what it found
+    /// (or the error that stopped it).
+    static QString quickCheck(const QString& path)
+    {
+        QString result;
+        {
+            QSqlDatabase raw = QSqlDatabase::addDatabase("QSQLITE", "raw-check");
+            raw.setDatabaseName(path);
+            if (!raw.open())
+                return raw.lastError().text();
+            QSqlQuery q(raw);
+            if (!q.exec("PRAGMA quick_check"))
+                result = q.lastError().text();
+            while (result.isEmpty() && q.next())
+                result += q.value(0).toString();
+            raw.close();
+        }
+        QSqlDatabase::removeDatabase("raw-check");
+        return result;
+    }
+
+    static QByteArray sha256(const QString& path)
+    {
+        QFile f(path);
+        return f.open(QIODevice::ReadOnly)
+                   ? QCryptographicHash::hash(f.readAll(), QCryptographicHash::Sha256)
+                   : QByteArray();
+    }
 
 private Q_SLOTS:
     void anEscapeInTheDatabaseNeverReachesTheTerminal()
@@ -193,6 +245,188 @@ private Q_SLOTS:
         QCOMPARE(r.code, 1);
         QVERIFY2(r.err.contains("not a calibration history"), r.err.constData());
         QVERIFY(!r.crashed);
+    }
+
+    void aDamagedHistoryIsNotWrittenAndItsReadsWarn()
+    {
+        const QString db = m_dir.filePath("damaged.sqlite");
+        fill(db, 60);
+        if (QTest::currentTestFailed())
+            return;
+        // Healthy: check says so, and a backup is the same history.
+        Run r = cli({"history", "check", "--db", db});
+        QVERIFY2(r.code == 0, r.err.constData());
+        QCOMPARE(r.out.trimmed(), QByteArray("ok"));
+        const QString copy = m_dir.filePath("damaged-copy.sqlite");
+        r = cli({"history", "backup", copy, "--db", db});
+        QVERIFY2(r.code == 0, r.err.constData());
+        QVERIFY2(r.out.contains("damaged-copy.sqlite"), r.out.constData());
+        r = cli({"history", "list", "CORRUPT-B", "--json", "--db", copy});
+        QVERIFY2(r.code == 0, r.err.constData());
+        QCOMPARE(json(r)["calibrations"].toArray().size(), 30);
+        QCOMPARE(quickCheck(copy), QString("ok"));
+        // Never over a file that is there, the history itself least of all.
+        const QByteArray copied = sha256(copy);
+        r = cli({"history", "backup", copy, "--db", db});
+        QCOMPARE(r.code, 1);
+        QVERIFY2(r.err.contains("already exists"), r.err.constData());
+        QCOMPARE(sha256(copy), copied);
+        r = cli({"history", "backup", db, "--db", db});
+        QCOMPARE(r.code, 1);
+        QVERIFY2(r.err.contains("the history itself"), r.err.constData());
+
+        // 200 random bytes past page 1 (the schema), at a place chosen by a fixed seed, until
+        // SQLite's own check finds the damage.
+        std::mt19937 rng(23);
+        bool damaged = false;
+        for (int attempt = 0; attempt < 50 && !damaged; ++attempt) {
+            QFile f(db);
+            QVERIFY(f.open(QIODevice::ReadWrite));
+            const QByteArray header = f.read(100);
+            const int pageSize = (static_cast<unsigned char>(header[16]) << 8) |
+                                 static_cast<unsigned char>(header[17]);
+            QVERIFY(pageSize >= 512 && f.size() > 4 * pageSize);
+            std::uniform_int_distribution<qint64> at(pageSize, f.size() - 200);
+            QByteArray bytes(200, '\0');
+            for (char& b : bytes)
+                b = static_cast<char>(rng() & 0xff);
+            QVERIFY(f.seek(at(rng)));
+            QCOMPARE(f.write(bytes), qint64(200));
+            f.close();
+            damaged = quickCheck(db) != "ok";
+        }
+        QVERIFY2(damaged, "quick_check still says ok");
+        const QByteArray before = sha256(db);
+
+        // Refused for writing: the file named, the damage said, and the way out.
+        r = cli({"history", "add", m_profiles[1], "--db", db});
+        QCOMPARE(r.code, 4);
+        QVERIFY2(r.err.contains("damaged.sqlite") && r.err.contains("damaged") &&
+                     r.err.contains("history backup"),
+                 r.err.constData());
+        QCOMPARE(sha256(db), before); // not a byte written
+        // calibrate --out files its profile elsewhere, and says the history has not got it.
+        const QString profile = m_dir.filePath("not-filed.json");
+        r = cli({"calibrate", m_dir.filePath("raw0.csv"), "--units", "nT", "--field", "50000",
+                 "--sensor-id", "SIM-7", "--out", profile, "--history", db});
+        QCOMPARE(r.code, 4);
+        QVERIFY(QFile::exists(profile));
+        QVERIFY2(r.err.contains("damaged"), r.err.constData());
+        QCOMPARE(sha256(db), before);
+
+        // Read with a warning, never silently partial: what could be read, and exit 4.
+        const QList<QStringList> reads = {{"sensors"},
+                                          {"sensors", "--json"},
+                                          {"list", "CORRUPT-A"},
+                                          {"list", "CORRUPT-B", "--json"},
+                                          {"drift", "CORRUPT-A", "qx_nT"}};
+        for (const QStringList& c : reads) {
+            r = cli(QStringList{"history"} + c + QStringList{"--db", db});
+            QVERIFY2(!r.crashed, qPrintable(c.join(' ')));
+            QVERIFY2(r.code == 4, qPrintable(c.join(' ') + ": " + r.err));
+            QVERIFY2(r.err.contains("damaged") && r.err.contains("damaged.sqlite"),
+                     qPrintable(c.join(' ') + ": " + r.err));
+        }
+        // check lists the problems and fails.
+        r = cli({"history", "check", "--db", db});
+        QCOMPARE(r.code, 4);
+        QVERIFY(!r.out.trimmed().isEmpty());
+        QVERIFY2(r.out.trimmed() != "ok", r.out.constData());
+        QVERIFY2(r.err.contains("damaged"), r.err.constData());
+        QCOMPARE(sha256(db), before);
+        // The copy made while it was healthy is untouched, and whole.
+        QCOMPARE(quickCheck(copy), QString("ok"));
+    }
+
+    void theSameProfileIsStoredOnce()
+    {
+        const QString db = m_dir.filePath("once.sqlite");
+        Run r = cli({"history", "add", m_profiles[0], "--json", "--db", db});
+        QVERIFY2(r.code == 0, r.err.constData());
+        const qint64 id = json(r)["id"].toInteger();
+        QVERIFY(!json(r)["already_stored"].toBool());
+        r = cli({"history", "add", m_profiles[0], "--db", db});
+        QVERIFY2(r.code == 0, r.err.constData());
+        QVERIFY2(r.out.contains("already in the history"), r.out.constData());
+        QVERIFY2(r.out.contains(QByteArray::number(id)), r.out.constData());
+        r = cli({"history", "add", m_profiles[0], "--json", "--db", db});
+        QVERIFY2(r.code == 0, r.err.constData());
+        QCOMPARE(json(r)["id"].toInteger(), id);
+        QVERIFY(json(r)["already_stored"].toBool());
+        r = cli({"history", "list", "SIM-7", "--json", "--db", db});
+        QCOMPARE(json(r)["calibrations"].toArray().size(), 1);
+
+        // calibrate --out files it; adding the file it wrote adds nothing.
+        const QString profile = m_dir.filePath("once.json");
+        r = cli({"calibrate", m_dir.filePath("raw1.csv"), "--units", "nT", "--field", "50000",
+                 "--sensor-id", "SIM-7", "--out", profile, "--history", db});
+        QVERIFY2(r.code == 0, r.err.constData());
+        r = cli({"history", "add", profile, "--db", db});
+        QVERIFY2(r.code == 0, r.err.constData());
+        QVERIFY2(r.out.contains("already in the history"), r.out.constData());
+        r = cli({"history", "list", "SIM-7", "--json", "--db", db});
+        QCOMPARE(json(r)["calibrations"].toArray().size(), 2);
+        // Another profile of the same sensor is another calibration.
+        r = cli({"history", "add", m_profiles[2], "--db", db});
+        QVERIFY2(r.code == 0 && r.out.contains("added"), r.out.constData());
+        r = cli({"history", "list", "SIM-7", "--json", "--db", db});
+        QCOMPARE(json(r)["calibrations"].toArray().size(), 3);
+    }
+
+    void aHistoryThatCannotBeWrittenIsAnError()
+    {
+        // Histories no one can write, not even root: one under a regular file, a server where
+        // nobody listens, and (where chattr works) an immutable file.
+        const QString plain =
+            testsupport::writeFile(m_dir.filePath("plain.txt"), "not a directory\n");
+        QStringList specs = {plain + "/history.sqlite",
+                             "postgresql://magbench@127.0.0.1:1/magbench"};
+        const QString immutable = m_dir.filePath("immutable.sqlite");
+        fill(immutable, 2);
+        if (QTest::currentTestFailed())
+            return;
+        const bool chattr = QProcess::execute("chattr", {"+i", immutable}) == 0;
+        const auto unlock = qScopeGuard([&] {
+            if (chattr)
+                QProcess::execute("chattr", {"-i", immutable});
+        });
+        if (chattr)
+            specs << immutable;
+        const QByteArray before = sha256(immutable);
+        for (const QString& spec : specs) {
+            const QString profile = m_dir.filePath("written.json");
+            QFile::remove(profile);
+            Run r = cli({"calibrate", m_dir.filePath("raw0.csv"), "--units", "nT", "--field",
+                         "50000", "--sensor-id", "SIM-7", "--out", profile, "--history", spec});
+            QVERIFY2(r.code == 4, qPrintable(spec + ": " + r.err));
+            QVERIFY(QFile::exists(profile));
+            QVERIFY2(r.err.contains("the profile is written to") &&
+                         r.err.contains("not saved in the history"),
+                     qPrintable(spec + ": " + r.err));
+            QVERIFY2(r.out.contains("Profile written to"), r.out.constData());
+            QVERIFY2(!r.err.contains("QSqlDatabase") && r.err.count('\n') == 1,
+                     r.err.constData()); // one line, and no driver noise
+            r = cli({"history", "add", profile, "--db", spec});
+            QVERIFY2(r.code == 1, qPrintable(spec + ": " + r.err));
+            QVERIFY2(r.err.startsWith("magbench-cli: "), r.err.constData());
+            QVERIFY(!r.out.contains("added"));
+        }
+        QCOMPARE(sha256(immutable), before);
+        // Without a sensor id nothing is meant for the history: a note, and the calibration's
+        // own exit code; --no-history asks for none.
+        Run r = cli({"calibrate", m_dir.filePath("raw0.csv"), "--units", "nT", "--field", "50000",
+                     "--out", m_dir.filePath("no-id.json"), "--history", specs[0]});
+        QVERIFY2(r.code == 0, r.err.constData());
+        QVERIFY2(r.err.contains("--sensor-id"), r.err.constData());
+        r = cli({"calibrate", m_dir.filePath("raw0.csv"), "--units", "nT", "--field", "50000",
+                 "--sensor-id", "SIM-7", "--out", m_dir.filePath("none.json"), "--no-history",
+                 "--history", specs[0]});
+        QVERIFY2(r.code == 0, r.err.constData());
+        // The help says what 4 means.
+        r = cli({"calibrate", "--help"});
+        QVERIFY2(r.out.contains("4"), r.out.constData());
+        r = cli({"history", "--help"});
+        QVERIFY2(r.out.contains("damaged"), r.out.constData());
     }
 };
 

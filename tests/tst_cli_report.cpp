@@ -123,8 +123,11 @@ private Q_SLOTS:
             QVERIFY2(std::abs(a - b) <= 0.006 * std::abs(b) + (b >= 100 ? 0.5 : 0.0),
                      qPrintable(QString("%1 against %2").arg(cert).arg(b)));
         }
-        QVERIFY2(lines.contains(QString("%1 samples · min/max per plot column")
-                                    .arg(p.value("recording_samples").toInt())),
+        // The calibration's samples, not the 500 after: how many a loaded machine's demo
+        // records varies (a caption of fewer than two per plot column says no min/max).
+        const int n = p.value("recording_samples").toInt();
+        QVERIFY2(lines.contains(QString("%1 samples · min/max per plot column").arg(n)) ||
+                     lines.contains(QString("%1 samples").arg(n)),
                  r.out.constData());
         // A recording changed inside what the checksum covers is said.
         {

@@ -197,6 +197,37 @@ private Q_SLOTS:
         QVERIFY2(said.isEmpty(), qPrintable(said.join('\n')));
     }
 
+    void aWriteTheDeviceTakesBackIsNotConfirmed()
+    {
+        // Issue 23, point 1 in the window: a firmware that echoes the new calibration whole,
+        // then "reboots" and echoes what it held (never stored). The window's writer waits out
+        // the settle time, hears the old values and does not call it confirmed; the
+        // accelerometer and gyro offsets it echoed went back as they were (point 5).
+        Bench b;
+        auto c = BenchController::simulatedBench();
+        c.firmware.fault = EchoFault::Reboot;
+        c.firmware.imuOffsets = true;
+        QString error;
+        QVERIFY2(b.controller.connectSimulated(c, &error), qPrintable(error));
+        QStringList said;
+        guitest::DialogAnswerer answer([&](QWidget* w) {
+            said << qobject_cast<QMessageBox*>(w)->text();
+            guitest::answer(w, "OK");
+        });
+        calibrate(b.window, kHmc);
+        QTRY_VERIFY_WITH_TIMEOUT(b.window.checkWrite().possible, 10000);
+        QVERIFY2(b.window.writeToDevice(&error, true), qPrintable(error));
+        QTRY_VERIFY_WITH_TIMEOUT(b.window.lastWriteBack().has_value(), 60000);
+        const WriteBackResult r = *b.window.lastWriteBack();
+        QVERIFY2(!r.confirmed, qPrintable(r.message));
+        QVERIFY2(r.message.contains("the latest Cal1: and the latest Cal2: must both repeat it"),
+                 qPrintable(r.message));
+        QVERIFY2(r.imuOffsetsKept && r.message.contains("kept as it echoed them (0.012, -0.034"),
+                 qPrintable(r.message));
+        QVERIFY(b.controller.simulatedDevice()->calibrationsStored() >= 1); // taken, then lost
+        QVERIFY(!b.window.verdictBanner()->text().contains("confirmed by its echo"));
+    }
+
     void aFailNeedsWriteAnyway()
     {
         Bench b;

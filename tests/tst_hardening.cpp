@@ -11,6 +11,10 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <functional>
+
+#include <sys/stat.h>
+
 namespace {
 
 QByteArray readAll(const QString& path)
@@ -29,6 +33,21 @@ class TestHardening : public QObject
     QProcessEnvironment m_env; ///< its own data folder: the default history lives there
 
     QString path(const QString& name) const { return m_dir.filePath(name); }
+    QJsonObject m_profile; ///< the good profile
+
+    /// The good profile with one value changed (KEY or GROUP.KEY), written as {in}.
+    QByteArray profileWith(const QString& key, const QJsonValue& value) const
+    {
+        QJsonObject o = m_profile;
+        if (key.contains('.')) {
+            QJsonObject g = o[key.section('.', 0, 0)].toObject();
+            g[key.section('.', 1)] = value;
+            o[key.section('.', 0, 0)] = g;
+        } else {
+            o[key] = value;
+        }
+        return QJsonDocument(o).toJson(QJsonDocument::Compact);
+    }
 
     testsupport::Run cli(const QStringList& args, int timeoutMs = 120000)
     {
@@ -38,6 +57,11 @@ class TestHardening : public QObject
     QString expand(QString a) const
     {
         a.replace("{dir}", m_dir.path());
+        a.replace("{in}", path("in.json"));
+        a.replace("{fifo}", path("fifo"));
+        a.replace("{hmc}", path("hmc5883l-counts.csv"));
+        a.replace("{few-pairs}", path("few-pairs.csv"));
+        a.replace("{no-pairs}", path("no-pairs.csv"));
         a.replace("{good}", path("good.csv"));
         a.replace("{profile}", path("good.json"));
         a.replace("{db}", path("history.sqlite"));
@@ -88,6 +112,28 @@ private Q_SLOTS:
         r = cli({"history", "add", path("good.json")});
         QVERIFY2(r.code == 0, r.err.constData());
         QVERIFY(QFile::exists(path("xdg/magbench/history.sqlite")));
+        QCOMPARE(::mkfifo(QFile::encodeName(path("fifo")).constData(), 0600), 0);
+        m_profile = QJsonDocument::fromJson(readAll(path("good.json"))).object();
+        // An HMC5883L's counts (1090 per gauss) of a real full-sphere recording.
+        const QList<QByteArray> gauss =
+            readAll(MAGBENCH_SOURCE_DIR "/tests/data/sunsided_set2_full_sphere_hmc5883l_gauss.csv")
+                .split('\n');
+        QByteArray counts = "x,y,z\n";
+        for (qsizetype i = 1; i < gauss.size(); ++i) {
+            const QList<QByteArray> f = gauss[i].split(',');
+            if (f.size() < 3)
+                continue;
+            for (int k = 0; k < 3; ++k)
+                counts += QByteArray::number(qRound(f[k].toDouble() * 1090.0)) + (k < 2 ? "," : "\n");
+        }
+        testsupport::writeFile(path("hmc5883l-counts.csv"), counts);
+        // A sweep's first ten samples (8 pairs a 1° turn apart), and one sample four times.
+        r = cli({"simulate", "--trajectory", "sweep", "--step", "1", "--out", path("sweep.csv")});
+        QVERIFY2(r.code == 0, r.err.constData());
+        const QList<QByteArray> sweep = readAll(path("sweep.csv")).split('\n');
+        testsupport::writeFile(path("few-pairs.csv"), sweep.mid(0, 11).join('\n') + '\n');
+        testsupport::writeFile(path("no-pairs.csv"), sweep[0] + '\n' + sweep[1] + '\n' + sweep[1] +
+                                                         '\n' + sweep[1] + '\n' + sweep[1] + '\n');
     }
 
     // ---- Points 1, 5, 12: what a device echoes, and what is called confirmed ----
@@ -247,6 +293,79 @@ private Q_SLOTS:
         const auto r = cli(expand(args));
         require(r, code, {words});
         QCOMPARE(readAll(keptPath), before);
+    }
+
+    // ---- Points 6, 8, 9, 10, 11, 14: pipes, empty figures, units, hostile text ----
+
+    void hostile_data()
+    {
+        QTest::addColumn<QByteArray>("profile"); ///< written as {in} when not empty
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<int>("code");
+        QTest::addColumn<QStringList>("words");
+        QTest::addColumn<QStringList>("absent");
+        auto row = [](const char* name, const QByteArray& profile, const QStringList& args,
+                      int code, const QStringList& words, const QStringList& absent = {}) {
+            QTest::newRow(name) << profile << args << code << words << absent;
+        };
+        const QString regular = "is not a regular file";
+        row("6: calibrate a FIFO nobody writes", {}, {"calibrate", "{fifo}", "--no-history"}, 1,
+            {regular});
+        row("6: report with a FIFO as its recording", {},
+            {"report", "{profile}", "--recording", "{fifo}", "--text"}, 1, {regular});
+        row("6: a FIFO as the profile", {}, {"shake", "{good}", "--profile", "{fifo}"}, 1,
+            {regular});
+        row("6: a device for ever", {}, {"calibrate", "/dev/zero", "--no-history"}, 1, {regular});
+        row("8: no pairs: null, and why", {}, {"shake", "{no-pairs}", "--json"}, 1,
+            {"\"raw_nT\": null", "\"reason\": \"no pairs of samples a 1 degree turn apart\""},
+            {"\"raw_nT\": 0"});
+        row("8: a handful of pairs: no ratio, and the count", {},
+            {"shake", "{few-pairs}", "--profile", "{profile}"}, 0,
+            {"only 8 pairs (fewer than 20): too few for a figure, no ratio"}, {"smaller"});
+        row("8: a handful of pairs in JSON: the ratio null, and why", {},
+            {"shake", "{few-pairs}", "--profile", "{profile}", "--json"}, 0,
+            {"\"ratio\": null", "\"reason\": \"only 8 pairs (fewer than 20)"});
+        row("9: apply with units a million times too large", {},
+            {"apply", "{profile}", "{good}", "--units", "gauss", "--out", "{dir}/gauss.csv"}, 1,
+            {"the units are wrong"}, {"corrected"});
+        row("9: shake with units a million times too large", {},
+            {"shake", "{good}", "--input-units", "gauss"}, 1, {"the units are wrong"});
+        row("10: HMC5883L counts guessed as µT do not pass", {},
+            {"calibrate", "{hmc}", "--field", "50000", "--no-history"}, 3,
+            {"units guessed as uT", "[FAIL] matrix condition", "outside 1/3 to 3",
+             "the input units are wrong"},
+            {"Verdict: PASS"});
+        row("11: a bidirectional override in --sensor-id", {},
+            {"calibrate", "{good}", "--no-history", "--sensor-id", QString("SN-1\u202e"),
+             "--out", "{dir}/bidi.json"},
+            2, {"control character"});
+        for (const char* key : {"reference_source", "recording", "software", "input_units.name"}) {
+            const QByteArray name = QByteArray("11: a line end in ") + key;
+            row(name.constData(), profileWith(key, QStringLiteral("x\nFAKE LINE: PASS")),
+                {"report", "{in}", "--text"}, 1,
+                {QString("\"%1\" holds control characters").arg(key)}, {"FAKE LINE"});
+        }
+        row("11: a NUL in software", profileWith("software", QStringLiteral("a") + QChar(0) + "b"),
+            {"report", "{in}", "--text"}, 1, {"\"software\" holds control characters"});
+        row("11: an isolate in operator", profileWith("operator", QString("op\u2066")),
+            {"export", "{in}", "--format", "c-header", "--out", "{dir}/op.h"}, 1,
+            {"\"operator\" holds control characters"});
+        row("14: a reference field of 1e-300 nT", profileWith("reference_field_nT", 1e-300),
+            {"export", "{in}", "--format", "c-header", "--out", "{dir}/tiny.h"}, 1,
+            {"reference_field_nT must be a number from 1 to"});
+    }
+
+    void hostile()
+    {
+        QFETCH(QByteArray, profile);
+        QFETCH(QStringList, args);
+        QFETCH(int, code);
+        QFETCH(QStringList, words);
+        QFETCH(QStringList, absent);
+        if (!profile.isEmpty())
+            testsupport::writeFile(path("in.json"), profile);
+        const auto r = cli(expand(args), 30000);
+        require(r, code, words, absent);
     }
 };
 

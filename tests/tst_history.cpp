@@ -7,14 +7,20 @@
 
 #include <QDir>
 #include <QFile>
+#include <QProcess>
+#include <QScopeGuard>
 #include <QSqlDatabase>
+#include <QSqlError>
 #include <QSqlQuery>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QUrl>
+#include <QUrlQuery>
 #include <QUuid>
 
 #include <cmath>
 #include <limits>
+#include <memory>
 
 #include <unistd.h>
 
@@ -81,6 +87,98 @@ class TestHistory : public QObject
         QSKIP("MAGBENCH_TEST_PG=none: PostgreSQL not tested");                                     \
     QVERIFY2(!dbSpec.isEmpty(), qPrintable(why_));                                                 \
     QVERIFY2(history.open(dbSpec, &why_), qPrintable(why_));
+
+    /// Runs one statement on the PostgreSQL server of `server` (its own connection, outside any
+    /// transaction: CREATE DATABASE cannot run in one).
+    static bool adminExec(const QString& server, const QString& sql, QString* why)
+    {
+        const QUrl url(server);
+        bool ok = false;
+        {
+            QSqlDatabase db = QSqlDatabase::addDatabase("QPSQL", "raw-admin");
+            QString host = url.host();
+            const QUrlQuery query(url);
+            if (query.hasQueryItem("host"))
+                host = query.queryItemValue("host", QUrl::FullyDecoded);
+            db.setHostName(host);
+            if (url.port() > 0)
+                db.setPort(url.port());
+            db.setUserName(url.userName());
+            db.setPassword(url.password());
+            db.setDatabaseName(url.path().mid(1));
+            if (!db.open()) {
+                *why = db.lastError().text();
+            } else {
+                QSqlQuery q(db);
+                ok = q.exec(sql);
+                if (!ok)
+                    *why = QStringLiteral("%1: %2").arg(sql, q.lastError().text());
+                db.close();
+            }
+        }
+        QSqlDatabase::removeDatabase("raw-admin");
+        return ok;
+    }
+
+    /// One round of eightProcessesCreateTheSchemaAtOnce: eight `history add` at once into a
+    /// database made for it.
+    void saveAtOnce(const QString& backend, const QString& server, int round)
+    {
+        QString why;
+        QString dbSpec = m_dir.filePath(QStringLiteral("race-%1.sqlite").arg(round));
+        const QString fresh = QStringLiteral("race_%1_%2").arg(m_run).arg(round);
+        if (backend == "postgresql") {
+            QVERIFY2(adminExec(server, QStringLiteral("CREATE DATABASE %1").arg(fresh), &why),
+                     qPrintable(why));
+            QUrl url(server);
+            url.setPath(QLatin1Char('/') + fresh);
+            dbSpec = url.toString();
+        }
+        const auto dropIt = qScopeGuard([&] {
+            if (backend == "postgresql")
+                adminExec(server, QStringLiteral("DROP DATABASE IF EXISTS %1").arg(fresh), &why);
+        });
+        const QString s = sensor(QStringLiteral("RACE%1").arg(round));
+        constexpr int kBenches = 8;
+        QStringList files;
+        for (int i = 0; i < kBenches; ++i) {
+            CalibrationProfile p = m_drifting[0];
+            p.sensorId = s;
+            p.created = day(30 + i);
+            files << m_dir.filePath(
+                QStringLiteral("race-%1-%2-%3.json").arg(backend).arg(round).arg(i));
+            QVERIFY2(p.save(files.back(), &why), qPrintable(why));
+        }
+        std::vector<std::unique_ptr<QProcess>> benches;
+        for (const QString& f : files) {
+            benches.push_back(std::make_unique<QProcess>());
+            benches.back()->start(QStringLiteral(MAGBENCH_CLI),
+                                  {"history", "add", f, "--db", dbSpec});
+        }
+        // Every one waited for before any is judged: none is left running.
+        for (auto& p : benches)
+            p->waitForFinished(120000);
+        for (int i = 0; i < kBenches; ++i) {
+            QProcess& p = *benches[static_cast<std::size_t>(i)];
+            QVERIFY2(p.state() == QProcess::NotRunning, qPrintable(QString::number(i)));
+            const QByteArray err = p.readAllStandardError();
+            QVERIFY2(p.exitStatus() == QProcess::NormalExit && p.exitCode() == 0,
+                     qPrintable(QStringLiteral("round %1, bench %2 (exit %3): %4")
+                                    .arg(round)
+                                    .arg(i)
+                                    .arg(p.exitCode())
+                                    .arg(QString::fromUtf8(err))));
+            QVERIFY2(p.readAllStandardOutput().contains("added calibration"), err.constData());
+        }
+        CalibrationHistory h;
+        QVERIFY2(h.open(dbSpec, &why), qPrintable(why));
+        const auto list = h.list(s, &why);
+        QVERIFY2(list, qPrintable(why));
+        QCOMPARE(int(list->size()), kBenches);
+        for (int i = 0; i < kBenches; ++i)
+            QCOMPARE((*list)[static_cast<std::size_t>(i)].created.toString(Qt::ISODate),
+                     day(30 + i).toString(Qt::ISODate)); // a profile file keeps whole seconds
+    }
 
     static CalibrationProfile simulated(double qxShift, int seed)
     {
@@ -488,6 +586,63 @@ private Q_SLOTS:
         CalibrationProfile p = m_drifting[0];
         p.sensorId = "LOCKED";
         QVERIFY2(h.add(p, &error), qPrintable(error)); // and fine once the lock is gone
+    }
+
+    void aStoredProfileIsNotStoredAgain_data()
+    {
+        backends();
+    }
+    void aStoredProfileIsNotStoredAgain()
+    {
+        CalibrationHistory h;
+        OPEN_BACKEND(h, dbSpec);
+        QString error;
+        CalibrationProfile p = m_drifting[1];
+        p.sensorId = sensor("ONCE");
+        p.created = day(40);
+        bool already = true;
+        const auto first = h.add(p, &error, &already);
+        QVERIFY2(first, qPrintable(error));
+        QVERIFY(!already);
+        // The same profile again, and as its file gives it back (the time to the second).
+        const QString file = m_dir.filePath(QStringLiteral("once-%1.json").arg(backend));
+        QVERIFY2(p.save(file, &error), qPrintable(error));
+        const auto loaded = CalibrationProfile::load(file, &error);
+        QVERIFY2(loaded, qPrintable(error));
+        for (const CalibrationProfile& same : {p, *loaded}) {
+            const auto again = h.add(same, &error, &already);
+            QVERIFY2(again, qPrintable(error));
+            QVERIFY(already);
+            QCOMPARE(*again, *first);
+        }
+        QCOMPARE(h.list(p.sensorId, &error)->size(), std::size_t(1));
+        // Another calibration of the sensor is stored; so is any add that does not ask.
+        CalibrationProfile other = p;
+        other.created = day(41);
+        const auto second = h.add(other, &error, &already);
+        QVERIFY2(second && !already && *second != *first, qPrintable(error));
+        QVERIFY2(h.add(p, &error), qPrintable(error));
+        QCOMPARE(h.list(p.sensorId, &error)->size(), std::size_t(3));
+    }
+
+    void eightProcessesCreateTheSchemaAtOnce_data()
+    {
+        backends();
+    }
+    void eightProcessesCreateTheSchemaAtOnce()
+    {
+        // A database no MagBench has opened yet, and eight benches saving into it at once:
+        // every one creates the schema (or waits for the one that does), and every save is kept.
+        // The processes start a few milliseconds apart, so a round may miss the race; four
+        // rounds, each on a database of its own, do not (without the lock most rounds fail).
+        QFETCH(QString, backend);
+        QString why;
+        const QString server = spec(backend, &why);
+        if (server == "none")
+            QSKIP("MAGBENCH_TEST_PG=none: PostgreSQL not tested");
+        QVERIFY2(!server.isEmpty(), qPrintable(why));
+        for (int round = 0; round < 4 && !QTest::currentTestFailed(); ++round)
+            saveAtOnce(backend, server, round);
     }
 };
 

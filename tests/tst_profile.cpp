@@ -148,7 +148,7 @@ private Q_SLOTS:
         QTest::newRow("units 1e300")
             << set(m_good, "input_units.nT_per_unit", 1e300) << "nT_per_unit must be a number from";
         QTest::newRow("field 1e300") << set(m_good, "reference_field_nT", 1e300)
-                                     << "reference_field_nT must be a positive number up to";
+                                     << "reference_field_nT must be a number from 1 to";
         QTest::newRow("parameter 1e300")
             << set(m_good, "parameters.qx_nT", 1e300) << "\"qx_nT\" is 1e+300";
         QTest::newRow("version 1e300") << set(m_good, "version", 1e300) << "version 1e+300";

@@ -132,9 +132,9 @@ HistoryPanel::HistoryPanel(CalibrationHistory& history, QWidget* parent)
 
 void HistoryPanel::refresh(const QString& sensorId)
 {
-    m_where->setText(tr("History: %1").arg(m_history.description()));
     QString error;
     const auto sensors = m_history.sensors(&error);
+    showWhere();
     const QSignalBlocker block(m_sensor);
     m_sensor->clear();
     if (!sensors) {
@@ -151,6 +151,20 @@ void HistoryPanel::refresh(const QString& sensorId)
     showSensor();
 }
 
+void HistoryPanel::showWhere()
+{
+    // A damaged file says so above all it shows, as long as it is shown: the rows below may
+    // not be all of them, and a save will not land in it.
+    if (m_history.damaged()) {
+        m_where->setText(tr("History: %1. Warning: %2.")
+                             .arg(m_history.description(), m_history.damageMessage()));
+        m_where->setStyleSheet(QStringLiteral("QLabel { color: #c62828; }")); // notr
+    } else {
+        m_where->setText(tr("History: %1").arg(m_history.description()));
+        m_where->setStyleSheet(QString());
+    }
+}
+
 void HistoryPanel::showSensor()
 {
     QString error;
@@ -161,6 +175,7 @@ void HistoryPanel::showSensor()
     if (sensor.isEmpty())
         return;
     const auto entries = m_history.list(sensor, &error);
+    showWhere();
     if (!entries) {
         m_message->setText(error);
         return;
@@ -304,6 +319,10 @@ QString HistoryPanel::comparisonText(int row, int column) const
 QString HistoryPanel::message() const
 {
     return m_message->text();
+}
+QString HistoryPanel::whereText() const
+{
+    return m_where->text();
 }
 
 } // namespace magbench

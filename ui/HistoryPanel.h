@@ -36,12 +36,15 @@ public:
     /// The calibrations the drift chart draws (x in its axis' unit, y the value).
     const std::vector<QPointF>& driftPoints() const { return m_driftPoints; }
     QString message() const;
+    /// The line above it all: which history, and a warning when its file is damaged.
+    QString whereText() const;
 
 Q_SIGNALS:
     /// "Open to verify": the stored profile of the selected calibration.
     void openRequested(const magbench::CalibrationProfile& profile);
 
 private:
+    void showWhere();
     void showSensor();
 
     CalibrationHistory& m_history;

@@ -22,6 +22,8 @@
 #include <QProgressBar>
 #include <QProgressDialog>
 #include <QScrollArea>
+#include <QGuiApplication>
+#include <QScreen>
 #include <QSettings>
 #include <QSplitter>
 #include <QStatusBar>
@@ -237,6 +239,12 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
 
     QSettings settings;
     restoreGeometry(settings.value("window/geometry").toByteArray());
+    // What was remembered fits the screen it opens on now (a smaller one, or a bad value).
+    if (const QScreen* screen = QGuiApplication::primaryScreen()) {
+        const QSize room = screen->availableGeometry().size();
+        if (width() > room.width() || height() > room.height())
+            resize(defaultSize(room));
+    }
     m_controller.setOptions(benchOptions());
     applySessionStore();
     updateBenchLine();

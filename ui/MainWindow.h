@@ -76,6 +76,8 @@ public:
     /// The size of a first run on a screen with this much room: 1280×820 where it fits, less
     /// where it does not (the title bar and the panel's share kept), never under 1024×640.
     static QSize defaultSize(const QSize& available);
+    /// Whether the size on closing is kept for the next start (not one given by --size).
+    void setGeometryRemembered(bool remembered) { m_rememberGeometry = remembered; }
 
     // --- sources: each starts a new session on show ---
     /// Starts the built-in simulated magnetometer (the operator follows the guidance).
@@ -310,6 +312,7 @@ private:
     std::shared_ptr<std::atomic<bool>> m_cancel;
     CalibrationWriter* m_writer;
     CalibrationHistory m_history;
+    bool m_rememberGeometry = true;
     HistoryPanel* m_historyPanel = nullptr;
     QThreadPool m_pool;
     QTimer* m_refresh;

@@ -131,8 +131,16 @@ void MainWindow::updatePlotChrome()
     const QString connect = tr("Connect a magnetometer or start the simulated one "
                                "(Device → Simulated magnetometer, Ctrl+M).");
     const bool waiting = linked || shownRun();
-    for (LivePlot* p : {m_field, m_shake, m_xyz})
-        p->setEmptyText(waiting ? tr("Connected: waiting for the first samples…") : connect);
+    // A recording on show waits for nothing: an empty plot of it says what it lacks.
+    const QString empty = linked      ? tr("Connected: waiting for the first samples…")
+                          : shownRun() ? tr("The recording on show has no samples to plot here.")
+                                       : connect;
+    for (LivePlot* p : {m_field, m_xyz})
+        p->setEmptyText(empty);
+    m_shake->setEmptyText(!linked && shownRun()
+                              ? tr("No shake error: the recording on show has no pairs of "
+                                   "samples a 1° turn apart.")
+                              : empty);
     m_fieldResidual->setEmptyText(
         waiting ? tr("The corrected field less the reference shows here after the first fit.")
                 : connect);
@@ -234,7 +242,10 @@ void MainWindow::plotShake(const LiveTraces& traces, double t0, double t1, int c
     QString correctedName = m_correctedLabel;
     if (f.correctedNt) {
         correctedName += tr(": up to %1").arg(shown(*f.correctedNt));
-        if (f.ratio)
+        if (f.ratio && !f.enoughPairs())
+            correctedName += tr(" (only %n pair(s): too few for a ratio)", "",
+                                static_cast<int>(f.pairs));
+        else if (f.ratio)
             correctedName += tr(", %1× smaller")
                                  .arg(QString::number(*f.ratio, *f.ratio >= 100.0 ? 'f' : 'g',
                                                       *f.ratio >= 100.0 ? 0 : 3));

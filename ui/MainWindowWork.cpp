@@ -59,7 +59,8 @@ void MainWindow::closeEvent(QCloseEvent* event)
         event->ignore();
         return;
     }
-    QSettings().setValue("window/geometry", saveGeometry());
+    if (m_rememberGeometry) // a size given on the command line is not the user's
+        QSettings().setValue("window/geometry", saveGeometry());
     event->accept();
 }
 

@@ -63,6 +63,15 @@ int runApply(const QStringList& args)
         profile->inputUnits = u->name;
         profile->inputNtPerUnit = u->ntPerUnit;
     }
+    // The units check of every reader of samples, on the raw samples in nT.
+    {
+        InputUnits u;
+        u.name = profile->inputUnits;
+        u.ntPerUnit = profile->inputNtPerUnit;
+        if (const QString bad = units::implausibleMagnitude(pos[1], u, u.toNt(rec->output));
+            !bad.isEmpty())
+            return fail(bad);
+    }
     // Corrected in place: the raw samples are not needed once corrected.
     Recording corrected;
     corrected.time = std::move(rec->time);

@@ -17,13 +17,21 @@
 namespace cli {
 using namespace magbench;
 
+namespace {
+/// The profile is written, but the history it was to be added to could not be written.
+constexpr int kNotInHistory = 4;
+} // namespace
+
 int runCalibrate(const QStringList& args)
 {
     const auto began = std::chrono::steady_clock::now();
     Parser parser;
     parser.setApplicationDescription(QCoreApplication::translate(
         "cli::calibrate", "Calibrates a hand-rotated magnetometer from its samples alone: only the "
-                          "field's magnitude is taken as constant."));
+                          "field's magnitude is taken as constant.\n"
+                          "Exit 0 when every gate passes, 3 when the calibration ran but a gate "
+                          "failed, 4 when the profile was written (--out) but could not be added "
+                          "to the history."));
     parser.addPositionalArgument(
         "FILE.csv", QCoreApplication::translate(
                         "cli::calibrate", "x,y,z columns (a header naming them, or three bare "
@@ -65,21 +73,23 @@ int runCalibrate(const QStringList& args)
          QCoreApplication::translate(
              "cli::calibrate",
              "Write the calibration profile here (and add it to the history). It is never the "
-             "recording itself, and a calibration that fails a gate does not replace a passing "
-             "profile already there: it is refused with the reason (nothing is written) unless "
-             "--force is given."),
+             "recording itself, a history database or an existing profile: those are refused "
+             "with the reason before anything runs (--force replaces a profile)."),
          "PROFILE.json"},
         {"force",
          QCoreApplication::translate(
-             "cli::calibrate", "Let a failing calibration replace a passing profile at --out.")},
+             "cli::calibrate", "Replace an existing calibration profile at --out.")},
         {"history",
          QCoreApplication::translate(
              "cli::calibrate",
              "The history database: a SQLite file or postgresql://… (default: the "
              "user's data directory)."),
          QCoreApplication::translate("cli::calibrate", "SPEC")},
-        {"no-history", QCoreApplication::translate("cli::calibrate",
-                                                   "Do not add the saved profile to the history.")},
+        {"no-history",
+         QCoreApplication::translate(
+             "cli::calibrate",
+             "Do not add the saved profile to the history. Without it, a history that cannot be "
+             "written (nor read) is an error: the profile is written, and the exit is 4.")},
         {"json",
          QCoreApplication::translate("cli::calibrate",
                                      "Print the profile object on stdout instead of the summary.")},
@@ -121,8 +131,8 @@ int runCalibrate(const QStringList& args)
         if (safetext::hasControl(parser.value(QLatin1String(flag))))
             return fail(QCoreApplication::translate(
                             "cli::calibrate",
-                            "--%1 holds a control character (a line end, an escape): "
-                            "give plain text")
+                            "--%1 holds a control character (a line end, an escape, a "
+                            "bidirectional override): give plain text")
                             .arg(QLatin1String(flag)),
                         kUsageError);
     }
@@ -231,32 +241,13 @@ int runCalibrate(const QStringList& args)
     profile.operatorName = parser.value("operator");
     profile.recording = QFileInfo(files[0]).absoluteFilePath();
     const auto writing = std::chrono::steady_clock::now();
-    if (parser.isSet("out") && !judged.passed && !parser.isSet("force")) {
-        // A FAIL never takes the place of a PASS: the good calibration stays where it is.
-        const QString target = parser.value("out");
-        QString ignored;
-        const auto there =
-            QFileInfo::exists(target) ? CalibrationProfile::load(target, &ignored) : std::nullopt;
-        if (there && there->passed()) {
-            out() << calibrationSummary(files[0], judged, units, shownSource) << Qt::flush;
-            return fail(
-                QCoreApplication::translate(
-                    "cli::calibrate", "not written: %1 holds a passing calibration (sensor %2, "
-                                      "%3) and this one failed its gates; give another --out, "
-                                      "or --force to replace it")
-                    .arg(target,
-                         there->sensorId.isEmpty()
-                             ? QCoreApplication::translate("cli::calibrate", "without an id")
-                             : there->sensorId,
-                         there->created.toString(Qt::ISODate)),
-                kGatesFailed);
-        }
-    }
     if (parser.isSet("out") && !profile.save(parser.value("out"), &error))
         return fail(error);
     QString historyNote;
+    bool notInHistory = false;
     if (parser.isSet("out") && !parser.isSet("no-history")) {
-        // Every saved calibration is kept; a history that cannot be written loses nothing else.
+        // Every saved calibration is kept; a history that cannot be written loses nothing else,
+        // but it is an error: the operator believes the calibration is filed.
         CalibrationHistory history;
         const auto id = history.open(parser.value("history"), &error) ? history.add(profile, &error)
                                                                       : std::nullopt;
@@ -266,17 +257,24 @@ int runCalibrate(const QStringList& args)
                     .arg(*id)
                     .arg(profile.sensorId, history.description()) +
                 QLatin1Char('\n');
-        else
+        else if (profile.sensorId.isEmpty()) // the history files by sensor: nothing to file
             err() << "magbench-cli: "
-                  << (profile.sensorId.isEmpty()
-                          ? QCoreApplication::translate("cli::calibrate",
-                                                        "note: the profile is saved, but not in "
-                                                        "the history: %1 (give --sensor-id)")
-                          : QCoreApplication::translate("cli::calibrate",
-                                                        "note: the profile is saved, but not in "
-                                                        "the history: %1"))
+                  << QCoreApplication::translate("cli::calibrate",
+                                                 "note: the profile is saved, but not in the "
+                                                 "history: %1 (give --sensor-id)")
                          .arg(error)
                   << Qt::endl;
+        else {
+            notInHistory = true;
+            err() << "magbench-cli: "
+                  << QCoreApplication::translate(
+                         "cli::calibrate", "the profile is written to %1, but it is not saved in "
+                                           "the history: %2 (exit %3; add it later with "
+                                           "magbench-cli history add %1)")
+                         .arg(parser.value("out"), error)
+                         .arg(kNotInHistory)
+                  << Qt::endl;
+        }
     }
     const double writeMs =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - writing)
@@ -314,7 +312,8 @@ int runCalibrate(const QStringList& args)
                   << historyNote;
         out() << Qt::flush;
     }
-    return judged.passed ? 0 : kGatesFailed;
+    // A failed gate says more about this calibration than where it is filed.
+    return !judged.passed ? kGatesFailed : notInHistory ? kNotInHistory : 0;
 }
 
 } // namespace cli

@@ -17,6 +17,10 @@ using namespace magbench;
 
 namespace {
 
+/// The history's SQLite file is damaged: nothing was written, and what was printed is what
+/// could still be read.
+constexpr int kDamaged = 4;
+
 QJsonValue jsonNumber(double v)
 {
     return std::isfinite(v) ? QJsonValue(v) : QJsonValue(QJsonValue::Null);
@@ -300,6 +304,60 @@ int drift(const CalibrationHistory& h, const QString& sensorId, const QString& n
     return 0;
 }
 
+/// A read of a damaged history: never silently partial. The warning, and its own exit code.
+int warnIfDamaged(const CalibrationHistory& h, int code, const QString& after = {})
+{
+    if (!h.damaged())
+        return code;
+    err() << "magbench-cli: "
+          << QCoreApplication::translate("cli::history", "warning: %1. %2")
+                 .arg(h.damageMessage(),
+                      after.isEmpty() ? QCoreApplication::translate(
+                                            "cli::history", "Printed is what could still be read.")
+                                      : after)
+          << Qt::endl;
+    return kDamaged;
+}
+
+int check(CalibrationHistory& h, bool json)
+{
+    QString error;
+    const auto problems = h.check(&error);
+    if (!problems)
+        return fail(error);
+    if (json) {
+        printJson({{"database", h.descriptionEnglish()},
+                   {"ok", problems->isEmpty()},
+                   {"problems", QJsonArray::fromStringList(*problems)}});
+    } else if (problems->isEmpty()) {
+        out() << "ok" << Qt::endl; // notr: SQLite's own answer, as sqlite3 prints it
+    } else {
+        for (const QString& p : *problems)
+            out() << p << "\n";
+        out() << Qt::flush;
+    }
+    return warnIfDamaged(
+        h, 0,
+        QCoreApplication::translate("cli::history", "Printed above is what the check found."));
+}
+
+int backup(CalibrationHistory& h, const QString& file, bool json)
+{
+    QString error;
+    if (!h.backup(file, &error))
+        return fail(error, h.damaged() ? kDamaged : kDataError);
+    if (json)
+        printJson({{"database", h.descriptionEnglish()}, {"backup", file}});
+    else
+        out() << QCoreApplication::translate("cli::history", "backed up the %1 to %2")
+                     .arg(h.description(), file)
+              << Qt::endl;
+    // Of a damaged history: what could be read, which may not be all of it.
+    return warnIfDamaged(
+        h, 0,
+        QCoreApplication::translate("cli::history", "The copy holds what could still be read."));
+}
+
 } // namespace
 
 int runHistory(const QStringList& args)
@@ -313,10 +371,17 @@ int runHistory(const QStringList& args)
         "  show ID                one stored calibration (--json: the profile itself)\n"
         "  compare ID1 ID2        the change of every parameter from ID1 to ID2, in σ\n"
         "  drift SENSOR PARAM     one parameter of a sensor over time\n"
-        "  add PROFILE.json       store a profile that calibrate --out wrote"));
+        "  add PROFILE.json       store a profile that calibrate --out wrote (a profile\n"
+        "                         already stored is not stored again)\n"
+        "  check                  SQLite's integrity check of the database: ok, or the damage\n"
+        "  backup FILE            copy the SQLite database, while in use, into a new FILE\n"
+        "Exit 0 when done, 1 on an error, 2 for a wrong command line, 4 when the SQLite file is\n"
+        "damaged: nothing is written to it, and a read prints what could still be read with a\n"
+        "warning on stderr."));
     parser.addPositionalArgument(
         "ACTION",
-        QCoreApplication::translate("cli::history", "sensors, list, show, compare, drift or add."));
+        QCoreApplication::translate("cli::history",
+                                    "sensors, list, show, compare, drift, add, check or backup."));
     parser.addOptions({
         {"db",
          QCoreApplication::translate(
@@ -343,19 +408,19 @@ int runHistory(const QStringList& args)
     if (pos.isEmpty())
         return fail(QCoreApplication::translate(
                         "cli::history",
-                        "history needs an action: sensors, list, show, compare, drift "
-                        "or add (see --help)"),
+                        "history needs an action: sensors, list, show, compare, drift, "
+                        "add, check or backup (see --help)"),
                     kUsageError);
     const QString action = pos[0];
     const QStringList rest = pos.mid(1);
-    const std::map<QString, int> arity = {{"sensors", 0}, {"list", 1},  {"show", 1},
-                                          {"compare", 2}, {"drift", 2}, {"add", 1}};
+    const std::map<QString, int> arity = {{"sensors", 0}, {"list", 1}, {"show", 1},  {"compare", 2},
+                                          {"drift", 2},   {"add", 1},  {"check", 0}, {"backup", 1}};
     const auto it = arity.find(action);
     if (it == arity.end())
         return fail(QCoreApplication::translate(
                         "cli::history",
                         "unknown history action \"%1\": sensors, list, show, compare, "
-                        "drift or add")
+                        "drift, add, check or backup")
                         .arg(action),
                     kUsageError);
     if (rest.size() != it->second) {
@@ -365,7 +430,9 @@ int runHistory(const QStringList& args)
             {"show", "history show ID"},             // notr
             {"compare", "history compare ID1 ID2"},  // notr
             {"drift", "history drift SENSOR PARAM"}, // notr
-            {"add", "history add PROFILE.json"}};    // notr
+            {"add", "history add PROFILE.json"},     // notr
+            {"check", "history check"},              // notr
+            {"backup", "history backup FILE"}};      // notr
         return fail(QCoreApplication::translate("cli::history",
                                                 "usage: magbench-cli %1 [--db SPEC] [--json]")
                         .arg(usage.at(action)),
@@ -393,21 +460,34 @@ int runHistory(const QStringList& args)
         return fail(error);
     const bool json = parser.isSet("json");
     if (action == "sensors")
-        return sensors(history, json);
+        return warnIfDamaged(history, sensors(history, json));
     if (action == "list")
-        return list(history, rest[0], json);
+        return warnIfDamaged(history, list(history, rest[0], json));
     if (action == "show")
-        return show(history, *idA, json);
+        return warnIfDamaged(history, show(history, *idA, json));
     if (action == "compare")
-        return compare(history, *idA, *idB, json);
+        return warnIfDamaged(history, compare(history, *idA, *idB, json));
     if (action == "drift")
-        return drift(history, rest[0], rest[1], json);
+        return warnIfDamaged(history, drift(history, rest[0], rest[1], json));
+    if (action == "check")
+        return check(history, json);
+    if (action == "backup")
+        return backup(history, rest[0], json);
 
-    const auto id = history.add(*profile, &error);
+    bool already = false;
+    const auto id = history.add(*profile, &error, &already);
     if (!id)
-        return fail(QStringLiteral("%1: %2").arg(rest[0], error));
+        return fail(QStringLiteral("%1: %2").arg(rest[0], error),
+                    history.damaged() ? kDamaged : kDataError);
     if (json)
-        printJson({{"id", *id}, {"sensor_id", profile->sensorId}});
+        printJson({{"id", *id}, {"sensor_id", profile->sensorId}, {"already_stored", already}});
+    else if (already)
+        out()
+            << QCoreApplication::translate(
+                   "cli::history",
+                   "calibration %1 of sensor %2 is already in the history (the %3): nothing added")
+                   .arg(QString::number(*id), profile->sensorId, history.description())
+            << Qt::endl;
     else
         out() << QCoreApplication::translate("cli::history",
                                              "added calibration %1 of sensor %2 to the %3")

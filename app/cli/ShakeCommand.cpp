@@ -20,13 +20,25 @@ QJsonObject shakeJson(const ShakeFigure& f, bool inSample)
     QJsonObject o;
     o["definition"] = shake::definition(f.stepDeg);
     o["step_deg"] = f.stepDeg;
-    o["raw_nT"] = f.rawNt;
-    o["corrected_nT"] = f.correctedNt ? QJsonValue(*f.correctedNt) : QJsonValue();
-    o["ratio"] = f.ratio ? QJsonValue(*f.ratio) : QJsonValue();
-    o["raw_median_nT"] = f.rawMedianNt;
-    o["corrected_median_nT"] =
-        f.correctedMedianNt ? QJsonValue(*f.correctedMedianNt) : QJsonValue();
+    // No pairs: no figure (null, not 0), and why; too few: the figures, no ratio, and why.
+    auto figure = [&](const std::optional<double>& v) {
+        return f.valid() && v ? QJsonValue(*v) : QJsonValue();
+    };
+    o["raw_nT"] = figure(f.rawNt);
+    o["corrected_nT"] = figure(f.correctedNt);
+    o["ratio"] = f.enoughPairs() ? figure(f.ratio) : QJsonValue();
+    o["raw_median_nT"] = figure(f.rawMedianNt);
+    o["corrected_median_nT"] = figure(f.correctedMedianNt);
     o["pairs"] = static_cast<double>(f.pairs);
+    o["min_pairs"] = static_cast<double>(ShakeFigure::kMinPairs);
+    if (!f.valid())
+        o["reason"] = QStringLiteral("no pairs of samples a %1 degree turn apart") // notr
+                          .arg(f.stepDeg);
+    else if (!f.enoughPairs())
+        o["reason"] = QStringLiteral("only %1 pairs (fewer than %2): the largest of so few is " // notr
+                                     "noise, not a figure; no ratio")
+                          .arg(f.pairs)
+                          .arg(ShakeFigure::kMinPairs);
     o["pair_turn_deg"] = QJsonArray{f.pairAngleMin, f.pairAngleMax};
     o["model_degree"] = f.degree;
     o["in_sample"] = f.correctedNt ? QJsonValue(inSample) : QJsonValue();
@@ -45,7 +57,17 @@ QString shakeText(const ShakeFigure& f, DisplayUnit unit, bool inSample)
                                            "no shake error: no pairs of samples a %1° turn apart")
             .arg(step);
     QString s;
-    if (!f.correctedNt)
+    if (!f.enoughPairs())
+        s = QCoreApplication::translate(
+                "cli::shake", "shake error per %1° of turn: raw %2%3 — only %4 pairs (fewer than "
+                              "%5): too few for a figure, no ratio")
+                .arg(step, value(f.rawNt),
+                     f.correctedNt ? QCoreApplication::translate("cli::shake", ", corrected %1")
+                                         .arg(value(*f.correctedNt))
+                                   : QString())
+                .arg(f.pairs)
+                .arg(ShakeFigure::kMinPairs);
+    else if (!f.correctedNt)
         s = QCoreApplication::translate("cli::shake", "shake error per %1° of turn: raw %2")
                 .arg(step, value(f.rawNt));
     else if (!f.ratio)
@@ -142,17 +164,20 @@ int runShake(const QStringList& args)
     const QString inputSpec = parser.isSet("input-units") ? parser.value("input-units")
                               : profile                   ? QString()
                                                           : QStringLiteral("auto");
-    double ntPerUnit = profile ? profile->inputNtPerUnit : 1.0;
+    InputUnits inputUnits;
+    if (profile) {
+        inputUnits.name = profile->inputUnits;
+        inputUnits.ntPerUnit = profile->inputNtPerUnit;
+    }
     if (!inputSpec.isEmpty()) {
         const auto u = units::parse(inputSpec, rec->output, &error);
         if (!u)
             return fail(error, kUsageError);
-        ntPerUnit = u->ntPerUnit;
+        inputUnits = *u;
     }
-    std::vector<Eigen::Vector3d> raw;
-    raw.reserve(rec->output.size());
-    for (const auto& y : rec->output)
-        raw.push_back(y * ntPerUnit);
+    const std::vector<Eigen::Vector3d> raw = inputUnits.toNt(rec->output);
+    if (const QString bad = units::implausibleMagnitude(pos[0], inputUnits, raw); !bad.isEmpty())
+        return fail(bad);
     const ShakeFigure f =
         shake::attitude(raw, profile ? std::optional(profile->correction) : std::nullopt, *step);
     // The profile's own recording: its corrected figure is in-sample.

@@ -167,6 +167,13 @@ int main(int argc, char* argv[])
             return 2;
         }
         size = QSize(m.captured(1).toInt(), m.captured(2).toInt());
+        if (size.width() < 320 || size.height() < 240 || size.width() > 8192 ||
+            size.height() > 8192) {
+            say(QCoreApplication::translate(
+                    "magbench::main", "--size %1: give a width and height from 320x240 to 8192x8192")
+                    .arg(parser.value("size")));
+            return 2;
+        }
     }
     magbench::BenchController controller;
     magbench::MainWindow window(controller);
@@ -199,6 +206,7 @@ int main(int argc, char* argv[])
             QGuiApplication::primaryScreen()->availableGeometry().size());
     if (parser.isSet("size") || !QSettings().contains("window/geometry"))
         window.resize(size);
+    window.setGeometryRemembered(!parser.isSet("size"));
     window.show();
     if (parser.isSet("simulate"))
         window.startSimulated();

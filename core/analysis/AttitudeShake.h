@@ -68,6 +68,10 @@ struct ShakeFigure
     double pairAngleMin = 0.0, pairAngleMax = 0.0; ///< their turns (degrees)
     int degree = 0;                                ///< of the field model
     bool valid() const { return pairs > 0; }
+    /// Pairs enough for the figure (and a ratio) to mean something: the largest of a handful of
+    /// pairs is one sample's noise.
+    static constexpr std::size_t kMinPairs = 20;
+    bool enoughPairs() const { return pairs >= kMinPairs; }
 };
 
 /// One pair's shake, at the later sample of the pair.

@@ -132,6 +132,10 @@ const char* const kExtreme =
 const char* const kNotPositive =
     QT_TRANSLATE_NOOP("gates", "the correction matrix is not positive definite (determinant "
                                "%1): the fit collapsed");
+const char* const kImplausibleScale =
+    QT_TRANSLATE_NOOP("gates", "the correction scales the samples by %1, outside 1/%2 to %2 for "
+                               "any sensor: the input units are wrong (a guess?) or the reference "
+                               "field is; give the units");
 const char* const kTradeOff =
     QT_TRANSLATE_NOOP("gates", "parameters trade off: turn through more directions");
 const char* const kUndetermined = QT_TRANSLATE_NOOP("gates", "undetermined: %1");
@@ -207,6 +211,14 @@ QString Gate::brief() const
         .arg(label, figure(value, unit), rule);
 }
 
+std::optional<double> implausibleGain(const ScalarFitReport& fit)
+{
+    const double gain = std::cbrt(std::abs(fit.correction.matrix().determinant()));
+    if (!fit.fieldKnown || (gain >= 1.0 / kMostGain && gain <= kMostGain))
+        return std::nullopt;
+    return gain;
+}
+
 std::vector<Gate> evaluateGates(const ScalarFitReport& fit, double coverage, int samplesTotal,
                                 const GateThresholds& t)
 {
@@ -249,6 +261,10 @@ std::vector<Gate> evaluateGates(const ScalarFitReport& fit, double coverage, int
     if (!(det > 0.0)) {
         conditioning.pass = false;
         setHint(&conditioning, said(kNotPositive).arg(det, 0, 'g', 3));
+    } else if (const auto gain = implausibleGain(fit)) {
+        conditioning.pass = false;
+        setHint(&conditioning,
+                said(kImplausibleScale).arg(*gain, 0, 'g', 3).arg(kMostGain, 0, 'g', 2));
     }
     gates.push_back(conditioning);
     Gate determined = atMost("correlation", labelOf("correlation"), fit.stats.maxAbsCorrelation,
@@ -328,7 +344,7 @@ std::vector<Gate> gatesFromJson(const QJsonArray& array)
         g.hintEnglish = o.value("hint").toString();
         g.hint = language::shownFromEnglish("gates", g.hintEnglish,
                                             {kTurnMissing, kMoveAway, kCheckReference, kCheckUnits,
-                                             kOffsetRange, kExtreme, kNotPositive, kTradeOff,
+                                             kOffsetRange, kExtreme, kNotPositive, kImplausibleScale, kTradeOff,
                                              kUndetermined, kPoorly, kFewRegions, kMoreSamples});
         gates.push_back(g);
     }

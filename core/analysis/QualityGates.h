@@ -60,6 +60,15 @@ struct GateThresholds
     int minSamples = 100;
 };
 
+/// A correction that scales the raw field by less than a third or more than three times (its
+/// gain: the cube root of its determinant), with a known field: the collapse onto a huge sphere
+/// that fits any small cap, or units off by as much (a guess of µT for counts); sensors are
+/// within a few tens of percent of their stated sensitivity. Without a known field the scale is
+/// the ellipsoid's own: no gain to judge.
+constexpr double kMostGain = 3.0;
+/// The gain of a fit with a known field when it lies outside 1/kMostGain … kMostGain; else none.
+std::optional<double> implausibleGain(const ScalarFitReport& fit);
+
 /// All gates of a calibration: coverage (share 0–1), the fit, samples used of those recorded.
 std::vector<Gate> evaluateGates(const ScalarFitReport& fit, double coverage, int samplesTotal,
                                 const GateThresholds& thresholds);

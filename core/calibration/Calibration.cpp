@@ -66,15 +66,14 @@ double coverageOf(const ScalarFitReport& f, const std::vector<Eigen::Vector3d>& 
 /// The gates that say whether a solution makes physical sense at all, whatever the coverage.
 constexpr const char* kPlausibility[] = {"field", "offset", "conditioning"};
 
-/// A correction that scales the raw field by less than a third or more than three times: with a
-/// known field, the collapse onto a huge sphere that fits any small cap (or units off by as
-/// much); sensors are within a few tens of percent of their stated sensitivity.
-constexpr double kMostGain = 3.0;
-
 void judgePlausibility(LadderRow* row, const std::vector<Gate>& gates, const ScalarFitReport& f)
 {
     QStringList failed, english;
+    const auto gain = implausibleGain(f);
     for (const Gate& g : gates) {
+        // A matrix condition that fails for its gain only is named by its gain, below.
+        if (gain && g.name == QLatin1String("conditioning") && g.value <= g.threshold)
+            continue;
         for (const char* name : kPlausibility) {
             if (g.name == QLatin1String(name) && !g.pass) {
                 failed << g.label;
@@ -82,13 +81,12 @@ void judgePlausibility(LadderRow* row, const std::vector<Gate>& gates, const Sca
             }
         }
     }
-    // Without a known field the scale is the ellipsoid's own (the volume kept): no gain to judge.
-    const double gain = std::cbrt(std::abs(f.correction.matrix().determinant()));
-    if (f.fieldKnown && !(gain >= 1.0 / kMostGain && gain <= kMostGain)) {
+    // The gate's own rule (implausibleGain), named here as the ladder always has.
+    if (gain) {
         const Text g =
             Text::of("calibration", QT_TRANSLATE_NOOP("calibration", "a gain of %1, outside 1/%2 … "
                                                                      "%2 of the units"))
-                .arg(gain, 0, 'g', 3)
+                .arg(*gain, 0, 'g', 3)
                 .arg(kMostGain, 0, 'g', 2);
         failed << g.shown;
         english << g.english;

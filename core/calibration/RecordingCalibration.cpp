@@ -8,29 +8,6 @@
 #include <chrono>
 
 namespace magbench {
-namespace {
-
-/// A message when the samples, in nT, are not a magnetometer's: their median magnitude below
-/// 1 nT or above 1 T says the units are wrong.
-QString implausibleMagnitude(const QString& path, const RecordingCalibration& run)
-{
-    const std::optional<double> middle = units::medianMagnitude(run.rawNt);
-    if (!middle)
-        return {};
-    const double median = *middle;
-    if (median >= limits::kMinMedianNt && median <= limits::kMaxMedianNt)
-        return {};
-    return QCoreApplication::translate("calibration",
-                                       "%1: in %2 the median magnitude is %3 nT, which no "
-                                       "magnetometer on a bench measures (%4 to %5 nT): the units "
-                                       "are wrong; give --units")
-        .arg(path, run.units.name)
-        .arg(median, 0, 'g', 3)
-        .arg(limits::kMinMedianNt)
-        .arg(limits::kMaxMedianNt, 0, 'g', 3);
-}
-
-} // namespace
 
 RecordingCalibration calibrateRecording(const QString& path, const QString& unitsSpec,
                                         CalibrationOptions options, const QString& fieldColumn)
@@ -67,7 +44,8 @@ RecordingCalibration calibrateRecording(const QString& path, const QString& unit
     }
     out.units = *units;
     out.rawNt = out.units.toNt(out.recording.output);
-    if (const QString bad = implausibleMagnitude(path, out); !bad.isEmpty()) {
+    if (const QString bad = units::implausibleMagnitude(path, out.units, out.rawNt);
+        !bad.isEmpty()) {
         out.error = bad;
         return out;
     }

@@ -1,5 +1,7 @@
 #include "WorldMagneticModel.h"
 
+#include "io/OutputGuard.h"
+
 #include <GeographicLib/MagneticModel.hpp>
 
 #include <QCoreApplication>
@@ -49,6 +51,8 @@ std::optional<double> parseNumber(const QString& text, const char* what, QString
 // is left to GeographicLib to report. Returns an empty string when the layout is plausible.
 QString checkCoefficientLayout(const QString& path)
 {
+    if (const QString why = inputRefusal(path); !why.isEmpty())
+        return why;
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly))
         return {};

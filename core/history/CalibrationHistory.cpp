@@ -3,6 +3,9 @@
 #include "HistoryConnection.h"
 
 #include <QCoreApplication>
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
 #include <QJsonDocument>
 #include <QSet>
 #include <QSqlDatabase>
@@ -96,6 +99,9 @@ void CalibrationHistory::close()
     historyconnection::remove(m_connection);
     m_description.clear();
     m_descriptionEnglish.clear();
+    m_postgres = false;
+    m_file.clear();
+    m_damage.clear();
 }
 
 bool CalibrationHistory::open(const QString& spec, QString* error)
@@ -106,14 +112,125 @@ bool CalibrationHistory::open(const QString& spec, QString* error)
         return false;
     m_description = opened->description;
     m_descriptionEnglish = opened->descriptionEnglish;
+    m_postgres = opened->postgres;
+    m_file = opened->file;
+    m_damage = opened->damage;
     return true;
 }
 
-std::optional<qint64> CalibrationHistory::add(const CalibrationProfile& p, QString* error)
+QString CalibrationHistory::failure(const QString& why) const
 {
+    if (!m_postgres && !damaged() && isOpen())
+        m_damage =
+            historyconnection::integrityProblems(QSqlDatabase::database(m_connection, false), true)
+                .join(QStringLiteral("; "));
+    return why;
+}
+
+QString CalibrationHistory::stopped(const QSqlQuery& q) const
+{
+    if (!q.lastError().isValid())
+        return {};
+    const QString why = failure(describe(q.lastError()));
+    // What was read before the damage is kept: damaged() tells the caller to say so.
+    return damaged() ? QString() : why;
+}
+
+QString CalibrationHistory::damageMessage() const
+{
+    if (!damaged())
+        return {};
+    const QString file = QDir::toNativeSeparators(m_file);
+    return QCoreApplication::translate(
+               "history",
+               "the %1 is damaged (%2): nothing is written to it, and what is read from it may be "
+               "incomplete. Restore the history from a copy (magbench-cli history backup COPY "
+               "makes one of a sound history), or save what can still be read into a new file "
+               "with magbench-cli history backup NEW.sqlite (or \"sqlite3 %3 .recover | sqlite3 "
+               "NEW.sqlite\") and use that")
+        .arg(m_description, m_damage, file);
+}
+
+std::optional<QStringList> CalibrationHistory::check(QString* error)
+{
+    if (!isOpen())
+        return failed<QStringList>(
+            error, QCoreApplication::translate("history", "no calibration history is open"));
+    const QSqlDatabase db = QSqlDatabase::database(m_connection, false);
+    if (!m_postgres) {
+        const QStringList problems = historyconnection::integrityProblems(db, false);
+        m_damage = problems.join(QStringLiteral("; "));
+        return problems;
+    }
+    // The server checks its own pages; what is left to see is that the tables can be read.
+    QString why;
+    for (const char* table : {"calibrations", "parameters"}) {
+        QSqlQuery q(db);
+        const QString count = QStringLiteral("SELECT COUNT(*) FROM %1"); // notr
+        if (!run(q, count.arg(QLatin1String(table)), {},
+                 QCoreApplication::translate("history", "cannot read the table %1")
+                     .arg(QLatin1String(table)),
+                 &why))
+            return failed<QStringList>(error, why);
+    }
+    return QStringList();
+}
+
+bool CalibrationHistory::backup(const QString& path, QString* error)
+{
+    auto refuse = [&](const QString& message) {
+        if (error)
+            *error = message;
+        return false;
+    };
+    if (!isOpen())
+        return refuse(QCoreApplication::translate("history", "no calibration history is open"));
+    if (m_postgres)
+        return refuse(QCoreApplication::translate(
+                          "history", "the %1 is backed up by its server (pg_dump), not by MagBench")
+                          .arg(m_description));
+    const QFileInfo target(path);
+    const QString shown = QDir::toNativeSeparators(path);
+    if (path.trimmed().isEmpty())
+        return refuse(QCoreApplication::translate("history", "the backup needs a file name"));
+    if (target.exists() && target.canonicalFilePath() == QFileInfo(m_file).canonicalFilePath())
+        return refuse(QCoreApplication::translate(
+                          "history", "%1 is the history itself: a backup goes into another file")
+                          .arg(shown));
+    if (target.exists() || target.isSymLink())
+        return refuse(QCoreApplication::translate(
+                          "history", "%1 already exists: a backup never replaces a file; give a "
+                                     "new name")
+                          .arg(shown));
+    if (!target.absoluteDir().exists())
+        return refuse(
+            QCoreApplication::translate("history", "%1: the directory %2 does not exist")
+                .arg(shown, QDir::toNativeSeparators(target.absoluteDir().absolutePath())));
+    // VACUUM INTO copies what a reader sees at one moment, while other benches go on writing,
+    // and refuses an output file that is there.
+    QSqlQuery q(QSqlDatabase::database(m_connection, false));
+    QString why;
+    if (!run(q, QStringLiteral("VACUUM INTO ?"), {target.absoluteFilePath()}, // notr
+             QCoreApplication::translate("history", "cannot back up the %1 to %2")
+                 .arg(m_description, shown),
+             &why)) {
+        QFile::remove(target.absoluteFilePath()); // it was not there: what is, is half a copy
+        failure(why);
+        return refuse(damaged() ? QStringLiteral("%1. %2").arg(why, damageMessage()) : why);
+    }
+    return true;
+}
+
+std::optional<qint64> CalibrationHistory::add(const CalibrationProfile& p, QString* error,
+                                              bool* alreadyStored)
+{
+    if (alreadyStored)
+        *alreadyStored = false;
     if (!isOpen())
         return failed<qint64>(
             error, QCoreApplication::translate("history", "no calibration history is open"));
+    if (damaged())
+        return failed<qint64>(error, damageMessage());
     if (p.sensorId.trimmed().isEmpty())
         return failed<qint64>(error, QCoreApplication::translate(
                                          "history", "the profile has no sensor id; the history "
@@ -136,19 +253,42 @@ std::optional<qint64> CalibrationHistory::add(const CalibrationProfile& p, QStri
             error, QCoreApplication::translate("history", "the profile names a parameter twice"));
 
     QSqlDatabase db = QSqlDatabase::database(m_connection, false);
-    if (!db.transaction())
-        return failed<qint64>(
-            error, QCoreApplication::translate("history", "cannot store the calibration: %1")
-                       .arg(describe(db.lastError())));
+    QString why;
+    // Under the store lock: two benches adding the same profile at once store it once.
+    if (!historyconnection::beginLocked(db, m_postgres, historyconnection::storeLock(), &why)) {
+        failure(why);
+        return failed<qint64>(error, damaged() ? damageMessage()
+                                               : QCoreApplication::translate(
+                                                     "history", "cannot store the calibration: %1")
+                                                     .arg(why));
+    }
     auto rollback = [&](const QString& message) {
         db.rollback();
-        return failed<qint64>(error, message);
+        failure(message);
+        return failed<qint64>(error, damaged() ? damageMessage() : message);
     };
     const QJsonValue passed = p.quality.value(QLatin1String("passed"));
     const QJsonValue residual = p.quality.value(QLatin1String("residual_rms_nT"));
     QSqlQuery q(db);
-    QString why;
     const QString what = QCoreApplication::translate("history", "cannot store the calibration");
+    // A profile is the same calibration when its JSON is: its creation time (to the second),
+    // sensor, fit and recording all agree. Its file and the history hold the same text.
+    const QString stored =
+        QString::fromUtf8(QJsonDocument(p.toJson()).toJson(QJsonDocument::Compact));
+    if (alreadyStored &&
+        !run(q,
+             QStringLiteral(
+                 "SELECT id FROM calibrations WHERE sensor_id = ? AND profile = ? " // notr
+                 "ORDER BY id LIMIT 1"),                                            // notr
+             {p.sensorId, stored}, what, &why))
+        return rollback(why);
+    if (alreadyStored && q.next()) {
+        const qint64 existing = q.value(0).toLongLong();
+        db.rollback();
+        if (alreadyStored)
+            *alreadyStored = true;
+        return existing;
+    }
     if (!run(q,
              QStringLiteral(
                  "INSERT INTO calibrations (sensor_id, created, operator_name, model, " // notr
@@ -156,8 +296,7 @@ std::optional<qint64> CalibrationHistory::add(const CalibrationProfile& p, QStri
              {p.sensorId, timeText(p.created), notNull(p.operatorName), notNull(p.model),
               passed.isBool() ? QVariant(passed.toBool() ? 1 : 0)
                               : QVariant(QMetaType::fromType<int>()),
-              number(residual.isDouble() ? residual.toDouble() : kNaN),
-              QString::fromUtf8(QJsonDocument(p.toJson()).toJson(QJsonDocument::Compact))},
+              number(residual.isDouble() ? residual.toDouble() : kNaN), stored},
              what, &why))
         return rollback(why);
     bool ok = false;
@@ -199,10 +338,12 @@ std::optional<std::vector<HistorySensor>> CalibrationHistory::sensors(QString* e
              QStringLiteral("SELECT sensor_id, COUNT(*), MAX(created) FROM calibrations " // notr
                             "GROUP BY sensor_id ORDER BY sensor_id"),                     // notr
              {}, QCoreApplication::translate("history", "cannot list the sensors"), &why))
-        return failed<Result>(error, why);
+        return failed<Result>(error, failure(why));
     Result result;
     while (q.next())
         result.push_back({q.value(0).toString(), q.value(1).toInt(), timeOf(q.value(2))});
+    if (const QString why = stopped(q); !why.isEmpty())
+        return failed<Result>(error, why);
     return result;
 }
 
@@ -223,7 +364,7 @@ std::optional<std::vector<HistoryEntry>> CalibrationHistory::list(const QString&
              QCoreApplication::translate("history", "cannot list the calibrations of %1")
                  .arg(sensorId),
              &why))
-        return failed<Result>(error, why);
+        return failed<Result>(error, failure(why));
     Result result;
     while (q.next()) {
         HistoryEntry e;
@@ -237,6 +378,8 @@ std::optional<std::vector<HistoryEntry>> CalibrationHistory::list(const QString&
         e.residualRmsNt = number(q.value(5));
         result.push_back(e);
     }
+    if (const QString why = stopped(q); !why.isEmpty())
+        return failed<Result>(error, why);
     return result;
 }
 
@@ -254,8 +397,11 @@ std::optional<CalibrationProfile> CalibrationHistory::profile(qint64 id, QString
     const QString select =
         QStringLiteral("SELECT created, profile FROM calibrations WHERE id = ?"); // notr
     if (!run(q, select, {id}, what, &why))
-        return failed<Result>(error, why);
-    if (!q.next())
+        return failed<Result>(error, failure(why));
+    if (!q.next() && q.lastError().isValid())
+        return failed<Result>(error,
+                              failure(QStringLiteral("%1: %2").arg(what, describe(q.lastError()))));
+    if (!q.isValid())
         return failed<Result>(
             error, QCoreApplication::translate("history", "there is no calibration %1 in the %2")
                        .arg(id)
@@ -280,7 +426,7 @@ std::optional<CalibrationProfile> CalibrationHistory::profile(qint64 id, QString
                  "SELECT name, value, sigma FROM parameters WHERE calibration_id = ? " // notr
                  "ORDER BY ordinal"),                                                  // notr
              {id}, what, &why))
-        return failed<Result>(error, why);
+        return failed<Result>(error, failure(why));
     QStringList names;
     std::vector<double> values, sigma;
     while (pq.next()) {
@@ -288,6 +434,10 @@ std::optional<CalibrationProfile> CalibrationHistory::profile(qint64 id, QString
         values.push_back(number(pq.value(1)));
         sigma.push_back(number(pq.value(2)));
     }
+    // Half a profile is no profile: it would be applied to a sensor.
+    if (pq.lastError().isValid())
+        return failed<Result>(
+            error, failure(QStringLiteral("%1: %2").arg(what, describe(pq.lastError()))));
     if (!names.isEmpty() || p->parameterNames.isEmpty()) {
         p->parameterNames = names;
         p->parameters = values;
@@ -309,7 +459,7 @@ std::optional<std::vector<ParameterChange>> CalibrationHistory::compare(qint64 i
         QSqlQuery q(db);
         if (!run(q, QStringLiteral("SELECT COUNT(*) FROM calibrations WHERE id = ?"), {id}, // notr
                  QCoreApplication::translate("history", "cannot compare"), &why))
-            return failed<Result>(error, why);
+            return failed<Result>(error, failure(why));
         if (!q.next() || q.value(0).toInt() == 0)
             return failed<Result>(error, QCoreApplication::translate(
                                              "history", "there is no calibration %1 in the %2")
@@ -325,7 +475,7 @@ std::optional<std::vector<ParameterChange>> CalibrationHistory::compare(qint64 i
              {idA, idB},
              QCoreApplication::translate("history", "cannot compare %1 and %2").arg(idA).arg(idB),
              &why))
-        return failed<Result>(error, why);
+        return failed<Result>(error, failure(why));
     Result result;
     while (q.next()) {
         ParameterChange c;
@@ -339,6 +489,8 @@ std::optional<std::vector<ParameterChange>> CalibrationHistory::compare(qint64 i
         c.changeSigmas = combined > 0.0 && std::isfinite(combined) ? c.change / combined : kNaN;
         result.push_back(c);
     }
+    if (const QString why = stopped(q); !why.isEmpty())
+        return failed<Result>(error, why);
     return result;
 }
 
@@ -361,11 +513,13 @@ std::optional<std::vector<DriftPoint>> CalibrationHistory::drift(const QString& 
             QCoreApplication::translate("history", "cannot read the drift of %1 of %2")
                 .arg(parameterName, sensorId),
             &why))
-        return failed<Result>(error, why);
+        return failed<Result>(error, failure(why));
     Result result;
     while (q.next())
         result.push_back(
             {q.value(0).toLongLong(), timeOf(q.value(1)), number(q.value(2)), number(q.value(3))});
+    if (const QString why = stopped(q); !why.isEmpty())
+        return failed<Result>(error, why);
     return result;
 }
 
@@ -385,10 +539,12 @@ std::optional<QStringList> CalibrationHistory::parameterNames(const QString& sen
              QCoreApplication::translate("history", "cannot list the parameters of %1")
                  .arg(sensorId),
              &why))
-        return failed<QStringList>(error, why);
+        return failed<QStringList>(error, failure(why));
     QStringList names;
     while (q.next())
         names << q.value(0).toString();
+    if (const QString why = stopped(q); !why.isEmpty())
+        return failed<QStringList>(error, why);
     return names;
 }
 

@@ -9,6 +9,8 @@
 #include <optional>
 #include <vector>
 
+class QSqlQuery;
+
 namespace magbench {
 
 /// One sensor in the history: how often it was calibrated and when last.
@@ -77,8 +79,28 @@ public:
     /// The same in English, for files and --json.
     QString descriptionEnglish() const { return m_descriptionEnglish; }
 
-    /// Stores a profile and its parameters in one transaction; the new calibration's id.
-    std::optional<qint64> add(const CalibrationProfile& profile, QString* error);
+    /// Whether the SQLite file is damaged: found by the integrity check on opening, or after an
+    /// error since. A damaged history is never written to, and what it reads may be incomplete.
+    bool damaged() const { return !m_damage.isEmpty(); }
+    /// What is damaged, in a sentence naming the file and how to recover; empty when sound.
+    QString damageMessage() const;
+    /// SQLite's full integrity check (PRAGMA integrity_check): the problems, at most 20, empty
+    /// when the file is sound; it sets damaged() either way. On PostgreSQL, whose server keeps
+    /// its own pages, the tables are read. Empty with a message when it cannot be checked.
+    std::optional<QStringList> check(QString* error);
+    /// A copy of the SQLite history, made while it is in use (VACUUM INTO), into a new file:
+    /// never over a file that is there, nor into the history itself. Of a damaged history it
+    /// copies what can still be read, when SQLite can (damaged() still says so).
+    bool backup(const QString& path, QString* error);
+
+    /// Stores a profile and its parameters in one transaction; the new calibration's id. Asked
+    /// `alreadyStored`, a profile already stored (the same sensor and the very same profile, as
+    /// `calibrate --out` filed it and as its file holds it: a profile has no id of its own, its
+    /// content is its identity) is not stored again: its id, and *alreadyStored true. Not asked,
+    /// every add stores (the window keeps each Save, and calibrate --out each run, even of one
+    /// calibration into two files within a second).
+    std::optional<qint64> add(const CalibrationProfile& profile, QString* error,
+                              bool* alreadyStored = nullptr);
     /// Every sensor, by id.
     std::optional<std::vector<HistorySensor>> sensors(QString* error) const;
     /// A sensor's calibrations, oldest first.
@@ -95,8 +117,18 @@ public:
     std::optional<QStringList> parameterNames(const QString& sensorId, QString* error) const;
 
 private:
+    /// After a statement failed: an SQLite file is checked again, and damaged() says what the
+    /// check found. The message, unchanged.
+    QString failure(const QString& why) const;
+    /// After the rows of a query: empty when it read them all, or stopped at damage (kept in
+    /// damaged(), the rows read so far stand); else what stopped it.
+    QString stopped(const QSqlQuery& q) const;
+
     QString m_connection; ///< the QSqlDatabase connection name, unique per instance
     QString m_description, m_descriptionEnglish;
+    bool m_postgres = false;
+    QString m_file;           ///< the SQLite file, absolute; empty for PostgreSQL
+    mutable QString m_damage; ///< what the integrity check found; empty when sound
 };
 
 } // namespace magbench

@@ -214,6 +214,7 @@ std::optional<Opened> openSqlite(const QString& name, const QString& path, bool 
             .arg(shown);
     opened.description = description.shown;
     opened.descriptionEnglish = description.english;
+    opened.file = fi.absoluteFilePath();
     if (!addDriver(name, QStringLiteral("QSQLITE"), QStringLiteral("libqt6sql6-sqlite"), error))
         return std::nullopt;
     {
@@ -229,6 +230,11 @@ std::optional<Opened> openSqlite(const QString& name, const QString& path, bool 
     return opened;
 }
 
+/// The advisory locks of PostgreSQL (any 64-bit number, agreed by every MagBench): "MagBench"
+/// in ASCII, and one more for storing a calibration.
+constexpr qint64 kSchemaLock = 0x4d616742656e6368LL;
+constexpr qint64 kStoreLock = kSchemaLock + 1;
+
 /// A schema statement: not prepared, because PostgreSQL cannot PREPARE DDL; it carries no values.
 bool runDdl(QSqlQuery& q, const QString& sql, QString* error)
 {
@@ -239,16 +245,52 @@ bool runDdl(QSqlQuery& q, const QString& sql, QString* error)
     return true;
 }
 
+/// Whether the schema is there at this version, read without writing (a history that cannot be
+/// written is still read); empty with *error when it is of a newer MagBench or cannot be read.
+std::optional<bool> schemaIsCurrent(QSqlDatabase db, bool postgres, QString* error)
+{
+    QSqlQuery q(db);
+    QString why;
+    const QString exists =
+        postgres ? QStringLiteral("SELECT to_regclass('schema_version') IS NOT NULL")  // notr
+                 : QStringLiteral("SELECT COUNT(*) FROM sqlite_master "                // notr
+                                  "WHERE type = 'table' AND name = 'schema_version'"); // notr
+    if (!run(q, exists, {}, QCoreApplication::translate("history", "cannot read the schema"), &why))
+        return failed<bool>(error, why);
+    if (!q.next() || !q.value(0).toBool())
+        return false;
+    if (!run(q, QStringLiteral("SELECT MAX(version) FROM schema_version"), {}, // notr
+             QCoreApplication::translate("history", "cannot read the schema version"), &why))
+        return failed<bool>(error, why);
+    const QVariant version = q.next() ? q.value(0) : QVariant();
+    if (!version.isNull() && version.toInt() > kSchemaVersion)
+        return failed<bool>(error, QCoreApplication::translate(
+                                       "history", "it was written by a newer MagBench (schema "
+                                                  "version %1; this one reads up to %2)")
+                                       .arg(version.toInt())
+                                       .arg(kSchemaVersion));
+    return !version.isNull() && version.toInt() == kSchemaVersion;
+}
+
+/// Creates (or brings up to date) the schema, under the schema lock: benches that open a new
+/// shared database at once wait for the first one, then find its tables. Without the lock two
+/// `CREATE TABLE IF NOT EXISTS` race in PostgreSQL ("duplicate key … pg_type_typname_nsp_index").
 bool createSchema(QSqlDatabase db, bool postgres, QString* error)
 {
-    if (!db.transaction())
-        return setError(error, describe(db.lastError()));
+    QString why;
+    const auto current = schemaIsCurrent(db, postgres, &why);
+    if (!current)
+        return setError(error, why);
+    if (*current)
+        return true;
+    if (!beginLocked(db, postgres, kSchemaLock, &why))
+        return setError(
+            error, QCoreApplication::translate("history", "cannot create the tables: %1").arg(why));
     auto rollback = [&](const QString& message) {
         db.rollback();
         return setError(error, message);
     };
     QSqlQuery q(db);
-    QString why;
     if (!runDdl(q,
                 QStringLiteral(
                     "CREATE TABLE IF NOT EXISTS schema_version (version INTEGER NOT NULL)"), // notr
@@ -327,12 +369,77 @@ std::optional<Opened> open(const QString& name, const QString& spec, const QStri
                            : openSqlite(name, s.isEmpty() ? defaultPath : s, s.isEmpty(), error);
     if (!opened)
         return std::nullopt;
+    // A damaged file is opened for reading what can still be read, and never written to: not
+    // even a schema goes into it.
+    if (!postgres)
+        opened->damage =
+            integrityProblems(QSqlDatabase::database(name, false), true).join(QStringLiteral("; "));
     QString why;
-    if (!createSchema(QSqlDatabase::database(name, false), postgres, &why)) {
+    if (opened->damage.isEmpty() &&
+        !createSchema(QSqlDatabase::database(name, false), postgres, &why)) {
         remove(name);
         return failed<Opened>(error, QStringLiteral("%1: %2").arg(opened->description, why));
     }
     return opened;
+}
+
+QStringList integrityProblems(QSqlDatabase db, bool quick)
+{
+    QSqlQuery q(db);
+    // At most 20 problems: a badly damaged file has thousands, and one says enough.
+    // A check that cannot run for damage is damage; one kept out by a lock (another bench
+    // writing) finds nothing, and the statements after it meet the lock themselves.
+    if (!q.exec(quick ? QStringLiteral("PRAGMA quick_check(20)")       // notr
+                      : QStringLiteral("PRAGMA integrity_check(20)"))) // notr
+        return isDamage(q.lastError()) ? QStringList{describe(q.lastError())} : QStringList();
+    QStringList problems;
+    while (q.next()) {
+        // A problem may span lines, under a "*** in database main ***" heading: one line each.
+        for (const QString& line : q.value(0).toString().split(QLatin1Char('\n'))) {
+            const QString text = line.trimmed();
+            if (!text.isEmpty() && !text.startsWith(QLatin1String("***")))
+                problems << text;
+        }
+    }
+    if (problems == QStringList{QStringLiteral("ok")}) // notr
+        return {};
+    if (problems.isEmpty())
+        problems << QCoreApplication::translate("history", "the integrity check gave no answer");
+    return problems;
+}
+
+bool isDamage(const QSqlError& e)
+{
+    // SQLITE_CORRUPT, SQLITE_NOTADB, or their text.
+    return e.nativeErrorCode() == "11" || e.nativeErrorCode() == "26" ||
+           e.databaseText().contains(QLatin1String("malformed"), Qt::CaseInsensitive) ||
+           e.text().contains(QLatin1String("malformed"), Qt::CaseInsensitive);
+}
+
+bool beginLocked(QSqlDatabase db, bool postgres, qint64 lock, QString* error)
+{
+    QSqlQuery q(db);
+    if (!postgres) {
+        // IMMEDIATE: the write lock now (waiting out another writer for the busy timeout), not
+        // at the first write, where two readers turning writers would deadlock and fail at once.
+        if (!q.exec(QStringLiteral("BEGIN IMMEDIATE"))) // notr
+            return setError(error, describe(q.lastError()));
+        return true;
+    }
+    if (!db.transaction())
+        return setError(error, describe(db.lastError()));
+    // Held to the end of the transaction; every other MagBench waits for it.
+    if (!run(q, QStringLiteral("SELECT pg_advisory_xact_lock(?)"), {lock}, // notr
+             QCoreApplication::translate("history", "cannot lock the history"), error)) {
+        db.rollback();
+        return false;
+    }
+    return true;
+}
+
+qint64 storeLock()
+{
+    return kStoreLock;
 }
 
 void remove(const QString& name)
@@ -350,6 +457,9 @@ QString describe(const QSqlError& e)
         text = e.text().trimmed();
     if (text.isEmpty())
         text = e.driverText().trimmed();
+    // libpq's text runs over lines ("…failed: Connection refused\n\tIs the server running…"):
+    // a message is one line.
+    text = text.simplified();
     // SQLITE_BUSY / SQLITE_LOCKED, or their text.
     if (e.nativeErrorCode() == "5" || e.nativeErrorCode() == "6" ||
         text.contains(QLatin1String("locked"), Qt::CaseInsensitive))
@@ -361,6 +471,9 @@ QString describe(const QSqlError& e)
         text.contains(QLatin1String("read-only"), Qt::CaseInsensitive))
         return QCoreApplication::translate("history", "the database cannot be written (%1)")
             .arg(text);
+    if (e.nativeErrorCode() == "11" ||
+        text.contains(QLatin1String("malformed"), Qt::CaseInsensitive))
+        return QCoreApplication::translate("history", "the database is damaged (%1)").arg(text);
     if (text.contains(QLatin1String("not a database"), Qt::CaseInsensitive))
         return QCoreApplication::translate("history",
                                            "the file is not a MagBench history database (%1)")

@@ -1,6 +1,7 @@
 #include "SessionStore.h"
 
 #include "io/AtomicFile.h"
+#include "io/OutputGuard.h"
 
 #include <QCoreApplication>
 #include <QCryptographicHash>
@@ -30,8 +31,9 @@ qint64 folderBytes(const QString& folder)
 
 std::optional<QJsonObject> readManifest(const QString& folder)
 {
-    QFile f(QDir(folder).filePath(SessionStore::kManifestName));
-    if (!f.open(QIODevice::ReadOnly) || f.size() > 1 << 20)
+    const QString path = QDir(folder).filePath(SessionStore::kManifestName);
+    QFile f(path);
+    if (!inputRefusal(path).isEmpty() || !f.open(QIODevice::ReadOnly) || f.size() > 1 << 20)
         return std::nullopt;
     const QJsonDocument doc = QJsonDocument::fromJson(f.readAll());
     if (!doc.isObject())

@@ -1,6 +1,7 @@
 #include "CsvTable.h"
 
 #include "AxisNames.h"
+#include "OutputGuard.h"
 #include "SafeText.h"
 
 #include <QCoreApplication>
@@ -513,6 +514,10 @@ std::optional<CsvTable> read(const QString& path, QString* error)
     }
     if (!info.exists()) {
         setError(error, QCoreApplication::translate("csv", "%1: no such file").arg(path));
+        return std::nullopt;
+    }
+    if (const QString why = inputRefusal(path); !why.isEmpty()) {
+        setError(error, why);
         return std::nullopt;
     }
     QFile file(path);

@@ -1,5 +1,7 @@
 #include "OutputGuard.h"
 
+#include "Limits.h"
+
 #include <QCoreApplication>
 #include <QDir>
 #include <QFile>
@@ -12,7 +14,7 @@
 namespace magbench {
 namespace {
 
-constexpr qint64 kMaxProfileBytes = 16 << 20; ///< CalibrationProfile::load's own bound
+constexpr qint64 kMaxProfileBytes = limits::kMaxProfileBytes;
 
 struct Identity
 {
@@ -68,6 +70,16 @@ QString recordingOf(const QString& path)
 
 } // namespace
 
+QString inputRefusal(const QString& path)
+{
+    const Identity in = identity(path);
+    if (!in.exists || S_ISREG(in.mode) || S_ISDIR(in.mode))
+        return {}; // the reader says "no such file" / "a folder" in its own words
+    return tr("%1 is not a regular file (a pipe, device or socket): it is not read, as it may "
+              "never end or never begin; save the stream to a file first (magbench-cli record)")
+        .arg(path);
+}
+
 QString unusedPath(const QString& path)
 {
     if (!QFileInfo::exists(path))
@@ -87,7 +99,7 @@ bool isSqliteFile(const QString& path)
     QFile f(path);
     if (!QFileInfo(path).isFile() || !f.open(QIODevice::ReadOnly))
         return false;
-    return f.read(16) == QByteArrayView("SQLite format 3\0", 16);
+    return f.read(16) == QByteArrayView("SQLite format 3\0", 16); // notr
 }
 
 bool isProfileFile(const QString& path)

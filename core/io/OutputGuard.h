@@ -26,6 +26,12 @@ struct OutputRequest
 /// Empty when `request.path` may be written; otherwise why not, in words that name the file.
 QString outputRefusal(const OutputRequest& request);
 
+/// The guard of every file MagBench reads (recordings, profiles): empty when `path` is a regular
+/// file, else why it is not read. A pipe, a device or a socket is refused before it is opened
+/// (opening a FIFO with no writer blocks; one fed for ever has no end), so no reader waits on
+/// one and none grows without a bound.
+QString inputRefusal(const QString& path);
+
 /// `path` when nothing is there, else the first free of NAME_2.EXT, NAME_3.EXT, …: what a
 /// proposal offers instead of a file that exists.
 QString unusedPath(const QString& path);

@@ -6,7 +6,13 @@ bool isControl(QChar c)
 {
     const char16_t u = c.unicode();
     return (u < 0x80 && isControlByte(static_cast<unsigned char>(u))) || (u >= 0x80 && u <= 0x9f) ||
-           u == 0x2028 || u == 0x2029;
+           u == 0x2028 || u == 0x2029 || isBidiControl(c);
+}
+
+bool isBidiControl(QChar c)
+{
+    const char16_t u = c.unicode();
+    return (u >= 0x202a && u <= 0x202e) || (u >= 0x2066 && u <= 0x2069);
 }
 
 bool hasControl(const QString& text)

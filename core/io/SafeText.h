@@ -16,8 +16,12 @@ constexpr bool isControlByte(unsigned char b)
 {
     return b < 0x20 || b == 0x7f;
 }
-/// True for a character that starts or ends lines or controls a terminal: C0 controls, DEL, the
-/// C1 controls, and the Unicode line and paragraph separators.
+/// The bidirectional embeddings, overrides and isolates (U+202A–202E, U+2066–2069): they turn
+/// the order text is shown in round, so that what a compiler reads is not what a reviewer sees.
+bool isBidiControl(QChar c);
+/// True for a character that starts or ends lines, controls a terminal or turns the writing
+/// direction: C0 controls, DEL, the C1 controls, the Unicode line and paragraph separators, and
+/// the bidirectional controls.
 bool isControl(QChar c);
 /// Whether the text holds any such character (for refusing it at entry).
 bool hasControl(const QString& text);

@@ -93,6 +93,25 @@ std::optional<double> medianMagnitude(const std::vector<Eigen::Vector3d>& sample
     return m[m.size() / 2];
 }
 
+QString implausibleMagnitude(const QString& source, const InputUnits& units,
+                             const std::vector<Eigen::Vector3d>& samplesNt)
+{
+    const std::optional<double> middle = medianMagnitude(samplesNt);
+    if (!middle || (*middle >= limits::kMinMedianNt && *middle <= limits::kMaxMedianNt))
+        return {};
+    QString text = QCoreApplication::translate("calibration",
+                                               "%1: in %2 the median magnitude is %3 nT, which no "
+                                               "magnetometer on a bench measures (%4 to %5 nT): "
+                                               "the units are wrong; give --units")
+                       .arg(source, units.name)
+                       .arg(*middle, 0, 'g', 3)
+                       .arg(limits::kMinMedianNt)
+                       .arg(limits::kMaxMedianNt, 0, 'g', 3);
+    if (units.guessed && !units.note.isEmpty())
+        text += QStringLiteral(" (") + units.note + QLatin1Char(')');
+    return text;
+}
+
 std::optional<InputUnits> guess(const std::vector<Eigen::Vector3d>& raw, QString* error)
 {
     const std::optional<double> middle = medianMagnitude(raw);

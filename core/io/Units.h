@@ -32,6 +32,12 @@ bool valid(const QString& spec, QString* error);
 /// The median of the samples' magnitudes (computed without overflow or underflow); none for no
 /// samples.
 std::optional<double> medianMagnitude(const std::vector<Eigen::Vector3d>& samples);
+/// The one units check of every reader of samples (calibrate, apply, shake, the window): a
+/// message when the samples in nT are no magnetometer's (median magnitude below
+/// limits::kMinMedianNt or above kMaxMedianNt: the units are wrong), else empty. `source`
+/// names the file.
+QString implausibleMagnitude(const QString& source, const InputUnits& units,
+                             const std::vector<Eigen::Vector3d>& samplesNt);
 /// Guesses from the median magnitude, assuming an Earth-like field of 20–70 µT plus hard iron.
 std::optional<InputUnits> guess(const std::vector<Eigen::Vector3d>& raw, QString* error);
 

@@ -3,6 +3,7 @@
 #include "calibration/Calibration.h"
 #include "calibration/ModelChoice.h"
 #include "io/AtomicFile.h"
+#include "io/OutputGuard.h"
 #include "io/SafeText.h"
 #include "io/Units.h"
 
@@ -288,10 +289,21 @@ std::optional<CalibrationProfile> CalibrationProfile::fromJson(const QJsonObject
                               .arg(QLatin1String(key)));
     }
     p.operatorName = o.value("operator").toString();
-    if (safetext::hasControl(p.operatorName))
-        return refuse(
-            QCoreApplication::translate("profile", "\"operator\" holds control characters"));
     p.recording = o.value("recording").toString();
+    // No text of a profile starts a line, ends one or turns the writing direction round where
+    // it is shown or written (history, certificate, a C header): docs/profile-format.md.
+    const std::pair<const char*, const QString*> texts[] = {
+        {"operator", &p.operatorName},
+        {"recording", &p.recording},
+        {"reference_source", &p.referenceSource},
+        {"software", &p.software},
+        {"input_units.name", &p.inputUnits}};
+    for (const auto& [key, text] : texts) {
+        if (safetext::hasControl(*text))
+            return refuse(
+                QCoreApplication::translate("profile", "\"%1\" holds control characters")
+                    .arg(QLatin1String(key)));
+    }
     // Older profiles name no checksum: it stays empty.
     p.recordingSha256 = o.value("recording_sha256").toString();
     if (!p.recordingSha256.isEmpty() &&
@@ -372,9 +384,10 @@ QString CalibrationProfile::implausible() const
                                            "input_units.nT_per_unit must be a number from %1 to %2")
             .arg(kMinNtPerUnit)
             .arg(kMaxNtPerUnit, 0, 'g', 3);
-    if (!(referenceFieldNt > 0.0 && referenceFieldNt <= kMaxFieldNt))
-        return QCoreApplication::translate(
-                   "profile", "reference_field_nT must be a positive number up to %1 nT")
+    if (!(referenceFieldNt >= limits::kMinFieldNt && referenceFieldNt <= kMaxFieldNt))
+        return QCoreApplication::translate("profile",
+                                           "reference_field_nT must be a number from %1 to %2 nT")
+            .arg(limits::kMinFieldNt)
             .arg(kMaxFieldNt, 0, 'g', 3);
     for (std::size_t i = 0; i < parameters.size(); ++i) {
         if (std::isfinite(parameters[i]) && std::abs(parameters[i]) > kMaxOffsetNt)
@@ -388,10 +401,22 @@ QString CalibrationProfile::implausible() const
 
 std::optional<CalibrationProfile> CalibrationProfile::load(const QString& path, QString* error)
 {
+    if (const QString why = inputRefusal(path); !why.isEmpty()) {
+        setError(error, why);
+        return std::nullopt;
+    }
     QFile f(path);
     if (!f.open(QIODevice::ReadOnly)) {
         setError(error, QCoreApplication::translate("profile", "%1: cannot be read (%2)")
                             .arg(path, f.errorString()));
+        return std::nullopt;
+    }
+    if (f.size() > kMaxFileBytes) { // a profile is a few kB; no reader takes gigabytes
+        setError(error, QCoreApplication::translate(
+                            "profile", "%1: %2 MB is not a calibration profile (at most %3 MB)")
+                            .arg(path)
+                            .arg(f.size() >> 20)
+                            .arg(kMaxFileBytes >> 20));
         return std::nullopt;
     }
     QJsonParseError pe;

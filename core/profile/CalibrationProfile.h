@@ -28,6 +28,7 @@ struct CalibrationProfile
     static constexpr double kMinNtPerUnit = limits::kMinNtPerUnit; ///< units of the raw input
     static constexpr double kMaxNtPerUnit = limits::kMaxNtPerUnit;
     static constexpr double kMaxFieldNt = limits::kMaxFieldNt; ///< the reference field
+    static constexpr qint64 kMaxFileBytes = limits::kMaxProfileBytes;
 
     QString sensorId;
     QString operatorName; ///< who calibrated; empty when not given
