@@ -96,7 +96,7 @@ void drawStats(Canvas& c, const QRectF& r, const ShakeStats& raw, const ShakeSta
     {
         QString label;
         double raw, corrected;
-        bool pairs = false; ///< the number of pairs in the raw column
+        bool pairs = false;     ///< the number of pairs in the raw column
         bool shakeLine = false; ///< a shake figure: no ratio from too few pairs
     };
     const double none = std::nan("");
@@ -364,9 +364,9 @@ void drawMeasurementsPage(Canvas& c, const CertificateInput& input)
     shakeSpec.x1 = x1;
     shakeSpec.yFromZero = true;
     // The largest shake per column: raw as a tinted area, corrected as a line over it.
-    const QString ratio =
-        figure.ratio && figure.enoughPairs() ? QString::number(*figure.ratio, 'g', 3)
-                                             : QStringLiteral("—");
+    const QString ratio = figure.ratio && figure.enoughPairs()
+                              ? QString::number(*figure.ratio, 'g', 3)
+                              : QStringLiteral("—");
     shakeSpec.caption =
         !figure.valid() ? QCoreApplication::translate(
                               "certificate", "no shake error: no pairs of samples a 1° turn apart")

@@ -351,8 +351,7 @@ private Q_SLOTS:
                                      "--no-history", "--out",          target};
         auto r = cli(failing);
         QCOMPARE(r.code, 2);
-        QVERIFY2(r.err.contains("is an existing calibration profile") &&
-                     r.err.contains("--force"),
+        QVERIFY2(r.err.contains("is an existing calibration profile") && r.err.contains("--force"),
                  r.err.constData());
         QCOMPARE(readAll(target), before);
         r = cli(failing + QStringList{"--force"});

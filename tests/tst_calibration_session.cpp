@@ -57,7 +57,8 @@ private Q_SLOTS:
         }
         // Two in the same second get folders of their own.
         const QString twin = store.create("simulated", t0, &error);
-        QVERIFY(!twin.isEmpty() && QFileInfo(twin).absolutePath() != QFileInfo(csv[0]).absolutePath());
+        QVERIFY(!twin.isEmpty() &&
+                QFileInfo(twin).absolutePath() != QFileInfo(csv[0]).absolutePath());
         QVERIFY(QDir(QFileInfo(twin).absolutePath()).removeRecursively());
 
         auto sessions = store.list();
@@ -74,7 +75,8 @@ private Q_SLOTS:
         QVERIFY(!store.find(m_dir.filePath("elsewhere/session.csv")));
         // A limit of 250 kB: the oldest saved goes first, then the next saved; no unsaved one.
         PruneResult r = store.prune(250000, csv[3]);
-        QVERIFY2(r.removed.size() == 2, qPrintable(r.removed.join(" ") + " " + QString::number(r.totalBytes)));
+        QVERIFY2(r.removed.size() == 2,
+                 qPrintable(r.removed.join(" ") + " " + QString::number(r.totalBytes)));
         QCOMPARE(r.removed[0], QFileInfo(csv[0]).absolutePath());
         QCOMPARE(r.removed[1], QFileInfo(csv[2]).absolutePath());
         QVERIFY(QFile::exists(csv[1]) && QFile::exists(csv[3]));
@@ -102,9 +104,8 @@ private Q_SLOTS:
         writeFile(path, "t,x,y,z\n1,2,3,4\n5,6,7,8\n");
         QString error;
         const QString whole = fileSha256(path, -1, &error);
-        QCOMPARE(whole, QString::fromLatin1(QCryptographicHash::hash(
-                                                "t,x,y,z\n1,2,3,4\n5,6,7,8\n",
-                                                QCryptographicHash::Sha256)
+        QCOMPARE(whole, QString::fromLatin1(QCryptographicHash::hash("t,x,y,z\n1,2,3,4\n5,6,7,8\n",
+                                                                     QCryptographicHash::Sha256)
                                                 .toHex()));
         QCOMPARE(fileSha256(path, 16, &error),
                  QString::fromLatin1(
@@ -119,8 +120,8 @@ private Q_SLOTS:
     {
         CalibrationSession none;
         QVERIFY(!none.unsaved());
-        CalibrationSession live = CalibrationSession::live(CalibrationSession::Source::Port,
-                                                           "/dev/ttyUSB0", knownField(), "/x/session.csv");
+        CalibrationSession live = CalibrationSession::live(
+            CalibrationSession::Source::Port, "/dev/ttyUSB0", knownField(), "/x/session.csv");
         QVERIFY(!live.unsaved()); // nothing collected yet
         live.collection().addSample(0.0, Eigen::Vector3d(50000, 0, 0));
         QVERIFY(live.unsaved()); // a collection, not a calibration

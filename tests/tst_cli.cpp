@@ -296,8 +296,9 @@ private Q_SLOTS:
         QFETCH(QStringList, fault);
         QFETCH(int, code);
         QFETCH(QString, says);
-        const QString profile = m_dir.filePath(QStringLiteral("write-%1.json").arg(
-            QString::fromLatin1(QTest::currentDataTag()).replace(' ', '-').remove(',')));
+        const QString profile = m_dir.filePath(
+            QStringLiteral("write-%1.json")
+                .arg(QString::fromLatin1(QTest::currentDataTag()).replace(' ', '-').remove(',')));
         const Run cal =
             cli({"calibrate",
                  MAGBENCH_SOURCE_DIR "/tests/data/sunsided_set2_full_sphere_hmc5883l_gauss.csv",

@@ -265,15 +265,22 @@ private Q_SLOTS:
         QVERIFY2(r.code == 0, r.err.constData());
         QCOMPARE(json(r)["calibrations"].toArray().size(), 30);
         QCOMPARE(quickCheck(copy), QString("ok"));
-        // Never over a file that is there, the history itself least of all.
+        // Never over a file that is there, a database (the history itself least of all): the
+        // output guard of every command says so first; any other file that is there, the
+        // backup itself refuses.
         const QByteArray copied = sha256(copy);
         r = cli({"history", "backup", copy, "--db", db});
-        QCOMPARE(r.code, 1);
-        QVERIFY2(r.err.contains("already exists"), r.err.constData());
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.err.contains("is a database (SQLite)"), r.err.constData());
         QCOMPARE(sha256(copy), copied);
         r = cli({"history", "backup", db, "--db", db});
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.err.contains("is the calibration history database"), r.err.constData());
+        const QString other = m_dir.filePath("notes.txt");
+        QVERIFY(QFile(other).open(QIODevice::WriteOnly));
+        r = cli({"history", "backup", other, "--db", db});
         QCOMPARE(r.code, 1);
-        QVERIFY2(r.err.contains("the history itself"), r.err.constData());
+        QVERIFY2(r.err.contains("already exists"), r.err.constData());
 
         // 200 random bytes past page 1 (the schema), at a place chosen by a fixed seed, until
         // SQLite's own check finds the damage.

@@ -16,9 +16,9 @@
 #include "history/SessionStore.h"
 #include "io/RecordingCsv.h"
 #include "model/PaperParams.h"
+#include "profile/CalibrationProfile.h"
 #include "sim/Simulator.h"
 #include "sim/Trajectory.h"
-#include "profile/CalibrationProfile.h"
 
 #include <QDate>
 #include <QDialogButtonBox>
@@ -33,8 +33,8 @@
 #include <QProgressDialog>
 #include <QPushButton>
 #include <QRadioButton>
-#include <QScrollArea>
 #include <QScreen>
+#include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTableWidget>
@@ -582,8 +582,9 @@ private Q_SLOTS:
         SimulatorConfig config;
         config.params = PaperParams::paperTrue();
         QString error;
-        QVERIFY2(recordingcsv::write(csv, Simulator(config).run(trajectory::sphere(400, 3)), &error),
-                 qPrintable(error));
+        QVERIFY2(
+            recordingcsv::write(csv, Simulator(config).run(trajectory::sphere(400, 3)), &error),
+            qPrintable(error));
         calibrate(b.window, csv);
         QTest::qWait(300);
         QVERIFY(!b.window.shakeFigure().valid());

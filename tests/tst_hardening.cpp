@@ -87,8 +87,9 @@ class TestHardening : public QObject
                                                 .arg(code)
                                                 .arg(QString::fromUtf8(said))));
         for (const QString& w : words)
-            QVERIFY2(said.contains(w.toUtf8()),
-                     qPrintable(QStringLiteral("\"%1\" not in: %2").arg(w, QString::fromUtf8(said))));
+            QVERIFY2(
+                said.contains(w.toUtf8()),
+                qPrintable(QStringLiteral("\"%1\" not in: %2").arg(w, QString::fromUtf8(said))));
         for (const QString& w : absent)
             QVERIFY2(!said.contains(w.toUtf8()),
                      qPrintable(QStringLiteral("\"%1\" in: %2").arg(w, QString::fromUtf8(said))));
@@ -124,7 +125,8 @@ private Q_SLOTS:
             if (f.size() < 3)
                 continue;
             for (int k = 0; k < 3; ++k)
-                counts += QByteArray::number(qRound(f[k].toDouble() * 1090.0)) + (k < 2 ? "," : "\n");
+                counts +=
+                    QByteArray::number(qRound(f[k].toDouble() * 1090.0)) + (k < 2 ? "," : "\n");
         }
         testsupport::writeFile(path("hmc5883l-counts.csv"), counts);
         // A sweep's first ten samples (8 pairs a 1° turn apart), and one sample four times.
@@ -145,8 +147,8 @@ private Q_SLOTS:
         QTest::addColumn<int>("code");
         QTest::addColumn<QStringList>("words");
         QTest::addColumn<QString>("holds"); ///< in what serve-sim says the device stored
-        const QStringList quick{"--attempts", "2", "--timeout-ms", "1500", "--listen-ms", "0",
-                                "--settle-ms", "800"};
+        const QStringList quick{"--attempts",  "2", "--timeout-ms", "1500",
+                                "--listen-ms", "0", "--settle-ms",  "800"};
         QTest::newRow("1: new Cal1:, a reboot, the old values")
             << QStringList{"--fault", "reboot"} << quick << 4
             << QStringList{"Not confirmed", "sends: 2",
@@ -157,8 +159,8 @@ private Q_SLOTS:
             << QStringList{"Not confirmed", "Cal1: ×4 (the latest: "} << QString();
         QTest::newRow("1: the Cal1 half on one attempt, the Cal2 half on the next")
             << QStringList{"--fault", "split"} << quick << 4
-            << QStringList{"Not confirmed", "sends: 2", "Cal1: ×2 (the latest: ",
-                           "Cal2: ×2 (the latest matching)"}
+            << QStringList{"Not confirmed", "sends: 2",
+                           "Cal1: ×2 (the latest: ", "Cal2: ×2 (the latest matching)"}
             << QString();
         QTest::newRow("1: the new pair, a reboot, the old values (NXP's loop)")
             << QStringList{"--fault", "reboot", "--echo", "nxp", "--loop-ms", "5"}
@@ -174,8 +176,7 @@ private Q_SLOTS:
             << QStringList{"--echo", "nxp", "--loop-ms", "5"} << QStringList{} << 0
             << QStringList{"Confirmed", "Its next Cal1:/Cal2: echo said the same"} << QString();
         QTest::newRow("5: the accelerometer and gyro offsets it echoed are kept")
-            << QStringList{"--echo", "nxp", "--loop-ms", "5", "--imu-offsets"} << QStringList{}
-            << 0
+            << QStringList{"--echo", "nxp", "--loop-ms", "5", "--imu-offsets"} << QStringList{} << 0
             << QStringList{"Confirmed", "kept as it echoed them (0.012, -0.034, 0.056 / 0.500, "
                                         "-0.250, 0.125)"}
             << QString("accelerometer offsets (0.012, -0.034, 0.056), gyro offsets (0.5, -0.25, "
@@ -186,8 +187,8 @@ private Q_SLOTS:
             << QString("accelerometer offsets (0, 0, 0)");
         QTest::newRow("12: an echo that comes after a send again")
             << QStringList{"--fault", "late", "--echo-delay-ms", "2200"}
-            << QStringList{"--attempts", "3", "--timeout-ms", "1500", "--listen-ms", "0",
-                           "--settle-ms", "300"}
+            << QStringList{"--attempts",  "3", "--timeout-ms", "1500",
+                           "--listen-ms", "0", "--settle-ms",  "300"}
             << 0
             << QStringList{"s after it was first sent", "of 2 sends",
                            "may have stored the same packet up to 2 times"}
@@ -208,7 +209,8 @@ private Q_SLOTS:
         QProcess served;
         QStringList args{"serve-sim", "--rate", "50"};
         if (!device.contains("--seconds"))
-            args << "--seconds" << "60";
+            args << "--seconds"
+                 << "60";
         served.start(QStringLiteral(MAGBENCH_CLI), args + device);
         QVERIFY(served.waitForReadyRead(10000));
         const QString port = QString::fromUtf8(served.readLine()).trimmed();
@@ -238,8 +240,8 @@ private Q_SLOTS:
         };
         row("report --pdf onto its profile", {"report", "{profile}", "--pdf", "{profile}"}, 2,
             "is the input", "{profile}");
-        row("report --pdf onto the profile's recording",
-            {"report", "{profile}", "--pdf", "{good}"}, 2, "would be replaced", "{good}");
+        row("report --pdf onto the profile's recording", {"report", "{profile}", "--pdf", "{good}"},
+            2, "would be replaced", "{good}");
         row("report --pdf onto a history database", {"report", "{profile}", "--pdf", "{db}"}, 2,
             "database", "{db}");
         row("calibrate --out onto a history database",
@@ -247,9 +249,9 @@ private Q_SLOTS:
         row("calibrate --out onto the default database",
             {"calibrate", "{good}", "--no-history", "--out", "{default-db}"}, 2,
             "calibration history database", "{default-db}");
-        row("calibrate --out onto a profile", {"calibrate", "{good}", "--no-history", "--out",
-                                               "{dir}/copy.json"},
-            2, "existing calibration profile", "{dir}/copy.json");
+        row("calibrate --out onto a profile",
+            {"calibrate", "{good}", "--no-history", "--out", "{dir}/copy.json"}, 2,
+            "existing calibration profile", "{dir}/copy.json");
         row("export --out onto a history database",
             {"export", "{profile}", "--format", "json", "--out", "{db}"}, 2, "database", "{db}");
         row("export --out onto another profile",
@@ -263,9 +265,9 @@ private Q_SLOTS:
             2, "existing calibration profile", "{dir}/copy.json");
         row("apply --out onto its profile", {"apply", "{profile}", "{good}", "--out", "{profile}"},
             2, "is the input", "{profile}");
-        row("apply --out onto a profile", {"apply", "{profile}", "{good}", "--out",
-                                           "{dir}/copy.json"},
-            2, "existing calibration profile", "{dir}/copy.json");
+        row("apply --out onto a profile",
+            {"apply", "{profile}", "{good}", "--out", "{dir}/copy.json"}, 2,
+            "existing calibration profile", "{dir}/copy.json");
         row("demo --out onto a profile", {"demo", "--out", "{dir}/copy.json"}, 2,
             "existing calibration profile", "{dir}/copy.json");
         row("calibrate --out a folder", {"calibrate", "{good}", "--no-history", "--out", "{dir}"},
@@ -336,8 +338,8 @@ private Q_SLOTS:
              "the input units are wrong"},
             {"Verdict: PASS"});
         row("11: a bidirectional override in --sensor-id", {},
-            {"calibrate", "{good}", "--no-history", "--sensor-id", QString("SN-1\u202e"),
-             "--out", "{dir}/bidi.json"},
+            {"calibrate", "{good}", "--no-history", "--sensor-id", QString("SN-1\u202e"), "--out",
+             "{dir}/bidi.json"},
             2, {"control character"});
         for (const char* key : {"reference_source", "recording", "software", "input_units.name"}) {
             const QByteArray name = QByteArray("11: a line end in ") + key;

@@ -66,8 +66,8 @@ ConnectionPanel::ConnectionPanel(QWidget* parent)
                             "first lines"));
     // Plain text only: it goes into firmware files and certificates (safetext::isControl's set:
     // no line end, no escape, no turn of the writing direction).
-    const QRegularExpression plain(QStringLiteral(
-        "[^\\x{0}-\\x{1f}\\x{7f}-\\x{9f}\\x{2028}\\x{2029}\\x{202a}-\\x{202e}\\x{2066}-\\x{2069}]*"));
+    const QRegularExpression plain(QStringLiteral("[^\\x{0}-\\x{1f}\\x{7f}-\\x{9f}\\x{2028}\\x{"
+                                                  "2029}\\x{202a}-\\x{202e}\\x{2066}-\\x{2069}]*"));
     m_sensor->setValidator(new QRegularExpressionValidator(plain, m_sensor));
     m_sensor->setObjectName("sensorId");
     m_operator->setPlaceholderText(tr("your name"));

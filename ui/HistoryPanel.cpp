@@ -47,7 +47,7 @@ QString changeText(const QString& name, double change)
         return QStringLiteral("—");
     const ParameterQuantity q = parameterQuantity(name);
     const QString number = QString::number(change * q.scale, 'g', 4);
-    return q.unit.isEmpty() ? number
+    return q.unit.isEmpty()                ? number
            : q.unit == QStringLiteral("°") ? number + q.unit
                                            : QStringLiteral("%1 %2").arg(number, q.unit);
 }
@@ -230,11 +230,11 @@ void HistoryPanel::compareRows(int a, int b)
     m_compare->setRowCount(static_cast<int>(changes->size()));
     for (int i = 0; i < static_cast<int>(changes->size()); ++i) {
         const ParameterChange& c = (*changes)[static_cast<std::size_t>(i)];
-        const QStringList cells{
-            parameterLabel(c.name), figure(c.name, c.a, c.sigmaA), figure(c.name, c.b, c.sigmaB),
-            changeText(c.name, c.change),
-            std::isfinite(c.changeSigmas) ? QString::number(c.changeSigmas, 'f', 1)
-                                          : QStringLiteral("—")};
+        const QStringList cells{parameterLabel(c.name), figure(c.name, c.a, c.sigmaA),
+                                figure(c.name, c.b, c.sigmaB), changeText(c.name, c.change),
+                                std::isfinite(c.changeSigmas)
+                                    ? QString::number(c.changeSigmas, 'f', 1)
+                                    : QStringLiteral("—")};
         for (int col = 0; col < cells.size(); ++col) {
             auto* item = new QTableWidgetItem(cells[col]);
             // A change beyond 3σ is more than the two calibrations' noise: the sensor moved.
@@ -258,7 +258,8 @@ void HistoryPanel::showDrift(const QString& parameter)
     m_driftPoints.clear();
     if (parameter.isEmpty())
         return;
-    if (m_parameter->currentData().toString() != parameter && m_parameter->findData(parameter) >= 0) {
+    if (m_parameter->currentData().toString() != parameter &&
+        m_parameter->findData(parameter) >= 0) {
         const QSignalBlocker block(m_parameter); // the chart and its combo say the same
         m_parameter->setCurrentIndex(m_parameter->findData(parameter));
     }

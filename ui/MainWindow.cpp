@@ -16,14 +16,14 @@
 #include <QCloseEvent>
 #include <QComboBox>
 #include <QDateTime>
+#include <QGuiApplication>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QProgressDialog>
-#include <QScrollArea>
-#include <QGuiApplication>
 #include <QScreen>
+#include <QScrollArea>
 #include <QSettings>
 #include <QSplitter>
 #include <QStatusBar>
@@ -303,8 +303,8 @@ void MainWindow::refresh()
 {
     m_busy->setVisible(m_controller.refitRunning() || m_job);
     if (shownRun()) { // a calibrated recording is on show, all of it
-        const LiveTraces* traces =
-            m_verify && m_verify->recording ? m_verify->recording.get() : work().recordingTraces().get();
+        const LiveTraces* traces = m_verify && m_verify->recording ? m_verify->recording.get()
+                                                                   : work().recordingTraces().get();
         if (traces && !traces->empty()) {
             plot(*traces, traces->firstTime(), traces->lastTime(), plotReference());
             updateVerification(traces->firstTime(), traces->lastTime());

@@ -132,7 +132,7 @@ void MainWindow::updatePlotChrome()
                                "(Device → Simulated magnetometer, Ctrl+M).");
     const bool waiting = linked || shownRun();
     // A recording on show waits for nothing: an empty plot of it says what it lacks.
-    const QString empty = linked      ? tr("Connected: waiting for the first samples…")
+    const QString empty = linked       ? tr("Connected: waiting for the first samples…")
                           : shownRun() ? tr("The recording on show has no samples to plot here.")
                                        : connect;
     for (LivePlot* p : {m_field, m_xyz})
@@ -222,8 +222,8 @@ void MainWindow::plotShake(const LiveTraces& traces, double t0, double t1, int c
     // certificate and `magbench-cli shake` give it.
     m_shakeFigure =
         shownRun() ? traces.shake(t0, t1, 1.0, columns, &raw, &corrected,
-                              std::numeric_limits<std::size_t>::max(), shake::kModelSamples)
-               : traces.shake(t0, t1, 1.0, columns, &raw, &corrected);
+                                  std::numeric_limits<std::size_t>::max(), shake::kModelSamples)
+                   : traces.shake(t0, t1, 1.0, columns, &raw, &corrected);
     m_shake->setPoints(m_rawShake, raw);
     m_shake->setPoints(m_correctedShake, corrected);
     // The legend gives the figures: the largest of each, and how much smaller corrected is; of
@@ -243,8 +243,8 @@ void MainWindow::plotShake(const LiveTraces& traces, double t0, double t1, int c
     if (f.correctedNt) {
         correctedName += tr(": up to %1").arg(shown(*f.correctedNt));
         if (f.ratio && !f.enoughPairs())
-            correctedName += tr(" (only %n pair(s): too few for a ratio)", "",
-                                static_cast<int>(f.pairs));
+            correctedName +=
+                tr(" (only %n pair(s): too few for a ratio)", "", static_cast<int>(f.pairs));
         else if (f.ratio)
             correctedName += tr(", %1× smaller")
                                  .arg(QString::number(*f.ratio, *f.ratio >= 100.0 ? 'f' : 'g',

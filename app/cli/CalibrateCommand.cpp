@@ -76,9 +76,8 @@ int runCalibrate(const QStringList& args)
              "recording itself, a history database or an existing profile: those are refused "
              "with the reason before anything runs (--force replaces a profile)."),
          "PROFILE.json"},
-        {"force",
-         QCoreApplication::translate(
-             "cli::calibrate", "Replace an existing calibration profile at --out.")},
+        {"force", QCoreApplication::translate("cli::calibrate",
+                                              "Replace an existing calibration profile at --out.")},
         {"history",
          QCoreApplication::translate(
              "cli::calibrate",

@@ -178,9 +178,7 @@ int runDemo(const QStringList& args)
         err() << "magbench-cli: " << error << Qt::endl;
     const PaperParams truth = c.sensor.params;
     const auto num = streamed;
-    out() << QCoreApplication::translate("cli::demo", "Profile written to %1")
-                 .arg(outPath)
-          << "\n"
+    out() << QCoreApplication::translate("cli::demo", "Profile written to %1").arg(outPath) << "\n"
           << QCoreApplication::translate("cli::demo", "The simulated sensor's true errors: kx %1, "
                                                       "ky %2, kz %3, offsets (%4, %5, %6) nT")
                  .arg(num(truth.kx), num(truth.ky), num(truth.kz), num(truth.offset.x()),

@@ -3,6 +3,7 @@
 
 #include "field/ReferenceField.h"
 #include "history/CalibrationHistory.h"
+#include "io/OutputGuard.h"
 #include "profile/CalibrationProfile.h"
 
 #include <QJsonArray>
@@ -455,6 +456,16 @@ int runHistory(const QStringList& args)
             return fail(error);
     }
 
+    if (action == "backup") { // the guard of every output, before anything is opened
+        OutputRequest r;
+        r.path = rest[0];
+        r.databases << CalibrationHistory::defaultPath();
+        if (!parser.value("db").contains(QLatin1String("://")))
+            r.databases << parser.value("db");
+        r.databases.removeAll(QString());
+        if (const QString why = magbench::outputRefusal(r); !why.isEmpty())
+            return fail(why, kUsageError);
+    }
     CalibrationHistory history;
     if (!history.open(parser.value("db"), &error))
         return fail(error);

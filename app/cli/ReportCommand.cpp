@@ -118,8 +118,7 @@ int runReport(const QStringList& args)
     }
 
     if (parser.isSet("pdf")) {
-        if (const QString why = outputRefusal(parser, "pdf", {files[0], recording});
-            !why.isEmpty())
+        if (const QString why = outputRefusal(parser, "pdf", {files[0], recording}); !why.isEmpty())
             return fail(why, kUsageError);
         if (!writeCertificatePdf(input, parser.value("pdf"), &error))
             return fail(error);

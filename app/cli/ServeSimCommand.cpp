@@ -51,8 +51,9 @@ std::optional<EchoModel> echoFromName(const QString& n)
 std::optional<EchoFault> faultFromName(const QString& n)
 {
     const std::pair<const char*, EchoFault> names[] = {
-        {"none", EchoFault::None},   {"reboot", EchoFault::Reboot}, {"stale", EchoFault::Stale},
-        {"split", EchoFault::Split}, {"late", EchoFault::Late},     {"partial", EchoFault::Partial}};
+        {"none", EchoFault::None},   {"reboot", EchoFault::Reboot},
+        {"stale", EchoFault::Stale}, {"split", EchoFault::Split},
+        {"late", EchoFault::Late},   {"partial", EchoFault::Partial}};
     for (const auto& [name, fault] : names) {
         if (n == QLatin1String(name))
             return fault;
@@ -140,7 +141,8 @@ int runServeSim(const QStringList& args)
              "even ones), late (echoes --echo-delay-ms after storing) or partial (Cal1: only)."),
          "F", "none"},
         {"echo-delay-ms",
-         QCoreApplication::translate("cli::serve-sim", "How late the echo comes with --fault late."),
+         QCoreApplication::translate("cli::serve-sim",
+                                     "How late the echo comes with --fault late."),
          "MS", "7000"},
         {"imu-offsets",
          QCoreApplication::translate("cli::serve-sim",
@@ -172,11 +174,11 @@ int runServeSim(const QStringList& args)
                     kUsageError);
     const auto fault = faultFromName(parser.value("fault"));
     if (!fault)
-        return fail(QCoreApplication::translate(
-                        "cli::serve-sim",
-                        "--fault \"%1\": use none, reboot, stale, split, late or partial")
-                        .arg(parser.value("fault")),
-                    kUsageError);
+        return fail(
+            QCoreApplication::translate(
+                "cli::serve-sim", "--fault \"%1\": use none, reboot, stale, split, late or partial")
+                .arg(parser.value("fault")),
+            kUsageError);
     QString error;
     VirtualDeviceConfig c;
     c.firmware.model = *echo;

@@ -35,10 +35,11 @@ QJsonObject shakeJson(const ShakeFigure& f, bool inSample)
         o["reason"] = QStringLiteral("no pairs of samples a %1 degree turn apart") // notr
                           .arg(f.stepDeg);
     else if (!f.enoughPairs())
-        o["reason"] = QStringLiteral("only %1 pairs (fewer than %2): the largest of so few is " // notr
-                                     "noise, not a figure; no ratio")
-                          .arg(f.pairs)
-                          .arg(ShakeFigure::kMinPairs);
+        o["reason"] =
+            QStringLiteral("only %1 pairs (fewer than %2): the largest of so few is " // notr
+                           "noise, not a figure; no ratio")
+                .arg(f.pairs)
+                .arg(ShakeFigure::kMinPairs);
     o["pair_turn_deg"] = QJsonArray{f.pairAngleMin, f.pairAngleMax};
     o["model_degree"] = f.degree;
     o["in_sample"] = f.correctedNt ? QJsonValue(inSample) : QJsonValue();

@@ -10,8 +10,8 @@
 #include <QDialog>
 #include <QIcon>
 #include <QRegularExpression>
-#include <QSettings>
 #include <QScreen>
+#include <QSettings>
 #include <QTimer>
 
 #include <algorithm>
@@ -170,7 +170,8 @@ int main(int argc, char* argv[])
         if (size.width() < 320 || size.height() < 240 || size.width() > 8192 ||
             size.height() > 8192) {
             say(QCoreApplication::translate(
-                    "magbench::main", "--size %1: give a width and height from 320x240 to 8192x8192")
+                    "magbench::main",
+                    "--size %1: give a width and height from 320x240 to 8192x8192")
                     .arg(parser.value("size")));
             return 2;
         }

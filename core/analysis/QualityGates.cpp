@@ -344,8 +344,9 @@ std::vector<Gate> gatesFromJson(const QJsonArray& array)
         g.hintEnglish = o.value("hint").toString();
         g.hint = language::shownFromEnglish("gates", g.hintEnglish,
                                             {kTurnMissing, kMoveAway, kCheckReference, kCheckUnits,
-                                             kOffsetRange, kExtreme, kNotPositive, kImplausibleScale, kTradeOff,
-                                             kUndetermined, kPoorly, kFewRegions, kMoreSamples});
+                                             kOffsetRange, kExtreme, kNotPositive,
+                                             kImplausibleScale, kTradeOff, kUndetermined, kPoorly,
+                                             kFewRegions, kMoreSamples});
         gates.push_back(g);
     }
     return gates;

@@ -316,8 +316,9 @@ void CalibrationWriter::confirm(bool twice)
         message += tr("No line in the %1 s after said otherwise.")
                        .arg(QString::number(m_settleMs / 1000.0, 'f', 1));
     if (m_takenBack > 0)
-        message += QLatin1Char(' ') +
-                   tr("An earlier match was taken back by a later line %n time(s).", "", m_takenBack);
+        message +=
+            QLatin1Char(' ') +
+            tr("An earlier match was taken back by a later line %n time(s).", "", m_takenBack);
     if (!m_result.replaced.isEmpty())
         message += QLatin1Char(' ') + tr("It replaced: %1.").arg(m_result.replaced);
     else if (m_listenMs > 0)
@@ -377,9 +378,9 @@ QString CalibrationWriter::heardSinceSending() const
                 return tr("%1 ×0").arg(n);
             if (l.matches)
                 return tr("%1 ×%2 (the latest matching)").arg(n).arg(l.count);
-            const bool old = m_before && l.latest &&
-                             l.latest->values ==
-                                 (isCal1 ? m_before->first.values : m_before->second.values);
+            const bool old =
+                m_before && l.latest &&
+                l.latest->values == (isCal1 ? m_before->first.values : m_before->second.values);
             return tr("%1 ×%2 (the latest: %3)")
                 .arg(n)
                 .arg(l.count)
@@ -408,13 +409,15 @@ void CalibrationWriter::onTimeout()
         send();
         return;
     }
-    finish(false, tr("Not confirmed: the calibration was sent (sends: %1), and no matching "
-                     "Cal1:/Cal2: echo came within %2 s of the last (the latest Cal1: and the latest "
-                     "Cal2: must both repeat it). Heard since the first send: %3. The device may not run NXPMotionSense/Adafruit calibration firmware, or "
-                     "echo more slowly than that.")
-                      .arg(m_sent)
-                      .arg(QString::number(m_timeoutMs / 1000.0, 'f', 1))
-                      .arg(heardSinceSending()) +
+    finish(false,
+           tr("Not confirmed: the calibration was sent (sends: %1), and no matching "
+              "Cal1:/Cal2: echo came within %2 s of the last (the latest Cal1: and the latest "
+              "Cal2: must both repeat it). Heard since the first send: %3. The device may not run "
+              "NXPMotionSense/Adafruit calibration firmware, or "
+              "echo more slowly than that.")
+                   .arg(m_sent)
+                   .arg(QString::number(m_timeoutMs / 1000.0, 'f', 1))
+                   .arg(heardSinceSending()) +
                QLatin1Char(' ') + imuOffsetsText());
 }
 

@@ -38,9 +38,9 @@ class EchoVerdict
 public:
     struct Line
     {
-        int count = 0;       ///< lines of this kind heard
+        int count = 0;        ///< lines of this kind heard
         bool matches = false; ///< the latest one repeats what was sent
-        QString problem;     ///< why the latest one does not
+        QString problem;      ///< why the latest one does not
         std::optional<DeviceEvent> latest;
     };
 
@@ -145,9 +145,9 @@ private:
     int m_sent = 0, m_maxAttempts = 3, m_timeoutMs = kDefaultTimeoutMs, m_listenMs = 0;
     int m_settleMs = kDefaultSettleMs;
     qint64 m_firstSentAtMs = 0, m_sentAtMs = 0, m_matchedAtMs = 0;
-    EchoVerdict m_verdict;                ///< the lines since the first send
+    EchoVerdict m_verdict;                    ///< the lines since the first send
     int m_cal1AtMatch = 0, m_cal2AtMatch = 0; ///< their counts when they last came to match
-    int m_takenBack = 0;                  ///< matches a later line took back
+    int m_takenBack = 0;                      ///< matches a later line took back
     long long m_samplesAtSend = 0, m_bytesAtSend = 0;
     std::optional<std::pair<DeviceEvent, DeviceEvent>> m_before; ///< the echo before sending
     double m_worst = 0.0;

@@ -47,11 +47,6 @@ bool samePath(const QString& a, const QString& b)
                QDir::cleanPath(QFileInfo(b).absoluteFilePath());
 }
 
-QString tr(const char* text)
-{
-    return QCoreApplication::translate("output", text);
-}
-
 /// The recording a profile names, when `path` is a profile that names one.
 QString recordingOf(const QString& path)
 {
@@ -75,8 +70,10 @@ QString inputRefusal(const QString& path)
     const Identity in = identity(path);
     if (!in.exists || S_ISREG(in.mode) || S_ISDIR(in.mode))
         return {}; // the reader says "no such file" / "a folder" in its own words
-    return tr("%1 is not a regular file (a pipe, device or socket): it is not read, as it may "
-              "never end or never begin; save the stream to a file first (magbench-cli record)")
+    return QCoreApplication::translate(
+               "output",
+               "%1 is not a regular file (a pipe, device or socket): it is not read, as it may "
+               "never end or never begin; save the stream to a file first (magbench-cli record)")
         .arg(path);
 }
 
@@ -119,35 +116,44 @@ QString outputRefusal(const OutputRequest& r)
 {
     const QString named = r.flag.isEmpty() ? r.path : r.flag + QLatin1Char(' ') + r.path;
     if (r.path.isEmpty())
-        return tr("no file was named to write");
+        return QCoreApplication::translate("output", "no file was named to write");
     const Identity out = identity(r.path);
     for (const QString& in : r.inputs) {
         if (sameFile(out, identity(in)) || (!out.exists && samePath(r.path, in)))
-            return tr("%1 is the input %2: it would be replaced; give another file")
+            return QCoreApplication::translate(
+                       "output", "%1 is the input %2: it would be replaced; give another file")
                 .arg(named, in);
     }
     for (const QString& in : r.inputs) {
         const QString rec = recordingOf(in);
         if (!rec.isEmpty() && (sameFile(out, identity(rec)) || samePath(r.path, rec)))
-            return tr("%1 is the recording the profile %2 was made from: it would be replaced; "
-                      "give another file")
+            return QCoreApplication::translate(
+                       "output",
+                       "%1 is the recording the profile %2 was made from: it would be replaced; "
+                       "give another file")
                 .arg(named, in);
     }
     for (const QString& db : r.databases) {
         if (sameFile(out, identity(db)) || samePath(r.path, db))
-            return tr("%1 is the calibration history database %2: it would be replaced; give "
-                      "another file")
+            return QCoreApplication::translate(
+                       "output",
+                       "%1 is the calibration history database %2: it would be replaced; give "
+                       "another file")
                 .arg(named, db);
     }
     if (!out.exists)
         return {};
     if (S_ISDIR(out.mode))
-        return tr("%1 is a folder: give a file name").arg(named);
+        return QCoreApplication::translate("output", "%1 is a folder: give a file name").arg(named);
     if (isSqliteFile(r.path))
-        return tr("%1 is a database (SQLite): it would be replaced; give another file").arg(named);
+        return QCoreApplication::translate(
+                   "output", "%1 is a database (SQLite): it would be replaced; give another file")
+            .arg(named);
     if (!r.mayReplaceProfile && isProfileFile(r.path))
-        return tr("%1 is an existing calibration profile: it is not replaced; give another file, "
-                  "or --force to replace it")
+        return QCoreApplication::translate(
+                   "output",
+                   "%1 is an existing calibration profile: it is not replaced; give another file, "
+                   "or --force to replace it")
             .arg(named);
     return {};
 }

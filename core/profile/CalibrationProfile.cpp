@@ -14,8 +14,8 @@
 #include <QCoreApplication>
 #include <QFile>
 #include <QJsonArray>
-#include <QRegularExpression>
 #include <QJsonDocument>
+#include <QRegularExpression>
 
 #include <cmath>
 
@@ -300,17 +300,16 @@ std::optional<CalibrationProfile> CalibrationProfile::fromJson(const QJsonObject
         {"input_units.name", &p.inputUnits}};
     for (const auto& [key, text] : texts) {
         if (safetext::hasControl(*text))
-            return refuse(
-                QCoreApplication::translate("profile", "\"%1\" holds control characters")
-                    .arg(QLatin1String(key)));
+            return refuse(QCoreApplication::translate("profile", "\"%1\" holds control characters")
+                              .arg(QLatin1String(key)));
     }
     // Older profiles name no checksum: it stays empty.
     p.recordingSha256 = o.value("recording_sha256").toString();
     if (!p.recordingSha256.isEmpty() &&
         (p.recordingSha256.size() != 64 ||
          !QRegularExpression(QStringLiteral("^[0-9a-f]{64}$")).match(p.recordingSha256).hasMatch()))
-        return refuse(QCoreApplication::translate("profile",
-                                                  "\"recording_sha256\" must be 64 hex digits"));
+        return refuse(
+            QCoreApplication::translate("profile", "\"recording_sha256\" must be 64 hex digits"));
     // Checked as numbers before they become integers (a cast of 1e40 is undefined).
     const double bytes = o.value("recording_bytes").toDouble(0);
     const double samples = o.value("recording_samples").toDouble(0);

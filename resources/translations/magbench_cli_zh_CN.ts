@@ -43,10 +43,6 @@
 <context>
     <name>cli::calibrate</name>
     <message>
-        <source>Calibrates a hand-rotated magnetometer from its samples alone: only the field&apos;s magnitude is taken as constant.</source>
-        <translation>仅凭样本校准手动旋转的磁强计：只假定磁场强度不变。</translation>
-    </message>
-    <message>
         <source>x,y,z columns (a header naming them, or three bare numeric columns).</source>
         <translation>x,y,z 列（由表头命名，或三列纯数字）。</translation>
     </message>
@@ -103,24 +99,12 @@
         <translation>名称</translation>
     </message>
     <message>
-        <source>Write the calibration profile here (and add it to the history). It is never the recording itself, and a calibration that fails a gate does not replace a passing profile already there: it is refused with the reason (nothing is written) unless --force is given.</source>
-        <translation>将校准配置文件写到此处（并加入校准历史）。它绝不会是记录文件本身；未通过质量门限的校准不会替换已存在的通过的校准配置文件：除非给出 --force，否则会说明原因并拒绝（不写入任何内容）。</translation>
-    </message>
-    <message>
-        <source>Let a failing calibration replace a passing profile at --out.</source>
-        <translation>允许未通过的校准替换 --out 处已通过的校准配置文件。</translation>
-    </message>
-    <message>
         <source>The history database: a SQLite file or postgresql://… (default: the user&apos;s data directory).</source>
         <translation>校准历史数据库：SQLite 文件或 postgresql://…（默认：用户数据目录）。</translation>
     </message>
     <message>
         <source>SPEC</source>
         <translation>数据库</translation>
-    </message>
-    <message>
-        <source>Do not add the saved profile to the history.</source>
-        <translation>不将保存的校准配置文件加入校准历史。</translation>
     </message>
     <message>
         <source>Print the profile object on stdout instead of the summary.</source>
@@ -163,10 +147,6 @@
         <translation>calibrate 需要且仅需要一个 FILE.csv</translation>
     </message>
     <message>
-        <source>--%1 holds a control character (a line end, an escape): give plain text</source>
-        <translation>--%1 含有控制字符（换行符、转义符）：请给出纯文本</translation>
-    </message>
-    <message>
         <source>--model &quot;%1&quot;: use offset, scale, paper9, affine12 or auto</source>
         <translation>--model &quot;%1&quot;：请使用 offset、scale、paper9、affine12 或 auto</translation>
     </message>
@@ -199,14 +179,6 @@
         <translation>--field：%1</translation>
     </message>
     <message>
-        <source>not written: %1 holds a passing calibration (sensor %2, %3) and this one failed its gates; give another --out, or --force to replace it</source>
-        <translation>未写入：%1 中是一次通过的校准（传感器 %2，%3），而本次校准未通过质量门限；请另给一个 --out，或用 --force 替换它</translation>
-    </message>
-    <message>
-        <source>without an id</source>
-        <translation>无标识</translation>
-    </message>
-    <message>
         <source>History: calibration %1 of %2 in %3</source>
         <translation>校准历史：%2 的第 %1 号校准，存于 %3</translation>
     </message>
@@ -215,12 +187,34 @@
         <translation>注意：校准配置文件已保存，但未加入校准历史：%1（请给出 --sensor-id）</translation>
     </message>
     <message>
-        <source>note: the profile is saved, but not in the history: %1</source>
-        <translation>注意：校准配置文件已保存，但未加入校准历史：%1</translation>
-    </message>
-    <message>
         <source>Profile written to %1</source>
         <translation>校准配置文件已写入 %1</translation>
+    </message>
+    <message>
+        <source>Calibrates a hand-rotated magnetometer from its samples alone: only the field&apos;s magnitude is taken as constant.
+Exit 0 when every gate passes, 3 when the calibration ran but a gate failed, 4 when the profile was written (--out) but could not be added to the history.</source>
+        <translation>仅凭样本校准手动旋转的磁强计：只假定磁场强度不变。
+全部质量门限通过时退出码为 0，校准已完成但有门限未通过时为 3，校准配置文件已写出（--out）但未能加入校准历史时为 4。</translation>
+    </message>
+    <message>
+        <source>Write the calibration profile here (and add it to the history). It is never the recording itself, a history database or an existing profile: those are refused with the reason before anything runs (--force replaces a profile).</source>
+        <translation>把校准配置文件写到这里（并加入校准历史）。它绝不能是记录本身、历史数据库或已有的校准配置文件：这些在运行前即被拒绝并说明原因（--force 覆盖校准配置文件）。</translation>
+    </message>
+    <message>
+        <source>Replace an existing calibration profile at --out.</source>
+        <translation>覆盖 --out 处已有的校准配置文件。</translation>
+    </message>
+    <message>
+        <source>Do not add the saved profile to the history. Without it, a history that cannot be written (nor read) is an error: the profile is written, and the exit is 4.</source>
+        <translation>不把保存的校准配置文件加入校准历史。不加此选项时，无法写入（或读取）的校准历史是一个错误：校准配置文件照常写出，退出码为 4。</translation>
+    </message>
+    <message>
+        <source>--%1 holds a control character (a line end, an escape, a bidirectional override): give plain text</source>
+        <translation>--%1 含有控制字符（换行、转义或双向覆盖字符）：请给出纯文本</translation>
+    </message>
+    <message>
+        <source>the profile is written to %1, but it is not saved in the history: %2 (exit %3; add it later with magbench-cli history add %1)</source>
+        <translation>校准配置文件已写入 %1，但未保存到校准历史：%2（退出码 %3；之后可用 magbench-cli history add %1 补加）</translation>
     </message>
 </context>
 <context>
@@ -248,10 +242,6 @@
     <message>
         <source>Seed of the sensor&apos;s errors and noise.</source>
         <translation>传感器误差和噪声的种子。</translation>
-    </message>
-    <message>
-        <source>The profile to save.</source>
-        <translation>要保存的校准配置文件。</translation>
     </message>
     <message>
         <source>--protocol &quot;%1&quot; is not a wire format MagBench knows</source>
@@ -309,6 +299,10 @@
     <message>
         <source>Session kept in %1</source>
         <translation>会话已保存在 %1</translation>
+    </message>
+    <message>
+        <source>The profile to save (default: demo-profile.json, or the next free demo-profile_2.json … when it exists).</source>
+        <translation>要保存的校准配置文件（默认：demo-profile.json；已存在时用下一个空闲的 demo-profile_2.json …）。</translation>
     </message>
 </context>
 <context>
@@ -532,26 +526,6 @@
         <translation>相对第一次</translation>
     </message>
     <message>
-        <source>The calibration history database.
-  sensors                every sensor, with its number of calibrations and the last
-  list SENSOR            a sensor&apos;s calibrations, oldest first
-  show ID                one stored calibration (--json: the profile itself)
-  compare ID1 ID2        the change of every parameter from ID1 to ID2, in σ
-  drift SENSOR PARAM     one parameter of a sensor over time
-  add PROFILE.json       store a profile that calibrate --out wrote</source>
-        <translation>校准历史数据库。
-  sensors                所有传感器，及其校准次数和最近一次校准
-  list SENSOR            一个传感器的各次校准，按时间从早到晚
-  show ID                一次已保存的校准（--json：校准配置文件本身）
-  compare ID1 ID2        每个参数从 ID1 到 ID2 的变化，以 σ 为单位
-  drift SENSOR PARAM     一个传感器的某个参数随时间的变化
-  add PROFILE.json       保存 calibrate --out 写出的校准配置文件</translation>
-    </message>
-    <message>
-        <source>sensors, list, show, compare, drift or add.</source>
-        <translation>sensors、list、show、compare、drift 或 add。</translation>
-    </message>
-    <message>
         <source>The database: an SQLite file (default %1) or postgresql://user[:password]@host:port/dbname[?host=/socket/dir&amp;…].</source>
         <translation>数据库：SQLite 文件（默认 %1）或 postgresql://user[:password]@host:port/dbname[?host=/socket/dir&amp;…]。</translation>
     </message>
@@ -564,14 +538,6 @@
         <translation>在标准输出上输出一个 JSON 对象。</translation>
     </message>
     <message>
-        <source>history needs an action: sensors, list, show, compare, drift or add (see --help)</source>
-        <translation>history 需要一个操作：sensors、list、show、compare、drift 或 add（见 --help）</translation>
-    </message>
-    <message>
-        <source>unknown history action &quot;%1&quot;: sensors, list, show, compare, drift or add</source>
-        <translation>未知的 history 操作 &quot;%1&quot;：应为 sensors、list、show、compare、drift 或 add</translation>
-    </message>
-    <message>
         <source>usage: magbench-cli %1 [--db SPEC] [--json]</source>
         <translation>用法：magbench-cli %1 [--db SPEC] [--json]</translation>
     </message>
@@ -582,6 +548,69 @@
     <message>
         <source>%1 nT (%2)</source>
         <translation>%1 nT（%2）</translation>
+    </message>
+    <message>
+        <source>warning: %1. %2</source>
+        <translation>警告：%1。%2</translation>
+    </message>
+    <message>
+        <source>Printed is what could still be read.</source>
+        <translation>输出的是仍可读出的内容。</translation>
+    </message>
+    <message>
+        <source>Printed above is what the check found.</source>
+        <translation>上面输出的是检查发现的问题。</translation>
+    </message>
+    <message>
+        <source>backed up the %1 to %2</source>
+        <translation>已把%1备份到 %2</translation>
+    </message>
+    <message>
+        <source>The copy holds what could still be read.</source>
+        <translation>副本包含仍可读出的内容。</translation>
+    </message>
+    <message>
+        <source>The calibration history database.
+  sensors                every sensor, with its number of calibrations and the last
+  list SENSOR            a sensor&apos;s calibrations, oldest first
+  show ID                one stored calibration (--json: the profile itself)
+  compare ID1 ID2        the change of every parameter from ID1 to ID2, in σ
+  drift SENSOR PARAM     one parameter of a sensor over time
+  add PROFILE.json       store a profile that calibrate --out wrote (a profile
+                         already stored is not stored again)
+  check                  SQLite&apos;s integrity check of the database: ok, or the damage
+  backup FILE            copy the SQLite database, while in use, into a new FILE
+Exit 0 when done, 1 on an error, 2 for a wrong command line, 4 when the SQLite file is
+damaged: nothing is written to it, and a read prints what could still be read with a
+warning on stderr.</source>
+        <translation>校准历史数据库。
+  sensors                所有传感器，及其校准次数和最近一次校准
+  list SENSOR            一个传感器的各次校准，按时间从早到晚
+  show ID                一次已保存的校准（--json：校准配置文件本身）
+  compare ID1 ID2        每个参数从 ID1 到 ID2 的变化，以 σ 为单位
+  drift SENSOR PARAM     一个传感器的某个参数随时间的变化
+  add PROFILE.json       保存 calibrate --out 写出的校准配置文件（已保存过的
+                         校准配置文件不会再次保存）
+  check                  对数据库做 SQLite 完整性检查：ok，或列出损坏之处
+  backup FILE            在使用中把 SQLite 数据库复制到一个新文件 FILE
+完成时退出码为 0，出错时为 1，命令行有误时为 2，SQLite 文件已损坏时为 4：
+不会向其写入，读取命令输出仍可读出的内容，并在 stderr 上给出警告。</translation>
+    </message>
+    <message>
+        <source>sensors, list, show, compare, drift, add, check or backup.</source>
+        <translation>sensors、list、show、compare、drift、add、check 或 backup。</translation>
+    </message>
+    <message>
+        <source>history needs an action: sensors, list, show, compare, drift, add, check or backup (see --help)</source>
+        <translation>history 需要一个动作：sensors、list、show、compare、drift、add、check 或 backup（见 --help）</translation>
+    </message>
+    <message>
+        <source>unknown history action &quot;%1&quot;: sensors, list, show, compare, drift, add, check or backup</source>
+        <translation>未知的 history 动作“%1”：sensors、list、show、compare、drift、add、check 或 backup</translation>
+    </message>
+    <message>
+        <source>calibration %1 of sensor %2 is already in the history (the %3): nothing added</source>
+        <translation>传感器 %2 的校准 %1 已在校准历史中（%3）：未添加任何内容</translation>
     </message>
 </context>
 <context>
@@ -973,12 +1002,28 @@
         <translation>--echo &quot;%1&quot;：请使用 immediate、nxp、adafruit 或 silent</translation>
     </message>
     <message>
-        <source>stored calibration packet %1: hard iron (%2, %3, %4) µT, field %5 µT</source>
-        <translation>已保存校准数据包 %1：硬磁 (%2, %3, %4) µT，磁场 %5 µT</translation>
-    </message>
-    <message>
         <source>sent %1 samples; calibration packets stored: %2</source>
         <translation>已发送 %1 个样本；已保存的校准数据包：%2</translation>
+    </message>
+    <message>
+        <source>A firmware that echoes what it likes, for testing write-back: none, reboot (echoes the new Cal1:, then its old values: never stored), stale (new Cal1:, an old Cal1:, new Cal2:), split (stores only the Cal1 half of odd packets, only the Cal2 half of even ones), late (echoes --echo-delay-ms after storing) or partial (Cal1: only).</source>
+        <translation>随意回显的固件，用于测试写回：none、reboot（回显新的 Cal1:，然后是旧值：从未存储）、stale（新 Cal1:、旧 Cal1:、新 Cal2:）、split（奇数包只存 Cal1 半部，偶数包只存 Cal2 半部）、late（存储后 --echo-delay-ms 才回显）或 partial（只有 Cal1:）。</translation>
+    </message>
+    <message>
+        <source>How late the echo comes with --fault late.</source>
+        <translation>使用 --fault late 时回显延迟多久。</translation>
+    </message>
+    <message>
+        <source>The device holds non-zero accelerometer and gyro offsets from an earlier calibration.</source>
+        <translation>设备保存着先前校准留下的非零加速度计和陀螺仪零偏。</translation>
+    </message>
+    <message>
+        <source>--fault &quot;%1&quot;: use none, reboot, stale, split, late or partial</source>
+        <translation>--fault “%1”：请用 none、reboot、stale、split、late 或 partial</translation>
+    </message>
+    <message>
+        <source>stored calibration packet %1: hard iron (%2, %3, %4) µT, field %5 µT; it holds soft-iron diagonal (%6, %7, %8), accelerometer offsets (%9, %10, %11), gyro offsets (%12, %13, %14)</source>
+        <translation>已存储第 %1 个校准数据包：硬磁 (%2, %3, %4) µT，磁场 %5 µT；设备现保存软磁对角线 (%6, %7, %8)、加速度计零偏 (%9, %10, %11)、陀螺仪零偏 (%12, %13, %14)</translation>
     </message>
 </context>
 <context>
@@ -1058,6 +1103,14 @@
     <message>
         <source>--input-units: %1</source>
         <translation>--input-units：%1</translation>
+    </message>
+    <message>
+        <source>shake error per %1° of turn: raw %2%3 — only %4 pairs (fewer than %5): too few for a figure, no ratio</source>
+        <translation>每转动 %1° 的晃动误差：原始 %2%3 — 只有 %4 对（少于 %5）：太少，不足以给出数值，不给比值</translation>
+    </message>
+    <message>
+        <source>, corrected %1</source>
+        <translation>，校正后 %1</translation>
     </message>
 </context>
 <context>
@@ -1184,10 +1237,6 @@
     <message>
         <source>&quot;%1&quot;: %2 is out of range (at most %3 in size)</source>
         <translation>&quot;%1&quot;：%2 超出范围（绝对值至多 %3）</translation>
-    </message>
-    <message>
-        <source>--%1 %2 is the input %3: it would be replaced; give another file</source>
-        <translation>--%1 %2 就是输入文件 %3：它会被覆盖；请另给一个文件</translation>
     </message>
     <message>
         <source>--params %1: cannot be read (%2); give &quot;paper&quot; or a JSON file</source>
@@ -1361,6 +1410,10 @@
         <source>not converged</source>
         <translation>未收敛</translation>
     </message>
+    <message>
+        <source>Replace an existing calibration profile at the output.</source>
+        <translation>覆盖输出处已有的校准配置文件。</translation>
+    </message>
 </context>
 <context>
     <name>cli::write</name>
@@ -1409,16 +1462,20 @@
         <translation>注意：%1</translation>
     </message>
     <message>
-        <source>Writes a profile into a device running NXPMotionSense or Adafruit Sensor_Calibration firmware: the 68-byte MotionCal packet, confirmed by the firmware&apos;s Cal1:/Cal2: echo. It reads what the device echoes first: a device that holds this calibration already is not written again, and what it held otherwise is said. The packet is sent once and sent again only when no matching echo came within --timeout-ms. Exit 0 confirmed (or already held), 1 bad profile or port, 2 usage, 4 sent but not confirmed, 5 refused: the calibration failed its quality gates (--force writes it anyway).</source>
-        <translation>将校准配置文件写入运行 NXPMotionSense 或 Adafruit Sensor_Calibration 固件的设备：68 字节的 MotionCal 数据包，由固件的 Cal1:/Cal2: 回显确认。它先读取设备的回显：已保存此校准的设备不会被再次写入，否则会说明设备原来保存的校准。数据包只发送一次，只有在 --timeout-ms 内没有一致的回显时才重新发送。退出码 0 已确认（或已保存），1 配置文件或端口有误，2 用法错误，4 已发送但未确认，5 拒绝：校准未通过质量门限（--force 仍然写入）。</translation>
-    </message>
-    <message>
         <source>How long to wait for a matching echo after each send. The default covers the slowest known firmware: the Adafruit calibration sketch reads one byte per loop pass and echoes in a cycle of its own, so a whole new echo can take 167 passes: 3.4 s at a 20 ms pass, 5 s at 30 ms.</source>
         <translation>每次发送后等待一致回显的时长。默认值涵盖已知最慢的固件：Adafruit 校准程序每次循环读取一个字节，并按自己的周期回显，完整的新回显可能需要 167 次循环：循环为 20 ms 时需 3.4 秒，30 ms 时需 5 秒。</translation>
     </message>
     <message>
         <source>How long to listen for what the device holds before sending (0: send at once, without asking).</source>
         <translation>发送前监听设备当前保存校准的时长（0：立即发送，不先读取）。</translation>
+    </message>
+    <message>
+        <source>Writes a profile into a device running NXPMotionSense or Adafruit Sensor_Calibration firmware: the 68-byte MotionCal packet, confirmed by the firmware&apos;s Cal1:/Cal2: echo. It reads what the device echoes first: a device that holds this calibration already is not written again, and what it held otherwise is said; the accelerometer and gyro offsets it echoed are sent back unchanged (zero when it echoed none, and said so). The packet is sent once and sent again only when no matching echo came within --timeout-ms. Confirmed means the latest Cal1: and the latest Cal2: both repeat what was sent, and no line within --settle-ms after says otherwise. Exit 0 confirmed (or already held), 1 bad profile or a port that does not open, 2 usage, 4 sent (or perhaps sent) but not confirmed, also when the port is lost after sending, 5 refused: the calibration failed its quality gates (--force writes it anyway).</source>
+        <translation>把校准配置文件写入运行 NXPMotionSense 或 Adafruit Sensor_Calibration 固件的设备：68 字节的 MotionCal 数据包，由固件的 Cal1:/Cal2: 回显确认。它先读取设备的回显：已保存此校准的设备不会再次写入，否则会说明它原来保存的内容；它回显的加速度计和陀螺仪零偏原样发回（没有回显时为零，并会说明）。数据包只发送一次，仅当 --timeout-ms 内没有匹配的回显时才再次发送。“已确认”指最新的 Cal1: 和最新的 Cal2: 都复述了所发送的内容，且之后 --settle-ms 内没有任何一行与之矛盾。退出码 0 已确认（或已保存），1 校准配置文件有误或端口打不开，2 用法错误，4 已发送（或可能已发送）但未确认，发送后端口丢失时也是 4，5 拒绝：该校准未通过质量门限（--force 仍写入）。</translation>
+    </message>
+    <message>
+        <source>After a matching echo, how long a later line may still take it back (a reboot, a half stored); the next matching Cal1:/Cal2: pair ends it sooner. 0: confirm at once.</source>
+        <translation>匹配的回显之后，后来的一行还能推翻它的时长（重启、只存了一半）；下一对匹配的 Cal1:/Cal2: 会提前结束等待。0：立即确认。</translation>
     </message>
 </context>
 </TS>

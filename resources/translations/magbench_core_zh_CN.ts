@@ -747,6 +747,10 @@
         <extracomment>a range of a gate: &quot;22000 nT to 67000 nT&quot; (no ellipsis: it read as text cut off)</extracomment>
         <translation>%1 至 %2</translation>
     </message>
+    <message>
+        <source>the correction scales the samples by %1, outside 1/%2 to %2 for any sensor: the input units are wrong (a guess?) or the reference field is; give the units</source>
+        <translation>校正把样本缩放了 %1 倍，超出任何传感器的 1/%2 到 %2：输入单位有误（是猜测的吗？）或参考磁场有误；请给出单位</translation>
+    </message>
 </context>
 <context>
     <name>history</name>
@@ -934,6 +938,50 @@
         <source>unknown database error</source>
         <translation>未知的数据库错误</translation>
     </message>
+    <message>
+        <source>the %1 is damaged (%2): nothing is written to it, and what is read from it may be incomplete. Restore the history from a copy (magbench-cli history backup COPY makes one of a sound history), or save what can still be read into a new file with magbench-cli history backup NEW.sqlite (or &quot;sqlite3 %3 .recover | sqlite3 NEW.sqlite&quot;) and use that</source>
+        <translation>%1已损坏（%2）：不会再向其写入，从中读出的内容可能不完整。请从副本恢复校准历史（magbench-cli history backup COPY 可为完好的校准历史制作副本），或用 magbench-cli history backup NEW.sqlite（或“sqlite3 %3 .recover | sqlite3 NEW.sqlite”）把仍可读出的内容保存到新文件，然后改用该文件</translation>
+    </message>
+    <message>
+        <source>cannot read the table %1</source>
+        <translation>无法读取表 %1</translation>
+    </message>
+    <message>
+        <source>the %1 is backed up by its server (pg_dump), not by MagBench</source>
+        <translation>%1由其服务器备份（pg_dump），而不是由 MagBench 备份</translation>
+    </message>
+    <message>
+        <source>the backup needs a file name</source>
+        <translation>备份需要一个文件名</translation>
+    </message>
+    <message>
+        <source>%1 is the history itself: a backup goes into another file</source>
+        <translation>%1 就是校准历史本身：备份须写入另一个文件</translation>
+    </message>
+    <message>
+        <source>%1 already exists: a backup never replaces a file; give a new name</source>
+        <translation>%1 已存在：备份从不覆盖文件；请给出新的文件名</translation>
+    </message>
+    <message>
+        <source>cannot back up the %1 to %2</source>
+        <translation>无法把%1备份到 %2</translation>
+    </message>
+    <message>
+        <source>cannot read the schema</source>
+        <translation>无法读取数据库结构</translation>
+    </message>
+    <message>
+        <source>the integrity check gave no answer</source>
+        <translation>完整性检查没有给出结果</translation>
+    </message>
+    <message>
+        <source>cannot lock the history</source>
+        <translation>无法锁定校准历史</translation>
+    </message>
+    <message>
+        <source>the database is damaged (%1)</source>
+        <translation>数据库已损坏（%1）</translation>
+    </message>
 </context>
 <context>
     <name>language</name>
@@ -996,10 +1044,6 @@
         <translation>旧值</translation>
     </message>
     <message>
-        <source>Confirmed: the device echoed the calibration %1 s after it was sent (attempt %2 of %3; largest difference %4, within its printed decimals).</source>
-        <translation>已确认：设备在发送后 %1 秒回显了此校准（第 %2 次尝试，共 %3 次；最大差值 %4，在其打印的小数位以内）。</translation>
-    </message>
-    <message>
         <source>It replaced: %1.</source>
         <translation>它替换了：%1。</translation>
     </message>
@@ -1024,18 +1068,6 @@
         <translation>没有 Cal1:/Cal2: 行</translation>
     </message>
     <message>
-        <source>%1 ×%2 (matching)</source>
-        <translation>%1 ×%2（一致）</translation>
-    </message>
-    <message>
-        <source>%1 ×%2 (last: %3)</source>
-        <translation>%1 ×%2（最后一次：%3）</translation>
-    </message>
-    <message>
-        <source>%1 ×%2</source>
-        <translation>%1 ×%2</translation>
-    </message>
-    <message>
         <source>%1 bytes — %2</source>
         <translation>%1 字节 — %2</translation>
     </message>
@@ -1048,12 +1080,58 @@
         <translation>%1 秒内没有一致的回显：重新发送。</translation>
     </message>
     <message>
-        <source>Not confirmed: the calibration was sent (sends: %1), and no matching Cal1:/Cal2: echo came within %2 s of the last. Heard since the first send: %3. The device may not run NXPMotionSense/Adafruit calibration firmware, or echo more slowly than that.</source>
-        <translation>未确认：校准已发送（发送次数：%1），但最后一次发送后 %2 秒内没有一致的 Cal1:/Cal2: 回显。自第一次发送以来收到：%3。设备可能没有运行 NXPMotionSense/Adafruit 校准固件，或其回显比这更慢。</translation>
-    </message>
-    <message>
         <source>What it held before is not known: it echoed no whole Cal1:/Cal2: pair in the %1 s before the write.</source>
         <translation>之前保存的校准未知：写入前 %1 秒内设备没有回显完整的 Cal1:/Cal2: 对。</translation>
+    </message>
+    <message>
+        <source>A later line takes the match back (%1): waiting on.</source>
+        <translation>后来的一行推翻了匹配（%1）：继续等待。</translation>
+    </message>
+    <message>
+        <source>Confirmed: the device echoed the calibration %1 s after it was sent (attempt 1 of %2; largest difference %3, within its printed decimals).</source>
+        <translation>已确认：设备在发送后 %1 秒回显了该校准（第 1 次尝试，共 %2 次；最大差值 %3，在其打印的小数位以内）。</translation>
+    </message>
+    <message>
+        <source>Confirmed: the device echoed the calibration %1 s after it was first sent, %2 s after the last of %3 sends (attempt %3 of %4; largest difference %5, within its printed decimals). No echo came within %6 s of the earlier sends, so it may have stored the same packet up to %3 times.</source>
+        <translation>已确认：设备在首次发送后 %1 秒、在 %3 次发送的最后一次之后 %2 秒回显了该校准（第 %3 次尝试，共 %4 次；最大差值 %5，在其打印的小数位以内）。之前的发送在 %6 秒内都没有回显，因此它可能把同一数据包存储了多达 %3 次。</translation>
+    </message>
+    <message>
+        <source>Its next Cal1:/Cal2: echo said the same.</source>
+        <translation>它的下一次 Cal1:/Cal2: 回显也相同。</translation>
+    </message>
+    <message>
+        <source>No line in the %1 s after said otherwise.</source>
+        <translation>之后 %1 秒内没有任何一行与之矛盾。</translation>
+    </message>
+    <message numerus="yes">
+        <source>An earlier match was taken back by a later line %n time(s).</source>
+        <translation>
+            <numerusform>先前的匹配被后来的一行推翻了 %n 次。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Its accelerometer and gyro offsets were kept as it echoed them (%1, %2, %3 / %4, %5, %6).</source>
+        <translation>它的加速度计和陀螺仪零偏按其回显保留（%1, %2, %3 / %4, %5, %6）。</translation>
+    </message>
+    <message>
+        <source>Its accelerometer and gyro offsets were set to zero: it echoed none before the write (listen longer to keep them).</source>
+        <translation>它的加速度计和陀螺仪零偏被设为零：写入前它没有回显任何值（监听更久即可保留）。</translation>
+    </message>
+    <message>
+        <source>%1 ×0</source>
+        <translation>%1 ×0</translation>
+    </message>
+    <message>
+        <source>%1 ×%2 (the latest matching)</source>
+        <translation>%1 ×%2（最新一行匹配）</translation>
+    </message>
+    <message>
+        <source>%1 ×%2 (the latest: %3)</source>
+        <translation>%1 ×%2（最新一行：%3）</translation>
+    </message>
+    <message>
+        <source>Not confirmed: the calibration was sent (sends: %1), and no matching Cal1:/Cal2: echo came within %2 s of the last (the latest Cal1: and the latest Cal2: must both repeat it). Heard since the first send: %3. The device may not run NXPMotionSense/Adafruit calibration firmware, or echo more slowly than that.</source>
+        <translation>未确认：校准已发送（发送次数：%1），但最后一次发送后 %2 秒内没有匹配的 Cal1:/Cal2: 回显（最新的 Cal1: 和最新的 Cal2: 必须都复述它）。首次发送以来收到：%3。设备可能没有运行 NXPMotionSense/Adafruit 校准固件，或者回显比这更慢。</translation>
     </message>
 </context>
 <context>
@@ -1132,6 +1210,41 @@
     <message>
         <source>affine12</source>
         <translation>affine12（十二参数仿射）</translation>
+    </message>
+</context>
+<context>
+    <name>output</name>
+    <message>
+        <source>%1 is not a regular file (a pipe, device or socket): it is not read, as it may never end or never begin; save the stream to a file first (magbench-cli record)</source>
+        <translation>%1 不是普通文件（而是管道、设备或套接字）：不读取它，因为它可能永不结束或永不开始；请先把数据流保存为文件（magbench-cli record）</translation>
+    </message>
+    <message>
+        <source>no file was named to write</source>
+        <translation>没有指定要写入的文件</translation>
+    </message>
+    <message>
+        <source>%1 is the input %2: it would be replaced; give another file</source>
+        <translation>%1 就是输入文件 %2：它会被覆盖；请换一个文件</translation>
+    </message>
+    <message>
+        <source>%1 is the recording the profile %2 was made from: it would be replaced; give another file</source>
+        <translation>%1 是制作校准配置文件 %2 所用的记录：它会被覆盖；请换一个文件</translation>
+    </message>
+    <message>
+        <source>%1 is the calibration history database %2: it would be replaced; give another file</source>
+        <translation>%1 是校准历史数据库 %2：它会被覆盖；请换一个文件</translation>
+    </message>
+    <message>
+        <source>%1 is a folder: give a file name</source>
+        <translation>%1 是文件夹：请给出文件名</translation>
+    </message>
+    <message>
+        <source>%1 is a database (SQLite): it would be replaced; give another file</source>
+        <translation>%1 是数据库（SQLite）：它会被覆盖；请换一个文件</translation>
+    </message>
+    <message>
+        <source>%1 is an existing calibration profile: it is not replaced; give another file, or --force to replace it</source>
+        <translation>%1 是已有的校准配置文件：不会覆盖它；请换一个文件，或用 --force 覆盖</translation>
     </message>
 </context>
 <context>
@@ -1347,10 +1460,6 @@
         <translation>&quot;%1&quot; 必须是文本</translation>
     </message>
     <message>
-        <source>&quot;operator&quot; holds control characters</source>
-        <translation>&quot;operator&quot; 含有控制字符</translation>
-    </message>
-    <message>
         <source>&quot;parameters&quot; must be an object of numbers</source>
         <translation>&quot;parameters&quot; 必须是由数字组成的对象</translation>
     </message>
@@ -1373,10 +1482,6 @@
     <message>
         <source>input_units.nT_per_unit must be a number from %1 to %2</source>
         <translation>input_units.nT_per_unit 必须是 %1 到 %2 之间的数</translation>
-    </message>
-    <message>
-        <source>reference_field_nT must be a positive number up to %1 nT</source>
-        <translation>reference_field_nT 必须是不超过 %1 nT 的正数</translation>
     </message>
     <message>
         <source>parameter &quot;%1&quot; is %2, beyond any magnetometer&apos;s range</source>
@@ -1405,6 +1510,18 @@
     <message>
         <source>&quot;recording_bytes&quot; and &quot;recording_samples&quot; must not be negative</source>
         <translation>“recording_bytes”和“recording_samples”不能为负数</translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot; holds control characters</source>
+        <translation>“%1”含有控制字符</translation>
+    </message>
+    <message>
+        <source>reference_field_nT must be a number from %1 to %2 nT</source>
+        <translation>reference_field_nT 必须是 %1 到 %2 nT 之间的数</translation>
+    </message>
+    <message>
+        <source>%1: %2 MB is not a calibration profile (at most %3 MB)</source>
+        <translation>%1：%2 MB 不是校准配置文件（最多 %3 MB）</translation>
     </message>
 </context>
 <context>

@@ -99,5 +99,9 @@
         <source>quitting with unsaved work: %1</source>
         <translation>退出时有未保存的工作：%1</translation>
     </message>
+    <message>
+        <source>--size %1: give a width and height from 320x240 to 8192x8192</source>
+        <translation>--size %1：请给出 320x240 到 8192x8192 之间的宽和高</translation>
+    </message>
 </context>
 </TS>

@@ -1013,6 +1013,10 @@ Serial number: %4</source>
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
     </message>
+    <message>
+        <source>History: %1. Warning: %2.</source>
+        <translation>校准历史：%1。警告：%2。</translation>
+    </message>
 </context>
 <context>
     <name>magbench::LivePlot</name>
@@ -1982,6 +1986,24 @@ Saved, it goes into the history marked FAIL.</source>
     <message>
         <source>The sessions folder&apos;s limit removed the %1 oldest saved sessions.</source>
         <translation>会话文件夹的上限删除了最早的 %1 个已保存会话。</translation>
+    </message>
+    <message>
+        <source>Not written: %1.</source>
+        <translation>未写入：%1。</translation>
+    </message>
+    <message>
+        <source>The recording on show has no samples to plot here.</source>
+        <translation>所显示的记录没有可在此绘制的样本。</translation>
+    </message>
+    <message>
+        <source>No shake error: the recording on show has no pairs of samples a 1° turn apart.</source>
+        <translation>无晃动误差：所显示的记录中没有相隔 1° 转动的样本对。</translation>
+    </message>
+    <message numerus="yes">
+        <source> (only %n pair(s): too few for a ratio)</source>
+        <translation>
+            <numerusform>（只有 %n 对：太少，不给比值）</numerusform>
+        </translation>
     </message>
 </context>
 <context>
