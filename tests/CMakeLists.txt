@@ -63,7 +63,8 @@ magbench_test(tst_bad_input)
 add_dependencies(tst_bad_input magbench-cli)
 # The second hardening round (issue 23): a fake firmware, outputs aimed at inputs, hostile values.
 magbench_test(tst_hardening)
-add_dependencies(tst_hardening magbench-cli)
+add_dependencies(tst_hardening magbench-cli magbench)
+target_compile_definitions(tst_hardening PRIVATE MAGBENCH_GUI="$<TARGET_FILE:magbench>")
 magbench_test(tst_cli_export)
 add_dependencies(tst_cli_export magbench-cli)
 # Both command lines in Simplified Chinese (--lang zh_CN, LANG), and --json unchanged by it.

@@ -267,6 +267,44 @@ private Q_SLOTS:
         QVERIFY(b.window.lastWriteBack()->confirmed);
     }
 
+    void theWindowsOutputsGoThroughTheGuard()
+    {
+        // Issue 23, point 2 in the window: its saves, exports and certificates never go over
+        // the recording on show or a history database, and a firmware file never over a
+        // profile.
+        Bench b;
+        const QString csv = m_dir.filePath("guarded.csv");
+        QFile::remove(csv);
+        QVERIFY(QFile::copy(kHmc, csv));
+        calibrate(b.window, csv);
+        b.window.connectionPanel()->setSensorId("SN-G");
+        auto bytes = [](const QString& p) {
+            QFile f(p);
+            return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+        };
+        const QByteArray recording = bytes(csv);
+        QString error;
+        QVERIFY(!b.window.saveProfile(csv, &error));
+        QVERIFY2(error.contains("is the input"), qPrintable(error));
+        QVERIFY(!b.window.writeCertificate(csv, &error));
+        QVERIFY(!b.window.exportProfile(csv, ExportFormat::CHeader, &error));
+        QCOMPARE(bytes(csv), recording);
+        const QString db = CalibrationHistory::defaultPath();
+        QVERIFY(QFileInfo::exists(db));
+        const QByteArray history = bytes(db);
+        QVERIFY(!b.window.writeCertificate(db, &error));
+        QVERIFY2(error.contains("calibration history database"), qPrintable(error));
+        QVERIFY(!b.window.saveProfile(db, &error));
+        QCOMPARE(bytes(db), history);
+        const QString profile = m_dir.filePath("guarded.json");
+        QFile::remove(profile);
+        QVERIFY2(b.window.saveProfile(profile, &error), qPrintable(error));
+        const QByteArray saved = bytes(profile);
+        QVERIFY(!b.window.exportProfile(profile, ExportFormat::CHeader, &error));
+        QVERIFY2(error.contains("existing calibration profile"), qPrintable(error));
+        QCOMPARE(bytes(profile), saved);
+    }
+
     void savingIsGuarded()
     {
         Bench b;

@@ -357,6 +357,35 @@ private Q_SLOTS:
             {"reference_field_nT must be a number from 1 to"});
     }
 
+    // ---- Points 6 and 7 in the window's own command line ----
+
+    void theWindowNeitherWaitsOnAPipeNorOpensHuge()
+    {
+        QProcessEnvironment env = m_env;
+        env.insert("QT_QPA_PLATFORM", "offscreen");
+        env.insert("XDG_CONFIG_HOME", path("config"));
+        const QString gui = QStringLiteral(MAGBENCH_GUI);
+        // A FIFO nobody writes: refused at once, and the window quits when told to.
+        auto r =
+            testsupport::run(gui, {"--recording", path("fifo"), "--quit-after", "2"}, env, 30000);
+        QVERIFY2(!r.crashed, "hung on a FIFO");
+        QCOMPARE(r.code, 0);
+        // A size no screen has is refused, and a size given once is not remembered.
+        r = testsupport::run(gui, {"--size", "99999x99999", "--quit-after", "1"}, env, 30000);
+        QVERIFY2(r.code == 2 && r.err.contains("from 320x240 to 8192x8192"), r.err.constData());
+        r = testsupport::run(gui, {"--size", "1500x1000", "--quit-after", "1"}, env, 30000);
+        QCOMPARE(r.code, 0);
+        const QString shot = path("after.png");
+        r = testsupport::run(gui, {"--screenshot", shot, "--quit-after", "1"}, env, 30000);
+        QCOMPARE(r.code, 0);
+        const QByteArray head = readAll(shot).left(24);
+        QVERIFY(head.startsWith("\x89PNG"));
+        const quint32 width = (quint32(quint8(head[16])) << 24) |
+                              (quint32(quint8(head[17])) << 16) | (quint32(quint8(head[18])) << 8) |
+                              quint32(quint8(head[19]));
+        QVERIFY2(width != 1500 && width <= 1280, qPrintable(QString::number(width)));
+    }
+
     void hostile()
     {
         QFETCH(QByteArray, profile);
