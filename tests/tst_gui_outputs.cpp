@@ -226,6 +226,7 @@ private Q_SLOTS:
                  qPrintable(r.message));
         QVERIFY(b.controller.simulatedDevice()->calibrationsStored() >= 1); // taken, then lost
         QVERIFY(!b.window.verdictBanner()->text().contains("confirmed by its echo"));
+        shoot(b.window, "write-taken-back.png");
     }
 
     void aFailNeedsWriteAnyway()

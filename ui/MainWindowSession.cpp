@@ -295,12 +295,18 @@ QString MainWindow::whatLeft() const
                                .arg(QFileInfo(w.savedPath()).fileName(), w.savedSensor()));
     if (const auto& last = w.lastWrite()) {
         const QString held = m_writer->heldNow();
+        // Sent is not held: the writer's own words after the verdict, once.
+        QString why = last->message;
+        const QString prefix = tr("Not confirmed: ");
+        if (why.startsWith(prefix))
+            why = why.mid(prefix.size());
         said << (last->alreadyHeld
                      ? tr("Already held: the device echoed this calibration, nothing was sent.")
                  : last->confirmed
                      ? tr("Written into the device and confirmed by its echo%1.")
                            .arg(held.isEmpty() ? QString() : tr(": it holds %1").arg(held))
-                     : tr("Written into the device, NOT confirmed: %1").arg(last->message));
+                     : tr("Sent to the device, NOT confirmed — what it holds is not known: %1")
+                           .arg(why));
     }
     return said.join(QLatin1Char(' '));
 }

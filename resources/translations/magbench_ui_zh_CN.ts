@@ -1920,10 +1920,6 @@ Saved, it goes into the history marked FAIL.</source>
         <translation>：它现在保存 %1</translation>
     </message>
     <message>
-        <source>Written into the device, NOT confirmed: %1</source>
-        <translation>已写入设备，但未确认：%1</translation>
-    </message>
-    <message>
         <source>%1, residual %2 nT over %3 samples. %4</source>
         <translation>%1，%3 个样本的残差 %2 nT。%4</translation>
     </message>
@@ -2004,6 +2000,14 @@ Saved, it goes into the history marked FAIL.</source>
         <translation>
             <numerusform>（只有 %n 对：太少，不给比值）</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>Not confirmed: </source>
+        <translation>未确认：</translation>
+    </message>
+    <message>
+        <source>Sent to the device, NOT confirmed — what it holds is not known: %1</source>
+        <translation>已发送到设备，但未确认 — 设备保存了什么不得而知：%1</translation>
     </message>
 </context>
 <context>
