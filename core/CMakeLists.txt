@@ -18,6 +18,8 @@ add_library(magbench_core STATIC
     calibration/RecordingCalibration.cpp calibration/RecordingCalibration.h
     calibration/CalibrationSession.cpp calibration/CalibrationSession.h
     calibration/CollectionSession.cpp calibration/CollectionSession.h
+    calibration/SensorTypes.cpp calibration/SensorTypes.h
+    calibration/AsFound.cpp calibration/AsFound.h
     device/CalibrationPacket.cpp device/CalibrationPacket.h
     device/CalibrationWriter.cpp device/CalibrationWriter.h
     device/DeviceSession.cpp device/DeviceSession.h
@@ -75,6 +77,13 @@ add_library(magbench_core STATIC
     sim/VirtualDevice.cpp sim/VirtualDevice.h
 )
 target_include_directories(magbench_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The sensor-type catalogue, built in (docs/sensor-types.md).
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+    ${PROJECT_SOURCE_DIR}/resources/sensor-types.json)
+file(READ ${PROJECT_SOURCE_DIR}/resources/sensor-types.json MAGBENCH_SENSOR_TYPES_JSON)
+configure_file(calibration/SensorTypesData.h.in
+    ${CMAKE_CURRENT_BINARY_DIR}/generated/SensorTypesData.h @ONLY)
+target_include_directories(magbench_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(magbench_core PUBLIC Qt6::Core Qt6::SerialPort Qt6::Sql Eigen3::Eigen Ceres::ceres)
 target_link_libraries(magbench_core PRIVATE GeographicLib::GeographicLib)
 

@@ -2,6 +2,7 @@
 
 #include "analysis/QualityGates.h"
 #include "calibration/ModelChoice.h"
+#include "calibration/SensorTypes.h"
 #include "field/ReferenceField.h"
 #include "fit/ParameterText.h"
 
@@ -296,6 +297,20 @@ double drawIdentification(Canvas& c, double y, const CalibrationProfile& p)
     };
     if (!scope.isEmpty())
         rows.push_back({QCoreApplication::translate("certificate", "Orientations"), scope});
+    // The sensor's type, whose datasheet the gates follow; as found and as left (ISO/IEC 17025
+    // §7.8) when the history held the calibration it came in with.
+    if (const SensorType* type = sensortypes::find(p.sensorType)) {
+        QString basis;
+        sensortypes::thresholdsFor(*type, GateThresholds{}, std::nullopt, &basis);
+        rows.push_back({QCoreApplication::translate("certificate", "Sensor type"), basis});
+    }
+    if (p.asFound) {
+        rows.push_back({QCoreApplication::translate("certificate", "As found"),
+                        asFoundLine(*p.asFound, p.sensorId)});
+        if (p.asLeft)
+            rows.push_back(
+                {QCoreApplication::translate("certificate", "As left"), asLeftLine(*p.asLeft)});
+    }
     // Long values (a WMM reference, a sensor id) wrap onto further lines rather than vanish.
     const double pad = (row - c.lineHeight(value)) / 2;
     for (std::size_t i = 0; i < rows.size(); ++i) {

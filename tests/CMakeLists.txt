@@ -62,6 +62,9 @@ magbench_test(tst_export_safety ExportTestSupport.h)
 magbench_test(tst_bad_input)
 add_dependencies(tst_bad_input magbench-cli)
 # The second hardening round (issue 23): a fake firmware, outputs aimed at inputs, hostile values.
+# Issue 24: sensor types and their gates, as found and as left.
+magbench_test(tst_sensor_line)
+add_dependencies(tst_sensor_line magbench-cli)
 magbench_test(tst_hardening)
 add_dependencies(tst_hardening magbench-cli magbench)
 target_compile_definitions(tst_hardening PRIVATE MAGBENCH_GUI="$<TARGET_FILE:magbench>")

@@ -2,6 +2,8 @@
 #include "Commands.h"
 
 #include "calibration/RecordingCalibration.h"
+#include "calibration/AsFound.h"
+#include "calibration/SensorTypes.h"
 #include "field/ReferenceField.h"
 #include "history/CalibrationHistory.h"
 #include "io/SafeText.h"
@@ -115,6 +117,19 @@ int runCalibrate(const QStringList& args)
          "0.98"},
         {"min-samples", QCoreApplication::translate("cli::calibrate", "Gate: least samples used."),
          "N", "100"},
+        {"sensor-type",
+         QCoreApplication::translate(
+             "cli::calibrate",
+             "The magnetometer (docs/sensor-types.md): %1. The gates follow from its datasheet: "
+             "the largest offset a quarter of its range, the residual five times its noise, the "
+             "field within its range; a gate given above by name stays as given. Without it: the "
+             "generic gates, and the summary says so.")
+             .arg(sensortypes::ids().join(QStringLiteral(", "))),
+         "TYPE"},
+        {"range",
+         QCoreApplication::translate("cli::calibrate",
+                                     "The full-scale range of --sensor-type fluxgate (nT)."),
+         "NT"},
 
     });
     int code = 0;
@@ -198,6 +213,36 @@ int runCalibrate(const QStringList& args)
                     kUsageError);
     g.fieldMinNt = (*range)[0];
     g.fieldMaxNt = (*range)[1];
+    // The sensor's type sets the gates it names, but for a gate given by name.
+    QString gatesBasis = sensortypes::genericBasis();
+    QString sensorType;
+    if (parser.isSet("sensor-type")) {
+        const SensorType* type = sensortypes::find(parser.value("sensor-type"));
+        if (!type)
+            return fail(QCoreApplication::translate("cli::calibrate",
+                                                    "--sensor-type \"%1\": use one of %2")
+                            .arg(parser.value("sensor-type"),
+                                 sensortypes::ids().join(QStringLiteral(", "))),
+                        kUsageError);
+        std::optional<double> userRange;
+        if (parser.isSet("range"))
+            userRange = numberOption(parser, "range", 0, &error, 1000, 1e9);
+        if (!error.isEmpty())
+            return fail(error, kUsageError);
+        if (!type->rangeNt && !userRange)
+            return fail(QCoreApplication::translate(
+                            "cli::calibrate", "--sensor-type %1 needs its range: --range NT")
+                            .arg(type->id),
+                        kUsageError);
+        const GateThresholds typed = sensortypes::thresholdsFor(*type, g, userRange, &gatesBasis);
+        if (!parser.isSet("sensor-range"))
+            g.sensorRangeNt = typed.sensorRangeNt;
+        if (!parser.isSet("max-rms"))
+            g.maxResidualNt = typed.maxResidualNt;
+        if (!parser.isSet("field-range"))
+            g.fieldMaxNt = typed.fieldMaxNt;
+        sensorType = type->id;
+    }
     if (!units::valid(parser.value("units"), &error))
         return fail(QCoreApplication::translate("cli::calibrate", "--units: %1").arg(error),
                     kUsageError);
@@ -238,7 +283,34 @@ int runCalibrate(const QStringList& args)
         result.fit.fieldKnown ? field->source
                               : notAbsoluteReferenceSource()); // kept in the profile, in English
     profile.operatorName = parser.value("operator");
+    profile.sensorType = sensorType;
     profile.recording = QFileInfo(files[0]).absoluteFilePath();
+    // The history: for the sensor's calibration as found, and to file this one.
+    CalibrationHistory history;
+    QString historyError;
+    const bool historyOpen = !parser.isSet("no-history") &&
+                             (parser.isSet("out") || !profile.sensorId.isEmpty()) &&
+                             history.open(parser.value("history"), &historyError);
+    // As found (with the calibration it came in with) and as left, on the same samples,
+    // against the same field, by the residual gate's threshold.
+    double residualThreshold = 0.0;
+    for (const Gate& gate : judged.gates) {
+        if (gate.name == QLatin1String("residual_rms"))
+            residualThreshold = gate.threshold;
+    }
+    if (historyOpen && !profile.sensorId.isEmpty()) {
+        QString why;
+        profile.asFound = asFoundFromHistory(history, profile.sensorId, run.rawNt,
+                                             judged.fit.fieldNt, residualThreshold, &why);
+        if (!why.isEmpty())
+            err() << "magbench-cli: "
+                  << QCoreApplication::translate("cli::calibrate",
+                                                 "note: no as-found reading: %1")
+                         .arg(why)
+                  << Qt::endl;
+    }
+    profile.asLeft =
+        scoreReading(run.rawNt, profile.correction, judged.fit.fieldNt, residualThreshold);
     const auto writing = std::chrono::steady_clock::now();
     if (parser.isSet("out") && !profile.save(parser.value("out"), &error))
         return fail(error);
@@ -247,9 +319,8 @@ int runCalibrate(const QStringList& args)
     if (parser.isSet("out") && !parser.isSet("no-history")) {
         // Every saved calibration is kept; a history that cannot be written loses nothing else,
         // but it is an error: the operator believes the calibration is filed.
-        CalibrationHistory history;
-        const auto id = history.open(parser.value("history"), &error) ? history.add(profile, &error)
-                                                                      : std::nullopt;
+        error = historyError;
+        const auto id = historyOpen ? history.add(profile, &error) : std::nullopt;
         if (id)
             historyNote =
                 QCoreApplication::translate("cli::calibrate", "History: calibration %1 of %2 in %3")
@@ -302,6 +373,12 @@ int runCalibrate(const QStringList& args)
         printed.insert("shake", shakeJson(shake, true));
         printJson(printed);
     } else {
+        out() << QCoreApplication::translate("cli::calibrate", "Gates: %1").arg(gatesBasis)
+              << "\n";
+        if (profile.asFound)
+            out() << asFoundLine(*profile.asFound, profile.sensorId) << "\n";
+        if (profile.asLeft && profile.asFound)
+            out() << asLeftLine(*profile.asLeft) << "\n";
         out() << calibrationSummary(files[0], judged, units, shownSource)
               << shakeText(shake, DisplayUnit::NanoTesla, true) << "\n";
         if (parser.isSet("out"))

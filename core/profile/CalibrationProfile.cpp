@@ -2,6 +2,7 @@
 
 #include "calibration/Calibration.h"
 #include "calibration/ModelChoice.h"
+#include "calibration/SensorTypes.h"
 #include "io/AtomicFile.h"
 #include "io/OutputGuard.h"
 #include "io/SafeText.h"
@@ -149,9 +150,11 @@ QJsonObject CalibrationProfile::toJson() const
     QJsonArray rows;
     for (int r = 0; r < 3; ++r)
         rows.append(vectorJson(correction.matrix().row(r).transpose()));
-    return {{"format", "magbench-profile"},
+    QJsonObject o{{"format", "magbench-profile"},
             {"version", kVersion},
-            {"sensor", QJsonObject{{"id", sensorId}}},
+            {"sensor", sensorType.isEmpty()
+                           ? QJsonObject{{"id", sensorId}}
+                           : QJsonObject{{"id", sensorId}, {"type", sensorType}}},
             {"operator", operatorName},
             {"recording", recording},
             {"recording_sha256", recordingSha256},
@@ -173,6 +176,11 @@ QJsonObject CalibrationProfile::toJson() const
             {"uncertainty", sig},
             {"correlation", correlation},
             {"quality", quality}};
+    if (asFound)
+        o.insert("as_found", asFoundToJson(*asFound));
+    if (asLeft)
+        o.insert("as_left", readingToJson(*asLeft));
+    return o;
 }
 
 std::optional<CalibrationProfile> CalibrationProfile::fromJson(const QJsonObject& o, QString* error)
@@ -257,6 +265,28 @@ std::optional<CalibrationProfile> CalibrationProfile::fromJson(const QJsonObject
     p.sensorId = sensor.toString();
     if (safetext::hasControl(p.sensorId))
         return refuse(QCoreApplication::translate("profile", "sensor.id holds control characters"));
+    // As found and as left: absent or null when not known; anything else must be whole.
+    if (const QJsonValue v = o.value("as_found"); !v.isUndefined() && !v.isNull()) {
+        p.asFound = v.isObject() ? asFoundFromJson(v.toObject()) : std::nullopt;
+        if (!p.asFound)
+            return refuse(QCoreApplication::translate(
+                "profile", "\"as_found\" must hold history_id, created, model, residual_rms_nT, "
+                           "reference_nT, threshold_nT, samples and verdict"));
+    }
+    if (const QJsonValue v = o.value("as_left"); !v.isUndefined() && !v.isNull()) {
+        p.asLeft = v.isObject() ? readingFromJson(v.toObject()) : std::nullopt;
+        if (!p.asLeft)
+            return refuse(QCoreApplication::translate(
+                "profile", "\"as_left\" must hold residual_rms_nT, reference_nT, threshold_nT, "
+                           "samples and verdict"));
+    }
+    if (const QJsonValue type = o.value("sensor").toObject().value("type"); !type.isUndefined()) {
+        if (!type.isString() || !sensortypes::find(type.toString()))
+            return refuse(QCoreApplication::translate(
+                              "profile", "sensor.type must be one of %1")
+                              .arg(sensortypes::ids().join(QStringLiteral(", "))));
+        p.sensorType = type.toString();
+    }
     p.created = QDateTime::fromString(o.value("created").toString(), Qt::ISODate);
     if (!p.created.isValid())
         return refuse(QCoreApplication::translate(

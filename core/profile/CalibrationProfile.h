@@ -1,5 +1,6 @@
 #pragma once
 
+#include "calibration/AsFound.h"
 #include "io/Limits.h"
 #include "model/AffineModel.h"
 
@@ -31,6 +32,12 @@ struct CalibrationProfile
     static constexpr qint64 kMaxFileBytes = limits::kMaxProfileBytes;
 
     QString sensorId;
+    /// The magnetometer's type in the catalogue (docs/sensor-types.md); empty when not given.
+    QString sensorType;
+    /// How the sensor read on this calibration's samples with the calibration it came in with
+    /// (the history's), and with this one (ISO/IEC 17025 §7.8): none when not known.
+    std::optional<AsFound> asFound;
+    std::optional<SensorReading> asLeft;
     QString operatorName; ///< who calibrated; empty when not given
     QDateTime created;
     QString model; ///< "offset", "scale", "paper9", "affine12"
