@@ -65,6 +65,9 @@ add_dependencies(tst_bad_input magbench-cli)
 # Issue 24: sensor types and their gates, as found and as left.
 magbench_test(tst_sensor_line)
 add_dependencies(tst_sensor_line magbench-cli)
+# Its line runs three collections in real time (longer under the sanitizers).
+set_tests_properties(tst_sensor_line PROPERTIES ENVIRONMENT
+    "QT_QPA_PLATFORM=offscreen;XDG_DATA_HOME=${CMAKE_BINARY_DIR}/test-data-home;QTEST_FUNCTION_TIMEOUT=900000")
 magbench_test(tst_hardening)
 add_dependencies(tst_hardening magbench-cli magbench)
 target_compile_definitions(tst_hardening PRIVATE MAGBENCH_GUI="$<TARGET_FILE:magbench>")

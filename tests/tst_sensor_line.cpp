@@ -9,6 +9,7 @@
 #include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QProcess>
 #include <QSet>
 #include <QTemporaryDir>
 #include <QTest>
@@ -162,6 +163,55 @@ private Q_SLOTS:
         QJsonObject verdict = o;
         verdict["verdict"] = "PASS\nFAKE";
         QVERIFY(!asFoundFromJson(verdict));
+    }
+
+    void aLineCalibratesOneSensorAfterAnother()
+    {
+        // Headless line on the simulated magnetometer (a hand turning it, four times as fast):
+        // two ids on stdin, the first one again at the end. One JSON line each: PASS, a profile
+        // and the raw data kept, filed in the history; the third has the first's as found.
+        QProcess device;
+        device.start(QStringLiteral(MAGBENCH_CLI),
+                     {"serve-sim", "--rate", "200", "--speed", "4", "--params", "random",
+                      "--seed", "4", "--seconds", "800"});
+        QVERIFY(device.waitForReadyRead(10000));
+        const QString port = QString::fromUtf8(device.readLine()).trimmed();
+        QProcess line;
+        line.start(QStringLiteral(MAGBENCH_CLI),
+                   {"line", "--port", port, "--field", "50000", "--sensor-type", "hmc5883l",
+                    "--history", path("line.sqlite"), "--out-dir", path("line"), "--sessions",
+                    path("sessions"), "--seconds", "240"});
+        QVERIFY(line.waitForStarted());
+        line.write("SN-1\nSN-2\nSN-1\n");
+        line.closeWriteChannel();
+        QVERIFY2(line.waitForFinished(800000), "the line did not end with its input");
+        device.terminate();
+        device.waitForFinished(5000);
+        const QByteArray said = line.readAllStandardOutput();
+        const QByteArray told = line.readAllStandardError();
+        QCOMPARE(line.exitCode(), 0);
+        const QList<QByteArray> rows = said.trimmed().split('\n');
+        QCOMPARE(rows.size(), 3);
+        QStringList ids;
+        for (const QByteArray& row : rows) {
+            const QJsonObject o = QJsonDocument::fromJson(row).object();
+            ids << o["sensor_id"].toString();
+            QCOMPARE(o["verdict"].toString(), QString("PASS"));
+            QVERIFY2(QFile::exists(o["profile"].toString()), row.constData());
+            QVERIFY2(QFile::exists(o["recording"].toString()), row.constData());
+            QVERIFY(o["history_id"].toInt() > 0);
+            QCOMPARE(o["as_left"].toObject()["verdict"].toString(), QString("PASS"));
+            QVERIFY(o["minutes"].toDouble() > 0);
+        }
+        QCOMPARE(ids, QStringList({"SN-1", "SN-2", "SN-1"}));
+        const QJsonObject again = QJsonDocument::fromJson(rows[2]).object();
+        QCOMPARE(again["as_found"].toObject()["history_id"].toInt(),
+                 QJsonDocument::fromJson(rows[0]).object()["history_id"].toInt());
+        QVERIFY(QJsonDocument::fromJson(rows[0]).object()["as_found"].isNull());
+        // The second SN-1 profile does not replace the first.
+        QVERIFY(QJsonDocument::fromJson(rows[2]).object()["profile"].toString() !=
+                QJsonDocument::fromJson(rows[0]).object()["profile"].toString());
+        QVERIFY2(told.contains("Shift: 3 sensors, 3 passed, 0 failed; median "), told.constData());
     }
 
     void unknownTypesAndMissingRangesAreRefused()

@@ -15,6 +15,7 @@ add_executable(magbench-cli
     DemoCommand.cpp
     WriteCommand.cpp
     ShakeCommand.cpp
+    LineCommand.cpp
     Commands.h
 )
 target_link_libraries(magbench-cli PRIVATE magbench_core magbench_report)

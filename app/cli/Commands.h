@@ -19,5 +19,6 @@ int runPorts(const QStringList& args);
 int runDemo(const QStringList& args);
 int runWrite(const QStringList& args);
 int runShake(const QStringList& args);
+int runLine(const QStringList& args);
 
 } // namespace cli

@@ -144,6 +144,10 @@ int runServeSim(const QStringList& args)
          QCoreApplication::translate("cli::serve-sim",
                                      "How late the echo comes with --fault late."),
          "MS", "7000"},
+        {"speed",
+         QCoreApplication::translate("cli::serve-sim",
+                                     "How much faster than a hand the simulated operator turns."),
+         "X", "1"},
         {"imu-offsets",
          QCoreApplication::translate("cli::serve-sim",
                                      "The device holds non-zero accelerometer and gyro offsets "
@@ -214,6 +218,7 @@ int runServeSim(const QStringList& args)
     };
     c.protocol = *protocol;
     c.motion = *motion;
+    c.motionTimeScale = numberOption(parser, "speed", 1, &error, 0.1, 50).value_or(1);
     c.rateHz = numberOption(parser, "rate", 100, &error, 0.01, 100000).value_or(1);
     c.sensor.noiseNt = numberOption(parser, "noise", 20, &error, 0, 1e6).value_or(0);
     const double seed = numberOption(parser, "seed", 1, &error, 0, 9e15).value_or(0);

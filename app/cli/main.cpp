@@ -41,6 +41,7 @@ int main(int argc, char* argv[])
         {"ports", cli::runPorts},
         {"demo", cli::runDemo},
         {"write", cli::runWrite},
+        {"line", cli::runLine},
     };
 
     // --lang en|zh_CN, anywhere on the line, for every command; else the system's language.
@@ -91,6 +92,8 @@ int main(int argc, char* argv[])
                                                   "ardupilot, px4, c-header, json")},
         {"write", QT_TRANSLATE_NOOP("cli::main", "write a profile into a MotionCal-protocol "
                                                  "device, confirmed by its echo")},
+        {"line", QT_TRANSLATE_NOOP("cli::main", "the bench line: sensor ids on stdin, one "
+                                                "calibration each, a JSON line per sensor")},
         {"report", QT_TRANSLATE_NOOP("cli::main", "the calibration certificate of a profile as "
                                                   "PDF (and page images)")},
         {"history", QT_TRANSLATE_NOOP("cli::main", "the calibration history database: sensors, "
