@@ -216,6 +216,30 @@ Exit 0 when every gate passes, 3 when the calibration ran but a gate failed, 4 w
         <source>the profile is written to %1, but it is not saved in the history: %2 (exit %3; add it later with magbench-cli history add %1)</source>
         <translation>校准配置文件已写入 %1，但未保存到校准历史：%2（退出码 %3；之后可用 magbench-cli history add %1 补加）</translation>
     </message>
+    <message>
+        <source>The magnetometer (docs/sensor-types.md): %1. The gates follow from its datasheet: the largest offset a quarter of its range, the residual five times its noise, the field within its range; a gate given above by name stays as given. Without it: the generic gates, and the summary says so.</source>
+        <translation>磁力计型号（docs/sensor-types.md）：%1。门限取自其数据手册：最大零偏为量程的四分之一，残差为其噪声的五倍，磁场在量程之内；上面按名称给出的门限保持所给的值。不给出时：使用通用门限，摘要中会说明。</translation>
+    </message>
+    <message>
+        <source>The full-scale range of --sensor-type fluxgate (nT).</source>
+        <translation>--sensor-type fluxgate 的满量程（nT）。</translation>
+    </message>
+    <message>
+        <source>--sensor-type &quot;%1&quot;: use one of %2</source>
+        <translation>--sensor-type “%1”：请用 %2 之一</translation>
+    </message>
+    <message>
+        <source>--sensor-type %1 needs its range: --range NT</source>
+        <translation>--sensor-type %1 需要给出量程：--range NT</translation>
+    </message>
+    <message>
+        <source>note: no as-found reading: %1</source>
+        <translation>注意：没有校准前读数：%1</translation>
+    </message>
+    <message>
+        <source>Gates: %1</source>
+        <translation>门限：%1</translation>
+    </message>
 </context>
 <context>
     <name>cli::demo</name>
@@ -614,6 +638,97 @@ warning on stderr.</source>
     </message>
 </context>
 <context>
+    <name>cli::line</name>
+    <message>
+        <source>--policy %1: cannot be read</source>
+        <translation>--policy %1：无法读取</translation>
+    </message>
+    <message>
+        <source>--policy %1: &quot;%2&quot; is not a policy key (certificate: true/false)</source>
+        <translation>--policy %1：“%2”不是策略键（certificate: true/false）</translation>
+    </message>
+    <message>
+        <source>The bench line, headless: sensor ids come on stdin, one a line (a barcode scanner types them with Enter); for each, the guided collection runs on the connected device until every gate passes (or --seconds runs out: a FAIL), the profile is saved in --out-dir as ID_DATE.json, the session&apos;s raw data kept, the calibration filed in the history with its as-found reading, and one JSON line printed: the id, the verdict, as found, as left, the files written. Nothing is written into the device. At the end of stdin the shift&apos;s counters go to stderr. Exit 0 when every sensor passed, 3 when one failed, 1 on an error.</source>
+        <translation>无界面的校准流水线：传感器标识从标准输入读入，每行一个（条码扫描枪输入后按回车）；对每个传感器，在所连接的设备上进行引导式采集，直到所有门限通过（或 --seconds 用完：未通过），校准配置文件以 ID_日期.json 保存在 --out-dir 中，会话的原始数据被保留，校准连同校准前读数存入校准历史，并打印一行 JSON：标识、判定、校准前、校准后、写出的文件。不向设备写入任何内容。标准输入结束时，本班的计数输出到标准错误。退出码 0 所有传感器通过，3 有传感器未通过，1 出错。</translation>
+    </message>
+    <message>
+        <source>The device&apos;s port.</source>
+        <translation>设备的端口。</translation>
+    </message>
+    <message>
+        <source>Baud rate.</source>
+        <translation>波特率。</translation>
+    </message>
+    <message>
+        <source>The reference field (nT); default: unknown.</source>
+        <translation>参考磁场（nT）；默认：未知。</translation>
+    </message>
+    <message>
+        <source>The magnetometer (docs/sensor-types.md).</source>
+        <translation>磁力计型号（docs/sensor-types.md）。</translation>
+    </message>
+    <message>
+        <source>The full-scale range of --sensor-type fluxgate (nT).</source>
+        <translation>--sensor-type fluxgate 的满量程（nT）。</translation>
+    </message>
+    <message>
+        <source>Who calibrates.</source>
+        <translation>校准人员。</translation>
+    </message>
+    <message>
+        <source>The history database (default: the user&apos;s data directory).</source>
+        <translation>校准历史数据库（默认：用户数据目录）。</translation>
+    </message>
+    <message>
+        <source>Do not use the history.</source>
+        <translation>不使用校准历史。</translation>
+    </message>
+    <message>
+        <source>Where the profiles go (default: here).</source>
+        <translation>校准配置文件的存放位置（默认：当前目录）。</translation>
+    </message>
+    <message>
+        <source>Where each sensor&apos;s raw data is kept (default: the window&apos;s sessions folder).</source>
+        <translation>每个传感器原始数据的保存位置（默认：窗口的会话文件夹）。</translation>
+    </message>
+    <message>
+        <source>Give up on a sensor after this long: its gates as they stand (a FAIL, or a PASS if they pass).</source>
+        <translation>超过此时长就放弃该传感器：按当时的门限判定（未通过，或者若门限已通过则为通过）。</translation>
+    </message>
+    <message>
+        <source>What else a PASS does (JSON): {&quot;certificate&quot;: true} writes its certificate beside the profile.</source>
+        <translation>通过时另外要做的事（JSON）：{&quot;certificate&quot;: true} 在校准配置文件旁写出其证书。</translation>
+    </message>
+    <message>
+        <source>line needs --port PATH</source>
+        <translation>line 需要 --port PATH</translation>
+    </message>
+    <message>
+        <source>--operator holds a control character</source>
+        <translation>--operator 含有控制字符</translation>
+    </message>
+    <message>
+        <source>--out-dir %1: cannot be created</source>
+        <translation>--out-dir %1：无法创建</translation>
+    </message>
+    <message>
+        <source>--sensor-type &quot;%1&quot;: use one of %2 (fluxgate with --range NT)</source>
+        <translation>--sensor-type “%1”：请用 %2 之一（fluxgate 需加 --range NT）</translation>
+    </message>
+    <message>
+        <source>Line on %1; gates: %2. Scan or type a sensor id and Enter; end of input ends the shift.</source>
+        <translation>流水线在 %1 上；门限：%2。扫描或输入传感器标识并按回车；输入结束即本班结束。</translation>
+    </message>
+    <message>
+        <source>Sensor %1: turn it through every direction</source>
+        <translation>传感器 %1：把它转向各个方向</translation>
+    </message>
+    <message>
+        <source>Shift: %1 sensors, %2 passed, %3 failed; median %4 min per sensor</source>
+        <translation>本班：%1 个传感器，%2 个通过，%3 个未通过；每个传感器用时中位数 %4 分钟</translation>
+    </message>
+</context>
+<context>
     <name>cli::main</name>
     <message>
         <source>--lang needs one of: %1</source>
@@ -700,6 +815,10 @@ warning on stderr.</source>
 %2</source>
         <translation>未知命令 &quot;%1&quot;
 %2</translation>
+    </message>
+    <message>
+        <source>the bench line: sensor ids on stdin, one calibration each, a JSON line per sensor</source>
+        <translation>校准流水线：从标准输入读入传感器标识，每个校准一次，每个传感器输出一行 JSON</translation>
     </message>
 </context>
 <context>
@@ -1024,6 +1143,10 @@ warning on stderr.</source>
     <message>
         <source>stored calibration packet %1: hard iron (%2, %3, %4) µT, field %5 µT; it holds soft-iron diagonal (%6, %7, %8), accelerometer offsets (%9, %10, %11), gyro offsets (%12, %13, %14)</source>
         <translation>已存储第 %1 个校准数据包：硬磁 (%2, %3, %4) µT，磁场 %5 µT；设备现保存软磁对角线 (%6, %7, %8)、加速度计零偏 (%9, %10, %11)、陀螺仪零偏 (%12, %13, %14)</translation>
+    </message>
+    <message>
+        <source>How much faster than a hand the simulated operator turns.</source>
+        <translation>模拟操作员比手动转动快多少倍。</translation>
     </message>
 </context>
 <context>

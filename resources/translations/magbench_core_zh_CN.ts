@@ -2,6 +2,29 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="zh_CN">
 <context>
+    <name>asfound</name>
+    <message>
+        <source>residual %1 nT against %2 nT (needs ≤ %3 nT): %4</source>
+        <translation>残差 %1 nT，相对 %2 nT（需要 ≤ %3 nT）：%4</translation>
+    </message>
+    <message>
+        <source>PASS</source>
+        <translation>通过</translation>
+    </message>
+    <message>
+        <source>FAIL</source>
+        <translation>未通过</translation>
+    </message>
+    <message>
+        <source>As found (with calibration %1 of %2, %3, %4): %5</source>
+        <translation>校准前状态（用 %2 的第 %1 次校准，%3，%4）：%5</translation>
+    </message>
+    <message>
+        <source>As left (with this calibration): %1</source>
+        <translation>校准后状态（用本次校准）：%1</translation>
+    </message>
+</context>
+<context>
     <name>calibration</name>
     <message>
         <source>no model is determined by these data; showing paper9</source>
@@ -1523,6 +1546,18 @@
         <source>%1: %2 MB is not a calibration profile (at most %3 MB)</source>
         <translation>%1：%2 MB 不是校准配置文件（最多 %3 MB）</translation>
     </message>
+    <message>
+        <source>&quot;as_found&quot; must hold history_id, created, model, residual_rms_nT, reference_nT, threshold_nT, samples and verdict</source>
+        <translation>“as_found”必须含有 history_id、created、model、residual_rms_nT、reference_nT、threshold_nT、samples 和 verdict</translation>
+    </message>
+    <message>
+        <source>&quot;as_left&quot; must hold residual_rms_nT, reference_nT, threshold_nT, samples and verdict</source>
+        <translation>“as_left”必须含有 residual_rms_nT、reference_nT、threshold_nT、samples 和 verdict</translation>
+    </message>
+    <message>
+        <source>sensor.type must be one of %1</source>
+        <translation>sensor.type 必须是 %1 之一</translation>
+    </message>
 </context>
 <context>
     <name>protocols</name>
@@ -1690,6 +1725,33 @@
     <message>
         <source>not finite</source>
         <translation>非有限数</translation>
+    </message>
+</context>
+<context>
+    <name>sensortypes</name>
+    <message>
+        <source>generic gates (no sensor type given: any magnetometer)</source>
+        <translation>通用门限（未给出传感器型号：适用于任何磁力计）</translation>
+    </message>
+    <message>
+        <source>largest offset ≤ %1 % of its ±%2 range, the field within it</source>
+        <translation>最大零偏 ≤ 其 ±%2 量程的 %1 %，磁场在量程之内</translation>
+    </message>
+    <message>
+        <source>offset gate generic (range not known)</source>
+        <translation>零偏门限为通用值（量程未知）</translation>
+    </message>
+    <message>
+        <source>residual rms ≤ %1 (%2 × its noise of %3)</source>
+        <translation>残差均方根 ≤ %1（其噪声 %3 的 %2 倍）</translation>
+    </message>
+    <message>
+        <source>residual gate generic (noise not known)</source>
+        <translation>残差门限为通用值（噪声未知）</translation>
+    </message>
+    <message>
+        <source>gates of the %1: %2</source>
+        <translation>%1 的门限：%2</translation>
     </message>
 </context>
 <context>

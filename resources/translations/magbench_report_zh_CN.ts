@@ -382,5 +382,17 @@
         <source>the gate&apos;s figure, of the samples fitted; the %1 drawn reach %2 of %3 cells</source>
         <translation>门限的数值，按拟合所用样本计；图中 %1 个样本覆盖 %3 个单元中的 %2 个</translation>
     </message>
+    <message>
+        <source>Sensor type</source>
+        <translation>传感器型号</translation>
+    </message>
+    <message>
+        <source>As found</source>
+        <translation>校准前状态</translation>
+    </message>
+    <message>
+        <source>As left</source>
+        <translation>校准后状态</translation>
+    </message>
 </context>
 </TS>
