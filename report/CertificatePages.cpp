@@ -292,24 +292,26 @@ double drawIdentification(Canvas& c, double y, const CalibrationProfile& p)
          weightingDescription(
              sampleweighting::fromName(p.weighting).value_or(SampleWeighting::Equal))
              .shown},
-        {QCoreApplication::translate("certificate", "Raw units"), units},
-        {QCoreApplication::translate("certificate", "Recording"), recording},
+        {QCoreApplication::translate("certificate", "Raw units · recording"),
+         QStringLiteral("%1 · %2").arg(units, recording)},
     };
     if (!scope.isEmpty())
         rows.push_back({QCoreApplication::translate("certificate", "Orientations"), scope});
     // The sensor's type, whose datasheet the gates follow; as found and as left (ISO/IEC 17025
     // §7.8) when the history held the calibration it came in with.
-    if (const SensorType* type = sensortypes::find(p.sensorType)) {
-        QString basis;
-        sensortypes::thresholdsFor(*type, GateThresholds{}, std::nullopt, &basis);
-        rows.push_back({QCoreApplication::translate("certificate", "Sensor type"), basis});
-    }
-    if (p.asFound) {
-        rows.push_back({QCoreApplication::translate("certificate", "As found"),
-                        asFoundLine(*p.asFound, p.sensorId)});
-        if (p.asLeft)
-            rows.push_back(
-                {QCoreApplication::translate("certificate", "As left"), asLeftLine(*p.asLeft)});
+    // One line each: page 1 has no room to spare.
+    if (const SensorType* type = sensortypes::find(p.sensorType))
+        rows.push_back({QCoreApplication::translate("certificate", "Sensor type"),
+                        QCoreApplication::translate("certificate",
+                                                    "%1 (the gates follow its datasheet)")
+                            .arg(type->name)});
+    if (p.asFound && p.asLeft)
+        rows.push_back({QCoreApplication::translate("certificate", "As found → as left"),
+                        asFoundAsLeft(*p.asFound, *p.asLeft)});
+    // Page 1 holds nine rows: past that, the model and its weighting share one.
+    if (rows.size() > 9) {
+        rows[4].second += QStringLiteral("; ") + rows[5].second;
+        rows.erase(rows.begin() + 5);
     }
     // Long values (a WMM reference, a sensor id) wrap onto further lines rather than vanish.
     const double pad = (row - c.lineHeight(value)) / 2;

@@ -133,8 +133,9 @@ private Q_SLOTS:
         // The certificate says them too.
         r = cli({"report", path("again.json"), "--text"});
         QVERIFY2(r.code == 0, r.err.constData());
-        QVERIFY2(r.out.contains("As found") && r.out.contains("As left") &&
-                     r.out.contains("Sensor type"),
+        QVERIFY2(r.out.contains("As found → as left") && r.out.contains("FAIL (calibration 1, ") &&
+                     r.out.contains("PASS (needs ≤ ") &&
+                     r.out.contains("PNI RM3100 (the gates follow its datasheet)"),
                  r.out.constData());
     }
 

@@ -85,6 +85,23 @@ QString asLeftLine(const SensorReading& r)
         .arg(readingText(r));
 }
 
+QString asFoundAsLeft(const AsFound& a, const SensorReading& left)
+{
+    auto verdict = [](bool passed) {
+        return passed ? QCoreApplication::translate("asfound", "PASS")
+                      : QCoreApplication::translate("asfound", "FAIL");
+    };
+    return QCoreApplication::translate("asfound",
+                                       "%1 nT %2 (calibration %3, %4) → %5 nT %6 (needs ≤ %7 nT)")
+        .arg(a.reading.residualRmsNt, 0, 'f', 1)
+        .arg(verdict(a.reading.passed))
+        .arg(a.historyId)
+        .arg(a.created.toUTC().toString(QStringLiteral("yyyy-MM-dd")))
+        .arg(left.residualRmsNt, 0, 'f', 1)
+        .arg(verdict(left.passed))
+        .arg(left.thresholdNt, 0, 'f', 0);
+}
+
 QJsonObject readingToJson(const SensorReading& r)
 {
     return {{"residual_rms_nT", r.residualRmsNt},

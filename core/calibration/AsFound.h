@@ -54,6 +54,9 @@ QString readingText(const SensorReading& r);
 /// certificate; empty lines when not known.
 QString asFoundLine(const AsFound& a, const QString& sensorId);
 QString asLeftLine(const SensorReading& r);
+/// Both in one short line: "42.4 nT PASS (calibration 1, 2026-12-25) → 42.2 nT PASS (needs ≤
+/// 1000 nT)".
+QString asFoundAsLeft(const AsFound& a, const SensorReading& left);
 
 /// For the profile and --json: {residual_rms_nT, reference_nT, threshold_nT, samples, verdict}.
 QJsonObject readingToJson(const SensorReading& r);

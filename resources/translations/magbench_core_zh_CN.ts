@@ -23,6 +23,10 @@
         <source>As left (with this calibration): %1</source>
         <translation>校准后状态（用本次校准）：%1</translation>
     </message>
+    <message>
+        <source>%1 nT %2 (calibration %3, %4) → %5 nT %6 (needs ≤ %7 nT)</source>
+        <translation>%1 nT %2（第 %3 次校准，%4）→ %5 nT %6（需要 ≤ %7 nT）</translation>
+    </message>
 </context>
 <context>
     <name>calibration</name>

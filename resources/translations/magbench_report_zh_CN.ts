@@ -272,14 +272,6 @@
         <translation>误差模型</translation>
     </message>
     <message>
-        <source>Raw units</source>
-        <translation>原始单位</translation>
-    </message>
-    <message>
-        <source>Recording</source>
-        <translation>记录文件</translation>
-    </message>
-    <message>
         <source>2  Estimated parameters (± 1σ)</source>
         <translation>2  估计参数（± 1σ）</translation>
     </message>
@@ -387,12 +379,16 @@
         <translation>传感器型号</translation>
     </message>
     <message>
-        <source>As found</source>
-        <translation>校准前状态</translation>
+        <source>Raw units · recording</source>
+        <translation>原始单位 · 记录</translation>
     </message>
     <message>
-        <source>As left</source>
-        <translation>校准后状态</translation>
+        <source>%1 (the gates follow its datasheet)</source>
+        <translation>%1（门限取自其数据手册）</translation>
+    </message>
+    <message>
+        <source>As found → as left</source>
+        <translation>校准前 → 校准后</translation>
     </message>
 </context>
 </TS>
