@@ -111,7 +111,7 @@ add_test(NAME tst_gui COMMAND tst_gui)
 set_tests_properties(tst_gui PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT ${T_300})
 # The window as a bench must be (guards, sessions, reference, verdict), and its link's words.
 foreach(suite tst_gui_outputs tst_gui_session tst_gui_work tst_gui_link tst_gui_help tst_gui_results
-        tst_gui_cloud tst_gui_plots tst_gui_i18n tst_gui_history)
+        tst_gui_cloud tst_gui_plots tst_gui_i18n tst_gui_history tst_gui_window)
     add_executable(${suite} ${suite}.cpp GuiTestSupport.h)
     target_link_libraries(${suite} PRIVATE magbench_ui magbench_report Qt6::Test)
     target_compile_definitions(${suite} PRIVATE MAGBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
