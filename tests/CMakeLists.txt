@@ -80,7 +80,7 @@ target_compile_definitions(tst_cli_i18n PRIVATE MAGBENCH_GUI="$<TARGET_FILE:magb
 
 # The calibration history on SQLite and on a real PostgreSQL server, which the pg fixture starts
 # before tst_history and stops after it (tests/pg/pg-fixture.sh; the spec lands in pg/spec).
-magbench_test(tst_history)
+magbench_test(tst_history HistoryTestSupport.h)
 # Eight magbench-cli processes save into a database none has opened yet (issue 23).
 add_dependencies(tst_history magbench-cli)
 set(MAGBENCH_PG_FIXTURE_DIR ${CMAKE_CURRENT_BINARY_DIR}/pg)

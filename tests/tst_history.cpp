@@ -1,3 +1,5 @@
+#include "HistoryTestSupport.h"
+
 #include "calibration/Calibration.h"
 #include "history/CalibrationHistory.h"
 #include "io/RecordingCsv.h"
@@ -30,12 +32,10 @@ using namespace magbench;
 /// PostgreSQL server: MAGBENCH_TEST_PG holds its spec, or MAGBENCH_TEST_PG_SPEC_FILE names the
 /// file the CTest fixture (tests/pg/pg-fixture.sh) wrote it to. Without either the PostgreSQL rows
 /// fail; MAGBENCH_TEST_PG=none skips them on purpose.
-class TestHistory : public QObject
+class TestHistory : public HistoryTestBase
 {
     Q_OBJECT
 
-    QTemporaryDir m_dir;
-    QString m_run; ///< in every sensor id: a reused PostgreSQL database keeps older runs' rows
     std::vector<CalibrationProfile> m_drifting; ///< one simulated sensor, three calibrations
     CalibrationProfile m_real;                  ///< the HMC5883L recording of tests/data
 
@@ -47,78 +47,6 @@ class TestHistory : public QObject
     }
 
     QString sensor(const QString& tag) const { return tag + QLatin1Char('-') + m_run; }
-
-    /// The spec of a row's database; empty with *why when there is none.
-    QString spec(const QString& backend, QString* why) const
-    {
-        if (backend == "sqlite")
-            return m_dir.filePath(QStringLiteral("%1.sqlite").arg(QTest::currentTestFunction()));
-        if (qEnvironmentVariableIsSet("MAGBENCH_TEST_PG"))
-            return qEnvironmentVariable("MAGBENCH_TEST_PG").trimmed();
-        const QString file = qEnvironmentVariable("MAGBENCH_TEST_PG_SPEC_FILE");
-        if (file.isEmpty()) {
-            *why = "no PostgreSQL to test against: set MAGBENCH_TEST_PG to "
-                   "postgresql://user@host:port/dbname (or to \"none\" to skip on purpose), or "
-                   "run through ctest, whose pg_start fixture starts a server";
-            return {};
-        }
-        QFile f(file);
-        if (!f.open(QIODevice::ReadOnly)) {
-            *why = QStringLiteral("%1 cannot be read (%2): did the pg_start fixture fail?")
-                       .arg(file, f.errorString());
-            return {};
-        }
-        return QString::fromUtf8(f.readAll()).trimmed();
-    }
-
-    static void backends()
-    {
-        QTest::addColumn<QString>("backend");
-        QTest::newRow("sqlite") << "sqlite";
-        QTest::newRow("postgresql") << "postgresql";
-    }
-
-/// Opens the row's database in `history` and sets `dbSpec`, or fails/skips the test.
-#define OPEN_BACKEND(history, dbSpec)                                                              \
-    QFETCH(QString, backend);                                                                      \
-    QString why_;                                                                                  \
-    const QString dbSpec = spec(backend, &why_);                                                   \
-    if (dbSpec == "none")                                                                          \
-        QSKIP("MAGBENCH_TEST_PG=none: PostgreSQL not tested");                                     \
-    QVERIFY2(!dbSpec.isEmpty(), qPrintable(why_));                                                 \
-    QVERIFY2(history.open(dbSpec, &why_), qPrintable(why_));
-
-    /// Runs one statement on the PostgreSQL server of `server` (its own connection, outside any
-    /// transaction: CREATE DATABASE cannot run in one).
-    static bool adminExec(const QString& server, const QString& sql, QString* why)
-    {
-        const QUrl url(server);
-        bool ok = false;
-        {
-            QSqlDatabase db = QSqlDatabase::addDatabase("QPSQL", "raw-admin");
-            QString host = url.host();
-            const QUrlQuery query(url);
-            if (query.hasQueryItem("host"))
-                host = query.queryItemValue("host", QUrl::FullyDecoded);
-            db.setHostName(host);
-            if (url.port() > 0)
-                db.setPort(url.port());
-            db.setUserName(url.userName());
-            db.setPassword(url.password());
-            db.setDatabaseName(url.path().mid(1));
-            if (!db.open()) {
-                *why = db.lastError().text();
-            } else {
-                QSqlQuery q(db);
-                ok = q.exec(sql);
-                if (!ok)
-                    *why = QStringLiteral("%1: %2").arg(sql, q.lastError().text());
-                db.close();
-            }
-        }
-        QSqlDatabase::removeDatabase("raw-admin");
-        return ok;
-    }
 
     /// One round of eightProcessesCreateTheSchemaAtOnce: eight `history add` at once into a
     /// database made for it.
