@@ -14,6 +14,8 @@
 #include <QUrl>
 #include <QUrlQuery>
 
+#include <random>
+
 class HistoryTestBase : public QObject
 {
 protected:
@@ -91,5 +93,55 @@ protected:
         QSqlDatabase::removeDatabase("raw-admin");
         return ok;
     }
-
 };
+
+namespace historytest {
+
+/// SQLite's own quick_check of a file: "ok", or what it finds.
+inline QString quickCheck(const QString& path)
+{
+    QString result;
+    {
+        QSqlDatabase raw = QSqlDatabase::addDatabase("QSQLITE", "raw-check");
+        raw.setDatabaseName(path);
+        if (!raw.open())
+            return raw.lastError().text();
+        QSqlQuery q(raw);
+        if (!q.exec("PRAGMA quick_check"))
+            result = q.lastError().text();
+        while (result.isEmpty() && q.next())
+            result += q.value(0).toString();
+        raw.close();
+    }
+    QSqlDatabase::removeDatabase("raw-check");
+    return result;
+}
+
+/// 200 random bytes past page 1 (the schema), at places a fixed seed chooses, until quick_check
+/// finds the damage; empty when it did, else what went wrong.
+inline QString damage(const QString& db)
+{
+    std::mt19937 rng(23);
+    for (int attempt = 0; attempt < 50; ++attempt) {
+        QFile f(db);
+        if (!f.open(QIODevice::ReadWrite))
+            return f.errorString();
+        const QByteArray header = f.read(100);
+        const int pageSize =
+            (static_cast<unsigned char>(header[16]) << 8) | static_cast<unsigned char>(header[17]);
+        if (!(pageSize >= 512 && f.size() > 4 * pageSize))
+            return QStringLiteral("too small to damage past page 1");
+        std::uniform_int_distribution<qint64> at(pageSize, f.size() - 200);
+        QByteArray bytes(200, '\0');
+        for (char& b : bytes)
+            b = static_cast<char>(rng() & 0xff);
+        if (!f.seek(at(rng)) || f.write(bytes) != 200)
+            return f.errorString();
+        f.close();
+        if (quickCheck(db) != QLatin1String("ok"))
+            return {};
+    }
+    return QStringLiteral("quick_check still says ok");
+}
+
+} // namespace historytest

@@ -1,3 +1,4 @@
+#include "HistoryTestSupport.h"
 #include "TestSupport.h"
 #include "history/CalibrationHistory.h"
 #include "profile/CalibrationProfile.h"
@@ -61,24 +62,6 @@ class TestCliHistory : public QObject
 
     /// PRAGMA quick_check of a file through a connection of its own: "ok", or what it found
     /// (or the error that stopped it).
-    static QString quickCheck(const QString& path)
-    {
-        QString result;
-        {
-            QSqlDatabase raw = QSqlDatabase::addDatabase("QSQLITE", "raw-check");
-            raw.setDatabaseName(path);
-            if (!raw.open())
-                return raw.lastError().text();
-            QSqlQuery q(raw);
-            if (!q.exec("PRAGMA quick_check"))
-                result = q.lastError().text();
-            while (result.isEmpty() && q.next())
-                result += q.value(0).toString();
-            raw.close();
-        }
-        QSqlDatabase::removeDatabase("raw-check");
-        return result;
-    }
 
     static QByteArray sha256(const QString& path)
     {
@@ -264,7 +247,7 @@ private Q_SLOTS:
         r = cli({"history", "list", "CORRUPT-B", "--json", "--db", copy});
         QVERIFY2(r.code == 0, r.err.constData());
         QCOMPARE(json(r)["calibrations"].toArray().size(), 30);
-        QCOMPARE(quickCheck(copy), QString("ok"));
+        QCOMPARE(historytest::quickCheck(copy), QString("ok"));
         // Never over a file that is there, a database (the history itself least of all): the
         // output guard of every command says so first; any other file that is there, the
         // backup itself refuses.
@@ -284,25 +267,8 @@ private Q_SLOTS:
 
         // 200 random bytes past page 1 (the schema), at a place chosen by a fixed seed, until
         // SQLite's own check finds the damage.
-        std::mt19937 rng(23);
-        bool damaged = false;
-        for (int attempt = 0; attempt < 50 && !damaged; ++attempt) {
-            QFile f(db);
-            QVERIFY(f.open(QIODevice::ReadWrite));
-            const QByteArray header = f.read(100);
-            const int pageSize = (static_cast<unsigned char>(header[16]) << 8) |
-                                 static_cast<unsigned char>(header[17]);
-            QVERIFY(pageSize >= 512 && f.size() > 4 * pageSize);
-            std::uniform_int_distribution<qint64> at(pageSize, f.size() - 200);
-            QByteArray bytes(200, '\0');
-            for (char& b : bytes)
-                b = static_cast<char>(rng() & 0xff);
-            QVERIFY(f.seek(at(rng)));
-            QCOMPARE(f.write(bytes), qint64(200));
-            f.close();
-            damaged = quickCheck(db) != "ok";
-        }
-        QVERIFY2(damaged, "quick_check still says ok");
+        const QString notDamaged = historytest::damage(db);
+        QVERIFY2(notDamaged.isEmpty(), qPrintable(notDamaged));
         const QByteArray before = sha256(db);
 
         // Refused for writing: the file named, the damage said, and the way out.
@@ -342,7 +308,7 @@ private Q_SLOTS:
         QVERIFY2(r.err.contains("damaged"), r.err.constData());
         QCOMPARE(sha256(db), before);
         // The copy made while it was healthy is untouched, and whole.
-        QCOMPARE(quickCheck(copy), QString("ok"));
+        QCOMPARE(historytest::quickCheck(copy), QString("ok"));
     }
 
     void theSameProfileIsStoredOnce()

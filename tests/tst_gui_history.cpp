@@ -1,4 +1,5 @@
 #include "HistoryPanel.h"
+#include "HistoryTestSupport.h"
 
 #include "history/CalibrationHistory.h"
 #include "profile/CalibrationProfile.h"
@@ -22,24 +23,6 @@ class TestGuiHistory : public QObject
     QTemporaryDir m_dir;
 
     /// PRAGMA quick_check through a connection of its own: "ok", or what it found.
-    static QString quickCheck(const QString& path)
-    {
-        QString result;
-        {
-            QSqlDatabase raw = QSqlDatabase::addDatabase("QSQLITE", "raw-check");
-            raw.setDatabaseName(path);
-            if (!raw.open())
-                return raw.lastError().text();
-            QSqlQuery q(raw);
-            if (!q.exec("PRAGMA quick_check"))
-                result = q.lastError().text();
-            while (result.isEmpty() && q.next())
-                result += q.value(0).toString();
-            raw.close();
-        }
-        QSqlDatabase::removeDatabase("raw-check");
-        return result;
-    }
 
 private Q_SLOTS:
     void aDamagedHistorySaysSo()
@@ -68,25 +51,8 @@ private Q_SLOTS:
         }
 
         // 200 random bytes past page 1, from a fixed seed, until SQLite finds the damage.
-        std::mt19937 rng(23);
-        bool damaged = false;
-        for (int attempt = 0; attempt < 50 && !damaged; ++attempt) {
-            QFile f(db);
-            QVERIFY(f.open(QIODevice::ReadWrite));
-            const QByteArray header = f.read(100);
-            const int pageSize = (static_cast<unsigned char>(header[16]) << 8) |
-                                 static_cast<unsigned char>(header[17]);
-            QVERIFY(pageSize >= 512 && f.size() > 4 * pageSize);
-            std::uniform_int_distribution<qint64> at(pageSize, f.size() - 200);
-            QByteArray bytes(200, '\0');
-            for (char& b : bytes)
-                b = static_cast<char>(rng() & 0xff);
-            QVERIFY(f.seek(at(rng)));
-            QCOMPARE(f.write(bytes), qint64(200));
-            f.close();
-            damaged = quickCheck(db) != "ok";
-        }
-        QVERIFY2(damaged, "quick_check still says ok");
+        const QString notDamaged = historytest::damage(db);
+        QVERIFY2(notDamaged.isEmpty(), qPrintable(notDamaged));
 
         CalibrationHistory h;
         QVERIFY2(h.open(db, &error), qPrintable(error)); // opened, to show what can be read

@@ -192,10 +192,7 @@ private Q_SLOTS:
         m_real = CalibrationProfile::fromCalibration(r, *units, "hmc", "unknown");
     }
 
-    void storeListCompareDrift_data()
-    {
-        backends();
-    }
+    void storeListCompareDrift_data() { backends(); }
     void storeListCompareDrift()
     {
         CalibrationHistory h;
@@ -326,10 +323,7 @@ private Q_SLOTS:
         QVERIFY(names->contains("qx_nT") && names->contains("alpha_rad"));
     }
 
-    void nanIsStoredAsNull_data()
-    {
-        backends();
-    }
+    void nanIsStoredAsNull_data() { backends(); }
     void nanIsStoredAsNull()
     {
         CalibrationHistory h;
@@ -377,10 +371,7 @@ private Q_SLOTS:
         QCOMPARE((*series)[1].value, 3.0);
     }
 
-    void reopeningKeepsTheData_data()
-    {
-        backends();
-    }
+    void reopeningKeepsTheData_data() { backends(); }
     void reopeningKeepsTheData()
     {
         const QString s = sensor("REOPEN");
@@ -516,10 +507,7 @@ private Q_SLOTS:
         QVERIFY2(h.add(p, &error), qPrintable(error)); // and fine once the lock is gone
     }
 
-    void aStoredProfileIsNotStoredAgain_data()
-    {
-        backends();
-    }
+    void aStoredProfileIsNotStoredAgain_data() { backends(); }
     void aStoredProfileIsNotStoredAgain()
     {
         CalibrationHistory h;
@@ -553,10 +541,7 @@ private Q_SLOTS:
         QCOMPARE(h.list(p.sensorId, &error)->size(), std::size_t(3));
     }
 
-    void eightProcessesCreateTheSchemaAtOnce_data()
-    {
-        backends();
-    }
+    void eightProcessesCreateTheSchemaAtOnce_data() { backends(); }
     void eightProcessesCreateTheSchemaAtOnce()
     {
         // A database no MagBench has opened yet, and eight benches saving into it at once:
