@@ -1,8 +1,8 @@
 #include "CliSupport.h"
 #include "Commands.h"
 
-#include "calibration/RecordingCalibration.h"
 #include "calibration/AsFound.h"
+#include "calibration/RecordingCalibration.h"
 #include "calibration/SensorTypes.h"
 #include "field/ReferenceField.h"
 #include "history/CalibrationHistory.h"
@@ -214,35 +214,16 @@ int runCalibrate(const QStringList& args)
     g.fieldMinNt = (*range)[0];
     g.fieldMaxNt = (*range)[1];
     // The sensor's type sets the gates it names, but for a gate given by name.
-    QString gatesBasis = sensortypes::genericBasis();
-    QString sensorType;
-    if (parser.isSet("sensor-type")) {
-        const SensorType* type = sensortypes::find(parser.value("sensor-type"));
-        if (!type)
-            return fail(QCoreApplication::translate("cli::calibrate",
-                                                    "--sensor-type \"%1\": use one of %2")
-                            .arg(parser.value("sensor-type"),
-                                 sensortypes::ids().join(QStringLiteral(", "))),
-                        kUsageError);
-        std::optional<double> userRange;
-        if (parser.isSet("range"))
-            userRange = numberOption(parser, "range", 0, &error, 1000, 1e9);
-        if (!error.isEmpty())
-            return fail(error, kUsageError);
-        if (!type->rangeNt && !userRange)
-            return fail(QCoreApplication::translate(
-                            "cli::calibrate", "--sensor-type %1 needs its range: --range NT")
-                            .arg(type->id),
-                        kUsageError);
-        const GateThresholds typed = sensortypes::thresholdsFor(*type, g, userRange, &gatesBasis);
-        if (!parser.isSet("sensor-range"))
-            g.sensorRangeNt = typed.sensorRangeNt;
-        if (!parser.isSet("max-rms"))
-            g.maxResidualNt = typed.maxResidualNt;
-        if (!parser.isSet("field-range"))
-            g.fieldMaxNt = typed.fieldMaxNt;
-        sensorType = type->id;
-    }
+    QString gatesBasis, sensorType;
+    GateThresholds typed = g;
+    if (!sensorTypeGates(parser, &typed, &gatesBasis, &sensorType, &error))
+        return fail(error, kUsageError);
+    if (!parser.isSet("sensor-range"))
+        g.sensorRangeNt = typed.sensorRangeNt;
+    if (!parser.isSet("max-rms"))
+        g.maxResidualNt = typed.maxResidualNt;
+    if (!parser.isSet("field-range"))
+        g.fieldMaxNt = typed.fieldMaxNt;
     if (!units::valid(parser.value("units"), &error))
         return fail(QCoreApplication::translate("cli::calibrate", "--units: %1").arg(error),
                     kUsageError);
@@ -304,8 +285,7 @@ int runCalibrate(const QStringList& args)
                                              judged.fit.fieldNt, residualThreshold, &why);
         if (!why.isEmpty())
             err() << "magbench-cli: "
-                  << QCoreApplication::translate("cli::calibrate",
-                                                 "note: no as-found reading: %1")
+                  << QCoreApplication::translate("cli::calibrate", "note: no as-found reading: %1")
                          .arg(why)
                   << Qt::endl;
     }
@@ -373,8 +353,7 @@ int runCalibrate(const QStringList& args)
         printed.insert("shake", shakeJson(shake, true));
         printJson(printed);
     } else {
-        out() << QCoreApplication::translate("cli::calibrate", "Gates: %1").arg(gatesBasis)
-              << "\n";
+        out() << QCoreApplication::translate("cli::calibrate", "Gates: %1").arg(gatesBasis) << "\n";
         if (profile.asFound)
             out() << asFoundLine(*profile.asFound, profile.sensorId) << "\n";
         if (profile.asLeft && profile.asFound)

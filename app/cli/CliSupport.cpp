@@ -2,6 +2,7 @@
 
 #include "calibration/Calibration.h"
 #include "calibration/ModelChoice.h"
+#include "calibration/SensorTypes.h"
 #include "field/WorldMagneticModel.h"
 #include "fit/ParameterText.h"
 #include "history/CalibrationHistory.h"
@@ -237,6 +238,38 @@ QString outputRefusal(const QCommandLineParser& parser, const QString& flag,
     }
     r.mayReplaceProfile = given.contains(QLatin1String("force"));
     return magbench::outputRefusal(r);
+}
+
+bool sensorTypeGates(const QCommandLineParser& parser, magbench::GateThresholds* gates,
+                     QString* basis, QString* typeId, QString* error)
+{
+    *basis = magbench::sensortypes::genericBasis();
+    typeId->clear();
+    if (!parser.isSet("sensor-type"))
+        return true;
+    const magbench::SensorType* type = magbench::sensortypes::find(parser.value("sensor-type"));
+    if (!type) {
+        *error =
+            QCoreApplication::translate("cli::calibrate", "--sensor-type \"%1\": use one of %2")
+                .arg(parser.value("sensor-type"),
+                     magbench::sensortypes::ids().join(QStringLiteral(", ")));
+        return false;
+    }
+    std::optional<double> userRange;
+    if (parser.isSet("range")) {
+        userRange = numberOption(parser, "range", 0, error, 1000, 1e9);
+        if (!error->isEmpty())
+            return false;
+    }
+    if (!type->rangeNt && !userRange) {
+        *error = QCoreApplication::translate("cli::calibrate",
+                                             "--sensor-type %1 needs its range: --range NT")
+                     .arg(type->id);
+        return false;
+    }
+    *gates = magbench::sensortypes::thresholdsFor(*type, *gates, userRange, basis);
+    *typeId = type->id;
+    return true;
 }
 
 QCommandLineOption replaceProfileOption()

@@ -9,6 +9,7 @@
 namespace magbench {
 struct CalibrationResult;
 struct InputUnits;
+struct GateThresholds;
 } // namespace magbench
 
 #include <QCommandLineParser>
@@ -75,6 +76,13 @@ std::optional<Eigen::Vector3d> parseTriple(const QString& text, QString* error,
 /// Empty when it may be written. `path`: a file the flag leads to (a page in --png-dir).
 QString outputRefusal(const QCommandLineParser& parser, const QString& flag,
                       const QStringList& inputs, const QString& path = {});
+/// --sensor-type TYPE (with --range NT for a type whose range is the user's), as calibrate and
+/// line take it: the gates of the type, from `generic`, and what they are in words (*basis);
+/// *typeId empty and the generic gates when it is not given. False with *error when the type is
+/// not in the catalogue or its range is missing.
+bool sensorTypeGates(const QCommandLineParser& parser, magbench::GateThresholds* gates,
+                     QString* basis, QString* typeId, QString* error);
+
 /// --force of the commands that write a file: an existing profile there may be replaced.
 QCommandLineOption replaceProfileOption();
 

@@ -99,9 +99,8 @@ int runLine(const QStringList& args)
          "NT"},
         {"operator", QCoreApplication::translate("cli::line", "Who calibrates."), "NAME"},
         {"history",
-         QCoreApplication::translate("cli::line",
-                                     "The history database (default: the user's data "
-                                     "directory)."),
+         QCoreApplication::translate("cli::line", "The history database (default: the user's data "
+                                                  "directory)."),
          "SPEC"},
         {"no-history", QCoreApplication::translate("cli::line", "Do not use the history.")},
         {"out-dir",
@@ -141,9 +140,9 @@ int runLine(const QStringList& args)
     if (!error.isEmpty())
         return fail(error, kUsageError);
     if (safetext::hasControl(parser.value("operator")))
-        return fail(QCoreApplication::translate("cli::line",
-                                                "--operator holds a control character"),
-                    kUsageError);
+        return fail(
+            QCoreApplication::translate("cli::line", "--operator holds a control character"),
+            kUsageError);
     const auto policy = loadPolicy(parser.value("policy"), &error);
     if (!policy)
         return fail(error, kUsageError);
@@ -155,32 +154,16 @@ int runLine(const QStringList& args)
     CollectionOptions co;
     if (field)
         co.calibration.fit.fieldNt = *field;
-    QString gatesBasis = sensortypes::genericBasis();
-    QString sensorType;
-    if (parser.isSet("sensor-type")) {
-        const SensorType* type = sensortypes::find(parser.value("sensor-type"));
-        std::optional<double> userRange;
-        if (parser.isSet("range"))
-            userRange = numberOption(parser, "range", 0, &error, 1000, 1e9);
-        if (!type || !error.isEmpty() || (!type->rangeNt && !userRange))
-            return fail(QCoreApplication::translate(
-                            "cli::line", "--sensor-type \"%1\": use one of %2 (fluxgate with "
-                                         "--range NT)")
-                            .arg(parser.value("sensor-type"),
-                                 sensortypes::ids().join(QStringLiteral(", "))),
-                        kUsageError);
-        co.calibration.gates =
-            sensortypes::thresholdsFor(*type, co.calibration.gates, userRange, &gatesBasis);
-        sensorType = type->id;
-    }
+    QString gatesBasis, sensorType;
+    if (!sensorTypeGates(parser, &co.calibration.gates, &gatesBasis, &sensorType, &error))
+        return fail(error, kUsageError);
     CalibrationHistory history;
     if (!parser.isSet("no-history") && !history.open(parser.value("history"), &error))
         return fail(error);
 
     BenchController bench(co);
-    bench.setSessionStore(parser.isSet("sessions") ? parser.value("sessions")
-                                                   : SessionStore::defaultRoot(),
-                          0);
+    bench.setSessionStore(
+        parser.isSet("sessions") ? parser.value("sessions") : SessionStore::defaultRoot(), 0);
     if (!bench.connectPort(o, &error))
         return fail(error);
     err() << QCoreApplication::translate("cli::line", "Line on %1; gates: %2. Scan or type a "

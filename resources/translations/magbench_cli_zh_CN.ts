@@ -712,10 +712,6 @@ warning on stderr.</source>
         <translation>--out-dir %1：无法创建</translation>
     </message>
     <message>
-        <source>--sensor-type &quot;%1&quot;: use one of %2 (fluxgate with --range NT)</source>
-        <translation>--sensor-type “%1”：请用 %2 之一（fluxgate 需加 --range NT）</translation>
-    </message>
-    <message>
         <source>Line on %1; gates: %2. Scan or type a sensor id and Enter; end of input ends the shift.</source>
         <translation>流水线在 %1 上；门限：%2。扫描或输入传感器标识并按回车；输入结束即本班结束。</translation>
     </message>
