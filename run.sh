@@ -23,7 +23,11 @@ PACKAGES=(
     clang libclang-rt-14-dev libfuzzer-14-dev
     qt6-tools-dev qt6-l10n-tools qt6-translations-l10n fonts-noto-cjk
     dpkg-dev fakeroot lintian desktop-file-utils appstream librsvg2-bin
+    nodejs
 )
+# The MAVLink peer of the tests (tests/mavlink-peer) runs on Node; Debian's npm installs it, unless
+# an npm is there already (NodeSource's nodejs carries its own and conflicts with Debian's npm).
+command -v npm >/dev/null 2>&1 || PACKAGES+=(npm)
 
 say() { printf '==> %s\n' "$*" >&2; }
 
@@ -55,8 +59,26 @@ ensure_packages() {
     say "installed (log: $log)"
 }
 
+# node-mavlink for tst_mavlink_peer, as tests/mavlink-peer/package-lock.json pins it.
+ensure_mavlink_peer() {
+    local dir=tests/mavlink-peer log
+    [ -d "$dir/node_modules" ] && [ ! "$dir/node_modules" -ot "$dir/package-lock.json" ] && return 0
+    if ! command -v npm >/dev/null 2>&1; then
+        say "npm is missing: install Debian's nodejs and npm packages (the MAVLink peer in $dir needs them) and run again"
+        exit 1
+    fi
+    say "installing the MAVLink peer ($dir)"
+    log=$(mktemp -t magbench-npm.XXXXXX)
+    if ! npm ci --prefix "$dir" --no-audit --no-fund >"$log" 2>&1; then
+        tail -20 "$log" >&2
+        say "npm ci in $dir failed (full log: $log): the MAVLink peer is not installed"
+        exit 1
+    fi
+}
+
 build() {
     ensure_packages
+    ensure_mavlink_peer
     cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release -DMAGBENCH_BUILD_TESTS=ON >/dev/null
     cmake --build "$BUILD_DIR" --parallel
 }

@@ -22,19 +22,26 @@ add_library(magbench_core STATIC
     calibration/AsFound.cpp calibration/AsFound.h
     calibration/UncertaintyBudget.cpp calibration/UncertaintyBudget.h
     calibration/LineShift.cpp calibration/LineShift.h
+    device/AutopilotParams.cpp device/AutopilotParams.h
     device/CalibrationPacket.cpp device/CalibrationPacket.h
     device/CalibrationWriter.cpp device/CalibrationWriter.h
     device/DeviceSession.cpp device/DeviceSession.h
     device/Hmr2300Commands.cpp device/Hmr2300Commands.h
     device/Hmr2300Decoder.cpp device/Hmr2300Decoder.h
     device/LineSplitter.cpp device/LineSplitter.h
+    device/Mavlink.cpp device/Mavlink.h device/MavlinkTable.inc
+    device/MavlinkDecoder.cpp device/MavlinkDecoder.h
     device/MotionCalDecoder.cpp device/MotionCalDecoder.h
+    device/ParameterWriter.cpp device/ParameterWriter.h
     device/Protocol.cpp device/Protocol.h
     device/Recorder.cpp device/Recorder.h
     device/SerialLink.cpp device/SerialLink.h
     device/SerialSettings.h
     device/SerialWorker.cpp device/SerialWorker.h
     device/TextDecoder.cpp device/TextDecoder.h
+    device/VehicleCompass.cpp device/VehicleCompass.h
+    device/VehicleLink.cpp device/VehicleLink.h
+    device/VehicleWritePlan.cpp device/VehicleWritePlan.h
     export/FirmwareExport.cpp export/FirmwareExport.h
     field/ReferenceField.cpp field/ReferenceField.h
     field/WorldMagneticModel.cpp field/WorldMagneticModel.h
@@ -75,6 +82,8 @@ add_library(magbench_core STATIC
     profile/CalibrationProfile.cpp profile/CalibrationProfile.h
     sim/DeviceResponder.cpp sim/DeviceResponder.h
     sim/EarthField.cpp sim/EarthField.h
+    sim/MavlinkVehicle.cpp sim/MavlinkVehicle.h
+    sim/VehicleParameters.cpp sim/VehicleParameters.h
     sim/PseudoTerminal.cpp sim/PseudoTerminal.h
     sim/Simulator.cpp sim/Simulator.h
     sim/Trajectory.cpp sim/Trajectory.h

@@ -50,12 +50,32 @@ magbench_test(tst_decoders)
 magbench_test(tst_hmr2300)
 magbench_test(tst_calibration_packet)
 magbench_test(tst_protocol_detection)
+# Issue 25: the MAVLink codec and decoder.
+magbench_test(tst_mavlink MavlinkTestSupport.h)
+magbench_test(tst_mavlink_decoder MavlinkTestSupport.h)
+# MagBench's MAVLink codec against node-mavlink (issue 25); ./run.sh build installs the peer.
+find_program(MAGBENCH_NODE_EXECUTABLE NAMES node nodejs)
+magbench_test(tst_mavlink_peer MavlinkPeerSupport.h MavlinkPeerTraits.h)
+target_compile_definitions(tst_mavlink_peer PRIVATE MAGBENCH_NODE="${MAGBENCH_NODE_EXECUTABLE}"
+    MAGBENCH_MAVLINK_PEER_DIR="${CMAKE_CURRENT_SOURCE_DIR}/mavlink-peer")
+# The simulated flight controller (issue 25): parameters, faults, rates, its own correction.
+magbench_test(tst_mavlink_vehicle MavlinkVehicleTestSupport.h)
+add_dependencies(tst_mavlink_vehicle magbench-cli)
 magbench_test(tst_cli)
 add_dependencies(tst_cli magbench-cli)
 # write and record over ptys, and the window's own command line.
 magbench_test(tst_cli_device)
 add_dependencies(tst_cli_device magbench-cli magbench)
 target_compile_definitions(tst_cli_device PRIVATE MAGBENCH_GUI="$<TARGET_FILE:magbench>")
+magbench_test(tst_parameter_writer DeviceTestSupport.h)
+magbench_test(tst_cli_vehicle)
+add_dependencies(tst_cli_vehicle magbench-cli)
+set_tests_properties(tst_cli_vehicle PROPERTIES TIMEOUT ${T_300})
+# The window as a flight controller's ground station (issue 25), against serve-sim's vehicle.
+magbench_test(tst_gui_vehicle GuiTestSupport.h)
+target_link_libraries(tst_gui_vehicle PRIVATE magbench_ui magbench_report)
+add_dependencies(tst_gui_vehicle magbench-cli)
+set_tests_properties(tst_gui_vehicle PROPERTIES TIMEOUT ${T_120})
 magbench_test(tst_export ExportTestSupport.h)
 magbench_test(tst_export_safety ExportTestSupport.h)
 # Malformed recordings, profiles and flags through the real command line, as a table.

@@ -286,7 +286,7 @@ private Q_SLOTS:
                 ExportOptions options;
                 options.instance = instance;
                 if (instance == 3)
-                    options.px4DeviceId = 3000000000u; // above INT32_MAX
+                    options.deviceId = 3000000000u; // above INT32_MAX
                 const ExportResult r = exportProfile(c.profile, ExportFormat::Px4, options);
                 QVERIFY2(r.ok, qPrintable(r.error));
                 QVERIFY(r.bytes.contains("# Vehicle-Id Component-Id Name Value Type\n"));

@@ -50,10 +50,11 @@ class TestProtocolDetection : public QObject
 private Q_SLOTS:
     void names()
     {
-        QCOMPARE(protocol::all().size(), std::size_t(5));
+        QCOMPARE(protocol::all().size(), std::size_t(6));
         for (const Protocol p : protocol::all())
             QCOMPARE(protocol::fromName(protocol::name(p)), std::optional<Protocol>(p));
         QCOMPARE(protocol::name(Protocol::Hmr2300Binary), QStringLiteral("hmr2300-binary"));
+        QCOMPARE(protocol::name(Protocol::Mavlink), QStringLiteral("mavlink"));
         QCOMPARE(protocol::fromName(" MotionCal "), std::optional<Protocol>(Protocol::MotionCal));
         QVERIFY(!protocol::fromName("nmea"));
     }
@@ -65,6 +66,7 @@ private Q_SLOTS:
         QCOMPARE(ntPerUnit(Protocol::Hmr2300Ascii), 1000.0 / 150.0);
         QCOMPARE(ntPerUnit(Protocol::Hmr2300Binary), 1000.0 / 150.0);
         QCOMPARE(ntPerUnit(Protocol::Csv), 1.0);
+        QCOMPARE(ntPerUnit(Protocol::Mavlink), 100.0); // SCALED_IMU: mgauss
         // ±2 G = ±200000 nT is ±30000 HMR2300 counts.
         QCOMPARE(rawFromNt(Protocol::Hmr2300Binary, {200000, -200000, 0}),
                  Eigen::Vector3d(30000, -30000, 0));
@@ -97,6 +99,16 @@ private Q_SLOTS:
         QTest::newRow("hmr binary rounds and clamps")
             << int(Protocol::Hmr2300Binary) << Eigen::Vector3d(7499.6, -40000, 13.2)
             << QByteArray::fromHex("1D4C8001000D0D");
+        // A v2 SCALED_IMU from 1/1: acc z 1000 mG, mag rounded and saturated, NaN as 0; the
+        // temperature and zmag are zero and truncated, leaving 20 payload bytes (CRC_EXTRA 170).
+        QTest::newRow("mavlink scaled_imu")
+            << int(Protocol::Mavlink) << Eigen::Vector3d(123.4, -40000, std::nan(""))
+            << QByteArray::fromHex("fd1400000001011a0000"
+                                   "00000000"
+                                   "00000000e803"
+                                   "000000000000"
+                                   "7b000080"
+                                   "6879");
         QTest::newRow("csv shortest exact")
             << int(Protocol::Csv) << Eigen::Vector3d(1.5, -2.25, 1e-7)
             << QByteArray("1.5,-2.25,1e-07\n");
@@ -119,6 +131,7 @@ private Q_SLOTS:
         QTest::newRow("uni") << int(Protocol::Uni) << 5.0 + 1e-6;
         QTest::newRow("hmr2300-ascii") << int(Protocol::Hmr2300Ascii) << 1000.0 / 300.0 + 1e-9;
         QTest::newRow("hmr2300-binary") << int(Protocol::Hmr2300Binary) << 1000.0 / 300.0 + 1e-9;
+        QTest::newRow("mavlink") << int(Protocol::Mavlink) << 50.0 + 1e-9; // 100 nT per mgauss
     }
 
     void encodeDecodeRoundTrip()
@@ -177,7 +190,7 @@ private Q_SLOTS:
                 if (++i % 4 == 0) {
                     for (int k = 0; k < 12; ++k)
                         s += char(byte(rng));
-                    if (p != Protocol::Hmr2300Binary)
+                    if (p != Protocol::Hmr2300Binary && p != Protocol::Mavlink)
                         s += "\r\n";
                 }
             }

@@ -14,7 +14,7 @@ add_library(magbench_ui STATIC
     HistoryPanel.cpp HistoryPanel.h ReadOnlyTable.h
     LivePlot.cpp LivePlot.h
     LinePanel.cpp LinePanel.h MainWindowLine.cpp MainWindowHistory.cpp
-    MainWindow.cpp MainWindow.h MainWindowOutputs.cpp MainWindowSession.cpp MainWindowVerify.cpp MainWindowView.cpp MainWindowWork.cpp MainWindowActions.cpp MainWindowBench.cpp
+    MainWindow.cpp MainWindow.h MainWindowOutputs.cpp MainWindowSession.cpp MainWindowVerify.cpp MainWindowView.cpp MainWindowWork.cpp MainWindowActions.cpp MainWindowBench.cpp MainWindowVehicle.cpp
     SessionsDialog.cpp SessionsDialog.h
     StatisticsPanel.cpp StatisticsPanel.h StatisticsPlot.cpp StatisticsText.h
     PaperView.cpp PaperView.h

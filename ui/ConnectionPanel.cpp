@@ -8,6 +8,7 @@
 #include <QPushButton>
 #include <QRegularExpressionValidator>
 #include <QSettings>
+#include <QSignalBlocker>
 
 #include <algorithm>
 
@@ -110,6 +111,23 @@ ConnectionPanel::ConnectionPanel(QWidget* parent)
     m_warning->hide();
     m_summary->setWordWrap(true);
     m_summary->setObjectName("connectionSummary");
+    // A flight controller's compass: chosen before connecting, and offered again (with the
+    // vehicle's device ids) while connected, where choosing another reconnects on it.
+    m_compassRow = new QWidget;
+    m_compass = new QComboBox;
+    m_compass->setObjectName("compass");
+    m_compass->setToolTip(tr("MAVLink: which of the flight controller's compasses to calibrate "
+                             "(1 streams as SCALED_IMU, 2 as SCALED_IMU2, 3 as SCALED_IMU3); "
+                             "once the vehicle is identified each is named with its device id, "
+                             "and choosing another reconnects on it"));
+    for (int n = 1; n <= 3; ++n)
+        m_compass->addItem(tr("Compass %1").arg(n), n);
+    auto* compassLine = new QHBoxLayout(m_compassRow);
+    compassLine->setContentsMargins(0, 0, 0, 0);
+    auto* compassLabel = new QLabel(tr("Compass"));
+    compassLabel->setToolTip(m_compass->toolTip());
+    compassLine->addWidget(compassLabel);
+    compassLine->addWidget(m_compass, 1);
 
     auto* form = new QFormLayout;
     form->setContentsMargins(0, 0, 0, 0);
@@ -144,6 +162,7 @@ ConnectionPanel::ConnectionPanel(QWidget* parent)
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(m_form);
     layout->addWidget(m_line);
+    layout->addWidget(m_compassRow);
     layout->addWidget(m_status);
     layout->addWidget(m_warning);
     layout->addLayout(who);
@@ -160,6 +179,7 @@ ConnectionPanel::ConnectionPanel(QWidget* parent)
             o.serial.baud = DeviceSession::kAutoBaudRates[0];
         if (m_format->currentIndex() > 0)
             o.protocol = static_cast<Protocol>(m_format->currentData().toInt());
+        VehicleLink::prepare(o, compass()); // inert unless the link turns out to be MAVLink
         if (o.serial.port.isEmpty()) {
             setStatus(LinkState::Failed,
                       tr("Choose a port, or type its path (e.g. /dev/ttyUSB0)."));
@@ -170,6 +190,7 @@ ConnectionPanel::ConnectionPanel(QWidget* parent)
         settings.setValue("connection/port", o.serial.port);
         settings.setValue("connection/baud", m_baud->currentData().toInt());
         settings.setValue("connection/format", m_format->currentIndex());
+        settings.setValue("connection/compass", compass());
         Q_EMIT connectRequested(o);
     });
     refreshPorts();
@@ -180,6 +201,14 @@ ConnectionPanel::ConnectionPanel(QWidget* parent)
     m_baud->setCurrentIndex(std::max(0, baud));
     m_format->setCurrentIndex(
         std::clamp(settings.value("connection/format", 0).toInt(), 0, m_format->count() - 1));
+    setCompass(settings.value("connection/compass", 1).toInt());
+    connect(m_format, &QComboBox::currentIndexChanged, this, &ConnectionPanel::updateCompassRow);
+    connect(m_compass, &QComboBox::activated, this, [this] {
+        QSettings().setValue("connection/compass", compass());
+        if (m_connected)
+            Q_EMIT compassChosen(compass());
+    });
+    updateCompassRow();
     m_operator->setText(settings.value("bench/operator").toString());
     connect(m_operator, &QLineEdit::editingFinished, this,
             [this] { QSettings().setValue("bench/operator", m_operator->text().trimmed()); });
@@ -251,6 +280,64 @@ void ConnectionPanel::setConnected(bool connected, const QString& summary, const
     }
     if (!summary.isEmpty())
         m_summary->setText(summary);
+    updateCompassRow();
+}
+
+int ConnectionPanel::compass() const
+{
+    return std::clamp(m_compass->currentData().toInt(), 1, 3);
+}
+
+void ConnectionPanel::setCompass(int compass)
+{
+    const int i = m_compass->findData(std::clamp(compass, 1, 3));
+    if (i >= 0)
+        m_compass->setCurrentIndex(i);
+}
+
+QString ConnectionPanel::compassLabel(const VehicleLink::Compass& c)
+{
+    if (c.deviceIdKnown && c.deviceId != 0)
+        return tr("Compass %1 — device id %2").arg(c.number).arg(c.deviceId);
+    return c.deviceIdKnown ? tr("Compass %1 — no device id").arg(c.number)
+                           : tr("Compass %1").arg(c.number);
+}
+
+void ConnectionPanel::setVehicle(bool active, const std::vector<VehicleLink::Compass>& compasses)
+{
+    m_vehicleActive = active;
+    // The vehicle's compasses, the chosen one always among them; before it is known, 1…3.
+    std::vector<VehicleLink::Compass> items = compasses;
+    const int chosen = compass();
+    if (items.empty())
+        for (int n = 1; n <= 3; ++n)
+            items.push_back(VehicleLink::Compass{n, 0, 0, false});
+    if (std::none_of(items.begin(), items.end(),
+                     [&](const VehicleLink::Compass& c) { return c.number == chosen; }))
+        items.push_back(VehicleLink::Compass{chosen, 0, 0, false});
+    std::sort(items.begin(), items.end(),
+              [](const auto& a, const auto& b) { return a.number < b.number; });
+    bool same = m_compass->count() == int(items.size());
+    for (int i = 0; same && i < m_compass->count(); ++i)
+        same = m_compass->itemData(i).toInt() == items[i].number &&
+               m_compass->itemText(i) == compassLabel(items[i]);
+    if (!same) {
+        const QSignalBlocker quiet(m_compass);
+        m_compass->clear();
+        for (const auto& c : items)
+            m_compass->addItem(compassLabel(c), c.number);
+        setCompass(chosen);
+    }
+    updateCompassRow();
+}
+
+void ConnectionPanel::updateCompassRow()
+{
+    // Before connecting: for a format that may be MAVLink; connected: while the link is.
+    const bool mayBeMavlink =
+        m_format->currentIndex() == 0 ||
+        m_format->currentData().toInt() == static_cast<int>(Protocol::Mavlink);
+    m_compassRow->setVisible(m_connected ? m_vehicleActive : mayBeMavlink);
 }
 
 bool ConnectionPanel::folded() const

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "device/DeviceSession.h"
+#include "device/VehicleLink.h"
 
 #include <QWidget>
 
@@ -58,12 +59,27 @@ public:
     QString operatorName() const;
     void setSensorId(const QString& id);
 
+    /// The flight controller's compass chosen (1…3): what a MAVLink connection streams, and
+    /// what a calibration of it is written into.
+    int compass() const;
+    void setCompass(int compass);
+    /// What the vehicle on the link has (`active`: the link is MAVLink): the compass row stays
+    /// in view while connected, its items naming each compass with its device id.
+    void setVehicle(bool active, const std::vector<VehicleLink::Compass>& compasses);
+    /// "Compass 1 — device id 97539".
+    static QString compassLabel(const VehicleLink::Compass& compass);
+
 Q_SIGNALS:
     void connectRequested(const magbench::SessionOptions& options);
     void simulateRequested();
     void disconnectRequested();
+    /// The operator chose another compass while connected: a reconnection on it.
+    void compassChosen(int compass);
 
 private:
+    /// The compass row in view where it applies (see setVehicle).
+    void updateCompassRow();
+
     QWidget* m_form;
     QWidget* m_line;
     QLabel* m_summary;
@@ -75,6 +91,9 @@ private:
     QLineEdit* m_sensor;
     QLineEdit* m_operator;
     QPushButton* m_connect;
+    QWidget* m_compassRow;
+    QComboBox* m_compass;
+    bool m_vehicleActive = false;
     bool m_connected = false;
     QString m_connectedPort;
 };

@@ -189,6 +189,8 @@ MainWindow::MainWindow(BenchController& controller, QWidget* parent)
             QMessageBox::warning(this, tr("Calibration not confirmed"), r.message);
     });
 
+    newVehicleLink(m_connection->compass()); // MainWindowVehicle.cpp: inert unless MAVLink
+    connect(m_connection, &ConnectionPanel::compassChosen, this, &MainWindow::chooseCompass);
     connect(m_connection, &ConnectionPanel::simulateRequested, this, [this] { startSimulated(); });
     connect(m_connection, &ConnectionPanel::disconnectRequested, &m_controller,
             &BenchController::disconnectDevice);

@@ -8,6 +8,8 @@
 #include "calibration/LineShift.h"
 #include "calibration/RecordingCalibration.h"
 #include "device/CalibrationWriter.h"
+#include "device/ParameterWriter.h"
+#include "device/VehicleWritePlan.h"
 #include "export/FirmwareExport.h"
 #include "calibration/AsFound.h"
 #include "history/BenchHistory.h"
@@ -149,6 +151,11 @@ public:
     /// unusual and not `anyway`. The end comes in the status bar and lastWriteBack().
     bool writeToDevice(QString* error, bool anyway = false);
     const std::optional<WriteBackResult>& lastWriteBack() const { return work().lastWrite(); }
+    /// The flight controller on the link (MainWindowVehicle.cpp): a new one for each
+    /// connection, inert unless the link is MAVLink.
+    VehicleLink* vehicleLink() const { return m_vehicle; }
+    /// The last parameter write into the vehicle of the session on show, as it ended.
+    std::optional<ParameterWriteResult> lastVehicleWrite() const;
 
     // --- views ---
     /// Brings the plot tab with this title to the front; false when there is none.
@@ -315,6 +322,39 @@ private:
     bool outputAllowed(const QString& path, bool replacesProfile, QString* error) const;
     QString askSavePath(const QString& title, const QString& filter, const QString& extension,
                         QString* chosenFilter = nullptr);
+
+    // MainWindowVehicle.cpp: a flight controller's compass over MAVLink
+    /// A new VehicleLink (and its ParameterWriter) on the controller's session, for compass 1…3.
+    void newVehicleLink(int compass);
+    void connectVehicleSignals();
+    /// The link is MAVLink: Write to device is the vehicle's (parameters by PARAM_SET).
+    bool vehicleWritePath() const;
+    /// A parameter write runs: the link may not change now (said in the status bar).
+    bool vehicleBusy();
+    /// checkWrite() for a vehicle: the plan's refusal, or what would be written where.
+    WriteCheck checkVehicleWrite(WriteCheck w, const CalibrationProfile& profile) const;
+    VehicleWritePlan vehiclePlan(const CalibrationProfile& profile) const;
+    bool writeToVehicle(QString* error, bool anyway);
+    void vehicleWriteEnded(const ParameterWriteResult& result);
+    /// The banner's words for the last vehicle write: each parameter old → new, its read-back.
+    QString vehicleWriteOutcome() const;
+    /// The operator chose another compass while connected: reconnect on it (asked first when
+    /// unsaved samples would go).
+    void chooseCompass(int compass);
+    /// The vehicle's own |B| over the last `seconds` of samples.
+    OwnField ownFieldOverLast(double seconds, double fieldNt) const;
+    VehicleLink* m_vehicle = nullptr;
+    ParameterWriter* m_parameterWriter = nullptr;
+    struct VehicleWrite
+    {
+        quint64 session = 0; ///< CalibrationSession::identity() it belongs to
+        QString compass;     ///< VehicleCompass::describe() of where it went
+        std::optional<ParameterWriteResult> result; ///< empty while it runs
+        OwnField before;
+        std::optional<OwnField> after;
+        double fieldNt = 0.0; ///< the reference the own |B| is judged against
+    };
+    std::optional<VehicleWrite> m_vehicleWrite;
 
     BenchController& m_controller;
     BenchSettings m_bench;

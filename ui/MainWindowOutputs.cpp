@@ -255,14 +255,16 @@ WriteCheck MainWindow::checkWrite() const
         return w;
     }
     const auto protocol = session.protocol();
-    if (!protocol || (*protocol != Protocol::MotionCal && *protocol != Protocol::Uni)) {
+    const bool vehicle = vehicleWritePath(); // a flight controller: MainWindowVehicle.cpp
+    if (!vehicle &&
+        (!protocol || (*protocol != Protocol::MotionCal && *protocol != Protocol::Uni))) {
         w.whyNot = protocol ? tr("This device speaks %1, which cannot take a calibration over "
                                  "serial; use File → Export for firmware instead.")
                                   .arg(protocol::displayName(*protocol))
                             : tr("The device's format is not known yet.");
         return w;
     }
-    if (m_writer->running()) {
+    if (m_writer->running() || (m_parameterWriter && m_parameterWriter->running())) {
         w.whyNot = tr("A write is already under way.");
         return w;
     }
@@ -296,15 +298,19 @@ WriteCheck MainWindow::checkWrite() const
         break;
     }
     w.verdict = verdictOf(*p);
-    w.held = m_writer->heldNow();
-    w.notes = magbench::exportProfile(*p, ExportFormat::MotionCal).notes;
     if (!p->passed())
         w.unusual << tr("Its verdict is FAIL: %1.").arg(p->failedGates(false).join(tr("; ")));
+    if (vehicle)
+        return checkVehicleWrite(w, *p);
+    w.held = m_writer->heldNow();
+    w.notes = magbench::exportProfile(*p, ExportFormat::MotionCal).notes;
     return w;
 }
 
 bool MainWindow::writeToDevice(QString* error, bool anyway)
 {
+    if (vehicleWritePath())
+        return writeToVehicle(error, anyway); // parameters by PARAM_SET, proved by read-back
     const WriteCheck w = checkWrite();
     if (!w.possible) {
         *error = w.whyNot;
@@ -409,6 +415,9 @@ std::optional<CalibrationProfile> MainWindow::currentProfile(QString* error) con
         p->lot = m_sessionLot; // the lot a line mode sensor was scanned into
         p->bench = m_bench.history.bench;
         p->sensorType = m_bench.sensorType;
+        // A flight controller's compass: which one, and what it held as found.
+        if (!shownRun() && m_vehicle && m_vehicle->active() && m_vehicle->compass())
+            p->vehicle = *m_vehicle->compass();
         scoreAsFound(&*p);
     }
     return p;

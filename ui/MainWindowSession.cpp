@@ -67,8 +67,9 @@ QString MainWindow::nT(double v)
 
 void MainWindow::startSimulated(double rateHz)
 {
-    if (!mayPutAway(tr("Starting the simulated magnetometer")))
+    if (vehicleBusy() || !mayPutAway(tr("Starting the simulated magnetometer")))
         return;
+    newVehicleLink(m_connection->compass()); // nothing of a vehicle before stays
     QString error;
     if (!m_controller.connectSimulated(BenchController::simulatedBench(rateHz), &error))
         m_connection->setStatus(LinkState::Failed, error);
@@ -84,6 +85,8 @@ void MainWindow::connectTo(SessionOptions options)
     }
     // A port that is not there changes nothing: said, and the session stays on show.
     QString error;
+    if (vehicleBusy())
+        return;
     if (!SerialLink::precheck(options.serial.port, &error)) {
         error += QLatin1Char(' ') + tr("Pick a port from the list (Refresh updates it), or type "
                                        "its path. Nothing of the session on show changed.");
@@ -93,6 +96,8 @@ void MainWindow::connectTo(SessionOptions options)
     }
     if (!mayPutAway(tr("Connecting to %1").arg(options.serial.port)))
         return;
+    VehicleLink::prepare(options, m_connection->compass());
+    newVehicleLink(m_connection->compass()); // a vehicle is asked afresh on each connection
     if (!m_controller.connectPort(options, &error)) {
         m_connection->setStatus(LinkState::Failed, error);
         statusBar()->showMessage(error);
@@ -301,6 +306,8 @@ QString MainWindow::whatLeft() const
 
 QString MainWindow::writeOutcome() const
 {
+    if (const QString vehicle = vehicleWriteOutcome(); !vehicle.isEmpty())
+        return vehicle; // parameters into a flight controller (MainWindowVehicle.cpp)
     const auto& last = work().lastWrite();
     if (!last)
         return QString();
@@ -403,11 +410,15 @@ void MainWindow::updateLink()
     // rate worth saying: the simulator is named by what it speaks.
     const auto protocol = session.protocol();
     const QString port = session.link().settings().port;
+    const bool vehicle = m_vehicle && m_vehicle->active(); // a flight controller's ground station
     const QString summary =
         m_controller.source() == BenchController::Source::Simulated
             ? tr("Simulated magnetometer on %1 · %2")
                   .arg(port, protocol ? protocol::displayName(*protocol) : tr("starting"))
-            : tr("%1 · %2").arg(port, session.formatSummary());
+        : vehicle ? tr("%1 · %2").arg(port, m_vehicle->summary())
+                  : tr("%1 · %2").arg(port, session.formatSummary());
+    m_connection->setVehicle(vehicle, vehicle ? m_vehicle->compasses()
+                                              : std::vector<VehicleLink::Compass>{});
     m_connection->setConnected(connected, summary, port);
     m_connectAction->setEnabled(!connected);
     m_disconnectAction->setEnabled(connected);

@@ -16,6 +16,7 @@ add_executable(magbench-cli
     RecordCommand.cpp
     PortsCommand.cpp
     DemoCommand.cpp
+    VehicleCli.cpp VehicleCli.h
     WriteCommand.cpp
     ShakeCommand.cpp
     LineCommand.cpp

@@ -266,9 +266,9 @@ int runCalibrate(const QStringList& args)
         bool ok = false;
         const double u = text.toDouble(&ok);
         if (!field->nt && !fieldColumn)
-            return fail(QCoreApplication::translate(
-                            "cli::calibrate", "--field-uncertainty needs the field it is of: "
-                                              "give --field NT (or column:NAME)"),
+            return fail(QCoreApplication::translate("cli::calibrate",
+                                                    "--field-uncertainty needs the field it is of: "
+                                                    "give --field NT (or column:NAME)"),
                         kUsageError);
         if (fieldSpec.startsWith(QLatin1String("wmm:"), Qt::CaseInsensitive))
             return fail(QCoreApplication::translate(
@@ -307,6 +307,12 @@ int runCalibrate(const QStringList& args)
     if (!stampBench(parser, &profile, &error))
         return fail(error, kUsageError);
     profile.recording = QFileInfo(files[0]).absoluteFilePath();
+    // A recording from a flight controller says which compass: the profile keeps it, so that it
+    // is written into that compass and no other.
+    QString vehicleError;
+    profile.vehicle = VehicleCompass::fromRecording(files[0], &vehicleError);
+    if (!vehicleError.isEmpty())
+        return fail(vehicleError);
     if (fieldUncertainty)
         profile.quality.insert("reference_uncertainty_nT", *fieldUncertainty);
     // The history: for the sensor's calibration as found, and to file this one.

@@ -37,7 +37,9 @@ int runExport(const QStringList& args)
          "N"},
         {"device-id",
          QCoreApplication::translate("cli::export",
-                                     "PX4: the sensor's device id, written as CAL_MAGn_ID."),
+                                     "The compass's device id: PX4's CAL_MAGn_ID (needed for "
+                                     "px4), ArduPilot's COMPASS_DEV_ID line. Default: the "
+                                     "vehicle compass the profile was recorded from."),
          "ID"},
 
     });
@@ -73,7 +75,7 @@ int runExport(const QStringList& args)
             return fail(QCoreApplication::translate(
                             "cli::export", "--device-id must be an unsigned 32-bit number"),
                         kUsageError);
-        options.px4DeviceId = static_cast<std::uint32_t>(id);
+        options.deviceId = static_cast<std::uint32_t>(id);
     }
     const QString optionsProblem = optionsError(*format, options);
     if (!optionsProblem.isEmpty())

@@ -1,5 +1,6 @@
 #include "CliSupport.h"
 #include "Commands.h"
+#include "VehicleCli.h"
 
 #include "device/DeviceSession.h"
 
@@ -37,7 +38,8 @@ int runRecord(const QStringList& args)
          QCoreApplication::translate("cli::record", "PATH")},
         {"protocol",
          QCoreApplication::translate("cli::record",
-                                     "auto, motioncal, uni, hmr2300-ascii, hmr2300-binary or csv."),
+                                     "auto, motioncal, uni, hmr2300-ascii, hmr2300-binary, "
+                                     "mavlink or csv."),
          "P", "auto"},
         {"baud",
          QCoreApplication::translate(
@@ -51,6 +53,7 @@ int runRecord(const QStringList& args)
         {"out", QCoreApplication::translate("cli::record", "The recording to write."), "FILE.csv"},
         replaceProfileOption(),
     });
+    parser.addOptions(vehicleOptions());
     int code = 0;
     if (!parse(parser, args, &code))
         return code;
@@ -75,13 +78,20 @@ int runRecord(const QStringList& args)
         if (!o.protocol)
             return fail(QCoreApplication::translate(
                             "cli::record", "--protocol \"%1\": use auto or one of motioncal, uni, "
-                                           "hmr2300-ascii, hmr2300-binary, csv")
+                                           "hmr2300-ascii, hmr2300-binary, mavlink, csv")
                             .arg(parser.value("protocol")),
                         kUsageError);
     }
     o.recordPath = parser.value("out");
+    // A flight controller over MAVLink: MagBench asks it as a ground station (inert otherwise).
+    const auto vehicleOptions = readVehicleOptions(parser, 0, &error);
+    if (!vehicleOptions)
+        return fail(error, kUsageError);
+    VehicleLink::prepare(o, vehicleOptions->compass);
 
     DeviceSession session;
+    VehicleLink vehicle(session, *vehicleOptions);
+    sayVehicle(vehicle);
     QString failure; ///< why the port failed, when it did
     LinkState last = LinkState::Closed;
     QElapsedTimer silenceSaid;
@@ -148,6 +158,10 @@ int runRecord(const QStringList& args)
               << Qt::endl;
         return kDataError;
     }
+    if (vehicle.active())
+        out() << QCoreApplication::translate("cli::record", "%1; the vehicle's compasses: %2")
+                     .arg(vehicle.summary(), compassList(vehicle))
+              << Qt::endl;
     const QString format =
         session.protocol() ? protocol::name(*session.protocol())
                            : QCoreApplication::translate("cli::record", "format not recognised");

@@ -61,6 +61,46 @@ std::optional<EchoFault> faultFromName(const QString& n)
     return std::nullopt;
 }
 
+std::optional<VehicleFault> vehicleFaultFromName(const QString& n)
+{
+    const std::pair<const char*, VehicleFault> names[] = {{"none", VehicleFault::None},
+                                                          {"round", VehicleFault::Rounds},
+                                                          {"refuse", VehicleFault::Refuses},
+                                                          {"silent", VehicleFault::Silent},
+                                                          {"flood", VehicleFault::Flood}};
+    for (const auto& [name, fault] : names) {
+        if (n == QLatin1String(name))
+            return fault;
+    }
+    return std::nullopt;
+}
+
+std::optional<VehicleStart> vehicleStartFromName(const QString& n)
+{
+    if (n == "factory")
+        return VehicleStart::Factory;
+    if (n == "stale")
+        return VehicleStart::Stale;
+    return std::nullopt;
+}
+
+/// --protocol: a plain device's protocol, or a simulated flight controller.
+struct ServedProtocol
+{
+    Protocol protocol = Protocol::MotionCal;
+    std::optional<Autopilot> vehicle;
+};
+std::optional<ServedProtocol> servedFromName(const QString& n)
+{
+    if (n == "mavlink-ardupilot")
+        return ServedProtocol{Protocol::Mavlink, Autopilot::ArduPilot};
+    if (n == "mavlink-px4")
+        return ServedProtocol{Protocol::Mavlink, Autopilot::Px4};
+    if (const auto p = protocol::fromName(n))
+        return ServedProtocol{*p, std::nullopt};
+    return std::nullopt;
+}
+
 } // namespace
 
 int runServeSim(const QStringList& args)
@@ -72,8 +112,11 @@ int runServeSim(const QStringList& args)
         "and streams samples as the device's firmware would until stopped (Ctrl-C)."));
     parser.addOptions({
         {"protocol",
-         QCoreApplication::translate("cli::serve-sim",
-                                     "motioncal, uni, hmr2300-ascii, hmr2300-binary or csv."),
+         QCoreApplication::translate(
+             "cli::serve-sim",
+             "motioncal, uni, hmr2300-ascii, hmr2300-binary, csv, mavlink (a bare SCALED_IMU "
+             "stream), mavlink-ardupilot or mavlink-px4 (a simulated flight controller: "
+             "parameters, two compasses, each corrected by the parameters it holds)."),
          "P", "motioncal"},
         {"rate", QCoreApplication::translate("cli::serve-sim", "Samples per second."), "HZ", "100"},
         {"trajectory",
@@ -152,16 +195,44 @@ int runServeSim(const QStringList& args)
          QCoreApplication::translate("cli::serve-sim",
                                      "The device holds non-zero accelerometer and gyro offsets "
                                      "from an earlier calibration.")},
+        {"vehicle-fault",
+         QCoreApplication::translate(
+             "cli::serve-sim",
+             "A flight controller (--protocol mavlink-ardupilot|mavlink-px4) that misbehaves: "
+             "none, round (stores and answers values rounded to 3 decimals), refuse (answers "
+             "PARAM_SET with the old value and keeps it), silent (stores, never answers "
+             "PARAM_SET) or flood (also sends ATTITUDE and GPS_RAW_INT at 50 Hz each)."),
+         "F", "none"},
+        {"vehicle-start",
+         QCoreApplication::translate(
+             "cli::serve-sim",
+             "What the flight controller holds at start: factory (no calibration) or stale (an "
+             "earlier calibration's offsets and matrix)."),
+         "S", "factory"},
     });
     int code = 0;
     if (!parse(parser, args, &code))
         return code;
-    const auto protocol = protocol::fromName(parser.value("protocol"));
-    if (!protocol)
+    const auto served = servedFromName(parser.value("protocol"));
+    if (!served)
         return fail(QCoreApplication::translate(
-                        "cli::serve-sim", "--protocol \"%1\": use motioncal, uni, hmr2300-ascii, "
-                                          "hmr2300-binary or csv")
+                        "cli::serve-sim",
+                        "--protocol \"%1\": use motioncal, uni, hmr2300-ascii, hmr2300-binary, "
+                        "csv, mavlink, mavlink-ardupilot or mavlink-px4")
                         .arg(parser.value("protocol")),
+                    kUsageError);
+    const auto vehicleFault = vehicleFaultFromName(parser.value("vehicle-fault"));
+    if (!vehicleFault)
+        return fail(QCoreApplication::translate(
+                        "cli::serve-sim",
+                        "--vehicle-fault \"%1\": use none, round, refuse, silent or flood")
+                        .arg(parser.value("vehicle-fault")),
+                    kUsageError);
+    const auto vehicleStart = vehicleStartFromName(parser.value("vehicle-start"));
+    if (!vehicleStart)
+        return fail(QCoreApplication::translate("cli::serve-sim",
+                                                "--vehicle-start \"%1\": use factory or stale")
+                        .arg(parser.value("vehicle-start")),
                     kUsageError);
     const auto motion = motionFromName(parser.value("trajectory"));
     if (!motion)
@@ -216,7 +287,23 @@ int runServeSim(const QStringList& args)
                      .arg(p.gyroOffsets[2])
               << Qt::endl;
     };
-    c.protocol = *protocol;
+    c.protocol = served->protocol;
+    std::atomic<int> parametersSet{0};
+    if (served->vehicle) {
+        VehicleConfig v;
+        v.autopilot = *served->vehicle;
+        v.fault = *vehicleFault;
+        v.start = *vehicleStart;
+        v.onParameterStored = [&parametersSet](const QByteArray& name, double value) {
+            ++parametersSet;
+            err() << QCoreApplication::translate("cli::serve-sim",
+                                                 "the flight controller stored %1 = %2")
+                         .arg(QString::fromLatin1(name))
+                         .arg(value, 0, 'g', 9)
+                  << Qt::endl;
+        };
+        c.vehicle = v;
+    }
     c.motion = *motion;
     c.motionTimeScale = numberOption(parser, "speed", 1, &error, 0.1, 50).value_or(1);
     c.rateHz = numberOption(parser, "rate", 100, &error, 0.01, 100000).value_or(1);
@@ -253,11 +340,19 @@ int runServeSim(const QStringList& args)
         return fail(device.errorString());
     out() << device.path() << Qt::endl;
     const QString rate = streamed(c.rateHz);
-    err() << QCoreApplication::translate("cli::serve-sim",
-                                         "simulated %1 magnetometer on %2 at %3 samples/s; Ctrl-C "
-                                         "stops it")
-                 .arg(protocol::name(c.protocol), device.path(), rate)
-          << Qt::endl;
+    if (served->vehicle)
+        err() << QCoreApplication::translate(
+                     "cli::serve-sim",
+                     "simulated %1 flight controller (MAVLink 2, system 1, component 1) on %2, "
+                     "SCALED_IMU and SCALED_IMU2 at %3 messages/s; Ctrl-C stops it")
+                     .arg(autopilot::displayName(*served->vehicle), device.path(), rate)
+              << Qt::endl;
+    else
+        err() << QCoreApplication::translate("cli::serve-sim",
+                                             "simulated %1 magnetometer on %2 at %3 samples/s; "
+                                             "Ctrl-C stops it")
+                     .arg(protocol::name(c.protocol), device.path(), rate)
+              << Qt::endl;
 
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
@@ -275,11 +370,18 @@ int runServeSim(const QStringList& args)
     g_stop.store(true);
     if (timer.joinable())
         timer.join();
-    err() << QCoreApplication::translate("cli::serve-sim",
-                                         "sent %1 samples; calibration packets stored: %2")
-                 .arg(device.samplesSent())
-                 .arg(device.calibrationsStored())
-          << Qt::endl;
+    if (served->vehicle)
+        err() << QCoreApplication::translate("cli::serve-sim",
+                                             "sent %1 samples; parameters stored: %2")
+                     .arg(device.samplesSent())
+                     .arg(parametersSet.load())
+              << Qt::endl;
+    else
+        err() << QCoreApplication::translate("cli::serve-sim",
+                                             "sent %1 samples; calibration packets stored: %2")
+                     .arg(device.samplesSent())
+                     .arg(device.calibrationsStored())
+              << Qt::endl;
     return 0;
 }
 

@@ -1,5 +1,6 @@
 #include "CliSupport.h"
 #include "Commands.h"
+#include "VehicleCli.h"
 
 #include "device/CalibrationWriter.h"
 #include "device/DeviceSession.h"
@@ -66,8 +67,23 @@ int runWrite(const QStringList& args)
          "MS", QString::number(CalibrationWriter::kDefaultSettleMs)},
         {"force", QCoreApplication::translate("cli::write",
                                               "Write a calibration whose quality gates failed.")},
-
+        {"protocol",
+         QCoreApplication::translate(
+             "cli::write", "motioncal (the 68-byte packet) or mavlink (an ArduPilot or PX4 "
+                           "flight controller's parameters, each confirmed by read-back). "
+                           "Default: mavlink for a profile recorded from a vehicle's compass."),
+         "P"},
+        {"verify-seconds",
+         QCoreApplication::translate("cli::write",
+                                     "MAVLink: how long to watch the vehicle's own |B| before and "
+                                     "after the write (0: not)."),
+         "S", "5"},
+        {"compass-unchecked",
+         QCoreApplication::translate("cli::write",
+                                     "MAVLink: write a profile that was not recorded from this "
+                                     "vehicle's compass (nothing then says it is its own).")},
     });
+    parser.addOptions(vehicleOptions());
     int code = 0;
     if (!parse(parser, args, &code))
         return code;
@@ -115,6 +131,14 @@ int runWrite(const QStringList& args)
                      "cli::write", "writing a calibration that did not pass (--force): %1")
                      .arg(profile->failedGates().join("; "))
               << Qt::endl;
+    const QString protocolName = parser.value("protocol");
+    if (!protocolName.isEmpty() && protocolName != QLatin1String("motioncal") &&
+        protocolName != QLatin1String("mavlink"))
+        return fail(
+            QCoreApplication::translate("cli::write", "--protocol must be motioncal or mavlink"),
+            kUsageError);
+    if (protocolName == QLatin1String("mavlink") || (protocolName.isEmpty() && profile->vehicle))
+        return writeToVehicle(*profile, files[0], parser, o);
     const ExportResult packetBytes = exportProfile(*profile, ExportFormat::MotionCal);
     if (!packetBytes.ok)
         return fail(QStringLiteral("%1: %2").arg(files[0], packetBytes.error));

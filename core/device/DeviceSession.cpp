@@ -46,6 +46,8 @@ DeviceSession::DeviceSession(QObject* parent) : QObject(parent)
                 // A recording that cannot be written is said at once; the samples go on being
                 // received and kept (the CLI's record stops on it, the window collects on).
                 if (m_recorder.open(path, &error)) {
+                    for (const QString& note : m_notes)
+                        m_recorder.addNote(note);
                     m_flush.start();
                 } else {
                     m_recordingFailed = true;
@@ -89,6 +91,7 @@ bool DeviceSession::start(const SessionOptions& options, QString* error)
     m_baudRounds = 0;
     m_lastSaidMs = -1000000;
     m_recordPending.clear();
+    m_notes.clear();
     m_recorder.close();
     m_flush.stop();
     m_recordingFailed = false;
@@ -117,13 +120,22 @@ bool DeviceSession::start(const SessionOptions& options, QString* error)
     return true;
 }
 
+void DeviceSession::addRecordingNote(const QString& note)
+{
+    m_notes << note; // a rotated recording gets them too
+    if (m_recorder.isOpen())
+        m_recorder.addNote(note);
+}
+
 void DeviceSession::resetDecoding()
 {
     m_undetected.clear();
     m_checkFirstLine = true;
     m_firstLines.clear();
     m_unitsHeld.clear();
-    m_decoder = m_options.protocol ? makeDecoder(*m_options.protocol, m_options.text) : nullptr;
+    m_decoder = m_options.protocol
+                    ? makeDecoder(*m_options.protocol, m_options.text, m_options.mavlink)
+                    : nullptr;
     m_weakGuess = false;
     m_rateBytes = 0;
     m_rateSamples = 0;
@@ -161,6 +173,8 @@ bool DeviceSession::rotateRecording(const QString& csvPath, QString* error)
         Q_EMIT recordingFailed(*error);
         return false;
     }
+    for (const QString& note : m_notes)
+        m_recorder.addNote(note);
     m_flush.start();
     return true;
 }
@@ -256,7 +270,7 @@ void DeviceSession::onBytes(const QByteArray& bytes, qint64 receivedNs)
     }
     m_detection = tr("%1 (confidence %2)").arg(d.reason).arg(d.confidence, 0, 'f', 2);
     m_weakGuess = d.confidence < 0.5;
-    m_decoder = makeDecoder(d.protocol, m_options.text);
+    m_decoder = makeDecoder(d.protocol, m_options.text, m_options.mavlink);
     Q_EMIT protocolChosen(d.protocol, m_detection);
     const QByteArray held = std::exchange(m_undetected, {});
     decode(held, receivedNs);

@@ -32,6 +32,8 @@ struct SessionOptions
     bool autoBaud = false;
     std::optional<Protocol> protocol; ///< empty: detect from the first bytes
     TextFormat text;
+    /// Which MAVLink message is the sample stream (Protocol::Mavlink only).
+    MavlinkSource mavlink;
     /// A text stream's units are guessed from its first samples (text.ntPerUnit is then 1).
     bool guessTextUnits = false;
     QString recordPath; ///< empty: no recording
@@ -64,6 +66,14 @@ public:
     }
     /// Hands what the recording holds to the system now (before it is read back).
     void flushRecording() { m_recorder.flush(); }
+    /// A note in the recording (a "# " comment line, which every reader of recordings skips):
+    /// what a sample stream does not say itself, such as the vehicle and compass it came from.
+    /// Line breaks and control characters become spaces. Written when the recording is open
+    /// (with the next flush), else when it opens; a rotated recording gets them again.
+    void addRecordingNote(const QString& note);
+    /// The decoder in use (nullptr while the format is being detected).
+    Decoder* decoder() { return m_decoder.get(); }
+    const Decoder* decoder() const { return m_decoder.get(); }
     /// Samples written to the recording so far (its rows).
     long long recordedSamples() const { return m_recorder.samples(); }
     /// A new session on the same connection: the recording so far is closed complete, and the
@@ -177,6 +187,7 @@ private:
     QString m_undecodable;
     bool m_found = false;
     QString m_recordPending; ///< the recording to create once the port opens
+    QStringList m_notes; ///< recording notes since start(): every recording file gets them
     QTimer m_flush;          ///< writes the recording out while the stream is stalled, too
     bool m_recordingFailed = false;
     QString m_recordingFailure; ///< why the recording could not even be created

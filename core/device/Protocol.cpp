@@ -3,6 +3,7 @@
 #include "device/CalibrationPacket.h"
 #include "device/Hmr2300Decoder.h"
 #include "device/LineSplitter.h"
+#include "device/MavlinkDecoder.h"
 #include "device/MotionCalDecoder.h"
 #include "device/TextDecoder.h"
 
@@ -30,6 +31,8 @@ QString name(Protocol p)
         return QStringLiteral("hmr2300-ascii");
     case Protocol::Hmr2300Binary:
         return QStringLiteral("hmr2300-binary");
+    case Protocol::Mavlink:
+        return QStringLiteral("mavlink");
     }
     return {};
 }
@@ -47,6 +50,8 @@ QString displayName(Protocol p)
         return QCoreApplication::translate("protocols", "HMR2300 ASCII");
     case Protocol::Hmr2300Binary:
         return QCoreApplication::translate("protocols", "HMR2300 binary");
+    case Protocol::Mavlink:
+        return QCoreApplication::translate("protocols", "MAVLink (ArduPilot, PX4)");
     }
     return name(p);
 }
@@ -63,8 +68,8 @@ std::optional<Protocol> fromName(const QString& name)
 
 std::vector<Protocol> all()
 {
-    return {Protocol::Csv, Protocol::MotionCal, Protocol::Uni, Protocol::Hmr2300Ascii,
-            Protocol::Hmr2300Binary};
+    return {Protocol::Csv,          Protocol::MotionCal,     Protocol::Uni,
+            Protocol::Hmr2300Ascii, Protocol::Hmr2300Binary, Protocol::Mavlink};
 }
 
 } // namespace protocol
@@ -102,7 +107,8 @@ QString RejectCounts::summary() const
         .arg(items.join(QStringLiteral(", ")));
 }
 
-std::unique_ptr<Decoder> makeDecoder(Protocol protocol, const TextFormat& text)
+std::unique_ptr<Decoder> makeDecoder(Protocol protocol, const TextFormat& text,
+                                     const MavlinkSource& mavlink)
 {
     switch (protocol) {
     case Protocol::MotionCal:
@@ -111,6 +117,8 @@ std::unique_ptr<Decoder> makeDecoder(Protocol protocol, const TextFormat& text)
     case Protocol::Hmr2300Ascii:
     case Protocol::Hmr2300Binary:
         return std::make_unique<Hmr2300Decoder>(protocol);
+    case Protocol::Mavlink:
+        return std::make_unique<MavlinkDecoder>(mavlink);
     case Protocol::Csv:
         break;
     }
@@ -127,6 +135,8 @@ double ntPerUnit(Protocol protocol)
     case Protocol::Hmr2300Ascii:
     case Protocol::Hmr2300Binary:
         return 1000.0 / 150.0; // 150 counts per µT: ±2 G = ±30000 counts
+    case Protocol::Mavlink:
+        return 100.0; // SCALED_IMU: mgauss
     case Protocol::Csv:
         break;
     }
@@ -225,6 +235,15 @@ QByteArray encodeSample(Protocol protocol, const Eigen::Vector3d& raw)
         }
         out.append('\r');
         return out;
+    case Protocol::Mavlink: {
+        // An autopilot's SCALED_IMU, lying still (1 g on z), from system 1, component 1.
+        mavlink::ScaledImu m;
+        m.acc = {0, 0, 1000};
+        for (int i = 0; i < 3; ++i)
+            m.mag[static_cast<std::size_t>(i)] = static_cast<std::int16_t>(
+                std::isnan(raw[i]) ? 0.0 : std::clamp(std::round(raw[i]), -32768.0, 32767.0));
+        return mavlink::encodeFrame(mavlink::frameOf(m, 1, 1));
+    }
     case Protocol::Csv:
         break;
     }
@@ -259,6 +278,38 @@ struct Candidate
     double score = 0.0;
     QString reason;
 };
+
+/// "42 MAVLink frames pass their CRC (v2: HEARTBEAT, SCALED_IMU, …)".
+Candidate mavlinkCandidate(const std::vector<mavlink::Frame>& frames, const std::vector<int>& sizes,
+                           qsizetype total, double weight)
+{
+    long long covered = 0;
+    for (const int s : sizes)
+        covered += s;
+    bool v1 = false, v2 = false;
+    std::vector<std::uint32_t> ids;
+    for (const auto& f : frames) {
+        (f.version == 1 ? v1 : v2) = true;
+        if (std::find(ids.begin(), ids.end(), f.messageId) == ids.end())
+            ids.push_back(f.messageId);
+    }
+    QStringList names;
+    for (std::size_t i = 0; i < ids.size() && i < 4; ++i)
+        names << QString::fromLatin1(mavlink::messageInfo(ids[i])->name);
+    if (ids.size() > 4)
+        names << QStringLiteral("…");
+    QStringList versions;
+    if (v1)
+        versions << QStringLiteral("v1"); // notr
+    if (v2)
+        versions << QStringLiteral("v2"); // notr
+    const double share = std::min(1.0, static_cast<double>(covered) /
+                                           static_cast<double>(std::max<qsizetype>(1, total)));
+    return {Protocol::Mavlink, share * weight,
+            QCoreApplication::translate("detection", "%1 MAVLink frames pass their CRC (%2: %3)")
+                .arg(QString::number(frames.size()), versions.join(QStringLiteral(", ")),
+                     names.join(QStringLiteral(", ")))};
+}
 
 } // namespace
 
@@ -336,6 +387,13 @@ Detection detectProtocol(QByteArrayView bytes)
                  .arg(qRound(covered * 100.0))
                  .arg(bytes.size())});
     }
+    // A 16-bit CRC with a per-message seed: three frames that pass are no accident.
+    mavlink::Parser parser;
+    std::vector<mavlink::Frame> frames;
+    parser.feed(bytes, frames);
+    if (frames.size() >= 3)
+        specific.push_back(
+            mavlinkCandidate(frames, parser.lastFrameSizes(), bytes.size(), weight(frames.size())));
     const auto best =
         std::max_element(specific.begin(), specific.end(),
                          [](const auto& a, const auto& b) { return a.score < b.score; });

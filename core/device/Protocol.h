@@ -8,6 +8,7 @@
 #include <QStringList>
 
 #include <array>
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <optional>
@@ -22,10 +23,11 @@ enum class Protocol {
     Uni,           ///< Adafruit "Uni:" lines, floats, magnetometer in µT
     Hmr2300Ascii,  ///< Honeywell HMR2300 ASCII: 27 characters + CR, 150 counts per µT
     Hmr2300Binary, ///< Honeywell HMR2300 binary: 7-byte frames, big-endian int16 ×3, then 0x0D
+    Mavlink,       ///< MAVLink v1/v2 (ArduPilot, PX4): SCALED_IMU/2/3, RAW_IMU or HIGHRES_IMU
 };
 
 namespace protocol {
-/// "csv", "motioncal", "uni", "hmr2300-ascii", "hmr2300-binary".
+/// "csv", "motioncal", "uni", "hmr2300-ascii", "hmr2300-binary", "mavlink".
 QString name(Protocol p);
 /// As a technician knows it: "MotionCal Raw: (Teensy, Adafruit)", "NXP Uni:", "HMR2300 ASCII",
 /// "HMR2300 binary", "CSV / Arduino plotter" (name() is the key files and flags use).
@@ -49,10 +51,15 @@ struct DeviceEvent
         Cal1,     ///< MotionCal/firmware "Cal1:" line: 10 values
         Cal2,     ///< "Cal2:" line: 9 values, the soft-iron matrix row-major
         Response, ///< a command reply, e.g. HMR2300 "OK", "ASCII_ON", "BINARY_ON", "Re-Enter"
+        Mavlink,  ///< a MAVLink message that is not a sample (HEARTBEAT, PARAM_VALUE, …)
     };
     Kind kind = Kind::Response;
     std::vector<double> values;
-    QString text; ///< the line as received, without its line ending
+    QString text; ///< the line as received, without its line ending (MAVLink: a summary)
+    // Kind::Mavlink only: the frame's message id, sender and (zero-filled) payload.
+    std::uint32_t messageId = 0;
+    std::uint8_t systemId = 0, componentId = 0;
+    QByteArray payload;
 };
 
 /// Why input was thrown away, and how often: "not a number", "line too long", "bad frame", …
@@ -75,6 +82,22 @@ struct TextFormat
     double ntPerUnit = 1.0; ///< per-axis unit scale of the text values (same for all three)
 };
 
+/// Which of a MAVLink vehicle's magnetometer messages is the sample stream.
+struct MavlinkSource
+{
+    /// 26 SCALED_IMU (compass 1), 116 SCALED_IMU2 (compass 2), 129 SCALED_IMU3 (compass 3),
+    /// 27 RAW_IMU or 105 HIGHRES_IMU.
+    std::uint32_t messageId = 26;
+    /// Only this vehicle's frames (0: the first vehicle heard that sends the message).
+    std::uint8_t systemId = 0;
+    /// RAW_IMU only: nT per unit of its magnetometer numbers (the sensor's own units; ArduPilot
+    /// sends mgauss, 100 nT).
+    double rawImuNtPerUnit = 100.0;
+    /// Hold samples back until the autopilot's own correction is known (MavlinkDecoder::
+    /// setCorrection / release): a ground station that reads the vehicle's parameters first.
+    bool holdUntilCorrected = false;
+};
+
 /// Turns bytes into samples. Pure: no I/O, no clock, no Qt event loop. It accepts the stream cut
 /// at any byte (state carries over between feed() calls), survives anything (random bytes, huge
 /// lines, NaN, overflow), counts what it rejects and why, and never stops decoding good data that
@@ -93,8 +116,10 @@ protected:
     RejectCounts m_rejects;
 };
 
-/// A decoder for a protocol; the text options matter only for Protocol::Csv.
-std::unique_ptr<Decoder> makeDecoder(Protocol protocol, const TextFormat& text = {});
+/// A decoder for a protocol; the text options matter only for Protocol::Csv, the source only
+/// for Protocol::Mavlink.
+std::unique_ptr<Decoder> makeDecoder(Protocol protocol, const TextFormat& text = {},
+                                     const MavlinkSource& mavlink = {});
 
 /// What the first bytes of a stream look like.
 struct Detection

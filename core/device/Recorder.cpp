@@ -70,6 +70,19 @@ bool Recorder::open(const QString& csvPath, QString* error)
     return true;
 }
 
+void Recorder::addNote(const QString& note)
+{
+    if (!m_csv.isOpen() || !m_error.isEmpty())
+        return;
+    QString line = note;
+    for (QChar& c : line) {
+        if (c.category() == QChar::Other_Control || c == QChar::LineSeparator ||
+            c == QChar::ParagraphSeparator)
+            c = QLatin1Char(' ');
+    }
+    m_pending += "# " + line.toUtf8() + '\n'; // notr
+}
+
 void Recorder::failed(const QFile& file)
 {
     if (!m_error.isEmpty())

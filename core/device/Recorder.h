@@ -29,6 +29,8 @@ public:
 
     void addBytes(QByteArrayView bytes);
     void addSample(double t, const DecodedSample& s);
+    /// A "# " comment line (readers skip it); control characters become spaces.
+    void addNote(const QString& note);
     /// Writes out what is buffered now; false when a write failed (now or before).
     bool flush();
     /// Writes out what is buffered when it has waited kFlushMs.

@@ -1,5 +1,6 @@
 #include "export/FirmwareExport.h"
 
+#include "device/AutopilotParams.h"
 #include "device/CalibrationPacket.h"
 #include "io/SafeText.h"
 #include "profile/CalibrationProfile.h"
@@ -19,14 +20,11 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 // Firmware field units in nT.
-constexpr double kNtPerUt = 1000.0;    // MotionCal, NXPMotionSense, Adafruit
-constexpr double kNtPerMgauss = 100.0; // ArduPilot
-constexpr double kNtPerGauss = 1e5;    // PX4
-// COMPASS_SCALE is applied only inside [COMPASS_MIN_SCALE_FACTOR, COMPASS_MAX_SCALE_FACTOR],
-// which differ between ArduPilot versions (1/1.5…1.5, 0.85…1.4); the parameter's documented
-// range ends at 1.3. A scale inside all of these works on every version.
-constexpr double kArduScaleMin = 0.85;
-constexpr double kArduScaleMax = 1.3;
+constexpr double kNtPerUt = 1000.0; // MotionCal, NXPMotionSense, Adafruit
+using autopilot::kArduScaleMax;
+using autopilot::kArduScaleMin;
+using autopilot::kNtPerGauss;
+using autopilot::kNtPerMgauss;
 constexpr double kArduOffsMax = 1800.0; // COMPASS_OFFS_MAX default, mGauss
 constexpr double kPx4MinChange = 0.01;  // Magnetometer::set_* ignore smaller changes
 const char* const kAxes[3] = {"X", "Y", "Z"};
@@ -86,8 +84,7 @@ QString frameNote(const SymmetricEquivalent& s, const CalibrationProfile& p)
                                             180.0 / kPi,
                                         0, 'f', 4);
     // Whether the turn matters, in words: never for |B|; for a heading, by up to the turn.
-    const double degrees =
-        std::acos(std::clamp((r.trace() - 1.0) / 2.0, -1.0, 1.0)) * 180.0 / kPi;
+    const double degrees = std::acos(std::clamp((r.trace() - 1.0) / 2.0, -1.0, 1.0)) * 180.0 / kPi;
     const QString matters =
         r.determinant() < 0.0
             ? QCoreApplication::translate("export", "Check the axes before using it for a heading.")
@@ -137,7 +134,8 @@ ExportResult motionCal(const CalibrationProfile& p, const SymmetricEquivalent& s
     return r;
 }
 
-ExportResult arduPilot(const CalibrationProfile& p, const SymmetricEquivalent& s, int instance)
+ExportResult arduPilot(const CalibrationProfile& p, const SymmetricEquivalent& s, int instance,
+                       std::optional<std::uint32_t> deviceId)
 {
     ExportResult r;
     // ArduPilot: B_mG = M·k·(raw_mG + OFS). With raw_mG = raw_nT / 100 this is
@@ -167,9 +165,9 @@ ExportResult arduPilot(const CalibrationProfile& p, const SymmetricEquivalent& s
     const double odi[3] = {m(0, 1), m(0, 2), m(1, 2)};
     bool unusual = false;
     for (int i = 0; i < 3; ++i) {
-        params.insert(QStringLiteral("COMPASS_OFS%1_%2").arg(n, kAxes[i]), ofs[i]);
-        params.insert(QStringLiteral("COMPASS_DIA%1_%2").arg(n, kAxes[i]), m(i, i));
-        params.insert(QStringLiteral("COMPASS_ODI%1_%2").arg(n, kAxes[i]), odi[i]);
+        params.insert(autopilot::arduPilotName("OFS", instance, kAxes[i]), ofs[i]);
+        params.insert(autopilot::arduPilotName("DIA", instance, kAxes[i]), m(i, i));
+        params.insert(autopilot::arduPilotName("ODI", instance, kAxes[i]), odi[i]);
         if (std::abs(ofs[i]) > kArduOffsMax)
             r.notes << QCoreApplication::translate(
                            "export", "COMPASS_OFS%1_%2 = %3 mGauss is beyond COMPASS_OFFS_MAX "
@@ -184,7 +182,7 @@ ExportResult arduPilot(const CalibrationProfile& p, const SymmetricEquivalent& s
                                  "accepts (0.2 < DIA < 5, |ODI| < 1); the firmware applies them, "
                                  "but check the profile.")
                        .arg(n);
-    params.insert(QStringLiteral("COMPASS_SCALE%1").arg(n), scaleParam);
+    params.insert(autopilot::arduPilotName("SCALE", instance), scaleParam);
     const double fieldMg = expectedFieldNt(p, r.notes) / kNtPerMgauss;
     if (fieldMg < 185.0 || fieldMg > 875.0)
         r.notes << QCoreApplication::translate(
@@ -201,7 +199,12 @@ ExportResult arduPilot(const CalibrationProfile& p, const SymmetricEquivalent& s
                safetext::lineComment(p.sensorId).toUtf8() + ", " +
                p.created.toString(Qt::ISODate).toUtf8() + "\n";
     for (auto it = params.cbegin(); it != params.cend(); ++it)
-        r.bytes += it.key().toLatin1() + ',' + num(it.value()) + '\n';
+        r.parameters.push_back({it.key(), it.value(), 9});
+    if (deviceId) // the compass the values belong to; ArduPilot checks it at boot
+        r.parameters.push_back(
+            {autopilot::deviceIdParameter(Autopilot::ArduPilot, instance), double(*deviceId), 6});
+    for (const FirmwareParameter& f : r.parameters)
+        r.bytes += f.name.toLatin1() + ',' + num(f.value) + '\n';
     return r;
 }
 
@@ -236,18 +239,20 @@ ExportResult px4(const CalibrationProfile& p, const SymmetricEquivalent& s,
               "\n"                                           // notr
               "#\n"                                          // notr
               "# Vehicle-Id Component-Id Name Value Type\n"; // notr
-    auto line = [&](const QString& name, const QByteArray& value, int type) {
+    auto line = [&](const QString& name, const QByteArray& value, double number, int type) {
         r.bytes += "1\t1\t" + (prefix + name).toLatin1() + '\t' + value + '\t' + // notr
                    QByteArray::number(type) + '\n';
+        r.parameters.push_back({prefix + name, number, static_cast<std::uint8_t>(type)});
     };
-    if (options.px4DeviceId) // PX4 params are int32: the id's bits, as QGC shows them
-        line("ID", QByteArray::number(static_cast<std::int32_t>(*options.px4DeviceId)), 6);
+    // PX4 params are int32: the id's bits, as QGC shows them
+    const auto id = static_cast<std::int32_t>(*options.deviceId);
+    line("ID", QByteArray::number(id), id, 6);
     const char* const names[3][3] = {
         {"XOFF", "YOFF", "ZOFF"}, {"XSCALE", "YSCALE", "ZSCALE"}, {"XODIAG", "YODIAG", "ZODIAG"}};
     const Eigen::Vector3d* values[3] = {&off, &scale, &odiag};
     for (int v = 0; v < 3; ++v)
         for (int i = 0; i < 3; ++i)
-            line(names[v][i], num((*values[v])[i]), 9);
+            line(names[v][i], num((*values[v])[i]), (*values[v])[i], 9);
 
     const double changes[3] = {off.norm(), (scale - Eigen::Vector3d::Ones()).norm(), odiag.norm()};
     const char* const what[3] = {QT_TRANSLATE_NOOP("export", "offset"),
@@ -256,11 +261,6 @@ ExportResult px4(const CalibrationProfile& p, const SymmetricEquivalent& s,
     for (int v = 0; v < 3; ++v)
         if (changes[v] > 0.0 && changes[v] <= kPx4MinChange)
             r.notes << px4SmallChange(what[v], changes[v]);
-    if (!options.px4DeviceId)
-        r.notes << QCoreApplication::translate(
-                       "export", "No CAL_MAG%1_ID written: PX4 binds a calibration to the "
-                                 "sensor whose device id CAL_MAG%1_ID already holds.")
-                       .arg(instance);
     r.notes << QCoreApplication::translate(
                    "export", "PX4: offsets in gauss, subtracted before the matrix, in the "
                              "sensor_mag frame before CAL_MAG%1_ROT; QGroundControl loads the "
@@ -427,26 +427,65 @@ QString optionsError(ExportFormat format, const ExportOptions& options)
     return {};
 }
 
+/// The device id given, else the one of the vehicle compass the profile was recorded from.
+static std::optional<std::uint32_t> deviceIdOf(const CalibrationProfile& p, const ExportOptions& o)
+{
+    if (o.deviceId)
+        return o.deviceId;
+    if (p.vehicle && p.vehicle->deviceId != 0)
+        return p.vehicle->deviceId;
+    return std::nullopt;
+}
+
 ExportResult exportProfile(const CalibrationProfile& profile, ExportFormat format,
-                           const ExportOptions& options)
+                           const ExportOptions& given)
 {
     ExportResult r;
+    // A profile recorded from a flight controller's compass goes to that compass by default.
+    ExportOptions options = given;
+    if (!options.instance && profile.vehicle) {
+        if (format == ExportFormat::ArduPilot && profile.vehicle->autopilot == Autopilot::ArduPilot)
+            options.instance = profile.vehicle->compass;
+        if (format == ExportFormat::Px4 && profile.vehicle->autopilot == Autopilot::Px4)
+            options.instance = profile.vehicle->compass - 1;
+    }
     r.error = optionsError(format, options);
     if (!r.error.isEmpty())
         return r;
     const auto sym = checkProfile(profile, &r.error);
     if (!sym)
         return r;
+    if ((format == ExportFormat::ArduPilot || format == ExportFormat::Px4) && options.deviceId &&
+        profile.vehicle && profile.vehicle->deviceId != 0 &&
+        *options.deviceId != profile.vehicle->deviceId) {
+        r.error = QCoreApplication::translate(
+                      "export", "The profile was recorded from %1, not from device id %2: it is "
+                                "another compass's calibration. Nothing was written.")
+                      .arg(profile.vehicle->describe())
+                      .arg(*options.deviceId);
+        return r;
+    }
     switch (format) {
     case ExportFormat::MotionCal:
         r = motionCal(profile, *sym);
         break;
     case ExportFormat::ArduPilot:
-        r = arduPilot(profile, *sym, options.instance.value_or(1));
+        r = arduPilot(profile, *sym, options.instance.value_or(1), deviceIdOf(profile, options));
         break;
-    case ExportFormat::Px4:
-        r = px4(profile, *sym, options, options.instance.value_or(0));
+    case ExportFormat::Px4: {
+        ExportOptions o = options;
+        o.deviceId = deviceIdOf(profile, options);
+        if (!o.deviceId) {
+            r.error = QCoreApplication::translate(
+                "export", "PX4 binds a calibration to its compass by CAL_MAGn_ID, and the "
+                          "profile does not say which compass it is: give the compass's device "
+                          "id (--device-id, as the vehicle's CAL_MAGn_ID or QGroundControl "
+                          "shows it). Nothing was written.");
+            return r;
+        }
+        r = px4(profile, *sym, o, options.instance.value_or(0));
         break;
+    }
     case ExportFormat::CHeader:
         r = cHeader(profile);
         break;

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <vector>
 
 namespace magbench {
 
@@ -42,8 +43,18 @@ struct ExportOptions
     /// ArduPilot compass 1..3 (COMPASS_OFS_, OFS2_, OFS3_; default 1); PX4 n = 0..3 (CAL_MAGn_;
     /// default 0). Other formats ignore it.
     std::optional<int> instance;
-    /// PX4 only: written as CAL_MAGn_ID (an unsigned 32-bit device id) when given.
-    std::optional<std::uint32_t> px4DeviceId;
+    /// The compass's device id: PX4's CAL_MAGn_ID (required: PX4 binds a calibration to the
+    /// sensor by it), ArduPilot's COMPASS_DEV_ID[n] line in the .param file (when given). When
+    /// not given, the profile's vehicle compass (profile.vehicle) gives it.
+    std::optional<std::uint32_t> deviceId;
+};
+
+/// One firmware parameter of a calibration, as written to a file or sent over MAVLink.
+struct FirmwareParameter
+{
+    QString name;
+    double value = 0.0;
+    std::uint8_t type = 9; ///< MAV_PARAM_TYPE: 9 REAL32, 6 INT32
 };
 
 /// The options' problem for this format (an instance out of range); empty when they fit.
@@ -56,6 +67,8 @@ struct ExportResult
     QString error;
     QByteArray bytes;
     QStringList notes; ///< the frame the firmware's output is in, range warnings
+    /// ArduPilot and PX4: the parameters the file holds, in its order (the device id too).
+    std::vector<FirmwareParameter> parameters;
 };
 
 /// The profile written for the firmware; a profile with non-finite numbers or a singular matrix

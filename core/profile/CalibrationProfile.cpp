@@ -202,6 +202,8 @@ QJsonObject CalibrationProfile::toJson() const
         o.insert("as_found", asFoundToJson(*asFound));
     if (asLeft)
         o.insert("as_left", readingToJson(*asLeft));
+    if (vehicle)
+        o.insert("vehicle", vehicle->toJson());
     return o;
 }
 
@@ -301,6 +303,12 @@ std::optional<CalibrationProfile> CalibrationProfile::fromJson(const QJsonObject
             return refuse(QCoreApplication::translate(
                 "profile", "\"as_left\" must hold residual_rms_nT, reference_nT, threshold_nT, "
                            "samples and verdict"));
+    }
+    if (const QJsonValue v = o.value("vehicle"); !v.isUndefined() && !v.isNull()) {
+        QString why = QCoreApplication::translate("profile", "\"vehicle\" must be an object");
+        p.vehicle = v.isObject() ? VehicleCompass::fromJson(v.toObject(), &why) : std::nullopt;
+        if (!p.vehicle)
+            return refuse(why);
     }
     if (const QJsonValue type = o.value("sensor").toObject().value("type"); !type.isUndefined()) {
         if (!type.isString() || !sensortypes::find(type.toString()))

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "calibration/AsFound.h"
+#include "device/VehicleCompass.h"
 #include "io/Limits.h"
 #include "model/AffineModel.h"
 
@@ -48,6 +49,8 @@ struct CalibrationProfile
     /// What became of the sensor: empty (kept), or "rejected" when the operator rejected it at
     /// a FAIL (line mode): recorded so that the lot's statistics count it.
     QString disposition;
+    /// The flight controller's compass it was recorded from (over MAVLink); none otherwise.
+    std::optional<VehicleCompass> vehicle;
     QDateTime created;
     QString model; ///< "offset", "scale", "paper9", "affine12"
     /// How its samples were weighed: "equal", or "balanced" over orientations (SampleWeights.h);

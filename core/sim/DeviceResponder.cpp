@@ -257,6 +257,11 @@ private:
 
 } // namespace
 
+QByteArray DeviceResponder::sampleBytes(const SimSample& sample, StreamControl& control)
+{
+    return encodeSample(control.protocol, rawFromNt(control.protocol, sample.outputNt));
+}
+
 std::unique_ptr<DeviceResponder> DeviceResponder::make(Protocol protocol, const FirmwareLoop& loop)
 {
     switch (protocol) {
@@ -267,6 +272,7 @@ std::unique_ptr<DeviceResponder> DeviceResponder::make(Protocol protocol, const 
     case Protocol::Hmr2300Binary:
         return std::make_unique<Hmr2300Responder>();
     case Protocol::Csv:
+    case Protocol::Mavlink: // a bare SCALED_IMU stream (the vehicle is MavlinkVehicle)
         break;
     }
     return std::make_unique<SilentResponder>();

@@ -6,9 +6,25 @@
 #include <QByteArray>
 #include <QByteArrayView>
 
+#include <Eigen/Core>
+
 #include <memory>
+#include <optional>
 
 namespace magbench {
+
+/// One sample of the simulated sensor, for a responder that makes its own sample frames.
+struct SimSample
+{
+    /// The sensor's output: the simulator's distorted field with its noise (nT), what a plain
+    /// device streams.
+    Eigen::Vector3d outputNt = Eigen::Vector3d::Zero();
+    /// The field the sensor sees, in its frame, without errors or noise (nT); none when
+    /// replaying a recording.
+    std::optional<Eigen::Vector3d> trueNt;
+    /// The rotation from the world frame (north-east-down) to the sensor's; none when replaying.
+    std::optional<Eigen::Matrix3d> attitude;
+};
 
 /// What the host's commands may change in a simulated device's stream.
 struct StreamControl
@@ -72,6 +88,9 @@ public:
     virtual int calibrationsStored() const { return 0; }
     /// The calibration the device holds (a fresh device: zero offsets, 50 µT, identity).
     virtual CalibrationPacket held() const { return {}; }
+    /// The bytes of one sample as the firmware sends it; by default the protocol's own frame
+    /// of the sensor's output (encodeSample of rawFromNt). Empty: nothing is sent this time.
+    virtual QByteArray sampleBytes(const SimSample& sample, StreamControl& control);
 
     /// The responder of a protocol's firmware (one that ignores everything for plain CSV).
     static std::unique_ptr<DeviceResponder> make(Protocol protocol, const FirmwareLoop& loop = {});

@@ -38,23 +38,38 @@ Trajectory cycleOf(DeviceMotion m, std::uint64_t seed)
     return {};
 }
 
+std::unique_ptr<DeviceResponder> responderOf(const VirtualDeviceConfig& config)
+{
+    if (!config.vehicle)
+        return DeviceResponder::make(config.protocol, config.firmware);
+    VehicleConfig v = *config.vehicle;
+    v.imuRateHz = config.rateHz;
+    v.noiseNt = config.sensor.noiseNt;
+    v.seed = config.sensor.seed;
+    return std::make_unique<MavlinkVehicle>(v);
+}
+
 } // namespace
 
 VirtualDevice::VirtualDevice(const VirtualDeviceConfig& config)
     : m_config(config), m_model(config.sensor.params, config.sensor.projection),
       m_tumble(config.sensor.seed, config.turnRateDegPerS),
-      m_cycle(cycleOf(config.motion, config.sensor.seed)),
-      m_responder(DeviceResponder::make(config.protocol, config.firmware)),
+      m_cycle(cycleOf(config.motion, config.sensor.seed)), m_responder(responderOf(config)),
       m_rng(config.sensor.seed ^ 0x5eed)
 {
+    if (m_config.vehicle)
+        m_config.protocol = Protocol::Mavlink;
 }
 
 VirtualDevice::~VirtualDevice() = default;
 
-Eigen::Vector3d VirtualDevice::nextFieldNt(double, double dt)
+SimSample VirtualDevice::nextSample(double dt)
 {
-    if (!m_config.replay.empty())
-        return m_config.replay[m_index++ % m_config.replay.size()];
+    SimSample s;
+    if (!m_config.replay.empty()) {
+        s.outputNt = m_config.replay[m_index++ % m_config.replay.size()];
+        return s;
+    }
     Eigen::Matrix3d r;
     if (m_config.motion == DeviceMotion::Tumble)
         r = m_tumble.step(dt);
@@ -62,13 +77,17 @@ Eigen::Vector3d VirtualDevice::nextFieldNt(double, double dt)
         r = guidedStep(dt);
     else
         r = m_cycle[m_index++ % m_cycle.size()];
-    Eigen::Vector3d y = m_model.output(r * m_config.sensor.field.worldVector());
+    const Eigen::Vector3d b = r * m_config.sensor.field.worldVector();
+    Eigen::Vector3d y = m_model.output(b);
     if (m_config.sensor.noiseNt > 0.0) {
         std::normal_distribution<double> n(0.0, m_config.sensor.noiseNt);
         for (int a = 0; a < 3; ++a)
             y[a] += n(m_rng);
     }
-    return y;
+    s.outputNt = y;
+    s.trueNt = b;
+    s.attitude = r;
+    return s;
 }
 
 void VirtualDevice::setOperatorTarget(const Eigen::Vector3d& direction)
@@ -132,7 +151,6 @@ void VirtualDevice::run(const std::atomic<bool>& stop)
     // The firmware's loop passes (for the echo models that have them), beside the samples.
     const auto pass = std::chrono::milliseconds(m_responder->passMs());
     auto nextPass = next + pass;
-    double t = 0.0;
     while (!stop.load() && m_pty.isOpen()) {
         const auto period = std::chrono::nanoseconds(
             static_cast<std::int64_t>(1e9 / std::max(0.001, control.rateHz)));
@@ -165,9 +183,9 @@ void VirtualDevice::run(const std::atomic<bool>& stop)
         if (!control.streaming)
             --control.polls;
         const double dt = m_config.motionTimeScale / control.rateHz;
-        t += dt;
-        const Eigen::Vector3d nt = nextFieldNt(t, dt);
-        const QByteArray frame = encodeSample(control.protocol, rawFromNt(control.protocol, nt));
+        const QByteArray frame = m_responder->sampleBytes(nextSample(dt), control);
+        if (frame.isEmpty() && m_config.vehicle)
+            continue; // nothing due this tick (a vehicle's slower messages)
         const bool clockedRight =
             m_config.deviceBaud == 0 || m_pty.clientBaud() == m_config.deviceBaud;
         const std::int64_t writtenNs = nowNs(); // before: the reader may be faster than us

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "DeviceResponder.h"
+#include "MavlinkVehicle.h"
 #include "PseudoTerminal.h"
 #include "Simulator.h"
 #include "TumbleMotion.h"
@@ -54,11 +55,16 @@ struct VirtualDeviceConfig
     FirmwareLoop firmware;
     /// Called (on the device's thread) each time a calibration packet is stored.
     std::function<void(const CalibrationPacket& stored, int count)> onCalibrationStored;
+    /// A simulated flight controller (MavlinkVehicle) instead of a bare sensor: the protocol is
+    /// then Protocol::Mavlink, and the vehicle's imuRateHz, noiseNt and seed are taken from
+    /// rateHz, sensor.noiseNt and sensor.seed.
+    std::optional<VehicleConfig> vehicle;
 };
 
 /// The built-in simulated magnetometer on a pseudo-terminal: streams the simulator's samples as
 /// the device's firmware would, at the given rate, and answers like the firmware (HMR2300
-/// commands; the MotionCal calibration packet with its Cal1:/Cal2: echo).
+/// commands; the MotionCal calibration packet with its Cal1:/Cal2: echo; a MAVLink autopilot's
+/// parameters and message rates).
 class VirtualDevice
 {
 public:
@@ -87,7 +93,7 @@ public:
     std::vector<std::int64_t> sendTimesNs() const;
 
 private:
-    Eigen::Vector3d nextFieldNt(double t, double dt);
+    SimSample nextSample(double dt);
     Eigen::Matrix3d guidedStep(double dt);
     QByteArray scrambled(const QByteArray& bytes);
     void noteStored();

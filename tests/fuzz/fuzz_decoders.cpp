@@ -1,5 +1,5 @@
 // libFuzzer target: every decoder (CSV/text with its column and unit options, MotionCal Raw: with
-// its Cal1/Cal2 echoes, Adafruit Uni:, HMR2300 ASCII and binary) gets every input, and the
+// its Cal1/Cal2 echoes, Adafruit Uni:, HMR2300 ASCII and binary, MAVLink) gets every input, and the
 // protocol detection too. Fed whole, cut at three points the fuzzer chooses anywhere in the
 // input, and byte by byte, a decoder gives the same samples (raw and nT), the same events (kind,
 // values, text) and the same reject counts (reasons and bytes); every sample is finite. The
