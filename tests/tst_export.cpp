@@ -285,13 +285,16 @@ private Q_SLOTS:
             for (int instance = 0; instance <= 3; ++instance) {
                 ExportOptions options;
                 options.instance = instance;
-                if (instance == 3)
-                    options.deviceId = 3000000000u; // above INT32_MAX
+                // PX4 ties a calibration to its sensor by CAL_MAGn_ID: none, no file.
+                QVERIFY(!exportProfile(c.profile, ExportFormat::Px4, options).ok);
+                options.deviceId = instance == 3 ? 3000000000u // above INT32_MAX
+                                                 : 396825u + static_cast<unsigned>(instance);
                 const ExportResult r = exportProfile(c.profile, ExportFormat::Px4, options);
                 QVERIFY2(r.ok, qPrintable(r.error));
                 QVERIFY(r.bytes.contains("# Vehicle-Id Component-Id Name Value Type\n"));
                 const auto params = readParams(r.bytes);
-                QCOMPARE(params.size(), instance == 3 ? 10 : 9);
+                QCOMPARE(params.size(), 10);
+                QCOMPARE(r.parameters.size(), std::size_t(10));
                 const QString pre = QStringLiteral("CAL_MAG%1_").arg(instance);
                 auto v = [&](const char* name) {
                     const QStringList f = params.value(pre + name);
@@ -299,10 +302,10 @@ private Q_SLOTS:
                                ? f[3].toDouble()
                                : std::nan("");
                 };
-                if (instance == 3) {
+                {
                     const QStringList id = params.value(pre + "ID");
                     QCOMPARE(id.value(4), QString("6"));
-                    QCOMPARE(static_cast<std::uint32_t>(id.value(3).toInt()), 3000000000u);
+                    QCOMPARE(static_cast<std::uint32_t>(id.value(3).toInt()), *options.deviceId);
                 }
                 Matrix3d s;
                 s << v("XSCALE"), v("XODIAG"), v("YODIAG"), v("XODIAG"), v("YSCALE"), v("ZODIAG"),
@@ -316,7 +319,6 @@ private Q_SLOTS:
                     QVERIFY2(sameField(s * (gauss - off) * 1e5, c.profile, raw, &why),
                              qPrintable(c.name + ": " + why));
                 }
-                QCOMPARE(r.notes.join(' ').contains("No CAL_MAG"), instance != 3);
             }
         }
     }
@@ -325,7 +327,9 @@ private Q_SLOTS:
     {
         CalibrationProfile p = baseProfile("offset", "gauss", 1e5);
         p.correction = AffineModel(Matrix3d::Identity(), Vector3d(500, 0, 0)); // 0.005 G
-        const ExportResult r = exportProfile(p, ExportFormat::Px4);
+        ExportOptions o;
+        o.deviceId = 396825u;
+        const ExportResult r = exportProfile(p, ExportFormat::Px4, o);
         QVERIFY(r.ok);
         QVERIFY2(r.notes.join(' ').contains("PX4 ignores a change of offset"),
                  qPrintable(r.notes.join('\n')));

@@ -48,9 +48,11 @@ private Q_SLOTS:
             const QByteArray what = id.toUtf8().toPercentEncoding();
 
             for (ExportFormat f : {ExportFormat::ArduPilot, ExportFormat::Px4}) {
-                const ExportResult r = exportProfile(p, f);
+                ExportOptions o;
+                o.deviceId = 97539u;
+                const ExportResult r = exportProfile(p, f, o);
                 QVERIFY2(r.ok, qPrintable(r.error));
-                const QByteArray benign = exportProfile(cases()[0].profile, f).bytes;
+                const QByteArray benign = exportProfile(cases()[0].profile, f, o).bytes;
                 QVERIFY2(!r.bytes.contains('\r'), what.constData());
                 QVERIFY2(!r.bytes.contains("\xe2\x80\xa8") && !r.bytes.contains("\xc2\x85"),
                          what.constData());

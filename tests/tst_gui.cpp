@@ -157,7 +157,13 @@ private Q_SLOTS:
         for (const QString& name : formatNames()) {
             const QString file = dir.filePath("export." + name);
             QStringList notes;
-            QVERIFY2(window.exportProfile(file, *formatFromName(name), &error, &notes),
+            ExportOptions options;
+            if (name == "px4") { // PX4 ties a calibration to its sensor by CAL_MAGn_ID
+                QVERIFY(!window.exportProfile(file, ExportFormat::Px4, &error, &notes));
+                QVERIFY2(error.contains("CAL_MAGn_ID") && !QFile::exists(file), qPrintable(error));
+                options.deviceId = 396825u;
+            }
+            QVERIFY2(window.exportProfile(file, *formatFromName(name), &error, &notes, options),
                      qPrintable(error));
             QVERIFY(QFileInfo(file).size() > 60);
         }

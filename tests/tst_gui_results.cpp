@@ -249,6 +249,9 @@ private Q_SLOTS:
                         ardu->setValue(c.instance);
                     else if (c.target == "px4")
                         px4->setValue(c.instance);
+                    // PX4 ties the values to a sensor by CAL_MAGn_ID: typed, as from QGC.
+                    if (c.target == "px4")
+                        dialog->findChild<QLineEdit*>("deviceId")->setText("0x60e19");
                     proposed = dialog->findChild<QLineEdit*>("exportPath")->text();
                     if (!shot)
                         shoot(*dialog, "export-dialog.png");
@@ -279,6 +282,11 @@ private Q_SLOTS:
                     QVERIFY2(!bytes.contains(c.lacks.toUtf8()), qPrintable(c.file));
                 if (c.target == "motioncal")
                     QCOMPARE(bytes.size(), 68);
+                if (c.target == "px4") // the id typed, 0x60e19, as PX4 holds it
+                    QVERIFY2(bytes.contains(QStringLiteral("\tCAL_MAG%1_ID\t396825\t6\n")
+                                                .arg(c.instance)
+                                                .toUtf8()),
+                             bytes.constData());
                 // The plain sentence first: which file, for what, where it goes.
                 const QString name = QFileInfo(c.file).fileName();
                 QVERIFY2(written.startsWith("Written " + name + " for "), qPrintable(written));

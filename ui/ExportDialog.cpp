@@ -78,7 +78,7 @@ ExportDialog::ExportDialog(const QString& stem, QWidget* parent)
       m_px4Instance(instanceBox("px4Instance", 0, 3,
                                 tr("Which of PX4's magnetometer calibrations: n writes "
                                    "CAL_MAGn_XOFF …"))),
-      m_path(new QLineEdit)
+      m_deviceId(new QLineEdit), m_path(new QLineEdit)
 {
     setObjectName("exportDialog");
     setWindowTitle(tr("Export for firmware"));
@@ -118,6 +118,20 @@ ExportDialog::ExportDialog(const QString& stem, QWidget* parent)
                                                 "COMPASS_OFS3_…)")
                                            : tr("(n: CAL_MAGn_…; PX4 matches it to the sensor "
                                                 "by CAL_MAGn_ID)")),
+                            1);
+            grid->addLayout(line, row++, 1);
+        }
+        if (f == ExportFormat::Px4) {
+            m_deviceId->setObjectName("deviceId");
+            m_deviceId->setPlaceholderText(tr("e.g. 396825"));
+            m_deviceId->setToolTip(tr("The compass's device id, as the vehicle's CAL_MAGn_ID (or "
+                                      "COMPASS_DEV_ID) or QGroundControl shows it; decimal or "
+                                      "0x hexadecimal. PX4 needs it; ArduPilot's file gets it as "
+                                      "a COMPASS_DEV_ID line."));
+            auto* line = new QHBoxLayout;
+            line->addWidget(new QLabel(tr("Device id")));
+            line->addWidget(m_deviceId);
+            line->addWidget(new QLabel(tr("(PX4: needed; filled in from a vehicle's profile)")),
                             1);
             grid->addLayout(line, row++, 1);
         }
@@ -178,9 +192,25 @@ void ExportDialog::setFormat(ExportFormat format)
     m_targets->button(static_cast<int>(format))->setChecked(true);
 }
 
+std::optional<std::uint32_t> ExportDialog::deviceId() const
+{
+    bool ok = false;
+    const qulonglong id = m_deviceId->text().trimmed().toULongLong(&ok, 0);
+    if (!ok || id > 0xffffffffULL)
+        return std::nullopt;
+    return static_cast<std::uint32_t>(id);
+}
+
+void ExportDialog::setDeviceId(std::optional<std::uint32_t> id)
+{
+    m_deviceId->setText(id ? QString::number(*id) : QString());
+}
+
 ExportOptions ExportDialog::options() const
 {
     ExportOptions o;
+    if (format() == ExportFormat::ArduPilot || format() == ExportFormat::Px4)
+        o.deviceId = deviceId();
     if (format() == ExportFormat::ArduPilot)
         o.instance = m_arduInstance->value();
     else if (format() == ExportFormat::Px4)
@@ -282,6 +312,23 @@ void ExportDialog::accept()
         m_path->setFocus();
         return;
     }
+    if ((format() == ExportFormat::ArduPilot || format() == ExportFormat::Px4) &&
+        !m_deviceId->text().trimmed().isEmpty() && !deviceId()) {
+        QMessageBox::warning(this, tr("Device id"),
+                             tr("\"%1\" is not a device id: give a whole number from 0 to "
+                                "4294967295 (or 0x…), as the vehicle shows it.")
+                                 .arg(m_deviceId->text().trimmed()));
+        m_deviceId->setFocus();
+        return;
+    }
+    if (format() == ExportFormat::Px4 && !deviceId()) {
+        QMessageBox::warning(this, tr("Device id"),
+                             tr("PX4 ties a calibration to its compass by CAL_MAGn_ID: give the "
+                                "compass's device id, as the vehicle's CAL_MAGn_ID or "
+                                "QGroundControl shows it."));
+        m_deviceId->setFocus();
+        return;
+    }
     if (QFileInfo::exists(p) &&
         QMessageBox::question(this, tr("Replace the file?"),
                               tr("%1 exists already. Replace it?").arg(p)) != QMessageBox::Yes)
@@ -298,6 +345,7 @@ void ExportDialog::targetChanged()
     const ExportFormat f = format();
     m_arduInstance->setEnabled(f == ExportFormat::ArduPilot);
     m_px4Instance->setEnabled(f == ExportFormat::Px4);
+    m_deviceId->setEnabled(f == ExportFormat::ArduPilot || f == ExportFormat::Px4);
     propose();
 }
 

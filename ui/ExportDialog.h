@@ -30,8 +30,13 @@ public:
     void setFormat(ExportFormat format);
     /// The instance of the target chosen (ArduPilot 1..3, PX4 0..3), none for the others.
     ExportOptions options() const;
+    /// The device id typed: decimal or 0x hexadecimal, 0 … 4294967295; nullopt when empty or
+    /// not such a number.
+    std::optional<std::uint32_t> deviceId() const;
     /// Sets the instance of the target chosen (ArduPilot or PX4).
     void setInstance(int instance);
+    /// The compass's device id to fill in (the profile's vehicle compass), or none.
+    void setDeviceId(std::optional<std::uint32_t> id);
     /// The file to write, with the target's extension when none was typed.
     QString path() const;
     void setPath(const QString& path);
@@ -60,6 +65,7 @@ private:
     std::map<ExportFormat, QLabel*> m_hints;
     QSpinBox* m_arduInstance;
     QSpinBox* m_px4Instance;
+    QLineEdit* m_deviceId; ///< PX4's CAL_MAGn_ID, ArduPilot's COMPASS_DEV_ID line
     QLineEdit* m_path;
     bool m_typed = false; ///< the operator typed or browsed a name of their own
 };

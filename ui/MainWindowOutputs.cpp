@@ -384,6 +384,8 @@ void MainWindow::exportDialog()
     const QString stem = QStringLiteral("%1_%2").arg(safetext::fileNamePart(sensor),
                                                      QDate::currentDate().toString(Qt::ISODate));
     ExportDialog dialog(dir.isEmpty() ? stem : QDir(dir).filePath(stem), this);
+    if (p->vehicle && p->vehicle->deviceId != 0)
+        dialog.setDeviceId(p->vehicle->deviceId);
     if (dialog.exec() != QDialog::Accepted)
         return;
     const QString path = dialog.path();

@@ -376,10 +376,6 @@ Exit 0 when every gate passes, 3 when the calibration ran but a gate failed, 4 w
         <translation>ArduPilot 罗盘 1..3（默认 1），PX4 磁强计 0..3（默认 0）。</translation>
     </message>
     <message>
-        <source>PX4: the sensor&apos;s device id, written as CAL_MAGn_ID.</source>
-        <translation>PX4：传感器的设备 ID，写为 CAL_MAGn_ID。</translation>
-    </message>
-    <message>
         <source>export needs one PROFILE.json</source>
         <translation>export 需要一个 PROFILE.json</translation>
     </message>
@@ -402,6 +398,10 @@ Exit 0 when every gate passes, 3 when the calibration ran but a gate failed, 4 w
     <message>
         <source>Written %1 (%2 bytes)</source>
         <translation>已写入 %1（%2 字节）</translation>
+    </message>
+    <message>
+        <source>The compass&apos;s device id: PX4&apos;s CAL_MAGn_ID (needed for px4), ArduPilot&apos;s COMPASS_DEV_ID line. Default: the vehicle compass the profile was recorded from.</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -1158,10 +1158,6 @@ warning on stderr.</source>
         <translation>路径</translation>
     </message>
     <message>
-        <source>auto, motioncal, uni, hmr2300-ascii, hmr2300-binary or csv.</source>
-        <translation>auto、motioncal、uni、hmr2300-ascii、hmr2300-binary 或 csv。</translation>
-    </message>
-    <message>
         <source>Baud rate, or auto (try the usual rates until the format is recognised).</source>
         <translation>波特率，或 auto（依次尝试常用波特率，直到识别出数据格式）。</translation>
     </message>
@@ -1176,10 +1172,6 @@ warning on stderr.</source>
     <message>
         <source>record needs --port PATH and --out FILE.csv</source>
         <translation>record 需要 --port PATH 和 --out FILE.csv</translation>
-    </message>
-    <message>
-        <source>--protocol &quot;%1&quot;: use auto or one of motioncal, uni, hmr2300-ascii, hmr2300-binary, csv</source>
-        <translation>--protocol &quot;%1&quot;：请使用 auto，或 motioncal、uni、hmr2300-ascii、hmr2300-binary、csv 之一</translation>
     </message>
     <message>
         <source>%1 (magbench-cli ports lists the ports there are)</source>
@@ -1220,6 +1212,18 @@ warning on stderr.</source>
     <message>
         <source>%1 bytes arrived but none decoded. Check the baud rate (--baud) and the format (--protocol).</source>
         <translation>收到 %1 字节，但均无法解码。请检查波特率（--baud）和数据格式（--protocol）。</translation>
+    </message>
+    <message>
+        <source>auto, motioncal, uni, hmr2300-ascii, hmr2300-binary, mavlink or csv.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--protocol &quot;%1&quot;: use auto or one of motioncal, uni, hmr2300-ascii, hmr2300-binary, mavlink, csv</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1; the vehicle&apos;s compasses: %2</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -1320,10 +1324,6 @@ warning on stderr.</source>
         <translation>模拟磁强计：打开一个伪终端，在第一行打印其路径，并像设备固件那样持续发送样本，直到被停止（Ctrl-C）。</translation>
     </message>
     <message>
-        <source>motioncal, uni, hmr2300-ascii, hmr2300-binary or csv.</source>
-        <translation>motioncal、uni、hmr2300-ascii、hmr2300-binary 或 csv。</translation>
-    </message>
-    <message>
         <source>Samples per second.</source>
         <translation>每秒样本数。</translation>
     </message>
@@ -1376,10 +1376,6 @@ warning on stderr.</source>
         <translation>设备的 UART 波特率：以其他波特率读取的客户端只会读到乱码。</translation>
     </message>
     <message>
-        <source>--protocol &quot;%1&quot;: use motioncal, uni, hmr2300-ascii, hmr2300-binary or csv</source>
-        <translation>--protocol &quot;%1&quot;：请使用 motioncal、uni、hmr2300-ascii、hmr2300-binary 或 csv</translation>
-    </message>
-    <message>
         <source>--trajectory &quot;%1&quot;: use tumble, sphere, sweep, shake or yaw</source>
         <translation>--trajectory &quot;%1&quot;：请使用 tumble、sphere、sweep、shake 或 yaw</translation>
     </message>
@@ -1430,6 +1426,42 @@ warning on stderr.</source>
     <message>
         <source>How much faster than a hand the simulated operator turns.</source>
         <translation>模拟操作员比手动转动快多少倍。</translation>
+    </message>
+    <message>
+        <source>motioncal, uni, hmr2300-ascii, hmr2300-binary, csv, mavlink (a bare SCALED_IMU stream), mavlink-ardupilot or mavlink-px4 (a simulated flight controller: parameters, two compasses, each corrected by the parameters it holds).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A flight controller (--protocol mavlink-ardupilot|mavlink-px4) that misbehaves: none, round (stores and answers values rounded to 3 decimals), refuse (answers PARAM_SET with the old value and keeps it), silent (stores, never answers PARAM_SET) or flood (also sends ATTITUDE and GPS_RAW_INT at 50 Hz each).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>What the flight controller holds at start: factory (no calibration) or stale (an earlier calibration&apos;s offsets and matrix).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--protocol &quot;%1&quot;: use motioncal, uni, hmr2300-ascii, hmr2300-binary, csv, mavlink, mavlink-ardupilot or mavlink-px4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--vehicle-fault &quot;%1&quot;: use none, round, refuse, silent or flood</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--vehicle-start &quot;%1&quot;: use factory or stale</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the flight controller stored %1 = %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>simulated %1 flight controller (MAVLink 2, system 1, component 1) on %2, SCALED_IMU and SCALED_IMU2 at %3 messages/s; Ctrl-C stops it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sent %1 samples; parameters stored: %2</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -1822,6 +1854,97 @@ warning on stderr.</source>
     </message>
 </context>
 <context>
+    <name>cli::vehicle</name>
+    <message>
+        <source>MAVLink: the vehicle&apos;s compass, 1…3 (SCALED_IMU, SCALED_IMU2, SCALED_IMU3); default 1, or the profile&apos;s.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MAVLink: MagBench&apos;s own system id as a ground station (default 255).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MAVLink: the IMU message rate to ask the vehicle for (default 50).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--compass must be 1, 2 or 3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>compass %1 (device id %2, %3 frames)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>compass %1 (%2 frames)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>none heard yet</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the vehicle&apos;s compasses: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the vehicle says: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No ArduPilot or PX4 vehicle answered on %1 within %2 s (%3). Nothing was sent.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>note: %1</source>
+        <translation type="unfinished">注意：%1</translation>
+    </message>
+    <message>
+        <source>writing %1 parameters into %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the vehicle&apos;s own |B| for %1 s before (turn it meanwhile)…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the write did not end</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>(not read)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>read back %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no read-back</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>confirmed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>put back</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>NOT confirmed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the vehicle&apos;s own |B| before: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the vehicle&apos;s own |B| after:  %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>cli::write</name>
     <message>
         <source>The calibration profile.</source>
@@ -1882,6 +2005,22 @@ warning on stderr.</source>
     <message>
         <source>After a matching echo, how long a later line may still take it back (a reboot, a half stored); the next matching Cal1:/Cal2: pair ends it sooner. 0: confirm at once.</source>
         <translation>匹配的回显之后，后来的一行还能推翻它的时长（重启、只存了一半）；下一对匹配的 Cal1:/Cal2: 会提前结束等待。0：立即确认。</translation>
+    </message>
+    <message>
+        <source>motioncal (the 68-byte packet) or mavlink (an ArduPilot or PX4 flight controller&apos;s parameters, each confirmed by read-back). Default: mavlink for a profile recorded from a vehicle&apos;s compass.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MAVLink: how long to watch the vehicle&apos;s own |B| before and after the write (0: not).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MAVLink: write a profile that was not recorded from this vehicle&apos;s compass (nothing then says it is its own).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--protocol must be motioncal or mavlink</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 </TS>

@@ -465,6 +465,10 @@
         <source>%1 of %2 lines hold three numbers</source>
         <translation>%2 行中有 %1 行含三个数字</translation>
     </message>
+    <message>
+        <source>%1 MAVLink frames pass their CRC (%2: %3)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>device</name>
@@ -564,10 +568,6 @@
         <translation>非对角元</translation>
     </message>
     <message>
-        <source>No CAL_MAG%1_ID written: PX4 binds a calibration to the sensor whose device id CAL_MAG%1_ID already holds.</source>
-        <translation>未写入 CAL_MAG%1_ID：PX4 会把校准绑定到 CAL_MAG%1_ID 中已有设备号的传感器。</translation>
-    </message>
-    <message>
         <source>PX4: offsets in gauss, subtracted before the matrix, in the sensor_mag frame before CAL_MAG%1_ROT; QGroundControl loads the file only into vehicle (MAV_SYS_ID) 1.</source>
         <translation>PX4：零偏以 gauss 为单位，在矩阵之前减去，位于 CAL_MAG%1_ROT 之前的 sensor_mag 坐标系中；QGroundControl 只会把该文件加载到 1 号飞行器（MAV_SYS_ID）。</translation>
     </message>
@@ -602,6 +602,14 @@
     <message>
         <source>It does not matter for the field&apos;s magnitude; it matters where the axes must line up with a board or a vehicle: a compass heading from this frame can differ by up to %1°, unless the firmware&apos;s board alignment takes it up.</source>
         <translation>这对磁场大小没有影响；只在各轴必须与电路板或载具对齐时才有影响：由此坐标系得出的罗盘航向最多可相差 %1°，除非固件的板对齐设置补偿了它。</translation>
+    </message>
+    <message>
+        <source>The profile was recorded from %1, not from device id %2: it is another compass&apos;s calibration. Nothing was written.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PX4 binds a calibration to its compass by CAL_MAGn_ID, and the profile does not say which compass it is: give the compass&apos;s device id (--device-id, as the vehicle&apos;s CAL_MAGn_ID or QGroundControl shows it). Nothing was written.</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -1566,6 +1574,92 @@
     </message>
 </context>
 <context>
+    <name>magbench::ParameterWriter</name>
+    <message>
+        <source>%1 = %2 cannot be sent (a parameter is a name of at most 16 characters and a finite number): nothing was sent.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No ArduPilot or PX4 vehicle has answered on this link: nothing was sent.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No parameters to write: nothing was sent.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reading the %1 parameters the vehicle holds now…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The vehicle does not have %1 (it did not answer %2 requests): nothing was sent.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: sent %2, the vehicle answered %3 (%4 tries)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: sent %2, the vehicle did not answer (%3 tries)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not confirmed: %1. Putting back what was changed…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Writing %1 parameters…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reading them back…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Written and confirmed by read-back: all %1 parameters.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not confirmed: %1. Every parameter that was sent is back as it was, confirmed by read-back: the vehicle holds its old calibration.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not confirmed: %1. %2 could not be put back: the vehicle may hold a mix of the old and the new calibration; write again or restore them by hand.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>magbench::VehicleLink</name>
+    <message>
+        <source>No vehicle HEARTBEAT in %1 s: this MAVLink stream has no autopilot to ask for its compass parameters, so its samples are taken as sent.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The vehicle&apos;s autopilot (MAV_AUTOPILOT %1) is neither ArduPilot nor PX4: its compass parameters are not known to MagBench, so the samples are taken as it sends them and nothing can be written.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The correction %1 applies to compass %2 could not be read (%3): its samples are taken as the vehicle reports them, with that correction in them.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The vehicle did not give compass %1&apos;s device id (%2): a calibration of it cannot be tied to its sensor.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MAVLink at %1 baud: waiting for the vehicle&apos;s HEARTBEAT</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 over MAVLink at %2 baud: reading its compass parameters</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 over MAVLink at %2 baud</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>model</name>
     <message>
         <source>offset</source>
@@ -1915,6 +2009,10 @@
         <source>&quot;profile_id&quot; must be at most 100 letters, digits, -, _, . or :</source>
         <translation>&quot;profile_id&quot; 必须由至多 100 个字母、数字或 -、_、.、: 组成</translation>
     </message>
+    <message>
+        <source>&quot;vehicle&quot; must be an object</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>protocols</name>
@@ -1937,6 +2035,10 @@
     <message>
         <source>HMR2300 binary</source>
         <translation>HMR2300 二进制</translation>
+    </message>
+    <message>
+        <source>MAVLink (ArduPilot, PX4)</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -2082,6 +2184,18 @@
     <message>
         <source>not finite</source>
         <translation>非有限数</translation>
+    </message>
+    <message>
+        <source>bad CRC</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown message id</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>bytes between frames</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -2304,6 +2418,97 @@
     <message>
         <source>units guessed as %1 from the median raw magnitude %2; give --units if that is wrong</source>
         <translation>根据原始模值中位数 %2 推测单位为 %1；若不对，请用 --units 指定</translation>
+    </message>
+</context>
+<context>
+    <name>vehicle</name>
+    <message>
+        <source>the vehicle has no %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is not a number (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the vehicle&apos;s compass matrix is singular</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1, compass %2 (device id not known)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1, compass %2 (device id %3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the vehicle&apos;s compass: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&quot;autopilot&quot; must be &quot;ardupilot&quot; or &quot;px4&quot;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&quot;vehicle_type&quot; is not a short text</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&quot;vehicle_type&quot; holds a character that is not a letter, digit or space</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&quot;compass&quot; must be 1, 2 or 3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&quot;device_id&quot; must be a whole number from 0 to 4294967295</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&quot;system_id&quot; must be a whole number 1…255</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&quot;as_found_parameters&quot; must be an object of at most 32 numbers</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&quot;as_found_parameters&quot;: &quot;%1&quot; is not a parameter name with a number</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1, line %2: the vehicle note does not read: %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>vehicle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 was not recorded from a flight controller&apos;s compass, so nothing says it belongs to this vehicle&apos;s compass %2. Nothing was sent; record the calibration over MAVLink, or write it as unchecked.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is the calibration of %2, not of compass %3. Nothing was sent.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This vehicle&apos;s compass %1 has device id %2, but %3 is the calibration of %4: another sensor&apos;s. Nothing was sent.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The vehicle did not give compass %1&apos;s device id (%2), which PX4 needs to tie a calibration to its sensor. Nothing was sent.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no samples (the compass did not stream)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mean %1 nT, rms deviation %2 nT (%3 %) from %4 nT, over %5 samples</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>

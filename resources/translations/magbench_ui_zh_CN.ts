@@ -618,6 +618,26 @@ Serial number: %4</source>
         <source>Connected to %1; Disconnect (Ctrl+D) to choose another port</source>
         <translation>已连接到 %1；断开（Ctrl+D）后可选择其他串口</translation>
     </message>
+    <message>
+        <source>MAVLink: which of the flight controller&apos;s compasses to calibrate (1 streams as SCALED_IMU, 2 as SCALED_IMU2, 3 as SCALED_IMU3); once the vehicle is identified each is named with its device id, and choosing another reconnects on it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Compass %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Compass</source>
+        <translation type="unfinished">罗盘</translation>
+    </message>
+    <message>
+        <source>Compass %1 — device id %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Compass %1 — no device id</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>magbench::CoveragePanel</name>
@@ -847,6 +867,30 @@ Serial number: %4</source>
     <message>
         <source>%1.</source>
         <translation>%1。</translation>
+    </message>
+    <message>
+        <source>e.g. 396825</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The compass&apos;s device id, as the vehicle&apos;s CAL_MAGn_ID (or COMPASS_DEV_ID) or QGroundControl shows it; decimal or 0x hexadecimal. PX4 needs it; ArduPilot&apos;s file gets it as a COMPASS_DEV_ID line.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Device id</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>(PX4: needed; filled in from a vehicle&apos;s profile)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot; is not a device id: give a whole number from 0 to 4294967295 (or 0x…), as the vehicle shows it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PX4 ties a calibration to its compass by CAL_MAGn_ID: give the compass&apos;s device id, as the vehicle&apos;s CAL_MAGn_ID or QGroundControl shows it.</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -2434,6 +2478,86 @@ Saved, it goes into the history marked FAIL.</source>
     <message>
         <source>Saved %1; %2.</source>
         <translation>已保存 %1；%2。</translation>
+    </message>
+    <message>
+        <source>The vehicle says: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A write into the vehicle is under way: change the connection once it has ended.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This connection&apos;s calibration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No ArduPilot or PX4 vehicle has answered on %1 (%2): there is nothing to write the calibration into. Use File → Export for a parameter file instead.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The vehicle is not identified yet (%1): wait until its compass and device id are read.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (not read yet)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 = %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 parameters go in by PARAM_SET, each proved by reading it back; if one is not confirmed, every parameter already sent is put back as it was.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Writing the calibration into %1…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>NOT written into %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>?</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>nothing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 %2 → %3 (read back %4)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 %2 → %3 (read back %4, put back)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 %2 → %3 (read back %4, NOT put back)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Written into %1 and confirmed by read-back: %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>NOT confirmed by %1: %2 Parameter by parameter: %3.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The vehicle&apos;s own |B| before: %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>After: %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>After: measuring for %1 s…</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
