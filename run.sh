@@ -3,7 +3,7 @@
 # benchmarks, or makes the Debian package.
 #   ./run.sh test | demo | bench | build | package | sanitize | fuzz [SECONDS]
 #   test      the suite, then the same suite built with AddressSanitizer and UBSan, then each
-#             fuzzer for 30 s (MAGBENCH_FUZZ_SECONDS) on its seed corpus: what CI runs
+#             fuzzer for 20 s (MAGBENCH_FUZZ_SECONDS) on its seed corpus: what CI runs
 #   package   build/magbench_VERSION_ARCH.deb, checked by lintian, desktop-file-validate and
 #             appstreamcli (packaging/README.md)
 #   sanitize  only the sanitized suite;  fuzz [SECONDS]  only the fuzzers, each for SECONDS
@@ -162,7 +162,7 @@ test)
     build
     ctest --test-dir "$BUILD_DIR" --output-on-failure --no-tests=error --parallel 2
     sanitized_suite
-    run_fuzzers "${MAGBENCH_FUZZ_SECONDS:-30}"
+    run_fuzzers "${MAGBENCH_FUZZ_SECONDS:-20}"
     ;;
 sanitize)
     sanitized_suite

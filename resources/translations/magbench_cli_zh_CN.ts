@@ -401,7 +401,7 @@ Exit 0 when every gate passes, 3 when the calibration ran but a gate failed, 4 w
     </message>
     <message>
         <source>The compass&apos;s device id: PX4&apos;s CAL_MAGn_ID (needed for px4), ArduPilot&apos;s COMPASS_DEV_ID line. Default: the vehicle compass the profile was recorded from.</source>
-        <translation type="unfinished"></translation>
+        <translation>罗盘的设备 ID：PX4 的 CAL_MAGn_ID（px4 必需），ArduPilot 的 COMPASS_DEV_ID 行。默认：记录该校准配置文件时所用的飞行器罗盘。</translation>
     </message>
 </context>
 <context>
@@ -1215,15 +1215,15 @@ warning on stderr.</source>
     </message>
     <message>
         <source>auto, motioncal, uni, hmr2300-ascii, hmr2300-binary, mavlink or csv.</source>
-        <translation type="unfinished"></translation>
+        <translation>auto、motioncal、uni、hmr2300-ascii、hmr2300-binary、mavlink 或 csv。</translation>
     </message>
     <message>
         <source>--protocol &quot;%1&quot;: use auto or one of motioncal, uni, hmr2300-ascii, hmr2300-binary, mavlink, csv</source>
-        <translation type="unfinished"></translation>
+        <translation>--protocol &quot;%1&quot;：请使用 auto 或 motioncal、uni、hmr2300-ascii、hmr2300-binary、mavlink、csv 之一</translation>
     </message>
     <message>
         <source>%1; the vehicle&apos;s compasses: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1；飞行器的罗盘：%2</translation>
     </message>
 </context>
 <context>
@@ -1429,39 +1429,39 @@ warning on stderr.</source>
     </message>
     <message>
         <source>motioncal, uni, hmr2300-ascii, hmr2300-binary, csv, mavlink (a bare SCALED_IMU stream), mavlink-ardupilot or mavlink-px4 (a simulated flight controller: parameters, two compasses, each corrected by the parameters it holds).</source>
-        <translation type="unfinished"></translation>
+        <translation>motioncal、uni、hmr2300-ascii、hmr2300-binary、csv、mavlink（单纯的 SCALED_IMU 数据流）、mavlink-ardupilot 或 mavlink-px4（模拟飞控：带参数和两个罗盘，每个罗盘都按飞控保存的参数校正）。</translation>
     </message>
     <message>
         <source>A flight controller (--protocol mavlink-ardupilot|mavlink-px4) that misbehaves: none, round (stores and answers values rounded to 3 decimals), refuse (answers PARAM_SET with the old value and keeps it), silent (stores, never answers PARAM_SET) or flood (also sends ATTITUDE and GPS_RAW_INT at 50 Hz each).</source>
-        <translation type="unfinished"></translation>
+        <translation>行为异常的飞控（--protocol mavlink-ardupilot|mavlink-px4）：none、round（保存并应答舍入到 3 位小数的值）、refuse（以旧值应答 PARAM_SET 并保留旧值）、silent（保存，但从不应答 PARAM_SET）或 flood（另外以各 50 Hz 发送 ATTITUDE 和 GPS_RAW_INT）。</translation>
     </message>
     <message>
         <source>What the flight controller holds at start: factory (no calibration) or stale (an earlier calibration&apos;s offsets and matrix).</source>
-        <translation type="unfinished"></translation>
+        <translation>飞控启动时保存的内容：factory（无校准）或 stale（先前校准的零偏和矩阵）。</translation>
     </message>
     <message>
         <source>--protocol &quot;%1&quot;: use motioncal, uni, hmr2300-ascii, hmr2300-binary, csv, mavlink, mavlink-ardupilot or mavlink-px4</source>
-        <translation type="unfinished"></translation>
+        <translation>--protocol &quot;%1&quot;：请使用 motioncal、uni、hmr2300-ascii、hmr2300-binary、csv、mavlink、mavlink-ardupilot 或 mavlink-px4</translation>
     </message>
     <message>
         <source>--vehicle-fault &quot;%1&quot;: use none, round, refuse, silent or flood</source>
-        <translation type="unfinished"></translation>
+        <translation>--vehicle-fault &quot;%1&quot;：请使用 none、round、refuse、silent 或 flood</translation>
     </message>
     <message>
         <source>--vehicle-start &quot;%1&quot;: use factory or stale</source>
-        <translation type="unfinished"></translation>
+        <translation>--vehicle-start &quot;%1&quot;：请使用 factory 或 stale</translation>
     </message>
     <message>
         <source>the flight controller stored %1 = %2</source>
-        <translation type="unfinished"></translation>
+        <translation>飞控已保存 %1 = %2</translation>
     </message>
     <message>
         <source>simulated %1 flight controller (MAVLink 2, system 1, component 1) on %2, SCALED_IMU and SCALED_IMU2 at %3 messages/s; Ctrl-C stops it</source>
-        <translation type="unfinished"></translation>
+        <translation>模拟 %1 飞控（MAVLink 2，系统 1，组件 1）位于 %2，以每秒 %3 条消息发送 SCALED_IMU 和 SCALED_IMU2；按 Ctrl-C 停止</translation>
     </message>
     <message>
         <source>sent %1 samples; parameters stored: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>已发送 %1 个样本；已保存的参数：%2</translation>
     </message>
 </context>
 <context>
@@ -1857,91 +1857,91 @@ warning on stderr.</source>
     <name>cli::vehicle</name>
     <message>
         <source>MAVLink: the vehicle&apos;s compass, 1…3 (SCALED_IMU, SCALED_IMU2, SCALED_IMU3); default 1, or the profile&apos;s.</source>
-        <translation type="unfinished"></translation>
+        <translation>MAVLink：飞行器的罗盘，1…3（SCALED_IMU、SCALED_IMU2、SCALED_IMU3）；默认 1，或校准配置文件中记录的罗盘。</translation>
     </message>
     <message>
         <source>MAVLink: MagBench&apos;s own system id as a ground station (default 255).</source>
-        <translation type="unfinished"></translation>
+        <translation>MAVLink：MagBench 作为地面站使用的系统 ID（默认 255）。</translation>
     </message>
     <message>
         <source>MAVLink: the IMU message rate to ask the vehicle for (default 50).</source>
-        <translation type="unfinished"></translation>
+        <translation>MAVLink：向飞行器请求的 IMU 消息频率（默认 50）。</translation>
     </message>
     <message>
         <source>--compass must be 1, 2 or 3</source>
-        <translation type="unfinished"></translation>
+        <translation>--compass 须为 1、2 或 3</translation>
     </message>
     <message>
         <source>compass %1 (device id %2, %3 frames)</source>
-        <translation type="unfinished"></translation>
+        <translation>罗盘 %1（设备 ID %2，%3 帧）</translation>
     </message>
     <message>
         <source>compass %1 (%2 frames)</source>
-        <translation type="unfinished"></translation>
+        <translation>罗盘 %1（%2 帧）</translation>
     </message>
     <message>
         <source>none heard yet</source>
-        <translation type="unfinished"></translation>
+        <translation>尚未收到任何罗盘</translation>
     </message>
     <message>
         <source>the vehicle&apos;s compasses: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>飞行器的罗盘：%1</translation>
     </message>
     <message>
         <source>the vehicle says: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>飞行器报告：%1</translation>
     </message>
     <message>
         <source>No ArduPilot or PX4 vehicle answered on %1 within %2 s (%3). Nothing was sent.</source>
-        <translation type="unfinished"></translation>
+        <translation>%2 秒内 %1 上没有 ArduPilot 或 PX4 飞行器应答（%3）。未发送任何内容。</translation>
     </message>
     <message>
         <source>note: %1</source>
-        <translation type="unfinished">注意：%1</translation>
+        <translation>注意：%1</translation>
     </message>
     <message>
         <source>writing %1 parameters into %2</source>
-        <translation type="unfinished"></translation>
+        <translation>正在将 %1 个参数写入 %2</translation>
     </message>
     <message>
         <source>the vehicle&apos;s own |B| for %1 s before (turn it meanwhile)…</source>
-        <translation type="unfinished"></translation>
+        <translation>写入前先测量飞行器自身的 |B| %1 秒（期间请转动它）…</translation>
     </message>
     <message>
         <source>the write did not end</source>
-        <translation type="unfinished"></translation>
+        <translation>写入未能结束</translation>
     </message>
     <message>
         <source>(not read)</source>
-        <translation type="unfinished"></translation>
+        <translation>（未读取）</translation>
     </message>
     <message>
         <source>read back %1</source>
-        <translation type="unfinished"></translation>
+        <translation>回读 %1</translation>
     </message>
     <message>
         <source>no read-back</source>
-        <translation type="unfinished"></translation>
+        <translation>无回读</translation>
     </message>
     <message>
         <source>confirmed</source>
-        <translation type="unfinished"></translation>
+        <translation>已确认</translation>
     </message>
     <message>
         <source>put back</source>
-        <translation type="unfinished"></translation>
+        <translation>已恢复</translation>
     </message>
     <message>
         <source>NOT confirmed</source>
-        <translation type="unfinished"></translation>
+        <translation>未确认</translation>
     </message>
     <message>
         <source>the vehicle&apos;s own |B| before: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>写入前飞行器自身的 |B|：%1</translation>
     </message>
     <message>
         <source>the vehicle&apos;s own |B| after:  %1</source>
-        <translation type="unfinished"></translation>
+        <translation>写入后飞行器自身的 |B|：%1</translation>
     </message>
 </context>
 <context>
@@ -2008,19 +2008,19 @@ warning on stderr.</source>
     </message>
     <message>
         <source>motioncal (the 68-byte packet) or mavlink (an ArduPilot or PX4 flight controller&apos;s parameters, each confirmed by read-back). Default: mavlink for a profile recorded from a vehicle&apos;s compass.</source>
-        <translation type="unfinished"></translation>
+        <translation>motioncal（68 字节的数据包）或 mavlink（ArduPilot 或 PX4 飞控的参数，每个都经回读确认）。默认：从飞行器罗盘记录的校准配置文件使用 mavlink。</translation>
     </message>
     <message>
         <source>MAVLink: how long to watch the vehicle&apos;s own |B| before and after the write (0: not).</source>
-        <translation type="unfinished"></translation>
+        <translation>MAVLink：写入前后各观察飞行器自身 |B| 的时长（0：不观察）。</translation>
     </message>
     <message>
         <source>MAVLink: write a profile that was not recorded from this vehicle&apos;s compass (nothing then says it is its own).</source>
-        <translation type="unfinished"></translation>
+        <translation>MAVLink：写入并非从该飞行器罗盘记录的校准配置文件（此时无从表明它属于该罗盘）。</translation>
     </message>
     <message>
         <source>--protocol must be motioncal or mavlink</source>
-        <translation type="unfinished"></translation>
+        <translation>--protocol 须为 motioncal 或 mavlink</translation>
     </message>
 </context>
 </TS>

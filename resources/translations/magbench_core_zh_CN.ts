@@ -467,7 +467,7 @@
     </message>
     <message>
         <source>%1 MAVLink frames pass their CRC (%2: %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 个 MAVLink 帧通过了 CRC 校验（%2：%3）</translation>
     </message>
 </context>
 <context>
@@ -605,11 +605,11 @@
     </message>
     <message>
         <source>The profile was recorded from %1, not from device id %2: it is another compass&apos;s calibration. Nothing was written.</source>
-        <translation type="unfinished"></translation>
+        <translation>该校准配置文件记录自 %1，而不是设备 ID 为 %2 的罗盘：它是另一个罗盘的校准。未写入任何内容。</translation>
     </message>
     <message>
         <source>PX4 binds a calibration to its compass by CAL_MAGn_ID, and the profile does not say which compass it is: give the compass&apos;s device id (--device-id, as the vehicle&apos;s CAL_MAGn_ID or QGroundControl shows it). Nothing was written.</source>
-        <translation type="unfinished"></translation>
+        <translation>PX4 通过 CAL_MAGn_ID 把校准绑定到对应的罗盘，而校准配置文件没有说明是哪个罗盘：请给出该罗盘的设备 ID（--device-id，即飞行器的 CAL_MAGn_ID 或 QGroundControl 所显示的值）。未写入任何内容。</translation>
     </message>
 </context>
 <context>
@@ -1577,86 +1577,86 @@
     <name>magbench::ParameterWriter</name>
     <message>
         <source>%1 = %2 cannot be sent (a parameter is a name of at most 16 characters and a finite number): nothing was sent.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 = %2 无法发送（参数由不超过 16 个字符的名称和一个有限数组成）：未发送任何内容。</translation>
     </message>
     <message>
         <source>No ArduPilot or PX4 vehicle has answered on this link: nothing was sent.</source>
-        <translation type="unfinished"></translation>
+        <translation>此连接上没有 ArduPilot 或 PX4 飞行器应答：未发送任何内容。</translation>
     </message>
     <message>
         <source>No parameters to write: nothing was sent.</source>
-        <translation type="unfinished"></translation>
+        <translation>没有要写入的参数：未发送任何内容。</translation>
     </message>
     <message>
         <source>Reading the %1 parameters the vehicle holds now…</source>
-        <translation type="unfinished"></translation>
+        <translation>正在读取飞行器当前保存的 %1 个参数…</translation>
     </message>
     <message>
         <source>The vehicle does not have %1 (it did not answer %2 requests): nothing was sent.</source>
-        <translation type="unfinished"></translation>
+        <translation>飞行器没有 %1（%2 次请求均未应答）：未发送任何内容。</translation>
     </message>
     <message>
         <source>%1: sent %2, the vehicle answered %3 (%4 tries)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：发送 %2，飞行器应答 %3（尝试 %4 次）</translation>
     </message>
     <message>
         <source>%1: sent %2, the vehicle did not answer (%3 tries)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：发送 %2，飞行器未应答（尝试 %3 次）</translation>
     </message>
     <message>
         <source>Not confirmed: %1. Putting back what was changed…</source>
-        <translation type="unfinished"></translation>
+        <translation>未确认：%1。正在恢复已更改的参数…</translation>
     </message>
     <message>
         <source>Writing %1 parameters…</source>
-        <translation type="unfinished"></translation>
+        <translation>正在写入 %1 个参数…</translation>
     </message>
     <message>
         <source>Reading them back…</source>
-        <translation type="unfinished"></translation>
+        <translation>正在回读参数…</translation>
     </message>
     <message>
         <source>Written and confirmed by read-back: all %1 parameters.</source>
-        <translation type="unfinished"></translation>
+        <translation>已写入并经回读确认：全部 %1 个参数。</translation>
     </message>
     <message>
         <source>Not confirmed: %1. Every parameter that was sent is back as it was, confirmed by read-back: the vehicle holds its old calibration.</source>
-        <translation type="unfinished"></translation>
+        <translation>未确认：%1。已发送的每个参数都已恢复原值，并经回读确认：飞行器保存的仍是原来的校准。</translation>
     </message>
     <message>
         <source>Not confirmed: %1. %2 could not be put back: the vehicle may hold a mix of the old and the new calibration; write again or restore them by hand.</source>
-        <translation type="unfinished"></translation>
+        <translation>未确认：%1。%2 无法恢复：飞行器保存的可能是新旧校准的混合；请重新写入，或手动恢复这些参数。</translation>
     </message>
 </context>
 <context>
     <name>magbench::VehicleLink</name>
     <message>
         <source>No vehicle HEARTBEAT in %1 s: this MAVLink stream has no autopilot to ask for its compass parameters, so its samples are taken as sent.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 秒内没有收到飞行器的 HEARTBEAT：此 MAVLink 数据流中没有可查询罗盘参数的飞控，因此样本按发送的原样采用。</translation>
     </message>
     <message>
         <source>The vehicle&apos;s autopilot (MAV_AUTOPILOT %1) is neither ArduPilot nor PX4: its compass parameters are not known to MagBench, so the samples are taken as it sends them and nothing can be written.</source>
-        <translation type="unfinished"></translation>
+        <translation>飞行器的飞控（MAV_AUTOPILOT %1）既不是 ArduPilot 也不是 PX4：MagBench 不了解它的罗盘参数，因此样本按其发送的原样采用，且无法写入任何内容。</translation>
     </message>
     <message>
         <source>The correction %1 applies to compass %2 could not be read (%3): its samples are taken as the vehicle reports them, with that correction in them.</source>
-        <translation type="unfinished"></translation>
+        <translation>无法读取 %1 对罗盘 %2 施加的校正（%3）：其样本按飞行器报告的原样采用，其中已包含该校正。</translation>
     </message>
     <message>
         <source>The vehicle did not give compass %1&apos;s device id (%2): a calibration of it cannot be tied to its sensor.</source>
-        <translation type="unfinished"></translation>
+        <translation>飞行器没有给出罗盘 %1 的设备 ID（%2）：它的校准无法与其传感器对应起来。</translation>
     </message>
     <message>
         <source>MAVLink at %1 baud: waiting for the vehicle&apos;s HEARTBEAT</source>
-        <translation type="unfinished"></translation>
+        <translation>MAVLink，%1 波特：正在等待飞行器的 HEARTBEAT</translation>
     </message>
     <message>
         <source>%1 over MAVLink at %2 baud: reading its compass parameters</source>
-        <translation type="unfinished"></translation>
+        <translation>%1，经 MAVLink，%2 波特：正在读取其罗盘参数</translation>
     </message>
     <message>
         <source>%1 over MAVLink at %2 baud</source>
-        <translation type="unfinished"></translation>
+        <translation>%1，经 MAVLink，%2 波特</translation>
     </message>
 </context>
 <context>
@@ -2011,7 +2011,7 @@
     </message>
     <message>
         <source>&quot;vehicle&quot; must be an object</source>
-        <translation type="unfinished"></translation>
+        <translation>&quot;vehicle&quot; 必须是对象</translation>
     </message>
 </context>
 <context>
@@ -2038,7 +2038,7 @@
     </message>
     <message>
         <source>MAVLink (ArduPilot, PX4)</source>
-        <translation type="unfinished"></translation>
+        <translation>MAVLink（ArduPilot、PX4 飞控）</translation>
     </message>
 </context>
 <context>
@@ -2187,15 +2187,15 @@
     </message>
     <message>
         <source>bad CRC</source>
-        <translation type="unfinished"></translation>
+        <translation>CRC 错误</translation>
     </message>
     <message>
         <source>unknown message id</source>
-        <translation type="unfinished"></translation>
+        <translation>未知消息 ID</translation>
     </message>
     <message>
         <source>bytes between frames</source>
-        <translation type="unfinished"></translation>
+        <translation>帧间多余字节</translation>
     </message>
 </context>
 <context>
@@ -2424,91 +2424,91 @@
     <name>vehicle</name>
     <message>
         <source>the vehicle has no %1</source>
-        <translation type="unfinished"></translation>
+        <translation>飞行器没有 %1</translation>
     </message>
     <message>
         <source>%1 is not a number (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 不是数字（%2）</translation>
     </message>
     <message>
         <source>the vehicle&apos;s compass matrix is singular</source>
-        <translation type="unfinished"></translation>
+        <translation>飞行器的罗盘矩阵是奇异矩阵</translation>
     </message>
     <message>
         <source>%1, compass %2 (device id not known)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1，罗盘 %2（设备 ID 未知）</translation>
     </message>
     <message>
         <source>%1, compass %2 (device id %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1，罗盘 %2（设备 ID %3）</translation>
     </message>
     <message>
         <source>the vehicle&apos;s compass: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>飞行器的罗盘：%1</translation>
     </message>
     <message>
         <source>&quot;autopilot&quot; must be &quot;ardupilot&quot; or &quot;px4&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>&quot;autopilot&quot; 必须为 &quot;ardupilot&quot; 或 &quot;px4&quot;</translation>
     </message>
     <message>
         <source>&quot;vehicle_type&quot; is not a short text</source>
-        <translation type="unfinished"></translation>
+        <translation>&quot;vehicle_type&quot; 不是简短文本</translation>
     </message>
     <message>
         <source>&quot;vehicle_type&quot; holds a character that is not a letter, digit or space</source>
-        <translation type="unfinished"></translation>
+        <translation>&quot;vehicle_type&quot; 含有字母、数字和空格以外的字符</translation>
     </message>
     <message>
         <source>&quot;compass&quot; must be 1, 2 or 3</source>
-        <translation type="unfinished"></translation>
+        <translation>&quot;compass&quot; 必须是 1、2 或 3</translation>
     </message>
     <message>
         <source>&quot;device_id&quot; must be a whole number from 0 to 4294967295</source>
-        <translation type="unfinished"></translation>
+        <translation>&quot;device_id&quot; 必须是 0 到 4294967295 之间的整数</translation>
     </message>
     <message>
         <source>&quot;system_id&quot; must be a whole number 1…255</source>
-        <translation type="unfinished"></translation>
+        <translation>&quot;system_id&quot; 必须是 1…255 之间的整数</translation>
     </message>
     <message>
         <source>&quot;as_found_parameters&quot; must be an object of at most 32 numbers</source>
-        <translation type="unfinished"></translation>
+        <translation>&quot;as_found_parameters&quot; 必须是由至多 32 个数字组成的对象</translation>
     </message>
     <message>
         <source>&quot;as_found_parameters&quot;: &quot;%1&quot; is not a parameter name with a number</source>
-        <translation type="unfinished"></translation>
+        <translation>&quot;as_found_parameters&quot;：“%1”不是带数值的参数名</translation>
     </message>
     <message>
         <source>%1, line %2: the vehicle note does not read: %3</source>
-        <translation type="unfinished"></translation>
+        <translation>%1，第 %2 行：无法读取飞行器注释行：%3</translation>
     </message>
     <message>
         <source>vehicle</source>
-        <translation type="unfinished"></translation>
+        <translation>飞行器</translation>
     </message>
     <message>
         <source>%1 was not recorded from a flight controller&apos;s compass, so nothing says it belongs to this vehicle&apos;s compass %2. Nothing was sent; record the calibration over MAVLink, or write it as unchecked.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 不是从飞控的罗盘记录的，因此无从表明它属于此飞行器的罗盘 %2。未发送任何内容；请通过 MAVLink 记录校准，或以不核对的方式写入。</translation>
     </message>
     <message>
         <source>%1 is the calibration of %2, not of compass %3. Nothing was sent.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 是 %2 的校准，而不是罗盘 %3 的校准。未发送任何内容。</translation>
     </message>
     <message>
         <source>This vehicle&apos;s compass %1 has device id %2, but %3 is the calibration of %4: another sensor&apos;s. Nothing was sent.</source>
-        <translation type="unfinished"></translation>
+        <translation>此飞行器的罗盘 %1 的设备 ID 为 %2，但 %3 是 %4 的校准：属于另一个传感器。未发送任何内容。</translation>
     </message>
     <message>
         <source>The vehicle did not give compass %1&apos;s device id (%2), which PX4 needs to tie a calibration to its sensor. Nothing was sent.</source>
-        <translation type="unfinished"></translation>
+        <translation>飞行器没有给出罗盘 %1 的设备 ID（%2），而 PX4 需要它才能把校准与传感器对应起来。未发送任何内容。</translation>
     </message>
     <message>
         <source>no samples (the compass did not stream)</source>
-        <translation type="unfinished"></translation>
+        <translation>没有样本（罗盘没有输出数据流）</translation>
     </message>
     <message>
         <source>mean %1 nT, rms deviation %2 nT (%3 %) from %4 nT, over %5 samples</source>
-        <translation type="unfinished"></translation>
+        <translation>平均值 %1 nT，相对 %4 nT 的均方根偏差为 %2 nT（%3 %），共 %5 个样本</translation>
     </message>
 </context>
 <context>

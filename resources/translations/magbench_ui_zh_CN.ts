@@ -620,23 +620,23 @@ Serial number: %4</source>
     </message>
     <message>
         <source>MAVLink: which of the flight controller&apos;s compasses to calibrate (1 streams as SCALED_IMU, 2 as SCALED_IMU2, 3 as SCALED_IMU3); once the vehicle is identified each is named with its device id, and choosing another reconnects on it</source>
-        <translation type="unfinished"></translation>
+        <translation>MAVLink：要校准飞控的哪个罗盘（1 以 SCALED_IMU 发送，2 以 SCALED_IMU2 发送，3 以 SCALED_IMU3 发送）；识别出飞行器后，每个罗盘都会标出其设备 ID，选择另一个罗盘会改连到该罗盘</translation>
     </message>
     <message>
         <source>Compass %1</source>
-        <translation type="unfinished"></translation>
+        <translation>罗盘 %1</translation>
     </message>
     <message>
         <source>Compass</source>
-        <translation type="unfinished">罗盘</translation>
+        <translation>罗盘</translation>
     </message>
     <message>
         <source>Compass %1 — device id %2</source>
-        <translation type="unfinished"></translation>
+        <translation>罗盘 %1 — 设备 ID %2</translation>
     </message>
     <message>
         <source>Compass %1 — no device id</source>
-        <translation type="unfinished"></translation>
+        <translation>罗盘 %1 — 无设备 ID</translation>
     </message>
 </context>
 <context>
@@ -870,27 +870,27 @@ Serial number: %4</source>
     </message>
     <message>
         <source>e.g. 396825</source>
-        <translation type="unfinished"></translation>
+        <translation>例如：396825</translation>
     </message>
     <message>
         <source>The compass&apos;s device id, as the vehicle&apos;s CAL_MAGn_ID (or COMPASS_DEV_ID) or QGroundControl shows it; decimal or 0x hexadecimal. PX4 needs it; ArduPilot&apos;s file gets it as a COMPASS_DEV_ID line.</source>
-        <translation type="unfinished"></translation>
+        <translation>罗盘的设备 ID，即飞行器的 CAL_MAGn_ID（或 COMPASS_DEV_ID）或 QGroundControl 所显示的值；十进制或 0x 十六进制。PX4 必需；ArduPilot 的文件中写为一行 COMPASS_DEV_ID。</translation>
     </message>
     <message>
         <source>Device id</source>
-        <translation type="unfinished"></translation>
+        <translation>设备 ID</translation>
     </message>
     <message>
         <source>(PX4: needed; filled in from a vehicle&apos;s profile)</source>
-        <translation type="unfinished"></translation>
+        <translation>（PX4：必需；从飞行器的校准配置文件自动填入）</translation>
     </message>
     <message>
         <source>&quot;%1&quot; is not a device id: give a whole number from 0 to 4294967295 (or 0x…), as the vehicle shows it.</source>
-        <translation type="unfinished"></translation>
+        <translation>“%1”不是设备 ID：请按飞行器所显示的值，给出 0 到 4294967295 之间的整数（或 0x…）。</translation>
     </message>
     <message>
         <source>PX4 ties a calibration to its compass by CAL_MAGn_ID: give the compass&apos;s device id, as the vehicle&apos;s CAL_MAGn_ID or QGroundControl shows it.</source>
-        <translation type="unfinished"></translation>
+        <translation>PX4 通过 CAL_MAGn_ID 把校准绑定到对应的罗盘：请给出该罗盘的设备 ID，即飞行器的 CAL_MAGn_ID 或 QGroundControl 所显示的值。</translation>
     </message>
 </context>
 <context>
@@ -2481,83 +2481,83 @@ Saved, it goes into the history marked FAIL.</source>
     </message>
     <message>
         <source>The vehicle says: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>飞行器报告：%1</translation>
     </message>
     <message>
         <source>A write into the vehicle is under way: change the connection once it has ended.</source>
-        <translation type="unfinished"></translation>
+        <translation>正在写入飞行器：请在写入结束后再更改连接。</translation>
     </message>
     <message>
         <source>This connection&apos;s calibration</source>
-        <translation type="unfinished"></translation>
+        <translation>本次连接的校准</translation>
     </message>
     <message>
         <source>No ArduPilot or PX4 vehicle has answered on %1 (%2): there is nothing to write the calibration into. Use File → Export for a parameter file instead.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 上没有 ArduPilot 或 PX4 飞行器应答（%2）：没有可写入校准的对象。请改用“文件 → 导出”生成参数文件。</translation>
     </message>
     <message>
         <source>The vehicle is not identified yet (%1): wait until its compass and device id are read.</source>
-        <translation type="unfinished"></translation>
+        <translation>尚未识别出飞行器（%1）：请等待读取其罗盘和设备 ID。</translation>
     </message>
     <message>
         <source>%1 (not read yet)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1（尚未读取）</translation>
     </message>
     <message>
         <source>%1 = %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 为 %2</translation>
     </message>
     <message>
         <source>%1 parameters go in by PARAM_SET, each proved by reading it back; if one is not confirmed, every parameter already sent is put back as it was.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 个参数通过 PARAM_SET 写入，每个都经回读验证；若有一个未确认，所有已发送的参数都会恢复原值。</translation>
     </message>
     <message>
         <source>Writing the calibration into %1…</source>
-        <translation type="unfinished"></translation>
+        <translation>正在将校准写入 %1…</translation>
     </message>
     <message>
         <source>NOT written into %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>未写入 %1：%2</translation>
     </message>
     <message>
         <source>?</source>
-        <translation type="unfinished"></translation>
+        <translation>未知</translation>
     </message>
     <message>
         <source>nothing</source>
-        <translation type="unfinished"></translation>
+        <translation>无</translation>
     </message>
     <message>
         <source>%1 %2 → %3 (read back %4)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 %2 → %3（回读 %4）</translation>
     </message>
     <message>
         <source>%1 %2 → %3 (read back %4, put back)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 %2 → %3（回读 %4，已恢复）</translation>
     </message>
     <message>
         <source>%1 %2 → %3 (read back %4, NOT put back)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 %2 → %3（回读 %4，未恢复）</translation>
     </message>
     <message>
         <source>Written into %1 and confirmed by read-back: %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>已写入 %1 并经回读确认：%2。</translation>
     </message>
     <message>
         <source>NOT confirmed by %1: %2 Parameter by parameter: %3.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 未确认：%2 逐个参数：%3。</translation>
     </message>
     <message>
         <source>The vehicle&apos;s own |B| before: %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>写入前飞行器自身的 |B|：%1。</translation>
     </message>
     <message>
         <source>After: %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>写入后：%1。</translation>
     </message>
     <message>
         <source>After: measuring for %1 s…</source>
-        <translation type="unfinished"></translation>
+        <translation>写入后：正在测量 %1 秒…</translation>
     </message>
 </context>
 <context>
