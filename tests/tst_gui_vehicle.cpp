@@ -15,10 +15,12 @@
 
 #include <QAction>
 #include <QComboBox>
+#include <QFile>
 #include <QLineEdit>
 #include <QMessageBox>
 #include <QProcess>
 #include <QRegularExpression>
+#include <QSettings>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -248,6 +250,53 @@ private Q_SLOTS:
         QVERIFY(!w.writeAction()->isEnabled());
         sim.terminate();
         sim.waitForFinished(5000);
+    }
+
+    void aRecordingOfAVehicleKeepsItsCompass()
+    {
+        // A recording with the line record --protocol mavlink writes after its header.
+        QFile in(QStringLiteral(MAGBENCH_SOURCE_DIR
+                                "/tests/data/sunsided_set2_full_sphere_hmc5883l_gauss.csv"));
+        QVERIFY(in.open(QIODevice::ReadOnly));
+        QByteArray bytes = in.readAll();
+        const qsizetype header = bytes.indexOf('\n') + 1;
+        bytes.insert(header, "# vehicle: {\"autopilot\":\"px4\",\"compass\":2,"
+                             "\"device_id\":462361,\"system_id\":1,\"vehicle_type\":\"Copter\"}\n");
+        const QString path = m_dir.filePath("px4-compass2.csv");
+        QFile out(path);
+        QVERIFY(out.open(QIODevice::WriteOnly));
+        out.write(bytes);
+        out.close();
+        Bench b(QSize(1024, 640));
+        b.window.calibrateRecordingFile(path);
+        QTRY_VERIFY_WITH_TIMEOUT(!b.window.recordingJobRunning(), 60000);
+        b.window.connectionPanel()->setSensorId("PX4-COMPASS-2");
+        QString error;
+        const QString json = m_dir.filePath("px4-compass2.json");
+        QVERIFY2(b.window.saveProfile(json, &error), qPrintable(error));
+        const auto p = CalibrationProfile::load(json, &error);
+        QVERIFY2(p && p->vehicle, qPrintable(error));
+        QCOMPARE(p->vehicle->deviceId, 462361u);
+        QCOMPARE(p->vehicle->compass, 2);
+    }
+
+    void theBenchNamesMagBenchsOwnSystemId()
+    {
+        QSettings().setValue("bench/mavlinkSystemId", 42);
+        QProcess sim;
+        const QString port = serveVehicle(sim);
+        QVERIFY(!port.isEmpty());
+        Bench b(QSize(1024, 640));
+        MainWindow& w = b.window;
+        QVERIFY(chooseMavlink(w.connectionPanel()));
+        w.connectionPanel()->requestConnect(port, 115200);
+        QTRY_VERIFY_WITH_TIMEOUT(w.vehicleLink()->compass().has_value(), 15000);
+        QCOMPARE(int(w.vehicleLink()->options().systemId), 42);
+        // And the units the samples are in, said once the vehicle is known.
+        QVERIFY2(w.vehicleLink()->unitsNote().contains("mgauss (1 mgauss = 100 nT)"),
+                 qPrintable(w.vehicleLink()->unitsNote()));
+        sim.kill();
+        sim.waitForFinished(3000);
     }
 
     void aVehicleThatKeepsItsOldValuesIsNotConfirmed()

@@ -1,5 +1,7 @@
 #include "BenchSettings.h"
 
+#include <algorithm>
+
 #include "HistorySettingsBox.h"
 
 #include "calibration/SensorTypes.h"
@@ -60,6 +62,7 @@ BenchSettings BenchSettings::load()
     if (!b.sensorType.isEmpty() && !sensortypes::find(b.sensorType))
         b.sensorType.clear(); // a type this MagBench does not know: the generic gates, named so
     b.sensorRangeNt = s.value("bench/sensorRangeNt", 0.0).toDouble();
+    b.mavlinkSystemId = std::clamp(s.value("bench/mavlinkSystemId", 255).toInt(), 1, 255);
     return b;
 }
 
@@ -100,6 +103,7 @@ void BenchSettings::save() const
     history.save();
     s.setValue("bench/sensorType", sensorType);
     s.setValue("bench/sensorRangeNt", sensorRangeNt);
+    s.setValue("bench/mavlinkSystemId", mavlinkSystemId);
 }
 
 std::optional<ReferenceField> BenchSettings::resolve(QString* error) const

@@ -51,6 +51,9 @@ struct BenchSettings
     /// a fluxgate): the gates follow from its datasheet (SensorTypes.h).
     QString sensorType;
     double sensorRangeNt = 0.0;
+    /// MagBench's own MAVLink system id as a ground station on a flight controller's link
+    /// ("bench/mavlinkSystemId", 1…255; 255 as ground stations use by default).
+    int mavlinkSystemId = 255;
 
     static BenchSettings load();
     void save() const;
@@ -106,6 +109,7 @@ private:
     class HistorySettingsBox* m_history = nullptr;
     QComboBox* m_sensorType = nullptr;
     QDoubleSpinBox* m_sensorRange = nullptr;
+    QSpinBox* m_mavlinkSystemId = nullptr;
 };
 
 } // namespace magbench

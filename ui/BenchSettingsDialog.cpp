@@ -247,8 +247,16 @@ BenchSettingsDialog::BenchSettingsDialog(const BenchSettings& b, QWidget* parent
     m_sensorRange->setValue(b.sensorRangeNt);
     m_sensorRange->setToolTip(tr("The full-scale range of a sensor whose range is yours (a "
                                  "fluxgate)"));
+    m_mavlinkSystemId = new QSpinBox;
+    m_mavlinkSystemId->setObjectName("mavlinkSystemId");
+    m_mavlinkSystemId->setRange(1, 255);
+    m_mavlinkSystemId->setValue(b.mavlinkSystemId);
+    m_mavlinkSystemId->setToolTip(tr("MagBench's own system id in its HEARTBEAT as a ground "
+                                     "station on a flight controller's MAVLink link (255 as "
+                                     "ground stations use; another if one is on the link)"));
     sf->addRow(tr("Type"), m_sensorType);
     sf->addRow(tr("Range"), m_sensorRange);
+    sf->addRow(tr("MAVLink system id"), m_mavlinkSystemId);
     connect(m_sensorType, &QComboBox::currentIndexChanged, this, &BenchSettingsDialog::update);
     // Two columns: the whole dialog fits a 1024×640 screen.
     auto* columns = new QHBoxLayout;
@@ -304,6 +312,7 @@ BenchSettings BenchSettingsDialog::settings() const
     b.history = m_history->settings();
     b.sensorType = m_sensorType->currentData().toString();
     b.sensorRangeNt = m_sensorRange->value();
+    b.mavlinkSystemId = m_mavlinkSystemId->value();
     return b;
 }
 

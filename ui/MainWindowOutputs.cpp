@@ -420,6 +420,9 @@ std::optional<CalibrationProfile> MainWindow::currentProfile(QString* error) con
         // A flight controller's compass: which one, and what it held as found.
         if (!shownRun() && m_vehicle && m_vehicle->active() && m_vehicle->compass())
             p->vehicle = *m_vehicle->compass();
+        // A recording from one says so itself (its "# vehicle:" line), as calibrate reads it.
+        if (origin() == Origin::Recording && !work().recordingPath().isEmpty())
+            p->vehicle = VehicleCompass::fromRecording(work().recordingPath(), nullptr);
         scoreAsFound(&*p);
     }
     return p;

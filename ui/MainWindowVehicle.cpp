@@ -4,6 +4,7 @@
 // (ParameterWriter), under the one rule of what may be written (planVehicleWrite).
 #include "MainWindow.h"
 
+#include "BenchSettings.h"
 #include "ConnectionPanel.h"
 
 #include <QFileInfo>
@@ -34,6 +35,7 @@ void MainWindow::newVehicleLink(int compass)
     delete m_vehicle;
     VehicleLinkOptions o;
     o.compass = compass;
+    o.systemId = static_cast<std::uint8_t>(BenchSettings::load().mavlinkSystemId);
     m_vehicle = new VehicleLink(m_controller.session(), o, this);
     m_parameterWriter = new ParameterWriter(*m_vehicle, this);
     connectVehicleSignals();
@@ -42,7 +44,7 @@ void MainWindow::newVehicleLink(int compass)
 void MainWindow::connectVehicleSignals()
 {
     connect(m_vehicle, &VehicleLink::identified, this, [this](const QString& summary) {
-        statusBar()->showMessage(summary);
+        statusBar()->showMessage(tr("%1; %2").arg(summary, m_vehicle->unitsNote()));
         updateLink();
         updateActions();
         // The other compasses' frames are counted as they come: the list once more, later.

@@ -103,6 +103,7 @@ void sayVehicle(VehicleLink& vehicle)
 {
     QObject::connect(&vehicle, &VehicleLink::identified, [&vehicle](const QString& summary) {
         err() << "magbench-cli: " << summary << Qt::endl;
+        err() << "magbench-cli: " << vehicle.unitsNote() << Qt::endl;
         QTimer::singleShot(1500, &vehicle, [&vehicle] {
             err() << "magbench-cli: "
                   << QCoreApplication::translate("cli::vehicle", "the vehicle's compasses: %1")

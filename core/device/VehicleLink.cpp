@@ -348,6 +348,18 @@ QString VehicleLink::summary() const
     return tr("%1 over MAVLink at %2 baud").arg(m_compass->describe(), baud);
 }
 
+QString VehicleLink::unitsNote() const
+{
+    const char* const names[] = {"SCALED_IMU", "SCALED_IMU2", "SCALED_IMU3"}; // notr
+    const QString message = QLatin1String(names[m_options.compass - 1]);
+    return m_asFound ? tr("%1's magnetometer in mgauss (1 mgauss = 100 nT), with the vehicle's "
+                          "own correction taken off: the sensor's field")
+                           .arg(message)
+                     : tr("%1's magnetometer in mgauss (1 mgauss = 100 nT), as the vehicle "
+                          "reports it")
+                           .arg(message);
+}
+
 std::vector<VehicleLink::Compass> VehicleLink::compasses() const
 {
     std::vector<Compass> out;

@@ -68,6 +68,9 @@ public:
     /// "ArduPilot Copter, compass 1 (device id 97539) over MAVLink at 115 200 baud"; while
     /// looking, what it waits for.
     QString summary() const;
+    /// What the samples are, in units: "SCALED_IMU's magnetometer in mgauss (1 mgauss = 100 nT),
+    /// with the vehicle's own correction taken off" (or left in, when it could not be read).
+    QString unitsNote() const;
     /// The vehicle's correction of the compass as found (B = A·(raw − o) in nT), once read.
     std::optional<AffineModel> asFound() const { return m_asFound; }
     /// The correction the vehicle applies now, as its latest PARAM_VALUEs say (after a write,

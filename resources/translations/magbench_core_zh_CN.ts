@@ -1658,6 +1658,14 @@
         <source>%1 over MAVLink at %2 baud</source>
         <translation>%1，经 MAVLink，%2 波特</translation>
     </message>
+    <message>
+        <source>%1&apos;s magnetometer in mgauss (1 mgauss = 100 nT), with the vehicle&apos;s own correction taken off: the sensor&apos;s field</source>
+        <translation>%1 的磁力计读数，单位 mgauss（1 mgauss = 100 nT），已去除飞行器自身的校正：即传感器本身的磁场</translation>
+    </message>
+    <message>
+        <source>%1&apos;s magnetometer in mgauss (1 mgauss = 100 nT), as the vehicle reports it</source>
+        <translation>%1 的磁力计读数，单位 mgauss（1 mgauss = 100 nT），为飞行器报告的原样</translation>
+    </message>
 </context>
 <context>
     <name>model</name>

@@ -406,6 +406,14 @@
         <source>A %1 needs its range: give it under the sensor type.</source>
         <translation>%1 需要给出量程：请在传感器型号下方填写。</translation>
     </message>
+    <message>
+        <source>MagBench&apos;s own system id in its HEARTBEAT as a ground station on a flight controller&apos;s MAVLink link (255 as ground stations use; another if one is on the link)</source>
+        <translation>MagBench 作为地面站在飞控 MAVLink 链路上发送的 HEARTBEAT 中使用的系统 ID（地面站通常用 255；链路上已有地面站时换一个）</translation>
+    </message>
+    <message>
+        <source>MAVLink system id</source>
+        <translation>MAVLink 系统 ID</translation>
+    </message>
 </context>
 <context>
     <name>magbench::CloudView</name>
@@ -2558,6 +2566,10 @@ Saved, it goes into the history marked FAIL.</source>
     <message>
         <source>After: measuring for %1 s…</source>
         <translation>写入后：正在测量 %1 秒…</translation>
+    </message>
+    <message>
+        <source>%1; %2</source>
+        <translation>%1；%2</translation>
     </message>
 </context>
 <context>
