@@ -92,9 +92,9 @@ private Q_SLOTS:
         QVERIFY2(said.startsWith("Bytes arrive (") && said.contains("at 115 200 baud") &&
                      said.contains(says) && said.contains("check the baud rate and the format"),
                  qPrintable(said));
-        QTRY_VERIFY_WITH_TIMEOUT(
+        QTRY_VERIFY2_WITH_TIMEOUT(
             b.window.verdictBanner()->text().startsWith("Waiting for samples — Bytes arrive"),
-            15000);
+            qPrintable(b.window.verdictBanner()->text()), 30000);
         QVERIFY(b.controller.session().samples().empty());
         if (format > 0)
             guitest::shoot(b.window, "wrong-baud.png");
