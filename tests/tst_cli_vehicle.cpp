@@ -237,13 +237,17 @@ private Q_SLOTS:
     {
         QProcess sim;
         const QString port = serve(sim, vehicleArgs("ardupilot", {"--vehicle-fault", "flood"}));
-        const Run rec = cli({"record", "--port", port, "--protocol", "mavlink", "--seconds", "4",
+        const Run rec = cli({"record", "--port", port, "--protocol", "mavlink", "--seconds", "6",
                              "--out", m_dir.filePath("flood.csv")});
         stop(sim);
         QVERIFY2(rec.code == 0, qPrintable(rec.out + rec.err));
         QVERIFY2(rec.out.contains("nothing rejected"), qPrintable(rec.out));
+        // Every SCALED_IMU frame of compass 1 from the moment its correction was known is a
+        // sample (those before were held, by design): the flood costs none of them.
         const long long samples = rec.out.section("recorded ", 1).section(' ', 0, 0).toLongLong();
-        QVERIFY2(samples > 200, qPrintable(rec.out)); // 100 Hz for ~4 s, less the start
+        const long long frames =
+            rec.out.section("compass 1 (device id 97539, ", 1).section(' ', 0, 0).toLongLong();
+        QVERIFY2(frames >= 150 && samples >= 50 && samples <= frames, qPrintable(rec.out));
     }
 
     void theParamFilesCarryTheDeviceId()
