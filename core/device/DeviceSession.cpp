@@ -15,15 +15,6 @@ constexpr int kFoundAfterSamples = 3;         ///< samples that decode: the form
 constexpr qint64 kProbeMs = 1500;             ///< at least this long at a rate before the next
 constexpr qint64 kProbeMaxMs = 5000;          ///< …and at most this long, however few the bytes
 
-/// 9600 as "9 600": the digits grouped as a technician reads them, in any locale.
-QString grouped(long long n)
-{
-    QString digits = QString::number(std::llabs(n));
-    for (qsizetype i = digits.size() - 3; i > 0; i -= 3)
-        digits.insert(i, QLatin1Char(' '));
-    return n < 0 ? QStringLiteral("-") + digits : digits;
-}
-
 } // namespace
 
 DeviceSession::DeviceSession(QObject* parent) : QObject(parent)
@@ -118,6 +109,15 @@ bool DeviceSession::start(const SessionOptions& options, QString* error)
     m_link.open(m_options.serial);
     m_health.start();
     return true;
+}
+
+// 9600 as "9 600": the digits grouped as a technician reads them, in any locale.
+QString DeviceSession::grouped(long long n)
+{
+    QString digits = QString::number(std::llabs(n));
+    for (qsizetype i = digits.size() - 3; i > 0; i -= 3)
+        digits.insert(i, QLatin1Char(' '));
+    return n < 0 ? QStringLiteral("-") + digits : digits;
 }
 
 void DeviceSession::addRecordingNote(const QString& note)

@@ -80,6 +80,8 @@ public:
     /// samples from now on go to `csvPath` (created at once when the port is open, else when
     /// it opens). False with a message, the old file closed, when it cannot be created.
     bool rotateRecording(const QString& csvPath, QString* error);
+    /// A whole number with its thousands apart, as the link's messages say them: "115 200".
+    static QString grouped(long long n);
     /// Bytes arriving without a sample for this long are said to be undecodable.
     static constexpr int kUndecodableMs = 2000;
 
@@ -187,7 +189,7 @@ private:
     QString m_undecodable;
     bool m_found = false;
     QString m_recordPending; ///< the recording to create once the port opens
-    QStringList m_notes; ///< recording notes since start(): every recording file gets them
+    QStringList m_notes;     ///< recording notes since start(): every recording file gets them
     QTimer m_flush;          ///< writes the recording out while the stream is stalled, too
     bool m_recordingFailed = false;
     QString m_recordingFailure; ///< why the recording could not even be created

@@ -17,14 +17,6 @@ namespace {
 /// through as sent (a plain MAVLink stream, no autopilot to ask).
 constexpr int kHeartbeatWaitMs = 3000;
 
-QString grouped(long long n)
-{
-    QString digits = QString::number(n);
-    for (qsizetype i = digits.size() - 3; i > 0; i -= 3)
-        digits.insert(i, QLatin1Char(' '));
-    return digits;
-}
-
 bool isInteger(std::uint8_t type)
 {
     return type >= 1 && type <= 8;
@@ -337,7 +329,7 @@ void VehicleLink::followCorrection()
 
 QString VehicleLink::summary() const
 {
-    const QString baud = grouped(m_session.baud());
+    const QString baud = DeviceSession::grouped(m_session.baud());
     if (!m_active)
         return {};
     if (!m_autopilot)
