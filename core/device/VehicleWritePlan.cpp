@@ -49,7 +49,9 @@ VehicleWritePlan planVehicleWrite(const CalibrationProfile& profile, const QStri
                           .arg(autopilot::deviceIdParameter(here.autopilot, here.compass)));
     ExportOptions eo;
     eo.instance = here.autopilot == Autopilot::ArduPilot ? here.compass : here.compass - 1;
-    if (here.deviceId != 0)
+    // PX4 takes CAL_MAGn_ID with the values; ArduPilot's COMPASS_DEV_ID is the driver's, checked
+    // above and never written, so the export is not given it.
+    if (here.autopilot == Autopilot::Px4)
         eo.deviceId = here.deviceId;
     CalibrationProfile target = profile;
     target.vehicle.reset(); // checked above; the vehicle's own id goes in
@@ -58,10 +60,7 @@ VehicleWritePlan planVehicleWrite(const CalibrationProfile& profile, const QStri
         here.autopilot == Autopilot::ArduPilot ? ExportFormat::ArduPilot : ExportFormat::Px4, eo);
     if (!r.ok)
         return refuse(QStringLiteral("%1: %2").arg(file, r.error));
-    const QString idName = autopilot::deviceIdParameter(here.autopilot, here.compass);
-    for (const FirmwareParameter& p : r.parameters)
-        if (here.autopilot == Autopilot::Px4 || p.name != idName) // ArduPilot's id is the driver's
-            plan.parameters.push_back(p);
+    plan.parameters = r.parameters;
     plan.notes = r.notes;
     plan.ok = true;
     return plan;
