@@ -50,6 +50,7 @@ if(NOT TARGET GeographicLib::GeographicLib)
         INTERFACE_INCLUDE_DIRECTORIES "${GEOGRAPHICLIB_INCLUDE_DIR}")
 endif()
 
+include(cmake/Precompiled.cmake)
 add_subdirectory(core)
 add_subdirectory(report)
 add_subdirectory(ui)

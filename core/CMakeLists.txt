@@ -100,6 +100,7 @@ configure_file(calibration/SensorTypesData.h.in
 target_include_directories(magbench_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(magbench_core PUBLIC Qt6::Core Qt6::SerialPort Qt6::Sql Eigen3::Eigen Ceres::ceres)
 target_link_libraries(magbench_core PRIVATE GeographicLib::GeographicLib)
+magbench_pch(magbench_core CORE)
 
 # The model data next to the executables (build/share/magbench/wmm), where the programs look.
 set(MAGBENCH_WMM_FILES

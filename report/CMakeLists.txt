@@ -12,4 +12,5 @@ add_library(magbench_report STATIC
 target_include_directories(magbench_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(magbench_report PUBLIC magbench_core Qt6::Gui)
 target_compile_options(magbench_report PRIVATE -Wall -Wextra)
+magbench_pch(magbench_report CORE)
 magbench_translations(magbench_report report)

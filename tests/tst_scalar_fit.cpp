@@ -94,6 +94,35 @@ private Q_SLOTS:
         }
     }
 
+    void eachStretchInTimeIsPredictedWithoutItself()
+    {
+        // White noise: every stretch is predicted to about the noise, (20/50 000)².
+        const PaperParams truth = PaperParams::paperTrue();
+        Recording r = simulate(truth, trajectory::sphere(4000, 3), 20.0, 7);
+        const ScalarFitReport clean = fitScalar(r.output, paper9());
+        QVERIFY2(clean.ok, qPrintable(clean.error));
+        QCOMPARE(clean.heldOutStretchMse.size(), std::size_t(10));
+        const double noise = std::pow(20.0 / 50000.0, 2);
+        for (double e : clean.heldOutStretchMse)
+            QVERIFY2(e > 0.7 * noise && e < 1.5 * noise,
+                     qPrintable(QString("%1 against %2").arg(e).arg(noise)));
+        // The last tenth with its hard iron moved by 300 nT: that stretch, predicted by the fit
+        // of the others, is off by the move; the others are not.
+        for (std::size_t i = r.output.size() * 9 / 10; i < r.output.size(); ++i)
+            r.output[i] += Eigen::Vector3d(300.0, 0.0, 0.0);
+        const ScalarFitReport moved = fitScalar(r.output, paper9());
+        QVERIFY(moved.ok);
+        QCOMPARE(moved.heldOutStretchMse.size(), std::size_t(10));
+        const double last = moved.heldOutStretchMse.back();
+        QVERIFY2(last > 20.0 * noise, qPrintable(QString::number(last / noise)));
+        for (std::size_t k = 0; k + 1 < moved.heldOutStretchMse.size(); ++k)
+            QVERIFY2(moved.heldOutStretchMse[k] < 0.25 * last,
+                     qPrintable(QString("stretch %1: %2").arg(k).arg(moved.heldOutStretchMse[k])));
+        // Too short to be cut into stretches: none is reported.
+        const std::vector<Eigen::Vector3d> few(r.output.begin(), r.output.begin() + 200);
+        QVERIFY(fitScalar(few, paper9()).heldOutStretchMse.empty());
+    }
+
     void sigmasAreHonest()
     {
         std::mt19937_64 rng(5);

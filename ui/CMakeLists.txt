@@ -25,4 +25,5 @@ add_library(magbench_ui STATIC
 target_include_directories(magbench_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(magbench_ui PUBLIC magbench_core magbench_report Qt6::Widgets PRIVATE Qt6::Charts)
 target_compile_options(magbench_ui PRIVATE -Wall -Wextra)
+magbench_pch(magbench_ui WIDGETS)
 magbench_translations(magbench_ui ui)

@@ -24,4 +24,5 @@ add_executable(magbench-cli
 )
 target_link_libraries(magbench-cli PRIVATE magbench_core magbench_report)
 target_compile_options(magbench-cli PRIVATE -Wall -Wextra)
+magbench_pch(magbench-cli CORE)
 magbench_translations(magbench-cli cli)

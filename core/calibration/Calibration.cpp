@@ -40,6 +40,7 @@ LadderRow rowOf(const ScalarFitReport& f)
     row.correction = f.correction;
     row.fieldNt = f.fieldNt;
     row.heldOutRegionMse = f.heldOutRegionMse;
+    row.heldOutStretchMse = f.heldOutStretchMse;
     const double n = static_cast<double>(f.samples);
     row.parameters = f.stats.identifiability.freeCount;
     row.residualRms = f.residualRms;

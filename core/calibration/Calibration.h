@@ -55,6 +55,8 @@ struct LadderRow
     /// without it predicts them (NaN where the region was not left out); the model choice
     /// compares the candidates region by region (ModelChoice.h).
     std::vector<double> heldOutRegionMse;
+    /// Each stretch of consecutive samples left out, the same (ScalarFitReport).
+    std::vector<double> heldOutStretchMse;
     /// nT: the same balanced over the regions left out (each region alike), F·√(mean of those).
     double heldOutBalancedRms = std::numeric_limits<double>::quiet_NaN();
     QString heldOutNote;

@@ -268,6 +268,19 @@ ScalarFitReport fitModel(const std::vector<Eigen::Vector3d>& y, const ScalarFitO
     for (int k = 0; k < kRegions; ++k)
         report.heldOutRegionSamples[static_cast<std::size_t>(k)] =
             static_cast<int>(byRegion[static_cast<std::size_t>(k)].count);
+    // The parameters of the fit without a group of samples (its one Gauss–Newton step).
+    const auto without = [&](const GroupRefit& fold) {
+        std::vector<double> pk = p;
+        double fk = field;
+        for (std::size_t c = 0; c < free.size(); ++c) {
+            const double step = fold.delta(static_cast<Eigen::Index>(c));
+            if (free[c] == P)
+                fk += step;
+            else
+                pk[static_cast<std::size_t>(free[c])] += step;
+        }
+        return std::pair<AffinePoint, double>(pointOf<Model>(pk, fk, o.projection), fk);
+    };
     if (report.heldOutRegions >= 2) {
         std::vector<std::vector<std::size_t>> members(kRegions);
         for (std::size_t i = 0; i < n; ++i) {
@@ -289,17 +302,8 @@ ScalarFitReport fitModel(const std::vector<Eigen::Vector3d>& y, const ScalarFitO
                 report.heldOutNoteEnglish = note.english;
                 break;
             }
-            // The parameters of the fit without the region, and its prediction of the region.
-            std::vector<double> pk = p;
-            double fk = field;
-            for (std::size_t c = 0; c < free.size(); ++c) {
-                const double step = fold.delta(static_cast<Eigen::Index>(c));
-                if (free[c] == P)
-                    fk += step;
-                else
-                    pk[static_cast<std::size_t>(free[c])] += step;
-            }
-            const AffinePoint xk = pointOf<Model>(pk, fk, o.projection);
+            // The fit without the region, and its prediction of the region.
+            const auto [xk, fk] = without(fold);
             double regionSquares = 0.0, relative = 0.0;
             const auto& idx = members[static_cast<std::size_t>(fold.group)];
             for (std::size_t i : idx) {
@@ -323,9 +327,31 @@ ScalarFitReport fitModel(const std::vector<Eigen::Vector3d>& y, const ScalarFitO
         report.heldOutNoteEnglish = note.english;
     }
     if (blocked) {
-        in.blockVariance =
-            jackknifeVariance(leaveGroupsOut(total, inParameters(byStretch, d, free), 1));
+        const std::vector<GroupRefit> stretchRefits =
+            leaveGroupsOut(total, inParameters(byStretch, d, free), 1);
+        in.blockVariance = jackknifeVariance(stretchRefits);
         in.blocks = blocks;
+        // Each stretch as the fit without it predicts it, every sample alike.
+        report.heldOutStretchMse.assign(static_cast<std::size_t>(blocks),
+                                        std::numeric_limits<double>::quiet_NaN());
+        for (const GroupRefit& fold : stretchRefits) {
+            if (!fold.determined)
+                continue;
+            const auto [xk, fk] = without(fold);
+            const auto first = static_cast<std::size_t>(
+                (static_cast<long long>(fold.group) * static_cast<long long>(n) + blocks - 1) /
+                blocks);
+            const auto last = static_cast<std::size_t>(
+                (static_cast<long long>(fold.group + 1) * static_cast<long long>(n) + blocks - 1) /
+                blocks);
+            double relative = 0.0;
+            for (std::size_t i = first; i < last; ++i) {
+                const double rel = xk.residual(y[i], s.shareAt(i)) / (fk * s.shareAt(i));
+                relative += rel * rel;
+            }
+            report.heldOutStretchMse[static_cast<std::size_t>(fold.group)] =
+                relative / static_cast<double>(std::max<std::size_t>(last - first, 1));
+        }
     }
     report.validationMs = std::chrono::duration<double, std::milli>(
                               std::chrono::steady_clock::now() - validationStart)

@@ -107,6 +107,11 @@ struct ScalarFitReport
     /// fit without it; NaN for a region not left out (too few samples) or not predictable.
     std::vector<double> heldOutRegionMse;
     std::vector<int> heldOutRegionSamples; ///< the samples of each region
+    /// Validation in time: per stretch of consecutive samples (timeBlocks of them), the mean of
+    /// ((|B| − F)/F)² over its samples, every sample alike, as predicted by the fit without that
+    /// stretch: how the calibration predicts the next stretch of turning. Empty when the
+    /// recording is too short to be cut into stretches; NaN for a stretch not predictable.
+    std::vector<double> heldOutStretchMse;
     QString heldOutNote;        ///< why the held-out residual is not finite, when it is not
     QString heldOutNoteEnglish; ///< the same in English
     double validationMs = 0;    ///< the time the validation and the resampled σ took

@@ -89,6 +89,83 @@ int equalUnlessBalancedWins(const std::vector<LadderRow>& l, double k)
     return d.regions >= 2 && -d.mean > k * d.standardError ? balanced : equal;
 }
 
+double meanFinite(const std::vector<double>& v)
+{
+    double sum = 0.0;
+    int k = 0;
+    for (double x : v)
+        if (std::isfinite(x)) {
+            sum += x;
+            ++k;
+        }
+    return k ? sum / k : std::numeric_limits<double>::quiet_NaN();
+}
+
+double stretchHeldOut(const LadderRow& r)
+{
+    const double v = meanFinite(r.heldOutStretchMse);
+    return std::isfinite(v) ? v : std::numeric_limits<double>::infinity();
+}
+
+/// Paired over the stretches: mean of (a − b) and its standard error.
+std::pair<double, double> pairedStretches(const LadderRow& a, const LadderRow& b)
+{
+    std::vector<double> d;
+    for (std::size_t k = 0; k < a.heldOutStretchMse.size() && k < b.heldOutStretchMse.size(); ++k)
+        if (std::isfinite(a.heldOutStretchMse[k]) && std::isfinite(b.heldOutStretchMse[k]))
+            d.push_back(a.heldOutStretchMse[k] - b.heldOutStretchMse[k]);
+    if (d.size() < 2)
+        return {0.0, std::numeric_limits<double>::infinity()};
+    double m = 0.0;
+    for (double x : d)
+        m += x / static_cast<double>(d.size());
+    double ss = 0.0;
+    for (double x : d)
+        ss += (x - m) * (x - m);
+    return {m, std::sqrt(ss / static_cast<double>(d.size() - 1) / static_cast<double>(d.size()))};
+}
+
+/// The model by the regions (each alike), then its weighting by the stretches in time: the
+/// balanced one only when it predicts the stretches better by more than k standard errors
+/// (k < 0: whichever predicts them better).
+int modelByRegionsWeightingByTime(const std::vector<LadderRow>& l, double k)
+{
+    const int best = argmin(l, balancedHeldOut);
+    if (best < 0)
+        return best;
+    const ScalarModel model = l[static_cast<std::size_t>(best)].model == ScalarModel::Affine12
+                                  ? ScalarModel::Paper9
+                                  : l[static_cast<std::size_t>(best)].model;
+    int equal = -1, balanced = -1;
+    for (int i = 0; i < static_cast<int>(l.size()); ++i) {
+        const LadderRow& r = l[static_cast<std::size_t>(i)];
+        if (r.model != model || !usable(r))
+            continue;
+        (r.weighting == SampleWeighting::Equal ? equal : balanced) = i;
+    }
+    if (equal < 0)
+        return balanced >= 0 ? balanced : best;
+    if (balanced < 0)
+        return equal;
+    const auto [m, se] =
+        pairedStretches(l[static_cast<std::size_t>(balanced)], l[static_cast<std::size_t>(equal)]);
+    if (k < 0)
+        return m < 0 ? balanced : equal;
+    return -m > k * se ? balanced : equal;
+}
+
+/// Both by the stretches in time.
+int byTime(const std::vector<LadderRow>& l)
+{
+    return argmin(l, stretchHeldOut);
+}
+
+/// By the sum of the two cross-validated errors (regions each alike, stretches).
+int byBoth(const std::vector<LadderRow>& l)
+{
+    return argmin(l, [](const LadderRow& r) { return balancedHeldOut(r) + stretchHeldOut(r); });
+}
+
 /// The rule before issue 21: equal weights only; the best by the pooled held-out residual, then
 /// the simplest model within 5 % of it.
 int withinFivePercent(const std::vector<LadderRow>& l)
@@ -136,6 +213,12 @@ QString studyRules(const std::vector<Row>& rows)
          [](const auto& l) { return equalUnlessBalancedWins(l, 1.0); }},
         {"equal unless balanced wins by 2 SE",
          [](const auto& l) { return equalUnlessBalancedWins(l, 2.0); }},
+        {"model by regions, weighting by time (better)",
+         [](const auto& l) { return modelByRegionsWeightingByTime(l, -1.0); }},
+        {"model by regions, weighting by time (1 SE)",
+         [](const auto& l) { return modelByRegionsWeightingByTime(l, 1.0); }},
+        {"both by time", byTime},
+        {"by regions + time", byBoth},
         {"production", [](const auto& l) { return static_cast<int>(chooseModel(l).row); }},
     };
     QString out;
