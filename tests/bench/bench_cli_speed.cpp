@@ -10,6 +10,7 @@
 #include <QCoreApplication>
 #include <QDir>
 #include <QElapsedTimer>
+#include <QFile>
 #include <QFileInfo>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -89,6 +90,7 @@ int main(int argc, char* argv[])
     double floor = 1e300, calibrate = 1e300, apply = 1e300;
     for (int i = 0; i < runs; ++i) {
         floor = std::min(floor, commandMs(floorProgram, {big}, 1));
+        QFile::remove(profile); // calibrate never replaces a profile, and must not be --force'd
         calibrate = std::min(
             calibrate,
             commandMs(cli, {"calibrate", big, "--field", "50000", "--out", profile, "--no-history"},
