@@ -1,6 +1,9 @@
 #include "RuleStudy.h"
 
+#include "analysis/OrientationRegions.h"
 #include "calibration/ModelChoice.h"
+#include "fit/EllipsoidFit.h"
+#include "peers/Peers.h"
 
 #include <QTextStream>
 
@@ -284,6 +287,121 @@ QString studyRules(const std::vector<Row>& rows)
           << ", geometric mean ratio " << QString::number(std::exp(logRatio[k] / counted), 'f', 4)
           << ", worse than --baseline on " << worse[k] << " of all pairs; ";
     s << "\n";
+    return out;
+}
+
+namespace {
+
+using Candidate =
+    std::function<std::optional<AffineModel>(const std::vector<Eigen::Vector3d>&)>;
+
+std::vector<std::pair<QString, Candidate>> candidates()
+{
+    std::vector<std::pair<QString, Candidate>> all;
+    all.emplace_back(QStringLiteral("magbench"),
+                     [](const std::vector<Eigen::Vector3d>& y) -> std::optional<AffineModel> {
+                         const CalibrationResult c = calibrate(y, CalibrationOptions{});
+                         return c.ok ? std::optional<AffineModel>(c.fit.correction) : std::nullopt;
+                     });
+    for (const peers::Peer& p : peers::all()) {
+        const auto fit = p.fit;
+        all.emplace_back(QString::fromStdString(p.name),
+                         [fit](const std::vector<Eigen::Vector3d>& y) -> std::optional<AffineModel> {
+                             const auto c = fit(y);
+                             return c ? std::optional<AffineModel>(AffineModel(c->a, c->b))
+                                      : std::nullopt;
+                         });
+    }
+    return all;
+}
+
+/// The mean over the regions left out of the mean of (|B|/F − 1)² over the region's samples, F
+/// the mean |B| of the samples the candidate was fitted to; +∞ when a refit fails.
+double regionCv(const Candidate& fit, const std::vector<Eigen::Vector3d>& y)
+{
+    const auto ellipsoid = fitEllipsoid(y);
+    if (!ellipsoid)
+        return std::numeric_limits<double>::infinity();
+    const std::vector<int> region = orientationregion::ofSamples(y, ellipsoid->center);
+    const std::size_t least = std::max<std::size_t>(10, y.size() / 200); // as the ladder
+    double sum = 0.0;
+    int regions = 0;
+    for (int k = 0; k < orientationregion::kRegions; ++k) {
+        std::vector<Eigen::Vector3d> kept, out;
+        for (std::size_t i = 0; i < y.size(); ++i)
+            (region[i] == k ? out : kept).push_back(y[i]);
+        if (out.size() < least)
+            continue;
+        const auto m = fit(kept);
+        if (!m)
+            return std::numeric_limits<double>::infinity();
+        double field = 0.0, mse = 0.0;
+        for (const auto& v : kept)
+            field += m->correct(v).norm() / static_cast<double>(kept.size());
+        for (const auto& v : out)
+            mse += std::pow(m->correct(v).norm() / field - 1.0, 2) / static_cast<double>(out.size());
+        sum += mse;
+        ++regions;
+    }
+    return regions > 0 ? sum / regions : std::numeric_limits<double>::infinity();
+}
+
+} // namespace
+
+QString studyCandidates(const std::vector<Row>& rows, const QString& dataDir)
+{
+    const auto all = candidates();
+    QString out;
+    QTextStream s(&out);
+    s << "\nAlgorithms as candidates (each region of the fitted recording left out by a real "
+         "refit; the least error picked; its score on the unseen recording, × best peer):\n\n"
+         "| pair | picked | its score | × best peer | MagBench × best peer |";
+    for (const auto& c : all)
+        s << " CV " << c.first << " |";
+    s << "\n|---|---|---:|---:|---:|";
+    for (std::size_t k = 0; k < all.size(); ++k)
+        s << "---:|";
+    s << "\n";
+    int counted = 0, pickedAhead = 0, mineAhead = 0;
+    double pickedLog = 0.0, mineLog = 0.0;
+    for (const Row& row : rows) {
+        QString error;
+        const auto fit = samples(dataDir, row.pair.fit, row.pair.units, &error);
+        const Entry* best = row.bestPeer();
+        const Entry* mine = row.entry(QStringLiteral("magbench"));
+        if (!fit || !best || !mine || !mine->ok)
+            continue;
+        std::vector<double> cv;
+        std::size_t pick = 0;
+        for (std::size_t c = 0; c < all.size(); ++c) {
+            cv.push_back(regionCv(all[c].second, *fit));
+            if (cv[c] < cv[pick])
+                pick = c;
+        }
+        const Entry* picked = row.entry(all[pick].first);
+        if (!picked || !picked->ok)
+            continue;
+        const double rp = picked->score.perSample / best->score.perSample;
+        const double rm = mine->score.perSample / best->score.perSample;
+        s << "| " << row.pair.name << (row.counts() ? "" : " (drift)") << " | " << all[pick].first
+          << " | " << QString::number(100.0 * picked->score.perSample, 'f', 3) << " | "
+          << QString::number(rp, 'f', 3) << " | " << QString::number(rm, 'f', 3) << " |";
+        for (double v : cv)
+            s << ' ' << QString::number(v, 'e', 2) << " |";
+        s << "\n";
+        if (row.counts()) {
+            ++counted;
+            pickedLog += std::log(rp);
+            mineLog += std::log(rm);
+            pickedAhead += rp <= 1.005;
+            mineAhead += rm <= 1.005;
+        }
+    }
+    if (counted > 0)
+        s << "\nOn the " << counted << " pairs that count: the algorithm picked is at or ahead of "
+          << "the best peer on " << pickedAhead << ", × " << QString::number(std::exp(pickedLog / counted), 'f', 4)
+          << " (geometric mean); MagBench's recommendation on " << mineAhead << ", × "
+          << QString::number(std::exp(mineLog / counted), 'f', 4) << ".\n";
     return out;
 }
 

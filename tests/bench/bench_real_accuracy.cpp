@@ -5,12 +5,13 @@
 // recording, F its mean corrected |B| (the scale is free, as most recordings have no reference):
 // per sample, and balanced over orientations (each of the 100 equal-area cells of the unseen
 // recording's field directions counts the same).
-//   build/bin/bench_real_accuracy [--data DIR] [--check] [--summary] [--study] [--only PAIR]
-//                                 [--baseline CLI]
+//   build/bin/bench_real_accuracy [--data DIR] [--check] [--summary] [--study] [--study-peers]
+//                                 [--only PAIR] [--baseline CLI]
 // --baseline CLI: another build's magbench-cli scored beside them as "before" (its calibrate
 // of the same samples), to see that a change is no worse on any pair.
 // --summary: one compact table (docs/benchmarks.md); --study: the candidate rules of
-// docs/model-selection.md, pair by pair.
+// docs/model-selection.md, pair by pair; --study-peers: MagBench and the peers as candidates
+// judged by the same orientation-held-out error (about 30 s more).
 // --check: exit 1 when, on a pair that tests a calibration, the recommendation is behind the best
 // peer by more than 0.5 % of that peer's figure and by more than twice the standard error of the
 // gap (over the unseen recording's stretches and, refitting both without each stretch of the
@@ -34,7 +35,7 @@ int main(int argc, char* argv[])
 {
     QCoreApplication app(argc, argv);
     QString data = QStringLiteral(MAGBENCH_SOURCE_DIR "/tests/data");
-    bool check = false, study = false, brief = false;
+    bool check = false, study = false, studyPeers = false, brief = false;
     QString only, baseline;
     for (int i = 1; i < argc; ++i) {
         if (std::strcmp(argv[i], "--data") == 0 && i + 1 < argc)
@@ -43,6 +44,8 @@ int main(int argc, char* argv[])
             check = true;
         else if (std::strcmp(argv[i], "--study") == 0)
             study = true;
+        else if (std::strcmp(argv[i], "--study-peers") == 0)
+            studyPeers = true;
         else if (std::strcmp(argv[i], "--summary") == 0)
             brief = true;
         else if (std::strcmp(argv[i], "--baseline") == 0 && i + 1 < argc)
@@ -88,6 +91,8 @@ int main(int argc, char* argv[])
     std::printf("%s", qPrintable(brief ? realpairs::summary(rows) : realpairs::table(rows)));
     if (study)
         std::printf("%s", qPrintable(realpairs::studyRules(rows)));
+    if (studyPeers)
+        std::printf("%s", qPrintable(realpairs::studyCandidates(rows, data)));
     std::printf("\n%d pairs, %d of them testing a calibration (halves of one recording, or two "
                 "recordings whose hard iron moved by at most %.0f %% of the field). On those the "
                 "recommendation is at or ahead of the best peer (within 0.5 %% of its figure) on "
