@@ -29,7 +29,13 @@ Text noteOf(const QString& shown, const QString& english)
     return Text{shown, english.isEmpty() ? shown : english};
 }
 
-/// The mean of the finite values (the regions left out); NaN when there is none.
+bool validated(const LadderRow& r)
+{
+    return std::isfinite(r.heldOutRms) && std::isfinite(balancedHeldOut(r));
+}
+
+} // namespace
+
 double meanOfFinite(const std::vector<double>& values)
 {
     double sum = 0.0;
@@ -42,13 +48,6 @@ double meanOfFinite(const std::vector<double>& values)
     }
     return count > 0 ? sum / count : std::numeric_limits<double>::quiet_NaN();
 }
-
-bool validated(const LadderRow& r)
-{
-    return std::isfinite(r.heldOutRms) && std::isfinite(balancedHeldOut(r));
-}
-
-} // namespace
 
 /// A model as a person reads it: its name (what --model takes) in English; in another
 /// language with what it is beside it (zh_CN: "论文九参数模型（paper9）").
@@ -138,10 +137,15 @@ double balancedHeldOut(const LadderRow& row)
 
 PairedDifference pairedDifference(const LadderRow& a, const LadderRow& b)
 {
+    return pairedDifference(a.heldOutRegionMse, b.heldOutRegionMse);
+}
+
+PairedDifference pairedDifference(const std::vector<double>& a, const std::vector<double>& b)
+{
     PairedDifference d;
     std::vector<double> diff;
-    for (std::size_t k = 0; k < a.heldOutRegionMse.size() && k < b.heldOutRegionMse.size(); ++k) {
-        const double x = a.heldOutRegionMse[k], y = b.heldOutRegionMse[k];
+    for (std::size_t k = 0; k < a.size() && k < b.size(); ++k) {
+        const double x = a[k], y = b[k];
         if (std::isfinite(x) && std::isfinite(y)) {
             diff.push_back(x - y);
             if (x < y)

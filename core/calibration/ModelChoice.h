@@ -34,6 +34,12 @@ struct PairedDifference
     int aBetter = 0; ///< regions where a predicts better
 };
 PairedDifference pairedDifference(const LadderRow& a, const LadderRow& b);
+/// The same over any two sets of held-out errors paired by index (the stretches in time, say);
+/// `regions` counts the pairs where both are finite.
+PairedDifference pairedDifference(const std::vector<double>& a, const std::vector<double>& b);
+
+/// The mean of the finite values (held-out errors of the groups left out); NaN when none is.
+double meanOfFinite(const std::vector<double>& values);
 
 /// The mean over the regions left out of a rung's held-out mean square (relative); NaN if none.
 double balancedHeldOut(const LadderRow& row);

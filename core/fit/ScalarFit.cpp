@@ -242,12 +242,13 @@ ScalarFitReport fitModel(const std::vector<Eigen::Vector3d>& y, const ScalarFitO
     const bool blocked =
         blocks >= 2 && static_cast<int>(n) >= 4 * blocks * static_cast<int>(free.size());
     const int stretches = blocked ? blocks : 1;
+    const auto stretchOf = [&](std::size_t i) {
+        return static_cast<int>(static_cast<long long>(i) * stretches / static_cast<long long>(n));
+    };
     std::vector<int> cellOf(n);
     for (std::size_t i = 0; i < n; ++i) {
         const int region = regions[i] < 0 ? kRegions : regions[i];
-        const int stretch =
-            static_cast<int>(static_cast<long long>(i) * stretches / static_cast<long long>(n));
-        cellOf[i] = region * stretches + stretch;
+        cellOf[i] = region * stretches + stretchOf(i);
     }
     const int cells = (kRegions + 1) * stretches;
     const std::vector<AffineNormals> byCell = affineNormals(s, x, kernel, &cellOf, cells);
@@ -332,25 +333,28 @@ ScalarFitReport fitModel(const std::vector<Eigen::Vector3d>& y, const ScalarFitO
         in.blockVariance = jackknifeVariance(stretchRefits);
         in.blocks = blocks;
         // Each stretch as the fit without it predicts it, every sample alike.
+        std::vector<std::optional<std::pair<AffinePoint, double>>> fits(
+            static_cast<std::size_t>(blocks));
+        for (const GroupRefit& fold : stretchRefits) {
+            if (fold.determined)
+                fits[static_cast<std::size_t>(fold.group)] = without(fold);
+        }
+        std::vector<double> relative(static_cast<std::size_t>(blocks), 0.0);
+        std::vector<long long> count(static_cast<std::size_t>(blocks), 0);
+        for (std::size_t i = 0; i < n; ++i) {
+            const auto k = static_cast<std::size_t>(stretchOf(i));
+            if (!fits[k])
+                continue;
+            const auto& [xk, fk] = *fits[k];
+            const double rel = xk.residual(y[i], s.shareAt(i)) / (fk * s.shareAt(i));
+            relative[k] += rel * rel;
+            ++count[k];
+        }
         report.heldOutStretchMse.assign(static_cast<std::size_t>(blocks),
                                         std::numeric_limits<double>::quiet_NaN());
-        for (const GroupRefit& fold : stretchRefits) {
-            if (!fold.determined)
-                continue;
-            const auto [xk, fk] = without(fold);
-            const auto first = static_cast<std::size_t>(
-                (static_cast<long long>(fold.group) * static_cast<long long>(n) + blocks - 1) /
-                blocks);
-            const auto last = static_cast<std::size_t>(
-                (static_cast<long long>(fold.group + 1) * static_cast<long long>(n) + blocks - 1) /
-                blocks);
-            double relative = 0.0;
-            for (std::size_t i = first; i < last; ++i) {
-                const double rel = xk.residual(y[i], s.shareAt(i)) / (fk * s.shareAt(i));
-                relative += rel * rel;
-            }
-            report.heldOutStretchMse[static_cast<std::size_t>(fold.group)] =
-                relative / static_cast<double>(std::max<std::size_t>(last - first, 1));
+        for (std::size_t k = 0; k < fits.size(); ++k) {
+            if (fits[k] && count[k] > 0)
+                report.heldOutStretchMse[k] = relative[k] / static_cast<double>(count[k]);
         }
     }
     report.validationMs = std::chrono::duration<double, std::milli>(

@@ -66,66 +66,62 @@ int paired(const std::vector<LadderRow>& l, double k)
     return chosen;
 }
 
-/// The model by the least cross-validated error, each region alike; then its balanced weighting
-/// only when the paired regions show it better than the equal one by more than k standard errors.
-int equalUnlessBalancedWins(const std::vector<LadderRow>& l, double k)
+/// The model of the rung with the least cross-validated error, each region alike (paper9 for
+/// affine12), and its two weightings' rungs (-1 where one is not usable).
+struct BestModel
 {
-    const int best = argmin(l, balancedHeldOut);
-    if (best < 0)
-        return best;
-    const ScalarModel model = l[static_cast<std::size_t>(best)].model == ScalarModel::Affine12
+    int best = -1, equal = -1, balanced = -1;
+};
+BestModel bestModel(const std::vector<LadderRow>& l)
+{
+    BestModel b;
+    b.best = argmin(l, balancedHeldOut);
+    if (b.best < 0)
+        return b;
+    const ScalarModel model = l[static_cast<std::size_t>(b.best)].model == ScalarModel::Affine12
                                   ? ScalarModel::Paper9
-                                  : l[static_cast<std::size_t>(best)].model;
-    int equal = -1, balanced = -1;
+                                  : l[static_cast<std::size_t>(b.best)].model;
     for (int i = 0; i < static_cast<int>(l.size()); ++i) {
         const LadderRow& r = l[static_cast<std::size_t>(i)];
         if (r.model != model || !usable(r))
             continue;
-        (r.weighting == SampleWeighting::Equal ? equal : balanced) = i;
+        (r.weighting == SampleWeighting::Equal ? b.equal : b.balanced) = i;
     }
-    if (equal < 0)
-        return balanced >= 0 ? balanced : best;
-    if (balanced < 0)
-        return equal;
-    const PairedDifference d =
-        pairedDifference(l[static_cast<std::size_t>(balanced)], l[static_cast<std::size_t>(equal)]);
-    return d.regions >= 2 && -d.mean > k * d.standardError ? balanced : equal;
+    return b;
 }
 
-double meanFinite(const std::vector<double>& v)
+/// That model with its balanced weighting when `balancedWins` says so of the two rungs, else
+/// its equal one.
+int weightingOf(const std::vector<LadderRow>& l,
+                const std::function<bool(const LadderRow& balanced, const LadderRow& equal)>&
+                    balancedWins)
 {
-    double sum = 0.0;
-    int k = 0;
-    for (double x : v)
-        if (std::isfinite(x)) {
-            sum += x;
-            ++k;
-        }
-    return k ? sum / k : std::numeric_limits<double>::quiet_NaN();
+    const BestModel b = bestModel(l);
+    if (b.best < 0)
+        return b.best;
+    if (b.equal < 0)
+        return b.balanced >= 0 ? b.balanced : b.best;
+    if (b.balanced < 0)
+        return b.equal;
+    return balancedWins(l[static_cast<std::size_t>(b.balanced)], l[static_cast<std::size_t>(b.equal)])
+               ? b.balanced
+               : b.equal;
+}
+
+/// The model by the least cross-validated error, each region alike; then its balanced weighting
+/// only when the paired regions show it better than the equal one by more than k standard errors.
+int equalUnlessBalancedWins(const std::vector<LadderRow>& l, double k)
+{
+    return weightingOf(l, [k](const LadderRow& balanced, const LadderRow& equal) {
+        const PairedDifference d = pairedDifference(balanced, equal);
+        return d.regions >= 2 && -d.mean > k * d.standardError;
+    });
 }
 
 double stretchHeldOut(const LadderRow& r)
 {
-    const double v = meanFinite(r.heldOutStretchMse);
+    const double v = meanOfFinite(r.heldOutStretchMse);
     return std::isfinite(v) ? v : std::numeric_limits<double>::infinity();
-}
-
-/// Paired over the stretches: mean of (a − b) and its standard error.
-std::pair<double, double> pairedStretches(const LadderRow& a, const LadderRow& b)
-{
-    std::vector<double> d;
-    for (std::size_t k = 0; k < a.heldOutStretchMse.size() && k < b.heldOutStretchMse.size(); ++k)
-        if (std::isfinite(a.heldOutStretchMse[k]) && std::isfinite(b.heldOutStretchMse[k]))
-            d.push_back(a.heldOutStretchMse[k] - b.heldOutStretchMse[k]);
-    if (d.size() < 2)
-        return {0.0, std::numeric_limits<double>::infinity()};
-    double m = 0.0;
-    for (double x : d)
-        m += x / static_cast<double>(d.size());
-    double ss = 0.0;
-    for (double x : d)
-        ss += (x - m) * (x - m);
-    return {m, std::sqrt(ss / static_cast<double>(d.size() - 1) / static_cast<double>(d.size()))};
 }
 
 /// The model by the regions (each alike), then its weighting by the stretches in time: the
@@ -133,28 +129,11 @@ std::pair<double, double> pairedStretches(const LadderRow& a, const LadderRow& b
 /// (k < 0: whichever predicts them better).
 int modelByRegionsWeightingByTime(const std::vector<LadderRow>& l, double k)
 {
-    const int best = argmin(l, balancedHeldOut);
-    if (best < 0)
-        return best;
-    const ScalarModel model = l[static_cast<std::size_t>(best)].model == ScalarModel::Affine12
-                                  ? ScalarModel::Paper9
-                                  : l[static_cast<std::size_t>(best)].model;
-    int equal = -1, balanced = -1;
-    for (int i = 0; i < static_cast<int>(l.size()); ++i) {
-        const LadderRow& r = l[static_cast<std::size_t>(i)];
-        if (r.model != model || !usable(r))
-            continue;
-        (r.weighting == SampleWeighting::Equal ? equal : balanced) = i;
-    }
-    if (equal < 0)
-        return balanced >= 0 ? balanced : best;
-    if (balanced < 0)
-        return equal;
-    const auto [m, se] =
-        pairedStretches(l[static_cast<std::size_t>(balanced)], l[static_cast<std::size_t>(equal)]);
-    if (k < 0)
-        return m < 0 ? balanced : equal;
-    return -m > k * se ? balanced : equal;
+    return weightingOf(l, [k](const LadderRow& balanced, const LadderRow& equal) {
+        const PairedDifference d =
+            pairedDifference(balanced.heldOutStretchMse, equal.heldOutStretchMse);
+        return d.regions >= 2 && (k < 0 ? d.mean < 0 : -d.mean > k * d.standardError);
+    });
 }
 
 /// Both by the stretches in time.
